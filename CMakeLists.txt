@@ -1,0 +1,87 @@
+cmake_minimum_required(VERSION 3.22)
+project(GraspPlanner VERSION 0.1.0 DESCRIPTION "Adaptive Grasp Planner" LANGUAGES C CXX)
+
+option(GRASP_BUILD_TESTS "Build the tests, test plugins and conformance fixtures" ON)
+option(GRASP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GRASP_WERROR "Treat warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# Never add -march=native or other SIMD flags: code that shares Eigen/PCL objects must match Debian's build of
+# PCL, or Eigen's alignment differs and PCL silently returns wrong results.
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(GRASP_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(GRASP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+# The build tree has the install layout, so that hosts find plugins and helpers relative to themselves in both.
+set(GRASP_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/grasp/plugins)
+set(GRASP_LIBEXEC_INSTALL_DIR ${CMAKE_INSTALL_LIBEXECDIR}/grasp)
+set(GRASP_CONFIGS_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/grasp/configs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(GRASP_PLUGIN_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${GRASP_PLUGIN_INSTALL_DIR})
+set(GRASP_BUILD_CONFIGS_DIR ${PROJECT_BINARY_DIR}/${GRASP_CONFIGS_INSTALL_DIR})
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
+
+if(GRASP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  include(cmake/GraspTesting.cmake)
+endif()
+
+set(GRASP_PLUGIN_VERSION_SCRIPT ${PROJECT_SOURCE_DIR}/plugin_api/plugin.map)
+include(cmake/GraspPlugin.cmake)
+
+add_subdirectory(plugin_api)
+add_subdirectory(core)
+if(GRASP_BUILD_TESTS)
+  add_subdirectory(tests/support)
+endif()
+add_subdirectory(hosts)
+add_subdirectory(plugins)
+if(GRASP_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+
+# Configs are copied into the build tree's share/ so the built binaries find them as installed ones do.
+file(COPY configs/ DESTINATION ${GRASP_BUILD_CONFIGS_DIR})
+install(DIRECTORY configs/ DESTINATION ${GRASP_CONFIGS_INSTALL_DIR})
+
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/GraspPlannerConfig.cmake.in ${PROJECT_BINARY_DIR}/GraspPlannerConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/GraspPlanner)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/GraspPlannerConfigVersion.cmake
+                                 COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/GraspPlannerConfig.cmake ${PROJECT_BINARY_DIR}/GraspPlannerConfigVersion.cmake
+              cmake/GraspPlugin.cmake plugin_api/plugin.map
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/GraspPlanner)
+install(EXPORT GraspPlannerTargets NAMESPACE GraspPlanner:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/GraspPlanner)

@@ -1,0 +1,12 @@
+# grasp_add_plugin_test(<plugin target> <test source>...)
+#
+# A GoogleTest binary for one built-in plugin. It loads the real library file through the core's loader, as the
+# hosts do; GRASP_PLUGIN_FILE names it.
+function(grasp_add_plugin_test plugin)
+  set(test ${plugin}_test)
+  add_executable(${test} ${ARGN})
+  target_link_libraries(${test} PRIVATE grasp_test_support GTest::gtest_main)
+  target_compile_definitions(${test} PRIVATE GRASP_PLUGIN_FILE="$<TARGET_FILE:${plugin}>")
+  add_dependencies(${test} ${plugin})
+  gtest_discover_tests(${test} DISCOVERY_MODE PRE_TEST)
+endfunction()

@@ -1,0 +1,28 @@
+// Reading YAML with locations: parse errors and node positions become SourceLocations (1-based).
+#pragma once
+
+#include <grasp/util/diagnostic.hpp>
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <string>
+
+namespace grasp::config {
+
+// Parses `text`; a syntax error throws InputError at its line and column in `file`.
+YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file);
+
+// Reads and parses `file`; an unreadable file throws InputError naming it.
+YAML::Node load_yaml_file(const std::filesystem::path& file);
+
+SourceLocation location_of(const YAML::Node& node, const std::filesystem::path& file);
+
+// Reads a whole file; throws InputError naming it when it cannot.
+std::string read_text_file(const std::filesystem::path& file);
+
+// Scalars as the YAML core schema reads them, strictly: the whole scalar must be the number, plain (unquoted).
+bool parse_double(const YAML::Node& node, double& value);
+bool parse_integer(const YAML::Node& node, long long& value);
+
+}  // namespace grasp::config

@@ -1,0 +1,44 @@
+// The grasp dataset standard (DOMAIN §2): one dataset per (gripper, object) pair, entries `candidate_<id>`.
+#pragma once
+
+#include <grasp/geometry/pose.hpp>
+#include <grasp/util/diagnostic.hpp>
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
+
+namespace grasp::dataset {
+
+// A key outside the standard, kept so that it is written back (forward compatibility).
+struct ExtraKey {
+    std::string section;  // "" for the candidate itself, or "method", "gripper", "position", "orientation"
+    std::string key;
+    YAML::Node value;
+};
+
+struct Candidate {
+    std::string id;  // "candidate_12"
+    int method_type = 0;
+    int gripper_type = 0;
+    std::vector<double> gripper_parameters;
+    std::vector<double> dofs;
+    std::string parent_frame_id;  // "" is the object frame
+    geometry::Pose pose;          // the TCP at grasp time, in the parent frame
+    std::vector<ExtraKey> extras;
+    SourceLocation location;      // where it was read; empty for a candidate made in memory
+};
+
+struct Dataset {
+    std::vector<Candidate> candidates;
+    // Top-level entries that are not candidates, kept in file order.
+    std::vector<std::pair<std::string, YAML::Node>> extras;
+};
+
+std::string candidate_id(std::size_t index);
+
+// Parses "candidate_<n>" (n without leading zeros); false for anything else.
+bool parse_candidate_id(const std::string& key, std::size_t& index);
+
+}  // namespace grasp::dataset

@@ -1,0 +1,58 @@
+// The numbers behind method/type and gripper/type, and each gripper type's parameter layout, read from YAML
+// (configs/registry.yaml, extensible by the user's own files) — never magic numbers in code.
+#pragma once
+
+#include <grasp/dataset/candidate.hpp>
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace grasp::dataset {
+
+struct MethodType {
+    int id = 0;
+    std::string name;
+    std::string description;
+};
+
+struct GripperParameter {
+    std::string name;
+    std::string unit;
+};
+
+struct GripperType {
+    int id = 0;
+    std::string name;
+    std::string description;
+    std::vector<GripperParameter> parameters;  // the layout of gripper/parameters, in order
+    bool extra_parameters = false;            // whether trailing vendor-specific values may follow
+};
+
+class Registry {
+public:
+    // Reads a registry file; throws InputError with file, line and key.
+    static Registry load(const std::filesystem::path& file);
+
+    // Adds (or overrides, with a later file winning) the types of `other`.
+    void merge(const Registry& other);
+
+    const MethodType* method(int id) const;
+    const GripperType* gripper(int id) const;
+    const std::map<int, MethodType>& methods() const { return methods_; }
+    const std::map<int, GripperType>& grippers() const { return grippers_; }
+
+    // The index of parameter `name` in a gripper type's layout.
+    std::optional<std::size_t> parameter_index(int gripper_type, const std::string& name) const;
+
+private:
+    std::map<int, MethodType> methods_;
+    std::map<int, GripperType> grippers_;
+};
+
+// Checks a dataset's registry numbers and gripper parameter layouts.
+std::vector<Diagnostic> validate_against_registry(const Dataset& dataset, const Registry& registry);
+
+}  // namespace grasp::dataset

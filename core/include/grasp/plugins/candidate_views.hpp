@@ -1,0 +1,53 @@
+// The bridge between the dataset model and the ABI's borrowed candidate views and host-owned sink.
+#pragma once
+
+#include <grasp/dataset/candidate.hpp>
+#include <grasp/plugin_api/sink.h>
+
+#include <string>
+#include <vector>
+
+namespace grasp::plugins {
+
+// Views of `candidates` for one call; the candidates must outlive it and stay unchanged.
+class CandidateViews {
+public:
+    explicit CandidateViews(const std::vector<dataset::Candidate>& candidates);
+    grasp_candidate_array array() const;
+    const std::vector<grasp_candidate>& views() const { return views_; }
+
+private:
+    std::vector<std::string> extra_json_;
+    std::vector<grasp_candidate> views_;
+};
+
+// Collects what a plugin emits. A candidate derived from `sources[i]` keeps that source's unknown keys (exactly as
+// read) unless the plugin's extra_json changes them; one with a NULL id is numbered after the ones collected.
+class CandidateCollector {
+public:
+    // `source_views`, when given, are the views the plugin was called with (saves re-encoding unknown keys).
+    explicit CandidateCollector(const std::vector<dataset::Candidate>* sources = nullptr,
+                                const CandidateViews* source_views = nullptr);
+
+    const grasp_candidate_sink* sink() const { return &sink_; }
+    std::vector<dataset::Candidate>& candidates() { return candidates_; }
+    const std::vector<std::string>& origins() const { return origins_; }  // per candidate, "" when none given
+    const std::string& first_error() const { return first_error_; }
+
+private:
+    static grasp_status emit(void* self, const grasp_candidate* candidate, int64_t source_index, const char* origin);
+    grasp_status add(const grasp_candidate& candidate, int64_t source_index, const char* origin);
+    bool same_extras_as_source(const char* extra_json, int64_t source_index) const;
+
+    const std::vector<dataset::Candidate>* sources_;
+    const CandidateViews* source_views_;
+    grasp_candidate_sink sink_;
+    std::vector<dataset::Candidate> candidates_;
+    std::vector<std::string> origins_;
+    std::string first_error_;
+};
+
+// Unknown keys as the JSON object plugins see (section extras nested under the section name).
+std::string extras_to_json(const std::vector<dataset::ExtraKey>& extras);
+
+}  // namespace grasp::plugins

@@ -1,0 +1,16 @@
+// Where the installed (or built) files are, found relative to the running executable so that no environment is
+// needed: <prefix>/bin/<exe>, <prefix>/lib/grasp/plugins, <prefix>/libexec/grasp, <prefix>/share/grasp/configs.
+// The build tree uses the same layout.
+#pragma once
+
+#include <filesystem>
+
+namespace grasp::installation {
+
+std::filesystem::path executable_path();
+std::filesystem::path prefix();
+std::filesystem::path builtin_plugin_dir();
+std::filesystem::path probe_helper();
+std::filesystem::path configs_dir();
+
+}  // namespace grasp::installation

@@ -1,0 +1,33 @@
+// The one process runner: probes, conformance checks and (later) executors and terminators. The child gets its
+// own process group, so a timeout kills everything it started.
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace grasp {
+
+struct ProcessResult {
+    int exit_code = -1;        // when it exited
+    int signal = 0;            // when a signal ended it (SIGKILL after a timeout)
+    bool timed_out = false;
+    std::string standard_output;
+    std::string standard_error;
+    std::chrono::duration<double> elapsed{};
+
+    bool succeeded() const { return !timed_out && signal == 0 && exit_code == 0; }
+    // "exited with code 3", "killed by signal 11 (Segmentation fault)", "timed out after 10 s"
+    std::string describe_end() const;
+};
+
+struct ProcessOptions {
+    std::optional<std::chrono::duration<double>> timeout;
+    std::vector<std::pair<std::string, std::string>> environment;  // added to (or replacing in) the parent's
+};
+
+// Runs argv[0] (a path) with `argv`, capturing both output streams. Throws std::system_error if it cannot start.
+ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOptions& options = {});
+
+}  // namespace grasp

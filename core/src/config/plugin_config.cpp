@@ -1,0 +1,77 @@
+#include <grasp/config/plugin_config.hpp>
+
+#include <grasp/config/json_schema.hpp>
+#include <grasp/config/yaml_file.hpp>
+
+namespace grasp::config {
+
+namespace {
+
+nlohmann::json scalar_to_json(const YAML::Node& node) {
+    const std::string& text = node.Scalar();
+    if (node.Tag() != "?") return text;  // quoted or explicitly tagged: a string
+    if (text.empty() || text == "~" || text == "null" || text == "Null" || text == "NULL") return nullptr;
+    if (text == "true" || text == "True" || text == "TRUE") return true;
+    if (text == "false" || text == "False" || text == "FALSE") return false;
+    long long integer = 0;
+    if (parse_integer(node, integer)) return integer;
+    double number = 0.0;
+    if (parse_double(node, number)) return number;
+    return text;
+}
+
+void convert(const YAML::Node& node, const std::filesystem::path& file, const std::string& pointer, LocatedJson& out,
+             nlohmann::json& target) {
+    out.locations[pointer] = location_of(node, file);
+    switch (node.Type()) {
+    case YAML::NodeType::Map:
+        target = nlohmann::json::object();
+        for (const auto& entry : node) {
+            const std::string key = entry.first.Scalar();
+            convert(entry.second, file, pointer + "/" + key, out, target[key]);
+            out.locations[pointer + "/" + key] = location_of(entry.first, file);
+        }
+        break;
+    case YAML::NodeType::Sequence:
+        target = nlohmann::json::array();
+        for (std::size_t i = 0; i < node.size(); ++i) {
+            target.push_back(nullptr);
+            convert(node[i], file, pointer + "/" + std::to_string(i), out, target.back());
+        }
+        break;
+    case YAML::NodeType::Scalar: target = scalar_to_json(node); break;
+    default: target = nullptr; break;
+    }
+}
+
+SourceLocation nearest_location(const LocatedJson& located, std::string pointer) {
+    for (;;) {
+        if (auto it = located.locations.find(pointer); it != located.locations.end()) return it->second;
+        if (pointer.empty()) return {};
+        pointer.erase(pointer.rfind('/'));
+    }
+}
+
+}  // namespace
+
+LocatedJson yaml_to_json(const YAML::Node& node, const std::filesystem::path& file) {
+    LocatedJson out;
+    convert(node, file, "", out, out.json);
+    return out;
+}
+
+nlohmann::json checked_plugin_config(const YAML::Node& node, const std::filesystem::path& file,
+                                     const std::string& key_prefix, const nlohmann::json& schema) {
+    LocatedJson located = yaml_to_json(node, file);
+    if (located.json.is_null()) located.json = nlohmann::json::object();  // "3_STEP:" with nothing under it
+    std::vector<Diagnostic> diagnostics;
+    for (const SchemaViolation& violation : validate(located.json, schema)) {
+        SourceLocation where = nearest_location(located, violation.pointer);
+        if (where.file.empty()) where = location_of(node, file);
+        diagnostics.push_back({Severity::error, where, key_prefix + violation.pointer, violation.message});
+    }
+    if (!diagnostics.empty()) throw InputError(std::move(diagnostics));
+    return located.json;
+}
+
+}  // namespace grasp::config

@@ -1,0 +1,79 @@
+#include <grasp/config/yaml_file.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace grasp::config {
+
+namespace {
+Diagnostic error_at(const std::filesystem::path& file, int line, int column, const std::string& message) {
+    return Diagnostic{Severity::error, SourceLocation{file, line, column}, "", message};
+}
+
+bool is_plain_scalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "?"; }
+}  // namespace
+
+std::string read_text_file(const std::filesystem::path& file) {
+    std::ifstream stream(file, std::ios::binary);
+    if (!stream) throw InputError({error_at(file, 0, 0, "cannot open the file")});
+    std::ostringstream text;
+    text << stream.rdbuf();
+    if (stream.bad()) throw InputError({error_at(file, 0, 0, "cannot read the file")});
+    return text.str();
+}
+
+YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file) {
+    try {
+        return YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+        throw InputError({error_at(file, e.mark.line + 1, e.mark.column + 1, "YAML syntax error: " + e.msg)});
+    }
+}
+
+YAML::Node load_yaml_file(const std::filesystem::path& file) { return parse_yaml(read_text_file(file), file); }
+
+SourceLocation location_of(const YAML::Node& node, const std::filesystem::path& file) {
+    const YAML::Mark mark = node.Mark();
+    if (mark.is_null()) return {file, 0, 0};
+    return {file, mark.line + 1, mark.column + 1};
+}
+
+bool parse_double(const YAML::Node& node, double& value) {
+    if (!is_plain_scalar(node)) return false;
+    const std::string& text = node.Scalar();
+    static const std::pair<const char*, double> specials[] = {
+        {".inf", std::numeric_limits<double>::infinity()},   {".Inf", std::numeric_limits<double>::infinity()},
+        {".INF", std::numeric_limits<double>::infinity()},   {"+.inf", std::numeric_limits<double>::infinity()},
+        {"-.inf", -std::numeric_limits<double>::infinity()}, {"-.Inf", -std::numeric_limits<double>::infinity()},
+        {".nan", std::numeric_limits<double>::quiet_NaN()},  {".NaN", std::numeric_limits<double>::quiet_NaN()},
+        {".NAN", std::numeric_limits<double>::quiet_NaN()}};
+    for (const auto& [name, special] : specials) {
+        if (text == name) {
+            value = special;
+            return true;
+        }
+    }
+    const char* begin = text.data();
+    const char* end = text.data() + text.size();
+    if (begin != end && *begin == '+') ++begin;
+    if (begin == end || *begin == '+' || *begin == 'i' || *begin == 'n' || *begin == 'I' || *begin == 'N') {
+        return false;  // from_chars would take "inf"/"nan", which YAML spells .inf/.nan
+    }
+    const auto [last, error] = std::from_chars(begin, end, value);
+    return error == std::errc() && last == end;
+}
+
+bool parse_integer(const YAML::Node& node, long long& value) {
+    if (!is_plain_scalar(node)) return false;
+    const std::string& text = node.Scalar();
+    const char* begin = text.data();
+    const char* end = text.data() + text.size();
+    if (begin != end && *begin == '+') ++begin;
+    const auto [last, error] = std::from_chars(begin, end, value);
+    return error == std::errc() && last == end;
+}
+
+}  // namespace grasp::config

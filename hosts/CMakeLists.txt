@@ -1,0 +1,2 @@
+add_subdirectory(grasp-plugin-probe)
+add_subdirectory(grasp)

@@ -1,0 +1,21 @@
+// The `grasp` subcommands. Each adds itself to the app and sets `exit_code` when it runs: 0 ok, 1 failure,
+// 2 usage (CLI11 reports usage errors itself).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <vector>
+
+namespace grasp::cli {
+
+struct Globals {
+    std::vector<std::filesystem::path> plugin_dirs;  // --plugin-dir, searched after the built-in folder
+    std::vector<std::filesystem::path> registries;   // --registry, merged over the shipped registry
+    int exit_code = 0;
+};
+
+void add_dataset_commands(CLI::App& app, Globals& globals);
+void add_plugin_commands(CLI::App& app, Globals& globals);
+
+}  // namespace grasp::cli

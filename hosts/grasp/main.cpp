@@ -1,0 +1,47 @@
+// grasp: the command line of the Adaptive Grasp Planner.
+#include "commands.hpp"
+
+#include <grasp/util/diagnostic.hpp>
+#include <grasp/util/logging.hpp>
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+    CLI::App app{"Adaptive Grasp Planner: plugins, conformance and grasp datasets", "grasp"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", GRASP_PLANNER_VERSION);
+    grasp::cli::Globals globals;
+    std::string log_level = "warn";
+    app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")->capture_default_str();
+    app.add_option("--plugin-dir", globals.plugin_dirs, "another folder of plugins (repeatable)");
+    app.add_option("--registry", globals.registries, "a registry of method and gripper types to merge (repeatable)")
+        ->check(CLI::ExistingFile);
+    app.parse_complete_callback([&] {
+        try {
+            grasp::configure_logging(grasp::parse_log_level(log_level));
+        } catch (const std::invalid_argument& e) {
+            throw CLI::ValidationError("--log-level", e.what());
+        }
+    });
+    grasp::cli::add_plugin_commands(app, globals);
+    grasp::cli::add_dataset_commands(app, globals);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return 2;
+    } catch (const grasp::InputError& e) {
+        std::cerr << e.what() << "\n";
+        return 1;
+    } catch (const std::exception& e) {
+        std::cerr << "grasp: " << e.what() << "\n";
+        return 1;
+    }
+    return globals.exit_code;
+}

@@ -1,0 +1,2 @@
+add_subdirectory(broken_plugins)
+add_subdirectory(integration)

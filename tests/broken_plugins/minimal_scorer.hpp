@@ -1,0 +1,28 @@
+// A well-behaved scorer the broken plugins start from, so each differs from it in exactly one way.
+#pragma once
+
+#include <grasp/sdk/plugin.hpp>
+
+namespace broken {
+
+inline constexpr const char* schema = R"({"type": "object", "properties": {}, "additionalProperties": false})";
+
+class MinimalScorer : public grasp::sdk::ScoringPlugin {
+public:
+    MinimalScorer(const grasp::sdk::Host&, const nlohmann::json&) {}
+    void score(const grasp_scoring_context&, const grasp::sdk::Candidates& candidates,
+               grasp_scoring_output& output) override {
+        for (std::size_t i = 0; i < candidates.size(); ++i) {
+            output.costs[i] = 1.0;
+            output.verdicts[i] = GRASP_VERDICT_KEEP;
+        }
+    }
+};
+
+#define BROKEN_METADATA(name_)                                                                                   \
+    static constexpr grasp::sdk::Metadata metadata {                                                           \
+        "org.adaptive-grasp.test.broken-" name_, "broken_" name_, "Adaptive Grasp Planner tests", "0.0.1",     \
+            "A plugin broken on purpose.", "Apache-2.0", "", 0, broken::schema                                  \
+    }
+
+}  // namespace broken

@@ -1,0 +1,63 @@
+// Test helpers: paths of the built tree, and drivers that call a real plugin library through the core's loader.
+#pragma once
+
+#include <grasp/dataset/candidate.hpp>
+#include <grasp/plugins/instance.hpp>
+#include <grasp/util/process.hpp>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace grasp::testing {
+
+std::filesystem::path build_dir();
+std::filesystem::path source_dir();
+std::filesystem::path grasp_binary();
+std::filesystem::path probe_helper();
+std::filesystem::path builtin_plugin(const std::string& file_stem);  // e.g. "grasp_scoring_euclidean"
+std::filesystem::path broken_plugin(const std::string& kind);        // e.g. "crash_in_entry"
+
+// A fresh, empty folder under the system's temporary directory, removed when the object dies.
+class TemporaryFolder {
+public:
+    TemporaryFolder();
+    ~TemporaryFolder();
+    const std::filesystem::path& path() const { return path_; }
+
+private:
+    std::filesystem::path path_;
+};
+
+ProcessResult run_grasp(const std::vector<std::string>& arguments,
+                        std::vector<std::pair<std::string, std::string>> environment = {});
+
+// The library's first plugin, created with `config`.
+std::unique_ptr<plugins::PluginInstance> make_instance(const std::filesystem::path& library,
+                                                       const nlohmann::json& config = nlohmann::json::object(),
+                                                       plugins::HostOptions options = {});
+
+dataset::Candidate make_candidate(const Eigen::Vector3d& position,
+                                  const Eigen::Quaterniond& orientation = Eigen::Quaterniond::Identity(),
+                                  const std::string& parent_frame = "");
+
+grasp_scoring_context make_context(const geometry::Pose& object_in_world, const geometry::Pose& tcp_in_world);
+
+struct ScoreResult {
+    grasp_status status = GRASP_OK;
+    std::string message;
+    std::vector<double> costs;
+    std::vector<int32_t> verdicts;
+};
+ScoreResult score(const plugins::PluginInstance& scorer, const grasp_scoring_context& context,
+                  const std::vector<dataset::Candidate>& candidates);
+
+struct ProcessedDataset {
+    grasp_status status = GRASP_OK;
+    std::string message;
+    std::vector<dataset::Candidate> candidates;
+};
+ProcessedDataset process(const plugins::PluginInstance& step, const std::vector<dataset::Candidate>& input);
+
+}  // namespace grasp::testing
