@@ -9,6 +9,7 @@ endforeach()
 foreach(kind missing_symbol extra_export)
   add_library(broken_${kind} MODULE ${kind}.cpp)
   target_link_libraries(broken_${kind} PRIVATE GraspPlanner::sdk)
-  set_target_properties(broken_${kind} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_target_properties(broken_${kind} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 endforeach()
 set(GRASP_BROKEN_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR} PARENT_SCOPE)

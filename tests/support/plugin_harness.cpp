@@ -5,7 +5,7 @@
 #include <array>
 #include <random>
 
-namespace grasp::testing {
+namespace grasp::harness {
 
 namespace fs = std::filesystem;
 
@@ -93,4 +93,4 @@ ProcessedDataset process(const plugins::PluginInstance& step, const std::vector<
     return result;
 }
 
-}  // namespace grasp::testing
+}  // namespace grasp::harness

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace grasp::testing {
+namespace grasp::harness {
 
 std::filesystem::path build_dir();
 std::filesystem::path source_dir();
@@ -60,4 +60,4 @@ struct ProcessedDataset {
 };
 ProcessedDataset process(const plugins::PluginInstance& step, const std::vector<dataset::Candidate>& input);
 
-}  // namespace grasp::testing
+}  // namespace grasp::harness

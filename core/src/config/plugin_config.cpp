@@ -3,6 +3,9 @@
 #include <grasp/config/json_schema.hpp>
 #include <grasp/config/yaml_file.hpp>
 
+#include <algorithm>
+#include <tuple>
+
 namespace grasp::config {
 
 namespace {
@@ -29,7 +32,6 @@ void convert(const YAML::Node& node, const std::filesystem::path& file, const st
         for (const auto& entry : node) {
             const std::string key = entry.first.Scalar();
             convert(entry.second, file, pointer + "/" + key, out, target[key]);
-            out.locations[pointer + "/" + key] = location_of(entry.first, file);
         }
         break;
     case YAML::NodeType::Sequence:
@@ -70,6 +72,10 @@ nlohmann::json checked_plugin_config(const YAML::Node& node, const std::filesyst
         if (where.file.empty()) where = location_of(node, file);
         diagnostics.push_back({Severity::error, where, key_prefix + violation.pointer, violation.message});
     }
+    // In the order a reader meets them in the file, not the JSON object's key order.
+    std::stable_sort(diagnostics.begin(), diagnostics.end(), [](const Diagnostic& a, const Diagnostic& b) {
+        return std::tie(a.location.line, a.location.column) < std::tie(b.location.line, b.location.column);
+    });
     if (!diagnostics.empty()) throw InputError(std::move(diagnostics));
     return located.json;
 }

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -119,7 +120,10 @@ grasp_status CandidateCollector::add(const grasp_candidate& view, int64_t source
         return refuse("source_index " + std::to_string(source_index) + " is out of range");
     }
     dataset::Candidate candidate;
-    candidate.id = view.id ? view.id : dataset::candidate_id(candidates_.size());
+    candidate.id = view.id ? view.id : dataset::candidate_id(next_index_);
+    std::size_t index = 0;
+    if (!dataset::parse_candidate_id(candidate.id, index)) return refuse("id '" + candidate.id + "' is not candidate_<n>");
+    if (ids_.count(candidate.id)) return refuse("id '" + candidate.id + "' was emitted twice");
     candidate.method_type = view.method_type;
     candidate.gripper_type = view.gripper_type;
     candidate.gripper_parameters = copy_array(view.gripper_parameters, view.gripper_parameter_count);
@@ -147,6 +151,8 @@ grasp_status CandidateCollector::add(const grasp_candidate& view, int64_t source
         if (!extras.is_object()) return refuse("extra_json must be a JSON object");
         candidate.extras = extras_from_json(extras);
     }
+    next_index_ = std::max(next_index_, index + 1);
+    ids_.insert(candidate.id);
     candidates_.push_back(std::move(candidate));
     origins_.emplace_back(origin ? origin : "");
     return GRASP_OK;

@@ -91,7 +91,7 @@ PluginInstance::PluginInstance(std::shared_ptr<PluginLibrary> library, const std
     host_ = std::make_unique<HostServices>(descriptor_->name ? descriptor_->name : plugin_id, std::move(options));
     std::array<char, 2048> message{};
     grasp_message error{message.data(), static_cast<uint32_t>(message.size()), 0};
-    const std::string config_text = config.dump();
+    const std::string config_text = config.is_null() ? "{}" : config.dump();  // "no configuration" is an empty one
     const grasp_plugin_factory& factory = library_->factory();
     const grasp_status status =
         factory.create(&factory, plugin_id.c_str(), host_->raw(), config_text.c_str(), &plugin_, &error);

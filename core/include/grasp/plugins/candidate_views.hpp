@@ -4,6 +4,7 @@
 #include <grasp/dataset/candidate.hpp>
 #include <grasp/plugin_api/sink.h>
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,8 @@ private:
 };
 
 // Collects what a plugin emits. A candidate derived from `sources[i]` keeps that source's unknown keys (exactly as
-// read) unless the plugin's extra_json changes them; one with a NULL id is numbered after the ones collected.
+// read) unless the plugin's extra_json changes them. A NULL id is numbered after the highest id collected so far;
+// a repeated id is refused.
 class CandidateCollector {
 public:
     // `source_views`, when given, are the views the plugin was called with (saves re-encoding unknown keys).
@@ -44,6 +46,8 @@ private:
     grasp_candidate_sink sink_;
     std::vector<dataset::Candidate> candidates_;
     std::vector<std::string> origins_;
+    std::set<std::string> ids_;
+    std::size_t next_index_ = 0;
     std::string first_error_;
 };
 

@@ -1,0 +1,235 @@
+#include <grasp/dataset/io.hpp>
+
+#include "plugin_harness.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+#include <random>
+
+using namespace grasp;
+using namespace grasp::dataset;
+
+namespace {
+
+// Snippet 4.1 of the thesis, verbatim.
+const char* const snippet_4_1 = R"(
+candidate_0:
+  method:
+    type: 1
+  gripper:
+    type: 1
+    parameters: [125, 0.085, 0.14, 0.11, 0.14, 3, 70.65, 0.028, 0.0016]
+    DOFs: [0.16049]
+  parent_frame_id: ""
+  position:
+    x: -0.00563618
+    y: -0.0201342
+    z: 0.0118393
+  orientation:
+    x: -0.683578
+    y: 0.685041
+    z: -0.180015
+    w: 0.176166
+)";
+
+const Diagnostic* find(const std::vector<Diagnostic>& diagnostics, Severity severity, const std::string& key) {
+    for (const Diagnostic& d : diagnostics) {
+        if (d.severity == severity && d.key == key) return &d;
+    }
+    return nullptr;
+}
+
+ReadResult read(const std::string& text) { return read_dataset_text(text, "test.yaml"); }
+
+TEST(DatasetRead, AcceptsTheThesisSnippetVerbatim) {
+    const ReadResult result = read(snippet_4_1);
+    ASSERT_FALSE(has_errors(result.diagnostics)) << result.diagnostics.front().to_string();
+    ASSERT_EQ(result.dataset.candidates.size(), 1u);
+    const Candidate& c = result.dataset.candidates[0];
+    EXPECT_EQ(c.id, "candidate_0");
+    EXPECT_EQ(c.method_type, 1);
+    EXPECT_EQ(c.gripper_type, 1);
+    EXPECT_EQ(c.gripper_parameters, (std::vector<double>{125, 0.085, 0.14, 0.11, 0.14, 3, 70.65, 0.028, 0.0016}));
+    EXPECT_EQ(c.dofs, std::vector<double>{0.16049});
+    EXPECT_EQ(c.parent_frame_id, "");
+    EXPECT_EQ(c.pose.position, Eigen::Vector3d(-0.00563618, -0.0201342, 0.0118393));
+    EXPECT_EQ(c.pose.orientation.x(), -0.683578);  // within the unit tolerance: kept exactly as written
+    EXPECT_EQ(c.pose.orientation.w(), 0.176166);
+    EXPECT_EQ(c.location.line, 2);
+    EXPECT_TRUE(result.diagnostics.empty());
+}
+
+TEST(DatasetRead, FlowStyleReadsTheSame) {
+    const ReadResult block = read(snippet_4_1);
+    const ReadResult flow = read(R"(candidate_0:
+  method: {type: 1}
+  gripper: {type: 1, parameters: [125, 0.085, 0.14, 0.11, 0.14, 3, 70.65, 0.028, 0.0016], DOFs: [0.16049]}
+  parent_frame_id: ""
+  position: {x: -0.00563618, y: -0.0201342, z: 0.0118393}
+  orientation: {x: -0.683578, y: 0.685041, z: -0.180015, w: 0.176166}
+)");
+    ASSERT_FALSE(has_errors(flow.diagnostics));
+    EXPECT_EQ(format_dataset(flow.dataset), format_dataset(block.dataset));
+}
+
+TEST(DatasetRoundTrip, EveryFiniteDoubleSurvivesBitForBit) {
+    std::mt19937_64 random(99);
+    Dataset dataset;
+    for (int i = 0; i < 500; ++i) {
+        Candidate c = harness::make_candidate({0, 0, 0});
+        c.id = candidate_id(static_cast<std::size_t>(i));
+        auto any_finite = [&] {
+            for (;;) {
+                const uint64_t bits = random();
+                double value;
+                std::memcpy(&value, &bits, sizeof value);
+                if (std::isfinite(value)) return value;
+            }
+        };
+        c.pose.position = {any_finite(), any_finite(), std::ldexp(any_finite(), -1000)};
+        c.gripper_parameters = {any_finite(), -0.0, 5e-324, 1.7976931348623157e308, 0.1};
+        c.dofs = {any_finite()};
+        dataset.candidates.push_back(c);
+    }
+    const std::string text = format_dataset(dataset);
+    const ReadResult back = read(text);
+    ASSERT_FALSE(has_errors(back.diagnostics)) << back.diagnostics.front().to_string();
+    ASSERT_EQ(back.dataset.candidates.size(), dataset.candidates.size());
+    for (std::size_t i = 0; i < dataset.candidates.size(); ++i) {
+        const Candidate& a = dataset.candidates[i];
+        const Candidate& b = back.dataset.candidates[i];
+        for (int k = 0; k < 3; ++k) EXPECT_EQ(std::memcmp(&a.pose.position[k], &b.pose.position[k], sizeof(double)), 0);
+        ASSERT_EQ(a.gripper_parameters.size(), b.gripper_parameters.size());
+        EXPECT_EQ(std::memcmp(a.gripper_parameters.data(), b.gripper_parameters.data(), a.gripper_parameters.size() * sizeof(double)), 0);
+        EXPECT_EQ(std::memcmp(a.dofs.data(), b.dofs.data(), sizeof(double)), 0);
+    }
+    EXPECT_EQ(format_dataset(back.dataset), text);
+}
+
+TEST(DatasetRoundTrip, UnknownKeysAreKeptInTheirSections) {
+    const ReadResult result = read(R"(candidate_3:
+  method: {type: 2, operator: "ana"}
+  gripper: {type: 1, parameters: [1, 2, 3, 4, 5, 6], DOFs: [], vendor_code: [7, 8]}
+  parent_frame_id: tray
+  position: {x: 1, y: 2, z: 3}
+  orientation: {x: 0, y: 0, z: 0, w: 1}
+  quality: {epsilon: 0.25, volume: 1.5e-05}
+  note: keep me
+schema_version: 2
+)");
+    ASSERT_FALSE(has_errors(result.diagnostics));
+    EXPECT_NE(find(result.diagnostics, Severity::warning, "candidate_3/quality"), nullptr);
+    EXPECT_NE(find(result.diagnostics, Severity::warning, "candidate_3/gripper/vendor_code"), nullptr);
+    EXPECT_NE(find(result.diagnostics, Severity::warning, "schema_version"), nullptr);
+    const std::string text = format_dataset(result.dataset);
+    const ReadResult again = read(text);
+    ASSERT_FALSE(has_errors(again.diagnostics)) << text;
+    EXPECT_EQ(format_dataset(again.dataset), text);
+    EXPECT_NE(text.find("operator: ana"), std::string::npos) << text;
+    EXPECT_NE(text.find("vendor_code:"), std::string::npos) << text;
+    EXPECT_NE(text.find("epsilon: 0.25"), std::string::npos) << text;
+    EXPECT_NE(text.find("volume: 1.5e-05"), std::string::npos) << text;
+    EXPECT_NE(text.find("note: keep me"), std::string::npos) << text;
+    EXPECT_NE(text.find("schema_version: 2"), std::string::npos) << text;
+    EXPECT_EQ(again.dataset.candidates[0].parent_frame_id, "tray");
+}
+
+TEST(DatasetErrors, DuplicateCandidatesNameBothLines) {
+    const ReadResult result = read(std::string(snippet_4_1) + std::string(snippet_4_1).substr(1));
+    const Diagnostic* d = find(result.diagnostics, Severity::error, "candidate_0");
+    ASSERT_NE(d, nullptr);
+    EXPECT_EQ(d->location.line, 19);
+    EXPECT_NE(d->message.find("duplicate key (first defined at line 2)"), std::string::npos);
+    EXPECT_EQ(result.dataset.candidates.size(), 1u);
+}
+
+TEST(DatasetErrors, DuplicateNestedKeysAreErrors) {
+    const ReadResult result = read("candidate_0:\n  method: {type: 1, type: 2}\n");
+    EXPECT_NE(find(result.diagnostics, Severity::error, "candidate_0/method/type"), nullptr);
+}
+
+TEST(DatasetErrors, NonFiniteNumbersNameFileLineColumnAndKey) {
+    const std::string text = std::string(snippet_4_1).replace(std::string(snippet_4_1).find("0.176166"), 8, ".nan");
+    const ReadResult result = read(text);
+    const Diagnostic* d = find(result.diagnostics, Severity::error, "candidate_0/orientation/w");
+    ASSERT_NE(d, nullptr);
+    EXPECT_EQ(d->location.line, 18);
+    EXPECT_EQ(d->location.column, 8);
+    EXPECT_EQ(d->to_string(), "test.yaml:18:8: error: candidate_0/orientation/w: expected a finite number, got .nan");
+    const ReadResult infinite = read("candidate_0:\n  position: {x: .inf, y: 0, z: -.Inf}\n");
+    EXPECT_NE(find(infinite.diagnostics, Severity::error, "candidate_0/position/x"), nullptr);
+    EXPECT_NE(find(infinite.diagnostics, Severity::error, "candidate_0/position/z"), nullptr);
+}
+
+TEST(DatasetErrors, WrongTypesAndMissingKeys) {
+    const ReadResult result = read(R"(candidate_0:
+  method: {type: one}
+  gripper: {type: 1, parameters: [1, "2", x]}
+  position: {x: 1, y: 2}
+  orientation: {x: 0, y: 0, z: 0, w: "1"}
+)");
+    EXPECT_NE(find(result.diagnostics, Severity::error, "candidate_0/method/type"), nullptr);
+    EXPECT_NE(find(result.diagnostics, Severity::error, "candidate_0/gripper/parameters/1"), nullptr);
+    EXPECT_NE(find(result.diagnostics, Severity::error, "candidate_0/gripper/parameters/2"), nullptr);
+    const Diagnostic* missing = find(result.diagnostics, Severity::error, "candidate_0/position/z");
+    ASSERT_NE(missing, nullptr);
+    EXPECT_EQ(missing->message, "required key is missing");
+    EXPECT_EQ(missing->location.line, 4);
+    EXPECT_NE(find(result.diagnostics, Severity::error, "candidate_0/orientation/w"), nullptr);
+    const ReadResult empty_candidate = read("candidate_0:\n");
+    EXPECT_NE(find(empty_candidate.diagnostics, Severity::error, "candidate_0"), nullptr);
+}
+
+TEST(DatasetErrors, ZeroQuaternionIsAnErrorAndANonUnitOneIsNormalised) {
+    const ReadResult zero = read("candidate_0:\n  method: {type: 1}\n  gripper: {type: 1}\n  position: {x: 0, y: 0, z: 0}\n"
+                                 "  orientation: {x: 0, y: 0, z: 0, w: 0}\n");
+    const Diagnostic* d = find(zero.diagnostics, Severity::error, "candidate_0/orientation");
+    ASSERT_NE(d, nullptr);
+    EXPECT_NE(d->message.find("zero"), std::string::npos);
+    const ReadResult scaled = read("candidate_0:\n  method: {type: 1}\n  gripper: {type: 1}\n  position: {x: 0, y: 0, z: 0}\n"
+                                   "  orientation: {x: 0, y: 0, z: 0, w: 2}\n");
+    EXPECT_FALSE(has_errors(scaled.diagnostics));
+    EXPECT_NE(find(scaled.diagnostics, Severity::warning, "candidate_0/orientation"), nullptr);
+    EXPECT_EQ(scaled.dataset.candidates.at(0).pose.orientation.w(), 1.0);
+}
+
+TEST(DatasetErrors, BadIdsSyntaxAndShapes) {
+    EXPECT_NE(find(read("candidate_007:\n  method: {type: 1}\n").diagnostics, Severity::error, "candidate_007"), nullptr);
+    EXPECT_NE(find(read("candidate_-1: {}\n").diagnostics, Severity::error, "candidate_-1"), nullptr);
+    const ReadResult syntax = read("candidate_0:\n  method: {type: 1\n  gripper: [\n");
+    ASSERT_TRUE(has_errors(syntax.diagnostics));
+    EXPECT_GT(syntax.diagnostics[0].location.line, 0);
+    EXPECT_NE(syntax.diagnostics[0].message.find("YAML syntax error"), std::string::npos);
+    EXPECT_TRUE(has_errors(read("- a\n- b\n").diagnostics));
+    EXPECT_FALSE(has_errors(read("").diagnostics));
+}
+
+TEST(DatasetFiles, LoadNamesAMissingFileAndWriteIsAtomic) {
+    harness::TemporaryFolder folder;
+    try {
+        load_dataset(folder.path() / "absent.yaml");
+        FAIL() << "expected an InputError";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("absent.yaml"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
+    }
+    const ReadResult snippet = read(snippet_4_1);
+    write_dataset(folder.path() / "out.yaml", snippet.dataset);
+    const Dataset back = load_dataset(folder.path() / "out.yaml");
+    EXPECT_EQ(format_dataset(back), format_dataset(snippet.dataset));
+    std::size_t files = 0;
+    for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder.path())) ++files;
+    EXPECT_EQ(files, 1u) << "no temporary file may be left behind";
+}
+
+TEST(DatasetFormat, ShortestRoundTripNumbers) {
+    EXPECT_EQ(format_number(0.1), "0.1");
+    EXPECT_EQ(format_number(125.0), "125");
+    EXPECT_EQ(format_number(-0.0), "-0");
+    EXPECT_EQ(format_number(1e-5), "1e-05");
+    EXPECT_EQ(format_number(0.16049), "0.16049");
+}
+
+}  // namespace

@@ -1,0 +1,123 @@
+#include <grasp/plugins/catalog.hpp>
+#include <grasp/plugins/instance.hpp>
+
+#include "plugin_harness.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+
+using namespace grasp;
+using namespace grasp::plugins;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string open_error(const fs::path& file) {
+    try {
+        PluginLibrary::open(file);
+    } catch (const PluginError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(PluginLibrary, OpensABuiltinAndCreatesAnInstance) {
+    const auto file = harness::builtin_plugin("grasp_scoring_euclidean");
+    auto library = PluginLibrary::open(file);
+    EXPECT_EQ(library->abi_version().major, GRASP_ABI_VERSION_MAJOR);
+    ASSERT_EQ(library->descriptors().size(), 1u);
+    EXPECT_NE(library->find("org.adaptive-grasp.scoring.euclidean"), nullptr);
+    EXPECT_EQ(library->find("org.adaptive-grasp.scoring.euclidean-x"), nullptr);
+    PluginInstance instance(library, "org.adaptive-grasp.scoring.euclidean", {{"weight", 2}});
+    EXPECT_STREQ(instance.descriptor().name, "euclidean");
+    EXPECT_THROW(instance.interface<grasp_synthesis_interface>(GRASP_SYNTHESIS_INTERFACE_ID), PluginError);
+}
+
+TEST(PluginLibrary, AnInstanceKeepsItsLibraryLoaded) {
+    auto instance = harness::make_instance(harness::builtin_plugin("grasp_scoring_euclidean"));
+    // No other reference to the library is left: calling into it must still work.
+    const auto result = harness::score(*instance, harness::make_context({}, {{0, 0, 1}, Eigen::Quaterniond::Identity()}),
+                                       {harness::make_candidate({0, 0, 0})});
+    EXPECT_EQ(result.status, GRASP_OK);
+    EXPECT_DOUBLE_EQ(result.costs[0], 1.0);
+}
+
+TEST(PluginLibrary, RefusedConfigsCarryThePluginsMessage) {
+    auto library = PluginLibrary::open(harness::builtin_plugin("grasp_scoring_euclidean"));
+    try {
+        PluginInstance(library, "org.adaptive-grasp.scoring.euclidean", {{"weight", 0.5}});
+        FAIL() << "expected a PluginError";
+    } catch (const PluginError& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("grasp_scoring_euclidean.so"), std::string::npos) << message;
+        EXPECT_NE(message.find("invalid config"), std::string::npos) << message;
+        EXPECT_NE(message.find("weight: must be at least 1"), std::string::npos) << message;
+    }
+    EXPECT_THROW(PluginInstance(library, "org.example.missing", {}), PluginError);
+}
+
+TEST(PluginLibrary, AFutureAbiIsRefusedNamingTheFileAndBothVersions) {
+    const std::string message = open_error(harness::broken_plugin("future_abi"));
+    EXPECT_NE(message.find("broken_future_abi.so"), std::string::npos) << message;
+    EXPECT_NE(message.find("ABI 1.99.0"), std::string::npos) << message;
+    EXPECT_NE(message.find("speaks ABI 1.0.0"), std::string::npos) << message;
+}
+
+TEST(PluginLibrary, LoadFailuresSayWhy) {
+    EXPECT_NE(open_error(harness::broken_plugin("missing_symbol")).find("undefined symbol"), std::string::npos);
+    EXPECT_NE(open_error(harness::broken_plugin("null_entry")).find("returned NULL"), std::string::npos);
+    EXPECT_NE(open_error("/lib/x86_64-linux-gnu/libm.so.6").find("does not export grasp_plugin_entry"), std::string::npos);
+    harness::TemporaryFolder folder;
+    std::ofstream(folder.path() / "garbage.so") << "not an ELF file";
+    EXPECT_NE(open_error(folder.path() / "garbage.so").find("cannot load"), std::string::npos);
+}
+
+TEST(Discovery, SearchesBuiltinThenConfigThenTheEnvironment) {
+    ::setenv("GRASP_PLUGIN_PATH", "/opt/a::/opt/b", 1);
+    const auto dirs = plugin_search_dirs({"/etc/grasp/plugins"});
+    ::unsetenv("GRASP_PLUGIN_PATH");
+    ASSERT_EQ(dirs.size(), 4u);
+    EXPECT_EQ(dirs[0].filename(), "plugins");
+    EXPECT_EQ(dirs[1], "/etc/grasp/plugins");
+    EXPECT_EQ(dirs[2], "/opt/a");
+    EXPECT_EQ(dirs[3], "/opt/b");
+}
+
+TEST(Discovery, FindsSharedObjectsOnceInNameOrder) {
+    harness::TemporaryFolder folder;
+    for (const char* name : {"b.so", "a.so", "notes.txt", "c.so.1"}) std::ofstream(folder.path() / name) << "x";
+    const auto files = find_plugin_files({folder.path(), folder.path() / "a.so", folder.path() / "missing"});
+    ASSERT_EQ(files.size(), 2u);
+    EXPECT_EQ(files[0].filename(), "a.so");
+    EXPECT_EQ(files[1].filename(), "b.so");
+}
+
+TEST(Catalog, BrokenLibrariesBecomeErrorsAndTheRestIsListed) {
+    const std::vector<fs::path> files{harness::builtin_plugin("grasp_scoring_euclidean"),
+                                      harness::broken_plugin("crash_in_entry"), harness::broken_plugin("hang_in_create"),
+                                      harness::broken_plugin("future_abi"), harness::broken_plugin("missing_symbol")};
+    const Catalog catalog = Catalog::scan(files, std::chrono::seconds(5), harness::probe_helper());
+    ASSERT_EQ(catalog.plugins().size(), 2u) << "euclidean, and the hanging plugin, whose probe does not create it";
+    EXPECT_NE(catalog.find("euclidean", "scoring"), nullptr);
+    EXPECT_NE(catalog.find("org.adaptive-grasp.scoring.euclidean"), nullptr);
+    EXPECT_EQ(catalog.find("euclidean", "synthesis"), nullptr);
+    ASSERT_EQ(catalog.errors().size(), 3u);
+    EXPECT_NE(catalog.errors()[0].error.find("signal 11"), std::string::npos) << catalog.errors()[0].error;
+    EXPECT_NE(catalog.errors()[1].error.find("ABI 1.99.0"), std::string::npos) << catalog.errors()[1].error;
+    EXPECT_NE(catalog.errors()[2].error.find("undefined symbol"), std::string::npos) << catalog.errors()[2].error;
+}
+
+TEST(Catalog, DuplicateIdsKeepTheFirstLibrary) {
+    const auto file = harness::builtin_plugin("grasp_scoring_euclidean");
+    harness::TemporaryFolder folder;
+    fs::copy_file(file, folder.path() / "copy.so");
+    const Catalog catalog = Catalog::scan({file, folder.path() / "copy.so"}, std::chrono::seconds(5), harness::probe_helper());
+    ASSERT_EQ(catalog.plugins().size(), 1u);
+    EXPECT_EQ(catalog.plugins()[0].path, file);
+    ASSERT_EQ(catalog.errors().size(), 1u);
+    EXPECT_NE(catalog.errors()[0].error.find("already provided"), std::string::npos);
+}
+
+}  // namespace

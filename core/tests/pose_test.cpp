@@ -1,0 +1,77 @@
+#include <grasp/geometry/pose.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+using namespace grasp::geometry;
+
+namespace {
+constexpr double pi = std::numbers::pi;
+
+TEST(Pose, YawOfNinetyDegreesIsAQuarterTurnAboutZ) {
+    const Eigen::Quaterniond q = from_zyx({0.0, 0.0, pi / 2});
+    EXPECT_NEAR(q.z(), std::sqrt(0.5), 1e-12);
+    EXPECT_NEAR(q.w(), std::sqrt(0.5), 1e-12);
+    EXPECT_TRUE((q * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), 1e-12));
+}
+
+TEST(Pose, ZyxAppliesYawThenPitchThenRollAboutTheNewAxes) {
+    // yaw 90° then pitch 90° about the new y (= world -x): the body x axis ends up pointing down the world -z.
+    const Eigen::Quaterniond q = from_zyx({0.0, pi / 2, pi / 2});
+    EXPECT_TRUE((q * Eigen::Vector3d::UnitX()).isApprox(-Eigen::Vector3d::UnitZ(), 1e-12));
+    EXPECT_TRUE((q * Eigen::Vector3d::UnitY()).isApprox(-Eigen::Vector3d::UnitX(), 1e-12));
+}
+
+TEST(Pose, ZyxAnglesRoundTripAwayFromGimbalLock) {
+    std::mt19937 random(3);
+    std::uniform_real_distribution<double> angle(-pi, pi);
+    std::uniform_real_distribution<double> pitch(-pi / 2 + 0.01, pi / 2 - 0.01);
+    for (int i = 0; i < 1000; ++i) {
+        const ZyxAngles in{angle(random), pitch(random), angle(random)};
+        const ZyxAngles out = to_zyx(from_zyx(in));
+        EXPECT_NEAR(out.roll, in.roll, 1e-9);
+        EXPECT_NEAR(out.pitch, in.pitch, 1e-9);
+        EXPECT_NEAR(out.yaw, in.yaw, 1e-9);
+    }
+}
+
+TEST(Pose, GimbalLockStillGivesTheSameRotation) {
+    const Eigen::Quaterniond q = from_zyx({0.3, pi / 2, 0.5});
+    const Eigen::Quaterniond back = from_zyx(to_zyx(q));
+    EXPECT_NEAR(std::abs(q.dot(back)), 1.0, 1e-9);
+}
+
+TEST(Pose, AngleDifferencesWrapIntoTheHalfOpenInterval) {
+    EXPECT_DOUBLE_EQ(wrap_degrees(180.0), 180.0);
+    EXPECT_DOUBLE_EQ(wrap_degrees(-180.0), 180.0);
+    EXPECT_DOUBLE_EQ(wrap_degrees(190.0), -170.0);
+    EXPECT_DOUBLE_EQ(wrap_degrees(-190.0), 170.0);
+    EXPECT_DOUBLE_EQ(wrap_degrees(540.0), 180.0);
+    EXPECT_DOUBLE_EQ(wrap_degrees(-720.5), -0.5);
+    EXPECT_DOUBLE_EQ(wrap_degrees(0.0), 0.0);
+}
+
+TEST(Pose, CompositionAndInverse) {
+    const Pose a{{1, 2, 3}, from_zyx({0.1, 0.2, 0.3})};
+    const Pose b{{-0.5, 0.25, 4}, from_zyx({-0.7, 0.4, 2.0})};
+    const Pose ab = a * b;
+    EXPECT_TRUE(ab.isometry().isApprox(a.isometry() * b.isometry(), 1e-12));
+    const Pose identity = a * a.inverse();
+    EXPECT_LT(identity.position.norm(), 1e-12);
+    EXPECT_NEAR(std::abs(identity.orientation.w()), 1.0, 1e-12);
+}
+
+TEST(Pose, AbiConversionKeepsXyzwOrder) {
+    const Pose pose{{1, 2, 3}, Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5)};
+    const grasp_pose c = to_abi(pose);
+    EXPECT_EQ(c.orientation[0], 0.5);   // x
+    EXPECT_EQ(c.orientation[1], -0.5);  // y
+    EXPECT_EQ(c.orientation[3], 0.5);   // w
+    const Pose back = from_abi(c);
+    EXPECT_EQ(back.position, pose.position);
+    EXPECT_EQ(back.orientation.coeffs(), pose.orientation.coeffs());
+}
+}  // namespace

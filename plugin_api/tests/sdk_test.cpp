@@ -1,0 +1,178 @@
+// The C++ SDK's boundary: descriptors built from metadata, configs parsed and refused, exceptions turned into
+// statuses, messages truncated safely. Uses the SDK's Library directly, without loading a file.
+#include <grasp/sdk/plugin.hpp>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <stdexcept>
+
+namespace {
+
+class Thrower final : public grasp::sdk::PostprocessingPlugin {
+public:
+    static constexpr grasp::sdk::Metadata metadata{
+        "org.example.test.thrower", "THROWER", "tests", "1.2.3", "throws what it is told", "MIT", "", 0,
+        R"schema({"type": "object", "properties": {"throw": {"type": "string"}}})schema"};
+
+    Thrower(const grasp::sdk::Host&, const nlohmann::json& json) : what_(grasp::sdk::Config(json).get<std::string>("throw", "")) {
+        if (what_ == "in-constructor") throw std::runtime_error("constructor failed");
+    }
+
+    void process(const grasp_dataset_view&, const grasp::sdk::CandidateSink&) override {
+        if (what_ == "std") throw std::logic_error("logic");
+        if (what_ == "sdk") throw grasp::sdk::Error(GRASP_ERROR_NOT_READY, "not yet");
+        if (what_ == "int") throw 42;
+    }
+
+private:
+    std::string what_;
+};
+
+class Scorer final : public grasp::sdk::ScoringPlugin {
+public:
+    static constexpr grasp::sdk::Metadata metadata{
+        "org.example.test.scorer", "scorer", "tests", "0.1.0", "scores one", "MIT", "", GRASP_FLAG_THREAD_SAFE,
+        R"schema({"type": "object"})schema"};
+    Scorer(const grasp::sdk::Host&, const nlohmann::json&) {}
+    void score(const grasp_scoring_context&, const grasp::sdk::Candidates& candidates, grasp_scoring_output& output) override {
+        for (std::size_t i = 0; i < candidates.size(); ++i) output.costs[i] = candidates[i].pose.position[0];
+    }
+};
+
+using Library = grasp::sdk::Library<Thrower, Scorer>;
+
+grasp_host silent_host() {
+    grasp_host host{};
+    host.struct_size = sizeof(grasp_host);
+    host.log = [](const grasp_host*, int32_t, const char*) {};
+    host.report_progress = [](const grasp_host*, double, const char*) {};
+    host.is_cancelled = [](const grasp_host*) -> int32_t { return 0; };
+    return host;
+}
+
+struct Created {
+    grasp_status status;
+    grasp_plugin* plugin;
+    std::string message;
+};
+
+Created create(const char* id, const char* config) {
+    const grasp_plugin_entry_t* entry = Library::entry();
+    const auto* factory = static_cast<const grasp_plugin_factory*>(entry->get_factory(GRASP_PLUGIN_FACTORY_ID));
+    static const grasp_host host = silent_host();
+    std::array<char, 256> text{};
+    grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
+    grasp_plugin* plugin = nullptr;
+    const grasp_status status = factory->create(factory, id, &host, config, &plugin, &message);
+    return {status, plugin, text.data()};
+}
+
+grasp_status run_thrower(const char* what, std::string& message_out) {
+    const std::string config = std::string(R"({"throw": ")") + what + "\"}";
+    Created created = create("org.example.test.thrower", config.c_str());
+    EXPECT_EQ(created.status, GRASP_OK) << created.message;
+    const auto* interface = static_cast<const grasp_postprocessing_interface*>(
+        created.plugin->get_interface(created.plugin, GRASP_POSTPROCESSING_INTERFACE_ID));
+    grasp_dataset_view input{sizeof(grasp_dataset_view), 0, nullptr, {nullptr, 0, sizeof(grasp_candidate)}};
+    grasp_candidate_sink sink{nullptr, [](void*, const grasp_candidate*, int64_t, const char*) -> grasp_status { return GRASP_OK; }};
+    std::array<char, 256> text{};
+    grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
+    const grasp_status status = interface->process(created.plugin, &input, &sink, &message);
+    message_out = text.data();
+    created.plugin->destroy(created.plugin);
+    return status;
+}
+
+TEST(Sdk, EntryCarriesTheAbiVersionFirst) {
+    const grasp_plugin_entry_t* entry = Library::entry();
+    const auto* version = reinterpret_cast<const uint32_t*>(entry);
+    EXPECT_EQ(version[0], GRASP_ABI_VERSION_MAJOR);
+    EXPECT_EQ(version[1], GRASP_ABI_VERSION_MINOR);
+    EXPECT_EQ(entry->struct_size, sizeof(grasp_plugin_entry_t));
+    EXPECT_NE(entry->init(), 0);
+    entry->deinit();
+}
+
+TEST(Sdk, DescriptorsComeFromMetadataWithTheKindOfTheBaseClass) {
+    const auto* factory = static_cast<const grasp_plugin_factory*>(Library::entry()->get_factory(GRASP_PLUGIN_FACTORY_ID));
+    ASSERT_EQ(factory->plugin_count(factory), 2u);
+    const grasp_plugin_descriptor* thrower = factory->get_descriptor(factory, 0);
+    const grasp_plugin_descriptor* scorer = factory->get_descriptor(factory, 1);
+    EXPECT_STREQ(thrower->id, "org.example.test.thrower");
+    EXPECT_EQ(thrower->kind, static_cast<uint32_t>(GRASP_KIND_POSTPROCESSING));
+    EXPECT_EQ(scorer->kind, static_cast<uint32_t>(GRASP_KIND_SCORING));
+    EXPECT_EQ(scorer->flags, GRASP_FLAG_THREAD_SAFE);
+    EXPECT_STREQ(scorer->version, "0.1.0");
+    EXPECT_EQ(factory->get_descriptor(factory, 2), nullptr);
+    EXPECT_EQ(Library::entry()->get_factory("grasp.plugin-factory/2"), nullptr);
+}
+
+TEST(Sdk, UnknownIdsAndBadConfigsAreRefusedWithAMessage) {
+    Created unknown = create("org.example.test.nobody", "{}");
+    EXPECT_EQ(unknown.status, GRASP_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(unknown.plugin, nullptr);
+    EXPECT_NE(unknown.message.find("org.example.test.nobody"), std::string::npos);
+
+    Created malformed = create("org.example.test.thrower", "{oops");
+    EXPECT_EQ(malformed.status, GRASP_ERROR_INVALID_CONFIG);
+    EXPECT_NE(malformed.message.find("not valid JSON"), std::string::npos);
+
+    Created wrong_type = create("org.example.test.thrower", R"({"throw": 3})");
+    EXPECT_EQ(wrong_type.status, GRASP_ERROR_INVALID_CONFIG);
+    EXPECT_NE(wrong_type.message.find("throw: has the wrong type"), std::string::npos);
+
+    Created not_object = create("org.example.test.thrower", "[]");
+    EXPECT_EQ(not_object.status, GRASP_ERROR_INVALID_CONFIG);
+}
+
+TEST(Sdk, ExceptionsBecomeStatusesAtTheBoundary) {
+    std::string message;
+    EXPECT_EQ(run_thrower("none", message), GRASP_OK);
+    EXPECT_EQ(run_thrower("sdk", message), GRASP_ERROR_NOT_READY);
+    EXPECT_EQ(message, "not yet");
+    EXPECT_EQ(run_thrower("std", message), GRASP_ERROR_INTERNAL);
+    EXPECT_EQ(message, "unexpected exception: logic");
+    EXPECT_EQ(run_thrower("int", message), GRASP_ERROR_INTERNAL);
+    EXPECT_EQ(message, "unexpected exception of unknown type");
+
+    Created failing = create("org.example.test.thrower", R"({"throw": "in-constructor"})");
+    EXPECT_EQ(failing.status, GRASP_ERROR_INTERNAL);
+    EXPECT_EQ(failing.plugin, nullptr);
+    EXPECT_NE(failing.message.find("constructor failed"), std::string::npos);
+}
+
+TEST(Sdk, OnlyTheKindsOwnInterfaceIsOffered) {
+    Created scorer = create("org.example.test.scorer", "{}");
+    ASSERT_EQ(scorer.status, GRASP_OK);
+    EXPECT_NE(scorer.plugin->get_interface(scorer.plugin, GRASP_SCORING_INTERFACE_ID), nullptr);
+    EXPECT_EQ(scorer.plugin->get_interface(scorer.plugin, GRASP_SYNTHESIS_INTERFACE_ID), nullptr);
+    EXPECT_EQ(scorer.plugin->get_interface(scorer.plugin, "grasp.scoring/1x"), nullptr);
+    EXPECT_EQ(scorer.plugin->get_interface(scorer.plugin, nullptr), nullptr);
+    scorer.plugin->destroy(scorer.plugin);
+}
+
+TEST(Sdk, StridedCandidatesAreReadAtTheirStride) {
+    struct Padded {
+        grasp_candidate candidate;
+        double appended_by_a_newer_producer;
+    };
+    std::array<Padded, 3> items{};
+    for (std::size_t i = 0; i < items.size(); ++i) items[i].candidate.pose.position[0] = 10.0 * static_cast<double>(i);
+    const grasp::sdk::Candidates candidates({&items[0].candidate, items.size(), sizeof(Padded)});
+    EXPECT_EQ(candidates[2].pose.position[0], 20.0);
+}
+
+TEST(Sdk, MessagesAreTruncatedWithoutSplittingUtf8) {
+    std::array<char, 6> text{};
+    grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
+    grasp::sdk::write_message(&message, "abcd\xC3\xA9xyz");  // "abcdé..." with é at bytes 4-5
+    EXPECT_STREQ(text.data(), "abcd");
+    grasp::sdk::write_message(&message, "ok");
+    EXPECT_STREQ(text.data(), "ok");
+    grasp::sdk::write_message(nullptr, "ignored");
+    grasp_message empty{nullptr, 0, 0};
+    grasp::sdk::write_message(&empty, "ignored");
+}
+
+}  // namespace

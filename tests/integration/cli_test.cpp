@@ -1,0 +1,156 @@
+// The `grasp` command line: plugin listing and info, dataset validate / format / info, exit codes.
+#include <grasp/dataset/io.hpp>
+
+#include "plugin_harness.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+using namespace grasp;
+using nlohmann::json;
+
+namespace {
+
+std::filesystem::path data(const std::string& name) { return harness::source_dir() / "tests" / "data" / name; }
+
+std::string slurp(const std::filesystem::path& file) {
+    std::ifstream stream(file, std::ios::binary);
+    std::stringstream text;
+    text << stream.rdbuf();
+    return text.str();
+}
+
+TEST(PluginsList, ListsBuiltinsWithoutAnyEnvironment) {
+    const ProcessResult result = harness::run_grasp({"plugins", "list", "--json"});
+    ASSERT_EQ(result.exit_code, 0) << result.standard_error;
+    const json out = json::parse(result.standard_output);
+    std::set<std::string> kinds;
+    for (const json& plugin : out.at("plugins")) {
+        kinds.insert(plugin.at("kind").get<std::string>());
+        for (const char* field : {"id", "name", "version", "kind", "abi", "path"}) EXPECT_TRUE(plugin.contains(field)) << field;
+        EXPECT_EQ(plugin.at("abi"), "1.0.0");
+    }
+    EXPECT_EQ(kinds, (std::set<std::string>{"localisation", "synthesis", "postprocessing", "scoring"}));
+    EXPECT_TRUE(out.at("errors").empty());
+}
+
+TEST(PluginsList, BrokenLibrariesOnThePluginPathAreReportedAndListingGoesOn) {
+    const ProcessResult result = harness::run_grasp({"plugins", "list", "--json", "--timeout", "3"},
+                                                    {{"GRASP_PLUGIN_PATH", GRASP_BROKEN_PLUGIN_DIR}});
+    ASSERT_EQ(result.exit_code, 0) << result.standard_error;
+    const json out = json::parse(result.standard_output);
+    std::map<std::string, std::string> errors;
+    for (const json& error : out.at("errors")) {
+        errors[std::filesystem::path(error.at("path").get<std::string>()).filename()] = error.at("error");
+    }
+    EXPECT_NE(errors["broken_crash_in_entry.so"].find("probe"), std::string::npos);
+    EXPECT_NE(errors["broken_abort_at_load.so"].find("probe"), std::string::npos);
+    EXPECT_NE(errors["broken_null_entry.so"].find("returned NULL"), std::string::npos);
+    EXPECT_NE(errors["broken_future_abi.so"].find("1.99.0"), std::string::npos);
+    EXPECT_NE(errors["broken_missing_symbol.so"].find("undefined symbol"), std::string::npos);
+    bool found_builtin = false;
+    for (const json& plugin : out.at("plugins")) found_builtin |= plugin.at("name") == "euclidean";
+    EXPECT_TRUE(found_builtin);
+}
+
+TEST(PluginsInfo, DescribesAPluginByNameOrId) {
+    const ProcessResult by_name = harness::run_grasp({"plugins", "info", "TCP_ANGLE_TWIN", "--json"});
+    ASSERT_EQ(by_name.exit_code, 0);
+    const json info = json::parse(by_name.standard_output);
+    EXPECT_EQ(info.at("id"), "org.adaptive-grasp.postprocessing.tcp-angle-twin");
+    EXPECT_EQ(info.at("config_schema").at("properties").at("Rz").at("default"), 180);
+    const ProcessResult text = harness::run_grasp({"plugins", "info", "org.adaptive-grasp.scoring.euclidean"});
+    EXPECT_NE(text.standard_output.find("thread-safe, deterministic"), std::string::npos);
+    const ProcessResult missing = harness::run_grasp({"plugins", "info", "no_such_plugin"});
+    EXPECT_EQ(missing.exit_code, 1);
+    EXPECT_NE(missing.standard_error.find("no_such_plugin"), std::string::npos);
+}
+
+TEST(DatasetValidate, AValidFilePasses) {
+    const ProcessResult result = harness::run_grasp({"dataset", "validate", data("thesis_snippet_4_1.yaml").string()});
+    EXPECT_EQ(result.exit_code, 0) << result.standard_error;
+    EXPECT_NE(result.standard_output.find("valid (2 candidates)"), std::string::npos);
+}
+
+TEST(DatasetValidate, ErrorsCarryFileLineAndKeyAndTheExitCodeIsOne) {
+    const auto bad = data("invalid_dataset.yaml").string();
+    const ProcessResult result = harness::run_grasp({"dataset", "validate", data("thesis_snippet_4_1.yaml").string(), bad});
+    EXPECT_EQ(result.exit_code, 1);
+    EXPECT_NE(result.standard_error.find(bad + ":5:44: error: candidate_0/orientation/w: expected a finite number"),
+              std::string::npos) << result.standard_error;
+    EXPECT_NE(result.standard_error.find(bad + ":11:1: error: candidate_0: duplicate key (first defined at line 1)"),
+              std::string::npos) << result.standard_error;
+    const ProcessResult json_result = harness::run_grasp({"dataset", "validate", "--json", bad});
+    const json report = json::parse(json_result.standard_output);
+    EXPECT_FALSE(report[0].at("valid"));
+    bool has_line = false;
+    for (const json& d : report[0].at("diagnostics")) has_line |= d.at("line") == 5 && d.at("key") == "candidate_0/orientation/w";
+    EXPECT_TRUE(has_line) << report.dump(2);
+}
+
+TEST(DatasetValidate, RegistryLayoutsAreChecked) {
+    harness::TemporaryFolder folder;
+    const auto file = folder.path() / "short.yaml";
+    std::ofstream(file) << "candidate_0:\n  method: {type: 1}\n  gripper: {type: 1, parameters: [125, 0.085], DOFs: []}\n"
+                           "  position: {x: 0, y: 0, z: 0}\n  orientation: {x: 0, y: 0, z: 0, w: 1}\n";
+    const ProcessResult result = harness::run_grasp({"dataset", "validate", file.string()});
+    EXPECT_EQ(result.exit_code, 1);
+    EXPECT_NE(result.standard_error.find(":1:1: error: candidate_0/gripper/parameters: gripper type 1"), std::string::npos)
+        << result.standard_error;
+    const auto registry = folder.path() / "registry.yaml";
+    std::ofstream(registry) << "gripper_types:\n  1: {name: tiny, parameters: [{name: force}, {name: speed}]}\n";
+    EXPECT_EQ(harness::run_grasp({"--registry", registry.string(), "dataset", "validate", file.string()}).exit_code, 0);
+}
+
+TEST(DatasetFormat, RewritesCanonicallyWithEveryValueUnchanged) {
+    harness::TemporaryFolder folder;
+    const auto once = folder.path() / "once.yaml";
+    const auto twice = folder.path() / "twice.yaml";
+    ASSERT_EQ(harness::run_grasp({"dataset", "format", data("thesis_snippet_4_1.yaml").string(), "-o", once.string()}).exit_code, 0);
+    ASSERT_EQ(harness::run_grasp({"dataset", "format", once.string(), "-o", twice.string()}).exit_code, 0);
+    EXPECT_EQ(slurp(once), slurp(twice)) << "canonical form is a fixed point";
+    const auto original = dataset::load_dataset(data("thesis_snippet_4_1.yaml"));
+    const auto formatted = dataset::load_dataset(once);
+    EXPECT_EQ(dataset::format_dataset(original), dataset::format_dataset(formatted));
+    EXPECT_NE(slurp(once).find("    parameters: [125, 0.085, 0.14, 0.11, 0.14, 3, 70.65, 0.028, 0.0016]"), std::string::npos);
+    EXPECT_NE(slurp(once).find("  parent_frame_id: \"picking_box_center\""), std::string::npos);
+}
+
+TEST(DatasetFormat, AnInvalidInputWritesNothing) {
+    harness::TemporaryFolder folder;
+    const auto out = folder.path() / "out.yaml";
+    const ProcessResult result = harness::run_grasp({"dataset", "format", data("invalid_dataset.yaml").string(), "-o", out.string()});
+    EXPECT_EQ(result.exit_code, 1);
+    EXPECT_NE(result.standard_error.find("invalid_dataset.yaml:5:44"), std::string::npos);
+    EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(DatasetInfo, CountsTypesAndBoundsPositions) {
+    const ProcessResult result = harness::run_grasp({"dataset", "info", "--json", data("thesis_snippet_4_1.yaml").string()});
+    ASSERT_EQ(result.exit_code, 0) << result.standard_error;
+    const json info = json::parse(result.standard_output);
+    EXPECT_EQ(info.at("candidates"), 2);
+    EXPECT_EQ(info.at("method_types").size(), 2u);
+    EXPECT_EQ(info.at("method_types")[1].at("name"), "mimic");
+    EXPECT_EQ(info.at("gripper_types")[0].at("count"), 2);
+    EXPECT_EQ(info.at("parent_frames").at("picking_box_center"), 1);
+    EXPECT_EQ(info.at("bounding_box").at("min")[2], 0.0118393);
+    EXPECT_EQ(info.at("bounding_box").at("max")[2], 0.133);
+}
+
+TEST(Cli, UsageErrorsExitWithTwoAndHelpWithZero) {
+    EXPECT_EQ(harness::run_grasp({}).exit_code, 2);
+    EXPECT_EQ(harness::run_grasp({"frobnicate"}).exit_code, 2);
+    EXPECT_EQ(harness::run_grasp({"dataset", "validate"}).exit_code, 2);
+    EXPECT_EQ(harness::run_grasp({"--log-level", "loud", "plugins", "list"}).exit_code, 2);
+    for (const std::vector<std::string>& help : std::vector<std::vector<std::string>>{
+             {"--help"}, {"plugins", "list", "--help"}, {"conformance", "--help"}, {"dataset", "format", "--help"}}) {
+        const ProcessResult result = harness::run_grasp(help);
+        EXPECT_EQ(result.exit_code, 0);
+        EXPECT_NE(result.standard_output.find("Usage"), std::string::npos);
+    }
+}
+
+}  // namespace

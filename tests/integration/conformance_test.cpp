@@ -1,0 +1,140 @@
+// `grasp conformance` on the built-in plugins and on every deliberately broken one: each must be classified with
+// the right failed check and reason, and the checks behind it skipped.
+#include "plugin_harness.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+using namespace grasp;
+using nlohmann::json;
+
+namespace {
+
+// Under AddressSanitizer a SEGV becomes an ASan report and exit code 1, and LeakSanitizer catches a leak in the
+// first check that creates an instance.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool sanitized = true;
+#else
+constexpr bool sanitized = false;
+#endif
+
+json run_conformance(const std::filesystem::path& plugin, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args{"conformance", "--json", plugin.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const ProcessResult result = harness::run_grasp(args);
+    const json report = json::parse(result.standard_output, nullptr, false);
+    EXPECT_FALSE(report.is_discarded()) << result.standard_output << result.standard_error;
+    EXPECT_EQ(result.exit_code, report.value("passed", false) ? 0 : 1);
+    return report;
+}
+
+const json& check(const json& report, const std::string& name) {
+    for (const json& c : report.at("checks")) {
+        if (c.at("name") == name) return c;
+    }
+    throw std::runtime_error("no check " + name);
+}
+
+std::string outcome(const json& report, const std::string& name) { return check(report, name).at("outcome"); }
+std::string detail(const json& report, const std::string& name) { return check(report, name).at("detail"); }
+
+struct Expectation {
+    std::string plugin;
+    std::string failing_check;
+    std::string reason;         // a piece of the failed check's detail
+    std::string skipped_after;  // a later check that must be skipped because of it ("" when none)
+};
+
+void PrintTo(const Expectation& e, std::ostream* out) { *out << e.plugin << " fails " << e.failing_check; }
+
+class BrokenPlugin : public ::testing::TestWithParam<Expectation> {};
+
+TEST_P(BrokenPlugin, IsClassifiedByTheRightCheck) {
+    const Expectation& e = GetParam();
+    const json report = run_conformance(harness::broken_plugin(e.plugin), {"--timeout", "3"});
+    EXPECT_FALSE(report.at("passed"));
+    EXPECT_EQ(outcome(report, e.failing_check), "fail") << report.dump(2);
+    EXPECT_NE(detail(report, e.failing_check).find(e.reason), std::string::npos) << detail(report, e.failing_check);
+    for (const json& c : report.at("checks")) {
+        if (c.at("name") == e.failing_check) break;
+        EXPECT_EQ(c.at("outcome"), "pass") << c.dump() << " comes before the failure and must pass";
+    }
+    if (!e.skipped_after.empty()) {
+        EXPECT_EQ(outcome(report, e.skipped_after), "skip");
+        EXPECT_NE(detail(report, e.skipped_after).find("depends on"), std::string::npos);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Conformance, BrokenPlugin,
+    ::testing::Values(Expectation{"crash_in_entry", "entry.version",
+                                  sanitized ? "AddressSanitizer: SEGV" : "crashed: killed by signal 11", "kind.contract"},
+                      Expectation{"abort_at_load", "library.loads", "signal 6", "entry.version"},
+                      Expectation{"hang_in_create", "lifecycle.create_destroy", "timed out after 3 s", "kind.contract"},
+                      Expectation{"null_entry", "entry.version", "returned NULL", "descriptor.fields"},
+                      Expectation{"future_abi", "entry.version", "built for ABI 1.99.0", "lifecycle.create_destroy"},
+                      Expectation{"missing_symbol", "library.loads", "undefined symbol", "entry.symbol"},
+                      Expectation{"throws_through_boundary", "lifecycle.create_destroy", "thrown across the C boundary",
+                                  "kind.contract"},
+                      Expectation{"writes_past_output", "kind.contract", "wrote past the end", "kind.robustness"},
+                      Expectation{"extra_export", "library.exports_only_entry", "grasp_test_exported_helper", ""},
+                      sanitized ? Expectation{"leaks_per_instance", "lifecycle.create_destroy", "LeakSanitizer", ""}
+                                : Expectation{"leaks_per_instance", "lifecycle.no_leak", "the heap grew", ""}),
+    [](const auto& info) { return info.param.plugin; });
+
+TEST(Conformance, AHangCostsOneTimeoutNotOnePerCheck) {
+    const auto start = std::chrono::steady_clock::now();
+    const json report = run_conformance(harness::broken_plugin("hang_in_create"), {"--timeout", "2"});
+    const auto took = std::chrono::steady_clock::now() - start;
+    EXPECT_LT(took, std::chrono::seconds(2 * 3 + 8)) << "create is reached by at most three checks";
+    std::size_t timeouts = 0;
+    for (const json& c : report.at("checks")) timeouts += c.at("detail").get<std::string>().find("timed out") != std::string::npos;
+    EXPECT_EQ(timeouts, 1u) << report.dump(2);
+}
+
+TEST(Conformance, EveryBuiltinPluginPasses) {
+    for (const char* plugin : {"grasp_scoring_euclidean", "grasp_postprocessing_tcp_angle_twin",
+                               "grasp_localisation_static_pose", "grasp_synthesis_surface_sampler"}) {
+        const json report = run_conformance(harness::builtin_plugin(plugin));
+        EXPECT_TRUE(report.at("passed")) << report.dump(2);
+    }
+}
+
+TEST(Conformance, SeveralFilesGiveAnArrayAndAJunitReport) {
+    harness::TemporaryFolder folder;
+    const auto junit = folder.path() / "report.xml";
+    const ProcessResult result = harness::run_grasp({"conformance", "--json", "--junit", junit.string(),
+                                                     harness::builtin_plugin("grasp_scoring_euclidean").string(),
+                                                     harness::broken_plugin("null_entry").string()});
+    EXPECT_EQ(result.exit_code, 1);
+    const json reports = json::parse(result.standard_output);
+    ASSERT_TRUE(reports.is_array());
+    ASSERT_EQ(reports.size(), 2u);
+    EXPECT_TRUE(reports[0].at("passed"));
+    EXPECT_FALSE(reports[1].at("passed"));
+    std::ifstream stream(junit);
+    std::stringstream xml;
+    xml << stream.rdbuf();
+    EXPECT_NE(xml.str().find("<testsuites"), std::string::npos);
+    EXPECT_NE(xml.str().find("<failure message=\"grasp_plugin_entry() returned NULL"), std::string::npos) << xml.str();
+    EXPECT_NE(xml.str().find("<skipped"), std::string::npos);
+}
+
+TEST(Conformance, InProcessModeRunsTheSameChecks) {
+    const json report = run_conformance(harness::builtin_plugin("grasp_postprocessing_tcp_angle_twin"), {"--in-process"});
+    EXPECT_TRUE(report.at("passed")) << report.dump(2);
+    EXPECT_EQ(report.at("checks").size(), 16u);
+}
+
+TEST(Conformance, UsageErrorsExitWithTwo) {
+    EXPECT_EQ(harness::run_grasp({"conformance"}).exit_code, 2);
+    EXPECT_EQ(harness::run_grasp({"conformance", "/no/such/plugin.so"}).exit_code, 2);
+    EXPECT_EQ(harness::run_grasp({"conformance", "--timeout", "-1", harness::builtin_plugin("grasp_scoring_euclidean").string()}).exit_code, 2);
+    const ProcessResult text = harness::run_grasp({"conformance", harness::broken_plugin("future_abi").string()});
+    EXPECT_EQ(text.exit_code, 1);
+    EXPECT_NE(text.standard_output.find("FAIL  entry.version"), std::string::npos) << text.standard_output;
+}
+
+}  // namespace
