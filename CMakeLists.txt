@@ -30,6 +30,9 @@ endif()
 if(GRASP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (<regex>, std::function) once sanitizers
+  # instrument the code; the same sources are warning-free in the normal build, which keeps the warning.
+  add_compile_options(-Wno-maybe-uninitialized)
 endif()
 
 include(GNUInstallDirs)

@@ -104,7 +104,12 @@ TEST(Catalog, BrokenLibrariesBecomeErrorsAndTheRestIsListed) {
     EXPECT_NE(catalog.find("org.adaptive-grasp.scoring.euclidean"), nullptr);
     EXPECT_EQ(catalog.find("euclidean", "synthesis"), nullptr);
     ASSERT_EQ(catalog.errors().size(), 3u);
-    EXPECT_NE(catalog.errors()[0].error.find("signal 11"), std::string::npos) << catalog.errors()[0].error;
+#if defined(__SANITIZE_ADDRESS__)
+    const char* crash = "store to null pointer";  // UBSan stops it before the SEGV
+#else
+    const char* crash = "signal 11";
+#endif
+    EXPECT_NE(catalog.errors()[0].error.find(crash), std::string::npos) << catalog.errors()[0].error;
     EXPECT_NE(catalog.errors()[1].error.find("ABI 1.99.0"), std::string::npos) << catalog.errors()[1].error;
     EXPECT_NE(catalog.errors()[2].error.find("undefined symbol"), std::string::npos) << catalog.errors()[2].error;
 }

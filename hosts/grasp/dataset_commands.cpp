@@ -124,7 +124,7 @@ void add_info(CLI::App& parent, Globals& globals) {
             for (const auto& [name, n] : frames) std::cout << "  parent frame " << name << ": " << n << "\n";
             if (!data.candidates.empty()) {
                 std::cout << "  positions from (" << low.x() << ", " << low.y() << ", " << low.z() << ") to ("
-                          << high.x() << ", " << high.y() << ", " << high.z() << ") m\n";
+                          << high.x() << ", " << high.y() << ", " << high.z() << ") m" << std::endl;
             }
         }
         globals.exit_code = 0;

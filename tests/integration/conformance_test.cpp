@@ -12,8 +12,8 @@ using nlohmann::json;
 
 namespace {
 
-// Under AddressSanitizer a SEGV becomes an ASan report and exit code 1, and LeakSanitizer catches a leak in the
-// first check that creates an instance.
+// Under the sanitizers UndefinedBehaviorSanitizer reports the null store before it can crash (exit code 1), and
+// LeakSanitizer catches a leak in the first check that creates an instance.
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool sanitized = true;
 #else
@@ -70,7 +70,7 @@ TEST_P(BrokenPlugin, IsClassifiedByTheRightCheck) {
 INSTANTIATE_TEST_SUITE_P(
     Conformance, BrokenPlugin,
     ::testing::Values(Expectation{"crash_in_entry", "entry.version",
-                                  sanitized ? "AddressSanitizer: SEGV" : "crashed: killed by signal 11", "kind.contract"},
+                                  sanitized ? "store to null pointer" : "crashed: killed by signal 11", "kind.contract"},
                       Expectation{"abort_at_load", "library.loads", "signal 6", "entry.version"},
                       Expectation{"hang_in_create", "lifecycle.create_destroy", "timed out after 3 s", "kind.contract"},
                       Expectation{"null_entry", "entry.version", "returned NULL", "descriptor.fields"},

@@ -44,6 +44,7 @@ public:
                 dataset.extras.emplace_back(key, entry.second);
             }
         }
+        report_unknown_keys();
     }
 
 private:
@@ -185,9 +186,22 @@ private:
     void keep_extra(Candidate& candidate, const std::string& section,
                     const YAML::detail::iterator_value& entry, const std::string& id) {
         const std::string key = entry.first.Scalar();
-        warn(entry.first, id + (section.empty() ? "" : "/" + section) + "/" + key,
-             "not part of the dataset standard; kept as it is");
+        const std::string path = (section.empty() ? "" : section + "/") + key;
+        auto [it, first] = unknown_keys_.try_emplace(path, UnknownKey{{}, 0});
+        if (first) {
+            it->second.first_seen = {Severity::warning, config::location_of(entry.first, file_), id + "/" + path, ""};
+        }
+        ++it->second.count;
         candidate.extras.push_back({section, key, entry.second});
+    }
+
+    // One warning per unknown key, at its first place, rather than one per candidate.
+    void report_unknown_keys() {
+        for (auto& [path, unknown] : unknown_keys_) {
+            unknown.first_seen.message = "not part of the dataset standard; kept as it is";
+            if (unknown.count > 1) unknown.first_seen.message += " (in " + std::to_string(unknown.count) + " candidates)";
+            diagnostics_.push_back(std::move(unknown.first_seen));
+        }
     }
 
     void check_unique_keys(const YAML::Node& map, const std::string& prefix) {
@@ -214,9 +228,15 @@ private:
         diagnostics_.push_back({Severity::warning, config::location_of(node, file_), key, message});
     }
 
+    struct UnknownKey {
+        Diagnostic first_seen;
+        std::size_t count;
+    };
+
     const std::filesystem::path& file_;
     std::vector<Diagnostic>& diagnostics_;
     std::set<std::string> seen_ids_;
+    std::map<std::string, UnknownKey> unknown_keys_;
 };
 
 std::string quoted(const std::string& text) {
