@@ -1,4 +1,9 @@
-# The domain: geometry, datasets, configs, plugin loading and the conformance suite.
+# Poses, ZYX angles and the frame tree: Eigen only, so built-in plugins may link it too.
+add_library(grasp_geometry STATIC src/geometry/frame_tree.cpp src/geometry/pose.cpp)
+target_include_directories(grasp_geometry PUBLIC include)
+target_link_libraries(grasp_geometry PUBLIC Eigen3::Eigen GraspPlanner::sdk)
+
+# The domain: datasets, configs, plugin loading, the pipeline and the conformance suite.
 add_library(grasp_core
   src/config/json_schema.cpp
   src/config/plugin_config.cpp
@@ -8,12 +13,11 @@ add_library(grasp_core
   src/dataset/candidate.cpp
   src/dataset/io.cpp
   src/dataset/registry.cpp
-  src/geometry/frame_tree.cpp
-  src/geometry/pose.cpp
   src/plugins/candidate_views.cpp
   src/plugins/catalog.cpp
   src/plugins/instance.cpp
   src/plugins/library.cpp
+  src/postprocess/pipeline.cpp
   src/util/atomic_file.cpp
   src/util/diagnostic.cpp
   src/util/installation.cpp
@@ -22,7 +26,7 @@ add_library(grasp_core
 target_include_directories(grasp_core PUBLIC include)
 target_compile_definitions(grasp_core PRIVATE GRASP_PLANNER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(grasp_core
-  PUBLIC GraspPlanner::sdk Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json spdlog::spdlog
+  PUBLIC grasp_geometry GraspPlanner::sdk Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json spdlog::spdlog
   PRIVATE Boost::filesystem ${CMAKE_DL_LIBS} Threads::Threads)
 
 if(GRASP_BUILD_TESTS)

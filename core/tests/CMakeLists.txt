@@ -4,6 +4,7 @@ add_executable(core_tests
   dataset_io_test.cpp
   frame_tree_test.cpp
   json_schema_test.cpp
+  pipeline_test.cpp
   plugin_config_test.cpp
   plugin_loading_test.cpp
   pose_test.cpp
@@ -11,6 +12,7 @@ add_executable(core_tests
   registry_test.cpp)
 target_link_libraries(core_tests PRIVATE grasp_test_support GTest::gtest_main)
 # The loading tests open the built plugins and the broken fixtures.
-add_dependencies(core_tests grasp-plugin-probe grasp_scoring_euclidean broken_future_abi broken_missing_symbol
+add_dependencies(core_tests grasp-plugin-probe grasp_scoring_euclidean grasp_postprocessing_load_candidates
+                 grasp_postprocessing_distance_filter grasp_postprocessing_obj_angle_twin grasp_postprocessing_tcp_angle_twin broken_future_abi broken_missing_symbol
                  broken_null_entry broken_crash_in_entry broken_hang_in_create)
 gtest_discover_tests(core_tests DISCOVERY_MODE PRE_TEST)

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdlib>
 #include <fstream>
 
@@ -72,6 +73,19 @@ TEST(PluginLibrary, LoadFailuresSayWhy) {
     harness::TemporaryFolder folder;
     std::ofstream(folder.path() / "garbage.so") << "not an ELF file";
     EXPECT_NE(open_error(folder.path() / "garbage.so").find("cannot load"), std::string::npos);
+}
+
+TEST(HostServices, ResolvedPathsAreAbsoluteSoTheyAreNotResolvedTwice) {
+    plugins::HostOptions options;
+    options.config_dir = "examples/postprocess";
+    plugins::HostServices services("test", options);
+    std::array<char, 4096> out{};
+    ASSERT_EQ(services.raw()->resolve_path(services.raw(), "support_bracket", out.data(), out.size(), nullptr), GRASP_OK);
+    const fs::path once(out.data());
+    EXPECT_TRUE(once.is_absolute()) << once;
+    EXPECT_EQ(once, fs::absolute("examples/postprocess/support_bracket").lexically_normal());
+    ASSERT_EQ(services.raw()->resolve_path(services.raw(), out.data(), out.data(), out.size(), nullptr), GRASP_OK);
+    EXPECT_EQ(fs::path(out.data()), once);
 }
 
 TEST(Discovery, SearchesBuiltinThenConfigThenTheEnvironment) {

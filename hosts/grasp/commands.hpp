@@ -12,10 +12,12 @@ namespace grasp::cli {
 struct Globals {
     std::vector<std::filesystem::path> plugin_dirs;  // --plugin-dir, searched after the built-in folder
     std::vector<std::filesystem::path> registries;   // --registry, merged over the shipped registry
+    bool log_level_given = false;                     // --log-level on the command line overrides a config's level
     int exit_code = 0;
 };
 
 void add_dataset_commands(CLI::App& app, Globals& globals);
 void add_plugin_commands(CLI::App& app, Globals& globals);
+void add_postprocess_command(CLI::App& app, Globals& globals);
 
 }  // namespace grasp::cli

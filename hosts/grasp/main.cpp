@@ -12,11 +12,12 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", GRASP_PLANNER_VERSION);
     grasp::cli::Globals globals;
     std::string log_level = "warn";
-    app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")->capture_default_str();
+    auto* level = app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")->capture_default_str();
     app.add_option("--plugin-dir", globals.plugin_dirs, "another folder of plugins (repeatable)");
     app.add_option("--registry", globals.registries, "a registry of method and gripper types to merge (repeatable)")
         ->check(CLI::ExistingFile);
     app.parse_complete_callback([&] {
+        globals.log_level_given = level->count() > 0;
         try {
             grasp::configure_logging(grasp::parse_log_level(log_level));
         } catch (const std::invalid_argument& e) {
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
     });
     grasp::cli::add_plugin_commands(app, globals);
     grasp::cli::add_dataset_commands(app, globals);
+    grasp::cli::add_postprocess_command(app, globals);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -28,6 +28,7 @@ std::string flag_names(uint64_t flags) {
     add(GRASP_FLAG_THREAD_SAFE, "thread-safe");
     add(GRASP_FLAG_DETERMINISTIC, "deterministic");
     add(GRASP_FLAG_EXPENSIVE, "expensive");
+    add(GRASP_FLAG_LOADER, "loader");
     return names.empty() ? "none" : names;
 }
 

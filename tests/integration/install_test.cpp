@@ -28,7 +28,11 @@ TEST(Install, APluginBuiltOutOfTreeAgainstTheInstalledSdkWorks) {
     const ProcessResult listed = run({grasp, "plugins", "list", "--json"});
     ASSERT_EQ(listed.exit_code, 0) << listed.standard_error;
     const json builtin = json::parse(listed.standard_output);
-    ASSERT_EQ(builtin.at("plugins").size(), 4u);
+    std::size_t built = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(harness::build_dir() / "lib" / "grasp" / "plugins")) {
+        built += entry.path().extension() == ".so";
+    }
+    ASSERT_EQ(builtin.at("plugins").size(), built) << "every built-in plugin is installed and found";
     for (const json& plugin : builtin.at("plugins")) {
         EXPECT_EQ(plugin.at("path").get<std::string>().rfind(prefix.string(), 0), 0u) << "found beside the installed grasp";
     }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <dlfcn.h>
+#include <unistd.h>
 #include <elf.h>
 #include <malloc.h>
 
@@ -308,7 +309,8 @@ std::string descriptor_fields(const fs::path& path) {
         text(d->config_schema, "config_schema");
         expect(d->kind >= GRASP_KIND_LOCALISATION && d->kind <= GRASP_KIND_SCORING,
                plugin_label(*d) + ": kind " + std::to_string(d->kind) + " is not one of the four kinds");
-        const uint64_t known_flags = GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_EXPENSIVE;
+        const uint64_t known_flags =
+            GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_EXPENSIVE | GRASP_FLAG_LOADER;
         expect((d->flags & ~known_flags) == 0, plugin_label(*d) + ": unknown flag bits set");
     }
     return std::to_string(count) + " plugin(s) with complete descriptors";
@@ -624,7 +626,30 @@ std::string scoring_robustness(const Loaded& loaded, const grasp_plugin_descript
     return "order-independent; non-finite poses handled; 20000 candidates in one batch";
 }
 
+// A loader reads files: in an empty folder it must refuse cleanly, naming what it could not read.
+std::string loader_contract(const Loaded& loaded, const grasp_plugin_descriptor& d) {
+    const fs::path empty = fs::temp_directory_path() / ("grasp-conformance-" + std::to_string(::getpid()));
+    fs::create_directories(empty);
+    plugins::HostOptions options;
+    options.config_dir = empty;
+    auto instance = create_default(loaded, d, options);
+    const auto candidates = random_candidates(4, 2);
+    const plugins::CandidateViews views(candidates);
+    plugins::CandidateCollector collector(&candidates, &views);
+    const grasp_dataset_view input{sizeof(grasp_dataset_view), 0, "conformance", views.array()};
+    std::array<char, 1024> text{};
+    grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
+    const grasp_status status = instance->interface<grasp_postprocessing_interface>(GRASP_POSTPROCESSING_INTERFACE_ID)
+                                    .process(instance->raw(), &input, collector.sink(), &message);
+    fs::remove_all(empty);
+    expect(status == GRASP_ERROR_IO, std::string("a loader in an empty folder returned ") + grasp_status_name(status) +
+                                         " (expected an i/o error)");
+    expect(text[0] != '\0', "a loader in an empty folder failed without saying which file");
+    return std::string("refuses an empty folder cleanly: ") + text.data();
+}
+
 std::string postprocessing_contract(const Loaded& loaded, const grasp_plugin_descriptor& d, std::size_t count) {
+    if (d.flags & GRASP_FLAG_LOADER) return loader_contract(loaded, d);
     auto instance = create_default(loaded, d);
     const auto& interface = instance->interface<grasp_postprocessing_interface>(GRASP_POSTPROCESSING_INTERFACE_ID);
     const auto candidates = random_candidates(count, 21);
@@ -643,6 +668,7 @@ std::string postprocessing_contract(const Loaded& loaded, const grasp_plugin_des
 }
 
 std::string postprocessing_robustness(const Loaded& loaded, const grasp_plugin_descriptor& d) {
+    if (d.flags & GRASP_FLAG_LOADER) throw NotApplicable{"loaders are checked on real files by their own tests"};
     const std::string empty = postprocessing_contract(loaded, d, 0);
     const std::string large = postprocessing_contract(loaded, d, 50000);
     if (d.flags & GRASP_FLAG_DETERMINISTIC) {

@@ -155,6 +155,7 @@ grasp_status CandidateCollector::add(const grasp_candidate& view, int64_t source
     ids_.insert(candidate.id);
     candidates_.push_back(std::move(candidate));
     origins_.emplace_back(origin ? origin : "");
+    source_indices_.push_back(source_index);
     return GRASP_OK;
 }
 

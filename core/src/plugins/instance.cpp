@@ -34,6 +34,8 @@ spdlog::level::level_enum to_spdlog(int32_t level) {
 HostServices::HostServices(std::string plugin_name, HostOptions options)
     : plugin_name_(std::move(plugin_name)), options_(std::move(options)), host_{} {
     if (!options_.cancelled) options_.cancelled = std::make_shared<std::atomic<bool>>(false);
+    // Absolute, so a path the plugin got from resolve_path and hands back (to read_dataset, say) is not resolved twice.
+    options_.config_dir = std::filesystem::absolute(options_.config_dir).lexically_normal();
     host_.struct_size = sizeof(grasp_host);
     host_.abi_version = GRASP_ABI_VERSION_INIT;
     host_.host_data = this;

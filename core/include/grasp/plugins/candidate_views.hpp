@@ -34,6 +34,7 @@ public:
     const grasp_candidate_sink* sink() const { return &sink_; }
     std::vector<dataset::Candidate>& candidates() { return candidates_; }
     const std::vector<std::string>& origins() const { return origins_; }  // per candidate, "" when none given
+    const std::vector<int64_t>& source_indices() const { return source_indices_; }  // per candidate, -1 for new
     const std::string& first_error() const { return first_error_; }
 
 private:
@@ -46,6 +47,7 @@ private:
     grasp_candidate_sink sink_;
     std::vector<dataset::Candidate> candidates_;
     std::vector<std::string> origins_;
+    std::vector<int64_t> source_indices_;
     std::set<std::string> ids_;
     std::size_t next_index_ = 0;
     std::string first_error_;

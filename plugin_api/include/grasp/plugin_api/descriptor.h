@@ -19,6 +19,7 @@ enum {
 #define GRASP_FLAG_THREAD_SAFE (1ull << 0)   /* one instance may be called from several threads at once */
 #define GRASP_FLAG_DETERMINISTIC (1ull << 1) /* the same input (and seed) always gives the same output */
 #define GRASP_FLAG_EXPENSIVE (1ull << 2)     /* scoring: costly per candidate; the cascade evaluates it lazily */
+#define GRASP_FLAG_LOADER (1ull << 3)        /* post-processing: reads datasets from files; may start a pipeline */
 
 /* Static data of the library: every string is UTF-8, NUL-terminated and valid while the library is loaded. */
 typedef struct grasp_plugin_descriptor {

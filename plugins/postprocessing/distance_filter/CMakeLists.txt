@@ -1,0 +1,4 @@
+grasp_add_plugin(grasp_postprocessing_distance_filter SOURCES distance_filter.cpp LINK grasp_geometry)
+if(GRASP_BUILD_TESTS)
+  grasp_add_plugin_test(grasp_postprocessing_distance_filter tests/distance_filter_test.cpp)
+endif()

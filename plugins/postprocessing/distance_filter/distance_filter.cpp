@@ -1,0 +1,157 @@
+// DISTANCE_FILTER (thesis §4.1.4.2, DOMAIN §6): greedy in dataset order, a candidate is dropped when some candidate
+// kept before it, in the same parent frame, is closer than abs_euclidean_distance_threshold and each of |Δroll|,
+// |Δpitch|, |Δyaw| (ZYX, wrapped to (-180, 180]) is under its threshold. Kept candidates keep their order.
+//
+// Kept candidates go into a hash grid of cells one distance threshold wide, so a candidate is compared only with
+// those in the 27 cells around it: every candidate closer than the threshold is in one of them, which makes the
+// result identical to comparing with every kept candidate, in O(N) expected time.
+#include <grasp/geometry/pose.hpp>
+#include <grasp/sdk/plugin.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <unordered_map>
+
+namespace {
+
+struct Thresholds {
+    double distance;
+    double roll, pitch, yaw;  // degrees
+};
+
+struct Item {
+    Eigen::Vector3d position;
+    double roll, pitch, yaw;  // degrees
+};
+
+Item item_of(const grasp_candidate& candidate) {
+    const grasp::geometry::Pose pose = grasp::geometry::from_abi(candidate.pose);
+    const grasp::geometry::ZyxAngles angles = grasp::geometry::to_zyx(pose.orientation);
+    return {pose.position, grasp::geometry::radians_to_degrees(angles.roll),
+            grasp::geometry::radians_to_degrees(angles.pitch), grasp::geometry::radians_to_degrees(angles.yaw)};
+}
+
+bool duplicates(const Item& a, const Item& b, const Thresholds& t) {
+    return (a.position - b.position).norm() < t.distance &&
+           std::abs(grasp::geometry::wrap_degrees(a.roll - b.roll)) < t.roll &&
+           std::abs(grasp::geometry::wrap_degrees(a.pitch - b.pitch)) < t.pitch &&
+           std::abs(grasp::geometry::wrap_degrees(a.yaw - b.yaw)) < t.yaw;
+}
+
+struct Cell {
+    int64_t x, y, z;
+    uint32_t frame;
+    bool operator==(const Cell& other) const {
+        return x == other.x && y == other.y && z == other.z && frame == other.frame;
+    }
+};
+
+struct CellHash {
+    std::size_t operator()(const Cell& c) const {
+        uint64_t h = static_cast<uint64_t>(c.x) * 0x9E3779B97F4A7C15ull;
+        h ^= static_cast<uint64_t>(c.y) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
+        h ^= static_cast<uint64_t>(c.z) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
+        h ^= c.frame + (h << 6) + (h >> 2);
+        return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+};
+
+class DistanceFilter final : public grasp::sdk::PostprocessingPlugin {
+public:
+    static constexpr grasp::sdk::Metadata metadata{
+        "org.adaptive-grasp.postprocessing.distance-filter", "DISTANCE_FILTER", "Adaptive Grasp Planner", "1.0.0",
+        "Drops candidates that duplicate an earlier kept one in position and roll, pitch and yaw.", "Apache-2.0", "",
+        GRASP_FLAG_DETERMINISTIC,
+        R"schema({
+  "type": "object",
+  "properties": {
+    "abs_euclidean_distance_threshold": {"type": "number", "minimum": 0, "default": 0.01,
+                                         "description": "metres; closer candidates may be duplicates; 0 keeps all"},
+    "abs_roll_distance_threshold": {"type": "number", "minimum": 0, "default": 20, "description": "degrees"},
+    "abs_pitch_distance_threshold": {"type": "number", "minimum": 0, "default": 20, "description": "degrees"},
+    "abs_yaw_distance_threshold": {"type": "number", "minimum": 0, "default": 20, "description": "degrees"}
+  },
+  "additionalProperties": false
+})schema"};
+
+    DistanceFilter(const grasp::sdk::Host& host, const nlohmann::json& json) : host_(host) {
+        const grasp::sdk::Config config(json);
+        thresholds_ = {config.get<double>("abs_euclidean_distance_threshold", 0.01),
+                       config.get<double>("abs_roll_distance_threshold", 20.0),
+                       config.get<double>("abs_pitch_distance_threshold", 20.0),
+                       config.get<double>("abs_yaw_distance_threshold", 20.0)};
+        for (double t : {thresholds_.distance, thresholds_.roll, thresholds_.pitch, thresholds_.yaw}) {
+            if (!(t >= 0.0) || !std::isfinite(t)) {
+                throw grasp::sdk::Error(GRASP_ERROR_INVALID_CONFIG, "thresholds must be finite and not negative");
+            }
+        }
+    }
+
+    void process(const grasp_dataset_view& input, const grasp::sdk::CandidateSink& output) override {
+        const grasp::sdk::Candidates candidates(input.candidates);
+        if (thresholds_.distance == 0.0) {  // "closer than 0" never holds: every candidate is kept
+            for (std::size_t i = 0; i < candidates.size(); ++i) output.emit(candidates[i], static_cast<int64_t>(i));
+            return;
+        }
+        std::unordered_map<Cell, uint32_t, CellHash> first_in_cell;  // kept candidates, as linked lists per cell
+        first_in_cell.reserve(candidates.size());
+        std::vector<uint32_t> next_in_cell(candidates.size(), none);
+        std::vector<Item> items(candidates.size());
+        std::map<std::string, uint32_t> frames;
+        for (std::size_t i = 0; i < candidates.size(); ++i) {
+            if (i % 4096 == 0) host_.throw_if_cancelled();
+            items[i] = item_of(candidates[i]);
+            const char* frame = candidates[i].parent_frame_id ? candidates[i].parent_frame_id : "";
+            const uint32_t frame_index = frames.emplace(frame, static_cast<uint32_t>(frames.size())).first->second;
+            const Cell home = cell_of(items[i].position, frame_index);
+            if (is_duplicate(items, i, home, first_in_cell, next_in_cell)) continue;
+            auto [slot, fresh] = first_in_cell.try_emplace(home, static_cast<uint32_t>(i));
+            if (!fresh) {
+                next_in_cell[i] = slot->second;
+                slot->second = static_cast<uint32_t>(i);
+            }
+            output.emit(candidates[i], static_cast<int64_t>(i));
+        }
+    }
+
+private:
+    static constexpr uint32_t none = std::numeric_limits<uint32_t>::max();
+
+    Cell cell_of(const Eigen::Vector3d& position, uint32_t frame) const {
+        auto index = [&](double coordinate) {
+            const double scaled = std::floor(coordinate / thresholds_.distance);
+            if (!(std::abs(scaled) < 4e18)) {
+                throw grasp::sdk::Error(GRASP_ERROR_INVALID_ARGUMENT,
+                                        "a candidate position is not finite or too far out for the distance threshold");
+            }
+            return static_cast<int64_t>(scaled);
+        };
+        return {index(position.x()), index(position.y()), index(position.z()), frame};
+    }
+
+    bool is_duplicate(const std::vector<Item>& items, std::size_t i, const Cell& home,
+                      const std::unordered_map<Cell, uint32_t, CellHash>& first_in_cell,
+                      const std::vector<uint32_t>& next_in_cell) const {
+        for (int64_t dx = -1; dx <= 1; ++dx) {
+            for (int64_t dy = -1; dy <= 1; ++dy) {
+                for (int64_t dz = -1; dz <= 1; ++dz) {
+                    auto found = first_in_cell.find({home.x + dx, home.y + dy, home.z + dz, home.frame});
+                    if (found == first_in_cell.end()) continue;
+                    for (uint32_t j = found->second; j != none; j = next_in_cell[j]) {
+                        if (duplicates(items[i], items[j], thresholds_)) return true;
+                    }
+                }
+            }
+        }
+        return false;
+    }
+
+    grasp::sdk::Host host_;
+    Thresholds thresholds_{};
+};
+
+}  // namespace
+
+GRASP_EXPORT_PLUGINS(DistanceFilter)

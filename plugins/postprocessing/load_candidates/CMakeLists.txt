@@ -1,0 +1,4 @@
+grasp_add_plugin(grasp_postprocessing_load_candidates SOURCES load_candidates.cpp)
+if(GRASP_BUILD_TESTS)
+  grasp_add_plugin_test(grasp_postprocessing_load_candidates tests/load_candidates_test.cpp)
+endif()

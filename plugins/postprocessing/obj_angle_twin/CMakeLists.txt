@@ -1,0 +1,4 @@
+grasp_add_plugin(grasp_postprocessing_obj_angle_twin SOURCES obj_angle_twin.cpp LINK grasp_geometry)
+if(GRASP_BUILD_TESTS)
+  grasp_add_plugin_test(grasp_postprocessing_obj_angle_twin tests/obj_angle_twin_test.cpp)
+endif()
