@@ -11,6 +11,7 @@ add_library(grasp_core
   src/conformance/checks.cpp
   src/conformance/runner.cpp
   src/dataset/candidate.cpp
+  src/dataset/fast_yaml.cpp
   src/dataset/io.cpp
   src/dataset/registry.cpp
   src/plugins/candidate_views.cpp

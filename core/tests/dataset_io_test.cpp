@@ -233,3 +233,52 @@ TEST(DatasetFormat, ShortestRoundTripNumbers) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string describe(const ReadResult& r) {
+    std::string text = format_dataset(r.dataset);
+    for (const Diagnostic& d : r.diagnostics) text += "\n" + d.to_string();
+    return text;
+}
+
+// The fast parser and yaml-cpp must agree on every value, key, unknown key and message.
+TEST(DatasetFastPath, AgreesWithYamlCpp) {
+    const std::vector<std::string> documents{
+        snippet_4_1,
+        "# a comment\n---\ncandidate_0:  # trailing comment\n  method: {type: 1}\n  gripper: {type: 1, parameters: [1,2 , 3], DOFs: []}\n"
+        "  parent_frame_id: 'o''brien'\n  position: {x: +1.5e-3, y: -0, z: .5}\n"
+        "  orientation:\n    x: 0\n    y: 0\n    z: 0\n    w: 1\n\n  note: \"tab\\there \\\"q\\\"\"\n",
+        "candidate_0:\r\n  method: {type: 1}\r\n  gripper: {type: 1, parameters: [\r\n      1, 2]}\r\n"
+        "  position: {x: 1, y: 2, z: 3}\r\n  orientation: {x: 0, y: 0, z: 0, w: 1}\r\n",
+        "candidate_0:\n  method: {type: 1}\n  gripper: {type: 1, parameters: [1, .nan]}\n  position: {x: 1, y: 2}\n"
+        "  orientation: {x: 0, y: 0, z: 0, w: 0}\ncandidate_0: {}\nextra_top: {a: [1, {b: c}]}\ncandidate_07: {}\n",
+        "candidate_1:\n  method:\n    type: 2\n    type: 3\n  gripper:\n  position: [1, 2, 3]\n  orientation: {x: '0', y: 0, z: 0, w: 1}\n"
+        "  meta:\n    operator: ana\n    shift:\n      day: 2\n",
+        "",
+        "# only a comment\n",
+    };
+    for (const std::string& text : documents) {
+        EXPECT_EQ(describe(read_dataset_text(text, "f.yaml")), describe(read_dataset_text_with_yaml_cpp(text, "f.yaml")))
+            << text;
+    }
+}
+
+// What the fast parser does not take, yaml-cpp reads, with its meaning.
+TEST(DatasetFastPath, HandsTheRestOfYamlToYamlCpp) {
+    const ReadResult anchors = read_dataset_text(
+        "candidate_0: &grasp\n  method: {type: 1}\n  gripper: {type: 1, parameters: [1], DOFs: []}\n"
+        "  position: {x: 1, y: 2, z: 3}\n  orientation: {x: 0, y: 0, z: 0, w: 1}\ncandidate_1: *grasp\n", "f.yaml");
+    ASSERT_FALSE(has_errors(anchors.diagnostics));
+    EXPECT_EQ(anchors.dataset.candidates.size(), 2u);
+    const ReadResult block_list = read_dataset_text(
+        "candidate_0:\n  method: {type: 1}\n  gripper:\n    type: 1\n    parameters:\n      - 125\n      - 0.5\n"
+        "  position: {x: 1, y: 2, z: 3}\n  orientation: {x: 0, y: 0, z: 0, w: 1}\n  note: |\n    two\n    lines\n", "f.yaml");
+    ASSERT_FALSE(has_errors(block_list.diagnostics));
+    EXPECT_EQ(block_list.dataset.candidates.at(0).gripper_parameters, (std::vector<double>{125, 0.5}));
+    const ReadResult broken = read_dataset_text("candidate_0:\n  method: {type: 1\n", "f.yaml");
+    ASSERT_TRUE(has_errors(broken.diagnostics));
+    EXPECT_NE(broken.diagnostics[0].message.find("YAML syntax error"), std::string::npos);
+}
+
+}  // namespace

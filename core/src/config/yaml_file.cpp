@@ -13,7 +13,6 @@ Diagnostic error_at(const std::filesystem::path& file, int line, int column, con
     return Diagnostic{Severity::error, SourceLocation{file, line, column}, "", message};
 }
 
-bool is_plain_scalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "?"; }
 }  // namespace
 
 std::string read_text_file(const std::filesystem::path& file) {
@@ -42,8 +41,15 @@ SourceLocation location_of(const YAML::Node& node, const std::filesystem::path& 
 }
 
 bool parse_double(const YAML::Node& node, double& value) {
-    if (!is_plain_scalar(node)) return false;
-    const std::string& text = node.Scalar();
+    return node.IsScalar() && parse_double(node.Scalar(), node.Tag() == "?", value);
+}
+
+bool parse_integer(const YAML::Node& node, long long& value) {
+    return node.IsScalar() && parse_integer(node.Scalar(), node.Tag() == "?", value);
+}
+
+bool parse_double(std::string_view text, bool plain, double& value) {
+    if (!plain) return false;
     static const std::pair<const char*, double> specials[] = {
         {".inf", std::numeric_limits<double>::infinity()},   {".Inf", std::numeric_limits<double>::infinity()},
         {".INF", std::numeric_limits<double>::infinity()},   {"+.inf", std::numeric_limits<double>::infinity()},
@@ -66,9 +72,8 @@ bool parse_double(const YAML::Node& node, double& value) {
     return error == std::errc() && last == end;
 }
 
-bool parse_integer(const YAML::Node& node, long long& value) {
-    if (!is_plain_scalar(node)) return false;
-    const std::string& text = node.Scalar();
+bool parse_integer(std::string_view text, bool plain, long long& value) {
+    if (!plain) return false;
     const char* begin = text.data();
     const char* end = text.data() + text.size();
     if (begin != end && *begin == '+') ++begin;

@@ -3,6 +3,8 @@
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/util/atomic_file.hpp>
 
+#include "fast_yaml.hpp"
+
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -17,12 +19,37 @@ namespace {
 // A quaternion whose norm is this close to 1 is kept as written (so round trips stay exact); others are normalised.
 constexpr double unit_norm_tolerance = 1e-5;
 
+// Node access shared by yaml-cpp's nodes and the fast parser's (fast_yaml::Ref), so the checks are written once.
+std::string_view scalar_of(const YAML::Node& node) { return node.Scalar(); }
+std::string_view scalar_of(const fast_yaml::Ref& node) { return node.scalar_view(); }
+YAML::Node to_yaml(const YAML::Node& node) { return node; }
+// "No node": a default yaml-cpp node is null but defined, so it needs saying.
+template <class Node>
+Node undefined() {
+    return Node();
+}
+template <>
+YAML::Node undefined<YAML::Node>() {
+    return YAML::Node(YAML::NodeType::Undefined);
+}
+YAML::Node to_yaml(const fast_yaml::Ref& node) { return node.to_yaml(); }
+template <class F>
+void for_each_entry(const YAML::Node& map, F&& f) {
+    for (const auto& entry : map) f(entry.first, entry.second);
+}
+template <class F>
+void for_each_entry(const fast_yaml::Ref& map, F&& f) {
+    for (const auto& entry : map.entries()) f(entry.first, entry.second);
+}
+
+template <class Node>
 class Reader {
 public:
     Reader(const std::filesystem::path& file, std::vector<Diagnostic>& diagnostics)
         : file_(file), diagnostics_(diagnostics) {}
 
-    void read(const YAML::Node& root, Dataset& dataset) {
+    // A whole document, as yaml-cpp gives it.
+    void read(const Node& root, Dataset& dataset) {
         if (!root.IsDefined() || root.IsNull()) {
             warn(root, "", "the dataset is empty");
             return;
@@ -31,70 +58,87 @@ public:
             error(root, "", "a dataset is a map of candidate_<id> entries");
             return;
         }
-        check_unique_keys(root, "");
-        for (const auto& entry : root) {
-            const std::string key = entry.first.Scalar();
-            std::size_t index = 0;
-            if (parse_candidate_id(key, index)) {
-                if (seen_ids_.insert(key).second) dataset.candidates.push_back(read_candidate(key, entry.first, entry.second));
-            } else if (key.rfind("candidate_", 0) == 0) {
-                error(entry.first, key, "expected candidate_<id> with a non-negative integer id without leading zeros");
-            } else {
-                warn(entry.first, key, "not a candidate; kept as it is");
-                dataset.extras.emplace_back(key, entry.second);
-            }
+        for_each_entry(root, [&](const Node& key, const Node& value) { read_entry(key, value, dataset); });
+        finish(dataset);
+    }
+
+    // One top-level entry; `finish` once after the last.
+    void read_entry(const Node& key_node, const Node& value, Dataset& dataset) {
+        ++entries_;
+        if (!key_node.IsScalar()) {
+            error(key_node, "", "keys must be plain names");
+            return;
         }
+        const std::string key = key_node.Scalar();
+        const int line = key_node.Mark().line + 1;
+        if (auto [it, fresh] = top_level_lines_.emplace(key, line); !fresh) {
+            error(key_node, key, "duplicate key (first defined at line " + std::to_string(it->second) + ")");
+            return;
+        }
+        std::size_t index = 0;
+        if (parse_candidate_id(key, index)) {
+            dataset.candidates.push_back(read_candidate(key, key_node, value));
+        } else if (key.rfind("candidate_", 0) == 0) {
+            error(key_node, key, "expected candidate_<id> with a non-negative integer id without leading zeros");
+        } else {
+            warn(key_node, key, "not a candidate; kept as it is");
+            dataset.extras.emplace_back(key, to_yaml(value));
+        }
+    }
+
+    void finish(const Dataset&) {
+        if (entries_ == 0) warn(undefined<Node>(), "", "the dataset is empty");
         report_unknown_keys();
     }
 
 private:
-    Candidate read_candidate(const std::string& id, const YAML::Node& key_node, const YAML::Node& node) {
+    Candidate read_candidate(const std::string& id, const Node& key_node, const Node& node) {
         Candidate candidate;
         candidate.id = id;
-        candidate.location = config::location_of(key_node, file_);
+        candidate.location = where(key_node);
         if (!node.IsMap()) {
             error(node.IsDefined() && !node.IsNull() ? node : key_node, id, "a candidate is a map");
             return candidate;
         }
         check_unique_keys(node, id);
-        const std::set<std::string> known{"method", "gripper", "parent_frame_id", "position", "orientation"};
-        for (const auto& entry : node) {
-            const std::string key = entry.first.Scalar();
-            if (!known.count(key)) keep_extra(candidate, "", entry, id);
-        }
+        static const std::set<std::string, std::less<>> known{"method", "gripper", "parent_frame_id", "position",
+                                                               "orientation"};
+        for_each_entry(node, [&](const Node& key, const Node& value) {
+            if (!known.count(scalar_of(key))) keep_extra(candidate, "", key, value, id);
+        });
 
-        if (const YAML::Node method = section(node, "method", id, true)) {
-            candidate.method_type = integer(method, "type", id + "/method").value_or(0);
+        if (const Node method = section(node, "method", id)) {
+            candidate.method_type = static_cast<int>(integer(method, "type", id + "/method").value_or(0));
             keep_extras(candidate, "method", method, {"type"}, id);
         }
-        if (const YAML::Node gripper = section(node, "gripper", id, true)) {
+        if (const Node gripper = section(node, "gripper", id)) {
             const std::string key = id + "/gripper";
-            candidate.gripper_type = integer(gripper, "type", key).value_or(0);
+            candidate.gripper_type = static_cast<int>(integer(gripper, "type", key).value_or(0));
             candidate.gripper_parameters = numbers(gripper["parameters"], key + "/parameters");
             candidate.dofs = numbers(gripper["DOFs"], key + "/DOFs");
             keep_extras(candidate, "gripper", gripper, {"type", "parameters", "DOFs"}, id);
         }
-        if (const YAML::Node frame = node["parent_frame_id"]; frame && !frame.IsNull()) {
+        if (const Node frame = node["parent_frame_id"]; frame && !frame.IsNull()) {
             if (frame.IsScalar()) {
                 candidate.parent_frame_id = frame.Scalar();
             } else {
                 error(frame, id + "/parent_frame_id", "expected a frame name (a string)");
             }
         }
-        if (const YAML::Node position = section(node, "position", id, true)) {
+        if (const Node position = section(node, "position", id)) {
             const std::string key = id + "/position";
             candidate.pose.position = {number(position, "x", key).value_or(0.0), number(position, "y", key).value_or(0.0),
                                        number(position, "z", key).value_or(0.0)};
             keep_extras(candidate, "position", position, {"x", "y", "z"}, id);
         }
-        if (const YAML::Node orientation = section(node, "orientation", id, true)) {
+        if (const Node orientation = section(node, "orientation", id)) {
             read_orientation(orientation, id, candidate);
             keep_extras(candidate, "orientation", orientation, {"x", "y", "z", "w"}, id);
         }
         return candidate;
     }
 
-    void read_orientation(const YAML::Node& node, const std::string& id, Candidate& candidate) {
+    void read_orientation(const Node& node, const std::string& id, Candidate& candidate) {
         const std::string key = id + "/orientation";
         const std::array<std::optional<double>, 4> q{number(node, "x", key), number(node, "y", key),
                                                      number(node, "z", key), number(node, "w", key)};
@@ -112,22 +156,22 @@ private:
         }
     }
 
-    YAML::Node section(const YAML::Node& node, const std::string& name, const std::string& id, bool required) {
-        const YAML::Node child = node[name];
+    Node section(const Node& node, const std::string& name, const std::string& id) {
+        const Node child = node[name];
         if (!child) {
-            if (required) error(node, id + "/" + name, "required key is missing");
-            return YAML::Node(YAML::NodeType::Undefined);
+            error(node, id + "/" + name, "required key is missing");
+            return undefined<Node>();
         }
         if (!child.IsMap()) {
             error(child, id + "/" + name, "expected a map");
-            return YAML::Node(YAML::NodeType::Undefined);
+            return undefined<Node>();
         }
         check_unique_keys(child, id + "/" + name);
         return child;
     }
 
-    std::optional<double> number(const YAML::Node& map, const std::string& name, const std::string& prefix) {
-        const YAML::Node node = map[name];
+    std::optional<double> number(const Node& map, const std::string& name, const std::string& prefix) {
+        const Node node = map[name];
         if (!node) {
             error(map, prefix + "/" + name, "required key is missing");
             return std::nullopt;
@@ -135,9 +179,9 @@ private:
         return finite_number(node, prefix + "/" + name);
     }
 
-    std::optional<double> finite_number(const YAML::Node& node, const std::string& key) {
+    std::optional<double> finite_number(const Node& node, const std::string& key) {
         double value = 0.0;
-        if (!config::parse_double(node, value)) {
+        if (!node.IsScalar() || !config::parse_double(scalar_of(node), node.Tag() == "?", value)) {
             error(node, key, "expected a number");
             return std::nullopt;
         }
@@ -148,51 +192,51 @@ private:
         return value;
     }
 
-    std::optional<long long> integer(const YAML::Node& map, const std::string& name, const std::string& prefix) {
-        const YAML::Node node = map[name];
+    std::optional<long long> integer(const Node& map, const std::string& name, const std::string& prefix) {
+        const Node node = map[name];
         const std::string key = prefix + "/" + name;
         if (!node) {
             error(map, key, "required key is missing");
             return std::nullopt;
         }
         long long value = 0;
-        if (!config::parse_integer(node, value) || value < 0 || value > 1'000'000) {
+        if (!node.IsScalar() || !config::parse_integer(scalar_of(node), node.Tag() == "?", value) || value < 0 ||
+            value > 1'000'000) {
             error(node, key, "expected a registry number (a non-negative integer)");
             return std::nullopt;
         }
         return value;
     }
 
-    std::vector<double> numbers(const YAML::Node& node, const std::string& key) {
+    std::vector<double> numbers(const Node& node, const std::string& key) {
         std::vector<double> values;
         if (!node || node.IsNull()) return values;
         if (!node.IsSequence()) {
             error(node, key, "expected a list of numbers");
             return values;
         }
+        values.reserve(node.size());
         for (std::size_t i = 0; i < node.size(); ++i) {
             if (auto value = finite_number(node[i], key + "/" + std::to_string(i))) values.push_back(*value);
         }
         return values;
     }
 
-    void keep_extras(Candidate& candidate, const std::string& section, const YAML::Node& map,
-                     const std::set<std::string>& known, const std::string& id) {
-        for (const auto& entry : map) {
-            if (!known.count(entry.first.Scalar())) keep_extra(candidate, section, entry, id);
-        }
+    void keep_extras(Candidate& candidate, const std::string& section, const Node& map,
+                     const std::set<std::string, std::less<>>& known, const std::string& id) {
+        for_each_entry(map, [&](const Node& key, const Node& value) {
+            if (!known.count(scalar_of(key))) keep_extra(candidate, section, key, value, id);
+        });
     }
 
-    void keep_extra(Candidate& candidate, const std::string& section,
-                    const YAML::detail::iterator_value& entry, const std::string& id) {
-        const std::string key = entry.first.Scalar();
+    void keep_extra(Candidate& candidate, const std::string& section, const Node& key_node, const Node& value,
+                    const std::string& id) {
+        const std::string key = key_node.Scalar();
         const std::string path = (section.empty() ? "" : section + "/") + key;
         auto [it, first] = unknown_keys_.try_emplace(path, UnknownKey{{}, 0});
-        if (first) {
-            it->second.first_seen = {Severity::warning, config::location_of(entry.first, file_), id + "/" + path, ""};
-        }
+        if (first) it->second.first_seen = {Severity::warning, where(key_node), id + "/" + path, ""};
         ++it->second.count;
-        candidate.extras.push_back({section, key, entry.second});
+        candidate.extras.push_back({section, key, to_yaml(value)});
     }
 
     // One warning per unknown key, at its first place, rather than one per candidate.
@@ -202,30 +246,40 @@ private:
             if (unknown.count > 1) unknown.first_seen.message += " (in " + std::to_string(unknown.count) + " candidates)";
             diagnostics_.push_back(std::move(unknown.first_seen));
         }
+        unknown_keys_.clear();
     }
 
-    void check_unique_keys(const YAML::Node& map, const std::string& prefix) {
-        std::map<std::string, int> first_line;
-        for (const auto& entry : map) {
-            if (!entry.first.IsScalar()) {
-                error(entry.first, prefix, "keys must be plain names");
-                continue;
+    void check_unique_keys(const Node& map, const std::string& prefix) {
+        std::vector<std::pair<std::string_view, int>> seen;
+        for_each_entry(map, [&](const Node& key_node, const Node&) {
+            if (!key_node.IsScalar()) {
+                error(key_node, prefix, "keys must be plain names");
+                return;
             }
-            const std::string key = entry.first.Scalar();
-            const int line = entry.first.Mark().line + 1;
-            auto [it, inserted] = first_line.emplace(key, line);
-            if (!inserted) {
-                error(entry.first, prefix.empty() ? key : prefix + "/" + key,
-                      "duplicate key (first defined at line " + std::to_string(it->second) + ")");
+            const std::string_view key = scalar_of(key_node);
+            const int line = key_node.Mark().line + 1;
+            for (const auto& [earlier, earlier_line] : seen) {
+                if (earlier == key) {
+                    error(key_node, prefix + "/" + std::string(key),
+                          "duplicate key (first defined at line " + std::to_string(earlier_line) + ")");
+                    return;
+                }
             }
-        }
+            seen.emplace_back(key, line);
+        });
     }
 
-    void error(const YAML::Node& node, const std::string& key, const std::string& message) {
-        diagnostics_.push_back({Severity::error, config::location_of(node, file_), key, message});
+    SourceLocation where(const Node& node) const {
+        if (!node.IsDefined()) return {file_, 0, 0};
+        const YAML::Mark mark = node.Mark();
+        if (mark.is_null()) return {file_, 0, 0};
+        return {file_, mark.line + 1, mark.column + 1};
     }
-    void warn(const YAML::Node& node, const std::string& key, const std::string& message) {
-        diagnostics_.push_back({Severity::warning, config::location_of(node, file_), key, message});
+    void error(const Node& node, const std::string& key, const std::string& message) {
+        diagnostics_.push_back({Severity::error, where(node), key, message});
+    }
+    void warn(const Node& node, const std::string& key, const std::string& message) {
+        diagnostics_.push_back({Severity::warning, where(node), key, message});
     }
 
     struct UnknownKey {
@@ -235,8 +289,9 @@ private:
 
     const std::filesystem::path& file_;
     std::vector<Diagnostic>& diagnostics_;
-    std::set<std::string> seen_ids_;
+    std::map<std::string, int> top_level_lines_;
     std::map<std::string, UnknownKey> unknown_keys_;
+    std::size_t entries_ = 0;
 };
 
 std::string quoted(const std::string& text) {
@@ -278,7 +333,21 @@ std::string format_number(double value) {
 ReadResult read_dataset_text(const std::string& text, const std::filesystem::path& file) {
     ReadResult result;
     try {
-        Reader(file, result.diagnostics).read(config::parse_yaml(text, file), result.dataset);
+        fast_yaml::Document document(text);
+        Reader<fast_yaml::Ref> reader(file, result.diagnostics);
+        document.for_each_entry([&](fast_yaml::Ref key, fast_yaml::Ref value) { reader.read_entry(key, value, result.dataset); });
+        reader.finish(result.dataset);
+        return result;
+    } catch (const fast_yaml::Unsupported&) {
+        // Outside the fast subset, or malformed: yaml-cpp reads it (and words the error).
+    }
+    return read_dataset_text_with_yaml_cpp(text, file);
+}
+
+ReadResult read_dataset_text_with_yaml_cpp(const std::string& text, const std::filesystem::path& file) {
+    ReadResult result;
+    try {
+        Reader<YAML::Node>(file, result.diagnostics).read(config::parse_yaml(text, file), result.dataset);
     } catch (const InputError& e) {
         result.diagnostics.insert(result.diagnostics.end(), e.diagnostics().begin(), e.diagnostics().end());
     }

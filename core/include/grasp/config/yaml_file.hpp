@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace grasp::config {
 
@@ -24,5 +25,7 @@ std::string read_text_file(const std::filesystem::path& file);
 // Scalars as the YAML core schema reads them, strictly: the whole scalar must be the number, plain (unquoted).
 bool parse_double(const YAML::Node& node, double& value);
 bool parse_integer(const YAML::Node& node, long long& value);
+bool parse_double(std::string_view scalar, bool plain, double& value);
+bool parse_integer(std::string_view scalar, bool plain, long long& value);
 
 }  // namespace grasp::config

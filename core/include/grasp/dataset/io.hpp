@@ -13,7 +13,10 @@ struct ReadResult {
     std::vector<Diagnostic> diagnostics;
 };
 
+// Parses the YAML subset datasets use with a fast streaming parser, and anything else with yaml-cpp.
 ReadResult read_dataset_text(const std::string& text, const std::filesystem::path& file);
+// Always yaml-cpp: the reference the fast path is tested against.
+ReadResult read_dataset_text_with_yaml_cpp(const std::string& text, const std::filesystem::path& file);
 ReadResult read_dataset_file(const std::filesystem::path& file);
 
 // Reads `file`; throws InputError with every error. Warnings are appended to `warnings` when given.

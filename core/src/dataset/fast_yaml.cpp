@@ -1,0 +1,368 @@
+#include "fast_yaml.hpp"
+
+#include <cstring>
+
+namespace grasp::dataset::fast_yaml {
+
+namespace {
+bool is_space(char c) { return c == ' '; }
+bool is_line_end(char c) { return c == '\n' || c == '\r' || c == '\0'; }
+bool is_flow_indicator(char c) { return c == ',' || c == '[' || c == ']' || c == '{' || c == '}'; }
+// Characters that start something this parser leaves to yaml-cpp.
+bool starts_unsupported(char c) { return std::strchr("&*!|>%@`?", c) != nullptr && c != '\0'; }
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------------------------
+// Ref
+
+const Node& Ref::node() const { return document_->node(index_); }
+
+bool Ref::IsNull() const {
+    if (!IsDefined() || node().kind != Node::Kind::scalar || !node().plain) return false;
+    const std::string_view t = node().text;
+    return t.empty() || t == "~" || t == "null" || t == "Null" || t == "NULL";
+}
+
+YAML::Mark Ref::Mark() const {
+    YAML::Mark mark;
+    if (IsDefined()) {
+        mark.line = node().line;
+        mark.column = node().column;
+        mark.pos = static_cast<int>(node().source_begin);
+    }
+    return mark;
+}
+
+std::size_t Ref::size() const {
+    if (!IsDefined()) return 0;
+    return node().kind == Node::Kind::map ? node().children.size() / 2 : node().children.size();
+}
+
+Ref Ref::operator[](std::size_t index) const {
+    if (!IsSequence() || index >= node().children.size()) return {};
+    return {document_, node().children[index]};
+}
+
+Ref Ref::operator[](const std::string& key) const {
+    if (!IsMap()) return {};
+    const auto& children = node().children;
+    for (std::size_t i = 0; i + 1 < children.size(); i += 2) {
+        const Node& k = document_->node(children[i]);
+        if (k.kind == Node::Kind::scalar && k.text == key) return {document_, children[i + 1]};
+    }
+    return {};
+}
+
+std::vector<Ref::Entry> Ref::entries() const {
+    std::vector<Entry> result;
+    if (!IsMap()) return result;
+    const auto& children = node().children;
+    result.reserve(children.size() / 2);
+    for (std::size_t i = 0; i + 1 < children.size(); i += 2) {
+        result.push_back({{document_, children[i]}, {document_, children[i + 1]}});
+    }
+    return result;
+}
+
+YAML::Node Ref::to_yaml() const {
+    const Node& n = node();
+    std::string_view source = document_->text().substr(n.source_begin, n.source_end - n.source_begin);
+    // A block map starts at its first key: indent the first line like the rest so yaml-cpp sees one block.
+    return YAML::Load(std::string(static_cast<std::size_t>(n.column), ' ') + std::string(source));
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Document
+
+uint32_t Document::add(Node node) {
+    nodes_.push_back(std::move(node));
+    return static_cast<uint32_t>(nodes_.size() - 1);
+}
+
+std::string_view Document::keep(std::string text) {
+    unescaped_.push_back(std::move(text));
+    return unescaped_.back();
+}
+
+void Document::advance() {
+    if (text_[position_] == '\n') {
+        ++line_;
+        line_start_ = position_ + 1;
+    }
+    ++position_;
+}
+
+int Document::indentation() const {
+    std::size_t p = line_start_;
+    while (p < text_.size() && text_[p] == ' ') ++p;
+    if (p < text_.size() && text_[p] == '\t') unsupported();
+    return static_cast<int>(p - line_start_);
+}
+
+bool Document::next_content_line() {
+    for (;;) {
+        if (position_ >= text_.size()) return false;
+        std::size_t p = line_start_;
+        bool tab = false;
+        while (p < text_.size() && (text_[p] == ' ' || text_[p] == '\t' || text_[p] == '\r')) tab |= text_[p++] == '\t';
+        if (p < text_.size() && text_[p] != '\n' && text_[p] != '#') {
+            if (tab) unsupported();  // tabs in indentation: yaml-cpp says what is wrong
+            position_ = p;
+            return true;
+        }
+        const std::size_t end = text_.find('\n', p);
+        if (end == std::string_view::npos) {
+            position_ = text_.size();
+            return false;
+        }
+        position_ = end;
+        advance();
+    }
+}
+
+void Document::skip_spaces(bool newlines_too) {
+    for (;;) {
+        const char c = peek();
+        if (is_space(c) || (newlines_too && (c == '\n' || c == '\r'))) {
+            advance();
+        } else if (newlines_too && c == '#' && (position_ == 0 || text_[position_ - 1] == ' ' || text_[position_ - 1] == '\n')) {
+            while (!is_line_end(peek())) advance();
+        } else {
+            return;
+        }
+    }
+}
+
+void Document::expect_line_end() {
+    skip_spaces(false);
+    if (peek() == '#') {
+        while (!is_line_end(peek())) advance();
+    }
+    if (peek() == '\r') advance();
+    if (peek() == '\n') {
+        advance();
+    } else if (peek() != '\0') {
+        unsupported();
+    }
+}
+
+void Document::for_each_entry(const std::function<void(Ref, Ref)>& entry) {
+    if (text_.substr(0, 3) == "\xEF\xBB\xBF") unsupported();  // a byte-order mark
+    if (text_.substr(0, 3) == "---") {
+        const std::size_t end = text_.find('\n');
+        if (text_.find_first_not_of(" \r", 3) != end) unsupported();  // "--- value" on the marker line
+        position_ = end == std::string_view::npos ? text_.size() : end;
+        if (position_ < text_.size()) advance();
+    }
+    while (next_content_line()) {
+        if (indentation() != 0) unsupported();
+        if (text_.substr(position_, 3) == "---" || text_.substr(position_, 3) == "...") unsupported();
+        nodes_.clear();
+        unescaped_.clear();
+        const uint32_t key = parse_key();
+        const uint32_t value = parse_value_after_colon(0);
+        entry(Ref(this, key), Ref(this, value));
+    }
+}
+
+uint32_t Document::parse_block_map(int indent) {
+    Node map;
+    map.kind = Node::Kind::map;
+    map.line = line_;
+    map.column = indent;
+    map.source_begin = position_;
+    while (next_content_line()) {
+        const int here = indentation();
+        if (here < indent) break;
+        if (here > indent) unsupported();  // a continuation line or a misplaced key: yaml-cpp decides
+        const uint32_t key = parse_key();
+        const uint32_t value = parse_value_after_colon(indent);
+        map.children.push_back(key);
+        map.children.push_back(value);
+        map.source_end = nodes_[value].source_end;
+    }
+    return add(std::move(map));
+}
+
+uint32_t Document::parse_value_after_colon(int indent) {
+    skip_spaces(false);
+    if (is_line_end(peek()) || peek() == '#') {
+        expect_line_end();
+        const std::size_t empty_at = position_;
+        const bool more = next_content_line();
+        if (more && indentation() > indent) {
+            if (peek() == '-' && (position_ + 1 >= text_.size() || text_[position_ + 1] == ' ' || text_[position_ + 1] == '\n')) {
+                unsupported();  // block sequence
+            }
+            return parse_block_map(indentation());
+        }
+        Node null;  // "key:" with nothing under it; located, like yaml-cpp does, at the token after it
+        null.line = line_;
+        null.column = more ? static_cast<int>(position_ - line_start_) : 0;
+        null.source_begin = null.source_end = empty_at;
+        return add(std::move(null));
+    }
+    const uint32_t value = parse_inline_value(false);
+    expect_line_end();
+    return value;
+}
+
+uint32_t Document::parse_key() {
+    const char c = peek();
+    uint32_t key;
+    if (c == '"' || c == '\'') {
+        key = parse_quoted();
+    } else {
+        if (c == '-' || c == '[' || c == '{' || starts_unsupported(c)) unsupported();
+        key = parse_plain(false, true);
+    }
+    skip_spaces(false);
+    if (peek() != ':') unsupported();
+    advance();
+    if (!is_line_end(peek()) && !is_space(peek())) unsupported();
+    return key;
+}
+
+uint32_t Document::parse_inline_value(bool in_flow) {
+    const char c = peek();
+    if (c == '{') return parse_flow_map();
+    if (c == '[') return parse_flow_sequence();
+    if (c == '"' || c == '\'') return parse_quoted();
+    if (starts_unsupported(c) || (c == '-' && (is_space(text_[position_ + 1]) || is_line_end(text_[position_ + 1])))) {
+        unsupported();
+    }
+    return parse_plain(in_flow, false);
+}
+
+uint32_t Document::parse_flow_map() {
+    Node map;
+    map.kind = Node::Kind::map;
+    map.line = line_;
+    map.column = static_cast<int>(position_ - line_start_);
+    map.source_begin = position_;
+    advance();  // {
+    skip_spaces(true);
+    while (peek() != '}') {
+        uint32_t key;
+        if (peek() == '"' || peek() == '\'') {
+            key = parse_quoted();
+        } else {
+            if (is_flow_indicator(peek()) || starts_unsupported(peek()) || peek() == '\0') unsupported();
+            key = parse_plain(true, true);
+        }
+        skip_spaces(true);
+        if (peek() != ':') unsupported();
+        advance();
+        skip_spaces(true);
+        const uint32_t value = parse_inline_value(true);
+        map.children.push_back(key);
+        map.children.push_back(value);
+        skip_spaces(true);
+        if (peek() == ',') {
+            advance();
+            skip_spaces(true);
+        } else if (peek() != '}') {
+            unsupported();
+        }
+    }
+    advance();  // }
+    map.source_end = position_;
+    return add(std::move(map));
+}
+
+uint32_t Document::parse_flow_sequence() {
+    Node sequence;
+    sequence.kind = Node::Kind::sequence;
+    sequence.line = line_;
+    sequence.column = static_cast<int>(position_ - line_start_);
+    sequence.source_begin = position_;
+    advance();  // [
+    skip_spaces(true);
+    while (peek() != ']') {
+        if (peek() == '\0' || peek() == ',') unsupported();
+        sequence.children.push_back(parse_inline_value(true));
+        skip_spaces(true);
+        if (peek() == ',') {
+            advance();
+            skip_spaces(true);
+        } else if (peek() != ']') {
+            unsupported();
+        }
+    }
+    advance();  // ]
+    sequence.source_end = position_;
+    return add(std::move(sequence));
+}
+
+uint32_t Document::parse_quoted() {
+    Node scalar;
+    scalar.plain = false;
+    scalar.line = line_;
+    scalar.column = static_cast<int>(position_ - line_start_);
+    scalar.source_begin = position_;
+    const char quote = peek();
+    advance();
+    const std::size_t start = position_;
+    std::string unescaped;
+    bool escaped = false;
+    for (;;) {
+        const char c = peek();
+        if (is_line_end(c)) unsupported();  // multi-line quoted scalars are yaml-cpp's
+        if (quote == '\'' && c == '\'') {
+            if (position_ + 1 < text_.size() && text_[position_ + 1] == '\'') {
+                unescaped += '\'';
+                escaped = true;
+                advance();
+                advance();
+                continue;
+            }
+            break;
+        }
+        if (quote == '"' && c == '"') break;
+        if (quote == '"' && c == '\\') {
+            const char next = position_ + 1 < text_.size() ? text_[position_ + 1] : '\0';
+            const char* from = "\\\"/nt";
+            const char* to = "\\\"/\n\t";
+            const char* found = next ? std::strchr(from, next) : nullptr;
+            if (found == nullptr) unsupported();
+            unescaped += to[found - from];
+            escaped = true;
+            advance();
+            advance();
+            continue;
+        }
+        unescaped += c;
+        advance();
+    }
+    scalar.text = escaped ? keep(std::move(unescaped)) : text_.substr(start, position_ - start);
+    advance();  // closing quote
+    scalar.source_end = position_;
+    return add(std::move(scalar));
+}
+
+uint32_t Document::parse_plain(bool in_flow, bool is_key) {
+    Node scalar;
+    scalar.line = line_;
+    scalar.column = static_cast<int>(position_ - line_start_);
+    scalar.source_begin = position_;
+    std::size_t end = position_;
+    for (;;) {
+        const char c = peek();
+        if (is_line_end(c)) break;
+        if (c == ':' && (position_ + 1 >= text_.size() || is_space(text_[position_ + 1]) || is_line_end(text_[position_ + 1]) ||
+                         (in_flow && is_flow_indicator(text_[position_ + 1])))) {
+            if (!is_key) unsupported();  // "a: b: c"
+            break;
+        }
+        if (c == '#' && position_ > 0 && is_space(text_[position_ - 1])) break;
+        if (in_flow && is_flow_indicator(c)) break;
+        advance();
+        if (!is_space(c)) end = position_;
+    }
+    if (end == scalar.source_begin) unsupported();
+    scalar.text = text_.substr(scalar.source_begin, end - scalar.source_begin);
+    scalar.source_end = end;
+    return add(std::move(scalar));
+}
+
+}  // namespace grasp::dataset::fast_yaml

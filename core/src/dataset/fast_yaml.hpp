@@ -1,0 +1,112 @@
+// A streaming parser for the YAML that datasets are written in: block maps, flow maps, flow sequences, plain and
+// quoted scalars, comments. It hands over one top-level entry at a time, so memory stays flat for any file size.
+// Anything outside that subset (anchors, tags, block scalars, block sequences, multi-line scalars, odd escapes) or
+// malformed throws FastYaml::Unsupported, and the caller parses the whole file with yaml-cpp instead, which also
+// gives the syntax error messages. Private to core/src/dataset.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace grasp::dataset::fast_yaml {
+
+struct Unsupported {};
+
+struct Node {
+    enum class Kind : uint8_t { scalar, map, sequence };
+    Kind kind = Kind::scalar;
+    bool plain = true;      // an unquoted scalar (YAML's "?" tag)
+    int line = 0;           // 0-based, like yaml-cpp's marks
+    int column = 0;
+    std::string_view text;  // a scalar's value (unescaped)
+    std::size_t source_begin = 0, source_end = 0;  // the node's bytes in the file, for re-parsing with yaml-cpp
+    std::vector<uint32_t> children;  // map: key, value, key, value ...; sequence: items
+};
+
+class Document;
+
+// A yaml-cpp-like view of one node, so the dataset reader can be written once for both parsers.
+class Ref {
+public:
+    Ref() = default;
+    Ref(const Document* document, uint32_t index) : document_(document), index_(index) {}
+
+    bool IsDefined() const { return document_ != nullptr; }
+    bool IsNull() const;
+    bool IsScalar() const { return IsDefined() && node().kind == Node::Kind::scalar && !IsNull(); }
+    bool IsMap() const { return IsDefined() && node().kind == Node::Kind::map; }
+    bool IsSequence() const { return IsDefined() && node().kind == Node::Kind::sequence; }
+    std::string Scalar() const { return std::string(scalar_view()); }
+    std::string_view scalar_view() const {
+        return IsDefined() && node().kind == Node::Kind::scalar ? node().text : std::string_view();
+    }
+    std::string Tag() const { return IsDefined() && node().kind == Node::Kind::scalar && !node().plain ? "!" : "?"; }
+    YAML::Mark Mark() const;
+    std::size_t size() const;
+    Ref operator[](std::size_t index) const;
+    Ref operator[](const std::string& key) const;
+    explicit operator bool() const { return IsDefined(); }
+
+    struct Entry;
+    std::vector<Entry> entries() const;  // of a map
+
+    // The node as yaml-cpp reads it (for unknown keys kept verbatim).
+    YAML::Node to_yaml() const;
+
+private:
+    const Node& node() const;
+    const Document* document_ = nullptr;
+    uint32_t index_ = 0;
+};
+
+struct Ref::Entry {
+    Ref first;
+    Ref second;
+};
+
+class Document {
+public:
+    explicit Document(std::string_view text) : text_(text) {}
+    const Node& node(uint32_t index) const { return nodes_[index]; }
+    std::string_view text() const { return text_; }
+
+    // Calls `entry` for each top-level key and its value, in order. Throws Unsupported (see above).
+    void for_each_entry(const std::function<void(Ref key, Ref value)>& entry);
+
+private:
+    uint32_t add(Node node);
+    std::string_view keep(std::string text);
+
+    // Block structure.
+    bool next_content_line();  // skips blank and comment lines; false at the end
+    int indentation() const;
+    uint32_t parse_block_map(int indent);
+    uint32_t parse_value_after_colon(int indent);
+    // One line's pieces.
+    uint32_t parse_key();
+    uint32_t parse_inline_value(bool in_flow);
+    uint32_t parse_flow_map();
+    uint32_t parse_flow_sequence();
+    uint32_t parse_quoted();
+    uint32_t parse_plain(bool in_flow, bool is_key);
+    void skip_spaces(bool newlines_too);
+    void expect_line_end();
+    char peek() const { return position_ < text_.size() ? text_[position_] : '\0'; }
+    void advance();
+    [[noreturn]] static void unsupported() { throw Unsupported{}; }
+
+    std::string_view text_;
+    std::size_t position_ = 0;
+    int line_ = 0;
+    std::size_t line_start_ = 0;
+    std::vector<Node> nodes_;
+    std::deque<std::string> unescaped_;
+};
+
+}  // namespace grasp::dataset::fast_yaml
