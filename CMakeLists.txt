@@ -73,6 +73,7 @@ add_subdirectory(hosts)
 add_subdirectory(plugins)
 if(GRASP_BUILD_TESTS)
   add_subdirectory(tests)
+  add_subdirectory(bench)
 endif()
 
 # Configs are copied into the build tree's share/ so the built binaries find them as installed ones do.

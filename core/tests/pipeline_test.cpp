@@ -126,7 +126,7 @@ TEST(Pipeline, AppendModeAddsAfterTheExistingOutputWithoutCollisions) {
 TEST(Pipeline, ADryRunCreatesEveryPluginAndWritesNothing) {
     Workspace workspace;
     const auto pipeline = postprocess::load_pipeline(workspace.write(std::string("pipeline:\n") + loader), builtins());
-    const auto result = postprocess::run_pipeline(pipeline, {true});
+    const auto result = postprocess::run_pipeline(pipeline, {true, {}});
     EXPECT_FALSE(result.written);
     EXPECT_FALSE(fs::exists(pipeline.output_file));
 }

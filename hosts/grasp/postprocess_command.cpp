@@ -34,7 +34,7 @@ void add_postprocess_command(CLI::App& app, Globals& globals) {
         const auto level = globals.log_level_given ? spdlog::default_logger()->level() : pipeline.log_level;
         configure_logging(level, options->dry_run ? std::nullopt : pipeline.log_file);
 
-        const postprocess::RunResult result = postprocess::run_pipeline(pipeline, {options->dry_run});
+        const postprocess::RunResult result = postprocess::run_pipeline(pipeline, {options->dry_run, {}});
         if (options->json) {
             std::cout << postprocess::to_json(pipeline, result).dump(2) << "\n";
         } else if (options->dry_run) {

@@ -95,11 +95,14 @@ TEST(Conformance, AHangCostsOneTimeoutNotOnePerCheck) {
 }
 
 TEST(Conformance, EveryBuiltinPluginPasses) {
-    for (const char* plugin : {"grasp_scoring_euclidean", "grasp_postprocessing_tcp_angle_twin",
-                               "grasp_localisation_static_pose", "grasp_synthesis_surface_sampler"}) {
-        const json report = run_conformance(harness::builtin_plugin(plugin));
+    std::size_t checked = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(harness::build_dir() / "lib" / "grasp" / "plugins")) {
+        if (entry.path().extension() != ".so") continue;
+        const json report = run_conformance(entry.path());
         EXPECT_TRUE(report.at("passed")) << report.dump(2);
+        ++checked;
     }
+    EXPECT_GE(checked, 7u);
 }
 
 TEST(Conformance, SeveralFilesGiveAnArrayAndAJunitReport) {

@@ -35,33 +35,22 @@ YAML::Mark Ref::Mark() const {
 
 std::size_t Ref::size() const {
     if (!IsDefined()) return 0;
-    return node().kind == Node::Kind::map ? node().children.size() / 2 : node().children.size();
+    return node().kind == Node::Kind::map ? node().child_count / 2 : node().child_count;
 }
 
 Ref Ref::operator[](std::size_t index) const {
-    if (!IsSequence() || index >= node().children.size()) return {};
-    return {document_, node().children[index]};
+    if (!IsSequence() || index >= node().child_count) return {};
+    return {document_, document_->child(node(), static_cast<uint32_t>(index))};
 }
 
 Ref Ref::operator[](const std::string& key) const {
     if (!IsMap()) return {};
-    const auto& children = node().children;
-    for (std::size_t i = 0; i + 1 < children.size(); i += 2) {
-        const Node& k = document_->node(children[i]);
-        if (k.kind == Node::Kind::scalar && k.text == key) return {document_, children[i + 1]};
+    const Node& map = node();
+    for (uint32_t i = 0; i + 1 < map.child_count; i += 2) {
+        const Node& k = document_->node(document_->child(map, i));
+        if (k.kind == Node::Kind::scalar && k.text == key) return {document_, document_->child(map, i + 1)};
     }
     return {};
-}
-
-std::vector<Ref::Entry> Ref::entries() const {
-    std::vector<Entry> result;
-    if (!IsMap()) return result;
-    const auto& children = node().children;
-    result.reserve(children.size() / 2);
-    for (std::size_t i = 0; i + 1 < children.size(); i += 2) {
-        result.push_back({{document_, children[i]}, {document_, children[i + 1]}});
-    }
-    return result;
 }
 
 YAML::Node Ref::to_yaml() const {
@@ -73,6 +62,13 @@ YAML::Node Ref::to_yaml() const {
 
 // ---------------------------------------------------------------------------------------------------------------
 // Document
+
+void Document::adopt_children(Node& node, std::size_t mark) {
+    node.first_child = static_cast<uint32_t>(children_.size());
+    node.child_count = static_cast<uint32_t>(stack_.size() - mark);
+    children_.insert(children_.end(), stack_.begin() + static_cast<std::ptrdiff_t>(mark), stack_.end());
+    stack_.resize(mark);
+}
 
 uint32_t Document::add(Node node) {
     nodes_.push_back(std::move(node));
@@ -158,6 +154,7 @@ void Document::for_each_entry(const std::function<void(Ref, Ref)>& entry) {
         if (indentation() != 0) unsupported();
         if (text_.substr(position_, 3) == "---" || text_.substr(position_, 3) == "...") unsupported();
         nodes_.clear();
+        children_.clear();
         unescaped_.clear();
         const uint32_t key = parse_key();
         const uint32_t value = parse_value_after_colon(0);
@@ -171,16 +168,18 @@ uint32_t Document::parse_block_map(int indent) {
     map.line = line_;
     map.column = indent;
     map.source_begin = position_;
+    const std::size_t mark = stack_.size();
     while (next_content_line()) {
         const int here = indentation();
         if (here < indent) break;
         if (here > indent) unsupported();  // a continuation line or a misplaced key: yaml-cpp decides
         const uint32_t key = parse_key();
         const uint32_t value = parse_value_after_colon(indent);
-        map.children.push_back(key);
-        map.children.push_back(value);
+        stack_.push_back(key);
+        stack_.push_back(value);
         map.source_end = nodes_[value].source_end;
     }
+    adopt_children(map, mark);
     return add(std::move(map));
 }
 
@@ -242,6 +241,7 @@ uint32_t Document::parse_flow_map() {
     map.source_begin = position_;
     advance();  // {
     skip_spaces(true);
+    const std::size_t mark = stack_.size();
     while (peek() != '}') {
         uint32_t key;
         if (peek() == '"' || peek() == '\'') {
@@ -255,8 +255,8 @@ uint32_t Document::parse_flow_map() {
         advance();
         skip_spaces(true);
         const uint32_t value = parse_inline_value(true);
-        map.children.push_back(key);
-        map.children.push_back(value);
+        stack_.push_back(key);
+        stack_.push_back(value);
         skip_spaces(true);
         if (peek() == ',') {
             advance();
@@ -267,6 +267,7 @@ uint32_t Document::parse_flow_map() {
     }
     advance();  // }
     map.source_end = position_;
+    adopt_children(map, mark);
     return add(std::move(map));
 }
 
@@ -278,9 +279,10 @@ uint32_t Document::parse_flow_sequence() {
     sequence.source_begin = position_;
     advance();  // [
     skip_spaces(true);
+    const std::size_t mark = stack_.size();
     while (peek() != ']') {
         if (peek() == '\0' || peek() == ',') unsupported();
-        sequence.children.push_back(parse_inline_value(true));
+        stack_.push_back(parse_inline_value(true));
         skip_spaces(true);
         if (peek() == ',') {
             advance();
@@ -291,6 +293,7 @@ uint32_t Document::parse_flow_sequence() {
     }
     advance();  // ]
     sequence.source_end = position_;
+    adopt_children(sequence, mark);
     return add(std::move(sequence));
 }
 

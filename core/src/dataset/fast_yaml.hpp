@@ -26,7 +26,8 @@ struct Node {
     int column = 0;
     std::string_view text;  // a scalar's value (unescaped)
     std::size_t source_begin = 0, source_end = 0;  // the node's bytes in the file, for re-parsing with yaml-cpp
-    std::vector<uint32_t> children;  // map: key, value, key, value ...; sequence: items
+    uint32_t first_child = 0;  // into Document's child list: map: key, value, key, value ...; sequence: items
+    uint32_t child_count = 0;
 };
 
 class Document;
@@ -53,8 +54,9 @@ public:
     Ref operator[](const std::string& key) const;
     explicit operator bool() const { return IsDefined(); }
 
-    struct Entry;
-    std::vector<Entry> entries() const;  // of a map
+    // Calls f(key, value) for each entry of a map, in order.
+    template <class F>
+    void for_each_entry(F&& f) const;
 
     // The node as yaml-cpp reads it (for unknown keys kept verbatim).
     YAML::Node to_yaml() const;
@@ -65,15 +67,11 @@ private:
     uint32_t index_ = 0;
 };
 
-struct Ref::Entry {
-    Ref first;
-    Ref second;
-};
-
 class Document {
 public:
     explicit Document(std::string_view text) : text_(text) {}
     const Node& node(uint32_t index) const { return nodes_[index]; }
+    uint32_t child(const Node& node, uint32_t i) const { return children_[node.first_child + i]; }
     std::string_view text() const { return text_; }
 
     // Calls `entry` for each top-level key and its value, in order. Throws Unsupported (see above).
@@ -105,8 +103,20 @@ private:
     std::size_t position_ = 0;
     int line_ = 0;
     std::size_t line_start_ = 0;
+    // Moves the children pushed on the stack since `mark` into the child list, as `node`'s.
+    void adopt_children(Node& node, std::size_t mark);
+
     std::vector<Node> nodes_;
+    std::vector<uint32_t> children_;
+    std::vector<uint32_t> stack_;
     std::deque<std::string> unescaped_;
 };
+
+template <class F>
+void Ref::for_each_entry(F&& f) const {
+    if (!IsMap()) return;
+    const Node& map = node();
+    for (uint32_t i = 0; i + 1 < map.child_count; i += 2) f(Ref(document_, document_->child(map, i)), Ref(document_, document_->child(map, i + 1)));
+}
 
 }  // namespace grasp::dataset::fast_yaml

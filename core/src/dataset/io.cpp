@@ -5,12 +5,15 @@
 
 #include "fast_yaml.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <map>
 #include <optional>
 #include <set>
+#include <unordered_map>
 
 namespace grasp::dataset {
 
@@ -39,7 +42,7 @@ void for_each_entry(const YAML::Node& map, F&& f) {
 }
 template <class F>
 void for_each_entry(const fast_yaml::Ref& map, F&& f) {
-    for (const auto& entry : map.entries()) f(entry.first, entry.second);
+    map.for_each_entry(std::forward<F>(f));
 }
 
 template <class Node>
@@ -101,10 +104,10 @@ private:
             return candidate;
         }
         check_unique_keys(node, id);
-        static const std::set<std::string, std::less<>> known{"method", "gripper", "parent_frame_id", "position",
-                                                               "orientation"};
         for_each_entry(node, [&](const Node& key, const Node& value) {
-            if (!known.count(scalar_of(key))) keep_extra(candidate, "", key, value, id);
+            if (!is_one_of(scalar_of(key), {"method", "gripper", "parent_frame_id", "position", "orientation"})) {
+                keep_extra(candidate, "", key, value, id);
+            }
         });
 
         if (const Node method = section(node, "method", id)) {
@@ -176,17 +179,18 @@ private:
             error(map, prefix + "/" + name, "required key is missing");
             return std::nullopt;
         }
-        return finite_number(node, prefix + "/" + name);
+        return finite_number(node, prefix, name);
     }
 
-    std::optional<double> finite_number(const Node& node, const std::string& key) {
+    // The key "<prefix>/<name>" is only spelled out for a message: this runs for every number of the file.
+    std::optional<double> finite_number(const Node& node, const std::string& prefix, std::string_view name) {
         double value = 0.0;
         if (!node.IsScalar() || !config::parse_double(scalar_of(node), node.Tag() == "?", value)) {
-            error(node, key, "expected a number");
+            error(node, prefix + "/" + std::string(name), "expected a number");
             return std::nullopt;
         }
         if (!std::isfinite(value)) {
-            error(node, key, "expected a finite number, got " + node.Scalar());
+            error(node, prefix + "/" + std::string(name), "expected a finite number, got " + node.Scalar());
             return std::nullopt;
         }
         return value;
@@ -217,15 +221,19 @@ private:
         }
         values.reserve(node.size());
         for (std::size_t i = 0; i < node.size(); ++i) {
-            if (auto value = finite_number(node[i], key + "/" + std::to_string(i))) values.push_back(*value);
+            if (auto value = finite_number(node[i], key, std::to_string(i))) values.push_back(*value);
         }
         return values;
     }
 
+    static bool is_one_of(std::string_view key, std::initializer_list<std::string_view> names) {
+        return std::find(names.begin(), names.end(), key) != names.end();
+    }
+
     void keep_extras(Candidate& candidate, const std::string& section, const Node& map,
-                     const std::set<std::string, std::less<>>& known, const std::string& id) {
+                     std::initializer_list<std::string_view> known, const std::string& id) {
         for_each_entry(map, [&](const Node& key, const Node& value) {
-            if (!known.count(scalar_of(key))) keep_extra(candidate, section, key, value, id);
+            if (!is_one_of(scalar_of(key), known)) keep_extra(candidate, section, key, value, id);
         });
     }
 
@@ -249,23 +257,24 @@ private:
         unknown_keys_.clear();
     }
 
+    // Candidate maps are small, so each key is compared with the ones before it: no allocation per map.
     void check_unique_keys(const Node& map, const std::string& prefix) {
-        std::vector<std::pair<std::string_view, int>> seen;
+        std::size_t index = 0;
         for_each_entry(map, [&](const Node& key_node, const Node&) {
+            const std::size_t position = index++;
             if (!key_node.IsScalar()) {
                 error(key_node, prefix, "keys must be plain names");
                 return;
             }
             const std::string_view key = scalar_of(key_node);
-            const int line = key_node.Mark().line + 1;
-            for (const auto& [earlier, earlier_line] : seen) {
-                if (earlier == key) {
-                    error(key_node, prefix + "/" + std::string(key),
-                          "duplicate key (first defined at line " + std::to_string(earlier_line) + ")");
-                    return;
-                }
-            }
-            seen.emplace_back(key, line);
+            std::size_t earlier = 0;
+            bool reported = false;
+            for_each_entry(map, [&](const Node& other, const Node&) {
+                if (reported || earlier++ >= position || !other.IsScalar() || scalar_of(other) != key) return;
+                error(key_node, prefix + "/" + std::string(key),
+                      "duplicate key (first defined at line " + std::to_string(other.Mark().line + 1) + ")");
+                reported = true;
+            });
         });
     }
 
@@ -289,24 +298,23 @@ private:
 
     const std::filesystem::path& file_;
     std::vector<Diagnostic>& diagnostics_;
-    std::map<std::string, int> top_level_lines_;
+    std::unordered_map<std::string, int> top_level_lines_;
     std::map<std::string, UnknownKey> unknown_keys_;
     std::size_t entries_ = 0;
 };
 
 std::string quoted(const std::string& text) {
+    const bool simple = std::all_of(text.begin(), text.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' || c == '/';
+    });
+    if (simple) return "\"" + text + "\"";
     YAML::Emitter emitter;
     emitter << YAML::DoubleQuoted << text;
     return emitter.c_str();
 }
 
-std::string number_list(const std::vector<double>& values) {
-    std::string text = "[";
-    for (std::size_t i = 0; i < values.size(); ++i) text += (i ? ", " : "") + format_number(values[i]);
-    return text + "]";
-}
-
 void append_extras(std::string& out, const Candidate& candidate, const std::string& section, int indent) {
+    if (candidate.extras.empty()) return;
     const std::string pad(static_cast<std::size_t>(indent), ' ');
     for (const ExtraKey& extra : candidate.extras) {
         if (extra.section != section) continue;
@@ -322,6 +330,13 @@ void append_extras(std::string& out, const Candidate& candidate, const std::stri
     }
 }
 
+// Lines starting with "candidate_": enough to size the candidate array once.
+std::size_t count_candidate_lines(std::string_view text) {
+    std::size_t count = text.rfind("candidate_", 0) == 0 ? 1 : 0;
+    for (std::size_t at = text.find("\ncandidate_"); at != std::string_view::npos; at = text.find("\ncandidate_", at + 1)) ++count;
+    return count;
+}
+
 }  // namespace
 
 std::string format_number(double value) {
@@ -335,6 +350,7 @@ ReadResult read_dataset_text(const std::string& text, const std::filesystem::pat
     try {
         fast_yaml::Document document(text);
         Reader<fast_yaml::Ref> reader(file, result.diagnostics);
+        result.dataset.candidates.reserve(count_candidate_lines(text));
         document.for_each_entry([&](fast_yaml::Ref key, fast_yaml::Ref value) { reader.read_entry(key, value, result.dataset); });
         reader.finish(result.dataset);
         return result;
@@ -371,22 +387,54 @@ Dataset load_dataset(const std::filesystem::path& file, std::vector<Diagnostic>*
 
 std::string format_dataset(const Dataset& dataset) {
     std::string out;
+    out.reserve(dataset.candidates.size() * 400);
+    auto number = [&out](double value) {
+        std::array<char, 32> buffer{};
+        const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+        out.append(buffer.data(), result.ptr);
+    };
+    auto list = [&](const std::vector<double>& values) {
+        out += '[';
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            if (i) out += ", ";
+            number(values[i]);
+        }
+        out += "]\n";
+    };
     for (const Candidate& c : dataset.candidates) {
         const Eigen::Vector3d& p = c.pose.position;
         const Eigen::Quaterniond& q = c.pose.orientation;
-        out += c.id + ":\n";
-        out += "  method:\n    type: " + std::to_string(c.method_type) + "\n";
+        out += c.id;
+        out += ":\n  method:\n    type: ";
+        out += std::to_string(c.method_type);
+        out += '\n';
         append_extras(out, c, "method", 4);
-        out += "  gripper:\n    type: " + std::to_string(c.gripper_type) + "\n";
-        out += "    parameters: " + number_list(c.gripper_parameters) + "\n";
-        out += "    DOFs: " + number_list(c.dofs) + "\n";
+        out += "  gripper:\n    type: ";
+        out += std::to_string(c.gripper_type);
+        out += "\n    parameters: ";
+        list(c.gripper_parameters);
+        out += "    DOFs: ";
+        list(c.dofs);
         append_extras(out, c, "gripper", 4);
-        out += "  parent_frame_id: " + quoted(c.parent_frame_id) + "\n";
-        out += "  position:\n    x: " + format_number(p.x()) + "\n    y: " + format_number(p.y()) +
-               "\n    z: " + format_number(p.z()) + "\n";
+        out += "  parent_frame_id: ";
+        out += quoted(c.parent_frame_id);
+        out += "\n  position:\n    x: ";
+        number(p.x());
+        out += "\n    y: ";
+        number(p.y());
+        out += "\n    z: ";
+        number(p.z());
+        out += '\n';
         append_extras(out, c, "position", 4);
-        out += "  orientation:\n    x: " + format_number(q.x()) + "\n    y: " + format_number(q.y()) +
-               "\n    z: " + format_number(q.z()) + "\n    w: " + format_number(q.w()) + "\n";
+        out += "  orientation:\n    x: ";
+        number(q.x());
+        out += "\n    y: ";
+        number(q.y());
+        out += "\n    z: ";
+        number(q.z());
+        out += "\n    w: ";
+        number(q.w());
+        out += '\n';
         append_extras(out, c, "orientation", 4);
         append_extras(out, c, "", 2);
     }

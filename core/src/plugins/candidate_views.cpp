@@ -51,6 +51,7 @@ std::vector<double> copy_array(const double* values, uint64_t count) {
 }  // namespace
 
 std::string extras_to_json(const std::vector<dataset::ExtraKey>& extras) {
+    if (extras.empty()) return "{}";
     nlohmann::json object = nlohmann::json::object();
     for (const dataset::ExtraKey& extra : extras) {
         nlohmann::json value = config::yaml_to_json(extra.value, {}).json;
@@ -87,8 +88,8 @@ CandidateViews::CandidateViews(const std::vector<dataset::Candidate>& candidates
 grasp_candidate_array CandidateViews::array() const { return {views_.data(), views_.size(), sizeof(grasp_candidate)}; }
 
 CandidateCollector::CandidateCollector(const std::vector<dataset::Candidate>* sources,
-                                       const CandidateViews* source_views)
-    : sources_(sources), source_views_(source_views), sink_{this, &CandidateCollector::emit} {}
+                                       const CandidateViews* source_views, bool keep_origins)
+    : sources_(sources), source_views_(source_views), sink_{this, &CandidateCollector::emit}, keep_origins_(keep_origins) {}
 
 bool CandidateCollector::same_extras_as_source(const char* extra_json, int64_t source_index) const {
     const auto index = static_cast<std::size_t>(source_index);
@@ -123,7 +124,7 @@ grasp_status CandidateCollector::add(const grasp_candidate& view, int64_t source
     candidate.id = view.id ? view.id : dataset::candidate_id(next_index_);
     std::size_t index = 0;
     if (!dataset::parse_candidate_id(candidate.id, index)) return refuse("id '" + candidate.id + "' is not candidate_<n>");
-    if (ids_.count(candidate.id)) return refuse("id '" + candidate.id + "' was emitted twice");
+    if (ids_.count(index)) return refuse("id '" + candidate.id + "' was emitted twice");
     candidate.method_type = view.method_type;
     candidate.gripper_type = view.gripper_type;
     candidate.gripper_parameters = copy_array(view.gripper_parameters, view.gripper_parameter_count);
@@ -152,9 +153,9 @@ grasp_status CandidateCollector::add(const grasp_candidate& view, int64_t source
         candidate.extras = extras_from_json(extras);
     }
     next_index_ = std::max(next_index_, index + 1);
-    ids_.insert(candidate.id);
+    ids_.insert(index);
     candidates_.push_back(std::move(candidate));
-    origins_.emplace_back(origin ? origin : "");
+    if (keep_origins_) origins_.emplace_back(origin ? origin : "");
     source_indices_.push_back(source_index);
     return GRASP_OK;
 }

@@ -163,7 +163,8 @@ StepRun run_step(const Step& step, plugins::PluginInstance& instance, const std:
                  const fs::path& source) {
     const auto& interface = instance.interface<grasp_postprocessing_interface>(GRASP_POSTPROCESSING_INTERFACE_ID);
     const plugins::CandidateViews views(input);
-    plugins::CandidateCollector collector(&input, &views);
+    const bool debug = spdlog::should_log(spdlog::level::debug);
+    plugins::CandidateCollector collector(&input, &views, debug);
     const std::string source_text = source.string();
     const grasp_dataset_view view{sizeof(grasp_dataset_view), 0, source_text.c_str(), views.array()};
     std::array<char, 2048> text{};
@@ -178,7 +179,7 @@ StepRun run_step(const Step& step, plugins::PluginInstance& instance, const std:
     }
     StepRun run;
     run.candidates = std::move(collector.candidates());
-    if (spdlog::should_log(spdlog::level::debug)) {
+    if (debug) {
         for (std::size_t i = 0; i < run.candidates.size(); ++i) {
             if (!collector.origins()[i].empty()) spdlog::debug("{}: {} <- {}", step.key, run.candidates[i].id, collector.origins()[i]);
         }
@@ -230,6 +231,7 @@ RunResult run_pipeline(const Pipeline& pipeline, const RunOptions& options) {
                      s.out, s.added, s.removed, s.seconds * 1e3);
         result.steps.push_back(s);
         candidates = std::move(run.candidates);
+        if (options.on_step) options.on_step(s);
     }
 
     if (pipeline.append && fs::exists(pipeline.output_file)) {

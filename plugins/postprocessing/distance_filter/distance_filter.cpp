@@ -2,9 +2,10 @@
 // kept before it, in the same parent frame, is closer than abs_euclidean_distance_threshold and each of |Δroll|,
 // |Δpitch|, |Δyaw| (ZYX, wrapped to (-180, 180]) is under its threshold. Kept candidates keep their order.
 //
-// Kept candidates go into a hash grid of cells one distance threshold wide, so a candidate is compared only with
-// those in the 27 cells around it: every candidate closer than the threshold is in one of them, which makes the
-// result identical to comparing with every kept candidate, in O(N) expected time.
+// Kept candidates go into a hash grid of cells one distance threshold wide and, when the yaw threshold allows three
+// or more, yaw buckets at least one yaw threshold wide (wrapping at ±180°). A candidate is compared only with those
+// in the 27 x 3 cells around it: every candidate close enough in position and yaw is in one of them, which makes the
+// result identical to comparing with every kept candidate, in O(N) expected time even for dense datasets.
 #include <grasp/geometry/pose.hpp>
 #include <grasp/sdk/plugin.hpp>
 
@@ -43,8 +44,9 @@ bool duplicates(const Item& a, const Item& b, const Thresholds& t) {
 struct Cell {
     int64_t x, y, z;
     uint32_t frame;
+    uint32_t yaw;
     bool operator==(const Cell& other) const {
-        return x == other.x && y == other.y && z == other.z && frame == other.frame;
+        return x == other.x && y == other.y && z == other.z && frame == other.frame && yaw == other.yaw;
     }
 };
 
@@ -53,7 +55,7 @@ struct CellHash {
         uint64_t h = static_cast<uint64_t>(c.x) * 0x9E3779B97F4A7C15ull;
         h ^= static_cast<uint64_t>(c.y) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
         h ^= static_cast<uint64_t>(c.z) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
-        h ^= c.frame + (h << 6) + (h >> 2);
+        h ^= (static_cast<uint64_t>(c.frame) << 32 | c.yaw) + (h << 6) + (h >> 2);
         return static_cast<std::size_t>(h ^ (h >> 29));
     }
 };
@@ -87,6 +89,8 @@ public:
                 throw grasp::sdk::Error(GRASP_ERROR_INVALID_CONFIG, "thresholds must be finite and not negative");
             }
         }
+        const double buckets = thresholds_.yaw > 0.0 ? std::floor(360.0 / thresholds_.yaw) : 3.0;
+        yaw_buckets_ = buckets >= 3.0 ? static_cast<uint32_t>(std::min(buckets, 3600.0)) : 1;
     }
 
     void process(const grasp_dataset_view& input, const grasp::sdk::CandidateSink& output) override {
@@ -105,7 +109,8 @@ public:
             items[i] = item_of(candidates[i]);
             const char* frame = candidates[i].parent_frame_id ? candidates[i].parent_frame_id : "";
             const uint32_t frame_index = frames.emplace(frame, static_cast<uint32_t>(frames.size())).first->second;
-            const Cell home = cell_of(items[i].position, frame_index);
+            Cell home = cell_of(items[i].position, frame_index);
+            home.yaw = yaw_bucket(items[i].yaw);
             if (is_duplicate(items, i, home, first_in_cell, next_in_cell)) continue;
             auto [slot, fresh] = first_in_cell.try_emplace(home, static_cast<uint32_t>(i));
             if (!fresh) {
@@ -128,19 +133,29 @@ private:
             }
             return static_cast<int64_t>(scaled);
         };
-        return {index(position.x()), index(position.y()), index(position.z()), frame};
+        return {index(position.x()), index(position.y()), index(position.z()), frame, 0};
+    }
+
+    uint32_t yaw_bucket(double yaw_degrees) const {
+        const double width = 360.0 / yaw_buckets_;
+        const auto bucket = static_cast<int64_t>(std::floor((yaw_degrees + 180.0) / width));
+        return static_cast<uint32_t>(((bucket % yaw_buckets_) + yaw_buckets_) % yaw_buckets_);
     }
 
     bool is_duplicate(const std::vector<Item>& items, std::size_t i, const Cell& home,
                       const std::unordered_map<Cell, uint32_t, CellHash>& first_in_cell,
                       const std::vector<uint32_t>& next_in_cell) const {
-        for (int64_t dx = -1; dx <= 1; ++dx) {
-            for (int64_t dy = -1; dy <= 1; ++dy) {
-                for (int64_t dz = -1; dz <= 1; ++dz) {
-                    auto found = first_in_cell.find({home.x + dx, home.y + dy, home.z + dz, home.frame});
-                    if (found == first_in_cell.end()) continue;
-                    for (uint32_t j = found->second; j != none; j = next_in_cell[j]) {
-                        if (duplicates(items[i], items[j], thresholds_)) return true;
+        const uint32_t yaws[3] = {home.yaw, (home.yaw + 1) % yaw_buckets_, (home.yaw + yaw_buckets_ - 1) % yaw_buckets_};
+        const int yaw_count = yaw_buckets_ == 1 ? 1 : 3;
+        for (int y = 0; y < yaw_count; ++y) {
+            for (int64_t dx = -1; dx <= 1; ++dx) {
+                for (int64_t dy = -1; dy <= 1; ++dy) {
+                    for (int64_t dz = -1; dz <= 1; ++dz) {
+                        auto found = first_in_cell.find({home.x + dx, home.y + dy, home.z + dz, home.frame, yaws[y]});
+                        if (found == first_in_cell.end()) continue;
+                        for (uint32_t j = found->second; j != none; j = next_in_cell[j]) {
+                            if (duplicates(items[i], items[j], thresholds_)) return true;
+                        }
                     }
                 }
             }
@@ -150,6 +165,7 @@ private:
 
     grasp::sdk::Host host_;
     Thresholds thresholds_{};
+    uint32_t yaw_buckets_ = 1;  // 1: no yaw bucketing (a yaw threshold over 120°)
 };
 
 }  // namespace

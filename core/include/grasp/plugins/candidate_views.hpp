@@ -4,7 +4,7 @@
 #include <grasp/dataset/candidate.hpp>
 #include <grasp/plugin_api/sink.h>
 
-#include <set>
+#include <unordered_set>
 #include <string>
 #include <vector>
 
@@ -28,12 +28,13 @@ private:
 class CandidateCollector {
 public:
     // `source_views`, when given, are the views the plugin was called with (saves re-encoding unknown keys).
+    // `keep_origins` false drops the provenance notes (they cost a string per candidate).
     explicit CandidateCollector(const std::vector<dataset::Candidate>* sources = nullptr,
-                                const CandidateViews* source_views = nullptr);
+                                const CandidateViews* source_views = nullptr, bool keep_origins = true);
 
     const grasp_candidate_sink* sink() const { return &sink_; }
     std::vector<dataset::Candidate>& candidates() { return candidates_; }
-    const std::vector<std::string>& origins() const { return origins_; }  // per candidate, "" when none given
+    const std::vector<std::string>& origins() const { return origins_; }  // per candidate ("" when none), if kept
     const std::vector<int64_t>& source_indices() const { return source_indices_; }  // per candidate, -1 for new
     const std::string& first_error() const { return first_error_; }
 
@@ -48,7 +49,8 @@ private:
     std::vector<dataset::Candidate> candidates_;
     std::vector<std::string> origins_;
     std::vector<int64_t> source_indices_;
-    std::set<std::string> ids_;
+    std::unordered_set<std::size_t> ids_;  // the n of every candidate_<n> collected
+    bool keep_origins_;
     std::size_t next_index_ = 0;
     std::string first_error_;
 };

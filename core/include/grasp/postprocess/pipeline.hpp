@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,6 +50,7 @@ struct StepSummary {
 
 struct RunOptions {
     bool dry_run = false;  // create every plugin, run nothing, write nothing
+    std::function<void(const StepSummary&)> on_step;  // after each step (progress, measurements)
 };
 
 struct RunResult {
