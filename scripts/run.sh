@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The run command: installs what is missing, builds, and runs the main job on the shipped sample data — every
-# plugin found and checked, then the sample demonstrations validated and summarised. No hardware, no servers.
+# The run command: installs what is missing, builds, and runs the main job on the shipped sample data: every plugin
+# found and checked, the sample demonstrations validated, then the thesis' post-processing pipeline (Snippet 4.5,
+# as written) and a fuller one run on them. No hardware, no servers. Outputs go to build/examples/.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -17,4 +18,12 @@ echo "== conformance of the built-in plugins"
 echo
 echo "== the sample demonstrations: validated against the standard and the registry"
 "$grasp" dataset validate "$sample"/file_0.yaml "$sample"/file_1.yaml
-"$grasp" dataset info "$sample"/file_0.yaml
+echo
+mkdir -p build/examples
+echo "== the thesis' pipeline (Snippet 4.5): load, remove duplicates, add the 180 degree TCP twins"
+"$grasp" postprocess examples/postprocess/snippet_4_5.yaml --output build/examples/snippet_4_5.output.yaml
+echo
+echo "== both operators' demonstrations: load, filter, TCP twin, object twin, filter again"
+"$grasp" postprocess examples/postprocess/two_operators.yaml --output build/examples/support_bracket.yaml \
+  --log build/examples/support_bracket.log
+"$grasp" dataset info build/examples/support_bracket.yaml

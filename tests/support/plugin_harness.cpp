@@ -90,6 +90,7 @@ ProcessedDataset process(const plugins::PluginInstance& step, const std::vector<
     result.status = interface.process(step.raw(), &view, collector.sink(), &message);
     result.message = text[0] ? text.data() : collector.first_error();
     result.candidates = std::move(collector.candidates());
+    result.origins = collector.origins();
     return result;
 }
 

@@ -57,6 +57,7 @@ struct ProcessedDataset {
     grasp_status status = GRASP_OK;
     std::string message;
     std::vector<dataset::Candidate> candidates;
+    std::vector<std::string> origins;  // what the plugin said each candidate came from
 };
 ProcessedDataset process(const plugins::PluginInstance& step, const std::vector<dataset::Candidate>& input);
 
