@@ -160,12 +160,17 @@ int main(int argc, char** argv) {
     configure_logging(spdlog::level::warn);
     const auto catalog = plugins::Catalog::scan(plugins::find_plugin_files({installation::builtin_plugin_dir()}),
                                                 std::chrono::seconds(10), installation::probe_helper());
+    // First, while the heap is as cold as in a user's `grasp postprocess` run; then again once it is warm.
+    std::printf("cold process: ");
+    end_to_end(catalog, 100000, true);
     compare_filters(quick ? 2000 : 20000, quick ? 100000 : 1000000, false);
     compare_filters(quick ? 2000 : 20000, quick ? 100000 : 1000000, true);
     for (const std::size_t count : {std::size_t{100000}, std::size_t{1000000}}) {
         if (quick && count > 100000) break;
+        std::printf("warm heap: ");
         end_to_end(catalog, count, true);
     }
+    std::printf("warm heap: ");
     end_to_end(catalog, 100000, false);
     return 0;
 }

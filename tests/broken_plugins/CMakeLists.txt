@@ -1,7 +1,7 @@
 # Plugins that misbehave on purpose, one way each, built only for tests: the conformance suite and the catalog
 # must report every one with the right reason and carry on.
 set(GRASP_PLUGIN_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-foreach(kind crash_in_entry abort_at_load hang_in_create null_entry future_abi throws_through_boundary
+foreach(kind crash_in_entry abort_at_load hang_at_load hang_in_create null_entry future_abi throws_through_boundary
              writes_past_output leaks_per_instance)
   grasp_add_plugin(broken_${kind} SOURCES ${kind}.cpp NO_INSTALL)
 endforeach()

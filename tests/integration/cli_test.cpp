@@ -47,6 +47,8 @@ TEST(PluginsList, BrokenLibrariesOnThePluginPathAreReportedAndListingGoesOn) {
     }
     EXPECT_NE(errors["broken_crash_in_entry.so"].find("probe"), std::string::npos);
     EXPECT_NE(errors["broken_abort_at_load.so"].find("probe"), std::string::npos);
+    EXPECT_NE(errors["broken_hang_at_load.so"].find("probe timed out after 3 s"), std::string::npos)
+        << errors["broken_hang_at_load.so"];
     EXPECT_NE(errors["broken_null_entry.so"].find("returned NULL"), std::string::npos);
     EXPECT_NE(errors["broken_future_abi.so"].find("1.99.0"), std::string::npos);
     EXPECT_NE(errors["broken_missing_symbol.so"].find("undefined symbol"), std::string::npos);

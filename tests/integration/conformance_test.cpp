@@ -72,6 +72,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Expectation{"crash_in_entry", "entry.version",
                                   sanitized ? "store to null pointer" : "crashed: killed by signal 11", "kind.contract"},
                       Expectation{"abort_at_load", "library.loads", "signal 6", "entry.version"},
+                      Expectation{"hang_at_load", "library.loads", "timed out after 3 s", "entry.version"},
                       Expectation{"hang_in_create", "lifecycle.create_destroy", "timed out after 3 s", "kind.contract"},
                       Expectation{"null_entry", "entry.version", "returned NULL", "descriptor.fields"},
                       Expectation{"future_abi", "entry.version", "built for ABI 1.99.0", "lifecycle.create_destroy"},

@@ -43,7 +43,7 @@ Ref Ref::operator[](std::size_t index) const {
     return {document_, document_->child(node(), static_cast<uint32_t>(index))};
 }
 
-Ref Ref::operator[](const std::string& key) const {
+Ref Ref::operator[](std::string_view key) const {
     if (!IsMap()) return {};
     const Node& map = node();
     for (uint32_t i = 0; i + 1 < map.child_count; i += 2) {

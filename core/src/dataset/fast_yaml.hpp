@@ -51,7 +51,7 @@ public:
     YAML::Mark Mark() const;
     std::size_t size() const;
     Ref operator[](std::size_t index) const;
-    Ref operator[](const std::string& key) const;
+    Ref operator[](std::string_view key) const;
     explicit operator bool() const { return IsDefined(); }
 
     // Calls f(key, value) for each entry of a map, in order.

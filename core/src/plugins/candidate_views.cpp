@@ -147,7 +147,7 @@ grasp_status CandidateCollector::add(const grasp_candidate& view, int64_t source
             if (!extras.is_object()) return refuse("extra_json must be a JSON object");
             candidate.extras = extras_from_json(extras);
         }
-    } else if (view.extra_json != nullptr && *view.extra_json != '\0') {
+    } else if (view.extra_json != nullptr && *view.extra_json != '\0' && std::strcmp(view.extra_json, "{}") != 0) {
         const nlohmann::json extras = nlohmann::json::parse(view.extra_json, nullptr, false);
         if (!extras.is_object()) return refuse("extra_json must be a JSON object");
         candidate.extras = extras_from_json(extras);
