@@ -70,6 +70,15 @@ void Document::adopt_children(Node& node, std::size_t mark) {
     stack_.resize(mark);
 }
 
+Node Document::node_here(Node::Kind kind) const {
+    Node node;
+    node.kind = kind;
+    node.line = line_;
+    node.column = static_cast<int>(position_ - line_start_);
+    node.source_begin = position_;
+    return node;
+}
+
 uint32_t Document::add(Node node) {
     nodes_.push_back(std::move(node));
     return static_cast<uint32_t>(nodes_.size() - 1);
@@ -234,11 +243,7 @@ uint32_t Document::parse_inline_value(bool in_flow) {
 }
 
 uint32_t Document::parse_flow_map() {
-    Node map;
-    map.kind = Node::Kind::map;
-    map.line = line_;
-    map.column = static_cast<int>(position_ - line_start_);
-    map.source_begin = position_;
+    Node map = node_here(Node::Kind::map);
     advance();  // {
     skip_spaces(true);
     const std::size_t mark = stack_.size();
@@ -272,11 +277,7 @@ uint32_t Document::parse_flow_map() {
 }
 
 uint32_t Document::parse_flow_sequence() {
-    Node sequence;
-    sequence.kind = Node::Kind::sequence;
-    sequence.line = line_;
-    sequence.column = static_cast<int>(position_ - line_start_);
-    sequence.source_begin = position_;
+    Node sequence = node_here(Node::Kind::sequence);
     advance();  // [
     skip_spaces(true);
     const std::size_t mark = stack_.size();
@@ -298,11 +299,8 @@ uint32_t Document::parse_flow_sequence() {
 }
 
 uint32_t Document::parse_quoted() {
-    Node scalar;
+    Node scalar = node_here(Node::Kind::scalar);
     scalar.plain = false;
-    scalar.line = line_;
-    scalar.column = static_cast<int>(position_ - line_start_);
-    scalar.source_begin = position_;
     const char quote = peek();
     advance();
     const std::size_t start = position_;
@@ -344,10 +342,7 @@ uint32_t Document::parse_quoted() {
 }
 
 uint32_t Document::parse_plain(bool in_flow, bool is_key) {
-    Node scalar;
-    scalar.line = line_;
-    scalar.column = static_cast<int>(position_ - line_start_);
-    scalar.source_begin = position_;
+    Node scalar = node_here(Node::Kind::scalar);
     std::size_t end = position_;
     for (;;) {
         const char c = peek();

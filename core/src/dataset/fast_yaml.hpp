@@ -79,6 +79,7 @@ public:
 
 private:
     uint32_t add(Node node);
+    Node node_here(Node::Kind kind) const;  // a node starting at the current position
     std::string_view keep(std::string text);
 
     // Block structure.

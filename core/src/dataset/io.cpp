@@ -62,7 +62,7 @@ public:
             return;
         }
         for_each_entry(root, [&](const Node& key, const Node& value) { read_entry(key, value, dataset); });
-        finish(dataset);
+        finish();
     }
 
     // One top-level entry; `finish` once after the last.
@@ -89,7 +89,7 @@ public:
         }
     }
 
-    void finish(const Dataset&) {
+    void finish() {
         if (entries_ == 0) warn(undefined<Node>(), "", "the dataset is empty");
         report_unknown_keys();
     }
@@ -352,7 +352,7 @@ ReadResult read_dataset_text(const std::string& text, const std::filesystem::pat
         Reader<fast_yaml::Ref> reader(file, result.diagnostics);
         result.dataset.candidates.reserve(count_candidate_lines(text));
         document.for_each_entry([&](fast_yaml::Ref key, fast_yaml::Ref value) { reader.read_entry(key, value, result.dataset); });
-        reader.finish(result.dataset);
+        reader.finish();
         return result;
     } catch (const fast_yaml::Unsupported&) {
         // Outside the fast subset, or malformed: yaml-cpp reads it (and words the error).

@@ -3,6 +3,8 @@
 #include <grasp/dataset/io.hpp>
 #include <grasp/plugins/candidate_views.hpp>
 
+#include <grasp/sdk/plugin.hpp>
+
 #include <spdlog/spdlog.h>
 
 #include <array>
@@ -11,13 +13,6 @@
 namespace grasp::plugins {
 
 namespace {
-
-void write_message(grasp_message* message, const std::string& text) {
-    if (message == nullptr || message->data == nullptr || message->capacity == 0) return;
-    const std::size_t length = std::min<std::size_t>(text.size(), message->capacity - 1);
-    std::memcpy(message->data, text.data(), length);
-    message->data[length] = '\0';
-}
 
 spdlog::level::level_enum to_spdlog(int32_t level) {
     switch (level) {
@@ -74,10 +69,10 @@ HostServices::HostServices(std::string plugin_name, HostOptions options)
             }
             return GRASP_OK;
         } catch (const InputError& e) {
-            write_message(error, e.what());
+            sdk::write_message(error, e.what());
             return GRASP_ERROR_IO;
         } catch (const std::exception& e) {
-            write_message(error, e.what());
+            sdk::write_message(error, e.what());
             return GRASP_ERROR_INTERNAL;
         }
     };
