@@ -8,6 +8,7 @@
 #include <grasp/plugins/candidate_views.hpp>
 #include <grasp/plugins/instance.hpp>
 #include <grasp/postprocess/pipeline.hpp>
+#include <grasp/util/huge_pages.hpp>
 #include <grasp/util/installation.hpp>
 #include <grasp/util/logging.hpp>
 
@@ -156,6 +157,7 @@ void end_to_end(const plugins::Catalog& catalog, std::size_t count, bool demonst
 }  // namespace
 
 int main(int argc, char** argv) {
+    restart_with_huge_pages(argv);  // as `grasp` does
     const bool quick = argc > 1 && std::string(argv[1]) == "--quick";
     configure_logging(spdlog::level::warn);
     const auto catalog = plugins::Catalog::scan(plugins::find_plugin_files({installation::builtin_plugin_dir()}),

@@ -21,8 +21,10 @@ add_library(grasp_core
   src/postprocess/pipeline.cpp
   src/util/atomic_file.cpp
   src/util/diagnostic.cpp
+  src/util/huge_pages.cpp
   src/util/installation.cpp
   src/util/logging.cpp
+  src/util/mapped_file.cpp
   src/util/process.cpp)
 target_include_directories(grasp_core PUBLIC include)
 target_compile_definitions(grasp_core PRIVATE GRASP_PLANNER_VERSION="${PROJECT_VERSION}")

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <random>
 
+#include <unistd.h>
+
 using namespace grasp;
 using namespace grasp::dataset;
 
@@ -57,7 +59,8 @@ TEST(DatasetRead, AcceptsTheThesisSnippetVerbatim) {
     EXPECT_EQ(c.pose.position, Eigen::Vector3d(-0.00563618, -0.0201342, 0.0118393));
     EXPECT_EQ(c.pose.orientation.x(), -0.683578);  // within the unit tolerance: kept exactly as written
     EXPECT_EQ(c.pose.orientation.w(), 0.176166);
-    EXPECT_EQ(c.location.line, 2);
+    EXPECT_EQ(c.source.line, 2);
+    EXPECT_EQ(c.source.location().file, "test.yaml");
     EXPECT_TRUE(result.diagnostics.empty());
 }
 
@@ -222,6 +225,34 @@ TEST(DatasetFiles, LoadNamesAMissingFileAndWriteIsAtomic) {
     std::size_t files = 0;
     for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder.path())) ++files;
     EXPECT_EQ(files, 1u) << "no temporary file may be left behind";
+}
+
+TEST(DatasetFiles, EmptyFilesFoldersAndUnreadableFilesAreReportedNotCrashed) {
+    harness::TemporaryFolder folder;
+    std::ofstream(folder.path() / "empty.yaml").close();
+    const ReadResult empty = read_dataset_file(folder.path() / "empty.yaml");  // a zero-length file cannot be mapped
+    EXPECT_FALSE(has_errors(empty.diagnostics));
+    EXPECT_TRUE(empty.dataset.candidates.empty());
+    const ReadResult folder_read = read_dataset_file(folder.path());
+    ASSERT_TRUE(has_errors(folder_read.diagnostics));
+    EXPECT_NE(folder_read.diagnostics[0].message.find("not a regular file"), std::string::npos);
+    std::ofstream(folder.path() / "locked.yaml") << snippet_4_1;
+    std::filesystem::permissions(folder.path() / "locked.yaml", std::filesystem::perms::none);
+    if (::geteuid() != 0) {  // root reads anything
+        const ReadResult locked = read_dataset_file(folder.path() / "locked.yaml");
+        ASSERT_TRUE(has_errors(locked.diagnostics));
+        EXPECT_NE(locked.diagnostics[0].message.find("cannot read"), std::string::npos);
+    }
+}
+
+TEST(DatasetFiles, CandidatesShareTheirFilesPath) {
+    harness::TemporaryFolder folder;
+    std::ofstream(folder.path() / "two.yaml") << snippet_4_1 << std::string(snippet_4_1).replace(1, 11, "candidate_1");
+    const Dataset two = load_dataset(folder.path() / "two.yaml");
+    ASSERT_EQ(two.candidates.size(), 2u);
+    EXPECT_EQ(two.candidates[0].source.file, two.candidates[1].source.file) << "one path object per file";
+    EXPECT_EQ(two.candidates[1].source.location().file, folder.path() / "two.yaml");
+    EXPECT_EQ(two.candidates[1].source.line, 20);  // the second copy starts with a blank line
 }
 
 TEST(DatasetFormat, ShortestRoundTripNumbers) {

@@ -2,11 +2,13 @@
 #include "commands.hpp"
 
 #include <grasp/util/diagnostic.hpp>
+#include <grasp/util/huge_pages.hpp>
 #include <grasp/util/logging.hpp>
 
 #include <iostream>
 
 int main(int argc, char** argv) {
+    grasp::restart_with_huge_pages(argv);
     CLI::App app{"Adaptive Grasp Planner: plugins, conformance and grasp datasets", "grasp"};
     app.require_subcommand(1);
     app.set_version_flag("--version", GRASP_PLANNER_VERSION);

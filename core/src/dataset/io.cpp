@@ -2,6 +2,7 @@
 
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/util/atomic_file.hpp>
+#include <grasp/util/mapped_file.hpp>
 
 #include "fast_yaml.hpp"
 
@@ -45,11 +46,39 @@ void for_each_entry(const fast_yaml::Ref& map, F&& f) {
     map.for_each_entry(std::forward<F>(f));
 }
 
+// A key path such as "candidate_12/gripper/parameters/3", spelled out only for a message: the reader visits every
+// key of every candidate, and building the strings there costs more than parsing.
+class KeyPath {
+public:
+    explicit KeyPath(std::string_view first) { parts_[0] = first; }
+    KeyPath operator/(std::string_view part) const {
+        KeyPath child = *this;
+        child.parts_[child.count_++] = part;
+        return child;
+    }
+    KeyPath operator/(std::size_t index) const {
+        KeyPath child = *this;
+        child.index_ = static_cast<long long>(index);
+        return child;
+    }
+    std::string str() const {
+        std::string text(parts_[0]);
+        for (std::size_t i = 1; i < count_; ++i) (text += '/') += parts_[i];
+        if (index_ >= 0) (text += '/') += std::to_string(index_);
+        return text;
+    }
+
+private:
+    std::array<std::string_view, 4> parts_{};
+    std::size_t count_ = 1;
+    long long index_ = -1;  // a list item's position, after the parts
+};
+
 template <class Node>
 class Reader {
 public:
     Reader(const std::filesystem::path& file, std::vector<Diagnostic>& diagnostics)
-        : file_(file), diagnostics_(diagnostics) {}
+        : file_(std::make_shared<const std::filesystem::path>(file)), diagnostics_(diagnostics) {}
 
     // A whole document, as yaml-cpp gives it.
     void read(const Node& root, Dataset& dataset) {
@@ -62,7 +91,7 @@ public:
             return;
         }
         for_each_entry(root, [&](const Node& key, const Node& value) { read_entry(key, value, dataset); });
-        finish();
+        finish(dataset);
     }
 
     // One top-level entry; `finish` once after the last.
@@ -73,15 +102,18 @@ public:
             return;
         }
         const std::string key = key_node.Scalar();
-        const int line = key_node.Mark().line + 1;
-        if (auto [it, fresh] = top_level_lines_.emplace(key, line); !fresh) {
+        std::size_t index = 0;
+        if (parse_candidate_id(key, index)) {
+            // Duplicates among candidates are found in `finish`, by sorting: a map entry per candidate is slow.
+            candidate_keys_.push_back({index, dataset.candidates.size(), key_node.Mark().line + 1, key_node.Mark().column + 1});
+            dataset.candidates.push_back(read_candidate(key, key_node, value));
+            return;
+        }
+        if (auto [it, fresh] = other_key_lines_.emplace(key, key_node.Mark().line + 1); !fresh) {
             error(key_node, key, "duplicate key (first defined at line " + std::to_string(it->second) + ")");
             return;
         }
-        std::size_t index = 0;
-        if (parse_candidate_id(key, index)) {
-            dataset.candidates.push_back(read_candidate(key, key_node, value));
-        } else if (key.rfind("candidate_", 0) == 0) {
+        if (key.rfind("candidate_", 0) == 0) {
             error(key_node, key, "expected candidate_<id> with a non-negative integer id without leading zeros");
         } else {
             warn(key_node, key, "not a candidate; kept as it is");
@@ -89,18 +121,21 @@ public:
         }
     }
 
-    void finish() {
+    void finish(Dataset& dataset) {
         if (entries_ == 0) warn(undefined<Node>(), "", "the dataset is empty");
+        drop_duplicate_candidates(dataset);
         report_unknown_keys();
     }
 
 private:
-    Candidate read_candidate(const std::string& id, const Node& key_node, const Node& node) {
+    Candidate read_candidate(const std::string& id_text, const Node& key_node, const Node& node) {
         Candidate candidate;
-        candidate.id = id;
-        candidate.location = where(key_node);
+        candidate.id = id_text;
+        const KeyPath id(candidate.id);
+        const YAML::Mark mark = key_node.Mark();
+        candidate.source = {file_, mark.line + 1, mark.column + 1};
         if (!node.IsMap()) {
-            error(node.IsDefined() && !node.IsNull() ? node : key_node, id, "a candidate is a map");
+            error(node.IsDefined() && !node.IsNull() ? node : key_node, id.str(), "a candidate is a map");
             return candidate;
         }
         check_unique_keys(node, id);
@@ -111,25 +146,25 @@ private:
         });
 
         if (const Node method = section(node, "method", id)) {
-            candidate.method_type = static_cast<int>(integer(method, "type", id + "/method").value_or(0));
+            candidate.method_type = static_cast<int>(integer(method, "type", id / "method").value_or(0));
             keep_extras(candidate, "method", method, {"type"}, id);
         }
         if (const Node gripper = section(node, "gripper", id)) {
-            const std::string key = id + "/gripper";
+            const KeyPath key = id / "gripper";
             candidate.gripper_type = static_cast<int>(integer(gripper, "type", key).value_or(0));
-            candidate.gripper_parameters = numbers(gripper["parameters"], key + "/parameters");
-            candidate.dofs = numbers(gripper["DOFs"], key + "/DOFs");
+            candidate.gripper_parameters = numbers(gripper["parameters"], key / "parameters");
+            candidate.dofs = numbers(gripper["DOFs"], key / "DOFs");
             keep_extras(candidate, "gripper", gripper, {"type", "parameters", "DOFs"}, id);
         }
         if (const Node frame = node["parent_frame_id"]; frame && !frame.IsNull()) {
             if (frame.IsScalar()) {
                 candidate.parent_frame_id = frame.Scalar();
             } else {
-                error(frame, id + "/parent_frame_id", "expected a frame name (a string)");
+                error(frame, (id / "parent_frame_id").str(), "expected a frame name (a string)");
             }
         }
         if (const Node position = section(node, "position", id)) {
-            const std::string key = id + "/position";
+            const KeyPath key = id / "position";
             candidate.pose.position = {number(position, "x", key).value_or(0.0), number(position, "y", key).value_or(0.0),
                                        number(position, "z", key).value_or(0.0)};
             keep_extras(candidate, "position", position, {"x", "y", "z"}, id);
@@ -141,87 +176,85 @@ private:
         return candidate;
     }
 
-    void read_orientation(const Node& node, const std::string& id, Candidate& candidate) {
-        const std::string key = id + "/orientation";
+    void read_orientation(const Node& node, const KeyPath& id, Candidate& candidate) {
+        const KeyPath key = id / "orientation";
         const std::array<std::optional<double>, 4> q{number(node, "x", key), number(node, "y", key),
                                                      number(node, "z", key), number(node, "w", key)};
         if (!q[0] || !q[1] || !q[2] || !q[3]) return;
         const Eigen::Quaterniond orientation(*q[3], *q[0], *q[1], *q[2]);
         const double norm = orientation.norm();
         if (norm == 0.0) {
-            error(node, key, "the quaternion is zero; a rotation needs a unit quaternion");
+            error(node, key.str(), "the quaternion is zero; a rotation needs a unit quaternion");
             return;
         }
         candidate.pose.orientation = orientation;
         if (std::abs(norm - 1.0) > unit_norm_tolerance) {
-            warn(node, key, "the quaternion has norm " + format_number(norm) + "; normalised");
+            warn(node, key.str(), "the quaternion has norm " + format_number(norm) + "; normalised");
             candidate.pose.orientation.normalize();
         }
     }
 
-    Node section(const Node& node, const std::string& name, const std::string& id) {
+    Node section(const Node& node, const char* name, const KeyPath& id) {
         const Node child = node[name];
         if (!child) {
-            error(node, id + "/" + name, "required key is missing");
+            error(node, (id / name).str(), "required key is missing");
             return undefined<Node>();
         }
         if (!child.IsMap()) {
-            error(child, id + "/" + name, "expected a map");
+            error(child, (id / name).str(), "expected a map");
             return undefined<Node>();
         }
-        check_unique_keys(child, id + "/" + name);
+        check_unique_keys(child, id / name);
         return child;
     }
 
-    std::optional<double> number(const Node& map, const std::string& name, const std::string& prefix) {
+    std::optional<double> number(const Node& map, const char* name, const KeyPath& prefix) {
         const Node node = map[name];
         if (!node) {
-            error(map, prefix + "/" + name, "required key is missing");
+            error(map, (prefix / name).str(), "required key is missing");
             return std::nullopt;
         }
-        return finite_number(node, prefix, name);
+        return finite_number(node, prefix / name);
     }
 
-    // The key "<prefix>/<name>" is only spelled out for a message: this runs for every number of the file.
-    std::optional<double> finite_number(const Node& node, const std::string& prefix, std::string_view name) {
+    std::optional<double> finite_number(const Node& node, const KeyPath& key) {
         double value = 0.0;
         if (!node.IsScalar() || !config::parse_double(scalar_of(node), node.Tag() == "?", value)) {
-            error(node, prefix + "/" + std::string(name), "expected a number");
+            error(node, key.str(), "expected a number");
             return std::nullopt;
         }
         if (!std::isfinite(value)) {
-            error(node, prefix + "/" + std::string(name), "expected a finite number, got " + node.Scalar());
+            error(node, key.str(), "expected a finite number, got " + node.Scalar());
             return std::nullopt;
         }
         return value;
     }
 
-    std::optional<long long> integer(const Node& map, const std::string& name, const std::string& prefix) {
+    std::optional<long long> integer(const Node& map, const char* name, const KeyPath& prefix) {
         const Node node = map[name];
-        const std::string key = prefix + "/" + name;
         if (!node) {
-            error(map, key, "required key is missing");
+            error(map, (prefix / name).str(), "required key is missing");
             return std::nullopt;
         }
         long long value = 0;
         if (!node.IsScalar() || !config::parse_integer(scalar_of(node), node.Tag() == "?", value) || value < 0 ||
             value > 1'000'000) {
-            error(node, key, "expected a registry number (a non-negative integer)");
+            error(node, (prefix / name).str(), "expected a registry number (a non-negative integer)");
             return std::nullopt;
         }
         return value;
     }
 
-    std::vector<double> numbers(const Node& node, const std::string& key) {
+    std::vector<double> numbers(const Node& node, const KeyPath& key) {
         std::vector<double> values;
         if (!node || node.IsNull()) return values;
         if (!node.IsSequence()) {
-            error(node, key, "expected a list of numbers");
+            error(node, key.str(), "expected a list of numbers");
             return values;
         }
         values.reserve(node.size());
         for (std::size_t i = 0; i < node.size(); ++i) {
-            if (auto value = finite_number(node[i], key, std::to_string(i))) values.push_back(*value);
+            if (auto value = finite_number(node[i], key / i)) values.push_back(*value);
         }
         return values;
     }
@@ -231,18 +264,18 @@ private:
     }
 
     void keep_extras(Candidate& candidate, const std::string& section, const Node& map,
-                     std::initializer_list<std::string_view> known, const std::string& id) {
+                     std::initializer_list<std::string_view> known, const KeyPath& id) {
         for_each_entry(map, [&](const Node& key, const Node& value) {
             if (!is_one_of(scalar_of(key), known)) keep_extra(candidate, section, key, value, id);
         });
     }
 
     void keep_extra(Candidate& candidate, const std::string& section, const Node& key_node, const Node& value,
-                    const std::string& id) {
+                    const KeyPath& id) {
         const std::string key = key_node.Scalar();
         const std::string path = (section.empty() ? "" : section + "/") + key;
         auto [it, first] = unknown_keys_.try_emplace(path, UnknownKey{{}, 0});
-        if (first) it->second.first_seen = {Severity::warning, where(key_node), id + "/" + path, ""};
+        if (first) it->second.first_seen = {Severity::warning, where(key_node), (id / path).str(), ""};
         ++it->second.count;
         candidate.extras.push_back({section, key, to_yaml(value)});
     }
@@ -257,13 +290,39 @@ private:
         unknown_keys_.clear();
     }
 
+    // A repeated candidate is an error at the repeat; the first definition is the one kept.
+    void drop_duplicate_candidates(Dataset& dataset) {
+        std::stable_sort(candidate_keys_.begin(), candidate_keys_.end(),
+                         [](const CandidateKey& a, const CandidateKey& b) { return a.index < b.index; });
+        std::vector<bool> repeated(dataset.candidates.size(), false);
+        bool any = false;
+        for (std::size_t first = 0, i = 1; i < candidate_keys_.size(); ++i) {
+            if (candidate_keys_[i].index != candidate_keys_[first].index) {
+                first = i;
+                continue;
+            }
+            const SourceLocation repeat{*file_, candidate_keys_[i].line, candidate_keys_[i].column};
+            diagnostics_.push_back({Severity::error, repeat, candidate_id(candidate_keys_[i].index),
+                                    "duplicate key (first defined at line " + std::to_string(candidate_keys_[first].line) + ")"});
+            repeated[candidate_keys_[i].position] = true;
+            any = true;
+        }
+        candidate_keys_.clear();
+        if (!any) return;
+        std::size_t kept = 0;
+        for (std::size_t i = 0; i < dataset.candidates.size(); ++i) {
+            if (!repeated[i]) dataset.candidates[kept++] = std::move(dataset.candidates[i]);
+        }
+        dataset.candidates.resize(kept);
+    }
+
     // Candidate maps are small, so each key is compared with the ones before it: no allocation per map.
-    void check_unique_keys(const Node& map, const std::string& prefix) {
+    void check_unique_keys(const Node& map, const KeyPath& prefix) {
         std::size_t index = 0;
         for_each_entry(map, [&](const Node& key_node, const Node&) {
             const std::size_t position = index++;
             if (!key_node.IsScalar()) {
-                error(key_node, prefix, "keys must be plain names");
+                error(key_node, prefix.str(), "keys must be plain names");
                 return;
             }
             const std::string_view key = scalar_of(key_node);
@@ -271,7 +330,7 @@ private:
             bool reported = false;
             for_each_entry(map, [&](const Node& other, const Node&) {
                 if (reported || earlier++ >= position || !other.IsScalar() || scalar_of(other) != key) return;
-                error(key_node, prefix + "/" + std::string(key),
+                error(key_node, (prefix / key).str(),
                       "duplicate key (first defined at line " + std::to_string(other.Mark().line + 1) + ")");
                 reported = true;
             });
@@ -279,10 +338,10 @@ private:
     }
 
     SourceLocation where(const Node& node) const {
-        if (!node.IsDefined()) return {file_, 0, 0};
+        if (!node.IsDefined()) return {*file_, 0, 0};
         const YAML::Mark mark = node.Mark();
-        if (mark.is_null()) return {file_, 0, 0};
-        return {file_, mark.line + 1, mark.column + 1};
+        if (mark.is_null()) return {*file_, 0, 0};
+        return {*file_, mark.line + 1, mark.column + 1};
     }
     void error(const Node& node, const std::string& key, const std::string& message) {
         diagnostics_.push_back({Severity::error, where(node), key, message});
@@ -296,9 +355,16 @@ private:
         std::size_t count;
     };
 
-    const std::filesystem::path& file_;
+    struct CandidateKey {
+        std::size_t index;     // n of candidate_<n>
+        std::size_t position;  // in the dataset's candidates
+        int line, column;
+    };
+
+    std::shared_ptr<const std::filesystem::path> file_;
     std::vector<Diagnostic>& diagnostics_;
-    std::unordered_map<std::string, int> top_level_lines_;
+    std::vector<CandidateKey> candidate_keys_;
+    std::unordered_map<std::string, int> other_key_lines_;
     std::map<std::string, UnknownKey> unknown_keys_;
     std::size_t entries_ = 0;
 };
@@ -345,14 +411,14 @@ std::string format_number(double value) {
     return std::string(buffer.data(), result.ptr);
 }
 
-ReadResult read_dataset_text(const std::string& text, const std::filesystem::path& file) {
+ReadResult read_dataset_text(std::string_view text, const std::filesystem::path& file) {
     ReadResult result;
     try {
         fast_yaml::Document document(text);
         Reader<fast_yaml::Ref> reader(file, result.diagnostics);
         result.dataset.candidates.reserve(count_candidate_lines(text));
         document.for_each_entry([&](fast_yaml::Ref key, fast_yaml::Ref value) { reader.read_entry(key, value, result.dataset); });
-        reader.finish();
+        reader.finish(result.dataset);
         return result;
     } catch (const fast_yaml::Unsupported&) {
         // Outside the fast subset, or malformed: yaml-cpp reads it (and words the error).
@@ -360,10 +426,10 @@ ReadResult read_dataset_text(const std::string& text, const std::filesystem::pat
     return read_dataset_text_with_yaml_cpp(text, file);
 }
 
-ReadResult read_dataset_text_with_yaml_cpp(const std::string& text, const std::filesystem::path& file) {
+ReadResult read_dataset_text_with_yaml_cpp(std::string_view text, const std::filesystem::path& file) {
     ReadResult result;
     try {
-        Reader<YAML::Node>(file, result.diagnostics).read(config::parse_yaml(text, file), result.dataset);
+        Reader<YAML::Node>(file, result.diagnostics).read(config::parse_yaml(std::string(text), file), result.dataset);
     } catch (const InputError& e) {
         result.diagnostics.insert(result.diagnostics.end(), e.diagnostics().begin(), e.diagnostics().end());
     }
@@ -372,7 +438,8 @@ ReadResult read_dataset_text_with_yaml_cpp(const std::string& text, const std::f
 
 ReadResult read_dataset_file(const std::filesystem::path& file) {
     try {
-        return read_dataset_text(config::read_text_file(file), file);
+        const MappedFile mapped(file);
+        return read_dataset_text(mapped.text(), file);
     } catch (const InputError& e) {
         return ReadResult{{}, e.diagnostics()};
     }

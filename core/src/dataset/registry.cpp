@@ -116,7 +116,7 @@ std::vector<Diagnostic> validate_against_registry(const Dataset& dataset, const 
     std::vector<Diagnostic> diagnostics;
     for (const Candidate& c : dataset.candidates) {
         auto report = [&](const std::string& key, const std::string& message) {
-            diagnostics.push_back({Severity::error, c.location, c.id + "/" + key, message});
+            diagnostics.push_back({Severity::error, c.source.location(), c.id + "/" + key, message});
         };
         if (!registry.method(c.method_type)) {
             report("method/type", std::to_string(c.method_type) + " is not a method type of the registry");

@@ -89,7 +89,27 @@ grasp_candidate_array CandidateViews::array() const { return {views_.data(), vie
 
 CandidateCollector::CandidateCollector(const std::vector<dataset::Candidate>* sources,
                                        const CandidateViews* source_views, bool keep_origins)
-    : sources_(sources), source_views_(source_views), sink_{this, &CandidateCollector::emit}, keep_origins_(keep_origins) {}
+    : sources_(sources), source_views_(source_views), sink_{this, &CandidateCollector::emit}, keep_origins_(keep_origins) {
+    if (sources_ != nullptr) {  // most steps emit about as many candidates as they read
+        candidates_.reserve(sources_->size());
+        source_indices_.reserve(sources_->size());
+        if (keep_origins_) origins_.reserve(sources_->size());
+    }
+}
+
+bool CandidateCollector::seen(std::size_t index) const {
+    if (index >= next_index_) return false;
+    return std::binary_search(ascending_ids_.begin(), ascending_ids_.end(), index) || other_ids_.count(index) > 0;
+}
+
+void CandidateCollector::remember(std::size_t index) {
+    if (index >= next_index_) {
+        ascending_ids_.push_back(index);
+        next_index_ = index + 1;
+    } else {
+        other_ids_.insert(index);
+    }
+}
 
 bool CandidateCollector::same_extras_as_source(const char* extra_json, int64_t source_index) const {
     const auto index = static_cast<std::size_t>(source_index);
@@ -124,7 +144,7 @@ grasp_status CandidateCollector::add(const grasp_candidate& view, int64_t source
     candidate.id = view.id ? view.id : dataset::candidate_id(next_index_);
     std::size_t index = 0;
     if (!dataset::parse_candidate_id(candidate.id, index)) return refuse("id '" + candidate.id + "' is not candidate_<n>");
-    if (ids_.count(index)) return refuse("id '" + candidate.id + "' was emitted twice");
+    if (seen(index)) return refuse("id '" + candidate.id + "' was emitted twice");
     candidate.method_type = view.method_type;
     candidate.gripper_type = view.gripper_type;
     candidate.gripper_parameters = copy_array(view.gripper_parameters, view.gripper_parameter_count);
@@ -141,7 +161,7 @@ grasp_status CandidateCollector::add(const grasp_candidate& view, int64_t source
     if (source_index >= 0) {
         const dataset::Candidate& source = (*sources_)[static_cast<std::size_t>(source_index)];
         candidate.extras = source.extras;
-        candidate.location = source.location;
+        candidate.source = source.source;
         if (view.extra_json != nullptr && !same_extras_as_source(view.extra_json, source_index)) {
             const nlohmann::json extras = nlohmann::json::parse(view.extra_json, nullptr, false);
             if (!extras.is_object()) return refuse("extra_json must be a JSON object");
@@ -152,8 +172,7 @@ grasp_status CandidateCollector::add(const grasp_candidate& view, int64_t source
         if (!extras.is_object()) return refuse("extra_json must be a JSON object");
         candidate.extras = extras_from_json(extras);
     }
-    next_index_ = std::max(next_index_, index + 1);
-    ids_.insert(index);
+    remember(index);
     candidates_.push_back(std::move(candidate));
     if (keep_origins_) origins_.emplace_back(origin ? origin : "");
     source_indices_.push_back(source_index);

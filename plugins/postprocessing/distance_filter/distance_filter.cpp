@@ -2,7 +2,7 @@
 // kept before it, in the same parent frame, is closer than abs_euclidean_distance_threshold and each of |Δroll|,
 // |Δpitch|, |Δyaw| (ZYX, wrapped to (-180, 180]) is under its threshold. Kept candidates keep their order.
 //
-// Kept candidates go into a hash grid of cells one distance threshold wide and, when the yaw threshold allows three
+// Kept candidates go into a grid of cells one distance threshold wide and, when the yaw threshold allows three
 // or more, yaw buckets at least one yaw threshold wide (wrapping at ±180°). A candidate is compared only with those
 // in the 27 x 3 cells around it: every candidate close enough in position and yaw is in one of them, which makes the
 // result identical to comparing with every kept candidate, in O(N) expected time even for dense datasets.
@@ -50,6 +50,8 @@ struct Cell {
     }
 };
 
+constexpr uint32_t none = std::numeric_limits<uint32_t>::max();
+
 struct CellHash {
     std::size_t operator()(const Cell& c) const {
         uint64_t h = static_cast<uint64_t>(c.x) * 0x9E3779B97F4A7C15ull;
@@ -58,6 +60,55 @@ struct CellHash {
         h ^= (static_cast<uint64_t>(c.frame) << 32 | c.yaw) + (h << 6) + (h >> 2);
         return static_cast<std::size_t>(h ^ (h >> 29));
     }
+};
+
+// The first kept candidate of each cell (the rest are linked through next_in_cell). Two layouts: a dense array over
+// the cells' bounding box when it is small enough (every part-sized dataset: the 81 neighbour lookups are then
+// mostly in cache), a hash map otherwise (outliers far away, tiny thresholds).
+class DenseGrid {
+public:
+    static constexpr std::size_t max_cells_per_candidate = 8;
+
+    // Empty (`usable` false) when the box has too many cells for `count` candidates.
+    DenseGrid(const Cell& low, const Cell& high, uint32_t frames, uint32_t yaw_buckets, std::size_t count)
+        : low_(low) {
+        // One cell of margin on each side, so neighbours never leave the array.
+        const double nx = static_cast<double>(high.x - low.x) + 3, ny = static_cast<double>(high.y - low.y) + 3,
+                     nz = static_cast<double>(high.z - low.z) + 3;
+        const double cells = nx * ny * nz * yaw_buckets * frames;
+        if (cells > static_cast<double>(max_cells_per_candidate * count + 65536)) return;
+        nx_ = static_cast<std::size_t>(nx);
+        ny_ = static_cast<std::size_t>(ny);
+        nz_ = static_cast<std::size_t>(nz);
+        yaw_buckets_ = yaw_buckets;
+        heads_.assign(static_cast<std::size_t>(cells), none);
+    }
+    bool usable() const { return !heads_.empty(); }
+    uint32_t first(const Cell& c) const { return heads_[index(c)]; }
+    uint32_t& slot(const Cell& c) { return heads_[index(c)]; }
+
+private:
+    std::size_t index(const Cell& c) const {
+        const auto x = static_cast<std::size_t>(c.x - low_.x + 1), y = static_cast<std::size_t>(c.y - low_.y + 1),
+                   z = static_cast<std::size_t>(c.z - low_.z + 1);
+        return (((static_cast<std::size_t>(c.frame) * yaw_buckets_ + c.yaw) * nz_ + z) * ny_ + y) * nx_ + x;
+    }
+    Cell low_;
+    std::size_t nx_ = 0, ny_ = 0, nz_ = 0, yaw_buckets_ = 1;
+    std::vector<uint32_t> heads_;
+};
+
+class HashGrid {
+public:
+    explicit HashGrid(std::size_t count) { heads_.reserve(count); }
+    uint32_t first(const Cell& c) const {
+        const auto found = heads_.find(c);
+        return found == heads_.end() ? none : found->second;
+    }
+    uint32_t& slot(const Cell& c) { return heads_.try_emplace(c, none).first->second; }
+
+private:
+    std::unordered_map<Cell, uint32_t, CellHash> heads_;
 };
 
 class DistanceFilter final : public grasp::sdk::PostprocessingPlugin {
@@ -99,32 +150,48 @@ public:
             for (std::size_t i = 0; i < candidates.size(); ++i) output.emit(candidates[i], static_cast<int64_t>(i));
             return;
         }
-        std::unordered_map<Cell, uint32_t, CellHash> first_in_cell;  // kept candidates, as linked lists per cell
-        first_in_cell.reserve(candidates.size());
-        std::vector<uint32_t> next_in_cell(candidates.size(), none);
         std::vector<Item> items(candidates.size());
+        std::vector<Cell> cells(candidates.size());
         std::map<std::string, uint32_t> frames;
+        Cell low{std::numeric_limits<int64_t>::max(), std::numeric_limits<int64_t>::max(),
+                 std::numeric_limits<int64_t>::max(), 0, 0};
+        Cell high{std::numeric_limits<int64_t>::min(), std::numeric_limits<int64_t>::min(),
+                  std::numeric_limits<int64_t>::min(), 0, 0};
         for (std::size_t i = 0; i < candidates.size(); ++i) {
             if (i % 4096 == 0) host_.throw_if_cancelled();
             items[i] = item_of(candidates[i]);
             const char* frame = candidates[i].parent_frame_id ? candidates[i].parent_frame_id : "";
-            const uint32_t frame_index = frames.emplace(frame, static_cast<uint32_t>(frames.size())).first->second;
-            Cell home = cell_of(items[i].position, frame_index);
-            home.yaw = yaw_bucket(items[i].yaw);
-            if (is_duplicate(items, i, home, first_in_cell, next_in_cell)) continue;
-            auto [slot, fresh] = first_in_cell.try_emplace(home, static_cast<uint32_t>(i));
-            if (!fresh) {
-                next_in_cell[i] = slot->second;
-                slot->second = static_cast<uint32_t>(i);
-            }
-            output.emit(candidates[i], static_cast<int64_t>(i));
+            cells[i] = cell_of(items[i], frames.emplace(frame, static_cast<uint32_t>(frames.size())).first->second);
+            low = {std::min(low.x, cells[i].x), std::min(low.y, cells[i].y), std::min(low.z, cells[i].z), 0, 0};
+            high = {std::max(high.x, cells[i].x), std::max(high.y, cells[i].y), std::max(high.z, cells[i].z), 0, 0};
+        }
+        if (candidates.size() == 0) return;
+        DenseGrid dense(low, high, static_cast<uint32_t>(frames.size()), yaw_buckets_, candidates.size());
+        if (dense.usable()) {
+            filter(candidates, items, cells, dense, output);
+        } else {
+            HashGrid hashed(candidates.size());
+            filter(candidates, items, cells, hashed, output);
         }
     }
 
 private:
-    static constexpr uint32_t none = std::numeric_limits<uint32_t>::max();
+    template <class Grid>
+    void filter(const grasp::sdk::Candidates& candidates, const std::vector<Item>& items, const std::vector<Cell>& cells,
+                Grid& grid, const grasp::sdk::CandidateSink& output) const {
+        std::vector<uint32_t> next_in_cell(candidates.size(), none);  // kept candidates, as linked lists per cell
+        for (std::size_t i = 0; i < candidates.size(); ++i) {
+            if (i % 4096 == 0) host_.throw_if_cancelled();
+            if (is_duplicate(items, i, cells[i], grid, next_in_cell)) continue;
+            uint32_t& head = grid.slot(cells[i]);
+            next_in_cell[i] = head;
+            head = static_cast<uint32_t>(i);
+            output.emit(candidates[i], static_cast<int64_t>(i));
+        }
+    }
 
-    Cell cell_of(const Eigen::Vector3d& position, uint32_t frame) const {
+    Cell cell_of(const Item& item, uint32_t frame) const {
+        const Eigen::Vector3d& position = item.position;
         auto index = [&](double coordinate) {
             const double scaled = std::floor(coordinate / thresholds_.distance);
             if (!(std::abs(scaled) < 4e18)) {
@@ -133,7 +200,7 @@ private:
             }
             return static_cast<int64_t>(scaled);
         };
-        return {index(position.x()), index(position.y()), index(position.z()), frame, 0};
+        return {index(position.x()), index(position.y()), index(position.z()), frame, yaw_bucket(item.yaw)};
     }
 
     uint32_t yaw_bucket(double yaw_degrees) const {
@@ -142,8 +209,8 @@ private:
         return static_cast<uint32_t>(((bucket % yaw_buckets_) + yaw_buckets_) % yaw_buckets_);
     }
 
-    bool is_duplicate(const std::vector<Item>& items, std::size_t i, const Cell& home,
-                      const std::unordered_map<Cell, uint32_t, CellHash>& first_in_cell,
+    template <class Grid>
+    bool is_duplicate(const std::vector<Item>& items, std::size_t i, const Cell& home, const Grid& grid,
                       const std::vector<uint32_t>& next_in_cell) const {
         const uint32_t yaws[3] = {home.yaw, (home.yaw + 1) % yaw_buckets_, (home.yaw + yaw_buckets_ - 1) % yaw_buckets_};
         const int yaw_count = yaw_buckets_ == 1 ? 1 : 3;
@@ -151,9 +218,8 @@ private:
             for (int64_t dx = -1; dx <= 1; ++dx) {
                 for (int64_t dy = -1; dy <= 1; ++dy) {
                     for (int64_t dz = -1; dz <= 1; ++dz) {
-                        auto found = first_in_cell.find({home.x + dx, home.y + dy, home.z + dz, home.frame, yaws[y]});
-                        if (found == first_in_cell.end()) continue;
-                        for (uint32_t j = found->second; j != none; j = next_in_cell[j]) {
+                        const uint32_t first = grid.first({home.x + dx, home.y + dy, home.z + dz, home.frame, yaws[y]});
+                        for (uint32_t j = first; j != none; j = next_in_cell[j]) {
                             if (duplicates(items[i], items[j], thresholds_)) return true;
                         }
                     }

@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,15 @@ struct ExtraKey {
     YAML::Node value;
 };
 
+// Where a candidate was read. The file is shared by every candidate of it: a path per candidate costs two
+// allocations each time a step copies the candidate.
+struct CandidateSource {
+    std::shared_ptr<const std::filesystem::path> file;  // null for a candidate made in memory
+    int line = 0;
+    int column = 0;
+    SourceLocation location() const { return {file ? *file : std::filesystem::path(), line, column}; }
+};
+
 struct Candidate {
     std::string id;  // "candidate_12"
     int method_type = 0;
@@ -27,7 +37,7 @@ struct Candidate {
     std::string parent_frame_id;  // "" is the object frame
     geometry::Pose pose;          // the TCP at grasp time, in the parent frame
     std::vector<ExtraKey> extras;
-    SourceLocation location;      // where it was read; empty for a candidate made in memory
+    CandidateSource source;
 };
 
 struct Dataset {

@@ -5,6 +5,7 @@
 #include <grasp/dataset/candidate.hpp>
 
 #include <filesystem>
+#include <string_view>
 
 namespace grasp::dataset {
 
@@ -14,9 +15,9 @@ struct ReadResult {
 };
 
 // Parses the YAML subset datasets use with a fast streaming parser, and anything else with yaml-cpp.
-ReadResult read_dataset_text(const std::string& text, const std::filesystem::path& file);
+ReadResult read_dataset_text(std::string_view text, const std::filesystem::path& file);
 // Always yaml-cpp: the reference the fast path is tested against.
-ReadResult read_dataset_text_with_yaml_cpp(const std::string& text, const std::filesystem::path& file);
+ReadResult read_dataset_text_with_yaml_cpp(std::string_view text, const std::filesystem::path& file);
 ReadResult read_dataset_file(const std::filesystem::path& file);
 
 // Reads `file`; throws InputError with every error. Warnings are appended to `warnings` when given.

@@ -42,6 +42,8 @@ private:
     static grasp_status emit(void* self, const grasp_candidate* candidate, int64_t source_index, const char* origin);
     grasp_status add(const grasp_candidate& candidate, int64_t source_index, const char* origin);
     bool same_extras_as_source(const char* extra_json, int64_t source_index) const;
+    bool seen(std::size_t index) const;
+    void remember(std::size_t index);
 
     const std::vector<dataset::Candidate>* sources_;
     const CandidateViews* source_views_;
@@ -49,9 +51,12 @@ private:
     std::vector<dataset::Candidate> candidates_;
     std::vector<std::string> origins_;
     std::vector<int64_t> source_indices_;
-    std::unordered_set<std::size_t> ids_;  // the n of every candidate_<n> collected
+    // The n of every candidate_<n> collected: those above all before them (the usual order, and every numbered one)
+    // in a sorted list, the rest in a set.
+    std::vector<std::size_t> ascending_ids_;
+    std::unordered_set<std::size_t> other_ids_;
     bool keep_origins_;
-    std::size_t next_index_ = 0;
+    std::size_t next_index_ = 0;  // one past the highest n collected
     std::string first_error_;
 };
 

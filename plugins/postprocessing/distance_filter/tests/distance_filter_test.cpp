@@ -80,7 +80,7 @@ TEST(DistanceFilter, FramesAreSeparateAndAZeroDistanceKeepsAll) {
     EXPECT_EQ(kept_ids(off, {at(0.0), at(0.0), at(0.0)}).size(), 3u);
 }
 
-TEST(DistanceFilter, EqualsTheQuadraticDefinitionOnRandomData) {
+TEST(DistanceFilter, EqualsTheQuadraticDefinitionOnRandomDataInBothGridLayouts) {
     std::mt19937 random(2024);
     for (int trial = 0; trial < 30; ++trial) {
         const double distance = std::uniform_real_distribution<double>(0.002, 0.05)(random);
@@ -103,6 +103,9 @@ TEST(DistanceFilter, EqualsTheQuadraticDefinitionOnRandomData) {
                                              i % 7 == 0 ? "tray" : "");
             input.push_back(c);
         }
+        // One candidate a kilometre away makes the cells' box too large for the dense grid, so odd trials test the
+        // hash grid.
+        if (trial % 2) input.insert(input.begin() + 300, harness::make_candidate({1000, 0, 0}, {}, ""));
         for (std::size_t i = 0; i < input.size(); ++i) input[i].id = dataset::candidate_id(i);
         const nlohmann::json config{{"abs_euclidean_distance_threshold", distance}, {"abs_roll_distance_threshold", roll},
                                     {"abs_pitch_distance_threshold", pitch}, {"abs_yaw_distance_threshold", yaw}};
