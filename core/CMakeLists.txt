@@ -18,6 +18,7 @@ add_library(grasp_core
   src/plugins/catalog.cpp
   src/plugins/instance.cpp
   src/plugins/library.cpp
+  src/plugins/steps.cpp
   src/postprocess/pipeline.cpp
   src/util/atomic_file.cpp
   src/util/diagnostic.cpp

@@ -5,12 +5,11 @@
 #include <grasp/dataset/io.hpp>
 #include <grasp/plugins/candidate_views.hpp>
 #include <grasp/plugins/instance.hpp>
+#include <grasp/plugins/steps.hpp>
 #include <grasp/util/logging.hpp>
 
 #include <array>
-#include <charconv>
 #include <chrono>
-#include <map>
 #include <set>
 
 namespace grasp::postprocess {
@@ -94,55 +93,13 @@ private:
             error(steps ? steps : root, "pipeline", "expected a map of <order>_<METHOD> steps");
             return;
         }
-        std::map<long long, std::string> orders;
-        for (const auto& entry : steps) {
-            const std::string name = entry.first.Scalar();
-            const std::string key = "pipeline/" + name;
-            Step step;
-            step.key = key;
-            step.location = config::location_of(entry.first, file_);
-            const std::size_t underscore = name.find('_');
-            const char* begin = name.data();
-            const auto [last, failure] = std::from_chars(begin, begin + (underscore == std::string::npos ? 0 : underscore), step.order);
-            if (underscore == std::string::npos || underscore == 0 || failure != std::errc() || last != begin + underscore ||
-                step.order < 0 || underscore + 1 == name.size()) {
-                error(entry.first, key, "a step is named <order>_<METHOD>, e.g. 1_DISTANCE_FILTER");
-                continue;
-            }
-            step.method = name.substr(underscore + 1);
-            if (auto [it, fresh] = orders.emplace(step.order, name); !fresh) {
-                error(entry.first, key, "order " + std::to_string(step.order) + " is already used by " + it->second);
-                continue;
-            }
-            const plugins::PluginDescription* plugin = catalog_.find(step.method, "postprocessing");
-            if (plugin == nullptr) {
-                error(entry.first, key, "no post-processing plugin named '" + step.method + "' (available: " + available() + ")");
-                continue;
-            }
-            step.plugin = *plugin;
-            try {
-                step.config = config::checked_plugin_config(entry.second, file_, key,
-                                                            nlohmann::json::parse(plugin->config_schema));
-            } catch (const InputError& e) {
-                diagnostics_.insert(diagnostics_.end(), e.diagnostics().begin(), e.diagnostics().end());
-                continue;
-            }
-            pipeline.steps.push_back(std::move(step));
-        }
-        std::sort(pipeline.steps.begin(), pipeline.steps.end(), [](const Step& a, const Step& b) { return a.order < b.order; });
+        pipeline.steps = plugins::read_steps(steps, file_, {"pipeline/", "postprocessing", "post-processing", "METHOD", "1_DISTANCE_FILTER"},
+                                             catalog_, diagnostics_);
         if (!pipeline.steps.empty() && !has_errors(diagnostics_) && !(pipeline.steps.front().plugin.flags & GRASP_FLAG_LOADER)) {
             const Step& first = pipeline.steps.front();
             diagnostics_.push_back({Severity::error, first.location, first.key,
                                     "the first step (lowest order) must be a loader such as LOAD_CANDIDATES"});
         }
-    }
-
-    std::string available() const {
-        std::string names;
-        for (const auto& plugin : catalog_.plugins()) {
-            if (plugin.kind == "postprocessing") names += (names.empty() ? "" : ", ") + plugin.name;
-        }
-        return names.empty() ? "none found" : names;
     }
 
     void error(const YAML::Node& node, const std::string& key, const std::string& message) {

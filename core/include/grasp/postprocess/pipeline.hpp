@@ -4,6 +4,7 @@
 
 #include <grasp/dataset/candidate.hpp>
 #include <grasp/plugins/catalog.hpp>
+#include <grasp/plugins/steps.hpp>
 
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
@@ -16,14 +17,7 @@
 
 namespace grasp::postprocess {
 
-struct Step {
-    long long order = 0;
-    std::string method;       // "DISTANCE_FILTER"
-    std::string key;          // "pipeline/1_DISTANCE_FILTER", for messages
-    SourceLocation location;  // of the step's key
-    plugins::PluginDescription plugin;
-    nlohmann::json config;    // checked against the plugin's schema
-};
+using Step = plugins::Step;
 
 struct Pipeline {
     std::filesystem::path file;
