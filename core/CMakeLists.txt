@@ -20,6 +20,7 @@ add_library(grasp_core
   src/plugins/library.cpp
   src/plugins/steps.cpp
   src/postprocess/pipeline.cpp
+  src/selection/selector.cpp
   src/util/atomic_file.cpp
   src/util/diagnostic.cpp
   src/util/huge_pages.cpp

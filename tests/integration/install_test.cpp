@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 using namespace grasp;
 using nlohmann::json;
 
@@ -32,10 +34,12 @@ TEST(Install, APluginBuiltOutOfTreeAgainstTheInstalledSdkWorks) {
     for (const auto& entry : std::filesystem::directory_iterator(harness::build_dir() / "lib" / "grasp" / "plugins")) {
         built += entry.path().extension() == ".so";
     }
-    ASSERT_EQ(builtin.at("plugins").size(), built) << "every built-in plugin is installed and found";
+    std::set<std::string> libraries;  // a library may hold several plugins
     for (const json& plugin : builtin.at("plugins")) {
         EXPECT_EQ(plugin.at("path").get<std::string>().rfind(prefix.string(), 0), 0u) << "found beside the installed grasp";
+        libraries.insert(plugin.at("path").get<std::string>());
     }
+    ASSERT_EQ(libraries.size(), built) << "every built-in plugin library is installed and found";
 
     const auto example_build = folder.path() / "example-build";
     const ProcessResult configure = run({"/usr/bin/cmake", "-S", (harness::source_dir() / "examples" / "third_party_scorer").string(),

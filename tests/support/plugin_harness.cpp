@@ -41,6 +41,15 @@ std::unique_ptr<plugins::PluginInstance> make_instance(const fs::path& library, 
     return std::make_unique<plugins::PluginInstance>(loaded, id, config, std::move(options));
 }
 
+std::unique_ptr<plugins::PluginInstance> make_named_instance(const fs::path& library, const std::string& name,
+                                                             const nlohmann::json& config) {
+    auto loaded = plugins::PluginLibrary::open(library);
+    for (const grasp_plugin_descriptor* descriptor : loaded->descriptors()) {
+        if (descriptor->name == name) return std::make_unique<plugins::PluginInstance>(loaded, descriptor->id, config);
+    }
+    throw std::runtime_error(library.string() + " has no plugin named " + name);
+}
+
 dataset::Candidate make_candidate(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
                                   const std::string& parent_frame) {
     dataset::Candidate candidate;

@@ -37,6 +37,9 @@ ProcessResult run_grasp(const std::vector<std::string>& arguments,
 std::unique_ptr<plugins::PluginInstance> make_instance(const std::filesystem::path& library,
                                                        const nlohmann::json& config = nlohmann::json::object(),
                                                        plugins::HostOptions options = {});
+// The plugin called `name` in a library that holds several.
+std::unique_ptr<plugins::PluginInstance> make_named_instance(const std::filesystem::path& library, const std::string& name,
+                                                             const nlohmann::json& config = nlohmann::json::object());
 
 dataset::Candidate make_candidate(const Eigen::Vector3d& position,
                                   const Eigen::Quaterniond& orientation = Eigen::Quaterniond::Identity(),

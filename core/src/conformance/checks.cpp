@@ -132,7 +132,7 @@ Loaded load(const fs::path& path) {
 }
 
 json default_config(const grasp_plugin_descriptor& d) {
-    return config::defaults_of(json::parse(d.config_schema ? d.config_schema : "{}", nullptr, false));
+    return config::sample_config_of(json::parse(d.config_schema ? d.config_schema : "{}", nullptr, false));
 }
 
 std::unique_ptr<PluginInstance> create_default(const Loaded& loaded, const grasp_plugin_descriptor& d,
@@ -337,8 +337,8 @@ std::string descriptor_config_schema(const fs::path& path) {
                plugin_label(*d) + ": config_schema must describe an object (\"type\": \"object\")");
         const std::vector<std::string> problems = config::check_schema(schema);
         expect(problems.empty(), plugin_label(*d) + ": config_schema: " + (problems.empty() ? "" : problems.front()));
-        const auto violations = config::validate(config::defaults_of(schema), schema);
-        expect(violations.empty(), plugin_label(*d) + ": the schema's defaults do not satisfy it: " +
+        const auto violations = config::validate(config::sample_config_of(schema), schema);
+        expect(violations.empty(), plugin_label(*d) + ": the schema's defaults (and examples of required keys) do not satisfy it: " +
                                        (violations.empty() ? "" : violations.front().pointer + " " +
                                                                       violations.front().message));
     }
@@ -434,7 +434,7 @@ std::string config_refuses_malformed(const fs::path& path) {
         must_refuse("{not json", "malformed JSON");
         must_refuse("[1, 2, 3]", "a configuration that is not an object");
         const json schema = json::parse(d->config_schema);
-        const json defaults = config::defaults_of(schema);
+        const json defaults = config::sample_config_of(schema);
         const json properties = schema.value("properties", json::object());
         for (const auto& [name, property] : properties.items()) {
             const json wrong = wrong_value_for(property);

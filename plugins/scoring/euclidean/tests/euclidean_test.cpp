@@ -1,5 +1,7 @@
 #include "plugin_harness.hpp"
 
+#include <grasp/sdk/scoring.hpp>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -33,7 +35,7 @@ TEST(Euclidean, TheThresholdDiscardsAndZeroTurnsItOff) {
     const std::vector<dataset::Candidate> candidates{make_candidate({0, 0, 0.4}), make_candidate({0, 0, -0.2})};
     const auto limited = harness::score(*scorer({{"distance_threshold", 0.5}}), context(), candidates);
     EXPECT_EQ(limited.verdicts[0], GRASP_VERDICT_KEEP);  // 0.1 m away
-    EXPECT_EQ(limited.verdicts[1], 1);                   // 0.7 m away
+    EXPECT_EQ(limited.verdicts[1], sdk::MetricScorer::verdict_above_threshold);  // 0.7 m away
     EXPECT_NEAR(limited.costs[1], 0.7, 1e-12);
     const auto unlimited = harness::score(*scorer(), context(), candidates);
     EXPECT_EQ(unlimited.verdicts[1], GRASP_VERDICT_KEEP);
@@ -50,12 +52,12 @@ TEST(Euclidean, CandidatesInNamedFramesUseThoseFrames) {
                                         make_candidate({0, 0, 0}, identity, "conveyor")});
     EXPECT_NEAR(result.costs[0], 0.25, 1e-12);
     EXPECT_NEAR(result.costs[1], std::hypot(1.0, 0.25), 1e-12);
-    EXPECT_EQ(result.verdicts[2], 2) << "unknown parent frame";
+    EXPECT_EQ(result.verdicts[2], sdk::verdict_unknown_frame);
 }
 
 TEST(Euclidean, NonFinitePosesAreDiscardedNotScored) {
     const auto result = harness::score(*scorer(), context(), {make_candidate({NAN, 0, 0})});
-    EXPECT_EQ(result.verdicts[0], 3);
+    EXPECT_EQ(result.verdicts[0], sdk::verdict_non_finite);
     EXPECT_TRUE(std::isfinite(result.costs[0]));
 }
 
