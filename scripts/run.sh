@@ -27,3 +27,7 @@ echo "== both operators' demonstrations: load, filter, TCP twin, object twin, fi
 "$grasp" postprocess examples/postprocess/two_operators.yaml --output build/examples/support_bracket.yaml \
   --log build/examples/support_bracket.log
 "$grasp" dataset info build/examples/support_bracket.yaml
+echo
+echo "== run-time selection: the geometric heuristics of thesis 4.2 choose a grasp from the post-processed dataset"
+"$grasp" select --cascade examples/selection/geometric_cascade.yaml --dataset build/examples/support_bracket.yaml \
+  --object-pose "0.5 0 0.02 0 0 0 1" --tcp-pose "0.4 0.1 0.4 1 0 0 0" --frame picking_box_center="0.5 0 0 0 0 0 1"

@@ -1,2 +1,3 @@
 add_subdirectory(broken_plugins)
+add_subdirectory(fixture_plugins)
 add_subdirectory(integration)

@@ -6,4 +6,5 @@ target_link_libraries(grasp_test_support PUBLIC grasp_core GTest::gtest)
 target_compile_definitions(grasp_test_support PUBLIC
   GRASP_BUILD_DIR="${PROJECT_BINARY_DIR}"
   GRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  GRASP_BROKEN_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/broken_plugins")
+  GRASP_BROKEN_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/broken_plugins"
+  GRASP_FIXTURE_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/fixture_plugins")

@@ -14,6 +14,7 @@ fs::path source_dir() { return GRASP_SOURCE_DIR; }
 fs::path grasp_binary() { return build_dir() / "bin" / "grasp"; }
 fs::path probe_helper() { return build_dir() / "libexec" / "grasp" / "grasp-plugin-probe"; }
 fs::path builtin_plugin(const std::string& file_stem) { return build_dir() / "lib" / "grasp" / "plugins" / (file_stem + ".so"); }
+fs::path fixture_plugin_dir() { return GRASP_FIXTURE_PLUGIN_DIR; }
 fs::path broken_plugin(const std::string& kind) { return fs::path(GRASP_BROKEN_PLUGIN_DIR) / ("broken_" + kind + ".so"); }
 
 TemporaryFolder::TemporaryFolder() {

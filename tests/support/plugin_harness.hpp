@@ -18,6 +18,7 @@ std::filesystem::path grasp_binary();
 std::filesystem::path probe_helper();
 std::filesystem::path builtin_plugin(const std::string& file_stem);  // e.g. "grasp_scoring_euclidean"
 std::filesystem::path broken_plugin(const std::string& kind);        // e.g. "crash_in_entry"
+std::filesystem::path fixture_plugin_dir();                          // well-behaved plugins for engine tests
 
 // A fresh, empty folder under the system's temporary directory, removed when the object dies.
 class TemporaryFolder {

@@ -145,11 +145,20 @@ private:
 
 // Per-candidate state of one request.
 struct Ledger {
-    std::vector<double> cost;     // so far
+    std::vector<double> cost;     // so far, summed in the order the stages ran
+    std::vector<double> total;    // every evaluated term summed in cascade order: the same whatever ran first
     std::vector<double> terms;    // candidate-major, one per stage
     std::vector<std::map<std::string, std::vector<double>>> details;
     std::size_t stage_count;
     double& term(std::size_t candidate, std::size_t stage) { return terms[candidate * stage_count + stage]; }
+    // Sums are monotone in each nonnegative term, so a total is never below any partial sum of its terms.
+    void finish(std::size_t candidate) {
+        double sum = 0.0;
+        for (std::size_t s = 0; s < stage_count; ++s) {
+            if (!std::isnan(term(candidate, s))) sum += term(candidate, s);
+        }
+        total[candidate] = sum;
+    }
 };
 
 struct DetailTarget {
@@ -177,7 +186,8 @@ Answer Selector::select(const Request& request) {
     const PreparedDataset& data = *request.dataset;
     const Context context(request);
     const std::size_t count = data.views().size();
-    Ledger ledger{std::vector<double>(count, 0.0), std::vector<double>(count * stages_.size(), not_evaluated),
+    Ledger ledger{std::vector<double>(count, 0.0), std::vector<double>(count, 0.0),
+                  std::vector<double>(count * stages_.size(), not_evaluated),
                   std::vector<std::map<std::string, std::vector<double>>>(count), stages_.size()};
 
     Answer answer;
@@ -199,7 +209,12 @@ Answer Selector::select(const Request& request) {
         if (prepared[s]) return;
         text[0] = '\0';
         grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
-        call_status(s, stages_[s]->interface->prepare(stages_[s]->instance->raw(), context.raw(), &message), "prepare");
+        const grasp_status status = stages_[s]->interface->prepare(stages_[s]->instance->raw(), context.raw(), &message);
+        if (status == GRASP_ERROR_INVALID_ARGUMENT) {  // the stage is fine; the request lacks what it needs
+            throw InputError({{Severity::error, stages_[s]->step->location, stages_[s]->step->key,
+                               "this request does not suit the stage: " + std::string(text.data())}});
+        }
+        call_status(s, status, "prepare");
         prepared[s] = true;
     };
 
@@ -252,31 +267,40 @@ Answer Selector::select(const Request& request) {
         if (stages_[s]->expensive && !request.evaluate_all) continue;
         alive = run_stage(s, alive);
     }
-    auto before = [&](uint32_t a, uint32_t b) {
-        if (ledger.cost[a] != ledger.cost[b]) return ledger.cost[a] < ledger.cost[b];
+    // (cost, candidate number, index): a strict order, so rankings never depend on evaluation order.
+    auto key_before = [&](double cost_a, uint32_t a, double cost_b, uint32_t b) {
+        if (cost_a != cost_b) return cost_a < cost_b;
         if (data.number_of(a) != data.number_of(b)) return data.number_of(a) < data.number_of(b);
         return a < b;
     };
-    std::sort(alive.begin(), alive.end(), before);
+    auto by_cost_so_far = [&](uint32_t a, uint32_t b) { return key_before(ledger.cost[a], a, ledger.cost[b], b); };
+    auto by_total = [&](uint32_t a, uint32_t b) { return key_before(ledger.total[a], a, ledger.total[b], b); };
+    std::sort(alive.begin(), alive.end(), by_cost_so_far);
 
     std::vector<uint32_t> ranking;  // feasible, best first
     const bool lazy = !request.evaluate_all &&
                       std::any_of(stages_.begin(), stages_.end(), [](const auto& stage) { return stage->expensive; });
     if (!lazy) {
+        for (uint32_t i : alive) ledger.finish(i);
+        std::sort(alive.begin(), alive.end(), by_total);
         ranking.assign(alive.begin(), alive.begin() + static_cast<std::ptrdiff_t>(std::min(alive.size(), request.top_k)));
     } else {
         // Small batches keep the overshoot past the certain answer small while amortising plugin calls.
         constexpr std::size_t batch_size = 8;
         std::size_t next = 0;
         while (next < alive.size()) {
-            if (ranking.size() >= request.top_k && !before(alive[next], ranking[request.top_k - 1])) break;
+            const uint32_t kth = ranking.size() >= request.top_k ? ranking[request.top_k - 1] : 0;
+            if (ranking.size() >= request.top_k && !key_before(ledger.cost[alive[next]], alive[next], ledger.total[kth], kth)) break;
             std::vector<uint32_t> batch(alive.begin() + static_cast<std::ptrdiff_t>(next),
                                         alive.begin() + static_cast<std::ptrdiff_t>(std::min(alive.size(), next + batch_size)));
             next += batch.size();
             for (std::size_t s = 0; s < stages_.size() && !batch.empty(); ++s) {
                 if (stages_[s]->expensive) batch = run_stage(s, batch);
             }
-            for (uint32_t i : batch) ranking.insert(std::upper_bound(ranking.begin(), ranking.end(), i, before), i);
+            for (uint32_t i : batch) {
+                ledger.finish(i);
+                ranking.insert(std::upper_bound(ranking.begin(), ranking.end(), i, by_total), i);
+            }
             if (ranking.size() > request.top_k) ranking.resize(request.top_k);
         }
     }
@@ -286,7 +310,7 @@ Answer Selector::select(const Request& request) {
         RankedCandidate ranked;
         ranked.index = i;
         ranked.id = c.id;
-        ranked.cost = ledger.cost[i];
+        ranked.cost = ledger.total[i];
         ranked.terms.assign(ledger.terms.begin() + static_cast<std::ptrdiff_t>(i * stages_.size()),
                             ledger.terms.begin() + static_cast<std::ptrdiff_t>((i + 1) * stages_.size()));
         const std::string parent = c.parent_frame_id.empty() ? "object" : c.parent_frame_id;

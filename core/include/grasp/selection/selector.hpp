@@ -129,8 +129,9 @@ public:
     const Cascade& cascade() const { return cascade_; }
 
     // One selection. Requests are served one at a time (plugins may keep per-request state from `prepare`).
-    // Throws InputError for a bad request and plugins::PluginError naming the stage when a plugin fails or
-    // answers out of contract (a negative or non-finite cost).
+    // Throws InputError for a bad request (including one a stage refuses in `prepare` as an invalid argument, such
+    // as a missing frame) and plugins::PluginError naming the stage when a plugin fails or answers out of contract
+    // (a negative or non-finite cost).
     Answer select(const Request& request);
 
 private:

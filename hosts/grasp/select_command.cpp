@@ -1,0 +1,148 @@
+// grasp select --cascade C.yaml --dataset D.yaml --object-pose "x y z qx qy qz qw" --tcp-pose "..." ...
+#include "commands.hpp"
+
+#include <grasp/selection/selector.hpp>
+#include <grasp/util/installation.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+namespace grasp::cli {
+
+namespace {
+
+// "x y z qx qy qz qw" (metres, unit quaternion; commas allowed).
+geometry::Pose parse_pose(const std::string& option, std::string text) {
+    for (char& c : text) {
+        if (c == ',') c = ' ';
+    }
+    std::istringstream stream(text);
+    std::array<double, 7> v{};
+    for (double& value : v) {
+        if (!(stream >> value)) throw CLI::ValidationError(option, "expected \"x y z qx qy qz qw\", got \"" + text + "\"");
+    }
+    std::string rest;
+    if (stream >> rest) throw CLI::ValidationError(option, "expected 7 numbers, got more: \"" + text + "\"");
+    const Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
+    if (!(q.norm() > 0.0) || !std::isfinite(q.norm())) throw CLI::ValidationError(option, "the quaternion must be finite and non-zero");
+    return {{v[0], v[1], v[2]}, q.normalized()};
+}
+
+void print_human(const selection::Answer& answer) {
+    if (const selection::RankedCandidate* best = answer.best()) {
+        const auto& p = best->in_world.position;
+        const auto& q = best->in_world.orientation;
+        std::printf("best: %s  cost %.6g\n  pose in world: %.6g %.6g %.6g  %.6g %.6g %.6g %.6g\n", best->id.c_str(), best->cost,
+                    p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w());
+        const auto& a = best->approach_in_world.position;
+        std::printf("  approach:      %.6g %.6g %.6g\n", a.x(), a.y(), a.z());
+        for (const auto& [key, values] : best->details) {
+            std::printf("  %s:", key.c_str());
+            for (double value : values) std::printf(" %.6g", value);
+            std::printf("\n");
+        }
+    } else {
+        std::printf("no feasible candidate among %zu\n", answer.candidates);
+    }
+    std::printf("\nrank  %-16s %10s", "candidate", "cost");
+    for (const auto& stage : answer.stages) std::printf(" %14s", stage.key.c_str());
+    std::printf("\n");
+    for (std::size_t r = 0; r < answer.ranking.size(); ++r) {
+        std::printf("%4zu  %-16s %10.6g", r + 1, answer.ranking[r].id.c_str(), answer.ranking[r].cost);
+        for (double term : answer.ranking[r].terms) {
+            if (std::isnan(term)) {
+                std::printf(" %14s", "-");
+            } else {
+                std::printf(" %14.6g", term);
+            }
+        }
+        std::printf("\n");
+    }
+    std::printf("\nstage            evaluated  discarded  time\n");
+    for (const auto& stage : answer.stages) {
+        std::printf("%-16s %9zu %10zu  %.3f ms%s\n", stage.key.c_str(), stage.evaluated, stage.discarded,
+                    stage.seconds * 1e3, stage.expensive ? "  (expensive: evaluated lazily)" : "");
+        for (const auto& [reason, count] : stage.reasons) std::printf("%18s%zu: %s\n", "", count, reason.c_str());
+    }
+    std::printf("%zu candidates in %.3f ms\n", answer.candidates, answer.seconds * 1e3);
+}
+
+struct SelectOptions {
+    std::filesystem::path cascade, dataset;
+    std::string object_pose, tcp_pose;
+    std::vector<std::string> frames;
+    std::size_t top = 5;
+    double approach = 0.1;
+    bool all = false, json = false;
+};
+
+void run_select(const SelectOptions& options, Globals& globals);
+
+}  // namespace
+
+void add_select_command(CLI::App& app, Globals& globals) {
+    auto* command = app.add_subcommand("select", "choose the best grasp for one request with a cascade (Snippet 4.11)");
+    auto options = std::make_shared<SelectOptions>();
+    command->add_option("--cascade", options->cascade, "cascade file")->required()->check(CLI::ExistingFile);
+    command->add_option("--dataset", options->dataset, "dataset file")->required()->check(CLI::ExistingFile);
+    command->add_option("--object-pose", options->object_pose, "object in the world: \"x y z qx qy qz qw\"")->required();
+    command->add_option("--tcp-pose", options->tcp_pose, "current TCP in the world: \"x y z qx qy qz qw\"")->required();
+    command->add_option("--frame", options->frames, "a named frame: NAME=\"x y z qx qy qz qw\" (in the world) or NAME@PARENT=... (repeatable)");
+    command->add_option("--top", options->top, "how many candidates to rank")->capture_default_str()->check(CLI::PositiveNumber);
+    command->add_option("--approach-distance", options->approach, "metres back along the approach axis for the approach pose")
+        ->capture_default_str()->check(CLI::NonNegativeNumber);
+    command->add_flag("--all", options->all, "evaluate every stage on every candidate (no lazy evaluation)");
+    command->add_flag("--json", options->json, "print the answer as JSON");
+    // Exit codes: 0 chosen, 1 none feasible, 2 bad input (options, cascade, dataset, request), 3 a plugin failed.
+    command->callback([options, &globals] {
+        try {
+            run_select(*options, globals);
+        } catch (const InputError& e) {
+            std::cerr << e.what() << "\n";
+            globals.exit_code = 2;
+        } catch (const CLI::ValidationError&) {
+            throw;  // CLI11 reports it, exit 2
+        } catch (const plugins::PluginError& e) {
+            std::cerr << "grasp select: " << e.what() << "\n";
+            globals.exit_code = 3;
+        }
+    });
+}
+
+namespace {
+
+void run_select(const SelectOptions& options, Globals& globals) {
+    selection::Request request;
+    request.object_in_world = parse_pose("--object-pose", options.object_pose);
+    request.tcp_in_world = parse_pose("--tcp-pose", options.tcp_pose);
+    for (const std::string& frame : options.frames) {
+        const std::size_t equals = frame.find('=');
+        if (equals == std::string::npos || equals == 0) throw CLI::ValidationError("--frame", "expected NAME=\"x y z qx qy qz qw\", got \"" + frame + "\"");
+        std::string name = frame.substr(0, equals), parent;
+        if (const std::size_t at = name.find('@'); at != std::string::npos) {
+            parent = name.substr(at + 1);
+            name = name.substr(0, at);
+        }
+        request.frames.push_back({name, parent, parse_pose("--frame " + name, frame.substr(equals + 1))});
+    }
+    request.top_k = options.top;
+    request.evaluate_all = options.all;
+    request.approach_distance = options.approach;
+
+    const auto files = plugins::find_plugin_files(plugins::plugin_search_dirs(globals.plugin_dirs));
+    const auto catalog = plugins::Catalog::scan(files, std::chrono::seconds(5), installation::probe_helper());
+    selection::Selector selector(selection::load_cascade(options.cascade, catalog));
+    request.dataset = selection::PreparedDataset::load(options.dataset);
+    const selection::Answer answer = selector.select(request);
+    if (options.json) {
+        std::cout << selection::to_json(answer).dump(2) << "\n";
+    } else {
+        print_human(answer);
+    }
+    globals.exit_code = answer.feasible ? 0 : 1;
+}
+
+}  // namespace
+
+}  // namespace grasp::cli

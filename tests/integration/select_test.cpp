@@ -1,0 +1,82 @@
+// `grasp select` end to end: the real binary, the shipped cascade and sample dataset, the built plugins.
+#include "plugin_harness.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+using namespace grasp;
+using nlohmann::json;
+
+namespace {
+
+std::vector<std::string> request(const std::filesystem::path& cascade) {
+    return {"select", "--cascade", cascade.string(), "--dataset",
+            (harness::source_dir() / "examples/postprocess/support_bracket/file_0.yaml").string(),
+            "--object-pose", "0.5 0 0.02 0 0 0 1", "--tcp-pose", "0.4 0.1 0.4 1 0 0 0",
+            "--frame", "picking_box_center=0.5 0 0 0 0 0 1"};
+}
+
+const std::filesystem::path shipped = harness::source_dir() / "examples/selection/geometric_cascade.yaml";
+
+TEST(Select, TheShippedCascadeChoosesAndExplainsItself) {
+    auto arguments = request(shipped);
+    arguments.push_back("--json");
+    const ProcessResult result = harness::run_grasp(arguments);
+    ASSERT_EQ(result.exit_code, 0) << result.standard_error;
+    const json answer = json::parse(result.standard_output);
+    ASSERT_TRUE(answer.at("feasible"));
+    ASSERT_FALSE(answer.at("ranking").empty());
+    EXPECT_EQ(answer.at("best").at("id"), answer.at("ranking")[0].at("id"));
+    double previous = 0.0;
+    for (const json& ranked : answer.at("ranking")) {
+        double sum = 0.0;
+        for (const auto& [stage, term] : ranked.at("terms").items()) sum += term.get<double>();
+        EXPECT_NEAR(sum, ranked.at("cost").get<double>(), 1e-12) << "the cost is the sum of the stages' terms";
+        EXPECT_GE(ranked.at("cost").get<double>(), previous) << "ranked best first";
+        previous = ranked.at("cost").get<double>();
+    }
+    std::size_t discarded = 0;
+    for (const auto& [stage, count] : answer.at("discarded").items()) discarded += count.get<std::size_t>();
+    EXPECT_EQ(discarded + answer.at("ranking").size(), 20u) << "every candidate is either ranked or discarded (top 5 > feasible)";
+    EXPECT_EQ(answer.at("best").at("pose").at("position").size(), 3u);
+    EXPECT_EQ(answer.at("best").at("gripper").at("type"), 1);
+
+    const ProcessResult human = harness::run_grasp(request(shipped));
+    EXPECT_EQ(human.exit_code, 0);
+    EXPECT_NE(human.standard_output.find("best: " + answer.at("best").at("id").get<std::string>()), std::string::npos);
+    EXPECT_NE(human.standard_output.find("angle above max_angle_threshold"), std::string::npos) << human.standard_output;
+}
+
+TEST(Select, NoneFeasibleExitsOneAndBadInputExitsTwo) {
+    harness::TemporaryFolder folder;
+    const auto strict = folder.path() / "strict.yaml";
+    std::ofstream(strict) << "0_euclidean: {weight: 1, distance_threshold: 0.01}\n";
+    auto arguments = request(strict);
+    arguments.push_back("--json");
+    const ProcessResult none = harness::run_grasp(arguments);
+    EXPECT_EQ(none.exit_code, 1) << none.standard_error;
+    EXPECT_EQ(json::parse(none.standard_output).at("discarded").at("0_euclidean"), 20);
+
+    auto bad_pose = request(shipped);
+    bad_pose[6] = "0.5 0 0.02";
+    const ProcessResult pose = harness::run_grasp(bad_pose);
+    EXPECT_EQ(pose.exit_code, 2);
+    EXPECT_NE(pose.standard_error.find("--object-pose"), std::string::npos) << pose.standard_error;
+
+    const auto broken = folder.path() / "broken.yaml";
+    std::ofstream(broken) << "0_depth:\n  weight: 0.5\n";
+    const ProcessResult cascade = harness::run_grasp(request(broken));
+    EXPECT_EQ(cascade.exit_code, 2);
+    EXPECT_NE(cascade.standard_error.find("broken.yaml:2:"), std::string::npos) << cascade.standard_error;
+    EXPECT_NE(cascade.standard_error.find("0_depth/weight"), std::string::npos) << cascade.standard_error;
+
+    auto no_frame = request(shipped);
+    no_frame.resize(no_frame.size() - 2);
+    const ProcessResult frame = harness::run_grasp(no_frame);
+    EXPECT_EQ(frame.exit_code, 2) << "a request without the frame a stage needs is bad input";
+    EXPECT_NE(frame.standard_error.find("6_workspace"), std::string::npos) << frame.standard_error;
+}
+
+}  // namespace
