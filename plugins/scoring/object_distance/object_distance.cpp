@@ -68,23 +68,11 @@ Eigen::Vector3d bounding_box_centre(const grasp_mesh_view& mesh, const Eigen::Is
     return (low + high) / 2.0;
 }
 
-const char* const schema = R"schema({
-  "type": "object",
-  "properties": {
-    "weight": {"type": "number", "minimum": 1, "default": 1,
-               "description": "importance is inversely proportional to the weight (cost = distance / weight)"},
-    "distance_threshold": {"type": "number", "minimum": 0, "default": 0,
-                           "description": "metres; candidates farther away are discarded; 0 disables the threshold"}
-  },
-  "additionalProperties": false
-})schema";
-
 // Distance from the candidate to `reference_` (in the object frame), which `prepare` sets per request.
 class ObjectPointDistance : public grasp::sdk::MetricScorer {
 public:
     ObjectPointDistance(const nlohmann::json& json, const char* reason)
-        : MetricScorer(grasp::sdk::checked_weight(grasp::sdk::Config(json)),
-                       grasp::sdk::checked_threshold(grasp::sdk::Config(json), "distance_threshold"), reason) {}
+        : MetricScorer(json, reason) {}
 
 protected:
     Eigen::Vector3d reference_in_world_ = Eigen::Vector3d::Zero();
@@ -100,7 +88,7 @@ public:
     static constexpr grasp::sdk::Metadata metadata{
         "org.adaptive-grasp.scoring.cog-distance", "cog_distance", "Adaptive Grasp Planner", "1.0.0",
         "Distance from the candidate to the object's centre of mass (the model's, else the object frame's origin).",
-        "Apache-2.0", "", GRASP_FLAG_DETERMINISTIC, schema};
+        "Apache-2.0", "", GRASP_FLAG_DETERMINISTIC, grasp::sdk::distance_metric_schema};
 
     CogDistance(const grasp::sdk::Host&, const nlohmann::json& json)
         : ObjectPointDistance(json, "farther from the centre of mass than distance_threshold") {}
@@ -121,7 +109,7 @@ public:
     static constexpr grasp::sdk::Metadata metadata{
         "org.adaptive-grasp.scoring.cobb-distance", "cobb_distance", "Adaptive Grasp Planner", "1.0.0",
         "Distance from the candidate to the centre of the object model's bounding box (in the object frame).",
-        "Apache-2.0", "", GRASP_FLAG_DETERMINISTIC, schema};
+        "Apache-2.0", "", GRASP_FLAG_DETERMINISTIC, grasp::sdk::distance_metric_schema};
 
     CobbDistance(const grasp::sdk::Host&, const nlohmann::json& json)
         : ObjectPointDistance(json, "farther from the bounding box centre than distance_threshold") {}

@@ -90,6 +90,18 @@ inline const char* describe_common_verdict(int32_t verdict) {
     }
 }
 
+// The configuration schema of a MetricScorer whose metric is a distance.
+inline constexpr const char distance_metric_schema[] = R"schema({
+  "type": "object",
+  "properties": {
+    "weight": {"type": "number", "minimum": 1, "default": 1,
+               "description": "importance is inversely proportional to the weight (cost = metric / weight)"},
+    "distance_threshold": {"type": "number", "minimum": 0, "default": 0,
+                           "description": "metres; candidates whose metric is larger are discarded; 0 disables the threshold"}
+  },
+  "additionalProperties": false
+})schema";
+
 // The shape of most of the thesis' heuristics: a metric per candidate, cost = metric / weight, and candidates whose
 // metric is above a threshold (0: none) discarded. Subclasses compute the metric from the candidate's world pose.
 class MetricScorer : public ScoringPlugin {
@@ -98,6 +110,10 @@ public:
 
     MetricScorer(double weight, double threshold, const char* threshold_reason)
         : weight_(weight), threshold_(threshold), threshold_reason_(threshold_reason) {}
+    // `weight` and `distance_threshold` from a configuration of distance_metric_schema.
+    MetricScorer(const nlohmann::json& config, const char* threshold_reason)
+        : MetricScorer(checked_weight(Config(config)), checked_threshold(Config(config), "distance_threshold"),
+                       threshold_reason) {}
 
     void score(const grasp_scoring_context& context, const Candidates& candidates, grasp_scoring_output& output) override {
         for (std::size_t i = 0; i < candidates.size(); ++i) {
