@@ -17,12 +17,16 @@ bool kernel_huge_pages_on_request() {
     return text.find("[madvise]") != std::string::npos;
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool under_address_sanitizer = true;
+#else
+constexpr bool under_address_sanitizer = false;
+#endif
+
 }  // namespace
 
 void restart_with_huge_pages(char** argv) {
-#if defined(__SANITIZE_ADDRESS__)
-    (void)argv;
-#else
+    if (under_address_sanitizer) return;
     const char* opt_out = std::getenv("GRASP_HUGE_PAGES");
     if (opt_out != nullptr && std::string(opt_out) == "0") return;
     const char* tunables = std::getenv("GLIBC_TUNABLES");
@@ -37,7 +41,6 @@ void restart_with_huge_pages(char** argv) {
     } else {
         ::unsetenv("GLIBC_TUNABLES");
     }
-#endif
 }
 
 }  // namespace grasp
