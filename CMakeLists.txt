@@ -53,6 +53,16 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
+# Robot kinematics for the joints heuristic: URDF parsing (urdfdom), the URDF-to-KDL tree (kdl_parser) and KDL.
+# Debian's kdl_parser.pc requires ROS packages, so its library and header are found directly.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OROCOS_KDL REQUIRED IMPORTED_TARGET orocos-kdl)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+find_library(KDL_PARSER_LIBRARY NAMES kdl_parser REQUIRED)
+find_path(KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp REQUIRED)
+add_library(grasp_robot_kinematics INTERFACE)
+target_include_directories(grasp_robot_kinematics SYSTEM INTERFACE ${KDL_PARSER_INCLUDE_DIR})
+target_link_libraries(grasp_robot_kinematics INTERFACE ${KDL_PARSER_LIBRARY} PkgConfig::URDFDOM PkgConfig::OROCOS_KDL Eigen3::Eigen)
 
 if(GRASP_BUILD_TESTS)
   enable_testing()

@@ -216,12 +216,12 @@ json defaults_of(const json& schema) {
 json sample_config_of(const json& schema) {
     json sample = defaults_of(schema);
     if (!sample.is_object()) return sample;
-    const json properties = schema.value("properties", json::object());
-    for (const auto& required : schema.value("required", json::array())) {
-        if (!required.is_string() || sample.contains(required.get<std::string>())) continue;
-        const json property = properties.value(required.get<std::string>(), json::object());
+    const auto properties = schema.find("properties");
+    if (properties == schema.end() || !properties->is_object()) return sample;
+    for (const auto& [name, property] : properties->items()) {
+        if (sample.contains(name) || !property.is_object()) continue;
         const json examples = property.value("examples", json::array());
-        if (examples.is_array() && !examples.empty()) sample[required.get<std::string>()] = examples.front();
+        if (examples.is_array() && !examples.empty()) sample[name] = examples.front();
     }
     return sample;
 }

@@ -338,7 +338,7 @@ std::string descriptor_config_schema(const fs::path& path) {
         const std::vector<std::string> problems = config::check_schema(schema);
         expect(problems.empty(), plugin_label(*d) + ": config_schema: " + (problems.empty() ? "" : problems.front()));
         const auto violations = config::validate(config::sample_config_of(schema), schema);
-        expect(violations.empty(), plugin_label(*d) + ": the schema's defaults (and examples of required keys) do not satisfy it: " +
+        expect(violations.empty(), plugin_label(*d) + ": the schema's defaults (and examples) do not satisfy it: " +
                                        (violations.empty() ? "" : violations.front().pointer + " " +
                                                                       violations.front().message));
     }

@@ -1,5 +1,7 @@
 #include <grasp/plugins/instance.hpp>
 
+#include <grasp/util/installation.hpp>
+
 #include <grasp/dataset/io.hpp>
 #include <grasp/plugins/candidate_views.hpp>
 
@@ -47,8 +49,13 @@ HostServices::HostServices(std::string plugin_name, HostOptions options)
                             uint32_t* required) -> grasp_status {
         if (path == nullptr) return GRASP_ERROR_INVALID_ARGUMENT;
         const std::filesystem::path given(path);
-        const std::string resolved =
-            (given.is_absolute() ? given : (self(host).options_.config_dir / given).lexically_normal()).string();
+        std::filesystem::path found = given.is_absolute() ? given : (self(host).options_.config_dir / given).lexically_normal();
+        // A relative path that is not beside the config may name a file grasp ships (robots/ur5_robot.urdf).
+        if (std::error_code error; !given.is_absolute() && !std::filesystem::exists(found, error) &&
+                                   std::filesystem::exists(installation::configs_dir() / given, error)) {
+            found = (installation::configs_dir() / given).lexically_normal();
+        }
+        const std::string resolved = found.string();
         if (required) *required = static_cast<uint32_t>(resolved.size() + 1);
         if (out == nullptr || resolved.size() + 1 > capacity) return GRASP_ERROR_INVALID_ARGUMENT;
         std::memcpy(out, resolved.c_str(), resolved.size() + 1);

@@ -4,7 +4,12 @@ namespace grasp::installation {
 
 std::filesystem::path executable_path() { return std::filesystem::canonical("/proc/self/exe"); }
 
-std::filesystem::path prefix() { return executable_path().parent_path().parent_path(); }
+// <prefix>/bin/<exe>, or <prefix>/libexec/grasp/<helper>.
+std::filesystem::path prefix() {
+    const std::filesystem::path folder = executable_path().parent_path();
+    if (folder.filename() == "grasp" && folder.parent_path().filename() == "libexec") return folder.parent_path().parent_path();
+    return folder.parent_path();
+}
 
 std::filesystem::path builtin_plugin_dir() { return prefix() / "lib" / "grasp" / "plugins"; }
 

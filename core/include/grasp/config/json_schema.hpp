@@ -25,8 +25,8 @@ std::vector<SchemaViolation> validate(const nlohmann::json& instance, const nloh
 // The object made of every property's default (recursively for object properties with defaults inside).
 nlohmann::json defaults_of(const nlohmann::json& schema);
 
-// A configuration that should be valid: the defaults, plus the first of its "examples" for each required key that
-// has no default. The conformance suite creates plugins with it.
+// A configuration that should be valid: the defaults, plus the first of its "examples" for each key that has no
+// default (a required key, or one of several alternatives such as urdf_file). The conformance suite uses it.
 nlohmann::json sample_config_of(const nlohmann::json& schema);
 
 }  // namespace grasp::config

@@ -37,7 +37,8 @@ typedef struct grasp_host {
     int32_t (*is_cancelled)(const struct grasp_host* host);
 
     /* Resolves `path` against the folder of the configuration the instance was created from (absolute paths are
-     * returned unchanged) into the caller's `out` of `capacity` bytes, NUL-terminated. Returns
+     * returned unchanged; a host may fall back to a folder of files it ships, such as robot descriptions, when
+     * nothing is at the first place) into the caller's `out` of `capacity` bytes, NUL-terminated. Returns
      * GRASP_ERROR_INVALID_ARGUMENT when it does not fit, with `*required` (if not NULL) set to the size needed. */
     grasp_status (*resolve_path)(const struct grasp_host* host, const char* path, char* out, uint32_t capacity,
                                  uint32_t* required);
