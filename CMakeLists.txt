@@ -60,6 +60,8 @@ pkg_check_modules(OROCOS_KDL REQUIRED IMPORTED_TARGET orocos-kdl)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 find_library(KDL_PARSER_LIBRARY NAMES kdl_parser REQUIRED)
 find_path(KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp REQUIRED)
+# Point clouds (PCD/PLY input, voxel filtering) for the collision heuristic and the CLI's --cloud.
+find_package(PCL 1.12 REQUIRED COMPONENTS common io filters)
 add_library(grasp_robot_kinematics INTERFACE)
 target_include_directories(grasp_robot_kinematics SYSTEM INTERFACE ${KDL_PARSER_INCLUDE_DIR})
 target_link_libraries(grasp_robot_kinematics INTERFACE ${KDL_PARSER_LIBRARY} PkgConfig::URDFDOM PkgConfig::OROCOS_KDL Eigen3::Eigen)

@@ -219,9 +219,17 @@ json sample_config_of(const json& schema) {
     const auto properties = schema.find("properties");
     if (properties == schema.end() || !properties->is_object()) return sample;
     for (const auto& [name, property] : properties->items()) {
-        if (sample.contains(name) || !property.is_object()) continue;
+        if (!property.is_object() || property.contains("default")) continue;
         const json examples = property.value("examples", json::array());
-        if (examples.is_array() && !examples.empty()) sample[name] = examples.front();
+        if (!examples.is_array() || examples.empty()) continue;
+        // An object's example goes over the defaults of its members.
+        json value = sample.contains(name) ? sample[name] : json();
+        if (value.is_object() && examples.front().is_object()) {
+            value.merge_patch(examples.front());
+        } else {
+            value = examples.front();
+        }
+        sample[name] = value;
     }
     return sample;
 }
