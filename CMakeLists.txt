@@ -62,6 +62,8 @@ find_library(KDL_PARSER_LIBRARY NAMES kdl_parser REQUIRED)
 find_path(KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp REQUIRED)
 # Point clouds (PCD/PLY input, voxel filtering) for the collision heuristic and the CLI's --cloud.
 find_package(PCL 1.12 REQUIRED COMPONENTS common io filters)
+# Object models (PLY, STL, OBJ, COLLADA) for the heuristics that use the object's shape.
+find_package(assimp REQUIRED)
 add_library(grasp_robot_kinematics INTERFACE)
 target_include_directories(grasp_robot_kinematics SYSTEM INTERFACE ${KDL_PARSER_INCLUDE_DIR})
 target_link_libraries(grasp_robot_kinematics INTERFACE ${KDL_PARSER_LIBRARY} PkgConfig::URDFDOM PkgConfig::OROCOS_KDL Eigen3::Eigen)

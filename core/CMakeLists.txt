@@ -34,6 +34,12 @@ target_link_libraries(grasp_core
   PUBLIC grasp_geometry GraspPlanner::sdk Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json spdlog::spdlog
   PRIVATE Boost::filesystem ${CMAKE_DL_LIBS} Threads::Threads)
 
+# Scene files for selection requests (point clouds through PCL, models through assimp), apart from grasp_core so
+# that only the hosts that read them pay for PCL.
+add_library(grasp_scene STATIC src/scene/scene_files.cpp)
+target_include_directories(grasp_scene PUBLIC include)
+target_link_libraries(grasp_scene PUBLIC GraspPlanner::sdk PRIVATE grasp_core pcl_common pcl_io assimp::assimp)
+
 if(GRASP_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -9,7 +9,7 @@ packages=(
   # libraries (the README says why each is there)
   libboost-dev libboost-filesystem-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   libcli11-dev
-  liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libpcl-dev
+  liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libpcl-dev libassimp-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -28,6 +28,11 @@ echo "== both operators' demonstrations: load, filter, TCP twin, object twin, fi
   --log build/examples/support_bracket.log
 "$grasp" dataset info build/examples/support_bracket.yaml
 echo
-echo "== run-time selection: the geometric heuristics of thesis 4.2 choose a grasp from the post-processed dataset"
-"$grasp" select --cascade examples/selection/geometric_cascade.yaml --dataset build/examples/support_bracket.yaml \
-  --object-pose "0.5 0 0.02 0 0 0 1" --tcp-pose "0.4 0.1 0.4 1 0 0 0" --frame picking_box_center="0.5 0 0 0 0 0 1"
+echo "== run-time selection (thesis 4.2): Snippet 4.11 (depth, roll, joints on a UR5) on the sample demonstrations"
+"$grasp" select --cascade examples/selection/snippet_4_11.yaml --dataset "$sample"/file_0.yaml \
+  --object-pose "0.5 0 0.02 0 0 0 1" --tcp-pose "0.4 0.1 0.4 1 0 0 0"
+echo
+echo "== all ten heuristics on the post-processed dataset, with the bracket's model and a table-top scene cloud"
+"$grasp" select --cascade examples/selection/every_heuristic.yaml --dataset build/examples/support_bracket.yaml \
+  --object-pose "0.5 0 0.02 0 0 0 1" --tcp-pose "0.4 0.1 0.4 1 0 0 0" --frame picking_box_center="0.5 0 0 0 0 0 1" \
+  --model examples/selection/support_bracket.stl --model-scale 0.1 --cloud examples/selection/table_scene.pcd

@@ -1,6 +1,7 @@
 // grasp select --cascade C.yaml --dataset D.yaml --object-pose "x y z qx qy qz qw" --tcp-pose "..." ...
 #include "commands.hpp"
 
+#include <grasp/scene/scene_files.hpp>
 #include <grasp/selection/selector.hpp>
 #include <grasp/util/installation.hpp>
 
@@ -72,6 +73,9 @@ struct SelectOptions {
     std::filesystem::path cascade, dataset;
     std::string object_pose, tcp_pose;
     std::vector<std::string> frames;
+    std::filesystem::path cloud, model;
+    std::string cloud_frame;
+    double model_scale = 1.0;
     std::size_t top = 5;
     double approach = 0.1;
     bool all = false, json = false;
@@ -89,6 +93,12 @@ void add_select_command(CLI::App& app, Globals& globals) {
     command->add_option("--object-pose", options->object_pose, "object in the world: \"x y z qx qy qz qw\"")->required();
     command->add_option("--tcp-pose", options->tcp_pose, "current TCP in the world: \"x y z qx qy qz qw\"")->required();
     command->add_option("--frame", options->frames, "a named frame: NAME=\"x y z qx qy qz qw\" (in the world) or NAME@PARENT=... (repeatable)");
+    command->add_option("--cloud", options->cloud, "the scene: a PCD or PLY point cloud (for collision)")->check(CLI::ExistingFile);
+    command->add_option("--cloud-frame", options->cloud_frame, "the frame the cloud's points are in (default: the world)");
+    command->add_option("--model", options->model, "the object model: PLY, STL, OBJ ... in the object frame (cog_distance, cobb_distance)")
+        ->check(CLI::ExistingFile);
+    command->add_option("--model-scale", options->model_scale, "model units to metres (0.001 for mm, 0.0254 for inches)")
+        ->capture_default_str()->check(CLI::PositiveNumber);
     command->add_option("--top", options->top, "how many candidates to rank")->capture_default_str()->check(CLI::PositiveNumber);
     command->add_option("--approach-distance", options->approach, "metres back along the approach axis for the approach pose")
         ->capture_default_str()->check(CLI::NonNegativeNumber);
@@ -134,6 +144,20 @@ void run_select(const SelectOptions& options, Globals& globals) {
     const auto catalog = plugins::Catalog::scan(files, std::chrono::seconds(5), installation::probe_helper());
     selection::Selector selector(selection::load_cascade(options.cascade, catalog));
     request.dataset = selection::PreparedDataset::load(options.dataset);
+    std::optional<scene::PointCloud> cloud;
+    std::optional<scene::Mesh> model;
+    grasp_point_cloud_view cloud_view{};
+    grasp_mesh_view model_view{};
+    if (!options.cloud.empty()) {
+        cloud = scene::read_point_cloud(options.cloud, options.cloud_frame);
+        cloud_view = cloud->view();
+        request.scene_cloud = &cloud_view;
+    }
+    if (!options.model.empty()) {
+        model = scene::read_mesh(options.model, options.model_scale);
+        model_view = model->view();
+        request.object_model = &model_view;
+    }
     const selection::Answer answer = selector.select(request);
     if (options.json) {
         std::cout << selection::to_json(answer).dump(2) << "\n";

@@ -49,6 +49,26 @@ TEST(Select, TheShippedCascadeChoosesAndExplainsItself) {
     EXPECT_NE(human.standard_output.find("angle above max_angle_threshold"), std::string::npos) << human.standard_output;
 }
 
+TEST(Select, EveryHeuristicWithModelAndCloudAgreesWithTheExhaustiveRun) {
+    const auto selection = harness::source_dir() / "examples/selection";
+    auto arguments = request(selection / "every_heuristic.yaml");
+    const std::vector<std::string> scene{"--model", (selection / "support_bracket.stl").string(), "--model-scale", "0.1",
+                                         "--cloud", (selection / "table_scene.pcd").string(), "--json"};
+    arguments.insert(arguments.end(), scene.begin(), scene.end());
+    const ProcessResult lazy = harness::run_grasp(arguments);
+    ASSERT_EQ(lazy.exit_code, 0) << lazy.standard_error;
+    arguments.push_back("--all");
+    const ProcessResult all = harness::run_grasp(arguments);
+    ASSERT_EQ(all.exit_code, 0) << all.standard_error;
+    const json a = json::parse(lazy.standard_output), b = json::parse(all.standard_output);
+    EXPECT_EQ(a.at("ranking"), b.at("ranking")) << "lazy evaluation gives the exhaustive ranking";
+    EXPECT_EQ(a.at("best").at("joints").size(), 6u) << "the UR5's solution";
+    EXPECT_EQ(a.at("best").at("approach_joints").size(), 6u);
+    EXPECT_GT(b.at("discarded").at("9_collision").get<int>(), 0) << "side grasps at the base touch the table";
+    EXPECT_EQ(a.at("stages").size(), 10u);
+    for (const json& stage : a.at("stages")) EXPECT_GT(stage.at("evaluated").get<int>(), 0) << stage.dump();
+}
+
 TEST(Select, NoneFeasibleExitsOneAndBadInputExitsTwo) {
     harness::TemporaryFolder folder;
     const auto strict = folder.path() / "strict.yaml";
@@ -71,6 +91,13 @@ TEST(Select, NoneFeasibleExitsOneAndBadInputExitsTwo) {
     EXPECT_EQ(cascade.exit_code, 2);
     EXPECT_NE(cascade.standard_error.find("broken.yaml:2:"), std::string::npos) << cascade.standard_error;
     EXPECT_NE(cascade.standard_error.find("0_depth/weight"), std::string::npos) << cascade.standard_error;
+
+    auto bad_model = request(shipped);
+    bad_model.push_back("--model");
+    bad_model.push_back((harness::source_dir() / "README.md").string());
+    const ProcessResult model = harness::run_grasp(bad_model);
+    EXPECT_EQ(model.exit_code, 2);
+    EXPECT_NE(model.standard_error.find("README.md"), std::string::npos) << model.standard_error;
 
     auto no_frame = request(shipped);
     no_frame.resize(no_frame.size() - 2);
