@@ -94,7 +94,7 @@ TEST(Selection, DiscardsAreCountedPerStageWithReasonsAndNoneFeasibleIsAnAnswer) 
     EXPECT_EQ(json.at("discarded").at("0_depth"), 1);
 }
 
-TEST(Selection, LazyExpensiveStagesGiveTheExhaustiveAnswerOnRandomCascades) {
+TEST(Selection, LazyAndThreadedEvaluationGiveTheExhaustiveAnswerOnRandomCascades) {
     std::mt19937 random(77);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     std::size_t lazy_evaluations = 0, exhaustive_evaluations = 0;
@@ -122,8 +122,13 @@ TEST(Selection, LazyExpensiveStagesGiveTheExhaustiveAnswerOnRandomCascades) {
         auto r = request(dataset(candidates));
         r.top_k = 1 + trial % 5;
         const selection::Answer lazy = selector.select(r);
+        r.threads = 2;
+        const selection::Answer threaded = selector.select(r);
+        r.threads = 1;
         r.evaluate_all = true;
         const selection::Answer exhaustive = selector.select(r);
+        ASSERT_EQ(threaded.ranking.size(), lazy.ranking.size());
+        for (std::size_t k = 0; k < lazy.ranking.size(); ++k) EXPECT_EQ(threaded.ranking[k].id, lazy.ranking[k].id) << "2 threads";
         ASSERT_EQ(lazy.ranking.size(), exhaustive.ranking.size()) << yaml;
         for (std::size_t k = 0; k < lazy.ranking.size(); ++k) {
             EXPECT_EQ(lazy.ranking[k].id, exhaustive.ranking[k].id) << "trial " << trial << " rank " << k << "\n" << yaml;

@@ -77,6 +77,7 @@ struct SelectOptions {
     std::string cloud_frame;
     double model_scale = 1.0;
     std::size_t top = 5;
+    std::size_t threads = 1;
     double approach = 0.1;
     bool all = false, json = false;
 };
@@ -102,6 +103,8 @@ void add_select_command(CLI::App& app, Globals& globals) {
     command->add_option("--top", options->top, "how many candidates to rank")->capture_default_str()->check(CLI::PositiveNumber);
     command->add_option("--approach-distance", options->approach, "metres back along the approach axis for the approach pose")
         ->capture_default_str()->check(CLI::NonNegativeNumber);
+    command->add_option("--threads", options->threads, "threads for stages flagged thread-safe")->capture_default_str()
+        ->check(CLI::Range(1, 64));
     command->add_flag("--all", options->all, "evaluate every stage on every candidate (no lazy evaluation)");
     command->add_flag("--json", options->json, "print the answer as JSON");
     // Exit codes: 0 chosen, 1 none feasible, 2 bad input (options, cascade, dataset, request), 3 a plugin failed.
@@ -137,6 +140,7 @@ void run_select(const SelectOptions& options, Globals& globals) {
         request.frames.push_back({name, parent, parse_pose("--frame " + name, frame.substr(equals + 1))});
     }
     request.top_k = options.top;
+    request.threads = options.threads;
     request.evaluate_all = options.all;
     request.approach_distance = options.approach;
 

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <future>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -161,20 +162,26 @@ struct Ledger {
     }
 };
 
+// One chunk of a batch: its candidates' dataset indices. Chunks scored at once touch different candidates' details.
 struct DetailTarget {
-    const std::vector<uint32_t>* batch;
+    const uint32_t* batch;
+    std::size_t count;
     Ledger* ledger;
 };
 
 grasp_status collect_detail(void* data, uint64_t candidate_index, const char* key, const double* values,
                             uint64_t value_count) {
     auto* target = static_cast<DetailTarget*>(data);
-    if (candidate_index >= target->batch->size() || key == nullptr || (values == nullptr && value_count > 0)) {
+    if (candidate_index >= target->count || key == nullptr || (values == nullptr && value_count > 0)) {
         return GRASP_ERROR_INVALID_ARGUMENT;
     }
-    target->ledger->details[(*target->batch)[candidate_index]][key].assign(values, values + value_count);
+    target->ledger->details[target->batch[candidate_index]][key].assign(values, values + value_count);
     return GRASP_OK;
 }
+
+// Candidates per thread below which a batch is not split (a thread start costs about as much as scoring these
+// with a cheap heuristic).
+constexpr std::size_t min_chunk = 2;
 
 }  // namespace
 
@@ -185,6 +192,7 @@ Answer Selector::select(const Request& request) {
     if (request.top_k == 0) throw InputError({{Severity::error, {}, "top_k", "must be at least 1"}});
     const PreparedDataset& data = *request.dataset;
     const Context context(request);
+    const std::size_t threads = std::max<std::size_t>(1, request.threads);
     const std::size_t count = data.views().size();
     Ledger ledger{std::vector<double>(count, 0.0), std::vector<double>(count, 0.0),
                   std::vector<double>(count * stages_.size(), not_evaluated),
@@ -231,12 +239,27 @@ Answer Selector::select(const Request& request) {
         for (uint32_t i : batch) views.push_back(data.views()[i]);
         costs.assign(batch.size(), 0.0);
         verdicts.assign(batch.size(), GRASP_VERDICT_KEEP);
-        DetailTarget target{&batch, &ledger};
-        grasp_scoring_output output{costs.data(), verdicts.data(), batch.size(), &target, &collect_detail};
-        const grasp_candidate_array array{views.data(), views.size(), sizeof(grasp_candidate)};
-        text[0] = '\0';
-        grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
-        call_status(s, stage.interface->score(stage.instance->raw(), context.raw(), &array, &output, &message), "score");
+        // A thread-safe stage scores contiguous chunks on up to `threads` threads (this one included).
+        const bool parallel = (stage.step->plugin.flags & GRASP_FLAG_THREAD_SAFE) != 0;
+        const std::size_t chunks = parallel ? std::clamp<std::size_t>(batch.size() / min_chunk, 1, threads) : 1;
+        auto score_chunk = [&](std::size_t c, std::array<char, 2048>& chunk_text) {
+            const std::size_t begin = batch.size() * c / chunks, end = batch.size() * (c + 1) / chunks;
+            DetailTarget target{batch.data() + begin, end - begin, &ledger};
+            grasp_scoring_output output{costs.data() + begin, verdicts.data() + begin, end - begin, &target, &collect_detail};
+            const grasp_candidate_array array{views.data() + begin, end - begin, sizeof(grasp_candidate)};
+            chunk_text[0] = '\0';
+            grasp_message message{chunk_text.data(), static_cast<uint32_t>(chunk_text.size()), 0};
+            return stage.interface->score(stage.instance->raw(), context.raw(), &array, &output, &message);
+        };
+        std::vector<std::array<char, 2048>> texts(chunks);
+        std::vector<std::future<grasp_status>> others;
+        for (std::size_t c = 1; c < chunks; ++c) others.push_back(std::async(std::launch::async, score_chunk, c, std::ref(texts[c])));
+        std::vector<grasp_status> statuses{score_chunk(0, texts[0])};
+        for (auto& other : others) statuses.push_back(other.get());
+        for (std::size_t c = 0; c < chunks; ++c) {
+            text = texts[c];
+            call_status(s, statuses[c], "score");
+        }
         std::vector<uint32_t> survivors;
         survivors.reserve(batch.size());
         for (std::size_t k = 0; k < batch.size(); ++k) {
@@ -286,7 +309,7 @@ Answer Selector::select(const Request& request) {
         ranking.assign(alive.begin(), alive.begin() + static_cast<std::ptrdiff_t>(std::min(alive.size(), request.top_k)));
     } else {
         // Small batches keep the overshoot past the certain answer small while amortising plugin calls.
-        constexpr std::size_t batch_size = 8;
+        const std::size_t batch_size = 8 * threads;
         std::size_t next = 0;
         while (next < alive.size()) {
             const uint32_t kth = ranking.size() >= request.top_k ? ranking[request.top_k - 1] : 0;

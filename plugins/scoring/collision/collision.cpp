@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <mutex>
 
 namespace {
 
@@ -73,7 +74,7 @@ public:
         "org.adaptive-grasp.scoring.collision", "collision", "Adaptive Grasp Planner", "1.0.0",
         "Discards candidates whose finger boxes, swept from the pre-grasp to the grasp width, hold more scene points "
         "than collision_threshold.",
-        "Apache-2.0", "", GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_EXPENSIVE,
+        "Apache-2.0", "", GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_EXPENSIVE,
         R"schema({
   "type": "object",
   "properties": {
@@ -155,11 +156,16 @@ public:
                 points[i + 2] = p.z();
             }
         }
-        index_ = std::make_unique<SceneIndex>(points, index_cell_);
+        auto index = std::make_shared<const SceneIndex>(points, index_cell_);
+        const std::lock_guard<std::mutex> lock(index_mutex_);
+        index_ = std::move(index);
     }
 
+    // Thread-safe: `prepare` swaps in a new index under a lock; `score` keeps the one it started with.
     void score(const grasp_scoring_context& context, const grasp::sdk::Candidates& candidates,
                grasp_scoring_output& output) override {
+        const std::shared_ptr<const SceneIndex> index = current_index();
+        if (!index) throw Error(GRASP_ERROR_INVALID_ARGUMENT, "score before prepare");
         std::vector<OrientedBox> boxes;
         for (std::size_t i = 0; i < candidates.size(); ++i) {
             output.costs[i] = 0.0;
@@ -173,7 +179,7 @@ public:
                 continue;
             }
             swept_boxes(candidates[i], *pose, boxes);
-            const std::size_t inside = index_->count_inside(boxes, threshold_);
+            const std::size_t inside = index->count_inside(boxes, threshold_);
             output.verdicts[i] = inside > threshold_ ? in_collision : GRASP_VERDICT_KEEP;
             if (output.emit_detail) {
                 const double value = static_cast<double>(inside);
@@ -188,6 +194,11 @@ public:
     }
 
 private:
+    std::shared_ptr<const SceneIndex> current_index() const {
+        const std::lock_guard<std::mutex> lock(index_mutex_);
+        return index_;
+    }
+
     static Eigen::Isometry3d frame(const grasp_scoring_context& context, const std::string& name) {
         const auto pose = grasp::sdk::frame_in_world(context, name);
         if (!pose) throw Error(GRASP_ERROR_INVALID_ARGUMENT, "the scene cloud's frame '" + name + "' is not a frame of the request");
@@ -299,7 +310,8 @@ private:
     std::vector<Box> boxes_;
     std::map<int32_t, std::pair<std::size_t, std::size_t>> widths_;
     std::optional<std::vector<float>> file_points_;
-    std::unique_ptr<SceneIndex> index_;
+    mutable std::mutex index_mutex_;
+    std::shared_ptr<const SceneIndex> index_;
 };
 
 }  // namespace

@@ -42,35 +42,41 @@ SceneIndex::SceneIndex(const std::vector<float>& points, double cell_size) : cel
         auto [slot, fresh] = cells_.try_emplace(order[k].first, static_cast<uint32_t>(k), static_cast<uint32_t>(k + 1));
         if (!fresh) slot->second.second = static_cast<uint32_t>(k + 1);
     }
-    seen_.assign(x_.size(), 0);
 }
 
 std::size_t SceneIndex::count_inside(const std::vector<OrientedBox>& boxes, std::size_t limit) const {
-    if (++query_ == 0) {  // the stamps wrapped: start afresh
-        std::fill(seen_.begin(), seen_.end(), 0);
-        query_ = 1;
-    }
-    std::size_t count = 0;
+    struct Local {
+        Eigen::Matrix3f rotation;  // scene -> box coordinates, as floats like the points
+        Eigen::Vector3f offset, half;
+    };
+    std::vector<Local> local;
+    std::vector<uint64_t> cells;  // every cell any box's bounding box touches, each once: a point counts once
     for (const OrientedBox& box : boxes) {
-        // Scene -> box coordinates, as floats like the points.
         const Eigen::Isometry3d to_box = box.pose.inverse();
-        const Eigen::Matrix3f rotation = to_box.linear().cast<float>();
-        const Eigen::Vector3f offset = to_box.translation().cast<float>();
-        const Eigen::Vector3f half = box.half_extent.cast<float>();
-        const Eigen::Vector3d reach = box.pose.linear().cwiseAbs() * box.half_extent;  // the box's bounding half-size
+        local.push_back({to_box.linear().cast<float>(), to_box.translation().cast<float>(), box.half_extent.cast<float>()});
+        const Eigen::Vector3d reach = box.pose.linear().cwiseAbs() * box.half_extent;
         const Eigen::Vector3d low = box.pose.translation() - reach, high = box.pose.translation() + reach;
         for (int64_t cz = cell_of(low.z()); cz <= cell_of(high.z()); ++cz) {
             for (int64_t cy = cell_of(low.y()); cy <= cell_of(high.y()); ++cy) {
-                for (int64_t cx = cell_of(low.x()); cx <= cell_of(high.x()); ++cx) {
-                    const auto found = cells_.find(key(cx, cy, cz));
-                    if (found == cells_.end()) continue;
-                    for (uint32_t p = found->second.first; p < found->second.second; ++p) {
-                        const Eigen::Vector3f local = rotation * Eigen::Vector3f(x_[p], y_[p], z_[p]) + offset;
-                        if (std::abs(local.x()) > half.x() || std::abs(local.y()) > half.y() || std::abs(local.z()) > half.z()) continue;
-                        if (seen_[p] == query_) continue;
-                        seen_[p] = query_;
-                        if (++count > limit) return count;
-                    }
+                for (int64_t cx = cell_of(low.x()); cx <= cell_of(high.x()); ++cx) cells.push_back(key(cx, cy, cz));
+            }
+        }
+    }
+    if (boxes.size() > 1) {
+        std::sort(cells.begin(), cells.end());
+        cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    }
+    std::size_t count = 0;
+    for (const uint64_t cell : cells) {
+        const auto found = cells_.find(cell);
+        if (found == cells_.end()) continue;
+        for (uint32_t p = found->second.first; p < found->second.second; ++p) {
+            const Eigen::Vector3f point(x_[p], y_[p], z_[p]);
+            for (const Local& box : local) {
+                const Eigen::Vector3f inside = box.rotation * point + box.offset;
+                if (std::abs(inside.x()) <= box.half.x() && std::abs(inside.y()) <= box.half.y() && std::abs(inside.z()) <= box.half.z()) {
+                    if (++count > limit) return count;
+                    break;
                 }
             }
         }

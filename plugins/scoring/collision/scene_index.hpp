@@ -24,6 +24,7 @@ public:
     std::size_t size() const { return x_.size(); }
 
     // The number of points inside any of `boxes` (each point counted once), stopping early once it exceeds `limit`.
+    // Safe to call from several threads at once.
     std::size_t count_inside(const std::vector<OrientedBox>& boxes, std::size_t limit) const;
 
 private:
@@ -33,8 +34,6 @@ private:
     double cell_size_;
     std::vector<float> x_, y_, z_;  // sorted by cell
     std::unordered_map<uint64_t, std::pair<uint32_t, uint32_t>> cells_;  // cell -> [begin, end)
-    mutable std::vector<uint32_t> seen_;  // per point: the query that last counted it (a point in two boxes counts once)
-    mutable uint32_t query_ = 0;
 };
 
 }  // namespace grasp::collision

@@ -48,7 +48,7 @@ public:
         "org.adaptive-grasp.scoring.joints", "joints", "Adaptive Grasp Planner", "1.0.0",
         "Discards candidates the robot (a URDF chain) cannot reach, or whose approach pose it cannot reach, within "
         "its joint limits.",
-        "Apache-2.0", "", GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_EXPENSIVE,
+        "Apache-2.0", "", GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_EXPENSIVE,
         R"schema({
   "type": "object",
   "properties": {
@@ -82,14 +82,12 @@ public:
         if (json.contains("tcp_offset")) tcp_offset_ = pose_from_config(json.at("tcp_offset"));
     }
 
-    void prepare(const grasp_scoring_context& context) override {
-        // The chain start sits at the request's frame of that name, or at the world origin.
-        const auto base = grasp::sdk::frame_in_world(context, chain_start_);
-        world_to_base_ = base ? base->inverse() : Eigen::Isometry3d::Identity();
-    }
-
+    // Thread-safe: nothing is kept between calls.
     void score(const grasp_scoring_context& context, const grasp::sdk::Candidates& candidates,
                grasp_scoring_output& output) override {
+        // The chain start sits at the request's frame of that name, or at the world origin.
+        const auto base = grasp::sdk::frame_in_world(context, chain_start_);
+        const Eigen::Isometry3d world_to_base = base ? base->inverse() : Eigen::Isometry3d::Identity();
         const Eigen::Isometry3d end_from_tcp = tcp_offset_.inverse();
         for (std::size_t i = 0; i < candidates.size(); ++i) {
             output.costs[i] = 0.0;
@@ -102,7 +100,7 @@ public:
                 output.verdicts[i] = grasp::sdk::verdict_non_finite;
                 continue;
             }
-            const Eigen::Isometry3d target = world_to_base_ * *pose * end_from_tcp;
+            const Eigen::Isometry3d target = world_to_base * *pose * end_from_tcp;
             const grasp::joints::IkResult grasp = solver_.solve(target, solver_.middle(), seed_of(target));
             if (!grasp.solution) {
                 output.verdicts[i] = unreachable;
@@ -111,7 +109,7 @@ public:
             emit(output, i, "joints", *grasp.solution);
             output.verdicts[i] = GRASP_VERDICT_KEEP;
             if (approach_offset_ == 0.0) continue;
-            const Eigen::Isometry3d approach = world_to_base_ * grasp::sdk::approach_of(*pose, approach_offset_) * end_from_tcp;
+            const Eigen::Isometry3d approach = world_to_base * grasp::sdk::approach_of(*pose, approach_offset_) * end_from_tcp;
             const grasp::joints::IkResult before = solver_.solve(approach, *grasp.solution, seed_of(approach));
             if (!before.solution) {
                 output.verdicts[i] = approach_unreachable;
@@ -175,7 +173,6 @@ private:
     std::string chain_start_;
     double approach_offset_ = 0.1;
     Eigen::Isometry3d tcp_offset_ = Eigen::Isometry3d::Identity();
-    Eigen::Isometry3d world_to_base_ = Eigen::Isometry3d::Identity();
 };
 
 }  // namespace

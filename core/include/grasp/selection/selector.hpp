@@ -80,6 +80,7 @@ struct Request {
     const grasp_mesh_view* object_model = nullptr;        // borrowed for the call
     std::size_t top_k = 5;
     bool evaluate_all = false;
+    std::size_t threads = 1;  // stages flagged thread-safe score chunks of each batch on this many threads
     double approach_distance = 0.10;  // metres back along the approach axis, for the answer's approach pose
 };
 
