@@ -1,12 +1,13 @@
 // collision (thesis §4.2.10, DOMAIN §7): counts the scene points inside the gripper's collision boxes (given in the
 // TCP frame, fingers closed) swept along the fingers' closing motion, from the candidate's pre-grasp width to its
 // grasp width; more than collision_threshold points discards the candidate. The scene is the request's cloud, or a
-// PCD/PLY file named in the configuration, optionally voxel-filtered (PCL), and indexed once per request.
+// PCD/PLY file named in the configuration (read with PCL), indexed once per request; the optional voxel filter
+// (centroid per voxel, as PCL's VoxelGrid, in the world frame) is done by the index in the same pass, which is
+// several times faster than VoxelGrid (docs/performance.md).
 #include "scene_index.hpp"
 
 #include <grasp/sdk/scoring.hpp>
 
-#include <pcl/filters/voxel_grid.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 #include <pcl/point_types.h>
@@ -125,7 +126,7 @@ public:
             }
             file = topic;
         }
-        if (!file.empty()) file_points_ = filtered(read_cloud(host.resolve_path(file)));
+        if (!file.empty()) file_points_ = read_cloud(host.resolve_path(file));
     }
 
     void prepare(const grasp_scoring_context& context) override {
@@ -139,7 +140,6 @@ public:
                 const auto* p = reinterpret_cast<const float*>(reinterpret_cast<const unsigned char*>(cloud.xyz) + i * cloud.stride);
                 points.insert(points.end(), {p[0], p[1], p[2]});
             }
-            points = filtered(points);
             to_world = frame(context, cloud.frame_id ? cloud.frame_id : "");
         } else if (file_points_) {
             points = *file_points_;
@@ -156,7 +156,8 @@ public:
                 points[i + 2] = p.z();
             }
         }
-        auto index = std::make_shared<const SceneIndex>(points, index_cell_);
+        auto index = std::make_shared<const SceneIndex>(points, index_cell_,
+                                                        voxel_ ? std::optional<Eigen::Vector3d>(leaf_.cast<double>()) : std::nullopt);
         const std::lock_guard<std::mutex> lock(index_mutex_);
         index_ = std::move(index);
     }
@@ -245,21 +246,6 @@ private:
             }
             widths_[std::atoi(type.c_str())] = {indices[0].get<std::size_t>(), indices[1].get<std::size_t>()};
         }
-    }
-
-    std::vector<float> filtered(std::vector<float> points) const {
-        if (!voxel_) return points;
-        auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-        cloud->reserve(points.size() / 3);
-        for (std::size_t i = 0; i + 2 < points.size(); i += 3) cloud->push_back({points[i], points[i + 1], points[i + 2]});
-        pcl::VoxelGrid<pcl::PointXYZ> grid;
-        grid.setInputCloud(cloud);
-        grid.setLeafSize(leaf_.x(), leaf_.y(), leaf_.z());
-        pcl::PointCloud<pcl::PointXYZ> out;
-        grid.filter(out);
-        points.clear();
-        for (const auto& p : out) points.insert(points.end(), {p.x, p.y, p.z});
-        return points;
     }
 
     // The boxes of one candidate, in the world. A finger's box at opening w sits w/2 further out along the closing

@@ -9,68 +9,171 @@ namespace grasp::collision {
 
 namespace {
 
-constexpr int64_t cell_range = int64_t{1} << 20;  // 21 bits per axis in a key: ±10 km at 1 cm cells
+constexpr int64_t cell_limit = int64_t{1} << 20;  // cells further out are clamped: only speed suffers, not counts
+constexpr std::size_t dense_cells_per_point = 2;
 
-}  // namespace
-
-uint64_t SceneIndex::key(int64_t x, int64_t y, int64_t z) {
-    auto bits = [](int64_t v) { return static_cast<uint64_t>(v + cell_range) & ((uint64_t{1} << 21) - 1); };
+uint64_t sparse_key(int64_t x, int64_t y, int64_t z) {
+    auto bits = [](int64_t v) { return static_cast<uint64_t>(v + cell_limit) & ((uint64_t{1} << 21) - 1); };
     return bits(x) | bits(y) << 21 | bits(z) << 42;
 }
 
-int64_t SceneIndex::cell_of(double coordinate) const {
-    return std::clamp(static_cast<int64_t>(std::floor(coordinate / cell_size_)), -cell_range + 1, cell_range - 2);
+}  // namespace
+
+SceneIndex::Cell SceneIndex::cell_of(const Eigen::Vector3d& p) const {
+    auto axis = [&](int i) {
+        return std::clamp(static_cast<int64_t>(std::floor(p(i) / cell_size_(i))), -cell_limit + 1, cell_limit - 2);
+    };
+    return {axis(0), axis(1), axis(2)};
 }
 
-SceneIndex::SceneIndex(const std::vector<float>& points, double cell_size) : cell_size_(cell_size) {
-    if (!(cell_size > 0.0)) throw std::invalid_argument("the index cell size must be positive");
-    std::vector<std::pair<uint64_t, uint32_t>> order;
-    order.reserve(points.size() / 3);
+SceneIndex::SceneIndex(const std::vector<float>& points, double cell_size, std::optional<Eigen::Vector3d> voxel_leaf)
+    : cell_size_(voxel_leaf ? *voxel_leaf : Eigen::Vector3d::Constant(cell_size)) {
+    if (!(cell_size_.minCoeff() > 0.0)) throw std::invalid_argument("cell and voxel sizes must be positive");
+    std::vector<uint32_t> finite;
+    finite.reserve(points.size() / 3);
+    low_ = {cell_limit, cell_limit, cell_limit};
+    high_ = {-cell_limit, -cell_limit, -cell_limit};
     for (std::size_t i = 0; i + 2 < points.size(); i += 3) {
         if (!std::isfinite(points[i]) || !std::isfinite(points[i + 1]) || !std::isfinite(points[i + 2])) continue;
-        order.emplace_back(key(cell_of(points[i]), cell_of(points[i + 1]), cell_of(points[i + 2])), static_cast<uint32_t>(i / 3));
+        finite.push_back(static_cast<uint32_t>(i / 3));
+        const Cell c = cell_of(Eigen::Vector3d(points[i], points[i + 1], points[i + 2]));
+        low_ = {std::min(low_.x, c.x), std::min(low_.y, c.y), std::min(low_.z, c.z)};
+        high_ = {std::max(high_.x, c.x), std::max(high_.y, c.y), std::max(high_.z, c.z)};
     }
-    std::sort(order.begin(), order.end());
-    x_.reserve(order.size());
-    y_.reserve(order.size());
-    z_.reserve(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) {
-        const std::size_t p = 3 * static_cast<std::size_t>(order[k].second);
-        x_.push_back(points[p]);
-        y_.push_back(points[p + 1]);
-        z_.push_back(points[p + 2]);
-        auto [slot, fresh] = cells_.try_emplace(order[k].first, static_cast<uint32_t>(k), static_cast<uint32_t>(k + 1));
-        if (!fresh) slot->second.second = static_cast<uint32_t>(k + 1);
+    if (finite.empty()) return;
+    const double box_cells = static_cast<double>(high_.x - low_.x + 1) * static_cast<double>(high_.y - low_.y + 1) *
+                             static_cast<double>(high_.z - low_.z + 1);
+    const bool dense = box_cells <= static_cast<double>(std::max<std::size_t>(dense_cells_per_point * finite.size(), 1u << 20));
+    const auto nx = static_cast<uint64_t>(high_.x - low_.x + 1), ny = static_cast<uint64_t>(high_.y - low_.y + 1);
+    auto dense_key = [&](const Cell& c) {
+        return (static_cast<uint64_t>(c.z - low_.z) * ny + static_cast<uint64_t>(c.y - low_.y)) * nx + static_cast<uint64_t>(c.x - low_.x);
+    };
+    auto point_cell = [&](uint32_t index) {
+        const std::size_t p = 3 * static_cast<std::size_t>(index);
+        return cell_of(Eigen::Vector3d(points[p], points[p + 1], points[p + 2]));
+    };
+
+    if (dense && voxel_leaf) {
+        // The common case, in two passes and no sort: sum the points per voxel, then keep each voxel's centroid.
+        struct Sum {
+            double x = 0, y = 0, z = 0;
+            uint32_t n = 0;
+        };
+        std::vector<Sum> sums(static_cast<std::size_t>(box_cells));
+        for (const uint32_t index : finite) {
+            Sum& sum = sums[dense_key(point_cell(index))];
+            const std::size_t p = 3 * static_cast<std::size_t>(index);
+            sum.x += points[p];
+            sum.y += points[p + 1];
+            sum.z += points[p + 2];
+            ++sum.n;
+        }
+        dense_starts_.assign(sums.size() + 1, 0);
+        for (std::size_t c = 0; c < sums.size(); ++c) {
+            dense_starts_[c + 1] = dense_starts_[c];
+            if (sums[c].n == 0) continue;
+            x_.push_back(static_cast<float>(sums[c].x / sums[c].n));
+            y_.push_back(static_cast<float>(sums[c].y / sums[c].n));
+            z_.push_back(static_cast<float>(sums[c].z / sums[c].n));
+            ++dense_starts_[c + 1];
+        }
+        return;
     }
+    std::vector<Cell> cells(finite.size());
+    for (std::size_t k = 0; k < finite.size(); ++k) cells[k] = point_cell(finite[k]);
+
+    // The points in cell order: a counting sort over the dense box, or a sort by key.
+    std::vector<uint32_t> order(finite.size());  // positions in `finite`
+    std::vector<uint64_t> keys(finite.size());
+    if (dense) {
+        for (std::size_t k = 0; k < cells.size(); ++k) keys[k] = dense_key(cells[k]);
+        dense_starts_.assign(static_cast<std::size_t>(box_cells) + 1, 0);
+        for (const uint64_t key : keys) ++dense_starts_[key + 1];
+        std::partial_sum(dense_starts_.begin(), dense_starts_.end(), dense_starts_.begin());
+        std::vector<uint32_t> next(dense_starts_.begin(), dense_starts_.end() - 1);
+        for (std::size_t k = 0; k < keys.size(); ++k) order[next[keys[k]]++] = static_cast<uint32_t>(k);
+    } else {
+        for (std::size_t k = 0; k < cells.size(); ++k) keys[k] = sparse_key(cells[k].x, cells[k].y, cells[k].z);
+        std::iota(order.begin(), order.end(), 0u);
+        std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return keys[a] < keys[b]; });
+    }
+
+    // Runs of one cell each: its points, or (voxel filter) their centroid.
+    std::vector<uint32_t> run_sizes;
+    for (std::size_t start = 0; start < order.size();) {
+        std::size_t end = start + 1;
+        while (end < order.size() && keys[order[end]] == keys[order[start]]) ++end;
+        if (voxel_leaf) {
+            Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+            for (std::size_t k = start; k < end; ++k) {
+                const std::size_t p = 3 * static_cast<std::size_t>(finite[order[k]]);
+                sum += Eigen::Vector3d(points[p], points[p + 1], points[p + 2]);
+            }
+            const Eigen::Vector3d centroid = sum / static_cast<double>(end - start);
+            x_.push_back(static_cast<float>(centroid.x()));
+            y_.push_back(static_cast<float>(centroid.y()));
+            z_.push_back(static_cast<float>(centroid.z()));
+            run_sizes.push_back(1);
+        } else {
+            for (std::size_t k = start; k < end; ++k) {
+                const std::size_t p = 3 * static_cast<std::size_t>(finite[order[k]]);
+                x_.push_back(points[p]);
+                y_.push_back(points[p + 1]);
+                z_.push_back(points[p + 2]);
+            }
+            run_sizes.push_back(static_cast<uint32_t>(end - start));
+        }
+        if (!dense) {
+            const uint32_t begin = static_cast<uint32_t>(x_.size()) - run_sizes.back();
+            sparse_.emplace(keys[order[start]], std::make_pair(begin, static_cast<uint32_t>(x_.size())));
+        }
+        start = end;
+    }
+}
+
+std::pair<uint32_t, uint32_t> SceneIndex::points_of(const Cell& c) const {
+    const auto found = sparse_.find(sparse_key(c.x, c.y, c.z));
+    return found == sparse_.end() ? std::make_pair(0u, 0u) : found->second;
 }
 
 std::size_t SceneIndex::count_inside(const std::vector<OrientedBox>& boxes, std::size_t limit) const {
+    if (x_.empty()) return 0;
     struct Local {
         Eigen::Matrix3f rotation;  // scene -> box coordinates, as floats like the points
         Eigen::Vector3f offset, half;
     };
     std::vector<Local> local;
-    std::vector<uint64_t> cells;  // every cell any box's bounding box touches, each once: a point counts once
+    std::vector<std::pair<uint32_t, uint32_t>> ranges;  // point ranges to test; merged, so a point counts once
     for (const OrientedBox& box : boxes) {
         const Eigen::Isometry3d to_box = box.pose.inverse();
         local.push_back({to_box.linear().cast<float>(), to_box.translation().cast<float>(), box.half_extent.cast<float>()});
         const Eigen::Vector3d reach = box.pose.linear().cwiseAbs() * box.half_extent;
-        const Eigen::Vector3d low = box.pose.translation() - reach, high = box.pose.translation() + reach;
-        for (int64_t cz = cell_of(low.z()); cz <= cell_of(high.z()); ++cz) {
-            for (int64_t cy = cell_of(low.y()); cy <= cell_of(high.y()); ++cy) {
-                for (int64_t cx = cell_of(low.x()); cx <= cell_of(high.x()); ++cx) cells.push_back(key(cx, cy, cz));
+        Cell from = cell_of(box.pose.translation() - reach), to = cell_of(box.pose.translation() + reach);
+        from = {std::max(from.x, low_.x), std::max(from.y, low_.y), std::max(from.z, low_.z)};
+        to = {std::min(to.x, high_.x), std::min(to.y, high_.y), std::min(to.z, high_.z)};
+        if (from.x > to.x || from.y > to.y || from.z > to.z) continue;
+        for (int64_t z = from.z; z <= to.z; ++z) {
+            for (int64_t y = from.y; y <= to.y; ++y) {
+                if (!dense_starts_.empty()) {  // a row of cells is one contiguous range of points
+                    const auto nx = static_cast<std::size_t>(high_.x - low_.x + 1), ny = static_cast<std::size_t>(high_.y - low_.y + 1);
+                    const std::size_t row = (static_cast<std::size_t>(z - low_.z) * ny + static_cast<std::size_t>(y - low_.y)) * nx;
+                    const uint32_t begin = dense_starts_[row + static_cast<std::size_t>(from.x - low_.x)];
+                    const uint32_t end = dense_starts_[row + static_cast<std::size_t>(to.x - low_.x) + 1];
+                    if (begin < end) ranges.emplace_back(begin, end);
+                    continue;
+                }
+                for (int64_t x = from.x; x <= to.x; ++x) {
+                    const auto run = points_of({x, y, z});
+                    if (run.first < run.second) ranges.push_back(run);
+                }
             }
         }
     }
-    if (boxes.size() > 1) {
-        std::sort(cells.begin(), cells.end());
-        cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-    }
+    std::sort(ranges.begin(), ranges.end());
     std::size_t count = 0;
-    for (const uint64_t cell : cells) {
-        const auto found = cells_.find(cell);
-        if (found == cells_.end()) continue;
-        for (uint32_t p = found->second.first; p < found->second.second; ++p) {
+    uint32_t done = 0;  // points below this were tested
+    for (const auto& [range_begin, end] : ranges) {
+        for (uint32_t p = std::max(range_begin, done); p < end; ++p) {
             const Eigen::Vector3f point(x_[p], y_[p], z_[p]);
             for (const Local& box : local) {
                 const Eigen::Vector3f inside = box.rotation * point + box.offset;
@@ -80,6 +183,7 @@ std::size_t SceneIndex::count_inside(const std::vector<OrientedBox>& boxes, std:
                 }
             }
         }
+        done = std::max(done, end);
     }
     return count;
 }

@@ -1,11 +1,13 @@
-// The scene cloud indexed once per request: points bucketed into cubic cells (sorted by cell, structure of
-// arrays), so counting the points inside an oriented box visits only the cells its bounding box touches instead of
-// the whole cloud (what a crop filter per candidate would do).
+// The scene cloud indexed once per request: points bucketed into cells (sorted by cell, structure of arrays), so
+// counting the points inside an oriented box visits only the cells its bounding box touches instead of the whole
+// cloud (what a crop filter per candidate would do). With a voxel leaf the cells are the voxels and each holds the
+// centroid of its points, which is what PCL's VoxelGrid computes, in the same pass.
 #pragma once
 
 #include <Eigen/Geometry>
 
 #include <cstdint>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -18,8 +20,9 @@ struct OrientedBox {
 
 class SceneIndex {
 public:
-    // `points` are xyz triples in the scene frame; non-finite points are skipped.
-    SceneIndex(const std::vector<float>& points, double cell_size);
+    // `points` are xyz triples; non-finite points are skipped. Cells are `cell_size` cubes, or the voxels of
+    // `voxel_leaf` (each reduced to its points' centroid) when one is given.
+    SceneIndex(const std::vector<float>& points, double cell_size, std::optional<Eigen::Vector3d> voxel_leaf = std::nullopt);
 
     std::size_t size() const { return x_.size(); }
 
@@ -28,12 +31,19 @@ public:
     std::size_t count_inside(const std::vector<OrientedBox>& boxes, std::size_t limit) const;
 
 private:
-    static uint64_t key(int64_t x, int64_t y, int64_t z);
-    int64_t cell_of(double coordinate) const;
+    struct Cell {
+        int64_t x, y, z;
+    };
+    Cell cell_of(const Eigen::Vector3d& p) const;
+    // [begin, end) of a cell's points; empty when it has none.
+    std::pair<uint32_t, uint32_t> points_of(const Cell& c) const;
 
-    double cell_size_;
+    Eigen::Vector3d cell_size_;
+    Cell low_{0, 0, 0}, high_{0, 0, 0};  // the occupied cells' box
+    // Cells in a dense array over that box when it is small enough for the cloud, in a hash map otherwise.
+    std::vector<uint32_t> dense_starts_;  // per cell (x fastest), plus one: where its points start
+    std::unordered_map<uint64_t, std::pair<uint32_t, uint32_t>> sparse_;
     std::vector<float> x_, y_, z_;  // sorted by cell
-    std::unordered_map<uint64_t, std::pair<uint32_t, uint32_t>> cells_;  // cell -> [begin, end)
 };
 
 }  // namespace grasp::collision

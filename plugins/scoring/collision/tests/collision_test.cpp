@@ -2,6 +2,8 @@
 #include "scene_index.hpp"
 
 #include <gtest/gtest.h>
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/point_types.h>
 
 #include <fstream>
 #include <random>
@@ -48,6 +50,55 @@ TEST(SceneIndex, CountsLikeBruteForceAndStopsPastTheLimit) {
         if (expected > 3) {
             EXPECT_EQ(index.count_inside(boxes, 2), 3u) << "one past the limit, then stop";
         }
+    }
+}
+
+TEST(SceneIndex, AFarOutlierMovesItToTheSparseLayoutWithTheSameCounts) {
+    std::mt19937 random(8);
+    std::uniform_real_distribution<float> coordinate(-0.2f, 0.2f);
+    std::vector<float> points;
+    for (int i = 0; i < 5000; ++i) points.insert(points.end(), {coordinate(random), coordinate(random), coordinate(random)});
+    std::vector<float> with_outlier = points;
+    with_outlier.insert(with_outlier.end(), {5000.f, 0.f, 0.f});
+    const SceneIndex dense(points, 0.01), sparse(with_outlier, 0.01);
+    for (int trial = 0; trial < 50; ++trial) {
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        pose.linear() = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+        pose.translation() = Eigen::Vector3d(coordinate(random), coordinate(random), coordinate(random));
+        const std::vector<OrientedBox> boxes{{pose, Eigen::Vector3d(0.04, 0.03, 0.05)}};
+        EXPECT_EQ(dense.count_inside(boxes, 100000), brute_force(points, boxes));
+        EXPECT_EQ(sparse.count_inside(boxes, 100000), brute_force(points, boxes));
+    }
+}
+
+TEST(SceneIndex, ItsVoxelFilterKeepsWhatPclsVoxelGridKeeps) {
+    std::mt19937 random(4);
+    std::uniform_real_distribution<float> coordinate(-0.1f, 0.1f);
+    std::vector<float> points;
+    auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    for (int i = 0; i < 40000; ++i) {
+        const pcl::PointXYZ p(coordinate(random), coordinate(random), 0.3f * coordinate(random));
+        cloud->push_back(p);
+        points.insert(points.end(), {p.x, p.y, p.z});
+    }
+    const Eigen::Vector3d leaf(0.005, 0.004, 0.006);
+    const SceneIndex index(points, 0.01, leaf);
+    pcl::VoxelGrid<pcl::PointXYZ> grid;
+    grid.setInputCloud(cloud);
+    grid.setLeafSize(0.005f, 0.004f, 0.006f);
+    pcl::PointCloud<pcl::PointXYZ> reference;
+    grid.filter(reference);
+    EXPECT_EQ(index.size(), reference.size());
+    std::vector<float> centroids;
+    for (const auto& p : reference) centroids.insert(centroids.end(), {p.x, p.y, p.z});
+    for (int trial = 0; trial < 50; ++trial) {
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        pose.linear() = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+        pose.translation() = Eigen::Vector3d(coordinate(random), coordinate(random), 0.3 * coordinate(random));
+        const std::vector<OrientedBox> boxes{{pose, Eigen::Vector3d(0.03, 0.02, 0.025)}};
+        const auto ours = static_cast<double>(index.count_inside(boxes, 1000000));
+        // Centroids on a box face may fall either side after float rounding.
+        EXPECT_NEAR(ours, static_cast<double>(brute_force(centroids, boxes)), 2.0) << "trial " << trial;
     }
 }
 
