@@ -130,33 +130,18 @@ public:
     }
 
     void prepare(const grasp_scoring_context& context) override {
-        std::vector<float> points;
-        Eigen::Isometry3d to_world = Eigen::Isometry3d::Identity();
+        grasp::collision::PointSource source{};
         if (context.scene_cloud != nullptr && context.scene_cloud->count > 0) {
             const grasp_point_cloud_view& cloud = *context.scene_cloud;
             if (cloud.xyz == nullptr || cloud.stride < 3 * sizeof(float)) throw Error(GRASP_ERROR_INVALID_ARGUMENT, "the scene cloud has no points");
-            points.reserve(cloud.count * 3);
-            for (uint64_t i = 0; i < cloud.count; ++i) {
-                const auto* p = reinterpret_cast<const float*>(reinterpret_cast<const unsigned char*>(cloud.xyz) + i * cloud.stride);
-                points.insert(points.end(), {p[0], p[1], p[2]});
-            }
-            to_world = frame(context, cloud.frame_id ? cloud.frame_id : "");
+            source = {cloud.xyz, cloud.count, cloud.stride, frame(context, cloud.frame_id ? cloud.frame_id : "").cast<float>()};
         } else if (file_points_) {
-            points = *file_points_;
-            to_world = frame(context, cloud_frame_);
+            source = {file_points_->data(), file_points_->size() / 3, 3 * sizeof(float), frame(context, cloud_frame_).cast<float>()};
         } else {
             throw Error(GRASP_ERROR_INVALID_ARGUMENT, "collision needs a scene cloud: in the request (--cloud) or as cloud_file");
         }
-        // The index lives in the world frame, like the candidates.
-        if (!to_world.isApprox(Eigen::Isometry3d::Identity())) {
-            for (std::size_t i = 0; i + 2 < points.size(); i += 3) {
-                const Eigen::Vector3f p = (to_world.cast<float>() * Eigen::Vector3f(points[i], points[i + 1], points[i + 2]));
-                points[i] = p.x();
-                points[i + 1] = p.y();
-                points[i + 2] = p.z();
-            }
-        }
-        auto index = std::make_shared<const SceneIndex>(points, index_cell_,
+        // Indexed in the world frame, like the candidates, straight from the borrowed points.
+        auto index = std::make_shared<const SceneIndex>(source, index_cell_,
                                                         voxel_ ? std::optional<Eigen::Vector3d>(leaf_.cast<double>()) : std::nullopt);
         const std::lock_guard<std::mutex> lock(index_mutex_);
         index_ = std::move(index);

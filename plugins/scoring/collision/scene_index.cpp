@@ -1,6 +1,7 @@
 #include "scene_index.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -19,28 +20,42 @@ uint64_t sparse_key(int64_t x, int64_t y, int64_t z) {
 
 }  // namespace
 
+// Multiplying by the inverse size, as PCL's VoxelGrid does, so both put a point in the same voxel.
 SceneIndex::Cell SceneIndex::cell_of(const Eigen::Vector3d& p) const {
     auto axis = [&](int i) {
-        return std::clamp(static_cast<int64_t>(std::floor(p(i) / cell_size_(i))), -cell_limit + 1, cell_limit - 2);
+        return std::clamp(static_cast<int64_t>(std::floor(p(i) * inverse_size_(i))), -cell_limit + 1, cell_limit - 2);
     };
     return {axis(0), axis(1), axis(2)};
 }
 
 SceneIndex::SceneIndex(const std::vector<float>& points, double cell_size, std::optional<Eigen::Vector3d> voxel_leaf)
+    : SceneIndex(PointSource{points.data(), points.size() / 3, 3 * sizeof(float), Eigen::Isometry3f::Identity()}, cell_size,
+                 voxel_leaf) {}
+
+SceneIndex::SceneIndex(const PointSource& source, double cell_size, std::optional<Eigen::Vector3d> voxel_leaf)
     : cell_size_(voxel_leaf ? *voxel_leaf : Eigen::Vector3d::Constant(cell_size)) {
+    const bool moved = !source.transform.isApprox(Eigen::Isometry3f::Identity());
+    auto point = [&](std::size_t index) -> Eigen::Vector3f {
+        const auto* xyz = reinterpret_cast<const float*>(reinterpret_cast<const unsigned char*>(source.xyz) + index * source.stride);
+        const Eigen::Vector3f p(xyz[0], xyz[1], xyz[2]);
+        return moved ? Eigen::Vector3f(source.transform * p) : p;
+    };
     if (!(cell_size_.minCoeff() > 0.0)) throw std::invalid_argument("cell and voxel sizes must be positive");
+    inverse_size_ = cell_size_.cwiseInverse();
+    // The box of the finite points (the cells follow: floor is monotonic), in one branch-light pass.
     std::vector<uint32_t> finite;
-    finite.reserve(points.size() / 3);
-    low_ = {cell_limit, cell_limit, cell_limit};
-    high_ = {-cell_limit, -cell_limit, -cell_limit};
-    for (std::size_t i = 0; i + 2 < points.size(); i += 3) {
-        if (!std::isfinite(points[i]) || !std::isfinite(points[i + 1]) || !std::isfinite(points[i + 2])) continue;
-        finite.push_back(static_cast<uint32_t>(i / 3));
-        const Cell c = cell_of(Eigen::Vector3d(points[i], points[i + 1], points[i + 2]));
-        low_ = {std::min(low_.x, c.x), std::min(low_.y, c.y), std::min(low_.z, c.z)};
-        high_ = {std::max(high_.x, c.x), std::max(high_.y, c.y), std::max(high_.z, c.z)};
+    finite.reserve(source.count);
+    Eigen::Vector3f lowest = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity()), highest = -lowest;
+    for (std::size_t i = 0; i < source.count; ++i) {
+        const Eigen::Vector3f p = point(i);
+        if (!p.allFinite()) continue;
+        finite.push_back(static_cast<uint32_t>(i));
+        lowest = lowest.cwiseMin(p);
+        highest = highest.cwiseMax(p);
     }
     if (finite.empty()) return;
+    low_ = cell_of(lowest.cast<double>());
+    high_ = cell_of(highest.cast<double>());
     const double box_cells = static_cast<double>(high_.x - low_.x + 1) * static_cast<double>(high_.y - low_.y + 1) *
                              static_cast<double>(high_.z - low_.z + 1);
     const bool dense = box_cells <= static_cast<double>(std::max<std::size_t>(dense_cells_per_point * finite.size(), 1u << 20));
@@ -48,33 +63,31 @@ SceneIndex::SceneIndex(const std::vector<float>& points, double cell_size, std::
     auto dense_key = [&](const Cell& c) {
         return (static_cast<uint64_t>(c.z - low_.z) * ny + static_cast<uint64_t>(c.y - low_.y)) * nx + static_cast<uint64_t>(c.x - low_.x);
     };
-    auto point_cell = [&](uint32_t index) {
-        const std::size_t p = 3 * static_cast<std::size_t>(index);
-        return cell_of(Eigen::Vector3d(points[p], points[p + 1], points[p + 2]));
-    };
+    auto point_cell = [&](uint32_t index) { return cell_of(point(index).cast<double>()); };
 
     if (dense && voxel_leaf) {
         // The common case, in two passes and no sort: sum the points per voxel, then keep each voxel's centroid.
-        struct Sum {
-            double x = 0, y = 0, z = 0;
+        struct Sum {  // floats, as VoxelGrid: 16 bytes a voxel keeps the array in cache
+            float x = 0, y = 0, z = 0;
             uint32_t n = 0;
         };
         std::vector<Sum> sums(static_cast<std::size_t>(box_cells));
         for (const uint32_t index : finite) {
-            Sum& sum = sums[dense_key(point_cell(index))];
-            const std::size_t p = 3 * static_cast<std::size_t>(index);
-            sum.x += points[p];
-            sum.y += points[p + 1];
-            sum.z += points[p + 2];
+            const Eigen::Vector3f p = point(index);
+            Sum& sum = sums[dense_key(cell_of(p.cast<double>()))];
+            sum.x += p.x();
+            sum.y += p.y();
+            sum.z += p.z();
             ++sum.n;
         }
         dense_starts_.assign(sums.size() + 1, 0);
         for (std::size_t c = 0; c < sums.size(); ++c) {
             dense_starts_[c + 1] = dense_starts_[c];
             if (sums[c].n == 0) continue;
-            x_.push_back(static_cast<float>(sums[c].x / sums[c].n));
-            y_.push_back(static_cast<float>(sums[c].y / sums[c].n));
-            z_.push_back(static_cast<float>(sums[c].z / sums[c].n));
+            const auto n = static_cast<float>(sums[c].n);
+            x_.push_back(sums[c].x / n);
+            y_.push_back(sums[c].y / n);
+            z_.push_back(sums[c].z / n);
             ++dense_starts_[c + 1];
         }
         return;
@@ -105,10 +118,7 @@ SceneIndex::SceneIndex(const std::vector<float>& points, double cell_size, std::
         while (end < order.size() && keys[order[end]] == keys[order[start]]) ++end;
         if (voxel_leaf) {
             Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-            for (std::size_t k = start; k < end; ++k) {
-                const std::size_t p = 3 * static_cast<std::size_t>(finite[order[k]]);
-                sum += Eigen::Vector3d(points[p], points[p + 1], points[p + 2]);
-            }
+            for (std::size_t k = start; k < end; ++k) sum += point(finite[order[k]]).cast<double>();
             const Eigen::Vector3d centroid = sum / static_cast<double>(end - start);
             x_.push_back(static_cast<float>(centroid.x()));
             y_.push_back(static_cast<float>(centroid.y()));
@@ -116,10 +126,10 @@ SceneIndex::SceneIndex(const std::vector<float>& points, double cell_size, std::
             run_sizes.push_back(1);
         } else {
             for (std::size_t k = start; k < end; ++k) {
-                const std::size_t p = 3 * static_cast<std::size_t>(finite[order[k]]);
-                x_.push_back(points[p]);
-                y_.push_back(points[p + 1]);
-                z_.push_back(points[p + 2]);
+                const Eigen::Vector3f p = point(finite[order[k]]);
+                x_.push_back(p.x());
+                y_.push_back(p.y());
+                z_.push_back(p.z());
             }
             run_sizes.push_back(static_cast<uint32_t>(end - start));
         }

@@ -18,10 +18,20 @@ struct OrientedBox {
     Eigen::Vector3d half_extent;
 };
 
+// Points read in place: `count` xyz float triples `stride` bytes apart, moved by `transform` into the index's frame.
+struct PointSource {
+    const float* xyz;
+    std::size_t count;
+    std::size_t stride;
+    Eigen::Isometry3f transform;
+};
+
 class SceneIndex {
 public:
-    // `points` are xyz triples; non-finite points are skipped. Cells are `cell_size` cubes, or the voxels of
-    // `voxel_leaf` (each reduced to its points' centroid) when one is given.
+    // Non-finite points are skipped. Cells are `cell_size` cubes, or the voxels of `voxel_leaf` (each reduced to
+    // its points' centroid) when one is given.
+    SceneIndex(const PointSource& source, double cell_size, std::optional<Eigen::Vector3d> voxel_leaf = std::nullopt);
+    // `points` are xyz triples, already in the index's frame.
     SceneIndex(const std::vector<float>& points, double cell_size, std::optional<Eigen::Vector3d> voxel_leaf = std::nullopt);
 
     std::size_t size() const { return x_.size(); }
@@ -38,7 +48,7 @@ private:
     // [begin, end) of a cell's points; empty when it has none.
     std::pair<uint32_t, uint32_t> points_of(const Cell& c) const;
 
-    Eigen::Vector3d cell_size_;
+    Eigen::Vector3d cell_size_, inverse_size_;
     Cell low_{0, 0, 0}, high_{0, 0, 0};  // the occupied cells' box
     // Cells in a dense array over that box when it is small enough for the cloud, in a hash map otherwise.
     std::vector<uint32_t> dense_starts_;  // per cell (x fastest), plus one: where its points start
