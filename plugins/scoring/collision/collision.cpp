@@ -153,25 +153,15 @@ public:
         const std::shared_ptr<const SceneIndex> index = current_index();
         if (!index) throw Error(GRASP_ERROR_INVALID_ARGUMENT, "score before prepare");
         std::vector<OrientedBox> boxes;
-        for (std::size_t i = 0; i < candidates.size(); ++i) {
-            output.costs[i] = 0.0;
-            const auto pose = grasp::sdk::candidate_in_world(context, candidates[i]);
-            if (!pose) {
-                output.verdicts[i] = grasp::sdk::verdict_unknown_frame;
-                continue;
-            }
-            if (!pose->matrix().allFinite()) {
-                output.verdicts[i] = grasp::sdk::verdict_non_finite;
-                continue;
-            }
-            swept_boxes(candidates[i], *pose, boxes);
+        grasp::sdk::score_in_world(context, candidates, output, [&](std::size_t i, const Eigen::Isometry3d& pose) -> int32_t {
+            swept_boxes(candidates[i], pose, boxes);
             const std::size_t inside = index->count_inside(boxes, threshold_);
-            output.verdicts[i] = inside > threshold_ ? in_collision : GRASP_VERDICT_KEEP;
             if (output.emit_detail) {
                 const double value = static_cast<double>(inside);
                 output.emit_detail(output.detail_data, i, "collision_points", &value, 1);
             }
-        }
+            return inside > threshold_ ? in_collision : GRASP_VERDICT_KEEP;
+        });
     }
 
     const char* describe_verdict(int32_t verdict) const override {

@@ -89,34 +89,18 @@ public:
         const auto base = grasp::sdk::frame_in_world(context, chain_start_);
         const Eigen::Isometry3d world_to_base = base ? base->inverse() : Eigen::Isometry3d::Identity();
         const Eigen::Isometry3d end_from_tcp = tcp_offset_.inverse();
-        for (std::size_t i = 0; i < candidates.size(); ++i) {
-            output.costs[i] = 0.0;
-            const auto pose = grasp::sdk::candidate_in_world(context, candidates[i]);
-            if (!pose) {
-                output.verdicts[i] = grasp::sdk::verdict_unknown_frame;
-                continue;
-            }
-            if (!pose->matrix().allFinite()) {
-                output.verdicts[i] = grasp::sdk::verdict_non_finite;
-                continue;
-            }
-            const Eigen::Isometry3d target = world_to_base * *pose * end_from_tcp;
+        grasp::sdk::score_in_world(context, candidates, output, [&](std::size_t i, const Eigen::Isometry3d& pose) -> int32_t {
+            const Eigen::Isometry3d target = world_to_base * pose * end_from_tcp;
             const grasp::joints::IkResult grasp = solver_.solve(target, solver_.middle(), seed_of(target));
-            if (!grasp.solution) {
-                output.verdicts[i] = unreachable;
-                continue;
-            }
+            if (!grasp.solution) return unreachable;
             emit(output, i, "joints", *grasp.solution);
-            output.verdicts[i] = GRASP_VERDICT_KEEP;
-            if (approach_offset_ == 0.0) continue;
-            const Eigen::Isometry3d approach = world_to_base * grasp::sdk::approach_of(*pose, approach_offset_) * end_from_tcp;
+            if (approach_offset_ == 0.0) return GRASP_VERDICT_KEEP;
+            const Eigen::Isometry3d approach = world_to_base * grasp::sdk::approach_of(pose, approach_offset_) * end_from_tcp;
             const grasp::joints::IkResult before = solver_.solve(approach, *grasp.solution, seed_of(approach));
-            if (!before.solution) {
-                output.verdicts[i] = approach_unreachable;
-                continue;
-            }
+            if (!before.solution) return approach_unreachable;
             emit(output, i, "approach_joints", *before.solution);
-        }
+            return GRASP_VERDICT_KEEP;
+        });
     }
 
     const char* describe_verdict(int32_t verdict) const override {

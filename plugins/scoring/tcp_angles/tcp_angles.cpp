@@ -40,23 +40,13 @@ public:
     void score(const grasp_scoring_context& context, const grasp::sdk::Candidates& candidates,
                grasp_scoring_output& output) override {
         const Eigen::Quaterniond tcp(grasp::sdk::to_isometry(context.tcp_in_world).linear());
-        for (std::size_t i = 0; i < candidates.size(); ++i) {
-            output.costs[i] = 0.0;
-            const auto pose = grasp::sdk::candidate_in_world(context, candidates[i]);
-            if (!pose) {
-                output.verdicts[i] = grasp::sdk::verdict_unknown_frame;
-                continue;
-            }
-            if (!pose->matrix().allFinite()) {
-                output.verdicts[i] = grasp::sdk::verdict_non_finite;
-                continue;
-            }
-            const auto angles = grasp::geometry::to_zyx(tcp.conjugate() * Eigen::Quaterniond(pose->linear()));
+        grasp::sdk::score_in_world(context, candidates, output, [&](std::size_t i, const Eigen::Isometry3d& pose) -> int32_t {
+            const auto angles = grasp::geometry::to_zyx(tcp.conjugate() * Eigen::Quaterniond(pose.linear()));
             const double radians = axis == Axis::roll ? angles.roll : axis == Axis::pitch ? angles.pitch : angles.yaw;
             const double degrees = grasp::geometry::radians_to_degrees(radians);
             output.costs[i] = std::abs(degrees) / weight_;
-            output.verdicts[i] = degrees < min_ ? below_minimum : degrees > max_ ? above_maximum : GRASP_VERDICT_KEEP;
-        }
+            return degrees < min_ ? below_minimum : degrees > max_ ? above_maximum : GRASP_VERDICT_KEEP;
+        });
     }
 
     const char* describe_verdict(int32_t verdict) const override {

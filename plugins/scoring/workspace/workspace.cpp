@@ -69,17 +69,8 @@ public:
 
     void score(const grasp_scoring_context& context, const grasp::sdk::Candidates& candidates,
                grasp_scoring_output& output) override {
-        for (std::size_t i = 0; i < candidates.size(); ++i) {
-            output.costs[i] = 0.0;
-            const auto pose = grasp::sdk::candidate_in_world(context, candidates[i]);
-            if (!pose) {
-                output.verdicts[i] = grasp::sdk::verdict_unknown_frame;
-            } else if (!pose->matrix().allFinite()) {
-                output.verdicts[i] = grasp::sdk::verdict_non_finite;
-            } else {
-                output.verdicts[i] = check(*pose);
-            }
-        }
+        grasp::sdk::score_in_world(context, candidates, output,
+                                   [&](std::size_t, const Eigen::Isometry3d& pose) { return check(pose); });
     }
 
     const char* describe_verdict(int32_t verdict) const override {

@@ -90,6 +90,25 @@ inline const char* describe_common_verdict(int32_t verdict) {
     }
 }
 
+// The loop every heuristic has: for each candidate whose world pose is known and finite, `evaluate(i, pose)`
+// returns its verdict (and may set output.costs[i], 0 otherwise); the others get verdict_unknown_frame or
+// verdict_non_finite.
+template <class Evaluate>
+void score_in_world(const grasp_scoring_context& context, const Candidates& candidates, grasp_scoring_output& output,
+                    Evaluate&& evaluate) {
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+        output.costs[i] = 0.0;
+        const auto pose = candidate_in_world(context, candidates[i]);
+        if (!pose) {
+            output.verdicts[i] = verdict_unknown_frame;
+        } else if (!pose->matrix().allFinite()) {
+            output.verdicts[i] = verdict_non_finite;
+        } else {
+            output.verdicts[i] = evaluate(i, *pose);
+        }
+    }
+}
+
 // The configuration schema of a MetricScorer whose metric is a distance.
 inline constexpr const char distance_metric_schema[] = R"schema({
   "type": "object",
@@ -116,25 +135,12 @@ public:
                        threshold_reason) {}
 
     void score(const grasp_scoring_context& context, const Candidates& candidates, grasp_scoring_output& output) override {
-        for (std::size_t i = 0; i < candidates.size(); ++i) {
-            output.costs[i] = 0.0;
-            const auto pose = candidate_in_world(context, candidates[i]);
-            if (!pose) {
-                output.verdicts[i] = verdict_unknown_frame;
-                continue;
-            }
-            if (!pose->matrix().allFinite()) {
-                output.verdicts[i] = verdict_non_finite;
-                continue;
-            }
-            const double value = metric(context, *pose);
-            if (!std::isfinite(value)) {
-                output.verdicts[i] = verdict_non_finite;
-                continue;
-            }
+        score_in_world(context, candidates, output, [&](std::size_t i, const Eigen::Isometry3d& pose) -> int32_t {
+            const double value = metric(context, pose);
+            if (!std::isfinite(value)) return verdict_non_finite;
             output.costs[i] = value / weight_;
-            output.verdicts[i] = threshold_ > 0.0 && value > threshold_ ? verdict_above_threshold : GRASP_VERDICT_KEEP;
-        }
+            return threshold_ > 0.0 && value > threshold_ ? verdict_above_threshold : GRASP_VERDICT_KEEP;
+        });
     }
 
     const char* describe_verdict(int32_t verdict) const override {
