@@ -20,3 +20,5 @@ echo "== build and test"
 run_suite build
 echo "== build and test under AddressSanitizer + UndefinedBehaviorSanitizer"
 run_suite build-asan -DGRASP_SANITIZE=ON
+echo "== fuzz the handler-tool protocol decoder (libFuzzer) from its corpus"
+scripts/fuzz.sh

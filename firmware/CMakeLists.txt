@@ -1,0 +1,12 @@
+# The handler tool. The protocol codec is portable C++14 compiled into the firmware (avr-g++) and, here, into the
+# host library the daemon and the tests use.
+add_library(grasp_handler_protocol STATIC protocol/handler_protocol.cpp)
+target_include_directories(grasp_handler_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/protocol)
+set_target_properties(grasp_handler_protocol PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if(GRASP_BUILD_TESTS)
+  add_executable(handler_protocol_tests protocol/tests/protocol_test.cpp)
+  target_link_libraries(handler_protocol_tests PRIVATE grasp_handler_protocol GTest::gtest_main)
+  target_compile_definitions(handler_protocol_tests PRIVATE GRASP_PROTOCOL_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/protocol/corpus")
+  gtest_discover_tests(handler_protocol_tests DISCOVERY_MODE PRE_TEST)
+endif()

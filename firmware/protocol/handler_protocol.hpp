@@ -1,0 +1,125 @@
+// The host–tool protocol of the handler tool (docs/protocol/handler-tool.md): framing, checksum and the message
+// catalogue, in portable C++14 with <stdint.h> only, so that the firmware (avr-g++, no standard library) and the
+// host (g++) compile the same code. No allocation, no exceptions, no virtual functions.
+#ifndef GRASP_HANDLER_PROTOCOL_HPP
+#define GRASP_HANDLER_PROTOCOL_HPP
+
+#include <stdint.h>
+
+namespace handler_protocol {
+
+constexpr uint8_t protocol_version = 1;
+
+// Frame: 0x00, COBS(body), 0x00. Body: type, seq, length, payload[length], CRC-16/CCITT-FALSE (big-endian) of
+// the bytes before it. The leading 0x00 ends whatever noise came before, so noise never costs the next frame.
+constexpr uint8_t max_payload = 24;
+constexpr uint8_t body_overhead = 5;                              // type, seq, length, two CRC bytes
+constexpr uint8_t max_body = max_payload + body_overhead;         // 29
+constexpr uint8_t max_frame = max_body + 3;                       // COBS adds one byte (bodies < 254), two 0x00
+constexpr uint8_t unsequenced = 0;                                // seq of messages that are not acknowledged
+
+namespace type {
+// Host -> tool.
+constexpr uint8_t hello = 0x01;          // payload: protocol version
+constexpr uint8_t start = 0x02;          // payload: gripper type (dataset registry number)
+constexpr uint8_t reset = 0x03;          // no payload
+constexpr uint8_t save_result = 0x04;    // payload: result, reason
+constexpr uint8_t cancel_result = 0x05;  // payload: result, reason
+constexpr uint8_t configure = 0x06;      // payload: five u16 (see Configuration)
+constexpr uint8_t test_outputs = 0x07;   // payload: led colour, relays bit mask (bench test; only when Running)
+constexpr uint8_t get_state = 0x08;      // no payload; answered by state_report
+// Tool -> host.
+constexpr uint8_t hello_reply = 0x81;    // payload: protocol version, firmware major, minor, patch, capabilities (u16)
+constexpr uint8_t state_report = 0x82;   // payload: state, gripper type, outputs bit mask
+constexpr uint8_t save_request = 0x83;   // no payload
+constexpr uint8_t cancel_request = 0x84; // no payload
+// Both ways.
+constexpr uint8_t heartbeat = 0x7D;      // no payload, unsequenced
+constexpr uint8_t ack = 0x7E;            // payload: the acknowledged seq; unsequenced
+constexpr uint8_t nak = 0x7F;            // payload: the refused seq, reason; unsequenced
+}  // namespace type
+
+namespace result {
+constexpr uint8_t success = 0;
+constexpr uint8_t error = 1;
+}  // namespace result
+
+// Why a save (or cancel) failed, in save_result / cancel_result; shown to the operator as the Error state.
+namespace reason {
+constexpr uint8_t none = 0;
+constexpr uint8_t tracker_silent = 1;
+constexpr uint8_t object_not_found = 2;
+constexpr uint8_t tool_moving = 3;
+constexpr uint8_t storage_failed = 4;
+constexpr uint8_t nothing_to_cancel = 5;
+constexpr uint8_t internal = 6;
+}  // namespace reason
+
+// Why a message was refused, in nak.
+namespace refusal {
+constexpr uint8_t unknown_type = 1;
+constexpr uint8_t bad_payload = 2;
+constexpr uint8_t not_now = 3;           // not enabled in the current state
+constexpr uint8_t incompatible_version = 4;
+}  // namespace refusal
+
+// The tool's states (state_report), as in DOMAIN §5.
+namespace state {
+constexpr uint8_t waiting_server = 0;
+constexpr uint8_t running = 1;
+constexpr uint8_t active_gripper = 2;
+constexpr uint8_t saving = 3;
+constexpr uint8_t success = 4;
+constexpr uint8_t cancelling = 5;
+constexpr uint8_t error = 6;
+constexpr uint8_t host_lost = 7;
+}  // namespace state
+
+struct Message {
+    uint8_t type = 0;
+    uint8_t seq = unsequenced;
+    uint8_t length = 0;
+    uint8_t payload[max_payload] = {};
+};
+
+// CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF, no reflection, no final xor): "123456789" -> 0x29B1.
+uint16_t crc16(const uint8_t* data, uint16_t length);
+
+// Writes `message` as one frame (between two 0x00) into `out`; returns the bytes written, or 0 when the message is
+// invalid (payload too long) or `capacity` is too small (max_frame always suffices).
+uint16_t encode(const Message& message, uint8_t* out, uint16_t capacity);
+
+// Reassembles frames from a byte stream that may start mid-frame, lose bytes or carry noise: a frame is only
+// accepted whole, with a good checksum; anything else is dropped at the next 0x00.
+class Decoder {
+public:
+    enum Status : uint8_t {
+        incomplete = 0,   // feed more bytes
+        complete = 1,     // `out` holds a message
+        bad_frame = 2,    // COBS error, too long or too short: dropped
+        bad_checksum = 3, // dropped
+        bad_length = 4,   // the length byte disagrees with the frame: dropped
+    };
+
+    Status feed(uint8_t byte, Message& out);
+    uint32_t dropped() const { return dropped_; }
+
+private:
+    Status finish(Message& out);
+
+    uint8_t buffer_[max_frame] = {};
+    uint8_t size_ = 0;
+    bool overflow_ = false;
+    uint32_t dropped_ = 0;
+};
+
+// Little-endian u16 fields in payloads.
+inline void put_u16(uint8_t* at, uint16_t value) {
+    at[0] = static_cast<uint8_t>(value & 0xFF);
+    at[1] = static_cast<uint8_t>(value >> 8);
+}
+inline uint16_t get_u16(const uint8_t* at) { return static_cast<uint16_t>(at[0] | (at[1] << 8)); }
+
+}  // namespace handler_protocol
+
+#endif
