@@ -18,3 +18,34 @@ if(GRASP_BUILD_TESTS)
   target_compile_definitions(handler_protocol_tests PRIVATE GRASP_PROTOCOL_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/protocol/corpus")
   gtest_discover_tests(handler_protocol_tests DISCOVERY_MODE PRE_TEST)
 endif()
+
+# The firmware itself, cross-compiled with avr-g++ (gcc-avr, avr-libc) into .elf and .hex, checked against its flash
+# and RAM budgets on every build.
+option(GRASP_BUILD_FIRMWARE "build the handler tool's firmware with avr-g++" ON)
+if(GRASP_BUILD_FIRMWARE)
+  find_program(AVR_GXX avr-g++ REQUIRED)
+  find_program(AVR_OBJCOPY avr-objcopy REQUIRED)
+  find_program(AVR_SIZE avr-size REQUIRED)
+  set(firmware_sources ${CMAKE_CURRENT_SOURCE_DIR}/handler_tool/avr/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/handler_tool/tool.cpp
+                       ${CMAKE_CURRENT_SOURCE_DIR}/protocol/handler_protocol.cpp)
+  set(firmware_elf ${PROJECT_BINARY_DIR}/firmware/handler_tool.elf)
+  set(firmware_hex ${PROJECT_BINARY_DIR}/firmware/handler_tool.hex)
+  add_custom_command(
+    OUTPUT ${firmware_elf} ${firmware_hex}
+    COMMAND ${AVR_GXX} -mmcu=atmega328p -DF_CPU=16000000UL -Os -g -std=gnu++14 -Wall -Wextra -Werror
+            -fno-exceptions -fno-rtti -fno-threadsafe-statics -ffunction-sections -fdata-sections
+            -I${CMAKE_CURRENT_SOURCE_DIR}/protocol -Wl,--gc-sections ${firmware_sources} -o ${firmware_elf}
+    COMMAND ${AVR_OBJCOPY} -O ihex -R .eeprom ${firmware_elf} ${firmware_hex}
+    COMMAND ${CMAKE_COMMAND} -DSIZE_TOOL=${AVR_SIZE} -DELF=${firmware_elf} -DFLASH_BUDGET=30720 -DRAM_BUDGET=1536
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/handler_tool/avr/check_size.cmake
+    DEPENDS ${firmware_sources} ${CMAKE_CURRENT_SOURCE_DIR}/handler_tool/tool.hpp ${CMAKE_CURRENT_SOURCE_DIR}/handler_tool/pins.hpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/protocol/handler_protocol.hpp ${CMAKE_CURRENT_SOURCE_DIR}/handler_tool/avr/check_size.cmake
+    COMMENT "Building the handler tool firmware (ATmega328P)"
+    VERBATIM)
+  add_custom_target(handler_tool_firmware ALL DEPENDS ${firmware_elf} ${firmware_hex})
+  if(GRASP_BUILD_TESTS)
+    add_test(NAME Firmware.FitsItsFlashAndRamBudgets
+             COMMAND ${CMAKE_COMMAND} -DSIZE_TOOL=${AVR_SIZE} -DELF=${firmware_elf} -DFLASH_BUDGET=30720 -DRAM_BUDGET=1536
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/handler_tool/avr/check_size.cmake)
+  endif()
+endif()

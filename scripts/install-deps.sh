@@ -10,6 +10,8 @@ packages=(
   libboost-dev libboost-filesystem-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   libcli11-dev
   liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libpcl-dev libassimp-dev
+  # the handler tool's firmware
+  gcc-avr binutils-avr avr-libc
   # tests and benchmarks; clang's libFuzzer for the protocol decoder
   libgtest-dev libgmock-dev libbenchmark-dev clang-14 libclang-rt-14-dev
 )
