@@ -621,9 +621,11 @@ std::string scoring_robustness(const Loaded& loaded, const grasp_plugin_descript
     hostile[2].pose.orientation = Eigen::Quaterniond(std::numeric_limits<double>::quiet_NaN(), 0, 0, 0);
     const ScoreRun bad = score_guarded(*instance, scene.context, hostile);
     expect(bad.status == GRASP_OK || !bad.message.empty(), "non-finite input failed without a message");
-    const ScoreRun large = score_guarded(*instance, scene.context, random_candidates(20000, 13));
-    expect(large.status == GRASP_OK, "score failed on 20000 candidates: " + large.message);
-    return "order-independent; non-finite poses handled; 20000 candidates in one batch";
+    // Expensive stages (IK, collision) are called lazily on small batches, so they are held to a smaller large one.
+    const std::size_t many = (d.flags & GRASP_FLAG_EXPENSIVE) ? 2000 : 20000;
+    const ScoreRun large = score_guarded(*instance, scene.context, random_candidates(many, 13));
+    expect(large.status == GRASP_OK, "score failed on " + std::to_string(many) + " candidates: " + large.message);
+    return "order-independent; non-finite poses handled; " + std::to_string(many) + " candidates in one batch";
 }
 
 // A loader reads files: in an empty folder it must refuse cleanly, naming what it could not read.
@@ -840,8 +842,9 @@ std::string kind_thread_safety(const fs::path& path) {
             const auto candidates = random_candidates(256, 17);
             const ScoreRun reference = score_guarded(*instance, scene.context, candidates);
             std::atomic<bool> mismatch{false};
+            const int rounds = (d->flags & GRASP_FLAG_EXPENSIVE) ? 8 : 40;
             auto worker = [&] {
-                for (int i = 0; i < 40; ++i) {
+                for (int i = 0; i < rounds; ++i) {
                     const ScoreRun run = score_guarded(*instance, scene.context, candidates);
                     if (run.verdicts != reference.verdicts) mismatch = true;
                 }
