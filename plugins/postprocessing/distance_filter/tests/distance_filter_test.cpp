@@ -105,7 +105,7 @@ TEST(DistanceFilter, EqualsTheQuadraticDefinitionOnRandomDataInBothGridLayouts) 
         }
         // One candidate a kilometre away makes the cells' box too large for the dense grid, so odd trials test the
         // hash grid.
-        if (trial % 2) input.insert(input.begin() + 300, harness::make_candidate({1000, 0, 0}, {}, ""));
+        if (trial % 2) input.insert(input.begin() + 300, harness::make_candidate({1000, 0, 0}, Eigen::Quaterniond::Identity(), ""));
         for (std::size_t i = 0; i < input.size(); ++i) input[i].id = dataset::candidate_id(i);
         const nlohmann::json config{{"abs_euclidean_distance_threshold", distance}, {"abs_roll_distance_threshold", roll},
                                     {"abs_pitch_distance_threshold", pitch}, {"abs_yaw_distance_threshold", yaw}};
