@@ -64,6 +64,10 @@ find_path(KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp REQUIRED)
 find_package(PCL 1.12 REQUIRED COMPONENTS common io filters)
 # Object models (PLY, STL, OBJ, COLLADA) for the heuristics that use the object's shape.
 find_package(assimp REQUIRED)
+# The handler tool's serial port (LibSerial) and, for its end-to-end tests, the AVR simulator (simavr, libelf).
+pkg_check_modules(libserial REQUIRED IMPORTED_TARGET libserial)
+pkg_check_modules(simavr REQUIRED IMPORTED_TARGET simavr)
+find_library(LIBELF_LIBRARY NAMES elf REQUIRED)
 add_library(grasp_robot_kinematics INTERFACE)
 target_include_directories(grasp_robot_kinematics SYSTEM INTERFACE ${KDL_PARSER_INCLUDE_DIR})
 target_link_libraries(grasp_robot_kinematics INTERFACE ${KDL_PARSER_LIBRARY} PkgConfig::URDFDOM PkgConfig::OROCOS_KDL Eigen3::Eigen)

@@ -40,6 +40,12 @@ add_library(grasp_scene STATIC src/scene/scene_files.cpp)
 target_include_directories(grasp_scene PUBLIC include)
 target_link_libraries(grasp_scene PUBLIC GraspPlanner::sdk PRIVATE grasp_core pcl_common pcl_io assimp::assimp)
 
+# The host's end of the handler tool's link (the protocol codec is shared with the firmware) and LibSerial for the
+# port, apart from grasp_core so that only the daemon and the tool's tests pay for them.
+add_library(grasp_tool_link STATIC src/tool_link/host_link.cpp src/tool_link/serial_tool.cpp)
+target_include_directories(grasp_tool_link PUBLIC include)
+target_link_libraries(grasp_tool_link PUBLIC grasp_handler_protocol PRIVATE PkgConfig::libserial)
+
 if(GRASP_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -10,8 +10,8 @@ packages=(
   libboost-dev libboost-filesystem-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   libcli11-dev
   liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libpcl-dev libassimp-dev
-  # the handler tool's firmware
-  gcc-avr binutils-avr avr-libc
+  # the handler tool: firmware toolchain, simulator for its end-to-end tests, the host's serial library
+  gcc-avr binutils-avr avr-libc simavr libsimavr-dev libelf-dev libserial-dev
   # tests and benchmarks; clang's libFuzzer for the protocol decoder
   libgtest-dev libgmock-dev libbenchmark-dev clang-14 libclang-rt-14-dev
 )

@@ -21,6 +21,7 @@ bool Button::update(bool raw_pressed, uint32_t now, uint16_t debounce_ms) {
 void Tool::enter(uint8_t next) {
     if (next == state_) return;
     state_ = next;
+    bench_test_ = false;
     if (next == state::waiting_server) gripper_type_ = 0;
     report_state();
 }
@@ -46,7 +47,7 @@ void Tool::send_reliable(uint8_t kind, const uint8_t* payload, uint8_t length) {
     if (reliable_count_ == queue_size) {  // full: the oldest waiting report is dropped, the newest state matters
         reliable_head_ = static_cast<uint8_t>((reliable_head_ + 1) % queue_size);
         --reliable_count_;
-        if (in_flight_) in_flight_ = false;
+        in_flight_ = false;
     }
     protocol::Message& m = reliable_[(reliable_head_ + reliable_count_) % queue_size];
     m.type = kind;
@@ -133,10 +134,9 @@ void Tool::tick(uint32_t now, bool grasp_raw, bool save_raw) {
     }
 }
 
-bool Tool::refuse(const protocol::Message& message, uint8_t refusal) {
+void Tool::refuse(const protocol::Message& message, uint8_t refusal) {
     const uint8_t payload[2] = {message.seq, refusal};
     send_control(type::nak, payload, 2);
-    return false;
 }
 
 void Tool::receive(const protocol::Message& message, uint32_t now) {
@@ -176,8 +176,8 @@ void Tool::handle(const protocol::Message& m) {
     };
     switch (m.type) {
     case type::hello: {
-        if (m.length != 1) return (void)refuse(m, protocol::refusal::bad_payload);
-        if (m.payload[0] != protocol::protocol_version) return (void)refuse(m, protocol::refusal::incompatible_version);
+        if (m.length != 1) return refuse(m, protocol::refusal::bad_payload);
+        if (m.payload[0] != protocol::protocol_version) return refuse(m, protocol::refusal::incompatible_version);
         accept();
         const uint8_t reply[6] = {protocol::protocol_version, firmware_major, firmware_minor, firmware_patch,
                                   static_cast<uint8_t>(capabilities & 0xFF), static_cast<uint8_t>(capabilities >> 8)};
@@ -193,7 +193,7 @@ void Tool::handle(const protocol::Message& m) {
         report_state();
         return;
     case type::configure: {
-        if (m.length != 10) return (void)refuse(m, protocol::refusal::bad_payload);
+        if (m.length != 10) return refuse(m, protocol::refusal::bad_payload);
         uint16_t* fields[5] = {&timing_.hold_ms, &timing_.slow_blink_ms, &timing_.fast_blink_ms,
                                &timing_.heartbeat_timeout_ms, &timing_.debounce_ms};
         for (uint8_t i = 0; i < 5; ++i) {
@@ -204,31 +204,36 @@ void Tool::handle(const protocol::Message& m) {
         return;
     }
     case type::start:
-        if (m.length != 1 || m.payload[0] == 0 || m.payload[0] > 3) return (void)refuse(m, protocol::refusal::bad_payload);
-        if (state_ != state::waiting_server) return (void)refuse(m, protocol::refusal::not_now);
+        if (m.length != 1 || m.payload[0] == 0 || m.payload[0] > 3) return refuse(m, protocol::refusal::bad_payload);
+        if (state_ != state::waiting_server) return refuse(m, protocol::refusal::not_now);
         accept();
         gripper_type_ = m.payload[0];
         enter(state::running);
         return;
     case type::save_result:
-        if (m.length != 2 || m.payload[0] > protocol::result::error) return (void)refuse(m, protocol::refusal::bad_payload);
-        if (state_ != state::saving) return (void)refuse(m, protocol::refusal::not_now);
+        if (m.length != 2 || m.payload[0] > protocol::result::error) return refuse(m, protocol::refusal::bad_payload);
+        if (state_ != state::saving) return refuse(m, protocol::refusal::not_now);
         accept();
         enter(m.payload[0] == protocol::result::success ? state::success : state::error);
         return;
     case type::cancel_result:
-        if (m.length != 2 || m.payload[0] > protocol::result::error) return (void)refuse(m, protocol::refusal::bad_payload);
-        if (state_ != state::cancelling) return (void)refuse(m, protocol::refusal::not_now);
+        if (m.length != 2 || m.payload[0] > protocol::result::error) return refuse(m, protocol::refusal::bad_payload);
+        if (state_ != state::cancelling) return refuse(m, protocol::refusal::not_now);
         accept();
         // Cancelled: the grasp is gone and the part still held, so the operator may save again. Not cancelled:
         // the saved grasp stands.
         enter(m.payload[0] == protocol::result::success ? state::active_gripper : state::success);
         return;
     case type::test_outputs:
-        // The bench test needs the tool idle; it is acknowledged and shown by the firmware's output driver.
-        if (m.length != 2 || m.payload[0] > colour::white) return (void)refuse(m, protocol::refusal::bad_payload);
-        if (state_ != state::running) return (void)refuse(m, protocol::refusal::not_now);
+        // The bench test needs the tool idle, so that no part is held when a relay is switched.
+        if (m.length != 2 || m.payload[0] > colour::white || m.payload[1] > 3) {
+            return refuse(m, protocol::refusal::bad_payload);
+        }
+        if (state_ != state::running) return refuse(m, protocol::refusal::not_now);
         accept();
+        bench_test_ = true;
+        bench_led_ = m.payload[0];
+        bench_relays_ = m.payload[1];
         return;
     default:
         refuse(m, protocol::refusal::unknown_type);
@@ -258,6 +263,11 @@ Outputs Tool::outputs(uint32_t now) const {
     }
     o.two_finger_relay = holding && (gripper_type_ == 1 || gripper_type_ == 2);
     o.suction_relay = holding && gripper_type_ == 3;
+    if (bench_test_) {
+        o.led = bench_led_;
+        o.two_finger_relay = (bench_relays_ & 1) != 0;
+        o.suction_relay = (bench_relays_ & 2) != 0;
+    }
     return o;
 }
 

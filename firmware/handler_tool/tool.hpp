@@ -74,7 +74,7 @@ private:
     void send_reliable(uint8_t type, const uint8_t* payload, uint8_t length);
     void send_control(uint8_t type, const uint8_t* payload, uint8_t length);
     void handle(const protocol::Message& message);
-    bool refuse(const protocol::Message& message, uint8_t refusal);
+    void refuse(const protocol::Message& message, uint8_t refusal);
     void report_state();
 
     uint8_t state_ = protocol::state::waiting_server;
@@ -83,6 +83,9 @@ private:
     Timing timing_;
     Button grasp_, save_;
     bool cancel_sent_for_this_hold_ = false;
+    // The bench test of test_outputs: shown instead of Running's outputs until the tool leaves Running.
+    bool bench_test_ = false;
+    uint8_t bench_led_ = colour::off, bench_relays_ = 0;
     uint32_t now_ = 0;
     uint32_t last_heard_ = 0, last_sent_ = 0;
     bool heard_anything_ = false;

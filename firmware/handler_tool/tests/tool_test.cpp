@@ -245,6 +245,34 @@ TEST(Tool, ProtocolErrorsAreRefusedWithAReason) {
     EXPECT_EQ(b.tool.state(), st::waiting_server);
 }
 
+TEST(Tool, TheBenchTestDrivesTheOutputsWhileRunningAndEndsWhenTheStateChanges) {
+    Bench b;
+    b.host(p::type::test_outputs, {colour::red, 1});
+    EXPECT_EQ(b.last(p::type::nak)->payload[1], p::refusal::not_now) << "not before start";
+    b.host(p::type::start, {1});
+    b.host(p::type::test_outputs, {colour::blue, 3});
+    ASSERT_EQ(b.last(p::type::ack)->payload[0], b.host_seq - 1);
+    Outputs o = b.tool.outputs(b.now);
+    EXPECT_EQ(o.led, colour::blue);
+    EXPECT_TRUE(o.two_finger_relay);
+    EXPECT_TRUE(o.suction_relay) << "the bench test may switch either relay whatever the gripper type";
+    b.host(p::type::test_outputs, {colour::off, 2});
+    o = b.tool.outputs(b.now);
+    EXPECT_EQ(o.led, colour::off);
+    EXPECT_FALSE(o.two_finger_relay);
+    EXPECT_TRUE(o.suction_relay);
+    const std::size_t naks = b.count(p::type::nak);
+    b.host(p::type::test_outputs, {8, 0});
+    b.host(p::type::test_outputs, {colour::red, 4});
+    EXPECT_EQ(b.count(p::type::nak), naks + 2) << "colours 0..7 and relay masks 0..3 only";
+    b.press(true);
+    ASSERT_EQ(b.tool.state(), st::active_gripper);
+    o = b.tool.outputs(b.now);
+    EXPECT_EQ(o.led, colour::cyan) << "leaving Running ends the bench test";
+    EXPECT_FALSE(o.suction_relay);
+    EXPECT_TRUE(o.two_finger_relay);
+}
+
 TEST(Tool, ARepeatedMessageIsAcknowledgedAgainButActedOnOnce) {
     Bench b;
     b.host(p::type::start, {1}, 7);

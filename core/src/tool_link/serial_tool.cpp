@@ -1,0 +1,110 @@
+#include "grasp/tool_link/serial_tool.hpp"
+
+#include <libserial/SerialPort.h>
+
+#include <algorithm>
+#include <poll.h>
+#include <utility>
+
+namespace grasp::tool_link {
+
+Millis steady_now() {
+    return std::chrono::duration_cast<Millis>(std::chrono::steady_clock::now().time_since_epoch());
+}
+
+SerialTool::SerialTool(std::string device, HostLink::Timing timing) : device_(std::move(device)), link_(timing) {}
+
+SerialTool::~SerialTool() = default;
+
+void SerialTool::open() {
+    auto port = std::make_unique<LibSerial::SerialPort>();
+    try {
+        port->Open(device_);
+        port->SetBaudRate(LibSerial::BaudRate::BAUD_115200);
+        port->SetCharacterSize(LibSerial::CharacterSize::CHAR_SIZE_8);
+        port->SetParity(LibSerial::Parity::PARITY_NONE);
+        port->SetStopBits(LibSerial::StopBits::STOP_BITS_1);
+        port->SetFlowControl(LibSerial::FlowControl::FLOW_CONTROL_NONE);
+    } catch (const std::exception& e) {
+        throw ToolLinkError("cannot open the handler tool's port " + device_ + ": " + e.what());
+    }
+    // Modem lines (DTR, RTS) are not part of the protocol, and ptys have none: they are not touched.
+    port_ = std::move(port);
+    decoder_ = wire::Decoder();
+    link_.connect(steady_now());
+}
+
+void SerialTool::close() {
+    if (port_ && port_->IsOpen()) port_->Close();
+    port_.reset();
+}
+
+bool SerialTool::is_open() const { return port_ != nullptr; }
+
+void SerialTool::fail(const std::string& what) {
+    close();
+    ToolEvent event(ToolEvent::Kind::link_lost);
+    event.detail = device_ + ": " + what;
+    events_.push_back(event);
+}
+
+void SerialTool::write_pending(Millis now) {
+    LibSerial::DataBuffer bytes;
+    uint8_t frame[wire::max_frame];
+    while (auto message = link_.next_outgoing(now)) {
+        const uint16_t length = wire::encode(*message, frame, sizeof frame);
+        bytes.insert(bytes.end(), frame, frame + length);
+    }
+    if (bytes.empty()) return;
+    port_->Write(bytes);
+}
+
+bool SerialTool::read_available(Millis now) {
+    const int available = port_->GetNumberOfBytesAvailable();
+    if (available <= 0) return false;
+    LibSerial::DataBuffer bytes;
+    port_->Read(bytes, static_cast<std::size_t>(available), 100);
+    wire::Message message;
+    for (uint8_t byte : bytes) {
+        if (decoder_.feed(byte, message) == wire::Decoder::complete) link_.receive(message, now);
+    }
+    return true;
+}
+
+bool SerialTool::pump(Millis budget, const std::function<bool(const ToolEvent&)>& done) {
+    const Millis deadline = steady_now() + budget;
+    bool satisfied = false;
+    auto collect = [&] {
+        for (ToolEvent& event : link_.take_events()) {
+            if (done && !satisfied && done(event)) satisfied = true;
+            events_.push_back(std::move(event));
+        }
+    };
+    while (!satisfied) {
+        const Millis now = steady_now();
+        if (!port_) {
+            collect();
+            return satisfied;
+        }
+        try {
+            write_pending(now);
+            read_available(now);
+        } catch (const std::exception& e) {
+            fail(e.what());
+        }
+        collect();
+        if (satisfied || now >= deadline || !port_) break;
+        // Sleep until bytes arrive or the link's next timer (retries are 100 ms apart, heartbeats 250 ms) is due.
+        pollfd fd{port_->GetFileDescriptor(), POLLIN, 0};
+        const auto wait = std::min<Millis>(deadline - now, Millis(10));
+        if (::poll(&fd, 1, static_cast<int>(wait.count())) > 0 && (fd.revents & (POLLHUP | POLLERR | POLLNVAL)) != 0 &&
+            (fd.revents & POLLIN) == 0) {
+            fail("the port hung up");
+        }
+    }
+    return satisfied;
+}
+
+std::vector<ToolEvent> SerialTool::take_events() { return std::exchange(events_, {}); }
+
+}  // namespace grasp::tool_link

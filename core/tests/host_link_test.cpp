@@ -1,0 +1,185 @@
+// The host's link layer against the tool's own logic, in process, over a simulated line that can lose or corrupt
+// bytes: the handshake, a teaching round trip, refusals, retries through loss, and the loss and return of either side.
+#include "grasp/tool_link/host_link.hpp"
+#include "tool.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace {
+
+using namespace grasp::tool_link;
+namespace type = wire::type;
+namespace st = wire::state;
+
+class Line {
+public:
+    handler_tool::Tool tool;
+    HostLink host;
+    uint32_t now = 0;
+    bool grasp = false, save = false;
+    bool tool_powered = true, host_running = true;
+    double corrupt_probability = 0;
+    std::mt19937 noise{7};
+    std::vector<ToolEvent> events;
+    std::size_t checked = 0;
+
+    // One millisecond of both sides.
+    void step() {
+        ++now;
+        const Millis t{now};
+        if (tool_powered) tool.tick(now, grasp, save);
+        wire::Message m;
+        while (tool_powered && tool.next_outgoing(m, now)) carry(m, host_decoder, [&](const wire::Message& x) {
+            if (host_running) host.receive(x, t);
+        });
+        while (host_running) {
+            auto out = host.next_outgoing(t);
+            if (!out) break;
+            carry(*out, tool_decoder, [&](const wire::Message& x) {
+                if (tool_powered) tool.receive(x, now);
+            });
+        }
+        for (ToolEvent& e : host.take_events()) events.push_back(e);
+    }
+    void run(uint32_t ms) {
+        for (uint32_t i = 0; i < ms; ++i) step();
+    }
+    // Runs until the host has seen an event of `kind` (and `state` for state reports) after the one the last call
+    // found, at most `ms`.
+    bool until(ToolEvent::Kind kind, int state = -1, uint32_t ms = 3000) {
+        for (uint32_t i = 0; i <= ms; ++i) {
+            for (; checked < events.size(); ++checked) {
+                if (events[checked].kind == kind && (state < 0 || events[checked].state == state)) {
+                    ++checked;
+                    return true;
+                }
+            }
+            step();
+        }
+        return false;
+    }
+    std::size_t count(ToolEvent::Kind kind) const {
+        std::size_t n = 0;
+        for (const auto& e : events) n += e.kind == kind;
+        return n;
+    }
+    void press_grasp() { press(grasp); }
+    void press_save() { press(save); }
+
+private:
+    template <typename Deliver>
+    void carry(const wire::Message& m, wire::Decoder& decoder, Deliver deliver) {
+        uint8_t frame[wire::max_frame];
+        const uint16_t length = wire::encode(m, frame, sizeof frame);
+        std::uniform_real_distribution<double> u(0, 1);
+        for (uint16_t i = 0; i < length; ++i) {
+            uint8_t byte = frame[i];
+            if (u(noise) < corrupt_probability) byte = static_cast<uint8_t>(byte ^ (1u << (noise() % 8)));
+            wire::Message out;
+            if (decoder.feed(byte, out) == wire::Decoder::complete) deliver(out);
+        }
+    }
+    void press(bool& button) {
+        button = true;
+        run(60);
+        button = false;
+        run(60);
+    }
+    wire::Decoder host_decoder, tool_decoder;
+};
+
+TEST(HostLink, HandshakeLearnsTheFirmware) {
+    Line line;
+    line.host.connect(Millis{0});
+    ASSERT_TRUE(line.until(ToolEvent::Kind::connected));
+    EXPECT_TRUE(line.host.connected());
+    EXPECT_EQ(line.host.firmware().version(), "1.0.0");
+    EXPECT_EQ(line.host.firmware().capabilities, handler_tool::capabilities);
+}
+
+TEST(HostLink, ATeachingRoundTrip) {
+    Line line;
+    line.host.connect(Millis{0});
+    ASSERT_TRUE(line.until(ToolEvent::Kind::connected));
+    line.host.send(type::start, {1});
+    ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::running));
+    line.press_grasp();
+    line.press_save();
+    ASSERT_TRUE(line.until(ToolEvent::Kind::save_request));
+    line.host.send(type::save_result, {wire::result::success, wire::reason::none});
+    ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::success));
+    EXPECT_EQ(line.tool.state(), st::success);
+    EXPECT_TRUE(line.host.idle());
+}
+
+TEST(HostLink, ARefusalNamesTheMessageAndTheReason) {
+    Line line;
+    line.host.connect(Millis{0});
+    ASSERT_TRUE(line.until(ToolEvent::Kind::connected));
+    line.host.send(type::save_result, {wire::result::success, 0});
+    ASSERT_TRUE(line.until(ToolEvent::Kind::refused));
+    EXPECT_EQ(line.events.back().refused_type, type::save_result);
+    EXPECT_EQ(line.events.back().refusal, wire::refusal::not_now);
+    EXPECT_STREQ(refusal_name(line.events.back().refusal), "not now");
+}
+
+TEST(HostLink, EveryMessageArrivesOnceThroughACorruptingLine) {
+    Line line;
+    line.corrupt_probability = 0.02;  // about one frame in two is damaged
+    line.host.connect(Millis{0});
+    ASSERT_TRUE(line.until(ToolEvent::Kind::connected));
+    line.host.send(type::start, {3});
+    ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::running));
+    for (int round = 0; round < 5; ++round) {
+        line.press_grasp();
+        ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::active_gripper)) << "round " << round;
+        line.press_save();
+        ASSERT_TRUE(line.until(ToolEvent::Kind::save_request)) << "round " << round;
+        line.host.send(type::save_result, {wire::result::error, wire::reason::tool_moving});
+        ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::error)) << "round " << round;
+        line.press_grasp();
+        ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::running)) << "round " << round;
+    }
+    EXPECT_EQ(line.count(ToolEvent::Kind::save_request), 5u) << "retried, never acted on twice";
+    EXPECT_EQ(line.count(ToolEvent::Kind::link_lost), 0u);
+}
+
+TEST(HostLink, AToolThatGoesSilentIsLostThenFoundAgainByTheHandshake) {
+    Line line;
+    line.host.connect(Millis{0});
+    ASSERT_TRUE(line.until(ToolEvent::Kind::connected));
+    line.host.send(type::start, {1});
+    ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::running));
+    line.tool_powered = false;  // cable pulled
+    ASSERT_TRUE(line.until(ToolEvent::Kind::link_lost));
+    EXPECT_FALSE(line.host.connected());
+    EXPECT_NE(line.events.back().detail.find("nothing heard"), std::string::npos) << line.events.back().detail;
+    line.run(3000);
+    line.tool = handler_tool::Tool();  // replugged: a Nano restarts when its port opens
+    line.tool_powered = true;
+    ASSERT_TRUE(line.until(ToolEvent::Kind::connected)) << "hello is retried while the tool is away";
+    line.host.send(type::get_state, {});
+    ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::waiting_server));
+}
+
+TEST(HostLink, TheToolShowsALostHostAndCarriesOnWhenItReturns) {
+    Line line;
+    line.host.connect(Millis{0});
+    ASSERT_TRUE(line.until(ToolEvent::Kind::connected));
+    line.host.send(type::start, {1});
+    ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::running));
+    line.press_grasp();
+    ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::active_gripper));
+    line.host_running = false;
+    line.run(1500);
+    EXPECT_EQ(line.tool.state(), st::host_lost);
+    line.host_running = true;
+    line.host.connect(Millis{line.now});
+    ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::active_gripper)) << "the state the operator left";
+    ASSERT_TRUE(line.until(ToolEvent::Kind::connected));
+    EXPECT_TRUE(line.tool.outputs(line.now).two_finger_relay);
+}
+
+}  // namespace
