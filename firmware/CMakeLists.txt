@@ -38,7 +38,7 @@ if(GRASP_BUILD_FIRMWARE)
     COMMAND ${AVR_OBJCOPY} -O ihex -R .eeprom ${firmware_elf} ${firmware_hex}
     COMMAND ${CMAKE_COMMAND} -DSIZE_TOOL=${AVR_SIZE} -DELF=${firmware_elf} -DFLASH_BUDGET=30720 -DRAM_BUDGET=1536
             -P ${CMAKE_CURRENT_SOURCE_DIR}/handler_tool/avr/check_size.cmake
-    DEPENDS ${firmware_sources} ${CMAKE_CURRENT_SOURCE_DIR}/handler_tool/tool.hpp ${CMAKE_CURRENT_SOURCE_DIR}/handler_tool/pins.hpp
+    DEPENDS ${firmware_sources} ${CMAKE_CURRENT_SOURCE_DIR}/handler_tool/tool.hpp ${CMAKE_CURRENT_SOURCE_DIR}/handler_tool/main_loop.hpp ${CMAKE_CURRENT_SOURCE_DIR}/handler_tool/pins.hpp
             ${CMAKE_CURRENT_SOURCE_DIR}/protocol/handler_protocol.hpp ${CMAKE_CURRENT_SOURCE_DIR}/handler_tool/avr/check_size.cmake
     COMMENT "Building the handler tool firmware (ATmega328P)"
     VERBATIM)
@@ -48,4 +48,29 @@ if(GRASP_BUILD_FIRMWARE)
              COMMAND ${CMAKE_COMMAND} -DSIZE_TOOL=${AVR_SIZE} -DELF=${firmware_elf} -DFLASH_BUDGET=30720 -DRAM_BUDGET=1536
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/handler_tool/avr/check_size.cmake)
   endif()
+endif()
+
+# Stand-ins for a real tool on a pty, with one console (sim/README.md): the firmware ELF in simavr, and the same
+# logic compiled for the host (the software twin).
+add_library(grasp_handler_tool_bench_console STATIC sim/bench_console.cpp sim/stand_in.cpp)
+target_include_directories(grasp_handler_tool_bench_console PUBLIC sim handler_tool)
+target_link_libraries(grasp_handler_tool_bench_console PUBLIC Threads::Threads)
+add_executable(handler-tool-twin twin/twin_main.cpp)
+target_link_libraries(handler-tool-twin PRIVATE grasp_handler_tool_bench_console grasp_handler_tool_logic)
+add_executable(handler-tool-sim sim/simavr_harness.cpp)
+target_link_libraries(handler-tool-sim PRIVATE grasp_handler_tool_bench_console PkgConfig::simavr ${LIBELF_LIBRARY})
+install(TARGETS handler-tool-twin handler-tool-sim RUNTIME DESTINATION ${GRASP_LIBEXEC_INSTALL_DIR})
+
+if(GRASP_BUILD_TESTS)
+  add_executable(handler_tool_scenario_tests sim/tests/scenarios_test.cpp)
+  target_link_libraries(handler_tool_scenario_tests PRIVATE grasp_tool_link grasp_handler_tool_bench_console
+                        grasp_handler_tool_logic GTest::gtest_main)
+  target_compile_definitions(handler_tool_scenario_tests PRIVATE GRASP_TOOL_SIM="$<TARGET_FILE:handler-tool-sim>"
+                             GRASP_TOOL_TWIN="$<TARGET_FILE:handler-tool-twin>"
+                             GRASP_FIRMWARE_ELF="${PROJECT_BINARY_DIR}/firmware/handler_tool.elf")
+  add_dependencies(handler_tool_scenario_tests handler-tool-sim handler-tool-twin)
+  if(GRASP_BUILD_FIRMWARE)
+    add_dependencies(handler_tool_scenario_tests handler_tool_firmware)
+  endif()
+  gtest_discover_tests(handler_tool_scenario_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 60)
 endif()

@@ -59,16 +59,15 @@ void SerialTool::write_pending(Millis now) {
     port_->Write(bytes);
 }
 
-bool SerialTool::read_available(Millis now) {
+void SerialTool::read_available(Millis now) {
     const int available = port_->GetNumberOfBytesAvailable();
-    if (available <= 0) return false;
+    if (available <= 0) return;
     LibSerial::DataBuffer bytes;
     port_->Read(bytes, static_cast<std::size_t>(available), 100);
     wire::Message message;
     for (uint8_t byte : bytes) {
         if (decoder_.feed(byte, message) == wire::Decoder::complete) link_.receive(message, now);
     }
-    return true;
 }
 
 bool SerialTool::pump(Millis budget, const std::function<bool(const ToolEvent&)>& done) {
@@ -86,9 +85,9 @@ bool SerialTool::pump(Millis budget, const std::function<bool(const ToolEvent&)>
             collect();
             return satisfied;
         }
-        try {
-            write_pending(now);
+        try {  // reading first: a backlog of frames proves the tool alive before the loss timer is looked at
             read_available(now);
+            write_pending(now);
         } catch (const std::exception& e) {
             fail(e.what());
         }

@@ -1,9 +1,10 @@
 // The handler tool's firmware for the Arduino Nano (ATmega328P, 16 MHz), on bare avr-libc. The hardware layer is
 // fixed at compile time (pins.hpp, inline register access; no virtual functions, nothing in SRAM but state): UART0
 // at 115200 baud with a received-bytes ring filled by its interrupt, Timer0 at 1 kHz for the millisecond clock,
-// buttons and outputs on the pins of pins.hpp. The logic is tool.cpp, the same code the host tests run.
+// buttons and outputs on the pins of pins.hpp. The logic is tool.cpp and the loop main_loop.hpp, the same code the
+// host tests and the software twin run.
 #include "../pins.hpp"
-#include "../tool.hpp"
+#include "../main_loop.hpp"
 
 #include <avr/interrupt.h>
 #include <avr/io.h>
@@ -38,24 +39,38 @@ constexpr uint8_t rx_size = 64;  // a power of two
 volatile uint8_t rx_buffer[rx_size];
 volatile uint8_t rx_head = 0, rx_tail = 0;
 
-uint32_t now() {
-    uint32_t copy;
-    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { copy = milliseconds; }
-    return copy;
-}
-
-bool read_byte(uint8_t& byte) {
-    if (rx_head == rx_tail) return false;
-    byte = rx_buffer[rx_tail];
-    rx_tail = static_cast<uint8_t>((rx_tail + 1) & (rx_size - 1));
-    return true;
-}
-
-void write_byte(uint8_t byte) {
-    while ((UCSR0A & (1 << UDRE0)) == 0) {
+struct Nano {
+    static uint32_t now() {
+        uint32_t copy;
+        ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { copy = milliseconds; }
+        return copy;
     }
-    UDR0 = byte;
-}
+
+    static bool read_byte(uint8_t& byte) {
+        if (rx_head == rx_tail) return false;
+        byte = rx_buffer[rx_tail];
+        rx_tail = static_cast<uint8_t>((rx_tail + 1) & (rx_size - 1));
+        return true;
+    }
+
+    static void write_byte(uint8_t byte) {
+        while ((UCSR0A & (1 << UDRE0)) == 0) {
+        }
+        UDR0 = byte;
+    }
+
+    static bool grasp_pressed() { return pressed(handler_tool::pins::grasp_button); }
+    static bool save_pressed() { return pressed(handler_tool::pins::save_button); }
+
+    static void apply(const handler_tool::Outputs& o) {
+        namespace pins = handler_tool::pins;
+        write(pins::led_red, (o.led & 1) != 0);
+        write(pins::led_green, (o.led & 2) != 0);
+        write(pins::led_blue, (o.led & 4) != 0);
+        write(pins::two_finger_relay, o.two_finger_relay);
+        write(pins::suction_relay, o.suction_relay);
+    }
+};
 
 void setup() {
     // UART0: 115200 8N1, double speed (UBRR 16 at 16 MHz, as the Arduino core), receive interrupt.
@@ -80,15 +95,6 @@ void setup() {
     sei();
 }
 
-void apply(const handler_tool::Outputs& o) {
-    namespace pins = handler_tool::pins;
-    write(pins::led_red, (o.led & 1) != 0);
-    write(pins::led_green, (o.led & 2) != 0);
-    write(pins::led_blue, (o.led & 4) != 0);
-    write(pins::two_finger_relay, o.two_finger_relay);
-    write(pins::suction_relay, o.suction_relay);
-}
-
 }  // namespace
 
 ISR(TIMER0_COMPA_vect) { milliseconds = milliseconds + 1; }
@@ -104,26 +110,7 @@ ISR(USART_RX_vect) {
 
 int main() {
     setup();
-    // Static, so their size shows in the .bss that avr-size reports and the build checks against the RAM budget.
-    static handler_tool::Tool tool;
-    static handler_protocol::Decoder decoder;
-    static handler_protocol::Message message;
-    static uint8_t frame[handler_protocol::max_frame];
-    uint32_t last_tick = 0;
-    for (;;) {
-        const uint32_t t = now();
-        uint8_t byte;
-        while (read_byte(byte)) {
-            if (decoder.feed(byte, message) == handler_protocol::Decoder::complete) tool.receive(message, t);
-        }
-        if (t != last_tick) {  // buttons are sampled once a millisecond
-            last_tick = t;
-            tool.tick(t, pressed(handler_tool::pins::grasp_button), pressed(handler_tool::pins::save_button));
-        }
-        while (tool.next_outgoing(message, t)) {
-            const uint16_t length = handler_protocol::encode(message, frame, sizeof frame);
-            for (uint16_t i = 0; i < length; ++i) write_byte(frame[i]);
-        }
-        apply(tool.outputs(t));
-    }
+    // Static, so its size shows in the .bss that avr-size reports and the build checks against the RAM budget.
+    static handler_tool::MainLoop<Nano> loop;
+    for (;;) loop.step();
 }

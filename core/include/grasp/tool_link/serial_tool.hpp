@@ -47,7 +47,7 @@ public:
 
 private:
     void write_pending(Millis now);
-    bool read_available(Millis now);
+    void read_available(Millis now);
     void fail(const std::string& what);
 
     std::string device_;

@@ -1,0 +1,177 @@
+#include "stand_in.hpp"
+
+#include "bench_console.hpp"
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <fcntl.h>
+#include <sstream>
+#include <stdexcept>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace handler_tool::bench {
+
+namespace {
+bool same(pins::Pin a, pins::Pin b) { return a.port == b.port && a.bit == b.bit; }
+
+void apply_change(OutputLevels& levels, pins::Pin pin, bool level) {
+    auto set_bit = [&](uint8_t bit) {
+        levels.led = static_cast<uint8_t>(level ? levels.led | bit : levels.led & ~bit);
+    };
+    if (same(pin, pins::two_finger_relay)) levels.two_finger_relay = level;
+    if (same(pin, pins::suction_relay)) levels.suction_relay = level;
+    if (same(pin, pins::led_red)) set_bit(1);
+    if (same(pin, pins::led_green)) set_bit(2);
+    if (same(pin, pins::led_blue)) set_bit(4);
+}
+}  // namespace
+
+StandIn::StandIn(std::vector<std::string> argv, std::chrono::milliseconds start_timeout) {
+    int in_pipe[2], out_pipe[2];
+    if (::pipe2(in_pipe, O_CLOEXEC) != 0 || ::pipe2(out_pipe, O_CLOEXEC) != 0) {
+        throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+    }
+    std::vector<char*> args;
+    for (std::string& a : argv) args.push_back(a.data());
+    args.push_back(nullptr);
+    pid_ = ::fork();
+    if (pid_ < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+    if (pid_ == 0) {
+        ::setpgid(0, 0);
+        ::dup2(in_pipe[0], STDIN_FILENO);
+        ::dup2(out_pipe[1], STDOUT_FILENO);
+        ::execv(args[0], args.data());
+        ::_exit(127);
+    }
+    ::setpgid(pid_, pid_);
+    ::close(in_pipe[0]);
+    ::close(out_pipe[1]);
+    to_child_ = in_pipe[1];
+    from_child_ = out_pipe[0];
+    reader_ = std::thread([this] { read_lines(); });
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (!changed_.wait_for(lock, start_timeout, [&] { return !pty_.empty() || ended_; }) || pty_.empty()) {
+        const std::string said = chatter_;
+        lock.unlock();
+        stop();
+        throw std::runtime_error(argv[0] + " did not offer a pty within " + std::to_string(start_timeout.count()) +
+                                 " ms" + (said.empty() ? std::string() : "; it said: " + said));
+    }
+}
+
+StandIn::~StandIn() { stop(); }
+
+void StandIn::read_lines() {
+    std::string pending;
+    char buffer[4096];
+    for (;;) {
+        const ssize_t n = ::read(from_child_, buffer, sizeof buffer);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        pending.append(buffer, static_cast<std::size_t>(n));
+        std::size_t end;
+        while ((end = pending.find('\n')) != std::string::npos) {
+            const std::string line = pending.substr(0, end);
+            pending.erase(0, end + 1);
+            std::istringstream words(line);
+            std::string kind;
+            words >> kind;
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (kind == "PTY") {
+                words >> pty_;
+            } else if (kind == "OUT") {
+                std::string name;
+                int level = 0;
+                uint64_t time_us = 0;
+                words >> name >> level >> time_us;
+                if (const auto pin = parse_pin(name)) {
+                    apply_change(levels_, *pin, level != 0);
+                    changes_.push_back({*pin, level != 0, time_us});
+                }
+            } else if (kind == "PULSED") {
+                ++pulses_ended_;
+            } else if (kind == "EXIT") {
+                exit_line_ = line;
+            } else if (chatter_.size() < 2000) {  // simavr's own lines, ERR: kept for error messages
+                chatter_ += line + "\n";
+            }
+            changed_.notify_all();
+        }
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    ended_ = true;
+    changed_.notify_all();
+}
+
+void StandIn::send(const std::string& command) {
+    const std::string line = command + "\n";
+    if (to_child_ < 0 || ::write(to_child_, line.data(), line.size()) != static_cast<ssize_t>(line.size())) {
+        throw std::runtime_error("the tool stand-in is gone (sending " + command + ")");
+    }
+}
+
+void StandIn::press(pins::Pin button, uint32_t ms) { send("PULSE " + pin_name(button) + " 0 " + std::to_string(ms)); }
+void StandIn::hold(pins::Pin button) { send("IN " + pin_name(button) + " 0"); }
+void StandIn::release(pins::Pin button) { send("IN " + pin_name(button) + " 1"); }
+
+OutputLevels StandIn::levels() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return levels_;
+}
+
+std::vector<OutputChange> StandIn::changes() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return changes_;
+}
+
+std::size_t StandIn::pulses_ended() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return pulses_ended_;
+}
+
+bool StandIn::running() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return !ended_;
+}
+
+bool StandIn::wait_for(const std::function<bool(const OutputLevels&)>& condition, std::chrono::milliseconds timeout) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return changed_.wait_for(lock, timeout, [&] { return condition(levels_); });
+}
+
+bool StandIn::wait_for_changes(std::size_t count, std::chrono::milliseconds timeout) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    const std::size_t target = changes_.size() + count;
+    return changed_.wait_for(lock, timeout, [&] { return changes_.size() >= target || ended_; }) &&
+           changes_.size() >= target;
+}
+
+std::string StandIn::stop() {
+    if (pid_ > 0) {
+        if (to_child_ >= 0) {
+            const char quit[] = "QUIT\n";
+            (void)!::write(to_child_, quit, sizeof quit - 1);
+            ::close(to_child_);
+            to_child_ = -1;
+        }
+        {
+            std::unique_lock<std::mutex> lock(mutex_);
+            changed_.wait_for(lock, std::chrono::seconds(1), [&] { return ended_; });
+        }
+        ::kill(-pid_, SIGKILL);  // whatever is left of its group; harmless when it has exited
+        int status = 0;
+        ::waitpid(pid_, &status, 0);
+        pid_ = -1;
+    }
+    if (reader_.joinable()) reader_.join();
+    if (from_child_ >= 0) {
+        ::close(from_child_);
+        from_child_ = -1;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    return exit_line_;
+}
+
+}  // namespace handler_tool::bench

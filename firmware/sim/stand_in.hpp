@@ -1,0 +1,75 @@
+// The host's side of the stand-ins' console: starts handler-tool-sim or handler-tool-twin in a process group of its
+// own, learns the pty, presses buttons and watches the outputs. The end-to-end tests use it, and so does the demo's
+// scripted operator.
+#pragma once
+
+#include "pins.hpp"
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace handler_tool::bench {
+
+struct OutputChange {
+    pins::Pin pin;
+    bool level;
+    uint64_t time_us;  // the tool's time (simulated for the ELF)
+};
+
+// The levels of the outputs now, by name.
+struct OutputLevels {
+    bool two_finger_relay = false, suction_relay = false;
+    uint8_t led = 0;  // bit 0 red, 1 green, 2 blue
+};
+
+class StandIn {
+public:
+    // Runs `argv` (argv[0] a path) and waits up to `start_timeout` for its PTY line; throws std::runtime_error with
+    // what the program printed when it does not come.
+    explicit StandIn(std::vector<std::string> argv, std::chrono::milliseconds start_timeout = std::chrono::seconds(10));
+    ~StandIn();
+    StandIn(const StandIn&) = delete;
+    StandIn& operator=(const StandIn&) = delete;
+
+    const std::string& pty() const { return pty_; }
+    void send(const std::string& command);
+    void go() { send("GO"); }
+    // Holds a button down for `ms` of the tool's time, then lets go.
+    void press(pins::Pin button, uint32_t ms = 60);
+    void hold(pins::Pin button);
+    void release(pins::Pin button);
+
+    OutputLevels levels() const;
+    std::vector<OutputChange> changes() const;
+    // Waits until `condition` holds for the outputs (checked at each change); false after `timeout`.
+    bool wait_for(const std::function<bool(const OutputLevels&)>& condition, std::chrono::milliseconds timeout);
+    // Waits until some output has changed `count` times since the call (a blinking LED), false after `timeout`.
+    bool wait_for_changes(std::size_t count, std::chrono::milliseconds timeout);
+    // How many PULSEs have ended (the button let go).
+    std::size_t pulses_ended() const;
+    bool running() const;
+    // Stops it (QUIT, then SIGKILL to its group after a second); returns its EXIT line, if it printed one.
+    std::string stop();
+
+private:
+    void read_lines();
+
+    int pid_ = -1, to_child_ = -1, from_child_ = -1;
+    std::string pty_;
+    mutable std::mutex mutex_;
+    std::condition_variable changed_;
+    OutputLevels levels_;
+    std::vector<OutputChange> changes_;
+    std::string exit_line_, chatter_;
+    bool ended_ = false;
+    std::size_t pulses_ended_ = 0;
+    std::thread reader_;
+};
+
+}  // namespace handler_tool::bench
