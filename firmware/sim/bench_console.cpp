@@ -146,6 +146,10 @@ void report_output(pins::Pin pin, bool level, uint64_t time_us) {
     line("OUT " + pin_name(pin) + " " + (level ? "1" : "0") + " " + std::to_string(time_us));
 }
 
+void report_uart(unsigned baud, unsigned data_bits) {
+    line("UART " + std::to_string(baud) + " " + std::to_string(data_bits));
+}
+
 void report_pulse_end(pins::Pin pin, uint64_t time_us) {
     line("PULSED " + pin_name(pin) + " " + std::to_string(time_us));
 }

@@ -17,6 +17,7 @@ extern "C" {
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <list>
@@ -55,6 +56,7 @@ bool parse(int argc, char** argv, Options& o) {
 struct Bridge {
     std::deque<uint8_t> to_host, to_avr;
     bool avr_can_take = true;  // the UART's receive FIFO has room (XON), or is full (XOFF)
+    bool line_reported = false;
 };
 
 struct Watched {
@@ -76,13 +78,28 @@ avr_irq_t* pin_irq(avr_t* avr, pins::Pin pin) {
 
 uint64_t sim_us(const avr_t* avr) { return avr->cycle * 1000000ull / avr->frequency; }
 
+avr_t* watched_avr = nullptr;
+
+// A pty ignores the baud rate, so a wrong UBRR would pass every scenario: the line settings the firmware programmed
+// are read from its registers when it first sends, and reported for the tests to check.
+void report_line_settings(const avr_t* avr) {
+    constexpr uint16_t ucsr0a = 0xC0, ucsr0c = 0xC2, ubrr0l = 0xC4, ubrr0h = 0xC5;  // ATmega328P data addresses
+    const unsigned ubrr = avr->data[ubrr0l] | ((avr->data[ubrr0h] & 0x0F) << 8);
+    const unsigned divisor = (avr->data[ucsr0a] & 0x02) != 0 ? 8 : 16;  // U2X0 doubles the speed
+    const unsigned bits = 5 + ((avr->data[ucsr0c] >> 1) & 0x03);
+    bench::report_uart(static_cast<unsigned>(avr->frequency / (divisor * (ubrr + 1))), bits);
+}
+
 void on_uart_output(avr_irq_t*, uint32_t value, void* param) {
-    static_cast<Bridge*>(param)->to_host.push_back(static_cast<uint8_t>(value));
+    auto* bridge = static_cast<Bridge*>(param);
+    if (!bridge->line_reported) {
+        bridge->line_reported = true;
+        report_line_settings(watched_avr);
+    }
+    bridge->to_host.push_back(static_cast<uint8_t>(value));
 }
 void on_xon(avr_irq_t*, uint32_t, void* param) { static_cast<Bridge*>(param)->avr_can_take = true; }
 void on_xoff(avr_irq_t*, uint32_t, void* param) { static_cast<Bridge*>(param)->avr_can_take = false; }
-
-avr_t* watched_avr = nullptr;
 
 void on_pin(avr_irq_t*, uint32_t value, void* param) {
     auto* w = static_cast<Watched*>(param);
@@ -114,6 +131,16 @@ avr_cycle_count_t end_pulse(avr_t* avr, avr_cycle_count_t, void* param) {
     bench::report_pulse_end(p->pin, sim_us(avr));
     pulses.remove_if([p](const Pulse& q) { return &q == p; });
     return 0;
+}
+
+// simavr 1.6 has no function to free what elf_read_firmware allocated; the simulator may refer to it until the end.
+void free_firmware(elf_firmware_t& firmware) {
+    std::free(firmware.flash);
+    std::free(firmware.eeprom);
+    std::free(firmware.fuse);
+    std::free(firmware.lockbits);
+    for (uint32_t i = 0; i < firmware.symbolcount; ++i) std::free(firmware.symbol[i]);
+    std::free(firmware.symbol);
 }
 
 }  // namespace
@@ -216,5 +243,7 @@ int main(int argc, char** argv) {
     pty.write_to_host(bridge.to_host);
     const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
     bench::report_exit(reason, static_cast<double>(sim_us(avr)) / 1e6, wall_s);
+    avr_terminate(avr);
+    free_firmware(firmware);
     return reason == "crashed" ? 1 : 0;
 }

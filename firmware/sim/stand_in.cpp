@@ -90,6 +90,8 @@ void StandIn::read_lines() {
                     apply_change(levels_, *pin, level != 0);
                     changes_.push_back({*pin, level != 0, time_us});
                 }
+            } else if (kind == "UART") {
+                words >> uart_baud_ >> uart_data_bits_;
             } else if (kind == "PULSED") {
                 ++pulses_ended_;
             } else if (kind == "EXIT") {
@@ -126,6 +128,16 @@ std::vector<OutputChange> StandIn::changes() const {
     return changes_;
 }
 
+unsigned StandIn::uart_baud() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return uart_baud_;
+}
+
+unsigned StandIn::uart_data_bits() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return uart_data_bits_;
+}
+
 std::size_t StandIn::pulses_ended() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return pulses_ended_;
@@ -148,7 +160,7 @@ bool StandIn::wait_for_changes(std::size_t count, std::chrono::milliseconds time
            changes_.size() >= target;
 }
 
-std::string StandIn::stop() {
+StandIn::End StandIn::stop() {
     if (pid_ > 0) {
         if (to_child_ >= 0) {
             const char quit[] = "QUIT\n";
@@ -158,11 +170,12 @@ std::string StandIn::stop() {
         }
         {
             std::unique_lock<std::mutex> lock(mutex_);
-            changed_.wait_for(lock, std::chrono::seconds(1), [&] { return ended_; });
+            changed_.wait_for(lock, std::chrono::seconds(5), [&] { return ended_; });
         }
         ::kill(-pid_, SIGKILL);  // whatever is left of its group; harmless when it has exited
         int status = 0;
         ::waitpid(pid_, &status, 0);
+        end_.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
         pid_ = -1;
     }
     if (reader_.joinable()) reader_.join();
@@ -171,7 +184,8 @@ std::string StandIn::stop() {
         from_child_ = -1;
     }
     std::lock_guard<std::mutex> lock(mutex_);
-    return exit_line_;
+    end_.exit_line = exit_line_;
+    return end_;
 }
 
 }  // namespace handler_tool::bench

@@ -51,11 +51,18 @@ public:
     bool wait_for(const std::function<bool(const OutputLevels&)>& condition, std::chrono::milliseconds timeout);
     // Waits until some output has changed `count` times since the call (a blinking LED), false after `timeout`.
     bool wait_for_changes(std::size_t count, std::chrono::milliseconds timeout);
+    // The UART settings the tool reported (baud, data bits); 0 until it has sent its first byte.
+    unsigned uart_baud() const;
+    unsigned uart_data_bits() const;
     // How many PULSEs have ended (the button let go).
     std::size_t pulses_ended() const;
     bool running() const;
-    // Stops it (QUIT, then SIGKILL to its group after a second); returns its EXIT line, if it printed one.
-    std::string stop();
+    struct End {
+        std::string exit_line;  // "EXIT quit tool_s=… wall_s=…", empty if it printed none
+        int exit_code = -1;     // -1 when a signal ended it
+    };
+    // Stops it (QUIT, then SIGKILL to its group after a second) and says how it ended; later calls repeat the answer.
+    End stop();
 
 private:
     void read_lines();
@@ -67,8 +74,10 @@ private:
     OutputLevels levels_;
     std::vector<OutputChange> changes_;
     std::string exit_line_, chatter_;
+    End end_;
     bool ended_ = false;
     std::size_t pulses_ended_ = 0;
+    unsigned uart_baud_ = 0, uart_data_bits_ = 0;
     std::thread reader_;
 };
 

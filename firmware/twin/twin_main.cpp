@@ -73,6 +73,7 @@ int main(int argc, char** argv) {
     bench::PtyPort pty;
     bench::CommandReader commands;
     bench::report_ready(pty.path());
+    bench::report_uart(115200, 8);  // nominal: the twin has no baud-rate register to get wrong
     static MainLoop<TwinBoard> loop;
     std::vector<PendingPulse> pulses;
     bool running = !wait_go, quit = false;

@@ -51,6 +51,15 @@ public:
         stand_in_.go();
     }
 
+    ~Session() {
+        tool_.reset();
+        const StandIn::End end = stand_in_.stop();
+        EXPECT_EQ(end.exit_code, 0) << "the stand-in did not end cleanly (under the sanitizers: see its report above)";
+        EXPECT_EQ(end.exit_line.rfind("EXIT quit", 0), 0u) << end.exit_line;
+    }
+    Session(const Session&) = delete;
+    Session& operator=(const Session&) = delete;
+
     StandIn& stand_in() { return stand_in_; }
     // Presses a button for `ms` of the tool's time and keeps the link alive until it is let go, as an operator does
     // before the next press.
@@ -176,6 +185,9 @@ protected:
 };
 
 TEST_P(Scenario, HandshakeReportsTheFirmwareAndTheWaitingState) {
+    // 115200 baud within the 2 % a UART tolerates (16 MHz with U2X gives 117 647), 8 data bits.
+    EXPECT_NEAR(s().stand_in().uart_baud(), 115200.0, 115200 * 0.025);
+    EXPECT_EQ(s().stand_in().uart_data_bits(), 8u);
     EXPECT_EQ(s().tool().link().firmware().version(), "1.0.0");
     EXPECT_EQ(s().tool().link().firmware().protocol_version, wire::protocol_version);
     EXPECT_EQ(s().tool().link().firmware().capabilities, handler_tool::capabilities);
