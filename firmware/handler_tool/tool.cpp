@@ -21,6 +21,7 @@ bool Button::update(bool raw_pressed, uint32_t now, uint16_t debounce_ms) {
 void Tool::enter(uint8_t next) {
     if (next == state_) return;
     state_ = next;
+    entered_at_ = now_;
     bench_test_ = false;
     if (next == state::waiting_server) gripper_type_ = 0;
     report_state();
@@ -104,7 +105,6 @@ void Tool::tick(uint32_t now, bool grasp_raw, bool save_raw) {
     now_ = now;
     const bool grasp_pressed = grasp_.update(grasp_raw, now, timing_.debounce_ms);
     const bool save_pressed = save_.update(save_raw, now, timing_.debounce_ms);
-    if (!save_.pressed()) cancel_sent_for_this_hold_ = false;
     switch (state_) {
     case state::running:
         if (grasp_pressed) enter(state::active_gripper);
@@ -120,8 +120,8 @@ void Tool::tick(uint32_t now, bool grasp_raw, bool save_raw) {
     case state::success:
         if (grasp_pressed) {
             enter(state::running);
-        } else if (save_.pressed() && !cancel_sent_for_this_hold_ && now - save_.pressed_since() >= timing_.hold_ms) {
-            cancel_sent_for_this_hold_ = true;
+        } else if (save_.pressed() && save_.pressed_since() >= entered_at_ &&
+                   now - save_.pressed_since() >= timing_.hold_ms) {  // a hold that began here, not the save press
             enter(state::cancelling);
             send_reliable(type::cancel_request, nullptr, 0);
         }

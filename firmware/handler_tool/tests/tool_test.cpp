@@ -220,6 +220,20 @@ TEST(Tool, ButtonsAreDebouncedAndHoldIsTimed) {
     EXPECT_EQ(c.tool.timing().slow_blink_ms, 500);
 }
 
+TEST(Tool, ASaveHeldThroughTheSuccessIsNotACancel) {
+    Bench b;
+    b.host(p::type::start, {1});
+    b.press(true);
+    b.run(40, false, true);  // save pressed, and kept down
+    ASSERT_EQ(b.tool.state(), st::saving);
+    b.host(p::type::save_result, {p::result::success, 0});
+    b.run(1500, false, true);
+    EXPECT_EQ(b.tool.state(), st::success) << "the hold began before Success: it is the save press, not a cancel";
+    b.run(60);
+    b.run(1100, false, true);
+    EXPECT_EQ(b.tool.state(), st::cancelling) << "a new hold in Success cancels";
+}
+
 TEST(Tool, TheHandshakeReportsVersionsAndRefusesAnotherProtocol) {
     Bench b;
     b.host(p::type::hello, {p::protocol_version});
