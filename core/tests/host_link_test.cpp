@@ -65,6 +65,13 @@ public:
         for (const auto& e : events) n += e.kind == kind;
         return n;
     }
+    // Handshake, then start with `gripper`.
+    bool start(uint8_t gripper) {
+        host.connect(Millis{now});
+        if (!until(ToolEvent::Kind::connected)) return false;
+        host.send(type::start, {gripper});
+        return until(ToolEvent::Kind::state_report, st::running);
+    }
     void press_grasp() { press(grasp); }
     void press_save() { press(save); }
 
@@ -101,10 +108,7 @@ TEST(HostLink, HandshakeLearnsTheFirmware) {
 
 TEST(HostLink, ATeachingRoundTrip) {
     Line line;
-    line.host.connect(Millis{0});
-    ASSERT_TRUE(line.until(ToolEvent::Kind::connected));
-    line.host.send(type::start, {1});
-    ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::running));
+    ASSERT_TRUE(line.start(1));
     line.press_grasp();
     line.press_save();
     ASSERT_TRUE(line.until(ToolEvent::Kind::save_request));
@@ -128,10 +132,7 @@ TEST(HostLink, ARefusalNamesTheMessageAndTheReason) {
 TEST(HostLink, EveryMessageArrivesOnceThroughACorruptingLine) {
     Line line;
     line.corrupt_probability = 0.02;  // about one frame in two is damaged
-    line.host.connect(Millis{0});
-    ASSERT_TRUE(line.until(ToolEvent::Kind::connected));
-    line.host.send(type::start, {3});
-    ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::running));
+    ASSERT_TRUE(line.start(3));
     for (int round = 0; round < 5; ++round) {
         line.press_grasp();
         ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::active_gripper)) << "round " << round;
@@ -148,10 +149,7 @@ TEST(HostLink, EveryMessageArrivesOnceThroughACorruptingLine) {
 
 TEST(HostLink, AToolThatGoesSilentIsLostThenFoundAgainByTheHandshake) {
     Line line;
-    line.host.connect(Millis{0});
-    ASSERT_TRUE(line.until(ToolEvent::Kind::connected));
-    line.host.send(type::start, {1});
-    ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::running));
+    ASSERT_TRUE(line.start(1));
     line.tool_powered = false;  // cable pulled
     ASSERT_TRUE(line.until(ToolEvent::Kind::link_lost));
     EXPECT_FALSE(line.host.connected());
@@ -166,10 +164,7 @@ TEST(HostLink, AToolThatGoesSilentIsLostThenFoundAgainByTheHandshake) {
 
 TEST(HostLink, TheToolShowsALostHostAndCarriesOnWhenItReturns) {
     Line line;
-    line.host.connect(Millis{0});
-    ASSERT_TRUE(line.until(ToolEvent::Kind::connected));
-    line.host.send(type::start, {1});
-    ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::running));
+    ASSERT_TRUE(line.start(1));
     line.press_grasp();
     ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::active_gripper));
     line.host_running = false;
