@@ -1,5 +1,5 @@
 # Poses, ZYX angles and the frame tree: Eigen only, so built-in plugins may link it too.
-add_library(grasp_geometry STATIC src/geometry/frame_tree.cpp src/geometry/pose.cpp)
+add_library(grasp_geometry STATIC src/geometry/frame_tree.cpp src/geometry/pose.cpp src/geometry/pose_average.cpp)
 target_include_directories(grasp_geometry PUBLIC include)
 target_link_libraries(grasp_geometry PUBLIC Eigen3::Eigen GraspPlanner::sdk)
 

@@ -1,4 +1,5 @@
 #include <grasp/geometry/pose.hpp>
+#include <grasp/geometry/pose_average.hpp>
 
 #include <gtest/gtest.h>
 
@@ -74,4 +75,44 @@ TEST(Pose, AbiConversionKeepsXyzwOrder) {
     EXPECT_EQ(back.position, pose.position);
     EXPECT_EQ(back.orientation.coeffs(), pose.orientation.coeffs());
 }
+}  // namespace
+
+namespace {
+
+TEST(PoseAverage, TheMeanOfNoisySamplesIsTheTruePoseAndSignFlipsDoNotMatter) {
+    std::mt19937 random(5);
+    std::normal_distribution<double> noise(0.0, 0.0005);
+    const Pose truth{{0.3, -0.2, 0.5}, from_zyx({0.4, -0.3, 2.9})};
+    std::vector<Pose> samples;
+    for (int i = 0; i < 400; ++i) {
+        Pose s = truth;
+        s.position += Eigen::Vector3d(noise(random), noise(random), noise(random));
+        s.orientation = (truth.orientation * Eigen::Quaterniond(1.0, noise(random), noise(random), noise(random)))
+                            .normalized();
+        if (i % 2 == 1) s.orientation.coeffs() *= -1.0;  // the same rotation, the other sign
+        samples.push_back(s);
+    }
+    const PoseAverage average = average_poses(samples);
+    EXPECT_EQ(average.samples, 400u);
+    EXPECT_LT((average.mean.position - truth.position).norm(), 1e-4);
+    EXPECT_LT(average.mean.orientation.angularDistance(truth.orientation), 2e-4);
+    EXPECT_LT(average.max_translation, 0.005);
+    EXPECT_GT(average.max_translation, 0.0005);
+}
+
+TEST(PoseAverage, AMoveDuringTheWindowShowsAsTheLargestDeviation) {
+    std::vector<Pose> samples(10);
+    for (int i = 0; i < 10; ++i) {
+        samples[i].position = Eigen::Vector3d(0.001 * i, 0, 0);  // 9 mm over the window
+        samples[i].orientation = from_zyx({0, 0, degrees_to_radians(2.0 * i)});
+    }
+    const PoseAverage average = average_poses(samples);
+    EXPECT_NEAR(average.mean.position.x(), 0.0045, 1e-12);
+    EXPECT_NEAR(average.max_translation, 0.0045, 1e-12);
+    EXPECT_NEAR(radians_to_degrees(average.max_rotation), 9.0, 0.05);
+    EXPECT_NEAR(radians_to_degrees(to_zyx(average.mean.orientation).yaw), 9.0, 0.05);
+}
+
+TEST(PoseAverage, AnEmptyWindowIsRefused) { EXPECT_THROW(average_poses({}), std::invalid_argument); }
+
 }  // namespace

@@ -712,7 +712,7 @@ std::string localisation_contract(const Loaded& loaded, const grasp_plugin_descr
     const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     expect(took < timeout_s + 0.5, "get_pose took " + std::to_string(took) + " s with a " + std::to_string(timeout_s) + " s timeout");
     if (status != GRASP_OK) {
-        expect(status == GRASP_ERROR_NOT_READY || status == GRASP_ERROR_TIMEOUT,
+        expect(status == GRASP_ERROR_NOT_READY || status == GRASP_ERROR_TIMEOUT || status == GRASP_ERROR_MOVING,
                std::string("get_pose returned ") + grasp_status_name(status) + ": " + text.data());
         expect(text[0] != '\0', "get_pose failed without a reason");
         return std::string("not ready here (") + text.data() + "); the timeout was honoured";

@@ -19,7 +19,8 @@ enum {
     GRASP_ERROR_CANCELLED = 5,        /* the host's cancellation was honoured */
     GRASP_ERROR_IO = 6,               /* a file or link failed */
     GRASP_ERROR_UNSUPPORTED = 7,      /* not implemented by this plugin */
-    GRASP_ERROR_INTERNAL = 8          /* anything else, including an exception caught at the boundary */
+    GRASP_ERROR_INTERNAL = 8,         /* anything else, including an exception caught at the boundary */
+    GRASP_ERROR_MOVING = 9            /* localisation: the target moved during the acquisition window */
 };
 
 /* Owned by the caller; the callee writes a NUL-terminated UTF-8 message, truncated to `capacity` bytes.
@@ -44,6 +45,7 @@ static inline const char* grasp_status_name(grasp_status status) {
     case GRASP_ERROR_IO: return "i/o error";
     case GRASP_ERROR_UNSUPPORTED: return "unsupported";
     case GRASP_ERROR_INTERNAL: return "internal error";
+    case GRASP_ERROR_MOVING: return "target moving";
     default: return "unknown status";
     }
 }
