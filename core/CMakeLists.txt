@@ -22,6 +22,7 @@ add_library(grasp_core
   src/postprocess/pipeline.cpp
   src/selection/selector.cpp
   src/util/atomic_file.cpp
+  src/util/child_process.cpp
   src/util/diagnostic.cpp
   src/util/huge_pages.cpp
   src/util/installation.cpp
@@ -33,6 +34,11 @@ target_compile_definitions(grasp_core PRIVATE GRASP_PLANNER_VERSION="${PROJECT_V
 target_link_libraries(grasp_core
   PUBLIC grasp_geometry GraspPlanner::sdk Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json spdlog::spdlog
   PRIVATE Boost::filesystem ${CMAKE_DL_LIBS} Threads::Threads)
+
+# The stereo tracker's wire protocol, shared by the stereo_tracker_tcp plugin and tracker-sim.
+add_library(grasp_tracker_protocol STATIC src/tracker/tracker_protocol.cpp)
+target_include_directories(grasp_tracker_protocol PUBLIC include)
+target_link_libraries(grasp_tracker_protocol PUBLIC grasp_geometry nlohmann_json::nlohmann_json)
 
 # Scene files for selection requests (point clouds through PCL, models through assimp), apart from grasp_core so
 # that only the hosts that read them pay for PCL.

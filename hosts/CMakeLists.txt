@@ -1,2 +1,3 @@
 add_subdirectory(grasp-plugin-probe)
 add_subdirectory(grasp)
+add_subdirectory(tracker-sim)

@@ -1,8 +1,10 @@
+#include <grasp/util/child_process.hpp>
 #include <grasp/util/process.hpp>
 
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <thread>
 
 namespace {
 
@@ -44,6 +46,48 @@ TEST(Process, PassesEnvironmentAndReportsAMissingProgram) {
     const auto missing = run_process({"/nonexistent/program"});
     EXPECT_EQ(missing.exit_code, 127);
     EXPECT_NE(missing.standard_error.find("/nonexistent/program"), std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+using grasp::ChildProcess;
+using namespace std::chrono_literals;
+
+bool alive(int pid) { return ::kill(pid, 0) == 0; }
+
+TEST(ChildProcess, ReadsLinesWithATimeoutAndFindsAPrefixedOne) {
+    ChildProcess child({"/bin/sh", "-c", "echo chatter; echo LISTENING 4242; sleep 30"});
+    EXPECT_EQ(child.wait_for_line("LISTENING ", 5s), "4242");
+    EXPECT_FALSE(child.read_line(100ms)) << "nothing more within the timeout";
+    EXPECT_TRUE(child.running());
+}
+
+TEST(ChildProcess, StoppingEndsTheWholeGroupEvenAfterTheChildExited) {
+    ChildProcess child({"sleep 30 & echo $!; exit 0"}, {true, true, {}});
+    const auto grandchild = child.read_line(5s);
+    ASSERT_TRUE(grandchild);
+    const int pid = std::stoi(*grandchild);
+    for (int i = 0; i < 200 && child.running(); ++i) std::this_thread::sleep_for(10ms);
+    EXPECT_FALSE(child.running());
+    EXPECT_EQ(child.exit_status(), 0);
+    EXPECT_TRUE(alive(pid)) << "the grandchild outlived its parent, as daemons do";
+    child.stop();
+    for (int i = 0; i < 200 && alive(pid); ++i) std::this_thread::sleep_for(10ms);
+    EXPECT_FALSE(alive(pid)) << "stop() ends the group";
+}
+
+TEST(ChildProcess, AGracefulStopIsSigtermThenSigkill) {
+    ChildProcess polite({"/bin/sh", "-c", "sleep 30"});
+    polite.stop(2s);
+    EXPECT_EQ(polite.exit_status(), -SIGTERM);
+    ChildProcess stubborn({"trap '' TERM; echo ready; while :; do sleep 0.05; done"}, {true, true, {}});
+    ASSERT_TRUE(stubborn.read_line(5s));
+    const auto start = std::chrono::steady_clock::now();
+    stubborn.stop(300ms);
+    EXPECT_EQ(stubborn.exit_status(), -SIGKILL);
+    EXPECT_LT(std::chrono::steady_clock::now() - start, 3s);
 }
 
 }  // namespace
