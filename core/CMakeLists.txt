@@ -21,6 +21,7 @@ add_library(grasp_core
   src/plugins/steps.cpp
   src/postprocess/pipeline.cpp
   src/selection/selector.cpp
+  src/teaching/journal.cpp
   src/util/atomic_file.cpp
   src/util/child_process.cpp
   src/util/diagnostic.cpp

@@ -3,6 +3,7 @@ add_executable(core_tests
   candidate_views_test.cpp
   dataset_io_test.cpp
   frame_tree_test.cpp
+  journal_test.cpp
   json_schema_test.cpp
   pipeline_test.cpp
   plugin_config_test.cpp

@@ -1,0 +1,61 @@
+// The taught grasps of a mimic-grasping session, made durable one by one (DOMAIN §4: no grasp acknowledged to the
+// tool may be lost). Every change is one JSON line appended to the journal and fsync'ed before the call returns, so
+// after a crash, kill -9 or power cut the session reopens with every grasp the tool was told about. A line torn by
+// the crash itself (the last one, without its newline) is dropped with a warning; anything else unreadable is an
+// error that names the line, and the journal is left as it was.
+#pragma once
+
+#include <grasp/dataset/candidate.hpp>
+#include <grasp/util/diagnostic.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+namespace grasp::teaching {
+
+struct TaughtGrasp {
+    uint64_t sequence = 0;        // 1, 2, ... in the order taught; never reused in a journal
+    dataset::Candidate candidate;  // in the object frame
+    geometry::Pose tool_in_world;  // what the localisers said, kept for audits and recalibration
+    geometry::Pose object_in_world;
+    double tool_quality = 0.0, object_quality = 0.0;
+    std::string taught_at;  // UTC, ISO 8601
+};
+
+class Journal {
+public:
+    // Opens (creating if needed) and replays `file`. Throws InputError naming the line it cannot read.
+    explicit Journal(std::filesystem::path file, std::vector<Diagnostic>* warnings = nullptr);
+    ~Journal();
+    Journal(const Journal&) = delete;
+    Journal& operator=(const Journal&) = delete;
+
+    // Appends and syncs; returns the grasp as stored (with its sequence number).
+    const TaughtGrasp& add(TaughtGrasp grasp);
+    // Removes the most recent grasp still present (the tool's cancel); nothing when there is none.
+    std::optional<TaughtGrasp> remove_last();
+
+    const std::vector<TaughtGrasp>& grasps() const { return grasps_; }
+    const std::filesystem::path& file() const { return file_; }
+    // The grasps as a dataset, numbered candidate_0 … in the order taught.
+    dataset::Dataset dataset() const;
+
+private:
+    void append(const nlohmann::json& record);
+    void replay(std::vector<Diagnostic>* warnings);
+
+    std::filesystem::path file_;
+    int fd_ = -1;
+    uint64_t last_sequence_ = 0;
+    std::vector<TaughtGrasp> grasps_;
+};
+
+// The grasp in the object frame from the localisers' poses (DOMAIN §4): T_object←tcp = (T_world←object)⁻¹ · T_world←tcp.
+geometry::Pose grasp_in_object(const geometry::Pose& tcp_in_world, const geometry::Pose& object_in_world);
+
+nlohmann::json to_json(const TaughtGrasp& grasp);
+
+}  // namespace grasp::teaching

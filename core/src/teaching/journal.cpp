@@ -1,0 +1,187 @@
+#include <grasp/teaching/journal.hpp>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <ctime>
+#include <fcntl.h>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+#include <unistd.h>
+
+namespace grasp::teaching {
+
+using nlohmann::json;
+
+namespace {
+
+json pose_json(const geometry::Pose& p) {
+    return {{"position", {p.position.x(), p.position.y(), p.position.z()}},
+            {"orientation", {p.orientation.x(), p.orientation.y(), p.orientation.z(), p.orientation.w()}}};
+}
+
+geometry::Pose pose_from(const json& j) {
+    const auto p = j.at("position").get<std::vector<double>>();
+    const auto q = j.at("orientation").get<std::vector<double>>();
+    if (p.size() != 3 || q.size() != 4) throw std::invalid_argument("a pose needs 3 position and 4 orientation numbers");
+    return {{p[0], p[1], p[2]}, Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized()};
+}
+
+TaughtGrasp grasp_from(const json& j) {
+    TaughtGrasp g;
+    g.sequence = j.at("sequence").get<uint64_t>();
+    const json& c = j.at("candidate");
+    g.candidate.method_type = c.at("method").get<int>();
+    g.candidate.gripper_type = c.at("gripper").get<int>();
+    g.candidate.gripper_parameters = c.at("parameters").get<std::vector<double>>();
+    g.candidate.dofs = c.at("dofs").get<std::vector<double>>();
+    g.candidate.parent_frame_id = c.at("parent_frame_id").get<std::string>();
+    g.candidate.pose = pose_from(c);
+    g.tool_in_world = pose_from(j.at("tool_in_world"));
+    g.object_in_world = pose_from(j.at("object_in_world"));
+    g.tool_quality = j.value("tool_quality", 0.0);
+    g.object_quality = j.value("object_quality", 0.0);
+    g.taught_at = j.value("taught_at", "");
+    return g;
+}
+
+std::string utc_now() {
+    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm tm{};
+    gmtime_r(&now, &tm);
+    char text[32];
+    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return text;
+}
+
+[[noreturn]] void fail(const std::filesystem::path& file, const std::string& what) {
+    throw std::system_error(errno, std::generic_category(), what + " " + file.string());
+}
+
+}  // namespace
+
+json to_json(const TaughtGrasp& g) {
+    json candidate = pose_json(g.candidate.pose);
+    candidate["method"] = g.candidate.method_type;
+    candidate["gripper"] = g.candidate.gripper_type;
+    candidate["parameters"] = g.candidate.gripper_parameters;
+    candidate["dofs"] = g.candidate.dofs;
+    candidate["parent_frame_id"] = g.candidate.parent_frame_id;
+    return {{"sequence", g.sequence},
+            {"candidate", std::move(candidate)},
+            {"tool_in_world", pose_json(g.tool_in_world)},
+            {"object_in_world", pose_json(g.object_in_world)},
+            {"tool_quality", g.tool_quality},
+            {"object_quality", g.object_quality},
+            {"taught_at", g.taught_at}};
+}
+
+geometry::Pose grasp_in_object(const geometry::Pose& tcp_in_world, const geometry::Pose& object_in_world) {
+    return object_in_world.inverse() * tcp_in_world;
+}
+
+Journal::Journal(std::filesystem::path file, std::vector<Diagnostic>* warnings) : file_(std::move(file)) {
+    if (file_.has_parent_path()) std::filesystem::create_directories(file_.parent_path());
+    const bool existed = std::filesystem::exists(file_);
+    if (existed) replay(warnings);
+    fd_ = ::open(file_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    if (fd_ < 0) fail(file_, "cannot open the journal");
+    if (!existed) {  // the new name must survive a crash too: sync the folder that holds it
+        const int dir = ::open(file_.has_parent_path() ? file_.parent_path().c_str() : ".", O_RDONLY | O_DIRECTORY);
+        if (dir >= 0) {
+            ::fsync(dir);
+            ::close(dir);
+        }
+    }
+}
+
+Journal::~Journal() {
+    if (fd_ >= 0) ::close(fd_);
+}
+
+void Journal::replay(std::vector<Diagnostic>* warnings) {
+    std::ifstream in(file_, std::ios::binary);
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    const std::string text = buffer.str();
+    std::size_t start = 0;
+    int line = 0;
+    std::size_t good_end = 0;
+    while (start < text.size()) {
+        ++line;
+        const std::size_t end = text.find('\n', start);
+        const bool complete = end != std::string::npos;
+        const std::string record_text = text.substr(start, complete ? end - start : std::string::npos);
+        try {
+            if (!complete) throw std::invalid_argument("the line has no end");
+            const json record = json::parse(record_text);
+            const std::string op = record.at("op").get<std::string>();
+            if (op == "add") {
+                TaughtGrasp g = grasp_from(record.at("grasp"));
+                last_sequence_ = std::max(last_sequence_, g.sequence);
+                grasps_.push_back(std::move(g));
+            } else if (op == "remove") {
+                const uint64_t sequence = record.at("sequence").get<uint64_t>();
+                if (grasps_.empty() || grasps_.back().sequence != sequence) {
+                    throw std::invalid_argument("removes grasp " + std::to_string(sequence) + ", not the last one");
+                }
+                grasps_.pop_back();
+            } else {
+                throw std::invalid_argument("unknown op '" + op + "'");
+            }
+        } catch (const std::exception& e) {
+            if (!complete) {  // torn by a crash mid-write: it was never acknowledged, so nothing is lost
+                if (warnings) {
+                    warnings->push_back({Severity::warning, {file_, line, 1}, "",
+                                         "an unfinished last record (a crash while writing it) was dropped"});
+                }
+                std::filesystem::resize_file(file_, good_end);
+                return;
+            }
+            throw InputError({{Severity::error, {file_, line, 1}, "", std::string("unreadable journal record: ") + e.what()}});
+        }
+        start = end + 1;
+        good_end = start;
+    }
+}
+
+void Journal::append(const json& record) {
+    const std::string line = record.dump() + "\n";
+    std::size_t written = 0;
+    while (written < line.size()) {
+        const ssize_t n = ::write(fd_, line.data() + written, line.size() - written);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) fail(file_, "cannot write the journal");
+        written += static_cast<std::size_t>(n);
+    }
+    if (::fdatasync(fd_) != 0) fail(file_, "cannot sync the journal");
+}
+
+const TaughtGrasp& Journal::add(TaughtGrasp grasp) {
+    grasp.sequence = ++last_sequence_;
+    if (grasp.taught_at.empty()) grasp.taught_at = utc_now();
+    append({{"op", "add"}, {"grasp", to_json(grasp)}});
+    grasps_.push_back(std::move(grasp));
+    return grasps_.back();
+}
+
+std::optional<TaughtGrasp> Journal::remove_last() {
+    if (grasps_.empty()) return std::nullopt;
+    append({{"op", "remove"}, {"sequence", grasps_.back().sequence}});
+    TaughtGrasp removed = std::move(grasps_.back());
+    grasps_.pop_back();
+    return removed;
+}
+
+dataset::Dataset Journal::dataset() const {
+    dataset::Dataset d;
+    for (std::size_t i = 0; i < grasps_.size(); ++i) {
+        dataset::Candidate c = grasps_[i].candidate;
+        c.id = dataset::candidate_id(i);
+        d.candidates.push_back(std::move(c));
+    }
+    return d;
+}
+
+}  // namespace grasp::teaching

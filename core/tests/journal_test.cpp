@@ -1,0 +1,125 @@
+// The teaching journal: what was acknowledged survives a reopen, a torn last record and kill -9; anything else that is
+// unreadable is refused with its line, and the grasp arithmetic of DOMAIN §4.
+#include <grasp/teaching/journal.hpp>
+
+#include "plugin_harness.hpp"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <fstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+using namespace grasp;
+using teaching::Journal;
+using teaching::TaughtGrasp;
+
+TaughtGrasp grasp_at(double x) {
+    TaughtGrasp g;
+    g.candidate.method_type = 2;
+    g.candidate.gripper_type = 1;
+    g.candidate.gripper_parameters = {125, 0.085, 0.14, 0.11, 0.14};
+    g.candidate.pose.position = {x, 0.01, 0.02};
+    g.tool_in_world.position = {x, 0, 0.5};
+    return g;
+}
+
+TEST(Journal, GraspsSurviveAReopenAndRemovalsToo) {
+    harness::TemporaryFolder folder;
+    const auto file = folder.path() / "session" / "journal.jsonl";
+    {
+        Journal journal(file);
+        EXPECT_EQ(journal.add(grasp_at(0.1)).sequence, 1u);
+        journal.add(grasp_at(0.2));
+        journal.add(grasp_at(0.3));
+        const auto removed = journal.remove_last();
+        ASSERT_TRUE(removed);
+        EXPECT_EQ(removed->sequence, 3u);
+    }
+    Journal journal(file);
+    ASSERT_EQ(journal.grasps().size(), 2u);
+    EXPECT_EQ(journal.grasps()[1].candidate.pose.position.x(), 0.2) << "numbers round-trip exactly";
+    EXPECT_EQ(journal.add(grasp_at(0.4)).sequence, 4u) << "a removed grasp's number is not reused";
+    const dataset::Dataset d = journal.dataset();
+    ASSERT_EQ(d.candidates.size(), 3u);
+    EXPECT_EQ(d.candidates[2].id, "candidate_2");
+    EXPECT_EQ(d.candidates[2].method_type, 2);
+}
+
+TEST(Journal, ATornLastRecordIsDroppedWithAWarning) {
+    harness::TemporaryFolder folder;
+    const auto file = folder.path() / "journal.jsonl";
+    {
+        Journal journal(file);
+        journal.add(grasp_at(0.1));
+    }
+    std::ofstream(file, std::ios::app) << R"({"op":"add","grasp":{"sequ)";
+    std::vector<Diagnostic> warnings;
+    Journal journal(file, &warnings);
+    EXPECT_EQ(journal.grasps().size(), 1u);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].to_string().find("journal.jsonl:2"), std::string::npos) << warnings[0].to_string();
+    journal.add(grasp_at(0.2));
+    EXPECT_EQ(Journal(file).grasps().size(), 2u) << "the torn bytes were cut, so the next record starts clean";
+}
+
+TEST(Journal, ACorruptRecordInTheMiddleIsRefusedWithItsLine) {
+    harness::TemporaryFolder folder;
+    const auto file = folder.path() / "journal.jsonl";
+    {
+        Journal journal(file);
+        journal.add(grasp_at(0.1));
+    }
+    std::ofstream(file, std::ios::app) << "{not json}\n";  // complete, so written whole: corruption, not a crash
+    try {
+        Journal journal(file);
+        FAIL() << "a corrupt journal was opened";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("journal.jsonl:2"), std::string::npos) << e.what();
+    }
+}
+
+TEST(Journal, EveryAcknowledgedGraspSurvivesKillNine) {
+    harness::TemporaryFolder folder;
+    const auto file = folder.path() / "journal.jsonl";
+    int acks[2];
+    ASSERT_EQ(::pipe(acks), 0);
+    const pid_t child = ::fork();
+    if (child == 0) {
+        ::close(acks[0]);
+        Journal journal(file);
+        for (int i = 0;; ++i) {
+            const uint64_t sequence = journal.add(grasp_at(0.001 * i)).sequence;
+            if (i % 7 == 6) journal.remove_last();
+            const uint64_t kept = journal.grasps().size();
+            [[maybe_unused]] auto n = ::write(acks[1], &kept, sizeof kept);  // "success" told to the tool
+            (void)sequence;
+        }
+    }
+    ::close(acks[1]);
+    uint64_t acknowledged = 0, value = 0;
+    for (int i = 0; i < 40 && ::read(acks[0], &value, sizeof value) == sizeof value; ++i) acknowledged = value;
+    ::kill(child, SIGKILL);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ::close(acks[0]);
+    ASSERT_GT(acknowledged, 20u);
+    std::vector<Diagnostic> warnings;
+    const Journal journal(file, &warnings);
+    EXPECT_GE(journal.grasps().size(), acknowledged) << "at most the one being written when it died is extra";
+    EXPECT_LE(journal.grasps().size(), acknowledged + 1);
+}
+
+TEST(Journal, TheGraspIsTheToolInTheObjectFrame) {
+    geometry::Pose object{{1.0, 0.0, 0.0}, Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()))};
+    geometry::Pose tcp{{1.0, 0.2, 0.1}, object.orientation};
+    const geometry::Pose grasp = teaching::grasp_in_object(tcp, object);
+    EXPECT_TRUE(grasp.position.isApprox(Eigen::Vector3d(0.2, 0.0, 0.1), 1e-12)) << grasp.position.transpose();
+    EXPECT_NEAR(grasp.orientation.angularDistance(Eigen::Quaterniond::Identity()), 0.0, 1e-12);
+    EXPECT_TRUE((object * grasp).position.isApprox(tcp.position, 1e-12)) << "and back";
+}
+
+}  // namespace
