@@ -1,3 +1,4 @@
 add_subdirectory(grasp-plugin-probe)
 add_subdirectory(grasp)
 add_subdirectory(tracker-sim)
+add_subdirectory(graspd)

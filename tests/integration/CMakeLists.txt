@@ -8,3 +8,13 @@ add_dependencies(integration_tests grasp grasp-plugin-probe
   grasp_synthesis_surface_sampler grasp_postprocessing_load_candidates
   grasp_postprocessing_distance_filter grasp_postprocessing_obj_angle_twin)
 gtest_discover_tests(integration_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 600)
+
+# graspd end to end, with the tool's twin, tracker-sim and real sockets.
+add_executable(graspd_tests graspd_test.cpp)
+target_link_libraries(graspd_tests PRIVATE grasp_test_support grasp_handler_tool_bench_console grasp_handler_tool_logic
+                      GTest::gtest_main)
+target_compile_definitions(graspd_tests PRIVATE GRASP_TOOL_TWIN="$<TARGET_FILE:handler-tool-twin>"
+                           GRASP_TRACKER_SIM="$<TARGET_FILE:tracker-sim>")
+add_dependencies(graspd_tests graspd handler-tool-twin tracker-sim grasp_localisation_stereo_tracker_tcp
+                 grasp_localisation_static_pose grasp_scoring_euclidean grasp-plugin-probe)
+gtest_discover_tests(graspd_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)

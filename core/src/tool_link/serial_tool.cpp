@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <poll.h>
+#include <unistd.h>
 #include <utility>
 
 namespace grasp::tool_link {
@@ -12,9 +13,20 @@ Millis steady_now() {
     return std::chrono::duration_cast<Millis>(std::chrono::steady_clock::now().time_since_epoch());
 }
 
+namespace {
+// LibSerial 1.0 calls std::terminate when it closes a port whose device has gone (it restores the old line settings
+// in a noexcept path, and that fails with EIO): an unplugged cable would end the daemon. So its Close is never
+// called: the descriptor is closed here and the object parked where it is never destroyed (a few bytes per close).
+void bury(std::unique_ptr<LibSerial::SerialPort> port) {
+    static auto* graveyard = new std::vector<std::unique_ptr<LibSerial::SerialPort>>();
+    ::close(port->GetFileDescriptor());
+    graveyard->push_back(std::move(port));
+}
+}  // namespace
+
 SerialTool::SerialTool(std::string device, HostLink::Timing timing) : device_(std::move(device)), link_(timing) {}
 
-SerialTool::~SerialTool() = default;
+SerialTool::~SerialTool() { close(); }
 
 void SerialTool::open() {
     auto port = std::make_unique<LibSerial::SerialPort>();
@@ -26,6 +38,7 @@ void SerialTool::open() {
         port->SetStopBits(LibSerial::StopBits::STOP_BITS_1);
         port->SetFlowControl(LibSerial::FlowControl::FLOW_CONTROL_NONE);
     } catch (const std::exception& e) {
+        if (port->IsOpen()) bury(std::move(port));
         throw ToolLinkError("cannot open the handler tool's port " + device_ + ": " + e.what());
     }
     // Modem lines (DTR, RTS) are not part of the protocol, and ptys have none: they are not touched.
@@ -34,9 +47,9 @@ void SerialTool::open() {
     link_.connect(steady_now());
 }
 
+
 void SerialTool::close() {
-    if (port_ && port_->IsOpen()) port_->Close();
-    port_.reset();
+    if (port_) bury(std::move(port_));
 }
 
 bool SerialTool::is_open() const { return port_ != nullptr; }
@@ -72,27 +85,14 @@ void SerialTool::read_available(Millis now) {
 
 bool SerialTool::pump(Millis budget, const std::function<bool(const ToolEvent&)>& done) {
     const Millis deadline = steady_now() + budget;
-    bool satisfied = false;
-    auto collect = [&] {
-        for (ToolEvent& event : link_.take_events()) {
-            if (done && !satisfied && done(event)) satisfied = true;
-            events_.push_back(std::move(event));
+    std::size_t checked = events_.size();
+    for (;;) {
+        service();
+        for (; checked < events_.size(); ++checked) {
+            if (done && done(events_[checked])) return true;
         }
-    };
-    while (!satisfied) {
         const Millis now = steady_now();
-        if (!port_) {
-            collect();
-            return satisfied;
-        }
-        try {  // reading first: a backlog of frames proves the tool alive before the loss timer is looked at
-            read_available(now);
-            write_pending(now);
-        } catch (const std::exception& e) {
-            fail(e.what());
-        }
-        collect();
-        if (satisfied || now >= deadline || !port_) break;
+        if (now >= deadline || !port_) return false;
         // Sleep until bytes arrive or the link's next timer (retries are 100 ms apart, heartbeats 250 ms) is due.
         pollfd fd{port_->GetFileDescriptor(), POLLIN, 0};
         const auto wait = std::min<Millis>(deadline - now, Millis(10));
@@ -101,8 +101,21 @@ bool SerialTool::pump(Millis budget, const std::function<bool(const ToolEvent&)>
             fail("the port hung up");
         }
     }
-    return satisfied;
 }
+
+void SerialTool::service() {
+    if (!port_) return;
+    const Millis now = steady_now();
+    try {
+        read_available(now);
+        write_pending(now);
+    } catch (const std::exception& e) {
+        fail(e.what());
+    }
+    for (ToolEvent& event : link_.take_events()) events_.push_back(std::move(event));
+}
+
+int SerialTool::native_handle() const { return port_ ? port_->GetFileDescriptor() : -1; }
 
 std::vector<ToolEvent> SerialTool::take_events() { return std::exchange(events_, {}); }
 

@@ -38,6 +38,11 @@ public:
     // closed and reported as a link_lost event.
     bool pump(Millis budget, const std::function<bool(const ToolEvent&)>& done = {});
 
+    // One pass without waiting: what has arrived is read, what is due is written, events are collected. For an
+    // event loop that waits on native_handle() and a timer itself.
+    void service();
+    int native_handle() const;
+
     HostLink& link() { return link_; }
     const std::string& device() const { return device_; }
     // Everything received since the last call.

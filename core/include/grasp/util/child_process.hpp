@@ -1,6 +1,7 @@
 // A long-lived child process in a process group of its own: servers, simulators, the localisation executors. Its
 // standard output can be read line by line with a timeout; ending it signals the whole group, so nothing it started
-// outlives it. (run_process in process.hpp is for commands that run to completion.)
+// outlives it, and it is sent SIGTERM if its parent dies first (kill -9 of the host). (run_process in process.hpp
+// is for commands that run to completion.)
 #pragma once
 
 #include <chrono>

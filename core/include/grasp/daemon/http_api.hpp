@@ -1,0 +1,46 @@
+// graspd's control and selection API: HTTP/1.1 with JSON bodies (Boost.Beast) on the daemon's event loop
+// (docs/api.md). This layer parses, authenticates and answers; what a request means is the handler's business.
+#pragma once
+
+#include <boost/asio/io_context.hpp>
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace grasp::daemon {
+
+struct ApiResponse {
+    unsigned status = 200;
+    nlohmann::json body = nlohmann::json::object();
+};
+
+// A JSON error naming the field: {"error": message, "field": field}.
+ApiResponse api_error(unsigned status, const std::string& message, const std::string& field = "");
+
+using Responder = std::function<void(ApiResponse)>;
+
+class ApiHandler {
+public:
+    virtual ~ApiHandler() = default;
+    // Called on the event loop; `respond` must be called exactly once, on the event loop, now or later.
+    virtual void handle(const std::string& method, const std::string& path, const nlohmann::json& body,
+                        Responder respond) = 0;
+};
+
+class HttpApi {
+public:
+    // Listens at once (port 0 picks a free one); throws std::system_error when it cannot.
+    HttpApi(boost::asio::io_context& io, const std::string& address, unsigned short port, std::string token,
+            ApiHandler& handler);
+    ~HttpApi();
+    unsigned short port() const;
+    void close();
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace grasp::daemon

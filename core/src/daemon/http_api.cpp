@@ -1,0 +1,131 @@
+#include <grasp/daemon/http_api.hpp>
+
+#include <boost/asio.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+
+namespace grasp::daemon {
+
+namespace asio = boost::asio;
+namespace beast = boost::beast;
+namespace http = beast::http;
+using asio::ip::tcp;
+
+ApiResponse api_error(unsigned status, const std::string& message, const std::string& field) {
+    ApiResponse r{status, {{"error", message}}};
+    if (!field.empty()) r.body["field"] = field;
+    return r;
+}
+
+namespace {
+
+constexpr std::size_t max_body_bytes = 1 << 20;
+
+class Connection : public std::enable_shared_from_this<Connection> {
+public:
+    Connection(tcp::socket socket, const std::string& token, ApiHandler& handler)
+        : stream_(std::move(socket)), token_(token), handler_(handler) {}
+
+    void start() { read(); }
+
+private:
+    void read() {
+        parser_.emplace();
+        parser_->body_limit(max_body_bytes);
+        stream_.expires_after(std::chrono::seconds(30));  // an idle or slow client does not hold a connection
+        http::async_read(stream_, buffer_, *parser_, [self = shared_from_this()](beast::error_code error, std::size_t) {
+            if (error == http::error::body_limit) {
+                return self->reply(api_error(413, "the request body is larger than 1 MiB"), false);
+            }
+            if (error) return;  // closed, timed out or not HTTP: nothing to answer
+            self->dispatch(self->parser_->release());
+        });
+    }
+
+    void dispatch(http::request<http::string_body> request) {
+        const bool keep_alive = request.keep_alive();
+        if (!token_.empty()) {
+            const auto auth = request.find(http::field::authorization);
+            if (auth == request.end() || auth->value() != "Bearer " + token_) {
+                return reply(api_error(401, "this API needs 'Authorization: Bearer <token>' (api/token)"), keep_alive);
+            }
+        }
+        nlohmann::json body = nlohmann::json::object();
+        if (!request.body().empty()) {
+            body = nlohmann::json::parse(request.body(), nullptr, false);
+            if (body.is_discarded()) return reply(api_error(400, "the body is not valid JSON"), keep_alive);
+            if (!body.is_object()) return reply(api_error(400, "the body must be a JSON object"), keep_alive);
+        }
+        std::string path(request.target());
+        if (const auto query = path.find('?'); query != std::string::npos) path.erase(query);
+        auto self = shared_from_this();
+        try {
+            handler_.handle(std::string(request.method_string()), path, body,
+                            [self, keep_alive](ApiResponse response) { self->reply(std::move(response), keep_alive); });
+        } catch (const std::exception& e) {  // the daemon never crashes on input
+            reply(api_error(500, std::string("internal error: ") + e.what()), keep_alive);
+        }
+    }
+
+    void reply(ApiResponse response, bool keep_alive) {
+        auto message = std::make_shared<http::response<http::string_body>>(static_cast<http::status>(response.status), 11);
+        message->set(http::field::server, "graspd");
+        message->set(http::field::content_type, "application/json");
+        message->keep_alive(keep_alive);
+        message->body() = response.body.dump(2) + "\n";
+        message->prepare_payload();
+        http::async_write(stream_, *message, [self = shared_from_this(), message](beast::error_code error, std::size_t) {
+            if (error || !message->keep_alive()) {
+                beast::error_code ignored;
+                self->stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+                return;
+            }
+            self->read();
+        });
+    }
+
+    beast::tcp_stream stream_;
+    beast::flat_buffer buffer_;
+    std::optional<http::request_parser<http::string_body>> parser_;
+    std::string token_;
+    ApiHandler& handler_;
+};
+
+}  // namespace
+
+struct HttpApi::Impl {
+    Impl(asio::io_context& io, const std::string& address, unsigned short port, std::string t, ApiHandler& h)
+        : acceptor(io), token(std::move(t)), handler(h) {
+        const tcp::endpoint endpoint(asio::ip::make_address(address), port);
+        acceptor.open(endpoint.protocol());
+        acceptor.set_option(tcp::acceptor::reuse_address(true));
+        acceptor.bind(endpoint);
+        acceptor.listen();
+        accept();
+    }
+    void accept() {
+        acceptor.async_accept([this](beast::error_code error, tcp::socket socket) {
+            if (error) return;  // closed
+            std::make_shared<Connection>(std::move(socket), token, handler)->start();
+            accept();
+        });
+    }
+    tcp::acceptor acceptor;
+    std::string token;
+    ApiHandler& handler;
+};
+
+HttpApi::HttpApi(asio::io_context& io, const std::string& address, unsigned short port, std::string token,
+                 ApiHandler& handler)
+    : impl_(std::make_unique<Impl>(io, address, port, std::move(token), handler)) {}
+
+HttpApi::~HttpApi() = default;
+
+unsigned short HttpApi::port() const { return impl_->acceptor.local_endpoint().port(); }
+
+void HttpApi::close() {
+    beast::error_code ignored;
+    impl_->acceptor.close(ignored);
+}
+
+}  // namespace grasp::daemon

@@ -1,0 +1,320 @@
+// graspd end to end: the real daemon with the handler tool's twin on a pty, tracker-sim as the tool localiser's
+// executor over real TCP, static_pose for the object, and its HTTP API. Teaching, refusals, cancels, export and
+// selection; kill -9 and resume; the tracker dropping and the serial cable pulled; executors, terminators, bad input.
+#include "plugin_harness.hpp"
+#include "stand_in.hpp"
+#include "tool.hpp"
+
+#include <grasp/dataset/io.hpp>
+#include <grasp/util/child_process.hpp>
+#include <grasp/util/process.hpp>
+
+#include <boost/asio.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <fstream>
+#include <thread>
+
+namespace {
+
+using namespace grasp;
+using namespace std::chrono_literals;
+using nlohmann::json;
+namespace asio = boost::asio;
+namespace http = boost::beast::http;
+namespace pins = handler_tool::pins;
+using handler_tool::bench::OutputLevels;
+using handler_tool::bench::StandIn;
+
+struct Reply {
+    unsigned status = 0;
+    json body;
+};
+
+Reply call(unsigned short port, http::verb method, const std::string& target, const std::string& body = "",
+           const std::string& token = "") {
+    asio::io_context io;
+    boost::beast::tcp_stream stream(io);
+    stream.connect({asio::ip::make_address("127.0.0.1"), port});
+    http::request<http::string_body> request(method, target, 11);
+    request.set(http::field::host, "127.0.0.1");
+    if (!token.empty()) request.set(http::field::authorization, "Bearer " + token);
+    request.body() = body;
+    request.prepare_payload();
+    http::write(stream, request);
+    boost::beast::flat_buffer buffer;
+    http::response<http::string_body> response;
+    http::read(stream, buffer, response);
+    return {response.result_int(), json::parse(response.body(), nullptr, false)};
+}
+Reply get(unsigned short port, const std::string& target) { return call(port, http::verb::get, target); }
+Reply post(unsigned short port, const std::string& target, const json& body = json::object()) {
+    return call(port, http::verb::post, target, body.dump());
+}
+
+unsigned short free_port() {
+    asio::io_context io;
+    asio::ip::tcp::acceptor a(io, {asio::ip::make_address("127.0.0.1"), 0});
+    return a.local_endpoint().port();
+}
+
+bool port_open(unsigned short port) {
+    asio::io_context io;
+    asio::ip::tcp::socket s(io);
+    boost::system::error_code error;
+    s.connect({asio::ip::make_address("127.0.0.1"), port}, error);
+    return !error;
+}
+
+template <typename Condition>
+bool eventually(Condition condition, std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+        if (condition()) return true;
+        std::this_thread::sleep_for(20ms);
+    }
+    return condition();
+}
+
+// A teaching cell on this machine: the tool's twin behind a symlink (so the "cable" can be replugged), the tracker
+// simulator started by graspd itself, the object in a fixture.
+class Cell : public ::testing::Test {
+protected:
+    void SetUp() override {
+        tracker_port_ = free_port();
+        plug_tool();
+        write("tracker.yaml", "port: " + std::to_string(tracker_port_) + "\nheartbeat_timeout_s: 0.5\n");
+        write("object.yaml", "position: [0.5, 0.0, 0.02]\norientation: [0, 0, 0, 1]\n");
+        write("cascade.yaml", "1_euclidean:\n  weight: 1.0\n");
+        config_ = "tool:\n  device: " + (dir() / "tty").string() +
+                  "\n  gripper_type: 1\n  gripper_parameters: [125, 0.085, 0.14, 0.11, 0.14]\n  hold_ms: 600\n"
+                  "localisation:\n  tool:\n    plugin_name: stereo_tracker_tcp\n    plugin_config_file: tracker.yaml\n"
+                  "    executor_cmd: exec " GRASP_TRACKER_SIM " --port " + std::to_string(tracker_port_) +
+                  " --heartbeat 0.1 --noise-mm 0.05 --pose '0.5 0.1 0.3 0 0 0 1'\n"
+                  "    terminator_cmd: touch " + (dir() / "terminated").string() +
+                  "\n    acquisition_window_s: 0.5\n    ready_timeout_s: 10\n"
+                  "  object:\n    plugin_name: static_pose\n    plugin_config_file: object.yaml\n"
+                  "teaching:\n  output_dir: session\n"
+                  "selection:\n  cascades:\n    default: cascade.yaml\n"
+                  "api:\n  port: 0\n";
+        write("graspd.yaml", config_);
+    }
+
+    const std::filesystem::path& dir() const { return folder_.path(); }
+    void write(const std::string& name, const std::string& text) { std::ofstream(dir() / name) << text; }
+
+    void plug_tool() {
+        tool_ = std::make_unique<StandIn>(std::vector<std::string>{GRASP_TOOL_TWIN});
+        std::filesystem::remove(dir() / "tty");
+        std::filesystem::create_symlink(tool_->pty(), dir() / "tty");
+    }
+    void unplug_tool() {
+        tool_.reset();
+        std::filesystem::remove(dir() / "tty");
+    }
+
+    void start_daemon() {
+        daemon_ = std::make_unique<ChildProcess>(
+            std::vector<std::string>{(harness::build_dir() / "bin" / "graspd").string(), "--config",
+                                     (dir() / "graspd.yaml").string()});
+        const auto port = daemon_->wait_for_line("LISTENING ", 20s);
+        ASSERT_TRUE(port) << "graspd did not start";
+        port_ = static_cast<unsigned short>(std::stoi(*port));
+    }
+    json status() { return get(port_, "/status").body; }
+    void wait_teaching() {
+        ASSERT_TRUE(eventually([&] {
+            const json s = status();
+            return s["phase"] == "teaching" && s["tool"]["state"] == "running";
+        }, 15s)) << status().dump(2);
+    }
+    std::size_t grasps() { return status()["grasps"].get<std::size_t>(); }
+
+    // The operator: a press, let go, and a pause longer than the debounce.
+    void press(pins::Pin button, uint32_t ms = 60) {
+        const std::size_t ended = tool_->pulses_ended();
+        tool_->press(button, ms);
+        ASSERT_TRUE(eventually([&] { return tool_->pulses_ended() > ended; }, 5s));
+        std::this_thread::sleep_for(60ms);
+    }
+    bool led(uint8_t colour, std::chrono::milliseconds timeout = 5s) {
+        return tool_->wait_for([&](const OutputLevels& l) { return l.led == colour; }, timeout);
+    }
+    void tracker(const json& message) {
+        asio::io_context io;
+        asio::ip::tcp::socket socket(io);
+        socket.connect({asio::ip::make_address("127.0.0.1"), tracker_port_});
+        asio::write(socket, asio::buffer(message.dump() + "\n"));
+        std::this_thread::sleep_for(50ms);
+    }
+    // Grasp, save, and wait for the answer: green (stored) or red (refused).
+    void teach_one() {
+        press(pins::grasp_button);
+        ASSERT_TRUE(led(handler_tool::colour::cyan));
+        press(pins::save_button);
+        ASSERT_TRUE(led(handler_tool::colour::green)) << status().dump(2);
+        press(pins::grasp_button);  // back to Running
+        ASSERT_TRUE(led(handler_tool::colour::white));
+    }
+
+    harness::TemporaryFolder folder_;
+    unsigned short tracker_port_ = 0, port_ = 0;
+    std::string config_;
+    std::unique_ptr<StandIn> tool_;
+    std::unique_ptr<ChildProcess> daemon_;
+};
+
+TEST_F(Cell, TeachRefuseCancelExportAndSelect) {
+    ASSERT_NO_FATAL_FAILURE(start_daemon());
+    ASSERT_NO_FATAL_FAILURE(wait_teaching());
+    EXPECT_EQ(status()["tool"]["firmware"], "1.0.0");
+    ASSERT_NO_FATAL_FAILURE(teach_one());
+    EXPECT_EQ(grasps(), 1u);
+
+    // The dataset on disk already holds it: the tool at (0.5, 0.1, 0.3), the object at (0.5, 0, 0.02).
+    const auto file = dir() / "session" / "dataset.yaml";
+    const dataset::Dataset exported = dataset::load_dataset(file);
+    ASSERT_EQ(exported.candidates.size(), 1u);
+    EXPECT_EQ(exported.candidates[0].method_type, 2);
+    EXPECT_EQ(exported.candidates[0].gripper_parameters.size(), 5u);
+    EXPECT_TRUE(exported.candidates[0].pose.position.isApprox(Eigen::Vector3d(0.0, 0.1, 0.28), 1e-3))
+        << exported.candidates[0].pose.position.transpose();
+
+    // The operator moves while saving: refused, and the tool blinks red.
+    press(pins::grasp_button);
+    ASSERT_TRUE(led(handler_tool::colour::cyan));
+    tracker({{"type", "sim_set"}, {"marker", "tool"}, {"velocity", {0.05, 0, 0}}});
+    press(pins::save_button);
+    ASSERT_TRUE(led(handler_tool::colour::red)) << status().dump(2);
+    tracker({{"type", "sim_set"}, {"marker", "tool"}, {"velocity", {0, 0, 0}},
+             {"position", {0.5, 0.1, 0.3}}, {"orientation", {0, 0, 0, 1}}});
+    EXPECT_EQ(grasps(), 1u);
+    const json events = get(port_, "/events").body["events"];
+    bool moving = false;
+    for (const json& e : events) moving = moving || (e["event"] == "save_refused" && e.value("reason", "") == "tool moving");
+    EXPECT_TRUE(moving) << events.dump(2);
+
+    // Save again, then hold save: the cancel removes it.
+    press(pins::grasp_button);
+    ASSERT_TRUE(led(handler_tool::colour::white));
+    press(pins::grasp_button);
+    ASSERT_TRUE(led(handler_tool::colour::cyan));
+    press(pins::save_button);
+    ASSERT_TRUE(led(handler_tool::colour::green));
+    EXPECT_EQ(grasps(), 2u);
+    press(pins::save_button, 900);  // longer than hold_ms (600)
+    ASSERT_TRUE(led(handler_tool::colour::cyan)) << "cancelled: the part is still held";
+    EXPECT_EQ(grasps(), 1u);
+
+    // Selection over HTTP, on the exported file.
+    const json request = {{"cascade", "default"}, {"dataset_file", file.string()},
+                          {"object_pose", {0.5, 0, 0.02, 0, 0, 0, 1}}, {"tcp_pose", {0.5, 0.1, 0.4, 0, 0, 0, 1}}};
+    const Reply selected = post(port_, "/select", request);
+    ASSERT_EQ(selected.status, 200u) << selected.body.dump(2);
+    EXPECT_TRUE(selected.body["feasible"].get<bool>());
+    EXPECT_EQ(selected.body["best"]["id"], "candidate_0") << selected.body.dump(2);
+
+    EXPECT_EQ(post(port_, "/grasps/delete-last").status, 200u);
+    EXPECT_EQ(grasps(), 0u);
+    EXPECT_EQ(post(port_, "/grasps/delete-last").status, 409u);
+}
+
+TEST_F(Cell, BadRequestsGetFourHundredsNamingTheField) {
+    ASSERT_NO_FATAL_FAILURE(start_daemon());
+    EXPECT_EQ(call(port_, http::verb::post, "/select", "{not json").status, 400u);
+    EXPECT_EQ(call(port_, http::verb::post, "/select", "[1, 2]").status, 400u);
+    EXPECT_EQ(get(port_, "/nowhere").status, 404u);
+    EXPECT_EQ(get(port_, "/select").status, 405u);
+    const Reply missing = post(port_, "/select", {{"cascade", "default"}, {"dataset_file", "x.yaml"}});
+    EXPECT_EQ(missing.status, 400u);
+    EXPECT_EQ(missing.body["field"], "object_pose") << missing.body.dump();
+    const Reply pose = post(port_, "/select", {{"dataset_file", "x.yaml"}, {"object_pose", {1, 2, 3}}});
+    EXPECT_EQ(pose.body["field"], "object_pose");
+    const Reply cascade = post(port_, "/select", {{"cascade", "nope"}, {"dataset_file", "x.yaml"}});
+    EXPECT_EQ(cascade.body["field"], "cascade");
+    const Reply file = post(port_, "/select", {{"dataset_file", (dir() / "absent.yaml").string()},
+                                               {"object_pose", {0, 0, 0, 0, 0, 0, 1}}});
+    EXPECT_EQ(file.status, 400u) << file.body.dump();
+    EXPECT_NE(file.body["error"].get<std::string>().find("absent.yaml"), std::string::npos) << file.body.dump();
+    EXPECT_EQ(post(port_, "/datasets", {{"name", "x"}}).body["field"], "file");
+    EXPECT_EQ(get(port_, "/status").status, 200u) << "still serving";
+}
+
+TEST_F(Cell, KillNineKeepsEveryAcknowledgedGraspAndTakesItsChildrenAlong) {
+    ASSERT_NO_FATAL_FAILURE(start_daemon());
+    ASSERT_NO_FATAL_FAILURE(wait_teaching());
+    ASSERT_NO_FATAL_FAILURE(teach_one());
+    ASSERT_NO_FATAL_FAILURE(teach_one());
+    ::kill(daemon_->pid(), SIGKILL);
+    daemon_->stop();
+    EXPECT_TRUE(eventually([&] { return !port_open(tracker_port_); }, 5s)) << "the tracker executor outlived graspd";
+    ASSERT_NO_FATAL_FAILURE(start_daemon());
+    EXPECT_EQ(grasps(), 2u) << "both acknowledged grasps are back";
+    ASSERT_NO_FATAL_FAILURE(wait_teaching());
+    ASSERT_NO_FATAL_FAILURE(teach_one());
+    EXPECT_EQ(grasps(), 3u);
+}
+
+TEST_F(Cell, TheTrackerDropsAndComesBack) {
+    ASSERT_NO_FATAL_FAILURE(start_daemon());
+    ASSERT_NO_FATAL_FAILURE(wait_teaching());
+    tracker({{"type", "sim_drop"}, {"seconds", 2.0}});
+    press(pins::grasp_button);
+    ASSERT_TRUE(led(handler_tool::colour::cyan));
+    press(pins::save_button);
+    ASSERT_TRUE(led(handler_tool::colour::red)) << "tracker silent";
+    EXPECT_EQ(grasps(), 0u);
+    press(pins::grasp_button);
+    ASSERT_TRUE(led(handler_tool::colour::white));
+    std::this_thread::sleep_for(2500ms);  // back, and reconnected by the plugin on its own
+    ASSERT_NO_FATAL_FAILURE(teach_one());
+    EXPECT_EQ(grasps(), 1u);
+}
+
+TEST_F(Cell, TheSerialCableIsPulledAndPluggedBackIn) {
+    ASSERT_NO_FATAL_FAILURE(start_daemon());
+    ASSERT_NO_FATAL_FAILURE(wait_teaching());
+    unplug_tool();
+    ASSERT_TRUE(eventually([&] { return !status()["tool"]["connected"].get<bool>(); }, 5s));
+    EXPECT_NE(status()["problem"].get<std::string>().find("tool"), std::string::npos) << status().dump(2);
+    plug_tool();  // a fresh tool: it restarts in Waiting server, and graspd starts it again
+    ASSERT_NO_FATAL_FAILURE(wait_teaching());
+    ASSERT_NO_FATAL_FAILURE(teach_one());
+    EXPECT_EQ(grasps(), 1u);
+}
+
+TEST_F(Cell, SigtermRunsTheTerminatorsAndEndsTheExecutors) {
+    ASSERT_NO_FATAL_FAILURE(start_daemon());
+    ASSERT_NO_FATAL_FAILURE(wait_teaching());
+    EXPECT_TRUE(port_open(tracker_port_));
+    daemon_->stop(10s);
+    EXPECT_EQ(daemon_->exit_status(), 0);
+    EXPECT_TRUE(std::filesystem::exists(dir() / "terminated")) << "the terminator ran";
+    EXPECT_TRUE(eventually([&] { return !port_open(tracker_port_); }, 3s)) << "the executor ended with graspd";
+}
+
+TEST_F(Cell, ALocaliserThatNeverGetsReadyIsFatalAndNamed) {
+    write("tracker.yaml", "port: " + std::to_string(free_port()) + "\n");  // nothing listens there
+    std::string config = config_;
+    config.replace(config.find("ready_timeout_s: 10"), 19, "ready_timeout_s: 1");
+    write("graspd.yaml", config);
+    ASSERT_NO_FATAL_FAILURE(start_daemon());
+    ASSERT_TRUE(eventually([&] { return !daemon_->running(); }, 15s));
+    EXPECT_EQ(daemon_->exit_status(), 1);
+    EXPECT_TRUE(std::filesystem::exists(dir() / "terminated")) << "terminators run after a fatal error too";
+}
+
+TEST_F(Cell, ABadConfigurationNamesFileLineAndKey) {
+    write("graspd.yaml", "tool:\n  device: /dev/null\n  gripper_type: 7\nlocalisation: {}\nteaching:\n  output_dir: s\n");
+    const ProcessResult r = run_process({(harness::build_dir() / "bin" / "graspd").string(), "--config",
+                                         (dir() / "graspd.yaml").string()});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.standard_error.find("graspd.yaml:3:17: error: tool/gripper_type: must be in 1..3"), std::string::npos)
+        << r.standard_error;
+    EXPECT_NE(r.standard_error.find("localisation/tool"), std::string::npos) << r.standard_error;
+}
+
+}  // namespace
