@@ -43,6 +43,7 @@ if(GRASP_BUILD_FIRMWARE)
     COMMENT "Building the handler tool firmware (ATmega328P)"
     VERBATIM)
   add_custom_target(handler_tool_firmware ALL DEPENDS ${firmware_elf} ${firmware_hex})
+  install(FILES ${firmware_elf} ${firmware_hex} DESTINATION ${CMAKE_INSTALL_DATADIR}/grasp/firmware)
   if(GRASP_BUILD_TESTS)
     add_test(NAME Firmware.FitsItsFlashAndRamBudgets
              COMMAND ${CMAKE_COMMAND} -DSIZE_TOOL=${AVR_SIZE} -DELF=${firmware_elf} -DFLASH_BUDGET=30720 -DRAM_BUDGET=1536

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The run command: installs what is missing, builds, and runs the main job on the shipped sample data: every plugin
-# found and checked, the sample demonstrations validated, then the thesis' post-processing pipeline (Snippet 4.5,
-# as written) and a fuller one run on them. No hardware, no servers. Outputs go to build/examples/.
+# The run command: installs what is missing, builds, and runs the main job with no hardware and no servers: the
+# mimic-grasping demo (the handler tool's firmware in simavr, tracker-sim, graspd, a scripted operator, the thesis'
+# pipeline, a selection over HTTP), then the plugins found and checked, the sample demonstrations validated,
+# post-processed and selected from. Outputs go to build/examples/.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -10,6 +11,9 @@ scripts/build.sh build >/dev/null
 grasp=build/bin/grasp
 sample=examples/postprocess/support_bracket
 
+echo "== the demo: teach grasps by demonstration, post-process them, and let a robot ask graspd for one"
+"$grasp" demo --keep build/examples/demo
+echo
 echo "== plugins found beside grasp (each probed in a child process)"
 "$grasp" plugins list
 echo

@@ -1,4 +1,8 @@
-add_executable(grasp main.cpp dataset_commands.cpp plugin_commands.cpp postprocess_command.cpp select_command.cpp)
-target_link_libraries(grasp PRIVATE grasp_core grasp_scene CLI11::CLI11)
+add_executable(grasp main.cpp dataset_commands.cpp demo_command.cpp plugin_commands.cpp postprocess_command.cpp
+               select_command.cpp)
+target_link_libraries(grasp PRIVATE grasp_core grasp_scene grasp_daemon grasp_handler_tool_bench_console
+                      grasp_handler_tool_logic CLI11::CLI11)
 target_compile_definitions(grasp PRIVATE GRASP_PLANNER_VERSION="${PROJECT_VERSION}")
+# The demo runs these; they are built with grasp.
+add_dependencies(grasp graspd tracker-sim handler-tool-twin handler-tool-sim)
 install(TARGETS grasp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

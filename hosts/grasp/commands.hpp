@@ -20,5 +20,6 @@ void add_dataset_commands(CLI::App& app, Globals& globals);
 void add_plugin_commands(CLI::App& app, Globals& globals);
 void add_postprocess_command(CLI::App& app, Globals& globals);
 void add_select_command(CLI::App& app, Globals& globals);
+void add_demo_command(CLI::App& app, Globals& globals);
 
 }  // namespace grasp::cli

@@ -11,7 +11,7 @@ gtest_discover_tests(integration_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOU
 
 # graspd end to end, with the tool's twin, tracker-sim and real sockets.
 add_executable(graspd_tests graspd_test.cpp)
-target_link_libraries(graspd_tests PRIVATE grasp_test_support grasp_handler_tool_bench_console grasp_handler_tool_logic
+target_link_libraries(graspd_tests PRIVATE grasp_test_support grasp_daemon grasp_handler_tool_bench_console grasp_handler_tool_logic
                       GTest::gtest_main)
 target_compile_definitions(graspd_tests PRIVATE GRASP_TOOL_TWIN="$<TARGET_FILE:handler-tool-twin>"
                            GRASP_TRACKER_SIM="$<TARGET_FILE:tracker-sim>")

@@ -5,13 +5,12 @@
 #include "stand_in.hpp"
 #include "tool.hpp"
 
+#include <grasp/daemon/http_client.hpp>
 #include <grasp/dataset/io.hpp>
 #include <grasp/util/child_process.hpp>
 #include <grasp/util/process.hpp>
 
 #include <boost/asio.hpp>
-#include <boost/beast/core.hpp>
-#include <boost/beast/http.hpp>
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -24,35 +23,18 @@ using namespace grasp;
 using namespace std::chrono_literals;
 using nlohmann::json;
 namespace asio = boost::asio;
-namespace http = boost::beast::http;
 namespace pins = handler_tool::pins;
 using handler_tool::bench::OutputLevels;
 using handler_tool::bench::StandIn;
 
-struct Reply {
-    unsigned status = 0;
-    json body;
-};
+using daemon::HttpReply;
 
-Reply call(unsigned short port, http::verb method, const std::string& target, const std::string& body = "",
-           const std::string& token = "") {
-    asio::io_context io;
-    boost::beast::tcp_stream stream(io);
-    stream.connect({asio::ip::make_address("127.0.0.1"), port});
-    http::request<http::string_body> request(method, target, 11);
-    request.set(http::field::host, "127.0.0.1");
-    if (!token.empty()) request.set(http::field::authorization, "Bearer " + token);
-    request.body() = body;
-    request.prepare_payload();
-    http::write(stream, request);
-    boost::beast::flat_buffer buffer;
-    http::response<http::string_body> response;
-    http::read(stream, buffer, response);
-    return {response.result_int(), json::parse(response.body(), nullptr, false)};
+HttpReply call(unsigned short port, const std::string& method, const std::string& target, const std::string& body = "") {
+    return daemon::http_call(port, method, target, body);
 }
-Reply get(unsigned short port, const std::string& target) { return call(port, http::verb::get, target); }
-Reply post(unsigned short port, const std::string& target, const json& body = json::object()) {
-    return call(port, http::verb::post, target, body.dump());
+HttpReply get(unsigned short port, const std::string& target) { return call(port, "GET", target); }
+HttpReply post(unsigned short port, const std::string& target, const json& body = json::object()) {
+    return call(port, "POST", target, body.dump());
 }
 
 unsigned short free_port() {
@@ -212,7 +194,7 @@ TEST_F(Cell, TeachRefuseCancelExportAndSelect) {
     // Selection over HTTP, on the exported file.
     const json request = {{"cascade", "default"}, {"dataset_file", file.string()},
                           {"object_pose", {0.5, 0, 0.02, 0, 0, 0, 1}}, {"tcp_pose", {0.5, 0.1, 0.4, 0, 0, 0, 1}}};
-    const Reply selected = post(port_, "/select", request);
+    const HttpReply selected = post(port_, "/select", request);
     ASSERT_EQ(selected.status, 200u) << selected.body.dump(2);
     EXPECT_TRUE(selected.body["feasible"].get<bool>());
     EXPECT_EQ(selected.body["best"]["id"], "candidate_0") << selected.body.dump(2);
@@ -224,18 +206,18 @@ TEST_F(Cell, TeachRefuseCancelExportAndSelect) {
 
 TEST_F(Cell, BadRequestsGetFourHundredsNamingTheField) {
     ASSERT_NO_FATAL_FAILURE(start_daemon());
-    EXPECT_EQ(call(port_, http::verb::post, "/select", "{not json").status, 400u);
-    EXPECT_EQ(call(port_, http::verb::post, "/select", "[1, 2]").status, 400u);
+    EXPECT_EQ(call(port_, "POST", "/select", "{not json").status, 400u);
+    EXPECT_EQ(call(port_, "POST", "/select", "[1, 2]").status, 400u);
     EXPECT_EQ(get(port_, "/nowhere").status, 404u);
     EXPECT_EQ(get(port_, "/select").status, 405u);
-    const Reply missing = post(port_, "/select", {{"cascade", "default"}, {"dataset_file", "x.yaml"}});
+    const HttpReply missing = post(port_, "/select", {{"cascade", "default"}, {"dataset_file", "x.yaml"}});
     EXPECT_EQ(missing.status, 400u);
     EXPECT_EQ(missing.body["field"], "object_pose") << missing.body.dump();
-    const Reply pose = post(port_, "/select", {{"dataset_file", "x.yaml"}, {"object_pose", {1, 2, 3}}});
+    const HttpReply pose = post(port_, "/select", {{"dataset_file", "x.yaml"}, {"object_pose", {1, 2, 3}}});
     EXPECT_EQ(pose.body["field"], "object_pose");
-    const Reply cascade = post(port_, "/select", {{"cascade", "nope"}, {"dataset_file", "x.yaml"}});
+    const HttpReply cascade = post(port_, "/select", {{"cascade", "nope"}, {"dataset_file", "x.yaml"}});
     EXPECT_EQ(cascade.body["field"], "cascade");
-    const Reply file = post(port_, "/select", {{"dataset_file", (dir() / "absent.yaml").string()},
+    const HttpReply file = post(port_, "/select", {{"dataset_file", (dir() / "absent.yaml").string()},
                                                {"object_pose", {0, 0, 0, 0, 0, 0, 1}}});
     EXPECT_EQ(file.status, 400u) << file.body.dump();
     EXPECT_NE(file.body["error"].get<std::string>().find("absent.yaml"), std::string::npos) << file.body.dump();
@@ -315,6 +297,31 @@ TEST_F(Cell, ABadConfigurationNamesFileLineAndKey) {
     EXPECT_NE(r.standard_error.find("graspd.yaml:3:17: error: tool/gripper_type: must be in 1..3"), std::string::npos)
         << r.standard_error;
     EXPECT_NE(r.standard_error.find("localisation/tool"), std::string::npos) << r.standard_error;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Demo, TeachesPostProcessesAndSelectsOnTheRealFirmwareInUnderAMinute) {
+    grasp::harness::TemporaryFolder folder;
+    const auto start = std::chrono::steady_clock::now();
+    const grasp::ProcessResult r = grasp::run_process(
+        {(grasp::harness::build_dir() / "bin" / "grasp").string(), "demo", "--keep", (folder.path() / "demo").string()},
+        {std::chrono::seconds(110), {}});
+    ASSERT_TRUE(r.succeeded()) << r.describe_end() << "\n" << r.standard_output << r.standard_error;
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(60));
+    EXPECT_NE(r.standard_output.find("the real firmware"), std::string::npos) << r.standard_output;
+    EXPECT_NE(r.standard_output.find("refused (tool pose: the tool moved"), std::string::npos) << r.standard_output;
+    EXPECT_NE(r.standard_output.find("cancelled by holding save"), std::string::npos) << r.standard_output;
+    EXPECT_NE(r.standard_output.find("4 grasps taught and kept"), std::string::npos) << r.standard_output;
+    const auto taught = grasp::dataset::load_dataset(folder.path() / "demo" / "taught" / "file_0.yaml");
+    EXPECT_EQ(taught.candidates.size(), 4u);
+    const auto processed = grasp::dataset::load_dataset(folder.path() / "demo" / "postprocessed.yaml");
+    EXPECT_EQ(processed.candidates.size(), 8u) << "each taught grasp and its 180° TCP twin";
+    std::ifstream selection(folder.path() / "demo" / "selection.json");
+    const nlohmann::json answer = nlohmann::json::parse(selection);
+    EXPECT_TRUE(answer["feasible"].get<bool>()) << answer.dump(2);
 }
 
 }  // namespace

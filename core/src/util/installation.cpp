@@ -17,4 +17,14 @@ std::filesystem::path probe_helper() { return prefix() / "libexec" / "grasp" / "
 
 std::filesystem::path configs_dir() { return prefix() / "share" / "grasp" / "configs"; }
 
+std::filesystem::path helper_program(const std::string& name) {
+    const auto libexec = prefix() / "libexec" / "grasp" / name;
+    return std::filesystem::exists(libexec) ? libexec : prefix() / "bin" / name;
+}
+
+std::filesystem::path firmware_elf() {
+    const auto installed = prefix() / "share" / "grasp" / "firmware" / "handler_tool.elf";
+    return std::filesystem::exists(installed) ? installed : prefix() / "firmware" / "handler_tool.elf";
+}
+
 }  // namespace grasp::installation

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 namespace grasp::installation {
 
@@ -12,5 +13,9 @@ std::filesystem::path prefix();
 std::filesystem::path builtin_plugin_dir();
 std::filesystem::path probe_helper();
 std::filesystem::path configs_dir();
+// A program shipped with grasp (tracker-sim, graspd, handler-tool-twin ...): <prefix>/libexec/grasp or <prefix>/bin.
+std::filesystem::path helper_program(const std::string& name);
+// The handler tool's firmware ELF: <prefix>/share/grasp/firmware, or <prefix>/firmware in the build tree.
+std::filesystem::path firmware_elf();
 
 }  // namespace grasp::installation
