@@ -135,7 +135,8 @@ protected:
     // Grasp, save, and wait for the answer: green (stored) or red (refused).
     void teach_one() {
         press(pins::grasp_button);
-        ASSERT_TRUE(led(handler_tool::colour::cyan));
+        ASSERT_TRUE(led(handler_tool::colour::cyan)) << "LED " << int(tool_->levels().led) << ", " << tool_->changes().size()
+                                                     << " output changes; graspd: " << status().dump();
         press(pins::save_button);
         ASSERT_TRUE(led(handler_tool::colour::green)) << status().dump(2);
         press(pins::grasp_button);  // back to Running

@@ -139,7 +139,7 @@ struct Daemon::Impl final : ApiHandler {
     std::string problem;            // the last thing that went wrong, for /status
     int exit_code = 0;
     bool tool_connected = false, saving = false;
-    uint8_t tool_state = wire::state::waiting_server;
+    std::optional<uint8_t> tool_state;  // as the tool last reported it on this connection
     tool_link::FirmwareInfo firmware;
     std::vector<double> save_ack_ms;
     std::deque<json> events;
@@ -269,6 +269,7 @@ struct Daemon::Impl final : ApiHandler {
         switch (e.kind) {
         case Kind::connected:
             tool_connected = true;
+            tool_state.reset();  // a new connection: nothing is known until the tool reports
             firmware = e.firmware;
             note("tool_connected", "handler tool firmware " + e.firmware.version() + " on " + config.tool.device);
             if (config.tool.hold_ms > 0) {
@@ -419,7 +420,9 @@ struct Daemon::Impl final : ApiHandler {
                 {"problem", problem},
                 {"tool", {{"device", config.tool.device},
                           {"connected", tool_connected},
-                          {"state", tool_connected ? tool_link::state_name(tool_state) : "disconnected"},
+                          {"state", !tool_connected ? "disconnected"
+                                    : tool_state   ? tool_link::state_name(*tool_state)
+                                                   : "unknown"},
                           {"firmware", tool_connected ? firmware.version() : ""}}},
                 {"grasps", journal ? journal->grasps().size() : 0},
                 {"dataset_file", config.dataset_file.string()},
