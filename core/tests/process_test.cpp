@@ -65,7 +65,7 @@ TEST(ChildProcess, ReadsLinesWithATimeoutAndFindsAPrefixedOne) {
 }
 
 TEST(ChildProcess, StoppingEndsTheWholeGroupEvenAfterTheChildExited) {
-    ChildProcess child({"sleep 30 & echo $!; exit 0"}, {true, true, {}});
+    ChildProcess child({"sleep 30 & echo $!; exit 0"}, {.capture_output = true, .through_shell = true});
     const auto grandchild = child.read_line(5s);
     ASSERT_TRUE(grandchild);
     const int pid = std::stoi(*grandchild);
@@ -82,7 +82,7 @@ TEST(ChildProcess, AGracefulStopIsSigtermThenSigkill) {
     ChildProcess polite({"/bin/sh", "-c", "sleep 30"});
     polite.stop(2s);
     EXPECT_EQ(polite.exit_status(), -SIGTERM);
-    ChildProcess stubborn({"trap '' TERM; echo ready; while :; do sleep 0.05; done"}, {true, true, {}});
+    ChildProcess stubborn({"trap '' TERM; echo ready; while :; do sleep 0.05; done"}, {.capture_output = true, .through_shell = true});
     ASSERT_TRUE(stubborn.read_line(5s));
     const auto start = std::chrono::steady_clock::now();
     stubborn.stop(300ms);

@@ -1,4 +1,4 @@
-# Snippet 4.11 without its joints stage (the IK heuristic is not built yet), plus the other geometric heuristics
+# Snippet 4.11 without its joints stage (no robot description needed), plus the other geometric heuristics
 # of thesis §4.2. Run by scripts/run.sh on the shipped support-bracket demonstrations.
 0_depth:
   weight: 1

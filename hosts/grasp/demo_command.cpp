@@ -123,7 +123,7 @@ private:
     void start_graspd() {
         const std::string command = "exec '" + installation::helper_program("graspd").string() + "' --config '" +
                                     (dir_ / "graspd.yaml").string() + "' 2>'" + (dir_ / "graspd.log").string() + "'";
-        graspd_ = std::make_unique<ChildProcess>(std::vector<std::string>{command}, ChildProcess::Options{true, true, {}});
+        graspd_ = std::make_unique<ChildProcess>(std::vector<std::string>{command}, ChildProcess::Options{.capture_output = true, .through_shell = true});
         const auto port = graspd_->wait_for_line("LISTENING ", 30s);
         if (!port) throw DemoError("graspd did not start; see " + (dir_ / "graspd.log").string());
         port_ = static_cast<unsigned short>(std::stoi(*port));

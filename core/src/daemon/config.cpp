@@ -162,7 +162,8 @@ bool is_loopback(const std::string& address) {
 
 }  // namespace
 
-DaemonConfig load_daemon_config(const std::filesystem::path& file, const plugins::Catalog& catalog) {
+DaemonConfig load_daemon_config(const std::filesystem::path& given, const plugins::Catalog& catalog) {
+    const std::filesystem::path file = std::filesystem::absolute(given);  // its folder anchors every relative path
     const YAML::Node root = config::load_yaml_file(file);
     Reader r(file);
     DaemonConfig c;

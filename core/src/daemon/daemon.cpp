@@ -61,7 +61,7 @@ public:
         if (!config_.executor_cmd.empty()) {
             spdlog::info("{} localiser: starting '{}'", config_.role, config_.executor_cmd);
             executor_ = std::make_unique<ChildProcess>(std::vector<std::string>{config_.executor_cmd},
-                                                       ChildProcess::Options{false, true, {}});
+                                                       ChildProcess::Options{.capture_output = false, .output_to_stderr = true, .through_shell = true});
         }
         plugins::HostOptions options;
         options.config_dir = config_.config_dir;

@@ -29,7 +29,11 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, Options options) {
         // If the parent dies without stopping us (kill -9), the kernel ends us too: no child outlives its host.
         ::prctl(PR_SET_PDEATHSIG, SIGTERM);
         if (::getppid() != parent) ::_exit(127);  // the parent died before prctl
-        if (options.capture_output) ::dup2(fds[1], STDOUT_FILENO);
+        if (options.capture_output) {
+            ::dup2(fds[1], STDOUT_FILENO);
+        } else if (options.output_to_stderr) {
+            ::dup2(STDERR_FILENO, STDOUT_FILENO);
+        }
         const int null = ::open("/dev/null", O_RDONLY);
         if (null >= 0) ::dup2(null, STDIN_FILENO);
         for (const auto& [name, value] : options.environment) ::setenv(name.c_str(), value.c_str(), 1);
