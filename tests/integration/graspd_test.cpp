@@ -298,6 +298,21 @@ TEST_F(Cell, ABadConfigurationNamesFileLineAndKey) {
     EXPECT_NE(r.standard_error.find("graspd.yaml:3:17: error: tool/gripper_type: must be in 1..3"), std::string::npos)
         << r.standard_error;
     EXPECT_NE(r.standard_error.find("localisation/tool"), std::string::npos) << r.standard_error;
+    std::string open_to_all = config_;
+    open_to_all.replace(open_to_all.find("api:\n  port: 0\n"), 15, "api:\n  port: 0\n  address: 0.0.0.0\n");
+    write("graspd.yaml", open_to_all);
+    const ProcessResult no_token = run_process({(harness::build_dir() / "bin" / "graspd").string(), "--config",
+                                                (dir() / "graspd.yaml").string()});
+    EXPECT_EQ(no_token.exit_code, 2);
+    EXPECT_NE(no_token.standard_error.find("needs api/token"), std::string::npos) << no_token.standard_error;
+}
+
+TEST_F(Cell, WithATokenEveryRequestMustCarryIt) {
+    write("graspd.yaml", config_ + "  token: s3cret\n");
+    ASSERT_NO_FATAL_FAILURE(start_daemon());
+    EXPECT_EQ(daemon::http_call(port_, "GET", "/status").status, 401u);
+    EXPECT_EQ(daemon::http_call(port_, "GET", "/status", "", "wrong").status, 401u);
+    EXPECT_EQ(daemon::http_call(port_, "GET", "/status", "", "s3cret").status, 200u);
 }
 
 }  // namespace
