@@ -1,7 +1,9 @@
-# Poses, ZYX angles and the frame tree: Eigen only, so built-in plugins may link it too.
-add_library(grasp_geometry STATIC src/geometry/frame_tree.cpp src/geometry/pose.cpp src/geometry/pose_average.cpp)
+# Poses, ZYX angles, pose averaging and the frame tree: Eigen (and header-only nlohmann-json), so built-in plugins
+# may link it too.
+add_library(grasp_geometry STATIC src/geometry/frame_tree.cpp src/geometry/pose.cpp src/geometry/pose_average.cpp
+            src/geometry/pose_json.cpp)
 target_include_directories(grasp_geometry PUBLIC include)
-target_link_libraries(grasp_geometry PUBLIC Eigen3::Eigen GraspPlanner::sdk)
+target_link_libraries(grasp_geometry PUBLIC Eigen3::Eigen GraspPlanner::sdk nlohmann_json::nlohmann_json)
 
 # The domain: datasets, configs, plugin loading, the pipeline and the conformance suite.
 add_library(grasp_core

@@ -363,17 +363,23 @@ struct Daemon::Impl final : ApiHandler {
         }
     }
 
+    // The journal first, then the export: the removal is durable before anyone is told. Throws when storage fails.
+    std::optional<teaching::TaughtGrasp> remove_last_grasp(const std::string& by) {
+        auto removed = journal->remove_last();
+        if (!removed) return removed;
+        export_dataset();
+        note("grasp_removed", "grasp " + std::to_string(removed->sequence) + " removed " + by);
+        return removed;
+    }
+
     void cancel_last() {
         try {
-            const auto removed = journal->remove_last();
-            if (!removed) {
+            if (!remove_last_grasp("by the tool's cancel")) {
                 answer(wire::type::cancel_result, wire::result::error, wire::reason::nothing_to_cancel);
                 note("cancel_refused", "nothing to cancel");
                 return;
             }
-            export_dataset();
             answer(wire::type::cancel_result, wire::result::success, wire::reason::none);
-            note("grasp_removed", "grasp " + std::to_string(removed->sequence) + " removed");
         } catch (const std::exception& e) {
             answer(wire::type::cancel_result, wire::result::error, wire::reason::storage_failed);
             note("cancel_refused", std::string("storage failed: ") + e.what());
@@ -458,10 +464,8 @@ struct Daemon::Impl final : ApiHandler {
                 respond({200, {{"grasps", std::move(list)}}});
             } else if (path == "/grasps/delete-last") {
                 if (!only("POST")) return;
-                const auto removed = journal->remove_last();
+                const auto removed = remove_last_grasp("through the API");
                 if (!removed) return respond(api_error(409, "there is no taught grasp to delete"));
-                export_dataset();
-                note("grasp_removed", "grasp " + std::to_string(removed->sequence) + " removed through the API");
                 respond({200, {{"removed", removed->sequence}, {"grasps", journal->grasps().size()}}});
             } else if (path == "/export") {
                 if (!only("POST")) return;

@@ -3,6 +3,7 @@
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/dataset/io.hpp>
 #include <grasp/geometry/frame_tree.hpp>
+#include <grasp/geometry/pose_json.hpp>
 #include <grasp/plugins/instance.hpp>
 
 #include <algorithm>
@@ -359,10 +360,6 @@ Answer Selector::select(const Request& request) {
 
 namespace {
 
-nlohmann::json pose_json(const geometry::Pose& pose) {
-    return {{"position", {pose.position.x(), pose.position.y(), pose.position.z()}},
-            {"orientation", {pose.orientation.x(), pose.orientation.y(), pose.orientation.z(), pose.orientation.w()}}};
-}
 
 }  // namespace
 
@@ -396,9 +393,9 @@ nlohmann::json to_json(const Answer& answer) {
     if (const RankedCandidate* best = answer.best()) {
         nlohmann::json b{{"id", best->id},
                          {"cost", best->cost},
-                         {"pose", pose_json(best->in_world)},
-                         {"pose_in_object", pose_json(best->in_object)},
-                         {"approach_pose", pose_json(best->approach_in_world)},
+                         {"pose", geometry::pose_to_json(best->in_world)},
+                         {"pose_in_object", geometry::pose_to_json(best->in_object)},
+                         {"approach_pose", geometry::pose_to_json(best->approach_in_world)},
                          {"method_type", best->method_type},
                          {"gripper", {{"type", best->gripper_type}, {"parameters", best->gripper_parameters}, {"DOFs", best->dofs}}}};
         for (const auto& [key, values] : best->details) b[key] = values;

@@ -1,5 +1,7 @@
 #include <grasp/teaching/journal.hpp>
 
+#include <grasp/geometry/pose_json.hpp>
+
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -15,11 +17,6 @@ namespace grasp::teaching {
 using nlohmann::json;
 
 namespace {
-
-json pose_json(const geometry::Pose& p) {
-    return {{"position", {p.position.x(), p.position.y(), p.position.z()}},
-            {"orientation", {p.orientation.x(), p.orientation.y(), p.orientation.z(), p.orientation.w()}}};
-}
 
 geometry::Pose pose_from(const json& j) {
     const auto p = j.at("position").get<std::vector<double>>();
@@ -62,7 +59,7 @@ std::string utc_now() {
 }  // namespace
 
 json to_json(const TaughtGrasp& g) {
-    json candidate = pose_json(g.candidate.pose);
+    json candidate = geometry::pose_to_json(g.candidate.pose);
     candidate["method"] = g.candidate.method_type;
     candidate["gripper"] = g.candidate.gripper_type;
     candidate["parameters"] = g.candidate.gripper_parameters;
@@ -70,8 +67,8 @@ json to_json(const TaughtGrasp& g) {
     candidate["parent_frame_id"] = g.candidate.parent_frame_id;
     return {{"sequence", g.sequence},
             {"candidate", std::move(candidate)},
-            {"tool_in_world", pose_json(g.tool_in_world)},
-            {"object_in_world", pose_json(g.object_in_world)},
+            {"tool_in_world", geometry::pose_to_json(g.tool_in_world)},
+            {"object_in_world", geometry::pose_to_json(g.object_in_world)},
             {"tool_quality", g.tool_quality},
             {"object_quality", g.object_quality},
             {"taught_at", g.taught_at}};

@@ -1,5 +1,7 @@
 #include "grasp/tracker/tracker_protocol.hpp"
 
+#include "grasp/geometry/pose_json.hpp"
+
 #include <cmath>
 
 namespace grasp::tracker {
@@ -51,11 +53,6 @@ std::vector<double> numbers(const json& m, const char* key, std::size_t count, c
 
 }  // namespace
 
-json encode_pose(const geometry::Pose& pose) {
-    const auto& p = pose.position;
-    const auto& q = pose.orientation;
-    return {{"position", {p.x(), p.y(), p.z()}}, {"orientation", {q.x(), q.y(), q.z(), q.w()}}};
-}
 
 geometry::Pose decode_pose(const json& m, const std::string& where) {
     const auto p = numbers(m, "position", 3, where);
@@ -80,7 +77,7 @@ std::string encode(const PoseRequest& m) {
 std::string encode(const PoseReply& m) {
     json samples = json::array();
     for (const Sample& s : m.samples) {
-        json sample = encode_pose(s.pose);
+        json sample = geometry::pose_to_json(s.pose);
         sample["time_s"] = s.time_s;
         sample["quality"] = s.quality;
         samples.push_back(std::move(sample));

@@ -74,8 +74,8 @@ PoseRequest decode_pose_request(const nlohmann::json& message);
 PoseReply decode_pose_reply(const nlohmann::json& message);
 ErrorReply decode_error(const nlohmann::json& message);
 
-// Position [x, y, z] and orientation [x, y, z, w] arrays, shared by samples and the simulator's controls.
-nlohmann::json encode_pose(const geometry::Pose& pose);
+// Reads the position [x, y, z] and orientation [x, y, z, w] of a sample or of the simulator's controls (written by
+// geometry::pose_to_json); throws ProtocolError naming `where`.
 geometry::Pose decode_pose(const nlohmann::json& message, const std::string& where);
 
 }  // namespace grasp::tracker
