@@ -60,8 +60,9 @@ pkg_check_modules(OROCOS_KDL REQUIRED IMPORTED_TARGET orocos-kdl)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 find_library(KDL_PARSER_LIBRARY NAMES kdl_parser REQUIRED)
 find_path(KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp REQUIRED)
-# Point clouds (PCD/PLY input, voxel filtering) for the collision heuristic and the CLI's --cloud.
-find_package(PCL 1.12 REQUIRED COMPONENTS common io filters)
+# Point clouds: PCD/PLY input and voxel filtering (the collision heuristic, the CLI's --cloud); features, RANSAC
+# and ICP for object_registration.
+find_package(PCL 1.12 REQUIRED COMPONENTS common io filters features kdtree registration sample_consensus search segmentation)
 # Object models (PLY, STL, OBJ, COLLADA) for the heuristics that use the object's shape.
 find_package(assimp REQUIRED)
 # The handler tool's serial port (LibSerial) and, for its end-to-end tests, the AVR simulator (simavr, libelf).

@@ -9,3 +9,6 @@ add_executable(selection_bench selection_bench.cpp)
 target_link_libraries(selection_bench PRIVATE grasp_core grasp_joints_kinematics grasp_collision_index pcl_common pcl_io pcl_filters)
 add_dependencies(selection_bench grasp-plugin-probe grasp_scoring_depth grasp_scoring_tcp_angles grasp_scoring_joints
                  grasp_scoring_workspace grasp_scoring_collision)
+
+add_executable(registration_bench registration_bench.cpp)
+target_link_libraries(registration_bench PRIVATE grasp_synthetic_scene grasp_scene)

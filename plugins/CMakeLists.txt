@@ -1,4 +1,5 @@
 # Built-in plugins: each folder is one plugin with its own sources, README and tests.
+add_subdirectory(localisation/object_registration)
 add_subdirectory(localisation/static_pose)
 add_subdirectory(localisation/stereo_tracker_tcp)
 add_subdirectory(postprocessing/distance_filter)
