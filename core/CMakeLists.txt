@@ -57,7 +57,7 @@ target_link_libraries(grasp_tool_link PUBLIC grasp_handler_protocol PRIVATE PkgC
 
 # graspd's engine: the teaching session, the tool link, the localisers and the HTTP API on one Asio event loop.
 add_library(grasp_daemon STATIC src/daemon/config.cpp src/daemon/daemon.cpp src/daemon/http_api.cpp
-            src/daemon/http_client.cpp)
+            src/daemon/http_client.cpp src/daemon/event_hub.cpp)
 target_include_directories(grasp_daemon PUBLIC include)
 target_link_libraries(grasp_daemon PUBLIC grasp_core PRIVATE grasp_tool_link Threads::Threads)
 

@@ -11,11 +11,15 @@
 #include <grasp/util/process.hpp>
 
 #include <boost/asio.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/websocket.hpp>
 #include <gtest/gtest.h>
 
 #include <csignal>
 #include <fstream>
 #include <thread>
+
+#include <sys/socket.h>
 
 namespace {
 
@@ -36,6 +40,44 @@ HttpReply get(unsigned short port, const std::string& target) { return call(port
 HttpReply post(unsigned short port, const std::string& target, const json& body = json::object()) {
     return call(port, "POST", target, body.dump());
 }
+
+// A subscriber of graspd's WebSocket event stream. Reads give up after `timeout` (SO_RCVTIMEO), so a test that
+// waits for an event that never comes fails instead of hanging.
+class EventClient {
+public:
+    EventClient(unsigned short port, const std::string& token = "") : socket_(io_) {
+        boost::beast::get_lowest_layer(socket_).connect({asio::ip::make_address("127.0.0.1"), port});
+        const timeval timeout{5, 0};
+        setsockopt(boost::beast::get_lowest_layer(socket_).native_handle(), SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+        if (!token.empty()) {
+            socket_.set_option(boost::beast::websocket::stream_base::decorator(
+                [token](boost::beast::websocket::request_type& r) { r.set("Authorization", "Bearer " + token); }));
+        }
+        socket_.handshake("127.0.0.1", "/events/stream");
+    }
+    // The next event, or null when none came in time.
+    json next() {
+        boost::beast::flat_buffer buffer;
+        boost::beast::error_code error;
+        socket_.read(buffer, error);
+        if (error) return nullptr;
+        return json::parse(boost::beast::buffers_to_string(buffer.data()));
+    }
+    // Reads until an event of `kind` (and returns it) or until the stream goes quiet (null).
+    json until(const std::string& kind) {
+        for (json e = next(); !e.is_null(); e = next()) {
+            seen_.push_back(e);
+            if (e["event"] == kind) return e;
+        }
+        return nullptr;
+    }
+    const std::vector<json>& seen() const { return seen_; }
+
+private:
+    asio::io_context io_;
+    boost::beast::websocket::stream<asio::ip::tcp::socket> socket_;
+    std::vector<json> seen_;
+};
 
 unsigned short free_port() {
     asio::io_context io;
@@ -205,6 +247,28 @@ TEST_F(Cell, TeachRefuseCancelExportAndSelect) {
     EXPECT_EQ(post(port_, "/grasps/delete-last").status, 409u);
 }
 
+TEST_F(Cell, TheEventStreamSendsTheBacklogThenEachEventAsItHappens) {
+    ASSERT_NO_FATAL_FAILURE(start_daemon());
+    ASSERT_NO_FATAL_FAILURE(wait_teaching());
+    EventClient events(port_);
+    EXPECT_FALSE(events.until("tool_connected").is_null()) << "the backlog has the tool's handshake";
+    ASSERT_NO_FATAL_FAILURE(teach_one());
+    const json taught = events.until("grasp_taught");
+    ASSERT_FALSE(taught.is_null()) << json(events.seen()).dump(2);
+    EXPECT_EQ(taught["sequence"], 1);
+    EXPECT_TRUE(taught["candidate"].is_object() && taught["tool_in_world"].is_object()) << taught.dump(2);
+    bool log_line = false, tool_state = false;
+    uint64_t last_seq = 0;
+    for (const json& e : events.seen()) {
+        log_line = log_line || (e["event"] == "log" && e["level"] == "info");
+        tool_state = tool_state || e["event"] == "tool_state";
+        EXPECT_GT(e["seq"].get<uint64_t>(), last_seq) << "events arrive in order, each once";
+        last_seq = e["seq"].get<uint64_t>();
+    }
+    EXPECT_TRUE(log_line && tool_state) << json(events.seen()).dump(2);
+    EXPECT_EQ(call(port_, "GET", "/events/nothing").status, 404u);
+}
+
 TEST_F(Cell, BadRequestsGetFourHundredsNamingTheField) {
     ASSERT_NO_FATAL_FAILURE(start_daemon());
     EXPECT_EQ(call(port_, "POST", "/select", "{not json").status, 400u);
@@ -313,6 +377,9 @@ TEST_F(Cell, WithATokenEveryRequestMustCarryIt) {
     EXPECT_EQ(daemon::http_call(port_, "GET", "/status").status, 401u);
     EXPECT_EQ(daemon::http_call(port_, "GET", "/status", "", "wrong").status, 401u);
     EXPECT_EQ(daemon::http_call(port_, "GET", "/status", "", "s3cret").status, 200u);
+    EXPECT_THROW(EventClient{port_}, boost::system::system_error) << "the event stream needs the token too";
+    EventClient events(port_, "s3cret");
+    EXPECT_FALSE(events.next().is_null());
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include <grasp/daemon/daemon.hpp>
 
+#include <grasp/daemon/event_hub.hpp>
 #include <grasp/daemon/http_api.hpp>
 #include <grasp/dataset/io.hpp>
 #include <grasp/geometry/pose.hpp>
@@ -142,18 +143,27 @@ struct Daemon::Impl final : ApiHandler {
     std::optional<uint8_t> tool_state;  // as the tool last reported it on this connection
     tool_link::FirmwareInfo firmware;
     std::vector<double> save_ack_ms;
-    std::deque<json> events;
+    EventHub events;
+    std::shared_ptr<spdlog::logger> previous_logger = spdlog::default_logger();
 
     Impl(DaemonConfig c, plugins::Catalog cat)
         : config(std::move(c)), catalog(std::move(cat)), tool_localiser(config.tool_localiser),
-          object_localiser(config.object_localiser) {}
+          object_localiser(config.object_localiser) {
+        // Every log line also goes to the event stream, for the GUI; the previous logger comes back at the end.
+        auto sinks = previous_logger->sinks();
+        sinks.push_back(make_event_log_sink(io, events));
+        auto logger = std::make_shared<spdlog::logger>("graspd", sinks.begin(), sinks.end());
+        logger->set_level(previous_logger->level());
+        spdlog::set_default_logger(logger);
+    }
+
+    ~Impl() override { spdlog::set_default_logger(previous_logger); }
 
     void note(const std::string& kind, const std::string& text, json data = json::object()) {
         spdlog::info("{}: {}", kind, text);
         data["event"] = kind;
         data["message"] = text;
-        events.push_back(std::move(data));
-        if (events.size() > 200) events.pop_front();
+        events.publish(std::move(data));
     }
 
     // Start-up -----------------------------------------------------------------------------------------------------
@@ -170,7 +180,7 @@ struct Daemon::Impl final : ApiHandler {
             selectors[name] = std::make_unique<selection::Selector>(selection::load_cascade(file, catalog));
         }
         for (const auto& [name, file] : config.datasets) datasets[name] = selection::PreparedDataset::load(file);
-        api = std::make_unique<HttpApi>(io, config.listen_address, config.port, config.token, *this);
+        api = std::make_unique<HttpApi>(io, config.listen_address, config.port, config.token, *this, events);
         std::printf("LISTENING %u\n", api->port());
         std::fflush(stdout);
         spdlog::info("graspd: API on http://{}:{}", config.listen_address, api->port());
@@ -456,7 +466,7 @@ struct Daemon::Impl final : ApiHandler {
             if (path == "/status") {
                 if (only("GET")) respond({200, status()});
             } else if (path == "/events") {
-                if (only("GET")) respond({200, {{"events", json(events)}}});
+                if (only("GET")) respond({200, {{"events", json(events.backlog())}}});
             } else if (path == "/grasps") {
                 if (!only("GET")) return;
                 json list = json::array();

@@ -1,14 +1,19 @@
+#include <grasp/daemon/event_hub.hpp>
 #include <grasp/daemon/http_api.hpp>
 
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+
+#include <deque>
 
 namespace grasp::daemon {
 
 namespace asio = boost::asio;
 namespace beast = boost::beast;
 namespace http = beast::http;
+namespace websocket = beast::websocket;
 using asio::ip::tcp;
 
 ApiResponse api_error(unsigned status, const std::string& message, const std::string& field) {
@@ -20,11 +25,83 @@ ApiResponse api_error(unsigned status, const std::string& message, const std::st
 namespace {
 
 constexpr std::size_t max_body_bytes = 1 << 20;
+// A subscriber this far behind is not reading: it is dropped rather than let the daemon's memory grow.
+constexpr std::size_t max_queued_events = 2000;
+
+// One WebSocket subscriber: the backlog, then every event, one text frame of JSON each, written in order.
+class EventStream : public std::enable_shared_from_this<EventStream> {
+public:
+    EventStream(beast::tcp_stream stream, EventHub& hub) : socket_(std::move(stream)), hub_(hub) {}
+
+    void start(http::request<http::string_body> request) {
+        beast::get_lowest_layer(socket_).expires_never();  // the WebSocket's own timeouts take over
+        socket_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
+        socket_.set_option(websocket::stream_base::decorator(
+            [](websocket::response_type& response) { response.set(http::field::server, "graspd"); }));
+        socket_.async_accept(request, [self = shared_from_this()](beast::error_code error) {
+            if (error) return;
+            for (const nlohmann::json& event : self->hub_.backlog()) self->queue_.push_back(event.dump());
+            std::weak_ptr<EventStream> weak = self;
+            self->subscription_ = self->hub_.subscribe([weak](const nlohmann::json& event) {
+                if (auto stream = weak.lock()) stream->send(event.dump());
+            });
+            self->write_next();
+            self->read();
+        });
+    }
+
+private:
+    // Clients send nothing but close frames and pings; reading is how a closed stream is noticed.
+    void read() {
+        socket_.async_read(incoming_, [self = shared_from_this()](beast::error_code error, std::size_t) {
+            if (error) return self->end();
+            self->incoming_.consume(self->incoming_.size());
+            self->read();
+        });
+    }
+
+    void send(std::string text) {
+        if (ended_) return;
+        if (queue_.size() >= max_queued_events) {
+            end();
+            beast::get_lowest_layer(socket_).close();  // a close frame would queue behind the backlog
+            return;
+        }
+        queue_.push_back(std::move(text));
+        if (queue_.size() == 1 && !writing_) write_next();
+    }
+
+    void write_next() {
+        if (ended_ || queue_.empty()) return;
+        writing_ = true;
+        socket_.text(true);
+        socket_.async_write(asio::buffer(queue_.front()), [self = shared_from_this()](beast::error_code error, std::size_t) {
+            self->writing_ = false;
+            if (error) return self->end();
+            self->queue_.pop_front();
+            self->write_next();
+        });
+    }
+
+    void end() {
+        if (ended_) return;
+        ended_ = true;
+        if (subscription_ != 0) hub_.unsubscribe(subscription_);
+    }
+
+    websocket::stream<beast::tcp_stream> socket_;
+    EventHub& hub_;
+    beast::flat_buffer incoming_;
+    std::deque<std::string> queue_;
+    std::size_t subscription_ = 0;
+    bool writing_ = false;
+    bool ended_ = false;
+};
 
 class Connection : public std::enable_shared_from_this<Connection> {
 public:
-    Connection(tcp::socket socket, const std::string& token, ApiHandler& handler)
-        : stream_(std::move(socket)), token_(token), handler_(handler) {}
+    Connection(tcp::socket socket, const std::string& token, ApiHandler& handler, EventHub& events)
+        : stream_(std::move(socket)), token_(token), handler_(handler), events_(events) {}
 
     void start() { read(); }
 
@@ -50,14 +127,20 @@ private:
                 return reply(api_error(401, "this API needs 'Authorization: Bearer <token>' (api/token)"), keep_alive);
             }
         }
+        std::string path(request.target());
+        if (const auto query = path.find('?'); query != std::string::npos) path.erase(query);
+        if (websocket::is_upgrade(request)) {
+            if (path != "/events/stream") {
+                return reply(api_error(404, "only /events/stream is a WebSocket", "path"), false);
+            }
+            return std::make_shared<EventStream>(std::move(stream_), events_)->start(std::move(request));
+        }
         nlohmann::json body = nlohmann::json::object();
         if (!request.body().empty()) {
             body = nlohmann::json::parse(request.body(), nullptr, false);
             if (body.is_discarded()) return reply(api_error(400, "the body is not valid JSON"), keep_alive);
             if (!body.is_object()) return reply(api_error(400, "the body must be a JSON object"), keep_alive);
         }
-        std::string path(request.target());
-        if (const auto query = path.find('?'); query != std::string::npos) path.erase(query);
         auto self = shared_from_this();
         try {
             handler_.handle(std::string(request.method_string()), path, body,
@@ -89,13 +172,15 @@ private:
     std::optional<http::request_parser<http::string_body>> parser_;
     std::string token_;
     ApiHandler& handler_;
+    EventHub& events_;
 };
 
 }  // namespace
 
 struct HttpApi::Impl {
-    Impl(asio::io_context& io, const std::string& address, unsigned short port, std::string t, ApiHandler& h)
-        : acceptor(io), token(std::move(t)), handler(h) {
+    Impl(asio::io_context& io, const std::string& address, unsigned short port, std::string t, ApiHandler& h,
+         EventHub& e)
+        : acceptor(io), token(std::move(t)), handler(h), events(e) {
         const tcp::endpoint endpoint(asio::ip::make_address(address), port);
         acceptor.open(endpoint.protocol());
         acceptor.set_option(tcp::acceptor::reuse_address(true));
@@ -106,18 +191,19 @@ struct HttpApi::Impl {
     void accept() {
         acceptor.async_accept([this](beast::error_code error, tcp::socket socket) {
             if (error) return;  // closed
-            std::make_shared<Connection>(std::move(socket), token, handler)->start();
+            std::make_shared<Connection>(std::move(socket), token, handler, events)->start();
             accept();
         });
     }
     tcp::acceptor acceptor;
     std::string token;
     ApiHandler& handler;
+    EventHub& events;
 };
 
 HttpApi::HttpApi(asio::io_context& io, const std::string& address, unsigned short port, std::string token,
-                 ApiHandler& handler)
-    : impl_(std::make_unique<Impl>(io, address, port, std::move(token), handler)) {}
+                 ApiHandler& handler, EventHub& events)
+    : impl_(std::make_unique<Impl>(io, address, port, std::move(token), handler, events)) {}
 
 HttpApi::~HttpApi() = default;
 

@@ -1,5 +1,5 @@
-// graspd's control and selection API: HTTP/1.1 with JSON bodies (Boost.Beast) on the daemon's event loop
-// (docs/api.md). This layer parses, authenticates and answers; what a request means is the handler's business.
+// graspd's control and selection API: HTTP/1.1 with JSON bodies and a WebSocket event stream (Boost.Beast) on the
+// daemon's event loop (docs/api.md). This layer parses, authenticates and answers; what a request means is the handler's business.
 #pragma once
 
 #include <boost/asio/io_context.hpp>
@@ -29,11 +29,14 @@ public:
                         Responder respond) = 0;
 };
 
+class EventHub;
+
 class HttpApi {
 public:
-    // Listens at once (port 0 picks a free one); throws std::system_error when it cannot.
+    // Listens at once (port 0 picks a free one); throws std::system_error when it cannot. A WebSocket upgrade of
+    // GET /events/stream subscribes to `events`: the backlog first, then each event as it happens.
     HttpApi(boost::asio::io_context& io, const std::string& address, unsigned short port, std::string token,
-            ApiHandler& handler);
+            ApiHandler& handler, EventHub& events);
     ~HttpApi();
     unsigned short port() const;
     void close();
