@@ -1,8 +1,8 @@
 // grasp demo: the whole mimic-grasping story on this machine with no hardware. The handler tool is its real firmware
 // in simavr (or its software twin), the stereo tracker is tracker-sim (started by graspd as the tool localiser's
-// executor), the part sits in a fixture (static_pose). A scripted operator teaches grasps, one of them while moving
-// (refused) and one cancelled; the dataset is post-processed with the thesis' pipeline, and a robot asks graspd for
-// the best grasp over HTTP.
+// executor), and the part is found by object_registration in a shipped depth-camera scene. A scripted operator
+// teaches grasps, one of them while moving (refused) and one cancelled; the dataset is post-processed with the
+// thesis' pipeline, and a robot asks graspd for the best grasp over HTTP at the registered object pose.
 #include "commands.hpp"
 
 #include <grasp/daemon/http_client.hpp>
@@ -17,6 +17,7 @@
 #include <boost/asio.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -97,7 +98,6 @@ private:
         tracker_port_ = free_port();
         write_file(dir_ / "tracker.yaml", "port: " + std::to_string(tracker_port_) +
                                               "\nmarker_to_tcp: {position: [0, 0, 0.12], orientation: [0, 0, 0, 1]}\n");
-        write_file(dir_ / "object.yaml", "position: [0.5, 0.0, 0.02]\norientation: [0, 0, 0, 1]\n");
         write_file(dir_ / "cascade.yaml",
                    "0_depth: {weight: 1, distance_threshold: 2}\n"
                    "1_roll: {weight: 150, min_angle_threshold: -35, max_angle_threshold: 35}\n"
@@ -114,10 +114,15 @@ private:
                        "' --port " + std::to_string(tracker_port_) +
                        " --noise-mm 0.1 --noise-deg 0.02 --pose '0.5 0 0.4 1 0 0 0'\n"
                        "    acquisition_window_s: 0.5\n"
-                       "  object:\n    plugin_name: static_pose\n    plugin_config_file: object.yaml\n"
+                       "  object:\n    plugin_name: object_registration\n    plugin_config_file: " +
+                       scene_config().string() + "\n    ready_timeout_s: 120\n"
                        "teaching:\n  output_dir: taught\n  dataset_file: taught/file_0.yaml\n"
                        "selection:\n  cascades: {snippet_4_11: cascade.yaml}\n"
                        "api:\n  port: 0\n");
+    }
+
+    static fs::path scene_config() {
+        return installation::configs_dir() / "scenes" / "support_bracket_table" / "object_registration.yaml";
     }
 
     void start_graspd() {
@@ -130,11 +135,12 @@ private:
         std::printf("graspd        API on http://127.0.0.1:%u, log in %s\n", port_, (dir_ / "graspd.log").string().c_str());
         std::printf("tracker       tracker-sim on 127.0.0.1:%u, started by graspd as the tool localiser's executor\n",
                     tracker_port_);
-        std::printf("object        static_pose: the part in a fixture at (0.5, 0, 0.02)\n\n");
+        std::printf("object        object_registration: the bracket's mesh against a depth camera's scene (%s)\n\n",
+                    scene_config().parent_path().string().c_str());
         if (!eventually([&] {
                 const json s = status();
                 return s.value("phase", "") == "teaching" && s["tool"].value("state", "") == "running";
-            }, 30s)) {
+            }, 150s)) {
             throw DemoError("graspd never got to teaching: " + status().dump());
         }
         std::printf("The tool is connected (firmware %s) and Running: its LED is white.\n\n",
@@ -216,6 +222,14 @@ private:
         release();
         const json s = status();
         taught_ = s["grasps"].get<std::size_t>();
+        const json first = daemon::http_call(port_, "GET", "/grasps").body["grasps"].at(0);
+        object_pose_ = first["object_in_world"];
+        const auto& o = object_pose_["position"];
+        std::printf("\nThe object localiser registered the bracket at (%.4f, %.4f, %.4f), %.1f mm from where the scene "
+                    "put it, fitness %.2f; every grasp is stored in the bracket's frame\n",
+                    o[0].get<double>(), o[1].get<double>(), o[2].get<double>(),
+                    1000.0 * std::hypot(o[0].get<double>() - 0.5, o[1].get<double>(), o[2].get<double>() - 0.02),
+                    first["object_quality"].get<double>());
         const json latency = s["save_to_ack_latency"];
         std::printf("\n%zu grasps taught and kept, each made durable (journal, fsync, atomic export) before the tool "
                     "heard \"success\": %.1f ms on average from the save request to the answer, without the 0.5 s "
@@ -255,9 +269,10 @@ private:
         const auto loaded = daemon::http_call(port_, "POST", "/datasets",
                                               json{{"name", "bracket"}, {"file", (dir_ / "postprocessed.yaml").string()}}.dump());
         if (loaded.status != 200) throw DemoError("pre-loading failed: " + loaded.body.dump());
-        const json request = {{"cascade", "snippet_4_11"}, {"dataset", "bracket"},
-                              {"object_pose", {0.5, 0, 0.02, 0, 0, 0, 1}}, {"tcp_pose", {0.4, 0.1, 0.4, 1, 0, 0, 0}},
-                              {"top_k", 3}};
+        json object_pose = object_pose_["position"];
+        for (const json& q : object_pose_["orientation"]) object_pose.push_back(q);
+        const json request = {{"cascade", "snippet_4_11"}, {"dataset", "bracket"}, {"object_pose", object_pose},
+                              {"tcp_pose", {0.4, 0.1, 0.4, 1, 0, 0, 0}}, {"top_k", 3}};
         std::vector<double> ms;
         daemon::HttpReply answer;
         for (int i = 0; i < 20; ++i) {
@@ -290,6 +305,7 @@ private:
     bool twin_;
     unsigned short tracker_port_ = 0, port_ = 0;
     std::size_t taught_ = 0;
+    json object_pose_;
     std::unique_ptr<StandIn> tool_;
     std::unique_ptr<ChildProcess> graspd_;
 };
