@@ -1,5 +1,6 @@
 #include <grasp/geometry/pose.hpp>
 #include <grasp/geometry/pose_average.hpp>
+#include <grasp/geometry/pose_json.hpp>
 
 #include <gtest/gtest.h>
 
@@ -116,3 +117,29 @@ TEST(PoseAverage, AMoveDuringTheWindowShowsAsTheLargestDeviation) {
 TEST(PoseAverage, AnEmptyWindowIsRefused) { EXPECT_THROW(average_poses({}), std::invalid_argument); }
 
 }  // namespace
+
+TEST(PoseJson, RoundTripsAndFillsWhatIsMissing) {
+    const Pose pose{{0.1, -0.2, 0.3}, Eigen::Quaterniond(0, 0, 0.6, 0.8)};
+    const Pose back = pose_from_json(pose_to_json(pose), "p");
+    EXPECT_TRUE(back.position.isApprox(pose.position));
+    EXPECT_TRUE(back.orientation.isApprox(pose.orientation));
+    const Pose origin = pose_from_json(nlohmann::json::object(), "p");
+    EXPECT_EQ(origin.position, Eigen::Vector3d::Zero());
+    EXPECT_EQ(origin.orientation.w(), 1.0);
+    EXPECT_NEAR(pose_from_json({{"orientation", {0, 0, 2, 2}}}, "p").orientation.z(), std::sqrt(0.5), 1e-15);
+}
+
+TEST(PoseJson, NamesTheKeyOfWhatIsWrong) {
+    const auto message = [](const nlohmann::json& value) -> std::string {
+        try {
+            pose_from_json(value, "camera_to_world");
+        } catch (const std::invalid_argument& e) {
+            return e.what();
+        }
+        return "accepted";
+    };
+    EXPECT_EQ(message("up"), "camera_to_world: expected {position: [x, y, z], orientation: [x, y, z, w]}");
+    EXPECT_EQ(message({{"position", {1, 2}}}), "camera_to_world.position: expected [x, y, z]");
+    EXPECT_EQ(message({{"position", {1, "2", 3}}}), "camera_to_world.position: expected [x, y, z]");
+    EXPECT_EQ(message({{"orientation", {0, 0, 0, 0}}}), "camera_to_world.orientation: must be a non-zero quaternion");
+}

@@ -10,7 +10,7 @@ target_link_libraries(grasp_object_registration PUBLIC Eigen3::Eigen ${pcl_regis
 set_source_files_properties(registration.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
 
 grasp_add_plugin(grasp_localisation_object_registration SOURCES object_registration.cpp
-                 LINK grasp_object_registration grasp_scene Threads::Threads)
+                 LINK grasp_object_registration grasp_scene grasp_geometry Threads::Threads)
 
 # Synthetic camera scenes with a known pose: the tests' ground truth and the generator of the demo's scene.
 add_library(grasp_synthetic_scene STATIC synthetic_scene.cpp)

@@ -5,6 +5,7 @@
 // without blocking the teaching loop.
 #include "registration.hpp"
 
+#include <grasp/geometry/pose_json.hpp>
 #include <grasp/scene/scene_files.hpp>
 #include <grasp/sdk/plugin.hpp>
 
@@ -44,18 +45,12 @@ Eigen::Vector3f vector3(const grasp::sdk::Config& config, const std::string& key
 }
 
 Eigen::Isometry3d read_pose(const nlohmann::json& json, const std::string& key) {
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    if (!json.contains(key)) return pose;
-    const grasp::sdk::Config config(json.at(key));
-    const auto position = config.get<std::vector<double>>("position", {0, 0, 0});
-    const auto orientation = config.get<std::vector<double>>("orientation", {0, 0, 0, 1});
-    if (position.size() != 3) throw config_error(key + ".position: expected [x, y, z]");
-    if (orientation.size() != 4) throw config_error(key + ".orientation: expected [x, y, z, w]");
-    const Eigen::Quaterniond q(orientation[3], orientation[0], orientation[1], orientation[2]);
-    if (!(q.norm() > 0.0)) throw config_error(key + ".orientation: must be a non-zero quaternion");
-    pose.linear() = q.normalized().toRotationMatrix();
-    pose.translation() = Eigen::Vector3d(position[0], position[1], position[2]);
-    return pose;
+    if (!json.contains(key)) return Eigen::Isometry3d::Identity();
+    try {
+        return grasp::geometry::pose_from_json(json.at(key), key).isometry();
+    } catch (const std::invalid_argument& e) {
+        throw config_error(e.what());
+    }
 }
 
 // Where the scene cloud comes from. A file now (a capture script can rewrite it: a new modification time or size
@@ -104,8 +99,9 @@ public:
     "cloud_viewpoint": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3,
                         "default": [0, 0, 0], "description": "a model cloud's camera, in the model's frame (metres)"},
     "scene_source": {"type": "string", "enum": ["file"], "default": "file"},
-    "scene_file": {"type": "string", "description": "PCD or PLY, in the camera's frame (the camera at its origin); "
-                   "re-registered when the file changes", "examples": ["scenes/pcl_milk_clutter/milk_cartoon_all_small_clorox.pcd"]},
+    "scene_file": {"type": "string",
+                   "description": "PCD or PLY in the camera's frame (the camera at its origin), registered anew when it changes",
+                   "examples": ["scenes/pcl_milk_clutter/milk_cartoon_all_small_clorox.pcd"]},
     "camera_to_world": {"type": "object", "description": "the camera's pose in the world",
                         "properties": {"position": {"type": "array", "items": {"type": "number"}},
                                        "orientation": {"type": "array", "items": {"type": "number"}}},
@@ -227,19 +223,19 @@ private:
         const fs::path file = host.resolve_path(config.require<std::string>("model"));
         const double scale = config.get<double>("model_scale", 1.0);
         std::string kind = config.get<std::string>("model_kind", "auto");
+        const auto samples = config.get<int>("model_samples", 50000);
+        if (samples < 1000) throw config_error("model_samples: must be at least 1000");
+        const Eigen::Vector3f eye =
+            config.json().contains("cloud_viewpoint") ? vector3(config, "cloud_viewpoint") : Eigen::Vector3f::Zero();
         if (kind == "auto") kind = file.extension() == ".pcd" ? "cloud" : "mesh";
         try {
             if (kind == "cloud") {
                 std::vector<float> xyz = grasp::scene::read_point_cloud(file).xyz;
                 for (float& v : xyz) v = static_cast<float>(v * scale);
-                const Eigen::Vector3f eye =
-                    config.json().contains("cloud_viewpoint") ? vector3(config, "cloud_viewpoint") : Eigen::Vector3f::Zero();
                 return object_registration::cloud_model(xyz, eye);
             }
             if (kind != "mesh") throw config_error("model_kind: '" + kind + "' is not auto, mesh or cloud");
             const grasp::scene::Mesh mesh = grasp::scene::read_mesh(file, scale);
-            const auto samples = config.get<int>("model_samples", 50000);
-            if (samples < 1000) throw config_error("model_samples: must be at least 1000");
             return object_registration::sample_mesh(mesh.vertices, mesh.triangles, static_cast<std::size_t>(samples),
                                                     static_cast<unsigned>(config.get<int64_t>("seed", 1)));
         } catch (const grasp::sdk::Error&) {

@@ -5,6 +5,7 @@
 #include "tracker_client.hpp"
 
 #include <grasp/geometry/pose_average.hpp>
+#include <grasp/geometry/pose_json.hpp>
 #include <grasp/sdk/plugin.hpp>
 
 #include <cstdio>
@@ -21,14 +22,11 @@ grasp::sdk::Error config_error(const std::string& message) {
 
 Pose read_pose(const nlohmann::json& json, const std::string& key) {
     if (!json.contains(key)) return Pose::identity();
-    const nlohmann::json& p = json.at(key);
-    const auto position = p.value("position", std::vector<double>{0, 0, 0});
-    const auto orientation = p.value("orientation", std::vector<double>{0, 0, 0, 1});
-    if (position.size() != 3) throw config_error(key + ".position: expected [x, y, z]");
-    if (orientation.size() != 4) throw config_error(key + ".orientation: expected [x, y, z, w]");
-    const Eigen::Quaterniond q(orientation[3], orientation[0], orientation[1], orientation[2]);
-    if (!(q.norm() > 0.0)) throw config_error(key + ".orientation: must be a non-zero quaternion");
-    return {{position[0], position[1], position[2]}, q.normalized()};
+    try {
+        return grasp::geometry::pose_from_json(json.at(key), key);
+    } catch (const std::invalid_argument& e) {
+        throw config_error(e.what());
+    }
 }
 
 std::string format(const char* pattern, double a, double b, double c, double d, double e) {
