@@ -66,16 +66,19 @@ int main(int argc, char** argv) {
     Settings reference;
     reference.ransac_accept_fraction = 2.0;  // never accepted early
     reference.refined_views = 1000;          // every view refined
-    std::printf("%-28s %22s %22s %9s\n", "case", "plugin: mm / deg / s", "reference: mm / deg / s", "speed-up");
+    std::printf("%-28s %30s %30s %9s\n", "case", "plugin: mm / deg / fitness / s", "reference: mm / deg / fitness / s",
+                "speed-up");
     double plugin_total = 0, reference_total = 0;
     for (const Case& c : cases) {
         const Outcome ours = run(c, Settings{});
         const Outcome slow = run(c, reference);
         plugin_total += ours.seconds;
         reference_total += slow.seconds;
-        std::printf("%-28s %7.1f %6.2f %6.2f %8.1f %6.2f %6.2f %8.1fx\n", c.name.c_str(), ours.translation_mm,
-                    ours.rotation_deg, ours.seconds, slow.translation_mm, slow.rotation_deg, slow.seconds,
+        std::printf("%-28s %7.1f %6.2f %5.2f%s %6.2f %7.1f %6.2f %5.2f%s %6.2f %8.1fx\n", c.name.c_str(),
+                    ours.translation_mm, ours.rotation_deg, ours.fitness, ours.fitness < 0.6 ? "*" : " ", ours.seconds,
+                    slow.translation_mm, slow.rotation_deg, slow.fitness, slow.fitness < 0.6 ? "*" : " ", slow.seconds,
                     slow.seconds / ours.seconds);
     }
-    std::printf("total: plugin %.1f s, reference %.1f s, %.1fx\n", plugin_total, reference_total, reference_total / plugin_total);
+    std::printf("total: plugin %.1f s, reference %.1f s, %.1fx  (* below min_fitness 0.6: the plugin answers \"not found\")\n",
+                plugin_total, reference_total, reference_total / plugin_total);
 }

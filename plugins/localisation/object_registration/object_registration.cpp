@@ -117,7 +117,9 @@ public:
     "plane_distance_m": {"type": "number", "minimum": 0.001, "maximum": 0.1, "default": 0.01},
     "normal_radius_m": {"type": "number", "minimum": 0.004, "maximum": 0.2, "default": 0.03},
     "feature_radius_m": {"type": "number", "minimum": 0.005, "maximum": 0.3, "default": 0.05},
-    "ransac_iterations": {"type": "integer", "minimum": 100, "maximum": 1000000, "default": 20000},
+    "ransac_iterations": {"type": "integer", "minimum": 100, "maximum": 1000000, "default": 5000, "description": "per view"},
+    "ransac_retry_iterations": {"type": "integer", "minimum": 0, "maximum": 1000000, "default": 20000,
+                                "description": "per view, for a second search when the first found nothing above min_fitness (0: none)"},
     "ransac_similarity": {"type": "number", "minimum": 0, "maximum": 1, "default": 0.9},
     "ransac_max_correspondence_m": {"type": "number", "minimum": 0.001, "maximum": 0.2, "default": 0.025},
     "ransac_inlier_fraction": {"type": "number", "minimum": 0, "maximum": 1, "default": 0.25},
@@ -139,6 +141,7 @@ public:
         const grasp::sdk::Config config(json);
         settings_ = read_settings(config);
         min_fitness_ = config.get<double>("min_fitness", 0.6);
+        settings_.retry_below_fitness = min_fitness_;
         camera_to_world_ = read_pose(json, "camera_to_world");
         const std::string source = config.get<std::string>("scene_source", "file");
         if (source != "file") throw config_error("scene_source: '" + source + "' is not a source (file)");
@@ -203,6 +206,7 @@ private:
         s.normal_radius_m = config.get<double>("normal_radius_m", s.normal_radius_m);
         s.feature_radius_m = config.get<double>("feature_radius_m", s.feature_radius_m);
         s.ransac_iterations = config.get<int>("ransac_iterations", s.ransac_iterations);
+        s.ransac_retry_iterations = config.get<int>("ransac_retry_iterations", s.ransac_retry_iterations);
         s.ransac_similarity = config.get<double>("ransac_similarity", s.ransac_similarity);
         s.ransac_max_correspondence_m = config.get<double>("ransac_max_correspondence_m", s.ransac_max_correspondence_m);
         s.ransac_inlier_fraction = config.get<double>("ransac_inlier_fraction", s.ransac_inlier_fraction);
@@ -311,7 +315,8 @@ private:
             return;
         }
         host_.info(format("registered: fitness %.2f (min_fitness %.2f), inlier RMSE %.1f mm, %.2f s", r.fitness,
-                          min_fitness_, 1000.0 * r.rmse_m, r.seconds));
+                          min_fitness_, 1000.0 * r.rmse_m, r.seconds) +
+                   (r.retried ? ", with a second, longer search" : ""));
     }
 
     grasp::sdk::Host host_;

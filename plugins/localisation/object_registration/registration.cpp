@@ -213,68 +213,57 @@ Fit fit(const SceneCloud& model, bool normals_meaningful, const SceneCloud::Ptr&
             std::sqrt(squared_sum / static_cast<double>(inliers))};
 }
 
-}  // namespace
+struct PreparedScene {
+    SceneCloud::Ptr coarse;
+    Features::Ptr features;
+    SceneCloud::Ptr fine;
+};
 
-Result register_model(const Model& model, const std::vector<float>& scene_xyz, const Settings& settings,
-                      const std::function<bool()>& cancelled) {
-    const auto start = std::chrono::steady_clock::now();
-    Result result;
-    auto scene = without_support_plane(crop(to_pcl(scene_xyz), settings.crop), settings);
-    if (cancelled()) throw Cancelled();
-    const auto scene_coarse = with_normals(*voxel(*scene, settings.voxel_leaf_m), settings.normal_radius_m);
-    result.scene_points = scene_coarse->size();
-    if (scene_coarse->size() < 10) {
-        throw std::invalid_argument("the scene has " + std::to_string(scene_coarse->size()) +
-                                    " points left after cropping and removing the support plane");
-    }
-    if (cancelled()) throw Cancelled();
-    const auto scene_features = features(scene_coarse, settings.feature_radius_m);
-    if (cancelled()) throw Cancelled();
-    const auto scene_fine = with_normals(*voxel(*scene, settings.fine_leaf_m), settings.normal_radius_m);
-
+// One search: every view's coarse pose with `iterations` RANSAC iterations, the best refined. `result` keeps the
+// better of what it held and what this search found.
+void search(const Model& model, const PreparedScene& scene, const Settings& settings, int iterations,
+            const std::function<bool()>& cancelled, Result& result) {
     struct Searched {
         std::size_t view;
         SceneCloud::Ptr coarse;
         Coarse pose;
+        double coarse_fitness = 0.0;
     };
+    Settings pass = settings;
+    pass.ransac_iterations = iterations;
     std::vector<Searched> searched;
-    // PCL samples with rand(): seeding it is the only handle on its randomness.
-    std::srand(settings.seed);
     for (std::size_t v = 0; v < model.views.size(); ++v) {
         if (cancelled()) throw Cancelled();
         auto view = view_at(model.views[v], settings.voxel_leaf_m, settings.normal_radius_m);
         if (view->size() < 10) continue;
-        const Coarse pose = coarse_alignment(view, features(view, settings.feature_radius_m), scene_coarse,
-                                             scene_features, settings, cancelled);
+        const Coarse pose = coarse_alignment(view, features(view, settings.feature_radius_m), scene.coarse,
+                                             scene.features, pass, cancelled);
         result.ransac_iterations += pose.iterations;
-        if (pose.found) searched.push_back({v, std::move(view), pose});
+        if (pose.found) searched.push_back({v, std::move(view), pose, 0.0});
     }
-    if (searched.empty()) {
-        if (std::none_of(model.views.begin(), model.views.end(), [&](const ModelView& v) {
-                return view_at(v, settings.voxel_leaf_m, settings.normal_radius_m)->size() >= 10;
-            })) {
-            throw std::invalid_argument("the model has fewer than 10 points at a " +
-                                        std::to_string(settings.voxel_leaf_m) + " m voxel leaf");
-        }
-        result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        return result;
-    }
+    if (searched.empty()) return;
     result.coarse_found = true;
-    std::sort(searched.begin(), searched.end(), [](const Searched& a, const Searched& b) {
-        return a.pose.fraction(*a.coarse) > b.pose.fraction(*b.coarse);
-    });
+    // A view's RANSAC score says how well the view fits, not the model: a wrong pose of a partial view can fit
+    // as well as the right one. The whole surface's fitness at the coarse resolution ranks them for refinement.
+    const auto coarse_surface = surface_at(model, settings.voxel_leaf_m);
+    const double coarse_inlier_distance = std::max(settings.inlier_distance_m, settings.voxel_leaf_m);
+    for (Searched& s : searched) {
+        s.coarse_fitness =
+            fit(*coarse_surface, model.has_normals, scene.coarse, s.pose.transform, coarse_inlier_distance).fitness;
+    }
+    std::sort(searched.begin(), searched.end(),
+              [](const Searched& a, const Searched& b) { return a.coarse_fitness > b.coarse_fitness; });
     searched.resize(std::min(searched.size(), static_cast<std::size_t>(std::max(settings.refined_views, 1))));
     const auto surface = surface_at(model, settings.fine_leaf_m);
-    result.fitness = -1.0;
     for (const Searched& s : searched) {
         if (cancelled()) throw Cancelled();
         pcl::IterativeClosestPoint<pcl::PointNormal, pcl::PointNormal> point_to_point;
-        Eigen::Matrix4f transform = refine(point_to_point, s.coarse, scene_coarse, s.pose.transform,
+        Eigen::Matrix4f transform = refine(point_to_point, s.coarse, scene.coarse, s.pose.transform,
                                            settings.icp_max_correspondence_m, settings.icp_iterations);
         pcl::IterativeClosestPointWithNormals<pcl::PointNormal, pcl::PointNormal> point_to_plane;
         transform = refine(point_to_plane, view_at(model.views[s.view], settings.fine_leaf_m, settings.normal_radius_m),
-                           scene_fine, transform, settings.fine_icp_max_correspondence_m, settings.icp_iterations);
-        const Fit f = fit(*surface, model.has_normals, scene_fine, transform, settings.inlier_distance_m);
+                           scene.fine, transform, settings.fine_icp_max_correspondence_m, settings.icp_iterations);
+        const Fit f = fit(*surface, model.has_normals, scene.fine, transform, settings.inlier_distance_m);
         if (f.fitness > result.fitness) {
             result.fitness = f.fitness;
             result.rmse_m = f.rmse;
@@ -283,6 +272,42 @@ Result register_model(const Model& model, const std::vector<float>& scene_xyz, c
             result.model_points = s.coarse->size();
         }
     }
+}
+
+}  // namespace
+
+Result register_model(const Model& model, const std::vector<float>& scene_xyz, const Settings& settings,
+                      const std::function<bool()>& cancelled) {
+    const auto start = std::chrono::steady_clock::now();
+    auto cloud = without_support_plane(crop(to_pcl(scene_xyz), settings.crop), settings);
+    if (cancelled()) throw Cancelled();
+    PreparedScene scene;
+    scene.coarse = with_normals(*voxel(*cloud, settings.voxel_leaf_m), settings.normal_radius_m);
+    if (scene.coarse->size() < 10) {
+        throw std::invalid_argument("the scene has " + std::to_string(scene.coarse->size()) +
+                                    " points left after cropping and removing the support plane");
+    }
+    if (std::none_of(model.views.begin(), model.views.end(), [&](const ModelView& v) {
+            return view_at(v, settings.voxel_leaf_m, settings.normal_radius_m)->size() >= 10;
+        })) {
+        throw std::invalid_argument("the model has fewer than 10 points at a " + std::to_string(settings.voxel_leaf_m) +
+                                    " m voxel leaf");
+    }
+    if (cancelled()) throw Cancelled();
+    scene.features = features(scene.coarse, settings.feature_radius_m);
+    if (cancelled()) throw Cancelled();
+    scene.fine = with_normals(*voxel(*cloud, settings.fine_leaf_m), settings.normal_radius_m);
+
+    Result result;
+    result.scene_points = scene.coarse->size();
+    // PCL samples with rand(): seeding it is the only handle on its randomness.
+    std::srand(settings.seed);
+    search(model, scene, settings, settings.ransac_iterations, cancelled, result);
+    if (result.fitness < settings.retry_below_fitness && settings.ransac_retry_iterations > settings.ransac_iterations) {
+        search(model, scene, settings, settings.ransac_retry_iterations, cancelled, result);
+        result.retried = true;
+    }
+    result.fitness = std::max(result.fitness, 0.0);
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
 }

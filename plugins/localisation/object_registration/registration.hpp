@@ -53,7 +53,11 @@ struct Settings {
     double ransac_max_correspondence_m = 0.025;
     double ransac_inlier_fraction = 0.25;
     double ransac_accept_fraction = 0.6;  // a pose explaining this share of the view ends the view's search
-    int refined_views = 3;                // the views with the best coarse poses are refined
+    // A best fitness below `retry_below_fitness` searches again with `ransac_retry_iterations` per view: hard views
+    // of a part need more samples, and only scenes that need them pay.
+    double retry_below_fitness = 0.6;  // the plugin sets its min_fitness
+    int ransac_retry_iterations = 20000;
+    int refined_views = 3;  // the views whose coarse poses explain most of the model's surface are refined
     int icp_iterations = 50;
     double icp_max_correspondence_m = 0.02;
     double fine_icp_max_correspondence_m = 0.008;
@@ -63,13 +67,15 @@ struct Settings {
 
 struct Result {
     Eigen::Matrix4f model_to_scene = Eigen::Matrix4f::Identity();
-    double fitness = 0.0;  // [0, 1]: the share of the model points facing the camera that have a scene point near
+    // [0, 1]: the share of the model points facing the camera that have a scene point near (-1 until registered)
+    double fitness = -1.0;
     double rmse_m = 0.0;   // of those inliers
     std::size_t scene_points = 0;   // after crop and plane removal, at the coarse resolution
     std::size_t model_points = 0;   // of the chosen view, at the coarse resolution
     int view = -1;                  // the chosen view
     int ransac_iterations = 0;      // over all views
     bool coarse_found = false;
+    bool retried = false;
     double seconds = 0.0;
 };
 
