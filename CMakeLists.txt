@@ -63,6 +63,8 @@ find_path(KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp REQUIRED)
 # Point clouds: PCD/PLY input and voxel filtering (the collision heuristic, the CLI's --cloud); features, RANSAC
 # and ICP for object_registration.
 find_package(PCL 1.12 REQUIRED COMPONENTS common io filters features kdtree registration sample_consensus search segmentation)
+# Convex hulls of grasp wrench spaces (force closure, Ferrari–Canny ε) for synthesis.
+find_package(Qhull REQUIRED)
 # Object models (PLY, STL, OBJ, COLLADA) for the heuristics that use the object's shape.
 find_package(assimp REQUIRED)
 # The handler tool's serial port (LibSerial) and, for its end-to-end tests, the AVR simulator (simavr, libelf).

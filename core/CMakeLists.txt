@@ -64,3 +64,9 @@ target_link_libraries(grasp_daemon PUBLIC grasp_core PRIVATE grasp_tool_link Thr
 if(GRASP_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# Grasp quality for synthesis: friction cones, contact wrenches, force closure, Ferrari–Canny ε and hull volume
+# through qhull, robust quality.
+add_library(grasp_quality STATIC src/quality/grasp_quality.cpp)
+target_include_directories(grasp_quality PUBLIC include)
+target_link_libraries(grasp_quality PUBLIC Eigen3::Eigen PRIVATE Qhull::qhull_r)

@@ -20,6 +20,10 @@ add_dependencies(core_tests grasp-plugin-probe grasp_scoring_euclidean grasp_pos
                  grasp_scoring_object_distance grasp_scoring_tcp_angles grasp_scoring_workspace)
 gtest_discover_tests(core_tests DISCOVERY_MODE PRE_TEST)
 
+add_executable(quality_tests grasp_quality_test.cpp)
+target_link_libraries(quality_tests PRIVATE grasp_quality GTest::gtest_main)
+gtest_discover_tests(quality_tests DISCOVERY_MODE PRE_TEST)
+
 add_executable(tool_link_tests host_link_test.cpp)
 target_link_libraries(tool_link_tests PRIVATE grasp_tool_link grasp_handler_tool_logic GTest::gtest_main)
 gtest_discover_tests(tool_link_tests DISCOVERY_MODE PRE_TEST)
