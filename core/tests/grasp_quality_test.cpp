@@ -35,7 +35,10 @@ TEST(GraspQuality, OppositeFacesOfACubeWithSoftFingersAreInForceClosure) {
     EXPECT_EQ(wrenches.size(), 2u * 8u * 2u);
     const Quality q = evaluate(wrenches);
     EXPECT_TRUE(q.force_closure) << q.why;
-    EXPECT_GT(q.epsilon, 0.0);
+    // The weakest direction is torsion about the grasp axis: the contacts' arms lie along it, so only the soft
+    // fingers' torsion, γ·μ / L, resists it.
+    const ContactModel model;
+    EXPECT_NEAR(q.epsilon, model.torsion_m * model.friction / half, 1e-9);
     EXPECT_GT(q.volume, 0.0);
     // ε is the inscribed ball's radius: every direction's support reaches it, and random directions come near it.
     std::mt19937 random(3);
