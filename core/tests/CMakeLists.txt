@@ -4,6 +4,7 @@ add_executable(core_tests
   dataset_io_test.cpp
   frame_tree_test.cpp
   journal_test.cpp
+  mesh_bvh_test.cpp
   json_schema_test.cpp
   pipeline_test.cpp
   plugin_config_test.cpp
@@ -12,7 +13,7 @@ add_executable(core_tests
   process_test.cpp
   registry_test.cpp
   selector_test.cpp)
-target_link_libraries(core_tests PRIVATE grasp_test_support GTest::gtest_main)
+target_link_libraries(core_tests PRIVATE grasp_test_support grasp_scene GTest::gtest_main)
 # The loading tests open the built plugins and the broken fixtures.
 add_dependencies(core_tests grasp-plugin-probe grasp_scoring_euclidean grasp_postprocessing_load_candidates
                  grasp_postprocessing_distance_filter grasp_postprocessing_obj_angle_twin grasp_postprocessing_tcp_angle_twin broken_future_abi broken_missing_symbol
