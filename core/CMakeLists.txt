@@ -70,3 +70,8 @@ endif()
 add_library(grasp_quality STATIC src/quality/grasp_quality.cpp)
 target_include_directories(grasp_quality PUBLIC include)
 target_link_libraries(grasp_quality PUBLIC Eigen3::Eigen PRIVATE Qhull::qhull_r)
+
+# Synthesis jobs (`grasp synth`): the job file, the mesh, the plugin run.
+add_library(grasp_synthesis STATIC src/synthesis/synthesis_job.cpp)
+target_include_directories(grasp_synthesis PUBLIC include)
+target_link_libraries(grasp_synthesis PUBLIC grasp_core PRIVATE grasp_scene)

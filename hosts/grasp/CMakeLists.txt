@@ -1,6 +1,6 @@
 add_executable(grasp main.cpp dataset_commands.cpp demo_command.cpp plugin_commands.cpp postprocess_command.cpp
-               select_command.cpp)
-target_link_libraries(grasp PRIVATE grasp_core grasp_scene grasp_daemon grasp_handler_tool_bench_console
+               select_command.cpp synth_command.cpp)
+target_link_libraries(grasp PRIVATE grasp_core grasp_scene grasp_synthesis grasp_daemon grasp_handler_tool_bench_console
                       grasp_handler_tool_logic CLI11::CLI11)
 target_compile_definitions(grasp PRIVATE GRASP_PLANNER_VERSION="${PROJECT_VERSION}")
 # The demo runs these; they are built with grasp.

@@ -21,5 +21,6 @@ void add_plugin_commands(CLI::App& app, Globals& globals);
 void add_postprocess_command(CLI::App& app, Globals& globals);
 void add_select_command(CLI::App& app, Globals& globals);
 void add_demo_command(CLI::App& app, Globals& globals);
+void add_synth_command(CLI::App& app, Globals& globals);
 
 }  // namespace grasp::cli

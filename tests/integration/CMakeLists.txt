@@ -1,5 +1,6 @@
 # Tests that run the real binaries (grasp, the probe helper) on real plugin libraries and files.
-add_executable(integration_tests cli_test.cpp conformance_test.cpp install_test.cpp postprocess_test.cpp select_test.cpp)
+add_executable(integration_tests cli_test.cpp conformance_test.cpp install_test.cpp postprocess_test.cpp select_test.cpp
+               synth_test.cpp)
 target_link_libraries(integration_tests PRIVATE grasp_test_support GTest::gtest_main)
 add_dependencies(integration_tests grasp grasp-plugin-probe
   broken_crash_in_entry broken_abort_at_load broken_hang_at_load broken_hang_in_create broken_null_entry broken_future_abi

@@ -1,0 +1,184 @@
+#include <grasp/synthesis/synthesis_job.hpp>
+
+#include <grasp/config/plugin_config.hpp>
+#include <grasp/config/yaml_file.hpp>
+#include <grasp/plugins/candidate_views.hpp>
+#include <grasp/plugins/instance.hpp>
+#include <grasp/scene/scene_files.hpp>
+#include <grasp/util/installation.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+
+namespace grasp::synthesis {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+class JobReader {
+public:
+    JobReader(fs::path file, const plugins::Catalog& catalog) : file_(std::move(file)), catalog_(catalog) {}
+
+    Job read() {
+        const YAML::Node root = config::load_yaml_file(file_);
+        Job job;
+        job.file = file_;
+        if (!root.IsMap()) {
+            throw InputError({{Severity::error, config::location_of(root, file_), "", "expected a map (plugin, mesh, ...)"}});
+        }
+        for (const auto& entry : root) {
+            const std::string key = entry.first.as<std::string>();
+            static const std::array<const char*, 9> known{"plugin", "config", "mesh", "mesh_scale", "gripper",
+                                                          "max_candidates", "min_quality", "seed", "output"};
+            if (std::find(known.begin(), known.end(), key) == known.end()) {
+                error(entry.first, key, "is not a synthesis key (plugin, config, mesh, mesh_scale, gripper, "
+                                        "max_candidates, min_quality, seed, output)");
+            }
+        }
+        read_plugin(root, job);
+        job.mesh = path(root, "mesh", true);
+        job.mesh_scale = number(root, "mesh_scale", 1.0);
+        if (!(job.mesh_scale > 0.0)) error(root["mesh_scale"], "mesh_scale", "must be positive (0.001 for millimetres)");
+        if (const fs::path gripper = path(root, "gripper", false); !gripper.empty()) {
+            try {
+                job.gripper = config::yaml_to_json(config::load_yaml_file(gripper), gripper).json;
+            } catch (const InputError& e) {
+                diagnostics_.insert(diagnostics_.end(), e.diagnostics().begin(), e.diagnostics().end());
+            }
+        }
+        job.max_candidates = static_cast<uint64_t>(integer(root, "max_candidates", 1000, 1));
+        job.min_quality = number(root, "min_quality", 0.0);
+        job.seed = static_cast<uint64_t>(integer(root, "seed", 1, 0));
+        const YAML::Node output = root["output"];
+        job.output = output && output.IsScalar() ? beside(output.Scalar())
+                                                 : file_.parent_path() / (file_.stem().string() + ".dataset.yaml");
+        if (has_errors(diagnostics_)) throw InputError(diagnostics_);
+        return job;
+    }
+
+private:
+    void read_plugin(const YAML::Node& root, Job& job) {
+        const YAML::Node name = root["plugin"];
+        if (!name || !name.IsScalar()) {
+            error(name ? name : root, "plugin", "expected the name of a synthesis plugin (grasp plugins list)");
+            return;
+        }
+        const plugins::PluginDescription* found = catalog_.find(name.Scalar(), "synthesis");
+        if (!found) {
+            error(name, "plugin", "no synthesis plugin is called '" + name.Scalar() + "' (grasp plugins list)");
+            return;
+        }
+        job.plugin = *found;
+        const YAML::Node config = root["config"] ? root["config"] : YAML::Node(YAML::NodeType::Map);
+        try {
+            job.config = config::checked_plugin_config(config, file_, "config", nlohmann::json::parse(found->config_schema));
+        } catch (const InputError& e) {
+            diagnostics_.insert(diagnostics_.end(), e.diagnostics().begin(), e.diagnostics().end());
+        }
+    }
+
+    // Beside this file, or else among the shipped configs (scenes/..., grippers/...).
+    fs::path beside(const std::string& text) const {
+        const fs::path given(text);
+        if (given.is_absolute()) return given;
+        const fs::path local = (file_.parent_path() / given).lexically_normal();
+        std::error_code e;
+        if (!fs::exists(local, e) && fs::exists(installation::configs_dir() / given, e)) {
+            return (installation::configs_dir() / given).lexically_normal();
+        }
+        return local;
+    }
+
+    fs::path path(const YAML::Node& root, const std::string& key, bool required) {
+        const YAML::Node node = root[key];
+        if (!node || node.IsNull()) {
+            if (required) error(root, key, "is required");
+            return {};
+        }
+        if (!node.IsScalar()) {
+            error(node, key, "expected a path");
+            return {};
+        }
+        const fs::path found = beside(node.Scalar());
+        std::error_code e;
+        if (!fs::is_regular_file(found, e)) error(node, key, "no such file: " + found.string());
+        return found;
+    }
+
+    double number(const YAML::Node& root, const std::string& key, double fallback) {
+        const YAML::Node node = root[key];
+        if (!node || node.IsNull()) return fallback;
+        double value = 0.0;
+        if (!config::parse_double(node, value)) error(node, key, "expected a number");
+        return value;
+    }
+
+    long long integer(const YAML::Node& root, const std::string& key, long long fallback, long long minimum) {
+        const YAML::Node node = root[key];
+        if (!node || node.IsNull()) return fallback;
+        long long value = 0;
+        if (!config::parse_integer(node, value) || value < minimum) {
+            error(node, key, "expected an integer of at least " + std::to_string(minimum));
+            return fallback;
+        }
+        return value;
+    }
+
+    void error(const YAML::Node& node, const std::string& key, const std::string& message) {
+        diagnostics_.push_back({Severity::error, config::location_of(node, file_), key, message});
+    }
+
+    fs::path file_;
+    const plugins::Catalog& catalog_;
+    std::vector<Diagnostic> diagnostics_;
+};
+
+}  // namespace
+
+Job load_job(const fs::path& file, const plugins::Catalog& catalog) {
+    return JobReader(fs::absolute(file).lexically_normal(), catalog).read();
+}
+
+Run run_job(const Job& job, std::function<void(double, std::string_view)> on_progress,
+            std::shared_ptr<std::atomic<bool>> cancelled) {
+    const scene::Mesh mesh = scene::read_mesh(job.mesh, job.mesh_scale);
+    plugins::HostOptions options;
+    options.config_dir = job.file.parent_path();
+    options.cancelled = std::move(cancelled);
+    options.on_progress = std::move(on_progress);
+    plugins::PluginInstance instance(plugins::PluginLibrary::open(job.plugin.path), job.plugin.id, job.config, options);
+    const auto& interface = instance.interface<grasp_synthesis_interface>(GRASP_SYNTHESIS_INTERFACE_ID);
+    const grasp_mesh_view view = mesh.view();
+    const std::string gripper = job.gripper.dump();
+    const grasp_synthesis_request request{sizeof(grasp_synthesis_request), 0, &view, gripper.c_str(), job.seed,
+                                          job.max_candidates, job.min_quality};
+    plugins::CandidateCollector collector(nullptr, nullptr, false);
+    std::array<char, 2048> text{};
+    grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
+    const auto start = std::chrono::steady_clock::now();
+    const grasp_status status = interface.synthesize(instance.raw(), &request, collector.sink(), &message);
+    Run run;
+    run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if ((status != GRASP_OK && status != GRASP_ERROR_CANCELLED) || !collector.first_error().empty()) {
+        const std::string why = text[0] ? std::string(text.data()) : collector.first_error();
+        throw plugins::PluginError(job.plugin.name + " (" + job.plugin.path.string() + "): " + grasp_status_name(status) +
+                                   (why.empty() ? "" : ": " + why));
+    }
+    run.cancelled = status == GRASP_ERROR_CANCELLED;
+    run.dataset.candidates = std::move(collector.candidates());
+    for (std::size_t i = 0; i < run.dataset.candidates.size(); ++i) {
+        dataset::Candidate& c = run.dataset.candidates[i];
+        c.id = dataset::candidate_id(i);
+        for (const dataset::ExtraKey& extra : c.extras) {
+            double quality = 0.0;
+            if (extra.section.empty() && extra.key == "quality" && config::parse_double(extra.value, quality)) {
+                run.qualities.push_back(quality);
+            }
+        }
+    }
+    return run;
+}
+
+}  // namespace grasp::synthesis
