@@ -33,6 +33,11 @@ if(GRASP_SANITIZE)
   # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (<regex>, std::function) once sanitizers
   # instrument the code; the same sources are warning-free in the normal build, which keeps the warning.
   add_compile_options(-Wno-maybe-uninitialized)
+  # Debian's PCL assumes malloc is 16-byte aligned and frees clouds with free(); under AddressSanitizer Eigen drops
+  # that assumption and frees through its own header, so a cloud one side allocates the other frees wrongly. Every
+  # translation unit makes PCL's assumption (ASan's malloc is 16-byte aligned on x86-64): one setting per binary,
+  # or the linker mixes the two versions of the same template.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 include(GNUInstallDirs)

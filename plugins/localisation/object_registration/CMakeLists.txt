@@ -5,12 +5,6 @@ add_library(grasp_object_registration STATIC registration.cpp model_views.cpp)
 set_target_properties(grasp_object_registration PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(grasp_object_registration PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grasp_object_registration PUBLIC Eigen3::Eigen ${pcl_registration_libraries})
-if(GRASP_SANITIZE)
-  # Debian's PCL assumes malloc is 16-byte aligned and frees clouds with free(); under AddressSanitizer Eigen drops
-  # that assumption and frees through its own header, so a cloud PCL's libraries filled would be freed wrongly.
-  # The pipeline makes the assumption PCL makes (ASan's malloc is 16-byte aligned on x86-64).
-  target_compile_definitions(grasp_object_registration PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
-endif()
 # GCC 12 reports a false -Warray-bounds inside Eigen's Umeyama (an SSE load of a 3-vector) once PCL's ICP
 # instantiates it; the warning stays on for everything else.
 set_source_files_properties(registration.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
