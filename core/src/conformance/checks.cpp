@@ -19,6 +19,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <random>
 #include <regex>
 #include <set>
@@ -694,13 +695,12 @@ std::string postprocessing_robustness(const Loaded& loaded, const grasp_plugin_d
     return "empty input: " + empty + "; large input: " + large;
 }
 
-std::string localisation_contract(const Loaded& loaded, const grasp_plugin_descriptor& d, double timeout_s) {
-    auto instance = create_default(loaded, d);
+std::string localisation_call(PluginInstance& instance, double timeout_s) {
     const auto& interface = instance->interface<grasp_localisation_interface>(GRASP_LOCALISATION_INTERFACE_ID);
     std::array<char, 1024> text{};
     grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
     const auto ready_start = std::chrono::steady_clock::now();
-    const grasp_status ready = interface.check_ready(instance->raw(), &message);
+    const grasp_status ready = interface.check_ready(instance.raw(), &message);
     expect(std::chrono::steady_clock::now() - ready_start < std::chrono::seconds(2), "check_ready took over 2 s");
     expect(ready == GRASP_OK || ready == GRASP_ERROR_NOT_READY,
            std::string("check_ready returned ") + grasp_status_name(ready) + " (expected ok or not ready)");
@@ -708,7 +708,7 @@ std::string localisation_contract(const Loaded& loaded, const grasp_plugin_descr
     grasp_pose_request request{sizeof(grasp_pose_request), 0, timeout_s, 0.0};
     grasp_pose_result result{};
     const auto start = std::chrono::steady_clock::now();
-    const grasp_status status = interface.get_pose(instance->raw(), &request, &result, &message);
+    const grasp_status status = interface.get_pose(instance.raw(), &request, &result, &message);
     const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     expect(took < timeout_s + 0.5, "get_pose took " + std::to_string(took) + " s with a " + std::to_string(timeout_s) + " s timeout");
     if (status != GRASP_OK) {
@@ -722,6 +722,11 @@ std::string localisation_contract(const Loaded& loaded, const grasp_plugin_descr
     expect(std::abs(pose.orientation.norm() - 1.0) < 1e-6, "the pose's quaternion is not unit");
     expect(result.quality >= 0.0 && result.quality <= 1.0, "quality is outside [0, 1]");
     return "a finite unit pose with quality " + std::to_string(result.quality) + " in " + std::to_string(took) + " s";
+}
+
+std::string localisation_contract(const Loaded& loaded, const grasp_plugin_descriptor& d, double timeout_s) {
+    auto instance = create_default(loaded, d);
+    return localisation_call(*instance, timeout_s);
 }
 
 struct SynthesisRun {
@@ -854,12 +859,25 @@ std::string kind_thread_safety(const fs::path& path) {
             b.join();
             expect(!mismatch, std::string(d->id) + ": concurrent calls gave other results than one call alone");
         } else if (d->kind == GRASP_KIND_LOCALISATION) {
+            // One instance called from both threads: that is what the flag promises. A Failure must not escape
+            // a thread (it would end the process), so the first one is carried out.
+            std::mutex mutex;
+            std::string failure;
             auto worker = [&] {
-                for (int i = 0; i < 20; ++i) localisation_contract(loaded, *d, 0.2);
+                for (int i = 0; i < 10; ++i) {
+                    try {
+                        localisation_call(*instance, 0.2);
+                    } catch (const Failure& f) {
+                        const std::lock_guard lock(mutex);
+                        if (failure.empty()) failure = f.reason;
+                        return;
+                    }
+                }
             };
             std::thread a(worker), b(worker);
             a.join();
             b.join();
+            expect(failure.empty(), std::string(d->id) + ": called from two threads at once: " + failure);
         }
         ++checked;
     }
