@@ -128,3 +128,51 @@ TEST(GraspQuality, RobustQualityIsSeededAndFallsAtTheConesEdge) {
     EXPECT_LT(edge, 1.0);
     EXPECT_EQ(edge, probability_of_force_closure(marginal, ContactModel{}, cube_frame(), wide));
 }
+
+TEST(TwoContactEpsilon, EqualsTheHullsOnTheCube) {
+    const auto contacts = opposite_faces();
+    const ContactModel model;
+    EXPECT_NEAR(two_contact_epsilon(contacts[0], contacts[1], model, cube_frame()),
+                model.torsion_m * model.friction / half, 1e-9);
+    ContactModel hard = model;
+    hard.soft_finger = false;
+    EXPECT_EQ(two_contact_epsilon(contacts[0], contacts[1], hard, cube_frame()), 0.0);
+}
+
+// Contacts anywhere, normals anywhere: closure or not, ε as qhull finds it. The cases include exactly antipodal
+// pairs (degenerate: many wrenches on one facet) and pairs off the centre of mass.
+TEST(TwoContactEpsilon, EqualsTheHullsOnRandomContactPairs) {
+    std::mt19937 random(11);
+    std::normal_distribution<double> gauss;
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    auto vector = [&] {
+        Eigen::Vector3d v;
+        for (int k = 0; k < 3; ++k) v[k] = gauss(random);
+        return v;
+    };
+    int closed = 0;
+    const int cases = 300;
+    for (int i = 0; i < cases; ++i) {
+        ContactModel model;
+        model.friction = 0.2 + 0.8 * unit(random);
+        model.cone_edges = 4 + static_cast<int>(8 * unit(random));
+        model.torsion_m = 0.001 + 0.01 * unit(random);
+        const Eigen::Vector3d axis = vector().normalized();
+        const double width = 0.01 + 0.08 * unit(random);
+        Contact a{0.01 * vector() + 0.5 * width * axis, axis};
+        Contact b{a.position - width * axis, -axis};
+        if (i % 3 != 0) {  // not exactly antipodal
+            a.normal = (a.normal + 0.4 * unit(random) * vector()).normalized();
+            b.normal = (b.normal + 0.4 * unit(random) * vector()).normalized();
+        }
+        const Frame frame{0.005 * vector(), 0.05};
+        const Quality reference = evaluate(primitive_wrenches({a, b}, model, frame));
+        const double epsilon = two_contact_epsilon(a, b, model, frame);
+        ASSERT_EQ(epsilon > 0.0, reference.force_closure) << "case " << i << ": " << reference.why;
+        ASSERT_NEAR(epsilon, reference.epsilon, 1e-9 * std::max(1.0, reference.epsilon)) << "case " << i;
+        closed += reference.force_closure ? 1 : 0;
+    }
+    // Both outcomes were exercised.
+    EXPECT_GT(closed, cases / 5);
+    EXPECT_LT(closed, cases);
+}

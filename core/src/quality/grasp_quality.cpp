@@ -6,7 +6,9 @@ extern "C" {
 
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <random>
 
@@ -96,6 +98,100 @@ Quality evaluate(const std::vector<Wrench>& wrenches) {
     int long_blocks = 0, long_bytes = 0;
     qh_memfreeshort(qh, &long_blocks, &long_bytes);
     return quality;
+}
+
+namespace {
+
+// A face of a contact's prism: its vertices `base` and `others` (`dim` of them span it), as indices of the prism's
+// vertices in primitive_wrenches' order (edge i: 2i with plus, 2i + 1 with minus torsion).
+struct PrismFace {
+    int base;
+    std::array<int, 3> others;
+    int dim;
+};
+
+std::vector<PrismFace> prism_faces(int edges) {
+    auto v = [edges](int i, int sign) { return 2 * (i % edges) + sign; };
+    std::vector<PrismFace> faces{{v(0, 0), {v(1, 0), v(2, 0), v(0, 1)}, 3}};
+    for (int sign = 0; sign < 2; ++sign) faces.push_back({v(0, sign), {v(1, sign), v(2, sign), 0}, 2});
+    for (int i = 0; i < edges; ++i) faces.push_back({v(i, 0), {v(i + 1, 0), v(i, 1), 0}, 2});
+    for (int i = 0; i < edges; ++i) {
+        for (int sign = 0; sign < 2; ++sign) faces.push_back({v(i, sign), {v(i + 1, sign), 0, 0}, 1});
+        faces.push_back({v(i, 0), {v(i, 1), 0, 0}, 1});
+    }
+    return faces;
+}
+
+// Orthonormal directions, grown one vector at a time; a vector within `tolerance` of their span adds nothing.
+class Span {
+public:
+    explicit Span(double tolerance) : tolerance_(tolerance) {}
+    void add(Wrench v) {
+        if (rank_ == 6) return;
+        for (int i = 0; i < rank_; ++i) v -= basis_[i].dot(v) * basis_[i];
+        const double norm = v.norm();
+        if (norm > tolerance_) basis_[rank_++] = v / norm;
+    }
+    int rank() const { return rank_; }
+    // A unit vector orthogonal to a rank-5 span.
+    Wrench normal() const {
+        Wrench best = Wrench::Zero();
+        for (int axis = 0; axis < 6; ++axis) {
+            Wrench v = Wrench::Unit(axis);
+            for (int i = 0; i < rank_; ++i) v -= basis_[i].dot(v) * basis_[i];
+            if (v.squaredNorm() > best.squaredNorm()) best = v;
+        }
+        return best.normalized();
+    }
+
+private:
+    double tolerance_;
+    std::array<Wrench, 6> basis_;
+    int rank_ = 0;
+};
+
+}  // namespace
+
+double two_contact_epsilon(const Contact& a, const Contact& b, const ContactModel& model, const Frame& frame) {
+    if (!model.soft_finger) return 0.0;
+    const std::vector<Wrench> w = primitive_wrenches({a, b}, model, frame);
+    const int per_contact = static_cast<int>(w.size() / 2);
+    double scale = 0.0;
+    for (const Wrench& x : w) scale = std::max(scale, x.norm());
+    const double tolerance = 1e-9 * std::max(scale, 1.0);
+    Span all(tolerance);
+    for (std::size_t k = 1; k < w.size() && all.rank() < 6; ++k) all.add(w[k] - w[0]);
+    if (all.rank() < 6) return 0.0;  // a flat hull encloses nothing
+
+    const std::vector<PrismFace> faces = prism_faces(per_contact / 2);
+    double epsilon = std::numeric_limits<double>::infinity();
+    for (const PrismFace& fa : faces) {
+        for (const PrismFace& fb : faces) {
+            if (fa.dim + fb.dim < 4) continue;
+            Span span(tolerance);
+            for (int i = 0; i < fa.dim; ++i) span.add(w[fa.others[i]] - w[fa.base]);
+            for (int i = 0; i < fb.dim; ++i) span.add(w[per_contact + fb.others[i]] - w[per_contact + fb.base]);
+            span.add(w[per_contact + fb.base] - w[fa.base]);
+            if (span.rank() != 5) continue;
+            const Wrench u = span.normal();
+            const double offset = u.dot(w[fa.base]);
+            double above = -std::numeric_limits<double>::infinity();
+            double below = std::numeric_limits<double>::infinity();
+            for (const Wrench& x : w) {
+                const double d = u.dot(x) - offset;
+                above = std::max(above, d);
+                below = std::min(below, d);
+                if (above > tolerance && below < -tolerance) break;  // the plane cuts the hull: no facet
+            }
+            if (above <= tolerance) {
+                epsilon = std::min(epsilon, offset);  // outward normal u
+            } else if (below >= -tolerance) {
+                epsilon = std::min(epsilon, -offset);  // outward normal -u
+            }
+            if (epsilon <= 1e-12) return 0.0;
+        }
+    }
+    return std::isfinite(epsilon) ? epsilon : 0.0;
 }
 
 bool antipodal(const Contact& a, const Contact& b, double friction) {

@@ -47,6 +47,13 @@ struct Quality {
 // Builds the 6-D hull of `wrenches` with qhull.
 Quality evaluate(const std::vector<Wrench>& wrenches);
 
+// ε of two soft-finger contacts (0 without force closure) without building a hull, equal to
+// evaluate(primitive_wrenches({a, b}, model, frame)).epsilon. Each contact's primitive wrenches form a 3-D prism (the
+// cone's polygon times the two torsion signs), and every facet of the hull of two prisms joins a face of one to a
+// face of the other: trying each such pair of faces, and keeping the planes that support both prisms, finds every
+// facet. Hard contacts give 0 (two of them never close).
+double two_contact_epsilon(const Contact& a, const Contact& b, const ContactModel& model, const Frame& frame);
+
 // The line between the contacts lies inside both friction cones.
 bool antipodal(const Contact& a, const Contact& b, double friction);
 
