@@ -696,7 +696,7 @@ std::string postprocessing_robustness(const Loaded& loaded, const grasp_plugin_d
 }
 
 std::string localisation_call(PluginInstance& instance, double timeout_s) {
-    const auto& interface = instance->interface<grasp_localisation_interface>(GRASP_LOCALISATION_INTERFACE_ID);
+    const auto& interface = instance.interface<grasp_localisation_interface>(GRASP_LOCALISATION_INTERFACE_ID);
     std::array<char, 1024> text{};
     grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
     const auto ready_start = std::chrono::steady_clock::now();

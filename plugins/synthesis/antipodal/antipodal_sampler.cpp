@@ -1,0 +1,272 @@
+#include "antipodal_sampler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace antipodal {
+
+namespace {
+
+double positive(const nlohmann::json& json, const std::string& key, double fallback, bool zero_allowed = false) {
+    if (!json.contains(key)) return fallback;
+    const auto& value = json.at(key);
+    if (!value.is_number() || !std::isfinite(value.get<double>()) || value.get<double>() < 0.0 ||
+        (!zero_allowed && value.get<double>() == 0.0)) {
+        throw std::invalid_argument(key + ": expected a " + (zero_allowed ? "non-negative" : "positive") + " number");
+    }
+    return value.get<double>();
+}
+
+const nlohmann::json& section(const nlohmann::json& json, const std::string& key) {
+    static const nlohmann::json empty = nlohmann::json::object();
+    if (!json.contains(key)) return empty;
+    if (!json.at(key).is_object()) throw std::invalid_argument(key + ": expected a mapping");
+    return json.at(key);
+}
+
+// Prefixes a nested key's error with its section.
+template <class Read>
+auto in_section(const std::string& name, Read read) {
+    try {
+        return read();
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(name + "/" + e.what());
+    }
+}
+
+Eigen::Vector3d corner(const std::vector<float>& vertices, uint32_t index) {
+    return Eigen::Map<const Eigen::Vector3f>(&vertices[3 * index]).cast<double>();
+}
+
+// Equally spaced offsets across a section `size` wide, the outermost just inside its edges.
+std::vector<double> grid(double size, int count) {
+    if (count <= 1) return {0.0};
+    std::vector<double> offsets;
+    const double span = size * (1.0 - 1e-3);
+    for (int i = 0; i < count; ++i) offsets.push_back(-0.5 * span + span * i / (count - 1));
+    return offsets;
+}
+
+}  // namespace
+
+ParallelJaw parallel_jaw_from_json(const nlohmann::json& json) {
+    if (!json.is_object()) throw std::invalid_argument("the gripper description must be a mapping");
+    static const std::vector<std::string> known{"name", "gripper_type", "stroke_m", "finger", "pad", "palm", "force_n",
+                                                "velocity_mps", "grasping_model", "approach_width_multiplier",
+                                                "release_width_multiplier", "min_width_threshold", "finger_joint",
+                                                "description"};
+    for (const auto& [key, value] : json.items()) {
+        if (std::find(known.begin(), known.end(), key) == known.end()) {
+            throw std::invalid_argument(key + ": not a parallel-jaw gripper key");
+        }
+    }
+    ParallelJaw g;
+    if (json.contains("name")) g.name = json.at("name").is_string() ? json.at("name").get<std::string>() : g.name;
+    if (json.contains("gripper_type")) {
+        const auto& type = json.at("gripper_type");
+        if (!type.is_number_integer() || (type.get<int>() != 1 && type.get<int>() != 2)) {
+            throw std::invalid_argument("gripper_type: expected 1 (parallel_two_finger) or 2 (pneumatic_two_finger)");
+        }
+        g.gripper_type = type.get<int>();
+    }
+    if (json.contains("stroke_m")) {
+        const auto& stroke = json.at("stroke_m");
+        if (!stroke.is_array() || stroke.size() != 2 || !stroke[0].is_number() || !stroke[1].is_number() ||
+            !(stroke[0].get<double>() >= 0.0) || !(stroke[1].get<double>() > stroke[0].get<double>())) {
+            throw std::invalid_argument("stroke_m: expected [min, max] openings with 0 <= min < max");
+        }
+        g.stroke_min_m = stroke[0].get<double>();
+        g.stroke_max_m = stroke[1].get<double>();
+    }
+    const auto& finger = section(json, "finger");
+    in_section("finger", [&] {
+        g.finger_length_m = positive(finger, "length_m", g.finger_length_m);
+        g.finger_width_m = positive(finger, "width_m", g.finger_width_m);
+        g.finger_thickness_m = positive(finger, "thickness_m", g.finger_thickness_m);
+        return 0;
+    });
+    in_section("pad", [&] { return g.pad_length_m = positive(section(json, "pad"), "length_m", g.pad_length_m); });
+    const auto& palm = section(json, "palm");
+    in_section("palm", [&] {
+        g.palm_width_m = positive(palm, "width_m", g.palm_width_m);
+        g.palm_depth_m = positive(palm, "depth_m", g.palm_depth_m);
+        return 0;
+    });
+    if (g.pad_length_m > g.finger_length_m) throw std::invalid_argument("pad/length_m: longer than finger/length_m");
+    g.force_n = positive(json, "force_n", g.force_n);
+    g.velocity_mps = positive(json, "velocity_mps", g.velocity_mps);
+    g.grasping_model = positive(json, "grasping_model", g.grasping_model, true);
+    g.approach_width_multiplier = positive(json, "approach_width_multiplier", g.approach_width_multiplier);
+    g.release_width_multiplier = positive(json, "release_width_multiplier", g.release_width_multiplier);
+    if (g.approach_width_multiplier < 1.0 || g.release_width_multiplier < 1.0) {
+        throw std::invalid_argument("approach_width_multiplier: the multipliers open the gripper, they must be >= 1");
+    }
+    g.min_width_threshold_m = positive(json, "min_width_threshold", g.min_width_threshold_m, true);
+    if (json.contains("finger_joint")) {
+        const auto& joint = section(json, "finger_joint");
+        if (!joint.contains("open") || !joint.contains("closed") || !joint.at("open").is_number() ||
+            !joint.at("closed").is_number()) {
+            throw std::invalid_argument("finger_joint: expected {open: radians, closed: radians}");
+        }
+        g.finger_joint = std::make_pair(joint.at("open").get<double>(), joint.at("closed").get<double>());
+    }
+    return g;
+}
+
+Sampler::Sampler(std::vector<float> vertices, std::vector<uint32_t> triangles, ParallelJaw gripper, Settings settings)
+    : vertices_(vertices), triangles_(triangles), bvh_(std::move(vertices), std::move(triangles)),
+      gripper_(std::move(gripper)), settings_(settings) {
+    double total = 0.0;
+    double volume = 0.0;
+    Eigen::Vector3d volume_moment = Eigen::Vector3d::Zero();
+    Eigen::Vector3d area_moment = Eigen::Vector3d::Zero();
+    cumulative_area_.reserve(triangles_.size() / 3);
+    for (std::size_t f = 0; f < triangles_.size(); f += 3) {
+        const Eigen::Vector3d a = corner(vertices_, triangles_[f]);
+        const Eigen::Vector3d b = corner(vertices_, triangles_[f + 1]);
+        const Eigen::Vector3d c = corner(vertices_, triangles_[f + 2]);
+        const double area = 0.5 * (b - a).cross(c - a).norm();
+        const double tetrahedron = a.dot(b.cross(c)) / 6.0;
+        total += std::isfinite(area) ? area : 0.0;
+        cumulative_area_.push_back(total);
+        area_moment += (std::isfinite(area) ? area : 0.0) * (a + b + c) / 3.0;
+        volume += tetrahedron;
+        volume_moment += tetrahedron * (a + b + c) / 4.0;
+    }
+    if (!(total > 0.0)) throw std::invalid_argument("the object model has no surface area");
+    // A closed mesh's centroid is its volume's; an open one (a scan, a sheet) falls back to its surface's.
+    const Eigen::Vector3d bounds = bvh_.bounds().sizes();
+    const bool closed = std::abs(volume) > 1e-6 * bounds.prod();
+    frame_.centre_of_mass = closed ? Eigen::Vector3d(volume_moment / volume) : Eigen::Vector3d(area_moment / total);
+    double radius = 0.0;
+    for (std::size_t v = 0; v < vertices_.size(); v += 3) {
+        radius = std::max(radius, (corner(vertices_, static_cast<uint32_t>(v / 3)) - frame_.centre_of_mass).norm());
+    }
+    // Twice the diagonal: every approach ray starts outside the bounds whatever the grasp pose on the object.
+    approach_length_ = 2.0 * bounds.norm() + gripper_.finger_length_m;
+    frame_.characteristic_length_m = settings_.torque_scale_m > 0.0 ? settings_.torque_scale_m : std::max(radius, 1e-6);
+}
+
+Verdict Sampler::sample(std::mt19937_64& random, double min_quality, std::vector<Grasp>& grasps,
+                        Evaluation& evaluation) const {
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double pick = unit(random) * cumulative_area_.back();
+    const auto face = std::min<std::size_t>(
+        static_cast<std::size_t>(std::upper_bound(cumulative_area_.begin(), cumulative_area_.end(), pick) -
+                                 cumulative_area_.begin()),
+        cumulative_area_.size() - 1);
+    const Eigen::Vector3d a = corner(vertices_, triangles_[3 * face]);
+    const Eigen::Vector3d b = corner(vertices_, triangles_[3 * face + 1]);
+    const Eigen::Vector3d c = corner(vertices_, triangles_[3 * face + 2]);
+    double u = unit(random);
+    double v = unit(random);
+    if (u + v > 1.0) {
+        u = 1.0 - u;
+        v = 1.0 - v;
+    }
+    const double first_angle = 2.0 * std::numbers::pi * unit(random);
+    const Eigen::Vector3d point = a + u * (b - a) + v * (c - a);
+    return grasps_at(point, (b - a).cross(c - a).normalized(), first_angle, min_quality, grasps, evaluation);
+}
+
+Verdict Sampler::grasps_at(const Eigen::Vector3d& point, const Eigen::Vector3d& normal, double first_angle,
+                           double min_quality, std::vector<Grasp>& grasps, Evaluation& evaluation) const {
+    auto verdict = [&](Verdict v) {
+        evaluation.verdicts.push_back(v);
+        return v;
+    };
+    const Eigen::Vector3d axis = -normal;  // from this finger's contact towards the other's
+    const auto partner = bvh_.first_hit(point, axis, 1e-7);
+    if (!partner || partner->normal.dot(axis) <= 0.0) return verdict(Verdict::no_partner);
+    const double width = partner->distance;
+    if (width + 2.0 * settings_.clearance_m > gripper_.stroke_max_m) return verdict(Verdict::too_wide);
+    if (width < std::max(gripper_.stroke_min_m, gripper_.min_width_threshold_m)) return verdict(Verdict::too_narrow);
+    const grasp::quality::Contact near{point, normal};
+    const grasp::quality::Contact far{point + width * axis, partner->normal};
+    if (!grasp::quality::antipodal(near, far, settings_.contact.friction)) return verdict(Verdict::not_antipodal);
+    ++evaluation.pairs;
+    const double epsilon =
+        settings_.epsilon_from_hull
+            ? grasp::quality::evaluate(grasp::quality::primitive_wrenches({near, far}, settings_.contact, frame_)).epsilon
+            : grasp::quality::two_contact_epsilon(near, far, settings_.contact, frame_);
+    if (!(epsilon > 0.0)) return verdict(Verdict::no_closure);
+    const double quality =
+        settings_.robust_samples > 0
+            ? grasp::quality::probability_of_force_closure(
+                  {near, far}, settings_.contact, frame_,
+                  [&] {
+                      grasp::quality::Noise noise = settings_.noise;
+                      noise.samples = settings_.robust_samples;
+                      return noise;
+                  }())
+            : epsilon;
+    if (quality < min_quality) return verdict(Verdict::below_quality);
+
+    const double pre_grasp = std::min(gripper_.stroke_max_m, std::max(width * gripper_.approach_width_multiplier,
+                                                                      width + 2.0 * settings_.clearance_m));
+    const double release = std::min(gripper_.stroke_max_m, width * gripper_.release_width_multiplier);
+    const Eigen::Vector3d centre = point + 0.5 * width * axis;
+    const Eigen::Vector3d helper = std::abs(axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d e1 = axis.cross(helper).normalized();
+    const Eigen::Vector3d e2 = axis.cross(e1);
+    const std::size_t before = grasps.size();
+    for (int k = 0; k < settings_.approach_samples; ++k) {
+        const double angle = first_angle + 2.0 * std::numbers::pi * k / settings_.approach_samples;
+        const Eigen::Vector3d approach = std::cos(angle) * e1 + std::sin(angle) * e2;
+        Eigen::Matrix3d r;
+        r.col(0) = axis;
+        r.col(1) = approach.cross(axis);
+        r.col(2) = approach;
+        Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
+        tcp.linear() = r;
+        tcp.translation() = centre;
+        ++evaluation.approaches;
+        if (collides(tcp, pre_grasp, width)) continue;
+        grasps.push_back({centre, Eigen::Quaterniond(r).normalized(), width, pre_grasp, release, epsilon, quality});
+    }
+    return verdict(grasps.size() > before ? Verdict::grasp : Verdict::collides);
+}
+
+bool Sampler::path_hits(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double length) const {
+    return length > 0.0 && bvh_.first_hit(origin, direction, 0.0, length).has_value();
+}
+
+// The fingers open at the pre-grasp width and the palm, each swept in a straight line from outside the object's
+// bounds to the grasp pose (the wrist behind the palm follows the same line); then each pad, closing from the
+// pre-grasp opening, must meet nothing before its contact.
+bool Sampler::collides(const Eigen::Isometry3d& tcp, double pre_grasp_width, double width) const {
+    const ParallelJaw& g = gripper_;
+    const int n = std::max(settings_.collision_grid, 1);
+    const Eigen::Vector3d x = tcp.linear().col(0);
+    const Eigen::Vector3d z = tcp.linear().col(2);
+    const double tip = 0.5 * g.pad_length_m;
+    const double palm_face = tip - g.finger_length_m;
+    const double from_outside = approach_length_;
+    auto swept = [&](double px, double py, double pz) {
+        return path_hits(tcp * Eigen::Vector3d(px, py, pz) - from_outside * z, z, from_outside);
+    };
+    for (const double side : {-1.0, 1.0}) {
+        for (const double across : grid(g.finger_thickness_m, n)) {
+            const double px = side * (0.5 * pre_grasp_width + 0.5 * g.finger_thickness_m + across);
+            for (const double py : grid(g.finger_width_m, n)) {
+                if (swept(px, py, tip)) return true;
+            }
+        }
+        const double closing = 0.5 * (pre_grasp_width - width) - settings_.contact_tolerance_m;
+        for (const double py : grid(g.finger_width_m, n)) {
+            for (const double pz : grid(g.pad_length_m, n)) {
+                if (path_hits(tcp * Eigen::Vector3d(side * 0.5 * pre_grasp_width, py, pz), -side * x, closing)) return true;
+            }
+        }
+    }
+    for (const double px : grid(g.palm_width_m, n)) {
+        for (const double py : grid(g.palm_depth_m, n)) {
+            if (swept(px, py, palm_face)) return true;
+        }
+    }
+    return false;
+}
+
+}  // namespace antipodal

@@ -1,0 +1,112 @@
+// Antipodal grasps for a parallel-jaw gripper on a triangle mesh (DOMAIN §3, thesis §2.1): a surface point, its
+// partner where the inward normal leaves the object, the friction cones, ε, the width against the stroke, then
+// approach directions about the grasp axis, each checked for the fingers' and palm's collision along a straight
+// approach from outside the object and the pads' along the closing motion. A library of its own so that the benchmark and the tests run it without
+// the plugin ABI.
+#pragma once
+
+#include <grasp/geometry/mesh_bvh.hpp>
+#include <grasp/quality/grasp_quality.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <Eigen/Geometry>
+
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace antipodal {
+
+// The gripper in its TCP frame: x the closing axis, z the approach (towards the object), y = z × x. The TCP is the
+// centre of the pads, midway between the fingers; each finger is a box reaching `finger_length_m` back from the
+// pad's front edge to the palm's face, and the palm a box behind that face.
+struct ParallelJaw {
+    std::string name = "parallel jaw";
+    int gripper_type = 1;  // the registry's parallel_two_finger (1) or pneumatic_two_finger (2)
+    double stroke_min_m = 0.0;
+    double stroke_max_m = 0.085;
+    double finger_length_m = 0.06;
+    double finger_width_m = 0.022;      // along y
+    double finger_thickness_m = 0.008;  // along x
+    double pad_length_m = 0.0375;       // along z, centred on the TCP
+    double palm_width_m = 0.13;         // along x
+    double palm_depth_m = 0.06;         // along y
+    double force_n = 125.0;
+    double velocity_mps = 0.1;
+    double grasping_model = 3.0;
+    // Thesis Snippet 4.2: the pre-grasp and release openings are these multiples of the object's width (within the
+    // stroke); narrower grasps than min_width_threshold are refused (flexible fingers cannot hold them).
+    double approach_width_multiplier = 1.2;
+    double release_width_multiplier = 1.2;
+    double min_width_threshold_m = 0.0;
+    std::optional<std::pair<double, double>> finger_joint;  // (open, closed): DOF from the width, linearly
+};
+
+// From a gripper description (configs/grippers/*.yaml as JSON); every key has a default. Throws
+// std::invalid_argument naming the key.
+ParallelJaw parallel_jaw_from_json(const nlohmann::json& json);
+
+struct Settings {
+    grasp::quality::ContactModel contact;  // μ, cone edges, soft-finger torsion
+    int approach_samples = 8;              // approach directions about each grasp axis
+    double clearance_m = 0.002;            // the pre-grasp opening exceeds the width by at least this on each side
+    double contact_tolerance_m = 0.001;    // a pad may meet the object this much before the contact point
+    int collision_grid = 3;                // rays per side of each finger, pad and palm section
+    double torque_scale_m = 0.0;           // ε's characteristic length; 0: the object's radius about its centroid
+    int robust_samples = 0;                // > 0: quality is the probability of force closure under noise
+    grasp::quality::Noise noise;
+    bool epsilon_from_hull = false;        // the reference: ε from a qhull hull per grasp
+};
+
+struct Grasp {
+    Eigen::Vector3d position;  // the TCP, object frame
+    Eigen::Quaterniond orientation;
+    double width = 0.0;
+    double pre_grasp_width = 0.0;
+    double release_width = 0.0;
+    double epsilon = 0.0;
+    double quality = 0.0;  // ε, or the probability of force closure with robust_samples
+};
+
+// Why a sample gave no grasp: the benchmark's and the tests' accounting.
+enum class Verdict { grasp, no_partner, too_wide, too_narrow, not_antipodal, no_closure, collides, below_quality };
+
+struct Evaluation {
+    int pairs = 0;        // contact pairs that reached the quality step
+    int approaches = 0;   // approach directions checked for collision
+    std::vector<Verdict> verdicts;
+};
+
+class Sampler {
+public:
+    // Throws std::invalid_argument on a mesh without area.
+    Sampler(std::vector<float> vertices, std::vector<uint32_t> triangles, ParallelJaw gripper, Settings settings);
+
+    // One surface sample: its grasps (up to approach_samples) at or above `min_quality`, appended to `grasps`.
+    Verdict sample(std::mt19937_64& random, double min_quality, std::vector<Grasp>& grasps, Evaluation& evaluation) const;
+
+    // The grasps of the contact pair at surface point `point` (outward normal `normal`), for tests.
+    Verdict grasps_at(const Eigen::Vector3d& point, const Eigen::Vector3d& normal, double first_angle, double min_quality,
+                      std::vector<Grasp>& grasps, Evaluation& evaluation) const;
+
+    const Eigen::Vector3d& centre_of_mass() const { return frame_.centre_of_mass; }
+    double torque_scale() const { return frame_.characteristic_length_m; }
+    const ParallelJaw& gripper() const { return gripper_; }
+
+private:
+    bool collides(const Eigen::Isometry3d& tcp, double pre_grasp_width, double width) const;
+    bool path_hits(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double length) const;
+
+    std::vector<float> vertices_;
+    std::vector<uint32_t> triangles_;
+    grasp::geometry::MeshBvh bvh_;
+    std::vector<double> cumulative_area_;
+    ParallelJaw gripper_;
+    Settings settings_;
+    grasp::quality::Frame frame_;
+    double approach_length_ = 0.0;
+};
+
+}  // namespace antipodal
