@@ -12,3 +12,6 @@ add_dependencies(selection_bench grasp-plugin-probe grasp_scoring_depth grasp_sc
 
 add_executable(registration_bench registration_bench.cpp)
 target_link_libraries(registration_bench PRIVATE grasp_synthetic_scene grasp_scene)
+
+add_executable(synthesis_bench synthesis_bench.cpp)
+target_link_libraries(synthesis_bench PRIVATE grasp_antipodal_sampler grasp_scene)

@@ -64,3 +64,39 @@ TEST(Synth, BadJobsNameFileLineAndKey) {
 }
 
 }  // namespace
+
+// The antipodal plugin's output is a dataset a cell can use: it validates, flows through the thesis' post-processing
+// pipeline (Snippet 4.5) and `grasp select` ranks it.
+TEST(Synth, AntipodalGraspsValidatePostProcessAndSelect) {
+    harness::TemporaryFolder folder;
+    fs::create_directories(folder.path() / "support_bracket");
+    const fs::path synthesized = folder.path() / "support_bracket" / "file_0.yaml";
+    const fs::path job = harness::source_dir() / "configs" / "synthesis" / "support_bracket_2f140_antipodal.yaml";
+    const ProcessResult run = harness::run_grasp({"synth", job.string(), "--output", synthesized.string(), "--json"});
+    ASSERT_EQ(run.exit_code, 0) << run.standard_error;
+    const json summary = json::parse(run.standard_output);
+    EXPECT_EQ(summary.at("candidates"), 300);
+    EXPECT_GT(summary.at("quality").at("min").get<double>(), 0.0) << "every grasp is in force closure";
+    EXPECT_LE(summary.at("quality").at("min").get<double>(), summary.at("quality").at("median").get<double>());
+    const ProcessResult validated = harness::run_grasp({"dataset", "validate", synthesized.string()});
+    EXPECT_EQ(validated.exit_code, 0) << validated.standard_output << validated.standard_error;
+
+    fs::copy_file(harness::source_dir() / "examples" / "postprocess" / "snippet_4_5.yaml", folder.path() / "pipeline.yaml");
+    const fs::path processed = folder.path() / "processed.yaml";
+    const ProcessResult pipeline =
+        harness::run_grasp({"postprocess", (folder.path() / "pipeline.yaml").string(), "-o", processed.string()});
+    ASSERT_EQ(pipeline.exit_code, 0) << pipeline.standard_error;
+    const auto kept = dataset::load_dataset(processed).candidates.size();
+    EXPECT_GT(kept, 0u);
+
+    const ProcessResult selected = harness::run_grasp(
+        {"select", "--cascade", (harness::source_dir() / "examples/selection/geometric_cascade.yaml").string(), "--dataset",
+         processed.string(), "--object-pose", "0.5 0 0.02 0 0 0 1", "--tcp-pose", "0.4 0.1 0.4 1 0 0 0", "--frame",
+         "picking_box_center=0.5 0 0 0 0 0 1", "--json"});
+    ASSERT_EQ(selected.exit_code, 0) << selected.standard_error;
+    const json answer = json::parse(selected.standard_output);
+    std::size_t discarded = 0;
+    for (const auto& [stage, count] : answer.at("discarded").items()) discarded += count.get<std::size_t>();
+    EXPECT_EQ(discarded + answer.at("ranking").size(), kept) << "every post-processed grasp was ranked or discarded";
+    EXPECT_TRUE(answer.at("feasible")) << selected.standard_output;
+}

@@ -173,7 +173,8 @@ Run run_job(const Job& job, std::function<void(double, std::string_view)> on_pro
         c.id = dataset::candidate_id(i);
         for (const dataset::ExtraKey& extra : c.extras) {
             double quality = 0.0;
-            if (extra.section.empty() && extra.key == "quality" && config::parse_double(extra.value, quality)) {
+            if (extra.section.empty() && extra.key == "quality" && extra.value.IsScalar() &&
+                config::parse_double(extra.value.Scalar(), true, quality)) {
                 run.qualities.push_back(quality);
             }
         }
