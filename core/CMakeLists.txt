@@ -1,7 +1,7 @@
 # Poses, ZYX angles, pose averaging, the frame tree and mesh ray casting: Eigen (and header-only nlohmann-json),
 # so built-in plugins may link it too.
 add_library(grasp_geometry STATIC src/geometry/frame_tree.cpp src/geometry/pose.cpp src/geometry/pose_average.cpp
-            src/geometry/pose_json.cpp src/geometry/mesh_bvh.cpp)
+            src/geometry/pose_json.cpp src/geometry/mesh_bvh.cpp src/geometry/mesh_surface.cpp)
 target_include_directories(grasp_geometry PUBLIC include)
 target_link_libraries(grasp_geometry PUBLIC Eigen3::Eigen GraspPlanner::sdk nlohmann_json::nlohmann_json)
 

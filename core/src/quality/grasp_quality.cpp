@@ -132,6 +132,9 @@ public:
         const double norm = v.norm();
         if (norm > tolerance_) basis_[rank_++] = v / norm;
     }
+    void add_all(const Span& other) {
+        for (int i = 0; i < other.rank_; ++i) add(other.basis_[i]);
+    }
     int rank() const { return rank_; }
     // A unit vector orthogonal to a rank-5 span.
     Wrench normal() const {
@@ -164,17 +167,31 @@ double two_contact_epsilon(const Contact& a, const Contact& b, const ContactMode
     if (all.rank() < 6) return 0.0;  // a flat hull encloses nothing
 
     const std::vector<PrismFace> faces = prism_faces(per_contact / 2);
-    double epsilon = std::numeric_limits<double>::infinity();
-    for (const PrismFace& fa : faces) {
-        for (const PrismFace& fb : faces) {
-            if (fa.dim + fb.dim < 4) continue;
+    // Each face's directions, made orthonormal once per contact rather than once per pair.
+    auto spans_of = [&](int first) {
+        std::vector<Span> spans;
+        spans.reserve(faces.size());
+        for (const PrismFace& f : faces) {
             Span span(tolerance);
-            for (int i = 0; i < fa.dim; ++i) span.add(w[fa.others[i]] - w[fa.base]);
-            for (int i = 0; i < fb.dim; ++i) span.add(w[per_contact + fb.others[i]] - w[per_contact + fb.base]);
-            span.add(w[per_contact + fb.base] - w[fa.base]);
+            for (int i = 0; i < f.dim; ++i) span.add(w[first + f.others[i]] - w[first + f.base]);
+            spans.push_back(span);
+        }
+        return spans;
+    };
+    const std::vector<Span> spans_a = spans_of(0);
+    const std::vector<Span> spans_b = spans_of(per_contact);
+    double epsilon = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+        for (std::size_t j = 0; j < faces.size(); ++j) {
+            // A facet spans 5 dimensions; both whole prisms together span 6 once the hull is full (checked above).
+            const int dims = faces[i].dim + faces[j].dim;
+            if (dims < 4 || dims == 6) continue;
+            Span span = spans_a[i];
+            span.add_all(spans_b[j]);
+            span.add(w[per_contact + faces[j].base] - w[faces[i].base]);
             if (span.rank() != 5) continue;
             const Wrench u = span.normal();
-            const double offset = u.dot(w[fa.base]);
+            const double offset = u.dot(w[faces[i].base]);
             double above = -std::numeric_limits<double>::infinity();
             double below = std::numeric_limits<double>::infinity();
             for (const Wrench& x : w) {

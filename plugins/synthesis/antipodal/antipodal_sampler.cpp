@@ -36,10 +36,6 @@ auto in_section(const std::string& name, Read read) {
     }
 }
 
-Eigen::Vector3d corner(const std::vector<float>& vertices, uint32_t index) {
-    return Eigen::Map<const Eigen::Vector3f>(&vertices[3 * index]).cast<double>();
-}
-
 // Equally spaced offsets across a section `size` wide, the outermost just inside its edges.
 std::vector<double> grid(double size, int count) {
     if (count <= 1) return {0.0};
@@ -116,59 +112,20 @@ ParallelJaw parallel_jaw_from_json(const nlohmann::json& json) {
 }
 
 Sampler::Sampler(std::vector<float> vertices, std::vector<uint32_t> triangles, ParallelJaw gripper, Settings settings)
-    : vertices_(vertices), triangles_(triangles), bvh_(std::move(vertices), std::move(triangles)),
-      gripper_(std::move(gripper)), settings_(settings) {
-    double total = 0.0;
-    double volume = 0.0;
-    Eigen::Vector3d volume_moment = Eigen::Vector3d::Zero();
-    Eigen::Vector3d area_moment = Eigen::Vector3d::Zero();
-    cumulative_area_.reserve(triangles_.size() / 3);
-    for (std::size_t f = 0; f < triangles_.size(); f += 3) {
-        const Eigen::Vector3d a = corner(vertices_, triangles_[f]);
-        const Eigen::Vector3d b = corner(vertices_, triangles_[f + 1]);
-        const Eigen::Vector3d c = corner(vertices_, triangles_[f + 2]);
-        const double area = 0.5 * (b - a).cross(c - a).norm();
-        const double tetrahedron = a.dot(b.cross(c)) / 6.0;
-        total += std::isfinite(area) ? area : 0.0;
-        cumulative_area_.push_back(total);
-        area_moment += (std::isfinite(area) ? area : 0.0) * (a + b + c) / 3.0;
-        volume += tetrahedron;
-        volume_moment += tetrahedron * (a + b + c) / 4.0;
-    }
-    if (!(total > 0.0)) throw std::invalid_argument("the object model has no surface area");
-    // A closed mesh's centroid is its volume's; an open one (a scan, a sheet) falls back to its surface's.
-    const Eigen::Vector3d bounds = bvh_.bounds().sizes();
-    const bool closed = std::abs(volume) > 1e-6 * bounds.prod();
-    frame_.centre_of_mass = closed ? Eigen::Vector3d(volume_moment / volume) : Eigen::Vector3d(area_moment / total);
-    double radius = 0.0;
-    for (std::size_t v = 0; v < vertices_.size(); v += 3) {
-        radius = std::max(radius, (corner(vertices_, static_cast<uint32_t>(v / 3)) - frame_.centre_of_mass).norm());
-    }
+    : surface_(vertices, triangles), bvh_(std::move(vertices), std::move(triangles)), gripper_(std::move(gripper)),
+      settings_(settings) {
+    frame_.centre_of_mass = surface_.centre_of_mass();
+    frame_.characteristic_length_m =
+        settings_.torque_scale_m > 0.0 ? settings_.torque_scale_m : std::max(surface_.radius(), 1e-6);
     // Twice the diagonal: every approach ray starts outside the bounds whatever the grasp pose on the object.
-    approach_length_ = 2.0 * bounds.norm() + gripper_.finger_length_m;
-    frame_.characteristic_length_m = settings_.torque_scale_m > 0.0 ? settings_.torque_scale_m : std::max(radius, 1e-6);
+    approach_length_ = 2.0 * surface_.bounds().sizes().norm() + gripper_.finger_length_m;
 }
 
 Verdict Sampler::sample(std::mt19937_64& random, double min_quality, std::vector<Grasp>& grasps,
                         Evaluation& evaluation) const {
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    const double pick = unit(random) * cumulative_area_.back();
-    const auto face = std::min<std::size_t>(
-        static_cast<std::size_t>(std::upper_bound(cumulative_area_.begin(), cumulative_area_.end(), pick) -
-                                 cumulative_area_.begin()),
-        cumulative_area_.size() - 1);
-    const Eigen::Vector3d a = corner(vertices_, triangles_[3 * face]);
-    const Eigen::Vector3d b = corner(vertices_, triangles_[3 * face + 1]);
-    const Eigen::Vector3d c = corner(vertices_, triangles_[3 * face + 2]);
-    double u = unit(random);
-    double v = unit(random);
-    if (u + v > 1.0) {
-        u = 1.0 - u;
-        v = 1.0 - v;
-    }
-    const double first_angle = 2.0 * std::numbers::pi * unit(random);
-    const Eigen::Vector3d point = a + u * (b - a) + v * (c - a);
-    return grasps_at(point, (b - a).cross(c - a).normalized(), first_angle, min_quality, grasps, evaluation);
+    const grasp::geometry::SurfacePoint at = surface_.sample(random);
+    const double first_angle = std::uniform_real_distribution<double>(0.0, 2.0 * std::numbers::pi)(random);
+    return grasps_at(at.point, at.normal, first_angle, min_quality, grasps, evaluation);
 }
 
 Verdict Sampler::grasps_at(const Eigen::Vector3d& point, const Eigen::Vector3d& normal, double first_angle,

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <grasp/geometry/mesh_bvh.hpp>
+#include <grasp/geometry/mesh_surface.hpp>
 #include <grasp/quality/grasp_quality.hpp>
 
 #include <nlohmann/json.hpp>
@@ -99,10 +100,8 @@ private:
     bool collides(const Eigen::Isometry3d& tcp, double pre_grasp_width, double width) const;
     bool path_hits(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double length) const;
 
-    std::vector<float> vertices_;
-    std::vector<uint32_t> triangles_;
+    grasp::geometry::MeshSurface surface_;
     grasp::geometry::MeshBvh bvh_;
-    std::vector<double> cumulative_area_;
     ParallelJaw gripper_;
     Settings settings_;
     grasp::quality::Frame frame_;
