@@ -6,6 +6,6 @@ config: {friction: 0.5, approach_samples: 12}
 mesh: scenes/support_bracket_table/support_bracket.stl
 mesh_scale: 0.1
 gripper: grippers/robotiq_2f_85.yaml
-max_candidates: 300
+max_candidates: 200
 seed: 1
 output: support_bracket.2f85.antipodal.yaml

@@ -100,3 +100,24 @@ TEST(Synth, AntipodalGraspsValidatePostProcessAndSelect) {
     EXPECT_EQ(discarded + answer.at("ranking").size(), kept) << "every post-processed grasp was ranked or discarded";
     EXPECT_TRUE(answer.at("feasible")) << selected.standard_output;
 }
+
+// Every shipped job runs and writes a dataset that validates, with candidates graded by their plugin.
+TEST(Synth, EveryShippedJobMakesAValidDataset) {
+    harness::TemporaryFolder folder;
+    int jobs = 0;
+    for (const auto& entry : fs::directory_iterator(harness::source_dir() / "configs" / "synthesis")) {
+        if (entry.path().extension() != ".yaml") continue;
+        ++jobs;
+        const fs::path output = folder.path() / entry.path().filename();
+        const ProcessResult run = harness::run_grasp({"synth", entry.path().string(), "--output", output.string(), "--json"});
+        ASSERT_EQ(run.exit_code, 0) << entry.path() << ": " << run.standard_error;
+        const json summary = json::parse(run.standard_output);
+        EXPECT_GT(summary.at("candidates").get<int>(), 0) << entry.path();
+        if (summary.at("plugin") != "surface_sampler") {
+            EXPECT_GT(summary.at("quality").at("min").get<double>(), 0.0) << entry.path();
+        }
+        const ProcessResult validated = harness::run_grasp({"dataset", "validate", output.string()});
+        EXPECT_EQ(validated.exit_code, 0) << entry.path() << ": " << validated.standard_output;
+    }
+    EXPECT_GE(jobs, 14);
+}

@@ -110,38 +110,18 @@ public:
     }
 
 private:
-    static std::pair<std::vector<float>, std::vector<uint32_t>> mesh_of(const grasp_synthesis_request& request) {
-        const grasp_mesh_view* mesh = request.object_model;
-        if (mesh == nullptr || mesh->triangle_count == 0 || mesh->vertices == nullptr || mesh->triangles == nullptr) {
-            throw grasp::sdk::Error(GRASP_ERROR_INVALID_ARGUMENT, "the object model has no triangles");
-        }
-        std::vector<float> vertices;
-        vertices.reserve(3 * mesh->vertex_count);
-        for (uint64_t v = 0; v < mesh->vertex_count; ++v) {
-            const auto* p = reinterpret_cast<const float*>(reinterpret_cast<const unsigned char*>(mesh->vertices) +
-                                                           v * mesh->vertex_stride);
-            vertices.insert(vertices.end(), p, p + 3);
-        }
-        return {std::move(vertices), std::vector<uint32_t>(mesh->triangles, mesh->triangles + 3 * mesh->triangle_count)};
-    }
-
     antipodal::Sampler sampler_for(const grasp_synthesis_request& request) const {
-        auto [vertices, triangles] = mesh_of(request);
-        antipodal::ParallelJaw gripper = gripper_of(request);
+        grasp::sdk::MeshCopy mesh = grasp::sdk::copy_mesh(request.object_model);
+        antipodal::ParallelJaw gripper;
         try {
-            return antipodal::Sampler(std::move(vertices), std::move(triangles), std::move(gripper), settings_);
-        } catch (const std::invalid_argument& e) {
-            throw grasp::sdk::Error(GRASP_ERROR_INVALID_ARGUMENT, e.what());
-        }
-    }
-
-    static antipodal::ParallelJaw gripper_of(const grasp_synthesis_request& request) {
-        const nlohmann::json json = nlohmann::json::parse(request.gripper_json ? request.gripper_json : "{}", nullptr, false);
-        if (json.is_discarded()) throw grasp::sdk::Error(GRASP_ERROR_INVALID_ARGUMENT, "gripper: not valid JSON");
-        try {
-            return antipodal::parallel_jaw_from_json(json.is_null() ? nlohmann::json::object() : json);
+            gripper = antipodal::parallel_jaw_from_json(grasp::sdk::gripper_description(request));
         } catch (const std::invalid_argument& e) {
             throw grasp::sdk::Error(GRASP_ERROR_INVALID_ARGUMENT, std::string("gripper: ") + e.what());
+        }
+        try {
+            return antipodal::Sampler(std::move(mesh.vertices), std::move(mesh.triangles), std::move(gripper), settings_);
+        } catch (const std::invalid_argument& e) {
+            throw grasp::sdk::Error(GRASP_ERROR_INVALID_ARGUMENT, e.what());
         }
     }
 

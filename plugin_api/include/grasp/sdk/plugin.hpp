@@ -152,6 +152,41 @@ private:
     grasp_candidate_array array_;
 };
 
+// A borrowed mesh copied out of its strided view: xyz triplets and index triplets. Throws
+// Error(GRASP_ERROR_INVALID_ARGUMENT) when it has no triangles or a triangle names a vertex it does not have.
+struct MeshCopy {
+    std::vector<float> vertices;
+    std::vector<uint32_t> triangles;
+};
+
+inline MeshCopy copy_mesh(const grasp_mesh_view* mesh) {
+    if (mesh == nullptr || mesh->triangle_count == 0 || mesh->vertices == nullptr || mesh->triangles == nullptr) {
+        throw Error(GRASP_ERROR_INVALID_ARGUMENT, "the object model has no triangles");
+    }
+    MeshCopy copy;
+    copy.vertices.reserve(3 * mesh->vertex_count);
+    for (uint64_t v = 0; v < mesh->vertex_count; ++v) {
+        const auto* p = reinterpret_cast<const float*>(reinterpret_cast<const unsigned char*>(mesh->vertices) +
+                                                       v * mesh->vertex_stride);
+        copy.vertices.insert(copy.vertices.end(), p, p + 3);
+    }
+    copy.triangles.assign(mesh->triangles, mesh->triangles + 3 * mesh->triangle_count);
+    for (const uint32_t index : copy.triangles) {
+        if (index >= mesh->vertex_count) {
+            throw Error(GRASP_ERROR_INVALID_ARGUMENT, "a triangle refers to vertex " + std::to_string(index) + " of " +
+                                                          std::to_string(mesh->vertex_count));
+        }
+    }
+    return copy;
+}
+
+// A synthesis request's gripper description as a JSON object (an empty one when the host gave none).
+inline nlohmann::json gripper_description(const grasp_synthesis_request& request) {
+    nlohmann::json json = nlohmann::json::parse(request.gripper_json ? request.gripper_json : "{}", nullptr, false);
+    if (json.is_discarded()) throw Error(GRASP_ERROR_INVALID_ARGUMENT, "gripper: not valid JSON");
+    return json.is_null() ? nlohmann::json::object() : json;
+}
+
 // The host's output sink; throws when the host refuses a candidate.
 class CandidateSink {
 public:

@@ -1,0 +1,192 @@
+#include "suction_sampler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+namespace suction {
+
+namespace {
+
+constexpr double standard_gravity = 9.80665;
+
+double positive(const nlohmann::json& json, const std::string& key, double fallback) {
+    if (!json.contains(key)) return fallback;
+    const auto& value = json.at(key);
+    if (!value.is_number() || !std::isfinite(value.get<double>()) || !(value.get<double>() > 0.0)) {
+        throw std::invalid_argument(key + ": expected a positive number");
+    }
+    return value.get<double>();
+}
+
+// Directions spread evenly over the sphere (a Fibonacci lattice).
+std::vector<Eigen::Vector3d> sphere_directions(int count) {
+    std::vector<Eigen::Vector3d> directions;
+    const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+    for (int i = 0; i < count; ++i) {
+        const double z = 1.0 - 2.0 * (i + 0.5) / count;
+        const double r = std::sqrt(1.0 - z * z);
+        directions.emplace_back(r * std::cos(golden * i), r * std::sin(golden * i), z);
+    }
+    return directions;
+}
+
+}  // namespace
+
+Cup cup_from_json(const nlohmann::json& json) {
+    if (!json.is_object()) throw std::invalid_argument("the gripper description must be a mapping");
+    static const std::vector<std::string> known{"name", "description", "gripper_type", "lip", "compliance_m",
+                                                "cup_height_m", "body_radius_m", "vacuum_kpa", "approach_distance_m",
+                                                "friction"};
+    for (const auto& [key, value] : json.items()) {
+        if (std::find(known.begin(), known.end(), key) == known.end()) {
+            throw std::invalid_argument(key + ": not a suction cup key");
+        }
+    }
+    Cup cup;
+    if (json.contains("name") && json.at("name").is_string()) cup.name = json.at("name").get<std::string>();
+    if (json.contains("gripper_type") && json.at("gripper_type") != 3) {
+        throw std::invalid_argument("gripper_type: a suction cup is the registry's suction_cup (3)");
+    }
+    if (json.contains("lip")) {
+        const auto& lip = json.at("lip");
+        if (!lip.is_object()) throw std::invalid_argument("lip: expected {length_m, width_m} or {diameter_m}");
+        try {
+            if (lip.contains("diameter_m")) {
+                cup.lip_length_m = cup.lip_width_m = positive(lip, "diameter_m", cup.lip_length_m);
+            } else {
+                cup.lip_length_m = positive(lip, "length_m", cup.lip_length_m);
+                cup.lip_width_m = positive(lip, "width_m", cup.lip_width_m);
+            }
+        } catch (const std::invalid_argument& e) {
+            throw std::invalid_argument(std::string("lip/") + e.what());
+        }
+        if (cup.lip_width_m > cup.lip_length_m) throw std::invalid_argument("lip/width_m: wider than lip/length_m");
+    }
+    cup.compliance_m = positive(json, "compliance_m", cup.compliance_m);
+    cup.cup_height_m = positive(json, "cup_height_m", cup.cup_height_m);
+    cup.body_radius_m = positive(json, "body_radius_m", cup.body_radius_m);
+    cup.vacuum_kpa = positive(json, "vacuum_kpa", cup.vacuum_kpa);
+    if (cup.vacuum_kpa > 101.325) throw std::invalid_argument("vacuum_kpa: more than the atmosphere (101.3 kPa)");
+    cup.approach_distance_m = positive(json, "approach_distance_m", cup.approach_distance_m);
+    cup.friction = positive(json, "friction", cup.friction);
+    return cup;
+}
+
+Sampler::Sampler(std::vector<float> vertices, std::vector<uint32_t> triangles, Cup cup, Settings settings)
+    : surface_(vertices, triangles), bvh_(std::move(vertices), std::move(triangles)), cup_(std::move(cup)),
+      settings_(settings) {
+    from_outside_ = 2.0 * surface_.bounds().sizes().norm() + cup_.approach_distance_m;
+    if (settings_.gravity) {
+        gravity_directions_.push_back(settings_.gravity->normalized());
+    } else {
+        gravity_directions_ = sphere_directions(256);
+    }
+}
+
+double Sampler::holding_force() const {
+    return 1000.0 * cup_.vacuum_kpa * std::numbers::pi * 0.25 * cup_.lip_length_m * cup_.lip_width_m;
+}
+
+Verdict Sampler::sample(std::mt19937_64& random, double min_quality, std::vector<Grasp>& grasps) const {
+    const grasp::geometry::SurfacePoint at = surface_.sample(random);
+    const double first_angle = std::uniform_real_distribution<double>(0.0, std::numbers::pi)(random);
+    return grasps_at(at.point, at.normal, first_angle, min_quality, grasps);
+}
+
+Verdict Sampler::grasps_at(const Eigen::Vector3d& point, const Eigen::Vector3d& normal, double first_angle,
+                           double min_quality, std::vector<Grasp>& grasps) const {
+    std::optional<double> share;  // the load does not depend on the lip's turn: computed once, when needed
+    const Eigen::Vector3d z = -normal;
+    const Eigen::Vector3d helper = std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d x0 = (helper - helper.dot(z) * z).normalized();
+    Verdict verdict = Verdict::no_seal;
+    for (int k = 0; k < settings_.turns; ++k) {
+        // An ellipse is the same turned by half a turn.
+        const Eigen::Vector3d x = Eigen::AngleAxisd(first_angle + std::numbers::pi * k / settings_.turns, z) * x0;
+        Eigen::Matrix3d r;
+        r.col(0) = x;
+        r.col(1) = z.cross(x);
+        r.col(2) = z;
+        Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
+        tcp.linear() = r;
+        tcp.translation() = point;
+        const std::optional<double> sealed = seal(tcp);
+        if (!sealed) continue;
+        if (body_collides(tcp)) {
+            verdict = Verdict::collides;
+            continue;
+        }
+        if (!share) share = load_share(point, normal) * settings_.safety_factor;
+        if (!(*share <= 1.0)) return Verdict::too_heavy;
+        const double quality = *sealed * (1.0 - *share);
+        if (quality < min_quality) {
+            if (verdict != Verdict::grasp) verdict = Verdict::below_quality;
+            continue;
+        }
+        grasps.push_back({point, Eigen::Quaterniond(r).normalized(), *sealed, 1.0 - *share, quality});
+        verdict = Verdict::grasp;
+    }
+    return verdict;
+}
+
+// Rays along the approach through the lip's outline: each must meet surface facing the cup, and the depths (with the
+// centre's, 0) may spread by no more than the compliance. Returns 1 - spread / compliance.
+std::optional<double> Sampler::seal(const Eigen::Isometry3d& tcp) const {
+    const Eigen::Vector3d z = tcp.linear().col(2);
+    double lowest = 0.0;
+    double highest = 0.0;
+    for (int k = 0; k < settings_.lip_points; ++k) {
+        const double angle = 2.0 * std::numbers::pi * k / settings_.lip_points;
+        const Eigen::Vector3d on_lip(0.5 * cup_.lip_length_m * std::cos(angle), 0.5 * cup_.lip_width_m * std::sin(angle), 0.0);
+        const auto hit = bvh_.first_hit(tcp * on_lip - from_outside_ * z, z, 0.0, from_outside_ + cup_.compliance_m);
+        if (!hit || hit->normal.dot(z) >= 0.0) return std::nullopt;  // over an edge or a hole, or inside the part
+        const double depth = hit->distance - from_outside_;
+        lowest = std::min(lowest, depth);
+        highest = std::max(highest, depth);
+        if (highest - lowest > cup_.compliance_m) return std::nullopt;
+    }
+    return 1.0 - (highest - lowest) / cup_.compliance_m;
+}
+
+// The cup's body behind the lip, and the approach line to the lip's centre, swept from outside the object.
+bool Sampler::body_collides(const Eigen::Isometry3d& tcp) const {
+    const Eigen::Vector3d z = tcp.linear().col(2);
+    const double centre_clear = from_outside_ - cup_.compliance_m;
+    if (bvh_.first_hit(tcp * Eigen::Vector3d(0, 0, -from_outside_), z, 0.0, centre_clear)) return true;
+    const double body_clear = from_outside_ - cup_.cup_height_m;
+    const int points = 16;
+    for (int k = 0; k < points; ++k) {
+        const double angle = 2.0 * std::numbers::pi * k / points;
+        const Eigen::Vector3d rim(cup_.body_radius_m * std::cos(angle), cup_.body_radius_m * std::sin(angle), -from_outside_);
+        if (bvh_.first_hit(tcp * rim, z, 0.0, body_clear)) return true;
+    }
+    return false;
+}
+
+// The largest share of a capacity the object's weight uses, over the gravity directions considered: the vacuum's
+// pull against pull-off, friction on the lip (μ times the lip's remaining load) against sliding, the lip's lever
+// (its smaller semi-axis) against bending and, with friction, against twisting.
+double Sampler::load_share(const Eigen::Vector3d& point, const Eigen::Vector3d& normal) const {
+    const double vacuum = holding_force();
+    const double lever = 0.5 * std::min(cup_.lip_length_m, cup_.lip_width_m);
+    const Eigen::Vector3d arm = surface_.centre_of_mass() - point;
+    double worst = 0.0;
+    for (const Eigen::Vector3d& down : gravity_directions_) {
+        const Eigen::Vector3d weight = settings_.object_mass_kg * standard_gravity * down;
+        const Eigen::Vector3d force = -weight;              // what the cup must apply at the point
+        const Eigen::Vector3d torque = -arm.cross(weight);  // and about it
+        const double pull = force.dot(normal);              // > 0: towards the cup
+        const double lip_load = vacuum - std::max(pull, 0.0);
+        if (!(lip_load > 0.0)) return std::numeric_limits<double>::infinity();
+        const double sliding = (force - force.dot(normal) * normal).norm() / (cup_.friction * lip_load);
+        const double bending = (torque - torque.dot(normal) * normal).norm() / (lever * lip_load);
+        const double twisting = std::abs(torque.dot(normal)) / (cup_.friction * lever * lip_load);
+        worst = std::max({worst, std::max(pull, 0.0) / vacuum, sliding, bending, twisting});
+    }
+    return worst;
+}
+
+}  // namespace suction
