@@ -2,6 +2,8 @@
 
 #include <grasp/plugins/candidate_views.hpp>
 
+#include <gtest/gtest.h>
+
 #include <array>
 #include <random>
 
@@ -102,6 +104,30 @@ ProcessedDataset process(const plugins::PluginInstance& step, const std::vector<
     result.candidates = std::move(collector.candidates());
     result.origins = collector.origins();
     return result;
+}
+
+SynthesisRun synthesize(plugins::PluginInstance& instance, const grasp_mesh_view& mesh, const nlohmann::json& gripper,
+                        uint64_t seed, uint64_t max_candidates, double min_quality) {
+    const std::string gripper_json = gripper.dump();
+    const grasp_synthesis_request request{sizeof(grasp_synthesis_request), 0, &mesh, gripper_json.c_str(), seed,
+                                          max_candidates, min_quality};
+    plugins::CandidateCollector collector;
+    std::array<char, 1024> text{};
+    grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
+    SynthesisRun run;
+    run.status = instance.interface<grasp_synthesis_interface>(GRASP_SYNTHESIS_INTERFACE_ID)
+                     .synthesize(instance.raw(), &request, collector.sink(), &message);
+    run.message = text.data();
+    run.candidates = std::move(collector.candidates());
+    return run;
+}
+
+double extra_number(const dataset::Candidate& candidate, const std::string& key) {
+    for (const auto& e : candidate.extras) {
+        if (e.section.empty() && e.key == key) return e.value.as<double>();
+    }
+    ADD_FAILURE() << "no extra key " << key;
+    return 0.0;
 }
 
 }  // namespace grasp::harness

@@ -42,6 +42,19 @@ std::unique_ptr<plugins::PluginInstance> make_instance(const std::filesystem::pa
 std::unique_ptr<plugins::PluginInstance> make_named_instance(const std::filesystem::path& library, const std::string& name,
                                                              const nlohmann::json& config = nlohmann::json::object());
 
+struct SynthesisRun {
+    grasp_status status = GRASP_OK;
+    std::vector<dataset::Candidate> candidates;
+    std::string message;  // the plugin's, when it failed
+};
+
+// One synthesis call of `instance` on `mesh` with the gripper description `gripper`.
+SynthesisRun synthesize(plugins::PluginInstance& instance, const grasp_mesh_view& mesh, const nlohmann::json& gripper,
+                        uint64_t seed, uint64_t max_candidates, double min_quality = 0.0);
+
+// The value of a candidate's top-level extra key as a number (a test failure when it has none).
+double extra_number(const dataset::Candidate& candidate, const std::string& key);
+
 dataset::Candidate make_candidate(const Eigen::Vector3d& position,
                                   const Eigen::Quaterniond& orientation = Eigen::Quaterniond::Identity(),
                                   const std::string& parent_frame = "");

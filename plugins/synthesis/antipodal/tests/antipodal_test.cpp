@@ -133,42 +133,17 @@ TEST(AntipodalSampler, AGripperDescriptionNamesTheKeyItRefuses) {
 
 namespace {
 
-struct PluginRun {
-    grasp_status status;
-    std::vector<dataset::Candidate> candidates;
-    std::string message;
-};
-
-PluginRun synthesize(const Box& box, const nlohmann::json& gripper, uint64_t seed, uint64_t count, double min_quality,
-                     const nlohmann::json& config = nlohmann::json::object()) {
+harness::SynthesisRun synthesize(const Box& box, const nlohmann::json& gripper, uint64_t seed, uint64_t count,
+                                 double min_quality, const nlohmann::json& config = nlohmann::json::object()) {
     const auto instance = harness::make_instance(GRASP_PLUGIN_FILE, config);
-    const grasp_mesh_view mesh = box.view();
-    const std::string gripper_json = gripper.dump();
-    const grasp_synthesis_request request{sizeof(grasp_synthesis_request), 0, &mesh, gripper_json.c_str(), seed,
-                                          count, min_quality};
-    plugins::CandidateCollector collector;
-    std::array<char, 512> text{};
-    grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
-    PluginRun run{instance->interface<grasp_synthesis_interface>(GRASP_SYNTHESIS_INTERFACE_ID)
-                      .synthesize(instance->raw(), &request, collector.sink(), &message),
-                  {}, text.data()};
-    run.candidates = std::move(collector.candidates());
-    return run;
-}
-
-double extra(const dataset::Candidate& c, const std::string& key) {
-    for (const auto& e : c.extras) {
-        if (e.section.empty() && e.key == key) return e.value.as<double>();
-    }
-    ADD_FAILURE() << "no extra key " << key;
-    return 0.0;
+    return harness::synthesize(*instance, box.view(), gripper, seed, count, min_quality);
 }
 
 }  // namespace
 
 TEST(AntipodalPlugin, CandidatesCarryTheRegistrysParametersAndTheirQuality) {
     const Box box({0.04, 0.03, 0.05});
-    const PluginRun run = synthesize(box, {{"force_n", 80.0}, {"velocity_mps", 0.05}, {"grasping_model", 2}}, 3, 40, 0.0);
+    const harness::SynthesisRun run = synthesize(box, {{"force_n", 80.0}, {"velocity_mps", 0.05}, {"grasping_model", 2}}, 3, 40, 0.0);
     ASSERT_EQ(run.status, GRASP_OK) << run.message;
     ASSERT_EQ(run.candidates.size(), 40u);
     for (const auto& c : run.candidates) {
@@ -182,10 +157,10 @@ TEST(AntipodalPlugin, CandidatesCarryTheRegistrysParametersAndTheirQuality) {
         EXPECT_NEAR(c.gripper_parameters[2], 1.2 * width, 1e-9);
         EXPECT_NEAR(c.gripper_parameters[4], 1.2 * width, 1e-9);
         EXPECT_EQ(c.gripper_parameters[5], 2.0);
-        EXPECT_GT(extra(c, "quality"), 0.0);
-        EXPECT_NEAR(extra(c, "width"), width, 1e-9);
+        EXPECT_GT(harness::extra_number(c, "quality"), 0.0);
+        EXPECT_NEAR(harness::extra_number(c, "width"), width, 1e-9);
     }
-    const PluginRun pneumatic = synthesize(box, {{"gripper_type", 2}, {"stroke_m", {0.02, 0.06}}}, 3, 10, 0.0);
+    const harness::SynthesisRun pneumatic = synthesize(box, {{"gripper_type", 2}, {"stroke_m", {0.02, 0.06}}}, 3, 10, 0.0);
     ASSERT_EQ(pneumatic.status, GRASP_OK) << pneumatic.message;
     for (const auto& c : pneumatic.candidates) {
         EXPECT_EQ(c.gripper_type, 2);
@@ -196,17 +171,17 @@ TEST(AntipodalPlugin, CandidatesCarryTheRegistrysParametersAndTheirQuality) {
 
 TEST(AntipodalPlugin, TheQualityFloorTheSeedAndTheCountAreHonoured) {
     const Box box({0.04, 0.03, 0.05});
-    const PluginRun all = synthesize(box, {}, 9, 60, 0.0);
+    const harness::SynthesisRun all = synthesize(box, {}, 9, 60, 0.0);
     ASSERT_EQ(all.status, GRASP_OK) << all.message;
     std::vector<double> qualities;
-    for (const auto& c : all.candidates) qualities.push_back(extra(c, "quality"));
+    for (const auto& c : all.candidates) qualities.push_back(harness::extra_number(c, "quality"));
     std::sort(qualities.begin(), qualities.end());
     const double median = qualities[qualities.size() / 2];
-    const PluginRun good = synthesize(box, {}, 9, 20, median);
+    const harness::SynthesisRun good = synthesize(box, {}, 9, 20, median);
     ASSERT_EQ(good.status, GRASP_OK);
     EXPECT_EQ(good.candidates.size(), 20u);
-    for (const auto& c : good.candidates) EXPECT_GE(extra(c, "quality"), median);
-    const PluginRun again = synthesize(box, {}, 9, 60, 0.0);
+    for (const auto& c : good.candidates) EXPECT_GE(harness::extra_number(c, "quality"), median);
+    const harness::SynthesisRun again = synthesize(box, {}, 9, 60, 0.0);
     ASSERT_EQ(again.candidates.size(), all.candidates.size());
     for (std::size_t i = 0; i < all.candidates.size(); ++i) {
         EXPECT_EQ(again.candidates[i].pose.position, all.candidates[i].pose.position);
@@ -216,7 +191,7 @@ TEST(AntipodalPlugin, TheQualityFloorTheSeedAndTheCountAreHonoured) {
 
 TEST(AntipodalPlugin, AFingerJointGivesTheDofFromTheWidth) {
     const Box box({0.04, 0.04, 0.04});
-    const PluginRun run = synthesize(box, {{"stroke_m", {0.0, 0.08}}, {"finger_joint", {{"open", 0.0}, {"closed", 0.8}}}}, 1, 5, 0.0);
+    const harness::SynthesisRun run = synthesize(box, {{"stroke_m", {0.0, 0.08}}, {"finger_joint", {{"open", 0.0}, {"closed", 0.8}}}}, 1, 5, 0.0);
     ASSERT_EQ(run.status, GRASP_OK) << run.message;
     for (const auto& c : run.candidates) {
         ASSERT_EQ(c.dofs.size(), 1u);
@@ -226,14 +201,14 @@ TEST(AntipodalPlugin, AFingerJointGivesTheDofFromTheWidth) {
 
 TEST(AntipodalPlugin, ABadGripperIsRefusedWithTheKey) {
     const Box box({0.04, 0.04, 0.04});
-    const PluginRun run = synthesize(box, {{"finger", {{"width_m", "wide"}}}}, 1, 5, 0.0);
+    const harness::SynthesisRun run = synthesize(box, {{"finger", {{"width_m", "wide"}}}}, 1, 5, 0.0);
     EXPECT_EQ(run.status, GRASP_ERROR_INVALID_ARGUMENT);
     EXPECT_EQ(run.message, "gripper: finger/width_m: expected a positive number");
 }
 
 TEST(AntipodalPlugin, AnObjectTheGripperCannotHoldEndsWithAWarningNotAHang) {
     const Box huge({0.5, 0.5, 0.5});
-    const PluginRun run = synthesize(huge, {}, 1, 10, 0.0, {{"max_samples_per_candidate", 50}});
+    const harness::SynthesisRun run = synthesize(huge, {}, 1, 10, 0.0, {{"max_samples_per_candidate", 50}});
     EXPECT_EQ(run.status, GRASP_OK);
     EXPECT_TRUE(run.candidates.empty());
 }

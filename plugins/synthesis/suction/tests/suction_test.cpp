@@ -147,26 +147,10 @@ TEST(SuctionSampler, ACupDescriptionNamesTheKeyItRefuses) {
 
 namespace {
 
-struct PluginRun {
-    grasp_status status;
-    std::vector<dataset::Candidate> candidates;
-    std::string message;
-};
-
-PluginRun synthesize(const Mesh& mesh, const nlohmann::json& cup, uint64_t seed, uint64_t count,
-                     const nlohmann::json& config = nlohmann::json::object()) {
+harness::SynthesisRun synthesize(const Mesh& mesh, const nlohmann::json& cup, uint64_t seed, uint64_t count,
+                                 const nlohmann::json& config = nlohmann::json::object()) {
     const auto instance = harness::make_instance(GRASP_PLUGIN_FILE, config);
-    const grasp_mesh_view view = mesh.view();
-    const std::string cup_json = cup.dump();
-    const grasp_synthesis_request request{sizeof(grasp_synthesis_request), 0, &view, cup_json.c_str(), seed, count, 0.0};
-    plugins::CandidateCollector collector;
-    std::array<char, 512> text{};
-    grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
-    PluginRun run{instance->interface<grasp_synthesis_interface>(GRASP_SYNTHESIS_INTERFACE_ID)
-                      .synthesize(instance->raw(), &request, collector.sink(), &message),
-                  {}, text.data()};
-    run.candidates = std::move(collector.candidates());
-    return run;
+    return harness::synthesize(*instance, mesh.view(), cup, seed, count);
 }
 
 }  // namespace
@@ -174,7 +158,7 @@ PluginRun synthesize(const Mesh& mesh, const nlohmann::json& cup, uint64_t seed,
 TEST(SuctionPlugin, CandidatesCarryTheCupAndTheirQualityAndRepeatForASeed) {
     const Mesh part = box({0.1, 0.08, 0.05});
     const nlohmann::json oval{{"lip", {{"length_m", 0.076}, {"width_m", 0.022}}}, {"compliance_m", 0.005}};
-    const PluginRun run = synthesize(part, oval, 4, 30, {{"turns", 4}});
+    const harness::SynthesisRun run = synthesize(part, oval, 4, 30, {{"turns", 4}});
     ASSERT_EQ(run.status, GRASP_OK) << run.message;
     ASSERT_EQ(run.candidates.size(), 30u);
     for (const auto& c : run.candidates) {
@@ -190,12 +174,12 @@ TEST(SuctionPlugin, CandidatesCarryTheCupAndTheirQualityAndRepeatForASeed) {
             EXPECT_LE(std::abs(c.pose.position[k]) + 0.5 * 0.076 * std::abs(long_axis[k]), half + 1e-3);
         }
     }
-    const PluginRun again = synthesize(part, oval, 4, 30, {{"turns", 4}});
+    const harness::SynthesisRun again = synthesize(part, oval, 4, 30, {{"turns", 4}});
     ASSERT_EQ(again.candidates.size(), run.candidates.size());
     for (std::size_t i = 0; i < run.candidates.size(); ++i) {
         EXPECT_EQ(again.candidates[i].pose.position, run.candidates[i].pose.position);
     }
-    const PluginRun refused = synthesize(part, {{"lip", "round"}}, 4, 30);
+    const harness::SynthesisRun refused = synthesize(part, {{"lip", "round"}}, 4, 30);
     EXPECT_EQ(refused.status, GRASP_ERROR_INVALID_ARGUMENT);
     EXPECT_EQ(refused.message, "gripper: lip: expected {length_m, width_m} or {diameter_m}");
 }
