@@ -1,12 +1,12 @@
 # Benchmarks: each runs the simple reference method in the same process and prints the ratio. Not run by ctest;
 # build/bin/postprocess_bench prints the figures in docs/performance.md.
 add_executable(postprocess_bench postprocess_bench.cpp)
-target_link_libraries(postprocess_bench PRIVATE grasp_core)
+target_link_libraries(postprocess_bench PRIVATE grasp_dataset grasp_geometry grasp_plugins grasp_postprocess grasp_util)
 add_dependencies(postprocess_bench grasp-plugin-probe grasp_postprocessing_load_candidates grasp_postprocessing_distance_filter
                  grasp_postprocessing_tcp_angle_twin grasp_postprocessing_obj_angle_twin)
 
 add_executable(selection_bench selection_bench.cpp)
-target_link_libraries(selection_bench PRIVATE grasp_core grasp_joints_kinematics grasp_collision_index pcl_common pcl_io pcl_filters)
+target_link_libraries(selection_bench PRIVATE grasp_geometry grasp_selection grasp_util grasp_joints_kinematics grasp_collision_index pcl_common pcl_io pcl_filters)
 add_dependencies(selection_bench grasp-plugin-probe grasp_scoring_depth grasp_scoring_tcp_angles grasp_scoring_joints
                  grasp_scoring_workspace grasp_scoring_collision)
 

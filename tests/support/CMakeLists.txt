@@ -2,7 +2,7 @@
 # plugin instances.
 add_library(grasp_test_support STATIC plugin_harness.cpp)
 target_include_directories(grasp_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(grasp_test_support PUBLIC grasp_core GTest::gtest)
+target_link_libraries(grasp_test_support PUBLIC grasp_dataset grasp_plugins grasp_util GTest::gtest)
 target_compile_definitions(grasp_test_support PUBLIC
   GRASP_BUILD_DIR="${PROJECT_BINARY_DIR}"
   GRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

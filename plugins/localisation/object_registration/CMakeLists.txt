@@ -21,5 +21,5 @@ target_link_libraries(make-registration-scene PRIVATE grasp_synthetic_scene gras
 if(GRASP_BUILD_TESTS)
   grasp_add_plugin_test(grasp_localisation_object_registration tests/registration_test.cpp
                         tests/object_registration_test.cpp)
-  target_link_libraries(grasp_localisation_object_registration_test PRIVATE grasp_synthetic_scene grasp_scene pcl_io)
+  target_link_libraries(grasp_localisation_object_registration_test PRIVATE grasp_synthetic_scene grasp_scene grasp_config pcl_io)
 endif()

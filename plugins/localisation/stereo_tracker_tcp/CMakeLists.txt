@@ -1,5 +1,5 @@
 grasp_add_plugin(grasp_localisation_stereo_tracker_tcp SOURCES stereo_tracker_tcp.cpp tracker_client.cpp
-                 LINK grasp_tracker_protocol Threads::Threads)
+                 LINK grasp_tracker Threads::Threads)
 if(GRASP_BUILD_TESTS)
   grasp_add_plugin_test(grasp_localisation_stereo_tracker_tcp tests/stereo_tracker_tcp_test.cpp)
   target_compile_definitions(grasp_localisation_stereo_tracker_tcp_test PRIVATE

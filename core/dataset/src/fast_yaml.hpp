@@ -2,7 +2,7 @@
 // quoted scalars, comments. It hands over one top-level entry at a time, so memory stays flat for any file size.
 // Anything outside that subset (anchors, tags, block scalars, block sequences, multi-line scalars, odd escapes) or
 // malformed throws FastYaml::Unsupported, and the caller parses the whole file with yaml-cpp instead, which also
-// gives the syntax error messages. Private to core/src/dataset.
+// gives the syntax error messages. Private to core/dataset/src.
 #pragma once
 
 #include <yaml-cpp/yaml.h>

@@ -1,0 +1,6 @@
+# graspd's engine: the teaching session, the tool link, the localisers and the HTTP API on one Asio event loop.
+grasp_add_component(daemon
+  SOURCES src/config.cpp src/daemon.cpp src/event_hub.cpp src/http_api.cpp src/http_client.cpp
+  PUBLIC grasp_plugins nlohmann_json::nlohmann_json Boost::headers
+  PRIVATE grasp_config grasp_dataset grasp_geometry grasp_selection grasp_teaching grasp_tool_link grasp_util
+          Threads::Threads)

@@ -1,0 +1,5 @@
+# Synthesis jobs (`grasp synth`): the job file, the mesh, the plugin run.
+grasp_add_component(synthesis
+  SOURCES src/synthesis_job.cpp
+  PUBLIC grasp_dataset grasp_plugins nlohmann_json::nlohmann_json
+  PRIVATE grasp_config grasp_scene grasp_util)

@@ -1,0 +1,9 @@
+# The teaching journal: every taught grasp on disk (fsync) before the operator hears "saved", resumable after a
+# crash.
+grasp_add_component(teaching
+  SOURCES src/journal.cpp
+  PUBLIC grasp_dataset grasp_util nlohmann_json::nlohmann_json
+  PRIVATE grasp_geometry)
+if(GRASP_BUILD_TESTS)
+  grasp_add_component_test(teaching SOURCES tests/journal_test.cpp LINK grasp_test_support)
+endif()

@@ -1,0 +1,5 @@
+# The stereo tracker's wire protocol (docs/protocol/stereo-tracker.md), shared by stereo_tracker_tcp and
+# tracker-sim.
+grasp_add_component(tracker
+  SOURCES src/tracker_protocol.cpp
+  PUBLIC grasp_geometry nlohmann_json::nlohmann_json)
