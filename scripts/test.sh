@@ -1,9 +1,36 @@
 #!/usr/bin/env bash
 # The test command: installs what is missing, builds warning-free (-Werror) and runs every test, then does the
-# same under AddressSanitizer + UndefinedBehaviorSanitizer. Build trees: build/ and build-asan/.
+# same under AddressSanitizer + UndefinedBehaviorSanitizer, then fuzzes the tool protocol. Build trees: build/ and
+# build-asan/. Each phase's wall time is printed at the end (and when a phase fails), so a slow CI run says where
+# its time went.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
+
+phases=()
+phase_started=0
+current_phase=""
+begin_phase() {
+  end_phase
+  current_phase="$1"
+  phase_started=$SECONDS
+  echo "== $1"
+}
+end_phase() {
+  [ -n "$current_phase" ] && phases+=("$(printf '%6d s  %s' $((SECONDS - phase_started)) "$current_phase")")
+  current_phase=""
+}
+report_phases() {
+  local status=$?
+  end_phase
+  echo "== wall time per phase"
+  printf '%s\n' "${phases[@]}"
+  printf '%6d s  in all\n' "$SECONDS"
+  return $status
+}
+trap report_phases EXIT
+
+begin_phase "install the Debian packages that are missing"
 scripts/install-deps.sh
 
 export CTEST_OUTPUT_ON_FAILURE=1
@@ -11,14 +38,13 @@ export CTEST_OUTPUT_ON_FAILURE=1
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}"
 
-run_suite() {
-  scripts/build.sh "$@"
-  ctest --test-dir "$1" --parallel "$(nproc)" --timeout 900
-}
-
-echo "== build and test"
-run_suite build
-echo "== build and test under AddressSanitizer + UndefinedBehaviorSanitizer"
-run_suite build-asan -DGRASP_SANITIZE=ON
-echo "== fuzz the handler-tool protocol decoder (libFuzzer) from its corpus"
+begin_phase "build"
+scripts/build.sh build
+begin_phase "test"
+ctest --test-dir build --parallel "$(nproc)" --timeout 900
+begin_phase "build under AddressSanitizer + UndefinedBehaviorSanitizer"
+scripts/build.sh build-asan -DGRASP_SANITIZE=ON
+begin_phase "test under AddressSanitizer + UndefinedBehaviorSanitizer"
+ctest --test-dir build-asan --parallel "$(nproc)" --timeout 900
+begin_phase "fuzz the handler-tool protocol decoder (libFuzzer) from its corpus"
 scripts/fuzz.sh
