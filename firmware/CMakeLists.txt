@@ -55,7 +55,7 @@ endif()
 # logic compiled for the host (the software twin).
 add_library(grasp_handler_tool_bench_console STATIC sim/bench_console.cpp sim/stand_in.cpp)
 target_include_directories(grasp_handler_tool_bench_console PUBLIC sim handler_tool)
-target_link_libraries(grasp_handler_tool_bench_console PUBLIC Threads::Threads)
+target_link_libraries(grasp_handler_tool_bench_console PUBLIC Threads::Threads PRIVATE grasp_util)
 add_executable(handler-tool-twin twin/twin_main.cpp)
 target_link_libraries(handler-tool-twin PRIVATE grasp_handler_tool_bench_console grasp_handler_tool_logic)
 add_executable(handler-tool-sim sim/simavr_harness.cpp)

@@ -2,6 +2,8 @@
 
 #include "bench_console.hpp"
 
+#include <grasp/util/spawn.hpp>
+
 #include <cerrno>
 #include <csignal>
 #include <cstring>
@@ -33,19 +35,12 @@ StandIn::StandIn(std::vector<std::string> argv, std::chrono::milliseconds start_
     if (::pipe2(in_pipe, O_CLOEXEC) != 0 || ::pipe2(out_pipe, O_CLOEXEC) != 0) {
         throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
     }
-    std::vector<char*> args;
-    for (std::string& a : argv) args.push_back(a.data());
-    args.push_back(nullptr);
-    pid_ = ::fork();
-    if (pid_ < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-    if (pid_ == 0) {
-        ::setpgid(0, 0);
-        ::dup2(in_pipe[0], STDIN_FILENO);
-        ::dup2(out_pipe[1], STDOUT_FILENO);
-        ::execv(args[0], args.data());
-        ::_exit(127);
+    try {
+        pid_ = grasp::spawn(argv, {.standard_input = in_pipe[0], .standard_output = out_pipe[1]});
+    } catch (...) {
+        for (const int fd : {in_pipe[0], in_pipe[1], out_pipe[0], out_pipe[1]}) ::close(fd);
+        throw;
     }
-    ::setpgid(pid_, pid_);
     ::close(in_pipe[0]);
     ::close(out_pipe[1]);
     to_child_ = in_pipe[1];

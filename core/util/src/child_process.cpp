@@ -1,12 +1,13 @@
 #include <grasp/util/child_process.hpp>
 
+#include <grasp/util/spawn.hpp>
+
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <poll.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <system_error>
 #include <thread>
@@ -21,31 +22,21 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, Options options) {
     if (options.capture_output && ::pipe2(fds, O_CLOEXEC) != 0) {
         throw std::system_error(errno, std::generic_category(), "pipe");
     }
-    const pid_t parent = ::getpid();
-    pid_ = ::fork();
-    if (pid_ < 0) throw std::system_error(errno, std::generic_category(), "fork");
-    if (pid_ == 0) {
-        ::setpgid(0, 0);
-        // If the parent dies without stopping us (kill -9), the kernel ends us too: no child outlives its host.
-        ::prctl(PR_SET_PDEATHSIG, SIGTERM);
-        if (::getppid() != parent) ::_exit(127);  // the parent died before prctl
-        if (options.capture_output) {
-            ::dup2(fds[1], STDOUT_FILENO);
-        } else if (options.output_to_stderr) {
-            ::dup2(STDERR_FILENO, STDOUT_FILENO);
-        }
-        const int null = ::open("/dev/null", O_RDONLY);
-        if (null >= 0) ::dup2(null, STDIN_FILENO);
-        for (const auto& [name, value] : options.environment) ::setenv(name.c_str(), value.c_str(), 1);
-        std::vector<char*> args;
-        for (std::string& arg : argv) args.push_back(arg.data());
-        args.push_back(nullptr);
-        ::execv(args[0], args.data());
-        const std::string message = "cannot execute " + argv[0] + ": " + std::strerror(errno) + "\n";
-        [[maybe_unused]] ssize_t ignored = ::write(STDERR_FILENO, message.data(), message.size());
-        ::_exit(127);
+    SpawnOptions spawning{.environment = std::move(options.environment), .end_with_parent = true};
+    if (options.capture_output) {
+        spawning.standard_output = fds[1];
+    } else if (options.output_to_stderr) {
+        spawning.standard_output = STDERR_FILENO;
     }
-    ::setpgid(pid_, pid_);  // also here, so the group exists whichever side runs first
+    try {
+        pid_ = spawn(argv, spawning);
+    } catch (...) {
+        if (options.capture_output) {
+            ::close(fds[0]);
+            ::close(fds[1]);
+        }
+        throw;
+    }
     if (options.capture_output) {
         ::close(fds[1]);
         output_ = fds[0];

@@ -1,5 +1,7 @@
 #include <grasp/util/process.hpp>
 
+#include <grasp/util/spawn.hpp>
+
 #include <cerrno>
 #include <csignal>
 #include <cstring>
@@ -25,6 +27,7 @@ std::string ProcessResult::describe_end() const {
 
 namespace {
 
+// Both ends are closed when it goes, whichever way run_process leaves.
 struct Pipe {
     int read = -1;
     int write = -1;
@@ -34,24 +37,17 @@ struct Pipe {
         read = fds[0];
         write = fds[1];
     }
+    ~Pipe() {
+        close(read);
+        close(write);
+    }
+    Pipe(const Pipe&) = delete;
+    Pipe& operator=(const Pipe&) = delete;
+    static void close(int& fd) {
+        if (fd >= 0) ::close(fd);
+        fd = -1;
+    }
 };
-
-[[noreturn]] void exec_child(const std::vector<std::string>& argv, const ProcessOptions& options, const Pipe& out,
-                             const Pipe& err) {
-    ::setpgid(0, 0);
-    ::dup2(out.write, STDOUT_FILENO);
-    ::dup2(err.write, STDERR_FILENO);
-    const int null = ::open("/dev/null", O_RDONLY);
-    if (null >= 0) ::dup2(null, STDIN_FILENO);
-    for (const auto& [name, value] : options.environment) ::setenv(name.c_str(), value.c_str(), 1);
-    std::vector<char*> args;
-    for (const std::string& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
-    args.push_back(nullptr);
-    ::execv(args[0], args.data());
-    const std::string message = "cannot execute " + argv[0] + ": " + std::strerror(errno) + "\n";
-    [[maybe_unused]] ssize_t ignored = ::write(STDERR_FILENO, message.data(), message.size());
-    ::_exit(127);
-}
 
 }  // namespace
 
@@ -60,14 +56,20 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOpt
     Pipe out;
     Pipe err;
     const auto start = std::chrono::steady_clock::now();
-    const pid_t pid = ::fork();
-    if (pid < 0) throw std::system_error(errno, std::generic_category(), "fork");
-    if (pid == 0) exec_child(argv, options, out, err);
-    ::setpgid(pid, pid);  // also here, so the group exists whichever side runs first
-    ::close(out.write);
-    ::close(err.write);
-
     ProcessResult result;
+    pid_t pid = -1;
+    try {
+        pid = spawn(argv, {.environment = options.environment, .standard_output = out.write, .standard_error = err.write});
+    } catch (const SpawnError& error) {
+        result.exit_code = 127;
+        result.standard_error = std::string(error.what()) + "\n";
+        result.elapsed = std::chrono::steady_clock::now() - start;
+        return result;
+    }
+    Pipe::close(out.write);
+    Pipe::close(err.write);
+
+    std::array<Pipe*, 2> pipes{&out, &err};
     std::array<pollfd, 2> fds{pollfd{out.read, POLLIN, 0}, pollfd{err.read, POLLIN, 0}};
     std::array<std::string*, 2> sinks{&result.standard_output, &result.standard_error};
     int open_streams = 2;
@@ -91,15 +93,14 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOpt
             if (n > 0) {
                 sinks[i]->append(buffer, static_cast<std::size_t>(n));
             } else if (n == 0 || errno != EINTR) {
-                ::close(fds[i].fd);
+                Pipe::close(pipes[i]->read);
                 fds[i].fd = -1;
                 --open_streams;
             }
         }
     }
-    for (pollfd& fd : fds) {
-        if (fd.fd >= 0) ::close(fd.fd);
-    }
+    Pipe::close(out.read);
+    Pipe::close(err.read);
     // A child may close its output and go on running: the timeout still holds until it is reaped.
     int status = 0;
     for (;;) {

@@ -20,7 +20,8 @@ public:
         std::vector<std::pair<std::string, std::string>> environment = {};
     };
 
-    // Starts it; throws std::system_error if it cannot.
+    // Starts it (through spawn(), spawn.hpp); throws SpawnError when the program cannot be executed,
+    // std::system_error when no process can be made.
     ChildProcess(std::vector<std::string> argv, Options options);
     explicit ChildProcess(std::vector<std::string> argv) : ChildProcess(std::move(argv), Options{}) {}
     ~ChildProcess();

@@ -1,5 +1,5 @@
-// The one process runner: probes, conformance checks and (later) executors and terminators. The child gets its
-// own process group, so a timeout kills everything it started.
+// Runs a command to completion: probes and conformance checks. Started through spawn() (spawn.hpp), in a process
+// group of its own, so a timeout kills everything it started.
 #pragma once
 
 #include <chrono>
@@ -27,7 +27,8 @@ struct ProcessOptions {
     std::vector<std::pair<std::string, std::string>> environment;  // added to (or replacing in) the parent's
 };
 
-// Runs argv[0] (a path) with `argv`, capturing both output streams. Throws std::system_error if it cannot start.
+// Runs argv[0] (a path) with `argv`, capturing both output streams. A program that cannot be executed ends with
+// code 127 and says why on standard_error, as in a shell; std::system_error when no process can be made.
 ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOptions& options = {});
 
 }  // namespace grasp
