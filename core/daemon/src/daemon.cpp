@@ -2,6 +2,7 @@
 
 #include <grasp/daemon/event_hub.hpp>
 #include <grasp/daemon/http_api.hpp>
+#include <grasp/daemon/session_phase.hpp>
 #include <grasp/dataset/io.hpp>
 #include <grasp/geometry/pose.hpp>
 #include <grasp/plugins/instance.hpp>
@@ -136,7 +137,7 @@ struct Daemon::Impl final : ApiHandler {
     std::map<std::string, std::unique_ptr<selection::Selector>> selectors;
     std::map<std::string, std::shared_ptr<const selection::PreparedDataset>> datasets;
 
-    std::string phase = "starting";  // starting, waiting_for_localisers, teaching, stopped, stopping, failed
+    SessionPhase phase = SessionPhase::waiting_for_localisers;
     std::string problem;            // the last thing that went wrong, for /status
     int exit_code = 0;
     bool tool_connected = false, saving = false;
@@ -189,7 +190,6 @@ struct Daemon::Impl final : ApiHandler {
         });
         tool_localiser.start();
         object_localiser.start();
-        phase = "waiting_for_localisers";
         asio::post(workers, [this] { wait_for_localisers(); });
         open_tool();
         service_tool();
@@ -211,8 +211,8 @@ struct Daemon::Impl final : ApiHandler {
             }
         }
         asio::post(io, [this] {
-            if (phase != "waiting_for_localisers") return;
-            phase = "teaching";
+            if (phase != SessionPhase::waiting_for_localisers) return;
+            phase = SessionPhase::teaching;
             note("ready", "both localisers are ready");
             if (tool_connected) tool->link().send(wire::type::get_state, {});
         });
@@ -230,7 +230,7 @@ struct Daemon::Impl final : ApiHandler {
             tool.reset();
             reopen_timer.expires_after(std::chrono::seconds(1));
             reopen_timer.async_wait([this](boost::system::error_code error) {
-                if (!error && phase != "stopping") open_tool();
+                if (!error && phase != SessionPhase::stopping) open_tool();
             });
             return;
         }
@@ -267,10 +267,10 @@ struct Daemon::Impl final : ApiHandler {
         tool_readable.reset();
         tool.reset();
         tool_connected = false;
-        if (phase == "stopping") return;
+        if (phase == SessionPhase::stopping) return;
         reopen_timer.expires_after(std::chrono::seconds(1));
         reopen_timer.async_wait([this](boost::system::error_code error) {
-            if (!error && phase != "stopping") open_tool();
+            if (!error && phase != SessionPhase::stopping) open_tool();
         });
     }
 
@@ -292,7 +292,7 @@ struct Daemon::Impl final : ApiHandler {
         case Kind::state_report:
             tool_state = e.state;
             note("tool_state", tool_link::state_name(e.state), {{"state", tool_link::state_name(e.state)}});
-            if (e.state == wire::state::waiting_server && phase == "teaching") {
+            if (e.state == wire::state::waiting_server && phase == SessionPhase::teaching) {
                 tool->link().send(wire::type::start, {static_cast<uint8_t>(config.tool.gripper_type)});
             }
             break;
@@ -318,9 +318,10 @@ struct Daemon::Impl final : ApiHandler {
     }
 
     void begin_save() {
-        if (phase != "teaching" || saving) {
+        if (phase != SessionPhase::teaching || saving) {
             answer(wire::type::save_result, wire::result::error, wire::reason::internal);
-            note("save_refused", phase != "teaching" ? "not teaching (" + phase + ")" : "a save is in progress");
+            note("save_refused", phase != SessionPhase::teaching ? "not teaching (" + std::string(to_string(phase)) + ")"
+                                                                 : "a save is in progress");
             return;
         }
         saving = true;
@@ -401,14 +402,14 @@ struct Daemon::Impl final : ApiHandler {
     // Ending -------------------------------------------------------------------------------------------------------
 
     void shutdown(const std::string& why, int code) {
-        if (phase == "stopping") return;
+        if (phase == SessionPhase::stopping) return;
         if (code != 0) {
             problem = why;
             spdlog::error("graspd: {}", why);
         } else {
             spdlog::info("graspd: stopping ({})", why);
         }
-        phase = "stopping";
+        phase = SessionPhase::stopping;
         exit_code = code;
         signals.cancel();
         link_timer.cancel();
@@ -432,7 +433,7 @@ struct Daemon::Impl final : ApiHandler {
             latency = {{"count", save_ack_ms.size()}, {"last_ms", save_ack_ms.back()},
                        {"mean_ms", sum / save_ack_ms.size()}, {"max_ms", worst}};
         }
-        return {{"phase", phase},
+        return {{"phase", std::string(to_string(phase))},
                 {"problem", problem},
                 {"tool", {{"device", config.tool.device},
                           {"connected", tool_connected},
@@ -483,18 +484,18 @@ struct Daemon::Impl final : ApiHandler {
                 respond({200, {{"file", config.dataset_file.string()}, {"grasps", journal->grasps().size()}}});
             } else if (path == "/session/stop") {
                 if (!only("POST")) return;
-                if (phase == "teaching") {
-                    phase = "stopped";
+                if (phase == SessionPhase::teaching) {
+                    phase = SessionPhase::stopped;
                     if (tool) tool->link().send(wire::type::reset, {});
                 }
-                respond({200, {{"phase", phase}}});
+                respond({200, {{"phase", std::string(to_string(phase))}}});
             } else if (path == "/session/start") {
                 if (!only("POST")) return;
-                if (phase == "stopped") {
-                    phase = "teaching";
+                if (phase == SessionPhase::stopped) {
+                    phase = SessionPhase::teaching;
                     if (tool) tool->link().send(wire::type::get_state, {});
                 }
-                respond({200, {{"phase", phase}}});
+                respond({200, {{"phase", std::string(to_string(phase))}}});
             } else if (path == "/datasets") {
                 if (only("POST")) preload(body, respond);
             } else if (path == "/select") {
