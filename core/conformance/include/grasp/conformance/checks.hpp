@@ -1,4 +1,4 @@
-// The conformance checks a plugin library must pass (../docs/conformance.md lists them with what they prove).
+// The conformance checks a plugin library must pass (docs/conformance.md lists them with what they prove).
 #pragma once
 
 #include <filesystem>
@@ -18,13 +18,18 @@ struct CheckResult {
     double seconds = 0.0;
 };
 
+// A check returns what it saw when the plugin passes; it throws when the plugin fails or the check does not apply
+// (run_check turns that into the outcome).
+using CheckFunction = std::string (*)(const std::filesystem::path& library);
+
 struct CheckSpec {
     std::string name;
     std::vector<std::string> depends_on;  // skipped unless all of these passed
     std::string summary;
+    CheckFunction function;
 };
 
-// Every check, in the order they run.
+// Every check, in the order they run: the one table of names, dependencies, summaries and functions.
 const std::vector<CheckSpec>& all_checks();
 
 // Runs check `name` on the library at `path` in this process. A check that finds the plugin at fault returns
