@@ -1,4 +1,4 @@
-# The registry of the dataset standard (DOMAIN §2): what the numbers in `method/type` and `gripper/type` mean, and
+# The registry of the dataset standard (docs/domain.md §2): what the numbers in `method/type` and `gripper/type` mean, and
 # how to read each gripper type's `gripper/parameters`. Extend it with your own file (grasp ... --registry FILE):
 # a later file adds types and overrides the ones it repeats.
 method_types:

@@ -1,7 +1,7 @@
-// The handler tool's logic (DOMAIN §5, thesis Figure 4.7 and Table 4.1): the Moore machine, button debouncing and
-// hold timing, and the protocol's link layer (sequence numbers, acknowledgement and retries, heartbeat, link loss).
-// Portable C++14 with <stdint.h> only and no clock of its own: time comes in as milliseconds, so the same code runs
-// in the firmware (avr-g++) and in host tests (g++, sanitizers).
+// The handler tool's logic (docs/domain.md §5, thesis Figure 4.7 and Table 4.1): the Moore machine, button debouncing
+// and hold timing, and the protocol's link layer (sequence numbers, acknowledgement and retries, heartbeat, link loss).
+// Portable C++14 with <stdint.h> only and no clock of its own: time comes in as milliseconds, so the same code runs in
+// the firmware (avr-g++) and in host tests (g++, sanitizers).
 #ifndef GRASP_HANDLER_TOOL_HPP
 #define GRASP_HANDLER_TOOL_HPP
 

@@ -63,7 +63,7 @@ constexpr uint8_t not_now = 3;           // not enabled in the current state
 constexpr uint8_t incompatible_version = 4;
 }  // namespace refusal
 
-// The tool's states (state_report), as in DOMAIN §5.
+// The tool's states (state_report), as in docs/domain.md §5.
 namespace state {
 constexpr uint8_t waiting_server = 0;
 constexpr uint8_t running = 1;

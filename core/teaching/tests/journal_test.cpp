@@ -1,5 +1,5 @@
 // The teaching journal: what was acknowledged survives a reopen, a torn last record and kill -9; anything else that is
-// unreadable is refused with its line, and the grasp arithmetic of DOMAIN §4.
+// unreadable is refused with its line, and the grasp arithmetic of docs/domain.md §4.
 #include <grasp/teaching/journal.hpp>
 
 #include "plugin_harness.hpp"

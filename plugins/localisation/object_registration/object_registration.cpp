@@ -1,8 +1,8 @@
-// object_registration (DOMAIN §4, thesis §4.1.3.3): the object's pose from registering its model (a CAD mesh or a
-// model cloud) against a scene cloud from a camera. The registration runs on a worker thread from the first
-// readiness check or pose request (graspd checks readiness right after loading) and again whenever the scene
-// changes, so that check_ready can say "registering" while the daemon waits and get_pose answers from the result
-// without blocking the teaching loop.
+// object_registration (docs/domain.md §4, thesis §4.1.3.3): the object's pose from registering its model (a CAD mesh or
+// a model cloud) against a scene cloud from a camera. The registration runs on a worker thread from the first readiness
+// check or pose request (graspd checks readiness right after loading) and again whenever the scene changes, so that
+// check_ready can say "registering" while the daemon waits and get_pose answers from the result without blocking the
+// teaching loop.
 #include "registration.hpp"
 
 #include <grasp/geometry/pose_json.hpp>

@@ -1,4 +1,4 @@
-// static_pose (DOMAIN §4): a fixed, configured pose, for objects held in fixtures and jigs whose pose is known.
+// static_pose (docs/domain.md §4): a fixed, configured pose, for objects held in fixtures and jigs whose pose is known.
 #include <grasp/sdk/plugin.hpp>
 
 #include <Eigen/Geometry>

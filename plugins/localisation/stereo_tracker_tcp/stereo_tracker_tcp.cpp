@@ -1,5 +1,5 @@
-// stereo_tracker_tcp (DOMAIN §4, thesis §4.1.3.3): the handler tool's pose from a stereo tracking server over TCP
-// (docs/protocol/stereo-tracker.md). The server sends every sample of the acquisition window; this plugin averages
+// stereo_tracker_tcp (docs/domain.md §4, thesis §4.1.3.3): the handler tool's pose from a stereo tracking server over
+// TCP (docs/protocol/stereo-tracker.md). The server sends every sample of the acquisition window; this plugin averages
 // them (positions, and rotations by Markley's method), refuses a window in which the tool moved, and applies the
 // calibrated marker-to-TCP transform, so the pose it answers is the gripper's TCP in the world.
 #include "tracker_client.hpp"

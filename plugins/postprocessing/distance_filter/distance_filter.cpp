@@ -1,6 +1,6 @@
-// DISTANCE_FILTER (thesis §4.1.4.2, DOMAIN §6): greedy in dataset order, a candidate is dropped when some candidate
-// kept before it, in the same parent frame, is closer than abs_euclidean_distance_threshold and each of |Δroll|,
-// |Δpitch|, |Δyaw| (ZYX, wrapped to (-180, 180]) is under its threshold. Kept candidates keep their order.
+// DISTANCE_FILTER (thesis §4.1.4.2, docs/domain.md §6): greedy in dataset order, a candidate is dropped when some
+// candidate kept before it, in the same parent frame, is closer than abs_euclidean_distance_threshold and each of
+// |Δroll|, |Δpitch|, |Δyaw| (ZYX, wrapped to (-180, 180]) is under its threshold. Kept candidates keep their order.
 //
 // Kept candidates go into a grid of cells one distance threshold wide and, when the yaw threshold allows three
 // or more, yaw buckets at least one yaw threshold wide (wrapping at ±180°). A candidate is compared only with those

@@ -1,5 +1,5 @@
-// OBJ_ANGLE_TWIN (thesis §4.1.4.4, Snippet 4.8, Eq. 4.1; DOMAIN §6): replicas of every candidate turned about the
-// object frame's origin. The turn is T = Rz(azimuth) · Rx(polar), right-handed for positive angles (Eq. 4.1 as
+// OBJ_ANGLE_TWIN (thesis §4.1.4.4, Snippet 4.8, Eq. 4.1; docs/domain.md §6): replicas of every candidate turned about
+// the object frame's origin. The turn is T = Rz(azimuth) · Rx(polar), right-handed for positive angles (Eq. 4.1 as
 // printed is Rz(-azimuth) · Rx(-polar)), applied as pose' = T · pose. With `replicas: n` the replicas are T^1 ...
 // T^(n-1), e.g. azimuth 360/n for a part with n-fold symmetry. Replicas follow all originals: first every T^1 in the
 // originals' order, then every T^2, and so on.

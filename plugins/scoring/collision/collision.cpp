@@ -1,9 +1,9 @@
-// collision (thesis §4.2.10, DOMAIN §7): counts the scene points inside the gripper's collision boxes (given in the
-// TCP frame, fingers closed) swept along the fingers' closing motion, from the candidate's pre-grasp width to its
+// collision (thesis §4.2.10, docs/domain.md §7): counts the scene points inside the gripper's collision boxes (given in
+// the TCP frame, fingers closed) swept along the fingers' closing motion, from the candidate's pre-grasp width to its
 // grasp width; more than collision_threshold points discards the candidate. The scene is the request's cloud, or a
 // PCD/PLY file named in the configuration (read with PCL), indexed once per request; the optional voxel filter
-// (centroid per voxel, as PCL's VoxelGrid, in the world frame) is done by the index in the same pass, which is
-// several times faster than VoxelGrid (docs/performance.md).
+// (centroid per voxel, as PCL's VoxelGrid, in the world frame) is done by the index in the same pass, which is several
+// times faster than VoxelGrid (docs/performance.md).
 #include "scene_index.hpp"
 
 #include <grasp/sdk/scoring.hpp>

@@ -1,5 +1,5 @@
-// depth (thesis §4.2.1, DOMAIN §7): |z| of the candidate's position in the current TCP frame (how far the gripper
-// must travel along its approach axis), divided by the weight; deeper than distance_threshold is discarded.
+// depth (thesis §4.2.1, docs/domain.md §7): |z| of the candidate's position in the current TCP frame (how far the
+// gripper must travel along its approach axis), divided by the weight; deeper than distance_threshold is discarded.
 #include <grasp/sdk/scoring.hpp>
 
 namespace {

@@ -1,5 +1,5 @@
-// euclidean (thesis §4.2.2, DOMAIN §7): the distance from the current TCP to the candidate's TCP, divided by the
-// weight; candidates farther than distance_threshold are discarded.
+// euclidean (thesis §4.2.2, docs/domain.md §7): the distance from the current TCP to the candidate's TCP, divided by
+// the weight; candidates farther than distance_threshold are discarded.
 #include <grasp/sdk/scoring.hpp>
 
 namespace {

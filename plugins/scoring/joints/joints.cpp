@@ -1,4 +1,4 @@
-// joints (thesis §4.2.8, DOMAIN §7): a candidate is kept when the robot reaches it and its approach pose within
+// joints (thesis §4.2.8, docs/domain.md §7): a candidate is kept when the robot reaches it and its approach pose within
 // its joint limits. The robot is a URDF chain from chain_start (at the request's frame of that name, or the world
 // origin) to chain_end (the TCP, unless tcp_offset gives the TCP in the chain end's frame). Each solve has
 // `timeout` seconds and `insist` random restarts; every solution is checked with KDL's forward kinematics. The

@@ -1,6 +1,6 @@
-// cog_distance and cobb_distance (thesis §4.2.3–4.2.4, DOMAIN §7): the distance from the candidate to a point of
-// the object, divided by the weight; farther than distance_threshold is discarded. The point is
-// - cog_distance: the object model's centre of mass (a solid of uniform density) when the request has a model,
+// cog_distance and cobb_distance (thesis §4.2.3–4.2.4, docs/domain.md §7): the distance from the candidate to a point
+// of the object, divided by the weight; farther than distance_threshold is discarded. The point is - cog_distance: the
+// object model's centre of mass (a solid of uniform density) when the request has a model,
 //   the object frame's origin otherwise;
 // - cobb_distance: the centre of the model's axis-aligned bounding box in the object frame (a model is required).
 #include <grasp/sdk/scoring.hpp>

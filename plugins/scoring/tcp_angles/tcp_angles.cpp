@@ -1,5 +1,5 @@
-// roll, pitch and yaw (thesis §4.2.5–4.2.7, DOMAIN §7): one ZYX angle, in degrees, of the rotation from the current
-// TCP to the candidate (R = R_tcp⁻¹ · R_candidate, both in the world). Cost |angle| / weight; an angle outside
+// roll, pitch and yaw (thesis §4.2.5–4.2.7, docs/domain.md §7): one ZYX angle, in degrees, of the rotation from the
+// current TCP to the candidate (R = R_tcp⁻¹ · R_candidate, both in the world). Cost |angle| / weight; an angle outside
 // [min_angle_threshold, max_angle_threshold] is discarded.
 #include <grasp/geometry/pose.hpp>
 #include <grasp/sdk/scoring.hpp>

@@ -1,6 +1,6 @@
-// workspace (thesis §4.2.9, DOMAIN §7): spherical limits about the ws_base_frame's origin (azimuth about its z from
-// its x axis, polar from its +z, radius), checked for the candidate and for its approach position
-// (approach_offset metres back along the candidate's approach axis). A filter: it adds no cost.
+// workspace (thesis §4.2.9, docs/domain.md §7): spherical limits about the ws_base_frame's origin (azimuth about its z
+// from its x axis, polar from its +z, radius), checked for the candidate and for its approach position (approach_offset
+// metres back along the candidate's approach axis). A filter: it adds no cost.
 #include <grasp/geometry/pose.hpp>
 #include <grasp/sdk/scoring.hpp>
 

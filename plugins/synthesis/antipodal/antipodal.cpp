@@ -1,4 +1,4 @@
-// antipodal: grasp candidates for a parallel-jaw gripper (DOMAIN §3): antipodal contact pairs by ray casting,
+// antipodal: grasp candidates for a parallel-jaw gripper (docs/domain.md §3): antipodal contact pairs by ray casting,
 // friction cones, ε, the stroke, and collision-free approaches about each grasp axis (antipodal_sampler.hpp).
 // Candidates carry the gripper's parameters in the registry's layout and their quality as an extra key.
 #include "antipodal_sampler.hpp"

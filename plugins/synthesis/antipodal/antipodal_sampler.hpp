@@ -1,8 +1,8 @@
-// Antipodal grasps for a parallel-jaw gripper on a triangle mesh (DOMAIN §3, thesis §2.1): a surface point, its
-// partner where the inward normal leaves the object, the friction cones, ε, the width against the stroke, then
-// approach directions about the grasp axis, each checked for the fingers' and palm's collision along a straight
-// approach from outside the object and the pads' along the closing motion. A library of its own so that the benchmark and the tests run it without
-// the plugin ABI.
+// Antipodal grasps for a parallel-jaw gripper on a triangle mesh (docs/domain.md §3, thesis §2.1): a surface point, its
+// partner where the inward normal leaves the object, the friction cones, ε, the width against the stroke, then approach
+// directions about the grasp axis, each checked for the fingers' and palm's collision along a straight approach from
+// outside the object and the pads' along the closing motion. A library of its own so that the benchmark and the tests
+// run it without the plugin ABI.
 #pragma once
 
 #include <grasp/geometry/mesh_bvh.hpp>

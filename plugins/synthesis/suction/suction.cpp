@@ -1,5 +1,5 @@
-// suction: grasp candidates for a vacuum cup (DOMAIN §3): surface points approached along the inward normal, the
-// lip's seal, the cup body's clearance and the vacuum's hold on the object's weight (suction_sampler.hpp).
+// suction: grasp candidates for a vacuum cup (docs/domain.md §3): surface points approached along the inward normal,
+// the lip's seal, the cup body's clearance and the vacuum's hold on the object's weight (suction_sampler.hpp).
 // Candidates carry the registry's suction_cup parameters and their quality as extra keys.
 #include "suction_sampler.hpp"
 

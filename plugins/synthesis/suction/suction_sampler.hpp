@@ -1,8 +1,8 @@
-// Suction grasps on a triangle mesh (DOMAIN §3, thesis Snippet 4.4): a surface point approached along its inward
-// normal; the seal (the cup's lip, an ellipse, laid on the surface: every lip point must find surface within the
+// Suction grasps on a triangle mesh (docs/domain.md §3, thesis Snippet 4.4): a surface point approached along its
+// inward normal; the seal (the cup's lip, an ellipse, laid on the surface: every lip point must find surface within the
 // lip's compliance of the others); the cup body's clearance along a straight approach from outside the object; and
-// whether the vacuum holds the object's weight against pull-off, sliding, bending and twisting. A library of its
-// own so that the tests run it without the plugin ABI.
+// whether the vacuum holds the object's weight against pull-off, sliding, bending and twisting. A library of its own so
+// that the tests run it without the plugin ABI.
 #pragma once
 
 #include <grasp/geometry/mesh_bvh.hpp>

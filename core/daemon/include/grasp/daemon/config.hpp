@@ -1,5 +1,5 @@
-// graspd's configuration (DOMAIN §4, thesis §4.1.3): the tool link, the two localisation methods, where taught grasps
-// go, the selection service and the listen address. Every error names the file, the line and the key.
+// graspd's configuration (docs/domain.md §4, thesis §4.1.3): the tool link, the two localisation methods, where taught
+// grasps go, the selection service and the listen address. Every error names the file, the line and the key.
 #pragma once
 
 #include <grasp/plugins/catalog.hpp>

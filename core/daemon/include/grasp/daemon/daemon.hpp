@@ -1,5 +1,5 @@
-// graspd (DOMAIN §4, thesis §4.1.3): one event loop that runs a mimic-grasping session with the handler tool and
-// serves the selection cascade to robots. Blocking plugin calls (pose acquisition, selection) run on a small worker
+// graspd (docs/domain.md §4, thesis §4.1.3): one event loop that runs a mimic-grasping session with the handler tool
+// and serves the selection cascade to robots. Blocking plugin calls (pose acquisition, selection) run on a small worker
 // pool; the loop never waits on them. The tool's save request is answered only after the grasp is in the journal
 // (fsync) and the exported dataset (atomic rename).
 #pragma once

@@ -1,4 +1,4 @@
-// The grasp dataset standard (DOMAIN §2): one dataset per (gripper, object) pair, entries `candidate_<id>`.
+// The grasp dataset standard (docs/domain.md §2): one dataset per (gripper, object) pair, entries `candidate_<id>`.
 #pragma once
 
 #include <grasp/geometry/pose.hpp>

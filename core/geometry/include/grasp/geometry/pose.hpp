@@ -1,5 +1,5 @@
 // The one pose type: position in metres and a unit quaternion, with the ZYX (yaw-pitch-roll) convention of
-// DOMAIN §1 and conversion to and from the C ABI's grasp_pose.
+// docs/domain.md §1 and conversion to and from the C ABI's grasp_pose.
 #pragma once
 
 #include <grasp/plugin_api/views.h>

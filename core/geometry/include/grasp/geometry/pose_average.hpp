@@ -1,5 +1,5 @@
-// The mean of a window of pose samples (a tracker's acquisition window, DOMAIN §4) and how far the samples stray from
-// it, so a caller can refuse a window during which the target moved.
+// The mean of a window of pose samples (a tracker's acquisition window, docs/domain.md §4) and how far the samples
+// stray from it, so a caller can refuse a window during which the target moved.
 #pragma once
 
 #include "grasp/geometry/pose.hpp"

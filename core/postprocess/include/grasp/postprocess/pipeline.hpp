@@ -1,4 +1,4 @@
-// The post-processing pipeline (thesis §4.1.4, DOMAIN §6): a YAML file names `<order>_<METHOD>` steps, each a
+// The post-processing pipeline (thesis §4.1.4, docs/domain.md §6): a YAML file names `<order>_<METHOD>` steps, each a
 // post-processing plugin, run in integer order on one dataset; the first is a loader.
 #pragma once
 

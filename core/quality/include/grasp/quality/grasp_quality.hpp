@@ -1,4 +1,4 @@
-// Grasp quality for synthesis (DOMAIN §3, thesis §2.1, §A.0.2): point contacts with Coulomb friction, their
+// Grasp quality for synthesis (docs/domain.md §3, thesis §2.1, §A.0.2): point contacts with Coulomb friction, their
 // primitive wrenches about the object's centre of mass, force closure, the Ferrari–Canny ε (L1: the grasp wrench
 // space is the convex hull of the union of the contacts' primitive wrenches) and the hull's volume through qhull,
 // the antipodal test, and a robust quality (the probability of force closure under pose and friction noise).

@@ -1,5 +1,5 @@
-// Run-time grasp selection (thesis §4.2, DOMAIN §7): a cascade of scoring plugins ranks a dataset's candidates for
-// one request. This is the library API the daemon calls; `grasp select` is a thin layer over it.
+// Run-time grasp selection (thesis §4.2, docs/domain.md §7): a cascade of scoring plugins ranks a dataset's candidates
+// for one request. This is the library API the daemon calls; `grasp select` is a thin layer over it.
 //
 // Cost of a candidate = Σ over stages of the stage's contribution (metric / weight, never negative); a stage's
 // verdict discards. The answer is the feasible candidates of lowest cost, ties broken by the candidate's number

@@ -1,8 +1,8 @@
-// The taught grasps of a mimic-grasping session, made durable one by one (DOMAIN §4: no grasp acknowledged to the
-// tool may be lost). Every change is one JSON line appended to the journal and fsync'ed before the call returns, so
-// after a crash, kill -9 or power cut the session reopens with every grasp the tool was told about. A line torn by
-// the crash itself (the last one, without its newline) is dropped with a warning; anything else unreadable is an
-// error that names the line, and the journal is left as it was.
+// The taught grasps of a mimic-grasping session, made durable one by one (docs/domain.md §4: no grasp acknowledged to
+// the tool may be lost). Every change is one JSON line appended to the journal and fsync'ed before the call returns, so
+// after a crash, kill -9 or power cut the session reopens with every grasp the tool was told about. A line torn by the
+// crash itself (the last one, without its newline) is dropped with a warning; anything else unreadable is an error that
+// names the line, and the journal is left as it was.
 #pragma once
 
 #include <grasp/dataset/candidate.hpp>
@@ -53,7 +53,8 @@ private:
     std::vector<TaughtGrasp> grasps_;
 };
 
-// The grasp in the object frame from the localisers' poses (DOMAIN §4): T_object←tcp = (T_world←object)⁻¹ · T_world←tcp.
+// The grasp in the object frame from the localisers' poses (docs/domain.md §4): T_object←tcp = (T_world←object)⁻¹ ·
+// T_world←tcp.
 geometry::Pose grasp_in_object(const geometry::Pose& tcp_in_world, const geometry::Pose& object_in_world);
 
 nlohmann::json to_json(const TaughtGrasp& grasp);
