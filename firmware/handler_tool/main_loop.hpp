@@ -17,14 +17,14 @@ public:
         const uint32_t t = Board::now();
         uint8_t byte;
         while (Board::read_byte(byte)) {
-            if (decoder_.feed(byte, message_) == protocol::Decoder::complete) tool_.receive(message_, t);
+            if (decoder_.feed(byte, message_) == handler_protocol::Decoder::complete) tool_.receive(message_, t);
         }
         if (t != last_tick_) {  // buttons are sampled once a millisecond
             last_tick_ = t;
             tool_.tick(t, Board::grasp_pressed(), Board::save_pressed());
         }
         while (tool_.next_outgoing(message_, t)) {
-            const uint16_t length = protocol::encode(message_, frame_, sizeof frame_);
+            const uint16_t length = handler_protocol::encode(message_, frame_, sizeof frame_);
             for (uint16_t i = 0; i < length; ++i) Board::write_byte(frame_[i]);
         }
         Board::apply(tool_.outputs(t));
@@ -34,9 +34,9 @@ public:
 
 private:
     Tool tool_;
-    protocol::Decoder decoder_;
-    protocol::Message message_;
-    uint8_t frame_[protocol::max_frame] = {};
+    handler_protocol::Decoder decoder_;
+    handler_protocol::Message message_;
+    uint8_t frame_[handler_protocol::max_frame] = {};
     uint32_t last_tick_ = 0;
 };
 

@@ -2,8 +2,8 @@
 
 namespace handler_tool {
 
-namespace state = protocol::state;
-namespace type = protocol::type;
+namespace state = handler_protocol::state;
+namespace type = handler_protocol::type;
 
 bool Button::update(bool raw_pressed, uint32_t now, uint16_t debounce_ms) {
     if (raw_pressed != candidate_) {
@@ -37,9 +37,9 @@ void Tool::report_state() {
 
 void Tool::send_control(uint8_t kind, const uint8_t* payload, uint8_t length) {
     if (control_count_ == queue_size) return;  // the host retries whatever this would have answered
-    protocol::Message& m = control_[control_count_++];
+    handler_protocol::Message& m = control_[control_count_++];
     m.type = kind;
-    m.seq = protocol::unsequenced;
+    m.seq = handler_protocol::unsequenced;
     m.length = length;
     for (uint8_t i = 0; i < length; ++i) m.payload[i] = payload[i];
 }
@@ -50,7 +50,7 @@ void Tool::send_reliable(uint8_t kind, const uint8_t* payload, uint8_t length) {
         --reliable_count_;
         in_flight_ = false;
     }
-    protocol::Message& m = reliable_[(reliable_head_ + reliable_count_) % queue_size];
+    handler_protocol::Message& m = reliable_[(reliable_head_ + reliable_count_) % queue_size];
     m.type = kind;
     m.seq = next_seq_;
     next_seq_ = next_seq_ == 255 ? 1 : static_cast<uint8_t>(next_seq_ + 1);
@@ -59,7 +59,7 @@ void Tool::send_reliable(uint8_t kind, const uint8_t* payload, uint8_t length) {
     ++reliable_count_;
 }
 
-bool Tool::next_outgoing(protocol::Message& out, uint32_t now) {
+bool Tool::next_outgoing(handler_protocol::Message& out, uint32_t now) {
     now_ = now;
     if (control_count_ > 0) {
         out = control_[0];
@@ -69,8 +69,8 @@ bool Tool::next_outgoing(protocol::Message& out, uint32_t now) {
         return true;
     }
     if (reliable_count_ > 0 && state_ != state::host_lost) {
-        if (!in_flight_ || now - in_flight_sent_ >= retry_ms) {
-            if (in_flight_ && ++retries_ > max_retries) {
+        if (!in_flight_ || now - in_flight_sent_ >= handler_protocol::timing::retry_ms) {
+            if (in_flight_ && ++retries_ > handler_protocol::timing::max_retries) {
                 lose_link();
                 return false;
             }
@@ -86,8 +86,8 @@ bool Tool::next_outgoing(protocol::Message& out, uint32_t now) {
         lose_link();
         return false;
     }
-    if (now - last_sent_ >= heartbeat_ms) {
-        out = protocol::Message();
+    if (now - last_sent_ >= handler_protocol::timing::heartbeat_ms) {
+        out = handler_protocol::Message();
         out.type = type::heartbeat;
         last_sent_ = now;
         return true;
@@ -134,12 +134,12 @@ void Tool::tick(uint32_t now, bool grasp_raw, bool save_raw) {
     }
 }
 
-void Tool::refuse(const protocol::Message& message, uint8_t refusal) {
+void Tool::refuse(const handler_protocol::Message& message, uint8_t refusal) {
     const uint8_t payload[2] = {message.seq, refusal};
     send_control(type::nak, payload, 2);
 }
 
-void Tool::receive(const protocol::Message& message, uint32_t now) {
+void Tool::receive(const handler_protocol::Message& message, uint32_t now) {
     now_ = now;
     last_heard_ = now;
     heard_anything_ = true;
@@ -157,8 +157,8 @@ void Tool::receive(const protocol::Message& message, uint32_t now) {
         }
         return;
     }
-    if (message.seq == protocol::unsequenced) {
-        refuse(message, protocol::refusal::bad_payload);
+    if (message.seq == handler_protocol::unsequenced) {
+        refuse(message, handler_protocol::refusal::bad_payload);
         return;
     }
     // A repeat of the last accepted message: its ack was lost. Acknowledge again, do not act again.
@@ -169,17 +169,17 @@ void Tool::receive(const protocol::Message& message, uint32_t now) {
     handle(message);
 }
 
-void Tool::handle(const protocol::Message& m) {
+void Tool::handle(const handler_protocol::Message& m) {
     auto accept = [&] {
         last_accepted_seq_ = m.seq;
         send_control(type::ack, &m.seq, 1);
     };
     switch (m.type) {
     case type::hello: {
-        if (m.length != 1) return refuse(m, protocol::refusal::bad_payload);
-        if (m.payload[0] != protocol::protocol_version) return refuse(m, protocol::refusal::incompatible_version);
+        if (m.length != 1) return refuse(m, handler_protocol::refusal::bad_payload);
+        if (m.payload[0] != handler_protocol::protocol_version) return refuse(m, handler_protocol::refusal::incompatible_version);
         accept();
-        const uint8_t reply[6] = {protocol::protocol_version, firmware_major, firmware_minor, firmware_patch,
+        const uint8_t reply[6] = {handler_protocol::protocol_version, firmware_major, firmware_minor, firmware_patch,
                                   static_cast<uint8_t>(capabilities & 0xFF), static_cast<uint8_t>(capabilities >> 8)};
         send_reliable(type::hello_reply, reply, 6);
         return;
@@ -193,50 +193,53 @@ void Tool::handle(const protocol::Message& m) {
         report_state();
         return;
     case type::configure: {
-        if (m.length != 10) return refuse(m, protocol::refusal::bad_payload);
-        uint16_t* fields[5] = {&timing_.hold_ms, &timing_.slow_blink_ms, &timing_.fast_blink_ms,
-                               &timing_.heartbeat_timeout_ms, &timing_.debounce_ms};
-        for (uint8_t i = 0; i < 5; ++i) {
-            const uint16_t value = protocol::get_u16(m.payload + 2 * i);
-            if (value != 0) *fields[i] = value;
-        }
+        if (m.length != handler_protocol::configuration_size) return refuse(m, handler_protocol::refusal::bad_payload);
+        const handler_protocol::Configuration wanted = handler_protocol::decode_configuration(m.payload);
+        const auto keep_or_take = [](uint16_t& field, uint16_t value) {
+            if (value != 0) field = value;
+        };
+        keep_or_take(timing_.hold_ms, wanted.hold_ms);
+        keep_or_take(timing_.slow_blink_ms, wanted.slow_blink_ms);
+        keep_or_take(timing_.fast_blink_ms, wanted.fast_blink_ms);
+        keep_or_take(timing_.heartbeat_timeout_ms, wanted.heartbeat_timeout_ms);
+        keep_or_take(timing_.debounce_ms, wanted.debounce_ms);
         accept();
         return;
     }
     case type::start:
-        if (m.length != 1 || m.payload[0] == 0 || m.payload[0] > 3) return refuse(m, protocol::refusal::bad_payload);
-        if (state_ != state::waiting_server) return refuse(m, protocol::refusal::not_now);
+        if (m.length != 1 || m.payload[0] == 0 || m.payload[0] > 3) return refuse(m, handler_protocol::refusal::bad_payload);
+        if (state_ != state::waiting_server) return refuse(m, handler_protocol::refusal::not_now);
         accept();
         gripper_type_ = m.payload[0];
         enter(state::running);
         return;
     case type::save_result:
-        if (m.length != 2 || m.payload[0] > protocol::result::error) return refuse(m, protocol::refusal::bad_payload);
-        if (state_ != state::saving) return refuse(m, protocol::refusal::not_now);
+        if (m.length != 2 || m.payload[0] > handler_protocol::result::error) return refuse(m, handler_protocol::refusal::bad_payload);
+        if (state_ != state::saving) return refuse(m, handler_protocol::refusal::not_now);
         accept();
-        enter(m.payload[0] == protocol::result::success ? state::success : state::error);
+        enter(m.payload[0] == handler_protocol::result::success ? state::success : state::error);
         return;
     case type::cancel_result:
-        if (m.length != 2 || m.payload[0] > protocol::result::error) return refuse(m, protocol::refusal::bad_payload);
-        if (state_ != state::cancelling) return refuse(m, protocol::refusal::not_now);
+        if (m.length != 2 || m.payload[0] > handler_protocol::result::error) return refuse(m, handler_protocol::refusal::bad_payload);
+        if (state_ != state::cancelling) return refuse(m, handler_protocol::refusal::not_now);
         accept();
         // Cancelled: the grasp is gone and the part still held, so the operator may save again. Not cancelled:
         // the saved grasp stands.
-        enter(m.payload[0] == protocol::result::success ? state::active_gripper : state::success);
+        enter(m.payload[0] == handler_protocol::result::success ? state::active_gripper : state::success);
         return;
     case type::test_outputs:
         // The bench test needs the tool idle, so that no part is held when a relay is switched.
         if (m.length != 2 || m.payload[0] > colour::white || m.payload[1] > 3) {
-            return refuse(m, protocol::refusal::bad_payload);
+            return refuse(m, handler_protocol::refusal::bad_payload);
         }
-        if (state_ != state::running) return refuse(m, protocol::refusal::not_now);
+        if (state_ != state::running) return refuse(m, handler_protocol::refusal::not_now);
         accept();
         bench_test_ = true;
         bench_led_ = m.payload[0];
         bench_relays_ = m.payload[1];
         return;
     default:
-        refuse(m, protocol::refusal::unknown_type);
+        refuse(m, handler_protocol::refusal::unknown_type);
         return;
     }
 }

@@ -9,8 +9,6 @@
 
 namespace handler_tool {
 
-namespace protocol = handler_protocol;
-
 constexpr uint8_t firmware_major = 1, firmware_minor = 0, firmware_patch = 0;
 // Capabilities of this firmware (docs/protocol/handler-tool.md §3).
 constexpr uint16_t capabilities = 0x0F;
@@ -32,13 +30,10 @@ struct Timing {
     uint16_t hold_ms = 1000;
     uint16_t slow_blink_ms = 500;  // half-period
     uint16_t fast_blink_ms = 150;
-    uint16_t heartbeat_timeout_ms = 1000;
+    uint16_t heartbeat_timeout_ms = handler_protocol::timing::loss_timeout_ms;
     uint16_t debounce_ms = 20;
 };
 
-constexpr uint16_t retry_ms = 100;
-constexpr uint8_t max_retries = 5;
-constexpr uint16_t heartbeat_ms = 250;
 
 // A push button: a level is accepted after it has been stable for the debounce time.
 class Button {
@@ -58,27 +53,27 @@ public:
     // Buttons as sampled now (true = pressed) and the time; call often (every millisecond on the Nano).
     void tick(uint32_t now, bool grasp_raw, bool save_raw);
     // A message decoded from the host.
-    void receive(const protocol::Message& message, uint32_t now);
+    void receive(const handler_protocol::Message& message, uint32_t now);
     // The next message to send, if any (the caller encodes and writes it).
-    bool next_outgoing(protocol::Message& out, uint32_t now);
+    bool next_outgoing(handler_protocol::Message& out, uint32_t now);
 
     uint8_t state() const { return state_; }
     uint8_t gripper_type() const { return gripper_type_; }
     Outputs outputs(uint32_t now) const;
     const Timing& timing() const { return timing_; }
-    bool link_lost() const { return state_ == protocol::state::host_lost; }
+    bool link_lost() const { return state_ == handler_protocol::state::host_lost; }
 
 private:
     void enter(uint8_t state);
     void lose_link();
     void send_reliable(uint8_t type, const uint8_t* payload, uint8_t length);
     void send_control(uint8_t type, const uint8_t* payload, uint8_t length);
-    void handle(const protocol::Message& message);
-    void refuse(const protocol::Message& message, uint8_t refusal);
+    void handle(const handler_protocol::Message& message);
+    void refuse(const handler_protocol::Message& message, uint8_t refusal);
     void report_state();
 
-    uint8_t state_ = protocol::state::waiting_server;
-    uint8_t state_before_loss_ = protocol::state::waiting_server;
+    uint8_t state_ = handler_protocol::state::waiting_server;
+    uint8_t state_before_loss_ = handler_protocol::state::waiting_server;
     uint8_t gripper_type_ = 0;
     Timing timing_;
     Button grasp_, save_;
@@ -94,9 +89,9 @@ private:
     uint8_t last_accepted_seq_ = 0;
     // Outgoing: control messages (ack, nak) go first; reliable ones wait in a small ring, one in flight.
     static constexpr uint8_t queue_size = 6;
-    protocol::Message control_[queue_size];
+    handler_protocol::Message control_[queue_size];
     uint8_t control_count_ = 0;
-    protocol::Message reliable_[queue_size];
+    handler_protocol::Message reliable_[queue_size];
     uint8_t reliable_head_ = 0, reliable_count_ = 0;
     uint8_t next_seq_ = 1;
     bool in_flight_ = false;

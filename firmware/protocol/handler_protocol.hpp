@@ -120,6 +120,42 @@ inline void put_u16(uint8_t* at, uint16_t value) {
 }
 inline uint16_t get_u16(const uint8_t* at) { return static_cast<uint16_t>(at[0] | (at[1] << 8)); }
 
+// The link layer's timing, the same at both ends (docs/protocol/handler-tool.md §2 and §3).
+namespace timing {
+constexpr uint16_t retry_ms = 100;         // an unacknowledged message is sent again after this
+constexpr uint8_t max_retries = 5;         // then the link is taken as lost
+constexpr uint16_t heartbeat_ms = 250;     // a heartbeat goes out when nothing else has for this long
+constexpr uint16_t loss_timeout_ms = 1000; // nothing heard for this long: the link is lost (the tool's default)
+}  // namespace timing
+
+// configure's payload (§6): five u16 in milliseconds; 0 keeps the tool's current value.
+struct Configuration {
+    uint16_t hold_ms = 0;              // save held this long in Success requests a cancel
+    uint16_t slow_blink_ms = 0;        // half-periods of the LED's blinks
+    uint16_t fast_blink_ms = 0;
+    uint16_t heartbeat_timeout_ms = 0; // the tool's loss timeout
+    uint16_t debounce_ms = 0;
+};
+constexpr uint8_t configuration_size = 10;
+
+inline void encode_configuration(const Configuration& configuration, uint8_t* payload) {
+    put_u16(payload + 0, configuration.hold_ms);
+    put_u16(payload + 2, configuration.slow_blink_ms);
+    put_u16(payload + 4, configuration.fast_blink_ms);
+    put_u16(payload + 6, configuration.heartbeat_timeout_ms);
+    put_u16(payload + 8, configuration.debounce_ms);
+}
+
+inline Configuration decode_configuration(const uint8_t* payload) {
+    Configuration configuration;
+    configuration.hold_ms = get_u16(payload + 0);
+    configuration.slow_blink_ms = get_u16(payload + 2);
+    configuration.fast_blink_ms = get_u16(payload + 4);
+    configuration.heartbeat_timeout_ms = get_u16(payload + 6);
+    configuration.debounce_ms = get_u16(payload + 8);
+    return configuration;
+}
+
 }  // namespace handler_protocol
 
 #endif

@@ -24,7 +24,6 @@ namespace grasp::daemon {
 namespace asio = boost::asio;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
-namespace wire = handler_protocol;
 
 namespace {
 
@@ -214,7 +213,7 @@ struct Daemon::Impl final : ApiHandler {
             if (phase != SessionPhase::waiting_for_localisers) return;
             phase = SessionPhase::teaching;
             note("ready", "both localisers are ready");
-            if (tool_connected) tool->link().send(wire::type::get_state, {});
+            if (tool_connected) tool->link().send(handler_protocol::type::get_state, {});
         });
     }
 
@@ -283,17 +282,19 @@ struct Daemon::Impl final : ApiHandler {
             firmware = e.firmware;
             note("tool_connected", "handler tool firmware " + e.firmware.version() + " on " + config.tool.device);
             if (config.tool.hold_ms > 0) {
-                std::vector<uint8_t> payload(10, 0);
-                wire::put_u16(payload.data(), static_cast<uint16_t>(config.tool.hold_ms));
-                tool->link().send(wire::type::configure, payload);
+                handler_protocol::Configuration wanted;  // zeros keep the tool's other values
+                wanted.hold_ms = static_cast<uint16_t>(config.tool.hold_ms);
+                std::vector<uint8_t> payload(handler_protocol::configuration_size);
+                handler_protocol::encode_configuration(wanted, payload.data());
+                tool->link().send(handler_protocol::type::configure, payload);
             }
-            tool->link().send(wire::type::get_state, {});
+            tool->link().send(handler_protocol::type::get_state, {});
             break;
         case Kind::state_report:
             tool_state = e.state;
             note("tool_state", tool_link::state_name(e.state), {{"state", tool_link::state_name(e.state)}});
-            if (e.state == wire::state::waiting_server && phase == SessionPhase::teaching) {
-                tool->link().send(wire::type::start, {static_cast<uint8_t>(config.tool.gripper_type)});
+            if (e.state == handler_protocol::state::waiting_server && phase == SessionPhase::teaching) {
+                tool->link().send(handler_protocol::type::start, {static_cast<uint8_t>(config.tool.gripper_type)});
             }
             break;
         case Kind::save_request: begin_save(); break;
@@ -319,7 +320,7 @@ struct Daemon::Impl final : ApiHandler {
 
     void begin_save() {
         if (phase != SessionPhase::teaching || saving) {
-            answer(wire::type::save_result, wire::result::error, wire::reason::internal);
+            answer(handler_protocol::type::save_result, handler_protocol::result::error, handler_protocol::reason::internal);
             note("save_refused", phase != SessionPhase::teaching ? "not teaching (" + std::string(to_string(phase)) + ")"
                                                                  : "a save is in progress");
             return;
@@ -339,14 +340,14 @@ struct Daemon::Impl final : ApiHandler {
                      const Localiser::Outcome& object_pose) {
         saving = false;
         if (tool_pose.status != GRASP_OK) {
-            const uint8_t reason = tool_pose.status == GRASP_ERROR_MOVING ? wire::reason::tool_moving
-                                                                          : wire::reason::tracker_silent;
-            answer(wire::type::save_result, wire::result::error, reason);
+            const uint8_t reason = tool_pose.status == GRASP_ERROR_MOVING ? handler_protocol::reason::tool_moving
+                                                                          : handler_protocol::reason::tracker_silent;
+            answer(handler_protocol::type::save_result, handler_protocol::result::error, reason);
             note("save_refused", "tool pose: " + tool_pose.message, {{"reason", tool_link::reason_name(reason)}});
             return;
         }
         if (object_pose.status != GRASP_OK) {
-            answer(wire::type::save_result, wire::result::error, wire::reason::object_not_found);
+            answer(handler_protocol::type::save_result, handler_protocol::result::error, handler_protocol::reason::object_not_found);
             note("save_refused", "object pose: " + object_pose.message, {{"reason", "object not found"}});
             return;
         }
@@ -363,13 +364,13 @@ struct Daemon::Impl final : ApiHandler {
         try {
             const teaching::TaughtGrasp& stored = journal->add(std::move(g));
             export_dataset();
-            answer(wire::type::save_result, wire::result::success, wire::reason::none);
+            answer(handler_protocol::type::save_result, handler_protocol::result::success, handler_protocol::reason::none);
             const double windows = config.tool_localiser.acquisition_window_s + config.object_localiser.acquisition_window_s;
             const double ms = (seconds_since(requested) - windows) * 1000.0;
             save_ack_ms.push_back(ms);
             note("grasp_taught", "grasp " + std::to_string(stored.sequence) + " stored", teaching::to_json(stored));
         } catch (const std::exception& e) {
-            answer(wire::type::save_result, wire::result::error, wire::reason::storage_failed);
+            answer(handler_protocol::type::save_result, handler_protocol::result::error, handler_protocol::reason::storage_failed);
             note("save_refused", std::string("storage failed: ") + e.what(), {{"reason", "storage failed"}});
         }
     }
@@ -386,13 +387,13 @@ struct Daemon::Impl final : ApiHandler {
     void cancel_last() {
         try {
             if (!remove_last_grasp("by the tool's cancel")) {
-                answer(wire::type::cancel_result, wire::result::error, wire::reason::nothing_to_cancel);
+                answer(handler_protocol::type::cancel_result, handler_protocol::result::error, handler_protocol::reason::nothing_to_cancel);
                 note("cancel_refused", "nothing to cancel");
                 return;
             }
-            answer(wire::type::cancel_result, wire::result::success, wire::reason::none);
+            answer(handler_protocol::type::cancel_result, handler_protocol::result::success, handler_protocol::reason::none);
         } catch (const std::exception& e) {
-            answer(wire::type::cancel_result, wire::result::error, wire::reason::storage_failed);
+            answer(handler_protocol::type::cancel_result, handler_protocol::result::error, handler_protocol::reason::storage_failed);
             note("cancel_refused", std::string("storage failed: ") + e.what());
         }
     }
@@ -486,14 +487,14 @@ struct Daemon::Impl final : ApiHandler {
                 if (!only("POST")) return;
                 if (phase == SessionPhase::teaching) {
                     phase = SessionPhase::stopped;
-                    if (tool) tool->link().send(wire::type::reset, {});
+                    if (tool) tool->link().send(handler_protocol::type::reset, {});
                 }
                 respond({200, {{"phase", std::string(to_string(phase))}}});
             } else if (path == "/session/start") {
                 if (!only("POST")) return;
                 if (phase == SessionPhase::stopped) {
                     phase = SessionPhase::teaching;
-                    if (tool) tool->link().send(wire::type::get_state, {});
+                    if (tool) tool->link().send(handler_protocol::type::get_state, {});
                 }
                 respond({200, {{"phase", std::string(to_string(phase))}}});
             } else if (path == "/datasets") {

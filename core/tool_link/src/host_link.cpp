@@ -4,7 +4,7 @@
 
 namespace grasp::tool_link {
 
-namespace type = wire::type;
+namespace type = handler_protocol::type;
 
 std::string FirmwareInfo::version() const {
     return std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(patch);
@@ -37,7 +37,7 @@ void HostLink::connect(Millis now) {
     control_.clear();
     last_heard_ = now;
     last_hello_ = now;
-    send(type::hello, {wire::protocol_version});
+    send(type::hello, {handler_protocol::protocol_version});
 }
 
 void HostLink::send(uint8_t kind, std::vector<uint8_t> payload) {
@@ -45,13 +45,13 @@ void HostLink::send(uint8_t kind, std::vector<uint8_t> payload) {
     out.message.type = kind;
     out.message.seq = next_seq_;
     next_seq_ = next_seq_ == 255 ? 1 : static_cast<uint8_t>(next_seq_ + 1);
-    out.message.length = static_cast<uint8_t>(payload.size() < wire::max_payload ? payload.size() : wire::max_payload);
+    out.message.length = static_cast<uint8_t>(payload.size() < handler_protocol::max_payload ? payload.size() : handler_protocol::max_payload);
     for (uint8_t i = 0; i < out.message.length; ++i) out.message.payload[i] = payload[i];
     queue_.push_back(out);
 }
 
 void HostLink::control(uint8_t kind, std::vector<uint8_t> payload) {
-    wire::Message m;
+    handler_protocol::Message m;
     m.type = kind;
     m.length = static_cast<uint8_t>(payload.size());
     for (uint8_t i = 0; i < m.length; ++i) m.payload[i] = payload[i];
@@ -71,9 +71,9 @@ void HostLink::lose(Millis now, std::string why) {
     last_hello_ = now;
 }
 
-std::optional<wire::Message> HostLink::next_outgoing(Millis now) {
+std::optional<handler_protocol::Message> HostLink::next_outgoing(Millis now) {
     if (!control_.empty()) {
-        wire::Message m = control_.front();
+        handler_protocol::Message m = control_.front();
         control_.pop_front();
         last_sent_ = now;
         return m;
@@ -84,7 +84,7 @@ std::optional<wire::Message> HostLink::next_outgoing(Millis now) {
     }
     if (!connected_ && queue_.empty() && now - last_hello_ >= timing_.handshake_retry) {
         last_hello_ = now;
-        send(type::hello, {wire::protocol_version});
+        send(type::hello, {handler_protocol::protocol_version});
     }
     if (!queue_.empty()) {
         Outgoing& front = queue_.front();
@@ -102,14 +102,14 @@ std::optional<wire::Message> HostLink::next_outgoing(Millis now) {
     }
     if (now - last_sent_ >= timing_.heartbeat) {
         last_sent_ = now;
-        wire::Message beat;
+        handler_protocol::Message beat;
         beat.type = type::heartbeat;
         return beat;
     }
     return std::nullopt;
 }
 
-void HostLink::receive(const wire::Message& m, Millis now) {
+void HostLink::receive(const handler_protocol::Message& m, Millis now) {
     last_heard_ = now;
     if (m.type == type::heartbeat) return;
     if (m.type == type::ack || m.type == type::nak) {
@@ -124,7 +124,7 @@ void HostLink::receive(const wire::Message& m, Millis now) {
         }
         return;
     }
-    if (m.seq == wire::unsequenced) return;  // the tool sends nothing else unsequenced; a newer peer might
+    if (m.seq == handler_protocol::unsequenced) return;  // the tool sends nothing else unsequenced; a newer peer might
     // A repeat of the last accepted message: our ack was lost. Acknowledge again, do not act again. A hello_reply is
     // always taken, since the tool may have restarted and counts from 1 again.
     if (m.seq == last_accepted_seq_ && m.type != type::hello_reply) {
@@ -134,14 +134,14 @@ void HostLink::receive(const wire::Message& m, Millis now) {
     accept_from_tool(m);
 }
 
-void HostLink::accept_from_tool(const wire::Message& m) {
+void HostLink::accept_from_tool(const handler_protocol::Message& m) {
     switch (m.type) {
     case type::hello_reply: {
         if (m.length != 6) {
-            control(type::nak, {m.seq, wire::refusal::bad_payload});
+            control(type::nak, {m.seq, handler_protocol::refusal::bad_payload});
             return;
         }
-        firmware_ = {m.payload[0], m.payload[1], m.payload[2], m.payload[3], wire::get_u16(m.payload + 4)};
+        firmware_ = {m.payload[0], m.payload[1], m.payload[2], m.payload[3], handler_protocol::get_u16(m.payload + 4)};
         connected_ = true;
         ToolEvent event(ToolEvent::Kind::connected);
         event.firmware = firmware_;
@@ -150,7 +150,7 @@ void HostLink::accept_from_tool(const wire::Message& m) {
     }
     case type::state_report: {
         if (m.length != 3) {
-            control(type::nak, {m.seq, wire::refusal::bad_payload});
+            control(type::nak, {m.seq, handler_protocol::refusal::bad_payload});
             return;
         }
         ToolEvent event(ToolEvent::Kind::state_report);
@@ -162,7 +162,7 @@ void HostLink::accept_from_tool(const wire::Message& m) {
     }
     case type::save_request: events_.emplace_back(ToolEvent::Kind::save_request); break;
     case type::cancel_request: events_.emplace_back(ToolEvent::Kind::cancel_request); break;
-    default: control(type::nak, {m.seq, wire::refusal::unknown_type}); return;
+    default: control(type::nak, {m.seq, handler_protocol::refusal::unknown_type}); return;
     }
     last_accepted_seq_ = m.seq;
     control(type::ack, {m.seq});

@@ -43,7 +43,7 @@ void SerialTool::open() {
     }
     // Modem lines (DTR, RTS) are not part of the protocol, and ptys have none: they are not touched.
     port_ = std::move(port);
-    decoder_ = wire::Decoder();
+    decoder_ = handler_protocol::Decoder();
     link_.connect(steady_now());
 }
 
@@ -63,9 +63,9 @@ void SerialTool::fail(const std::string& what) {
 
 void SerialTool::write_pending(Millis now) {
     LibSerial::DataBuffer bytes;
-    uint8_t frame[wire::max_frame];
+    uint8_t frame[handler_protocol::max_frame];
     while (auto message = link_.next_outgoing(now)) {
-        const uint16_t length = wire::encode(*message, frame, sizeof frame);
+        const uint16_t length = handler_protocol::encode(*message, frame, sizeof frame);
         bytes.insert(bytes.end(), frame, frame + length);
     }
     if (bytes.empty()) return;
@@ -77,9 +77,9 @@ void SerialTool::read_available(Millis now) {
     if (available <= 0) return;
     LibSerial::DataBuffer bytes;
     port_->Read(bytes, static_cast<std::size_t>(available), 100);
-    wire::Message message;
+    handler_protocol::Message message;
     for (uint8_t byte : bytes) {
-        if (decoder_.feed(byte, message) == wire::Decoder::complete) link_.receive(message, now);
+        if (decoder_.feed(byte, message) == handler_protocol::Decoder::complete) link_.receive(message, now);
     }
 }
 

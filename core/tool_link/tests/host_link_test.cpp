@@ -10,8 +10,8 @@
 namespace {
 
 using namespace grasp::tool_link;
-namespace type = wire::type;
-namespace st = wire::state;
+namespace type = handler_protocol::type;
+namespace st = handler_protocol::state;
 
 class Line {
 public:
@@ -30,14 +30,14 @@ public:
         ++now;
         const Millis t{now};
         if (tool_powered) tool.tick(now, grasp, save);
-        wire::Message m;
-        while (tool_powered && tool.next_outgoing(m, now)) carry(m, host_decoder, [&](const wire::Message& x) {
+        handler_protocol::Message m;
+        while (tool_powered && tool.next_outgoing(m, now)) carry(m, host_decoder, [&](const handler_protocol::Message& x) {
             if (host_running) host.receive(x, t);
         });
         while (host_running) {
             auto out = host.next_outgoing(t);
             if (!out) break;
-            carry(*out, tool_decoder, [&](const wire::Message& x) {
+            carry(*out, tool_decoder, [&](const handler_protocol::Message& x) {
                 if (tool_powered) tool.receive(x, now);
             });
         }
@@ -77,15 +77,15 @@ public:
 
 private:
     template <typename Deliver>
-    void carry(const wire::Message& m, wire::Decoder& decoder, Deliver deliver) {
-        uint8_t frame[wire::max_frame];
-        const uint16_t length = wire::encode(m, frame, sizeof frame);
+    void carry(const handler_protocol::Message& m, handler_protocol::Decoder& decoder, Deliver deliver) {
+        uint8_t frame[handler_protocol::max_frame];
+        const uint16_t length = handler_protocol::encode(m, frame, sizeof frame);
         std::uniform_real_distribution<double> u(0, 1);
         for (uint16_t i = 0; i < length; ++i) {
             uint8_t byte = frame[i];
             if (u(noise) < corrupt_probability) byte = static_cast<uint8_t>(byte ^ (1u << (noise() % 8)));
-            wire::Message out;
-            if (decoder.feed(byte, out) == wire::Decoder::complete) deliver(out);
+            handler_protocol::Message out;
+            if (decoder.feed(byte, out) == handler_protocol::Decoder::complete) deliver(out);
         }
     }
     void press(bool& button) {
@@ -94,7 +94,7 @@ private:
         button = false;
         run(60);
     }
-    wire::Decoder host_decoder, tool_decoder;
+    handler_protocol::Decoder host_decoder, tool_decoder;
 };
 
 TEST(HostLink, HandshakeLearnsTheFirmware) {
@@ -112,7 +112,7 @@ TEST(HostLink, ATeachingRoundTrip) {
     line.press_grasp();
     line.press_save();
     ASSERT_TRUE(line.until(ToolEvent::Kind::save_request));
-    line.host.send(type::save_result, {wire::result::success, wire::reason::none});
+    line.host.send(type::save_result, {handler_protocol::result::success, handler_protocol::reason::none});
     ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::success));
     EXPECT_EQ(line.tool.state(), st::success);
     EXPECT_TRUE(line.host.idle());
@@ -122,10 +122,10 @@ TEST(HostLink, ARefusalNamesTheMessageAndTheReason) {
     Line line;
     line.host.connect(Millis{0});
     ASSERT_TRUE(line.until(ToolEvent::Kind::connected));
-    line.host.send(type::save_result, {wire::result::success, 0});
+    line.host.send(type::save_result, {handler_protocol::result::success, 0});
     ASSERT_TRUE(line.until(ToolEvent::Kind::refused));
     EXPECT_EQ(line.events.back().refused_type, type::save_result);
-    EXPECT_EQ(line.events.back().refusal, wire::refusal::not_now);
+    EXPECT_EQ(line.events.back().refusal, handler_protocol::refusal::not_now);
     EXPECT_STREQ(refusal_name(line.events.back().refusal), "not now");
 }
 
@@ -138,7 +138,7 @@ TEST(HostLink, EveryMessageArrivesOnceThroughACorruptingLine) {
         ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::active_gripper)) << "round " << round;
         line.press_save();
         ASSERT_TRUE(line.until(ToolEvent::Kind::save_request)) << "round " << round;
-        line.host.send(type::save_result, {wire::result::error, wire::reason::tool_moving});
+        line.host.send(type::save_result, {handler_protocol::result::error, handler_protocol::reason::tool_moving});
         ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::error)) << "round " << round;
         line.press_grasp();
         ASSERT_TRUE(line.until(ToolEvent::Kind::state_report, st::running)) << "round " << round;

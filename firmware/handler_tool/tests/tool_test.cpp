@@ -7,8 +7,8 @@
 #include <vector>
 
 using namespace handler_tool;
-namespace p = handler_protocol;
-namespace st = p::state;
+
+namespace st = handler_protocol::state;
 
 namespace {
 
@@ -17,7 +17,7 @@ class Bench {
 public:
     uint32_t now = 1000;
     Tool tool;
-    std::vector<p::Message> sent;  // by the tool, in order (acks from the host are not recorded here)
+    std::vector<handler_protocol::Message> sent;  // by the tool, in order (acks from the host are not recorded here)
     bool host_acks = true;
     bool host_alive = true;  // the host sends a heartbeat every 200 ms
     uint8_t host_seq = 1;
@@ -25,7 +25,7 @@ public:
     void run(uint32_t ms, bool grasp = false, bool save = false) {
         for (uint32_t i = 0; i < ms; ++i) {
             ++now;
-            if (host_alive && now % 200 == 0) host(p::type::heartbeat, {}, 0);
+            if (host_alive && now % 200 == 0) host(handler_protocol::type::heartbeat, {}, 0);
             tool.tick(now, grasp, save);
             drain();
         }
@@ -35,20 +35,20 @@ public:
         run(60);
     }
     void drain() {
-        p::Message m;
+        handler_protocol::Message m;
         while (tool.next_outgoing(m, now)) {
             sent.push_back(m);
-            if (host_acks && m.seq != p::unsequenced) {
-                p::Message ack;
-                ack.type = p::type::ack;
+            if (host_acks && m.seq != handler_protocol::unsequenced) {
+                handler_protocol::Message ack;
+                ack.type = handler_protocol::type::ack;
                 ack.length = 1;
                 ack.payload[0] = m.seq;
                 tool.receive(ack, now);
             }
         }
     }
-    p::Message host(uint8_t kind, std::vector<uint8_t> payload = {}, int seq = -1) {
-        p::Message m;
+    handler_protocol::Message host(uint8_t kind, std::vector<uint8_t> payload = {}, int seq = -1) {
+        handler_protocol::Message m;
         m.type = kind;
         m.seq = seq < 0 ? host_seq++ : static_cast<uint8_t>(seq);
         m.length = static_cast<uint8_t>(payload.size());
@@ -62,7 +62,7 @@ public:
         for (const auto& m : sent) n += m.type == kind;
         return n;
     }
-    const p::Message* last(uint8_t kind) const {
+    const handler_protocol::Message* last(uint8_t kind) const {
         for (auto it = sent.rbegin(); it != sent.rend(); ++it) {
             if (it->type == kind) return &*it;
         }
@@ -70,7 +70,7 @@ public:
     }
     // Waiting server -> Running -> Active gripper -> Saving, with gripper type `gripper`.
     void to_saving(uint8_t gripper = 1) {
-        host(p::type::start, {gripper});
+        host(handler_protocol::type::start, {gripper});
         press(true);
         press(false);
     }
@@ -108,23 +108,23 @@ TEST(Tool, TableFourOneRowByRow) {
         EXPECT_EQ(dark, row.blinks) << int(row.state);
     };
     check(rows[0]);
-    b.host(p::type::start, {1});
+    b.host(handler_protocol::type::start, {1});
     check(rows[1]);
     b.press(true);
     check(rows[2]);
     b.press(false);
     check(rows[3]);
-    EXPECT_EQ(b.count(p::type::save_request), 1u);
-    b.host(p::type::save_result, {p::result::success, 0});
+    EXPECT_EQ(b.count(handler_protocol::type::save_request), 1u);
+    b.host(handler_protocol::type::save_result, {handler_protocol::result::success, 0});
     check(rows[4]);
     b.run(1100, false, true);  // save held past hold_ms
     check(rows[5]);
-    EXPECT_EQ(b.count(p::type::cancel_request), 1u);
+    EXPECT_EQ(b.count(handler_protocol::type::cancel_request), 1u);
     b.run(100);
-    b.host(p::type::cancel_result, {p::result::success, 0});
+    b.host(handler_protocol::type::cancel_result, {handler_protocol::result::success, 0});
     EXPECT_EQ(b.tool.state(), st::active_gripper) << "cancelled: the part is still held, save again";
     b.press(false);
-    b.host(p::type::save_result, {p::result::error, p::reason::tool_moving});
+    b.host(handler_protocol::type::save_result, {handler_protocol::result::error, handler_protocol::reason::tool_moving});
     check(rows[6]);
     b.press(true);
     EXPECT_EQ(b.tool.state(), st::running) << "grasp releases from Error";
@@ -132,7 +132,7 @@ TEST(Tool, TableFourOneRowByRow) {
 
 TEST(Tool, TheGripperTypeChoosesTheRelay) {
     Bench b;
-    b.host(p::type::start, {3});
+    b.host(handler_protocol::type::start, {3});
     b.press(true);
     const Outputs o = b.tool.outputs(b.now);
     EXPECT_TRUE(o.suction_relay);
@@ -141,35 +141,35 @@ TEST(Tool, TheGripperTypeChoosesTheRelay) {
 
 TEST(Tool, EveryTransitionOfTheMachine) {
     Bench b;
-    b.host(p::type::start, {1});
+    b.host(handler_protocol::type::start, {1});
     b.press(true);
     b.press(true);
     EXPECT_EQ(b.tool.state(), st::running) << "Active gripper --grasp--> Running (release)";
     b.to_saving(1);  // start is refused now (not waiting), the buttons still lead to Saving
     EXPECT_EQ(b.tool.state(), st::saving);
-    b.host(p::type::save_result, {p::result::success, 0});
+    b.host(handler_protocol::type::save_result, {handler_protocol::result::success, 0});
     b.press(true);
     EXPECT_EQ(b.tool.state(), st::running) << "Success --grasp--> Running";
     b.press(true);
     b.press(false);
-    b.host(p::type::save_result, {p::result::success, 0});
+    b.host(handler_protocol::type::save_result, {handler_protocol::result::success, 0});
     b.run(1100, false, true);
     b.run(60);
-    b.host(p::type::cancel_result, {p::result::error, p::reason::storage_failed});
+    b.host(handler_protocol::type::cancel_result, {handler_protocol::result::error, handler_protocol::reason::storage_failed});
     EXPECT_EQ(b.tool.state(), st::success) << "cancel refused: the grasp stands";
 }
 
 TEST(Tool, ResetReturnsEveryStateToWaitingServer) {
     for (uint8_t target = st::waiting_server; target <= st::error; ++target) {
         Bench b;
-        if (target >= st::running) b.host(p::type::start, {1});
+        if (target >= st::running) b.host(handler_protocol::type::start, {1});
         if (target >= st::active_gripper) b.press(true);
         if (target >= st::saving) b.press(false);
-        if (target == st::success || target == st::cancelling) b.host(p::type::save_result, {p::result::success, 0});
+        if (target == st::success || target == st::cancelling) b.host(handler_protocol::type::save_result, {handler_protocol::result::success, 0});
         if (target == st::cancelling) b.run(1100, false, true);
-        if (target == st::error) b.host(p::type::save_result, {p::result::error, 1});
+        if (target == st::error) b.host(handler_protocol::type::save_result, {handler_protocol::result::error, 1});
         ASSERT_EQ(b.tool.state(), target);
-        b.host(p::type::reset);
+        b.host(handler_protocol::type::reset);
         EXPECT_EQ(b.tool.state(), st::waiting_server) << "from state " << int(target);
         EXPECT_FALSE(b.tool.outputs(b.now).two_finger_relay);
         EXPECT_EQ(b.tool.gripper_type(), 0);
@@ -181,24 +181,24 @@ TEST(Tool, InputsAStateDoesNotEnableAreIgnored) {
     b.press(true);
     b.press(false);
     EXPECT_EQ(b.tool.state(), st::waiting_server) << "buttons do nothing before start";
-    b.host(p::type::start, {1});
+    b.host(handler_protocol::type::start, {1});
     b.press(false);
     EXPECT_EQ(b.tool.state(), st::running) << "save does nothing in Running";
-    EXPECT_EQ(b.count(p::type::save_request), 0u);
+    EXPECT_EQ(b.count(handler_protocol::type::save_request), 0u);
     b.press(true);
     b.press(false);
     b.press(true);
     b.press(false);
     EXPECT_EQ(b.tool.state(), st::saving) << "no button leaves Saving";
-    EXPECT_EQ(b.count(p::type::save_request), 1u);
-    b.host(p::type::save_result, {p::result::success, 0});
+    EXPECT_EQ(b.count(handler_protocol::type::save_request), 1u);
+    b.host(handler_protocol::type::save_result, {handler_protocol::result::success, 0});
     b.press(false, 300);  // a short save press in Success is not a hold
     EXPECT_EQ(b.tool.state(), st::success);
 }
 
 TEST(Tool, ButtonsAreDebouncedAndHoldIsTimed) {
     Bench b;
-    b.host(p::type::start, {1});
+    b.host(handler_protocol::type::start, {1});
     for (int bounce = 0; bounce < 10; ++bounce) {  // contact bounce: 5 ms on, 5 ms off, never stable for 20 ms
         b.run(5, true);
         b.run(5, false);
@@ -208,25 +208,25 @@ TEST(Tool, ButtonsAreDebouncedAndHoldIsTimed) {
     EXPECT_EQ(b.tool.state(), st::active_gripper) << "pressed after 20 ms stable";
     b.run(60);
     b.press(false);
-    b.host(p::type::save_result, {p::result::success, 0});
+    b.host(handler_protocol::type::save_result, {handler_protocol::result::success, 0});
     b.run(900, false, true);
     EXPECT_EQ(b.tool.state(), st::success) << "held 900 ms < 1000 ms";
     b.run(200, false, true);
     EXPECT_EQ(b.tool.state(), st::cancelling);
     // The hold duration is configurable.
     Bench c;
-    c.host(p::type::configure, {0xF4, 0x01, 0, 0, 0, 0, 0, 0, 0, 0});  // hold 500 ms, the rest unchanged
+    c.host(handler_protocol::type::configure, {0xF4, 0x01, 0, 0, 0, 0, 0, 0, 0, 0});  // hold 500 ms, the rest unchanged
     EXPECT_EQ(c.tool.timing().hold_ms, 500);
     EXPECT_EQ(c.tool.timing().slow_blink_ms, 500);
 }
 
 TEST(Tool, ASaveHeldThroughTheSuccessIsNotACancel) {
     Bench b;
-    b.host(p::type::start, {1});
+    b.host(handler_protocol::type::start, {1});
     b.press(true);
     b.run(40, false, true);  // save pressed, and kept down
     ASSERT_EQ(b.tool.state(), st::saving);
-    b.host(p::type::save_result, {p::result::success, 0});
+    b.host(handler_protocol::type::save_result, {handler_protocol::result::success, 0});
     b.run(1500, false, true);
     EXPECT_EQ(b.tool.state(), st::success) << "the hold began before Success: it is the save press, not a cancel";
     b.run(60);
@@ -236,49 +236,49 @@ TEST(Tool, ASaveHeldThroughTheSuccessIsNotACancel) {
 
 TEST(Tool, TheHandshakeReportsVersionsAndRefusesAnotherProtocol) {
     Bench b;
-    b.host(p::type::hello, {p::protocol_version});
-    const p::Message* reply = b.last(p::type::hello_reply);
+    b.host(handler_protocol::type::hello, {handler_protocol::protocol_version});
+    const handler_protocol::Message* reply = b.last(handler_protocol::type::hello_reply);
     ASSERT_NE(reply, nullptr);
-    EXPECT_EQ(reply->payload[0], p::protocol_version);
+    EXPECT_EQ(reply->payload[0], handler_protocol::protocol_version);
     EXPECT_EQ(reply->payload[1], firmware_major);
-    EXPECT_EQ(p::get_u16(reply->payload + 4), capabilities);
-    b.host(p::type::hello, {9});
-    const p::Message* nak = b.last(p::type::nak);
+    EXPECT_EQ(handler_protocol::get_u16(reply->payload + 4), capabilities);
+    b.host(handler_protocol::type::hello, {9});
+    const handler_protocol::Message* nak = b.last(handler_protocol::type::nak);
     ASSERT_NE(nak, nullptr);
-    EXPECT_EQ(nak->payload[1], p::refusal::incompatible_version);
+    EXPECT_EQ(nak->payload[1], handler_protocol::refusal::incompatible_version);
 }
 
 TEST(Tool, ProtocolErrorsAreRefusedWithAReason) {
     Bench b;
-    b.host(p::type::start, {9});
-    EXPECT_EQ(b.last(p::type::nak)->payload[1], p::refusal::bad_payload);
-    b.host(p::type::save_result, {0, 0});
-    EXPECT_EQ(b.last(p::type::nak)->payload[1], p::refusal::not_now) << "no save is pending";
+    b.host(handler_protocol::type::start, {9});
+    EXPECT_EQ(b.last(handler_protocol::type::nak)->payload[1], handler_protocol::refusal::bad_payload);
+    b.host(handler_protocol::type::save_result, {0, 0});
+    EXPECT_EQ(b.last(handler_protocol::type::nak)->payload[1], handler_protocol::refusal::not_now) << "no save is pending";
     b.host(0x55);
-    EXPECT_EQ(b.last(p::type::nak)->payload[1], p::refusal::unknown_type);
+    EXPECT_EQ(b.last(handler_protocol::type::nak)->payload[1], handler_protocol::refusal::unknown_type);
     EXPECT_EQ(b.tool.state(), st::waiting_server);
 }
 
 TEST(Tool, TheBenchTestDrivesTheOutputsWhileRunningAndEndsWhenTheStateChanges) {
     Bench b;
-    b.host(p::type::test_outputs, {colour::red, 1});
-    EXPECT_EQ(b.last(p::type::nak)->payload[1], p::refusal::not_now) << "not before start";
-    b.host(p::type::start, {1});
-    b.host(p::type::test_outputs, {colour::blue, 3});
-    ASSERT_EQ(b.last(p::type::ack)->payload[0], b.host_seq - 1);
+    b.host(handler_protocol::type::test_outputs, {colour::red, 1});
+    EXPECT_EQ(b.last(handler_protocol::type::nak)->payload[1], handler_protocol::refusal::not_now) << "not before start";
+    b.host(handler_protocol::type::start, {1});
+    b.host(handler_protocol::type::test_outputs, {colour::blue, 3});
+    ASSERT_EQ(b.last(handler_protocol::type::ack)->payload[0], b.host_seq - 1);
     Outputs o = b.tool.outputs(b.now);
     EXPECT_EQ(o.led, colour::blue);
     EXPECT_TRUE(o.two_finger_relay);
     EXPECT_TRUE(o.suction_relay) << "the bench test may switch either relay whatever the gripper type";
-    b.host(p::type::test_outputs, {colour::off, 2});
+    b.host(handler_protocol::type::test_outputs, {colour::off, 2});
     o = b.tool.outputs(b.now);
     EXPECT_EQ(o.led, colour::off);
     EXPECT_FALSE(o.two_finger_relay);
     EXPECT_TRUE(o.suction_relay);
-    const std::size_t naks = b.count(p::type::nak);
-    b.host(p::type::test_outputs, {8, 0});
-    b.host(p::type::test_outputs, {colour::red, 4});
-    EXPECT_EQ(b.count(p::type::nak), naks + 2) << "colours 0..7 and relay masks 0..3 only";
+    const std::size_t naks = b.count(handler_protocol::type::nak);
+    b.host(handler_protocol::type::test_outputs, {8, 0});
+    b.host(handler_protocol::type::test_outputs, {colour::red, 4});
+    EXPECT_EQ(b.count(handler_protocol::type::nak), naks + 2) << "colours 0..7 and relay masks 0..3 only";
     b.press(true);
     ASSERT_EQ(b.tool.state(), st::active_gripper);
     o = b.tool.outputs(b.now);
@@ -289,44 +289,44 @@ TEST(Tool, TheBenchTestDrivesTheOutputsWhileRunningAndEndsWhenTheStateChanges) {
 
 TEST(Tool, ARepeatedMessageIsAcknowledgedAgainButActedOnOnce) {
     Bench b;
-    b.host(p::type::start, {1}, 7);
+    b.host(handler_protocol::type::start, {1}, 7);
     b.press(true);
     b.press(false);
-    const p::Message result = b.host(p::type::save_result, {p::result::success, 0}, 8);
+    const handler_protocol::Message result = b.host(handler_protocol::type::save_result, {handler_protocol::result::success, 0}, 8);
     ASSERT_EQ(b.tool.state(), st::success);
     b.press(true);  // back to Running
-    const std::size_t acks = b.count(p::type::ack);
+    const std::size_t acks = b.count(handler_protocol::type::ack);
     b.tool.receive(result, b.now);  // the host did not get our ack and sends seq 8 again
     b.drain();
-    EXPECT_EQ(b.count(p::type::ack), acks + 1);
+    EXPECT_EQ(b.count(handler_protocol::type::ack), acks + 1);
     EXPECT_EQ(b.tool.state(), st::running) << "not applied twice";
 }
 
 TEST(Tool, UnacknowledgedMessagesAreRetriedThenTheHostIsLost) {
     Bench b;
-    b.host(p::type::start, {1});
+    b.host(handler_protocol::type::start, {1});
     b.host_acks = false;
     b.host_alive = false;
     b.press(true);
     b.run(800);
-    const std::size_t reports = b.count(p::type::state_report);
-    EXPECT_EQ(reports, 2u + max_retries) << "the first report (acked), then Active gripper sent 1 + 5 times";
+    const std::size_t reports = b.count(handler_protocol::type::state_report);
+    EXPECT_EQ(reports, 2u + handler_protocol::timing::max_retries) << "the first report (acked), then Active gripper sent 1 + 5 times";
     EXPECT_EQ(b.tool.state(), st::host_lost);
     EXPECT_TRUE(b.tool.outputs(b.now).two_finger_relay) << "a held part is not dropped";
     // The host comes back: the tool returns to where the operator was and reports it.
     b.host_acks = true;
     b.host_alive = true;
-    b.host(p::type::heartbeat, {}, 0);
+    b.host(handler_protocol::type::heartbeat, {}, 0);
     EXPECT_EQ(b.tool.state(), st::active_gripper);
-    EXPECT_EQ(b.last(p::type::state_report)->payload[0], st::active_gripper);
+    EXPECT_EQ(b.last(handler_protocol::type::state_report)->payload[0], st::active_gripper);
 }
 
 TEST(Tool, ASilentHostIsLostAfterTheHeartbeatTimeoutAndHeartbeatsFlowWhenIdle) {
     Bench b;
-    b.host(p::type::start, {1});
+    b.host(handler_protocol::type::start, {1});
     b.run(3000);
     EXPECT_EQ(b.tool.state(), st::running) << "heartbeats keep the link";
-    const std::size_t beats = b.count(p::type::heartbeat);
+    const std::size_t beats = b.count(handler_protocol::type::heartbeat);
     EXPECT_GE(beats, 10u) << "the tool sends heartbeats every 250 ms when idle";
     b.host_alive = false;
     b.run(1100);

@@ -42,6 +42,26 @@ bool same(const Message& a, const Message& b) {
     return true;
 }
 
+TEST(Protocol, TheConfigurationIsFiveLittleEndianFieldsInTheSpecsOrder) {
+    Configuration wanted;
+    wanted.hold_ms = 300;
+    wanted.slow_blink_ms = 0x0102;
+    wanted.fast_blink_ms = 7;
+    wanted.heartbeat_timeout_ms = 0xFFFF;
+    wanted.debounce_ms = 20;
+    uint8_t payload[configuration_size] = {};
+    encode_configuration(wanted, payload);
+    const std::vector<uint8_t> bytes(payload, payload + configuration_size);
+    EXPECT_EQ(bytes, (std::vector<uint8_t>{0x2C, 0x01, 0x02, 0x01, 7, 0, 0xFF, 0xFF, 20, 0}));
+    const Configuration decoded = decode_configuration(payload);
+    EXPECT_EQ(decoded.hold_ms, 300);
+    EXPECT_EQ(decoded.slow_blink_ms, 0x0102);
+    EXPECT_EQ(decoded.fast_blink_ms, 7);
+    EXPECT_EQ(decoded.heartbeat_timeout_ms, 0xFFFF);
+    EXPECT_EQ(decoded.debounce_ms, 20);
+    EXPECT_LE(configuration_size, max_payload);
+}
+
 TEST(Protocol, Crc16IsCcittFalse) {
     const uint8_t check[] = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
     EXPECT_EQ(crc16(check, 9), 0x29B1);

@@ -22,8 +22,8 @@ using handler_tool::bench::OutputLevels;
 using handler_tool::bench::StandIn;
 namespace pins = handler_tool::pins;
 namespace colour = handler_tool::colour;
-namespace type = wire::type;
-namespace st = wire::state;
+namespace type = handler_protocol::type;
+namespace st = handler_protocol::state;
 using std::chrono::milliseconds;
 
 struct Backend {
@@ -177,7 +177,7 @@ protected:
     }
     void to_success() {
         to_saving();
-        s().tool().link().send(type::save_result, {wire::result::success, wire::reason::none});
+        s().tool().link().send(type::save_result, {handler_protocol::result::success, handler_protocol::reason::none});
         ASSERT_TRUE(s().until(ToolEvent::Kind::state_report, st::success));
     }
 
@@ -189,7 +189,7 @@ TEST_P(Scenario, HandshakeReportsTheFirmwareAndTheWaitingState) {
     EXPECT_NEAR(s().stand_in().uart_baud(), 115200.0, 115200 * 0.025);
     EXPECT_EQ(s().stand_in().uart_data_bits(), 8u);
     EXPECT_EQ(s().tool().link().firmware().version(), "1.0.0");
-    EXPECT_EQ(s().tool().link().firmware().protocol_version, wire::protocol_version);
+    EXPECT_EQ(s().tool().link().firmware().protocol_version, handler_protocol::protocol_version);
     EXPECT_EQ(s().tool().link().firmware().capabilities, handler_tool::capabilities);
     s().tool().link().send(type::get_state, {});
     ASSERT_TRUE(s().until(ToolEvent::Kind::state_report, st::waiting_server));
@@ -207,7 +207,7 @@ TEST_P(Scenario, StartGraspAndSaveWithSuccess) {
     s().press(pins::save_button);
     ASSERT_TRUE(s().until(ToolEvent::Kind::save_request));
     ASSERT_TRUE(s().led(colour::blue, "the blue blink of Saving"));
-    s().tool().link().send(type::save_result, {wire::result::success, wire::reason::none});
+    s().tool().link().send(type::save_result, {handler_protocol::result::success, handler_protocol::reason::none});
     ASSERT_TRUE(s().until(ToolEvent::Kind::state_report, st::success));
     ASSERT_TRUE(s().outputs([](const OutputLevels& l) { return lit(l, colour::green) && l.two_finger_relay; },
                             "green, part still held"));
@@ -219,7 +219,7 @@ TEST_P(Scenario, StartGraspAndSaveWithSuccess) {
 
 TEST_P(Scenario, SaveWithAnErrorBlinksRedUntilGraspIsPressed) {
     ASSERT_NO_FATAL_FAILURE(to_saving());
-    s().tool().link().send(type::save_result, {wire::result::error, wire::reason::tool_moving});
+    s().tool().link().send(type::save_result, {handler_protocol::result::error, handler_protocol::reason::tool_moving});
     ASSERT_TRUE(s().until(ToolEvent::Kind::state_report, st::error));
     ASSERT_TRUE(s().led(colour::red, "red"));
     ASSERT_TRUE(s().led(colour::off, "the red blink's dark half"));
@@ -235,7 +235,7 @@ TEST_P(Scenario, HoldingSaveAfterASuccessRequestsACancel) {
     ASSERT_TRUE(s().until(ToolEvent::Kind::cancel_request));
     s().stand_in().release(pins::save_button);
     ASSERT_TRUE(s().led(colour::off, "the fast green blink's dark half"));
-    s().tool().link().send(type::cancel_result, {wire::result::success, wire::reason::none});
+    s().tool().link().send(type::cancel_result, {handler_protocol::result::success, handler_protocol::reason::none});
     ASSERT_TRUE(s().until(ToolEvent::Kind::state_report, st::active_gripper));
     ASSERT_TRUE(s().outputs([](const OutputLevels& l) { return lit(l, colour::cyan) && l.two_finger_relay; },
                             "cyan: the part is still held and may be saved again"));
@@ -279,7 +279,7 @@ TEST_P(Scenario, AGlitchShorterThanTheDebounceIsIgnored) {
 }
 
 TEST_P(Scenario, RefusalsNameTheReason) {
-    s().tool().link().send(type::save_result, {wire::result::success, 0});
+    s().tool().link().send(type::save_result, {handler_protocol::result::success, 0});
     ASSERT_TRUE(s().until(ToolEvent::Kind::refused));
     s().tool().link().send(type::start, {9});
     ASSERT_TRUE(s().until(ToolEvent::Kind::refused));
@@ -327,13 +327,13 @@ TEST_P(Scenario, NoiseOnTheLineCostsNothing) {
         s().pump(milliseconds(30));
     }
     // A damaged frame (a start with a flipped payload bit) is dropped, not acted on.
-    wire::Message start;
+    handler_protocol::Message start;
     start.type = type::start;
     start.seq = 200;
     start.length = 1;
     start.payload[0] = 1;
-    uint8_t frame[wire::max_frame];
-    const uint16_t length = wire::encode(start, frame, sizeof frame);
+    uint8_t frame[handler_protocol::max_frame];
+    const uint16_t length = handler_protocol::encode(start, frame, sizeof frame);
     frame[4] ^= 0x02;
     ASSERT_EQ(::write(raw, frame, length), length);
     ::close(raw);
@@ -383,7 +383,7 @@ std::vector<std::string> full_session(const Backend& backend) {
     s.transcript().push_back("relays " + relays(tool.levels()));
     s.press(pins::save_button);
     EXPECT_TRUE(s.until(ToolEvent::Kind::state_report, st::saving));
-    link.send(type::save_result, {wire::result::error, wire::reason::object_not_found});
+    link.send(type::save_result, {handler_protocol::result::error, handler_protocol::reason::object_not_found});
     EXPECT_TRUE(s.until(ToolEvent::Kind::state_report, st::error));
     s.press(pins::grasp_button);
     EXPECT_TRUE(s.until(ToolEvent::Kind::state_report, st::running));
@@ -391,13 +391,13 @@ std::vector<std::string> full_session(const Backend& backend) {
     EXPECT_TRUE(s.until(ToolEvent::Kind::state_report, st::active_gripper));
     s.press(pins::save_button);
     EXPECT_TRUE(s.until(ToolEvent::Kind::state_report, st::saving));
-    link.send(type::save_result, {wire::result::success, wire::reason::none});
+    link.send(type::save_result, {handler_protocol::result::success, handler_protocol::reason::none});
     EXPECT_TRUE(s.until(ToolEvent::Kind::state_report, st::success));
     EXPECT_TRUE(s.led(colour::green, "green"));
     tool.hold(pins::save_button);
     EXPECT_TRUE(s.until(ToolEvent::Kind::state_report, st::cancelling));
     tool.release(pins::save_button);
-    link.send(type::cancel_result, {wire::result::error, wire::reason::storage_failed});
+    link.send(type::cancel_result, {handler_protocol::result::error, handler_protocol::reason::storage_failed});
     EXPECT_TRUE(s.until(ToolEvent::Kind::state_report, st::success));
     link.send(type::reset, {});
     EXPECT_TRUE(s.until(ToolEvent::Kind::state_report, st::waiting_server));

@@ -15,7 +15,6 @@
 
 namespace grasp::tool_link {
 
-namespace wire = handler_protocol;
 using Millis = std::chrono::milliseconds;  // since an arbitrary epoch (steady clock)
 
 struct FirmwareInfo {
@@ -49,10 +48,10 @@ const char* refusal_name(uint8_t refusal);
 class HostLink {
 public:
     struct Timing {
-        Millis retry{100};
-        int max_retries = 5;
-        Millis heartbeat{250};
-        Millis loss_timeout{1000};
+        Millis retry{handler_protocol::timing::retry_ms};
+        int max_retries = handler_protocol::timing::max_retries;
+        Millis heartbeat{handler_protocol::timing::heartbeat_ms};
+        Millis loss_timeout{handler_protocol::timing::loss_timeout_ms};
         Millis handshake_retry{1000};
     };
 
@@ -64,9 +63,9 @@ public:
     void connect(Millis now);
     // Queues a reliable message; they leave one at a time, in order.
     void send(uint8_t type, std::vector<uint8_t> payload);
-    void receive(const wire::Message& message, Millis now);
+    void receive(const handler_protocol::Message& message, Millis now);
     // The next frame to write now, if any. Call until it returns nothing, then again when time has passed.
-    std::optional<wire::Message> next_outgoing(Millis now);
+    std::optional<handler_protocol::Message> next_outgoing(Millis now);
     std::vector<ToolEvent> take_events();
 
     bool connected() const { return connected_; }
@@ -76,21 +75,21 @@ public:
 
 private:
     struct Outgoing {
-        wire::Message message;
+        handler_protocol::Message message;
         bool in_flight = false;
         Millis sent{0};
         int retries = 0;
     };
     void lose(Millis now, std::string why);
     void control(uint8_t type, std::vector<uint8_t> payload);
-    void accept_from_tool(const wire::Message& message);
+    void accept_from_tool(const handler_protocol::Message& message);
 
     Timing timing_;
     bool started_ = false, connected_ = false;
     Millis last_heard_{0}, last_sent_{0}, last_hello_{0};
     uint8_t next_seq_ = 1, last_accepted_seq_ = 0;
     std::deque<Outgoing> queue_;
-    std::deque<wire::Message> control_;
+    std::deque<handler_protocol::Message> control_;
     std::vector<ToolEvent> events_;
     FirmwareInfo firmware_;
 };

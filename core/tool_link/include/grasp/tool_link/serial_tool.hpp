@@ -58,7 +58,7 @@ private:
     std::string device_;
     HostLink link_;
     std::unique_ptr<LibSerial::SerialPort> port_;
-    wire::Decoder decoder_;
+    handler_protocol::Decoder decoder_;
     std::vector<ToolEvent> events_;
 };
 
