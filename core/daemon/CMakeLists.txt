@@ -1,9 +1,11 @@
 # graspd's engine: the teaching session, the tool link, the localisers and the HTTP API on one Asio event loop.
 grasp_add_component(daemon
-  SOURCES src/config.cpp src/daemon.cpp src/event_hub.cpp src/http_api.cpp src/http_client.cpp src/session_phase.cpp
-  PUBLIC grasp_plugins nlohmann_json::nlohmann_json Boost::headers
-  PRIVATE grasp_config grasp_dataset grasp_geometry grasp_selection grasp_teaching grasp_tool_link grasp_util
+  SOURCES src/config.cpp src/daemon.cpp src/event_hub.cpp src/http_api.cpp src/http_client.cpp src/select_request.cpp
+          src/session_phase.cpp
+  PUBLIC grasp_plugins grasp_selection nlohmann_json::nlohmann_json Boost::headers
+  PRIVATE grasp_config grasp_dataset grasp_geometry grasp_teaching grasp_tool_link grasp_util
           Threads::Threads)
 if(GRASP_BUILD_TESTS)
-  grasp_add_component_test(daemon SOURCES tests/session_phase_test.cpp LINK grasp_test_support)
+  grasp_add_component_test(daemon SOURCES tests/select_request_test.cpp tests/session_phase_test.cpp
+                           LINK grasp_test_support)
 endif()

@@ -1,6 +1,7 @@
 // grasp select --cascade C.yaml --dataset D.yaml --object-pose "x y z qx qy qz qw" --tcp-pose "..." ...
 #include "commands.hpp"
 
+#include <grasp/geometry/pose_json.hpp>
 #include <grasp/scene/scene_files.hpp>
 #include <grasp/selection/selector.hpp>
 #include <grasp/util/installation.hpp>
@@ -13,21 +14,13 @@ namespace grasp::cli {
 
 namespace {
 
-// "x y z qx qy qz qw" (metres, unit quaternion; commas allowed).
-geometry::Pose parse_pose(const std::string& option, std::string text) {
-    for (char& c : text) {
-        if (c == ',') c = ' ';
+// A pose option as text (geometry::pose_from_text), refused as CLI11 refuses a bad value.
+geometry::Pose parse_pose(const std::string& option, const std::string& text) {
+    try {
+        return geometry::pose_from_text(text, option);
+    } catch (const geometry::PoseError& e) {
+        throw CLI::ValidationError(option, e.problem());
     }
-    std::istringstream stream(text);
-    std::array<double, 7> v{};
-    for (double& value : v) {
-        if (!(stream >> value)) throw CLI::ValidationError(option, "expected \"x y z qx qy qz qw\", got \"" + text + "\"");
-    }
-    std::string rest;
-    if (stream >> rest) throw CLI::ValidationError(option, "expected 7 numbers, got more: \"" + text + "\"");
-    const Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
-    if (!(q.norm() > 0.0) || !std::isfinite(q.norm())) throw CLI::ValidationError(option, "the quaternion must be finite and non-zero");
-    return {{v[0], v[1], v[2]}, q.normalized()};
 }
 
 void print_human(const selection::Answer& answer) {

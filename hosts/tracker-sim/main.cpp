@@ -2,6 +2,7 @@
 // hold still (with noise) or move at a set velocity or on a random walk; a client may steer it with the simulator's
 // own messages (sim_set, sim_drop, sim_mute), so a scripted operator can move the tool, and a test can cut the
 // link and bring it back. One Asio event loop, no threads.
+#include "grasp/geometry/pose_json.hpp"
 #include "grasp/tracker/tracker_protocol.hpp"
 
 #include <CLI/CLI.hpp>
@@ -74,7 +75,7 @@ class Server {
 public:
     Server(asio::io_context& io, const Options& options)
         : options_(options), acceptor_(io), sampler_(io), heartbeat_(io), reopen_(io), random_(options.seed) {
-        for (const std::string& name : options.markers) markers_[name].pose = parse_pose(options.pose);
+        for (const std::string& name : options.markers) markers_[name].pose = grasp::geometry::pose_from_text(options.pose, "--pose");
     }
 
     unsigned short listen(unsigned short port) {
@@ -97,15 +98,6 @@ public:
     void forget(const std::shared_ptr<Session>& session) { sessions_.erase(session); }
 
 private:
-    static Pose parse_pose(const std::string& text) {
-        std::istringstream in(text);
-        double v[7];
-        for (double& x : v) {
-            if (!(in >> x)) throw std::invalid_argument("--pose needs 'x y z qx qy qz qw', got '" + text + "'");
-        }
-        return {{v[0], v[1], v[2]}, Eigen::Quaterniond(v[6], v[3], v[4], v[5]).normalized()};
-    }
-
     void accept() {
         acceptor_.async_accept([this](boost::system::error_code error, tcp::socket socket) {
             if (error) return;  // closed by a drop

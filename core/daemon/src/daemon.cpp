@@ -2,6 +2,7 @@
 
 #include <grasp/daemon/event_hub.hpp>
 #include <grasp/daemon/http_api.hpp>
+#include <grasp/daemon/select_request.hpp>
 #include <grasp/daemon/session_phase.hpp>
 #include <grasp/dataset/io.hpp>
 #include <grasp/geometry/pose.hpp>
@@ -28,30 +29,6 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-// A pose in a request: [x, y, z, qx, qy, qz, qw] or {"position": [...], "orientation": [...]}.
-geometry::Pose pose_from_request(const json& j, const std::string& field) {
-    std::vector<double> p, q;
-    if (j.is_array() && j.size() == 7) {
-        for (const json& x : j) {
-            if (!x.is_number()) throw InputError({{Severity::error, {}, field, "a pose holds 7 numbers"}});
-            (p.size() < 3 ? p : q).push_back(x.get<double>());
-        }
-    } else if (j.is_object() && j.contains("position") && j.contains("orientation") && j["position"].is_array() &&
-               j["orientation"].is_array()) {
-        for (const json& x : j["position"]) p.push_back(x.is_number() ? x.get<double>() : NAN);
-        for (const json& x : j["orientation"]) q.push_back(x.is_number() ? x.get<double>() : NAN);
-    }
-    if (p.size() != 3 || q.size() != 4) {
-        throw InputError({{Severity::error, {}, field,
-                           "expected [x, y, z, qx, qy, qz, qw] or {position: [x, y, z], orientation: [x, y, z, w]}"}});
-    }
-    const Eigen::Quaterniond orientation(q[3], q[0], q[1], q[2]);
-    if (!std::isfinite(p[0] + p[1] + p[2]) || !orientation.coeffs().allFinite() || orientation.norm() < 1e-9) {
-        throw InputError({{Severity::error, {}, field, "must be finite, with a non-zero quaternion"}});
-    }
-    return {{p[0], p[1], p[2]}, orientation.normalized()};
-}
 
 // One localisation method: its executor (the outer system it needs), its plugin, its terminator.
 class Localiser {
@@ -534,49 +511,20 @@ struct Daemon::Impl final : ApiHandler {
     }
 
     void select(const json& body, const Responder& respond) {
-        const std::string cascade = body.value("cascade", selectors.size() == 1 ? selectors.begin()->first : "");
-        const auto selector = selectors.find(cascade);
-        if (selector == selectors.end()) {
-            throw InputError({{Severity::error, {}, "cascade", "no cascade named '" + cascade + "' (selection/cascades)"}});
-        }
-        selection::Request request;
-        std::string dataset_file;
-        if (body.contains("dataset")) {
-            const std::string name = required_string(body, "dataset");
-            const auto found = datasets.find(name);
+        std::vector<std::string> cascades;
+        for (const auto& [name, selector] : selectors) cascades.push_back(name);
+        SelectRequest decoded = decode_select_request(body, cascades);
+        const auto selector = selectors.find(decoded.cascade);
+        selection::Request request = std::move(decoded.request);
+        const std::string dataset_file = decoded.dataset_file;
+        if (!decoded.dataset.empty()) {
+            const auto found = datasets.find(decoded.dataset);
             if (found == datasets.end()) {
-                throw InputError({{Severity::error, {}, "dataset", "no pre-loaded dataset named '" + name + "'"}});
+                throw InputError(
+                    {{Severity::error, {}, "dataset", "no pre-loaded dataset named '" + decoded.dataset + "'"}});
             }
             request.dataset = found->second;
-        } else if (body.contains("dataset_file")) {
-            dataset_file = required_string(body, "dataset_file");
-        } else {
-            throw InputError({{Severity::error, {}, "dataset", "name a pre-loaded 'dataset' or a 'dataset_file'"}});
         }
-        if (!body.contains("object_pose")) throw InputError({{Severity::error, {}, "object_pose", "required"}});
-        request.object_in_world = pose_from_request(body["object_pose"], "object_pose");
-        if (body.contains("tcp_pose")) request.tcp_in_world = pose_from_request(body["tcp_pose"], "tcp_pose");
-        if (body.contains("frames")) {
-            if (!body["frames"].is_array()) throw InputError({{Severity::error, {}, "frames", "expected a list"}});
-            for (std::size_t i = 0; i < body["frames"].size(); ++i) {
-                const json& f = body["frames"][i];
-                const std::string key = "frames/" + std::to_string(i);
-                if (!f.is_object()) throw InputError({{Severity::error, {}, key, "expected {name, parent, pose}"}});
-                selection::NamedFrame frame;
-                frame.name = required_string(f, "name");
-                frame.parent = f.value("parent", "");
-                if (!f.contains("pose")) throw InputError({{Severity::error, {}, key + "/pose", "required"}});
-                frame.pose = pose_from_request(f["pose"], key + "/pose");
-                request.frames.push_back(frame);
-            }
-        }
-        if (body.contains("top_k")) {
-            if (!body["top_k"].is_number_unsigned() || body["top_k"].get<std::size_t>() == 0) {
-                throw InputError({{Severity::error, {}, "top_k", "a positive integer"}});
-            }
-            request.top_k = body["top_k"].get<std::size_t>();
-        }
-        request.evaluate_all = body.value("all", false);
         selection::Selector* chosen = selector->second.get();
         const auto received = Clock::now();
         asio::post(workers, [this, chosen, request, dataset_file, respond, received]() mutable {

@@ -138,8 +138,42 @@ TEST(PoseJson, NamesTheKeyOfWhatIsWrong) {
         }
         return "accepted";
     };
-    EXPECT_EQ(message("up"), "camera_to_world: expected {position: [x, y, z], orientation: [x, y, z, w]}");
+    EXPECT_EQ(message("up"), "camera_to_world: expected [x, y, z, qx, qy, qz, qw] or {position: [x, y, z], "
+                             "orientation: [x, y, z, w]}");
     EXPECT_EQ(message({{"position", {1, 2}}}), "camera_to_world.position: expected [x, y, z]");
-    EXPECT_EQ(message({{"position", {1, "2", 3}}}), "camera_to_world.position: expected [x, y, z]");
+    EXPECT_EQ(message({{"position", {1, "2", 3}}}), "camera_to_world.position: expected a number");
     EXPECT_EQ(message({{"orientation", {0, 0, 0, 0}}}), "camera_to_world.orientation: must be a non-zero quaternion");
+    EXPECT_EQ(message({{"orientaton", {0, 0, 0, 1}}}),
+              "camera_to_world.orientaton: unknown; a pose has a position and an orientation")
+        << "a misspelt member must not silently mean the identity";
+    EXPECT_EQ(message({{"position", {{"x", 1}, {"q", 2}}}}), "camera_to_world.position.q: not part of [x, y, z]");
+    EXPECT_EQ(message({1, 2, 3, 0, 0, 0}), "camera_to_world: expected [x, y, z, qx, qy, qz, qw] or {position: "
+                                           "[x, y, z], orientation: [x, y, z, w]}");
+    EXPECT_EQ(message({1, 2, 3, 0, 0, 0, 0}), "camera_to_world: must be a non-zero quaternion");
+}
+
+TEST(PoseJson, ReadsTheRequestArrayAndTheDatasetsMapForms) {
+    const Pose from_array = pose_from_json({0.5, 0, 0.02, 0, 0, 0, 2}, "object_pose");
+    EXPECT_TRUE(from_array.position.isApprox(Eigen::Vector3d(0.5, 0, 0.02)));
+    EXPECT_EQ(from_array.orientation.w(), 1.0) << "normalised";
+    const Pose from_maps = pose_from_json(
+        {{"position", {{"x", 0.1}, {"z", 0.3}}}, {"orientation", {{"x", 1}, {"y", 0}, {"z", 0}, {"w", 0}}}}, "tcp_offset");
+    EXPECT_TRUE(from_maps.position.isApprox(Eigen::Vector3d(0.1, 0, 0.3))) << "a missing coordinate is 0";
+    EXPECT_EQ(from_maps.orientation.x(), 1.0);
+}
+
+TEST(PoseText, ReadsSevenNumbersWithSpacesOrCommas) {
+    const Pose pose = grasp::geometry::pose_from_text("0.4, 0.1 0.4  1 0 0 0", "--tcp-pose");
+    EXPECT_TRUE(pose.position.isApprox(Eigen::Vector3d(0.4, 0.1, 0.4)));
+    EXPECT_EQ(pose.orientation.x(), 1.0);
+    try {
+        grasp::geometry::pose_from_text("1 2 3 0 0 0", "--object-pose");
+        FAIL() << "six numbers accepted";
+    } catch (const grasp::geometry::PoseError& e) {
+        EXPECT_EQ(e.key(), "--object-pose");
+        EXPECT_EQ(e.problem(), "expected \"x y z qx qy qz qw\", got \"1 2 3 0 0 0\"");
+    }
+    EXPECT_THROW(grasp::geometry::pose_from_text("1 2 3 0 0 0 1 9", "p"), grasp::geometry::PoseError);
+    EXPECT_THROW(grasp::geometry::pose_from_text("1 2 3 0 0 0 0", "p"), grasp::geometry::PoseError);
+    EXPECT_THROW(grasp::geometry::pose_from_text("1 2 nan 0 0 0 1", "p"), grasp::geometry::PoseError);
 }

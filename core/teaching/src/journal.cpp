@@ -18,13 +18,6 @@ using nlohmann::json;
 
 namespace {
 
-geometry::Pose pose_from(const json& j) {
-    const auto p = j.at("position").get<std::vector<double>>();
-    const auto q = j.at("orientation").get<std::vector<double>>();
-    if (p.size() != 3 || q.size() != 4) throw std::invalid_argument("a pose needs 3 position and 4 orientation numbers");
-    return {{p[0], p[1], p[2]}, Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized()};
-}
-
 TaughtGrasp grasp_from(const json& j) {
     TaughtGrasp g;
     g.sequence = j.at("sequence").get<uint64_t>();
@@ -34,9 +27,10 @@ TaughtGrasp grasp_from(const json& j) {
     g.candidate.gripper_parameters = c.at("parameters").get<std::vector<double>>();
     g.candidate.dofs = c.at("dofs").get<std::vector<double>>();
     g.candidate.parent_frame_id = c.at("parent_frame_id").get<std::string>();
-    g.candidate.pose = pose_from(c);
-    g.tool_in_world = pose_from(j.at("tool_in_world"));
-    g.object_in_world = pose_from(j.at("object_in_world"));
+    g.candidate.pose =
+        geometry::pose_from_json({{"position", c.at("position")}, {"orientation", c.at("orientation")}}, "candidate");
+    g.tool_in_world = geometry::pose_from_json(j.at("tool_in_world"), "tool_in_world");
+    g.object_in_world = geometry::pose_from_json(j.at("object_in_world"), "object_in_world");
     g.tool_quality = j.value("tool_quality", 0.0);
     g.object_quality = j.value("object_quality", 0.0);
     g.taught_at = j.value("taught_at", "");

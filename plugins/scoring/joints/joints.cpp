@@ -5,6 +5,7 @@
 // solutions go into the answer as the details "joints" and "approach_joints". A filter: it adds no cost.
 #include "ik_solver.hpp"
 
+#include <grasp/geometry/pose_json.hpp>
 #include <grasp/sdk/scoring.hpp>
 
 #include <cstring>
@@ -18,15 +19,11 @@ using grasp::sdk::Error;
 enum Verdict : int32_t { unreachable = 16, approach_unreachable = 17 };
 
 Eigen::Isometry3d pose_from_config(const nlohmann::json& pose) {
-    const nlohmann::json position = pose.value("position", nlohmann::json::object());
-    const nlohmann::json orientation = pose.value("orientation", nlohmann::json::object());
-    Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-    out.translation() = Eigen::Vector3d(position.value("x", 0.0), position.value("y", 0.0), position.value("z", 0.0));
-    const Eigen::Quaterniond q(orientation.value("w", 1.0), orientation.value("x", 0.0), orientation.value("y", 0.0),
-                               orientation.value("z", 0.0));
-    if (!(q.norm() > 0.0)) throw Error(GRASP_ERROR_INVALID_CONFIG, "tcp_offset/orientation: the quaternion is zero");
-    out.linear() = q.normalized().toRotationMatrix();
-    return out;
+    try {
+        return grasp::geometry::pose_from_json(pose, "tcp_offset").isometry();
+    } catch (const grasp::geometry::PoseError& e) {
+        throw Error(GRASP_ERROR_INVALID_CONFIG, e.what());
+    }
 }
 
 // A seed per target, so a candidate's answer does not depend on the batch it came in.

@@ -1,0 +1,25 @@
+// POST /select's body (docs/api.md) decoded into a selection request, apart from the daemon so that every field's
+// handling is unit-tested. Poses are read by geometry::pose_from_json, the one pose reader.
+#pragma once
+
+#include <grasp/selection/selector.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace grasp::daemon {
+
+struct SelectRequest {
+    std::string cascade;       // one of the daemon's cascades: the one named, or its only one when none is
+    std::string dataset;       // a pre-loaded dataset's name, or
+    std::string dataset_file;  // a dataset file read for this request; `dataset` wins when a body gives both
+    selection::Request request;  // poses, frames, top_k and `all`; its dataset is the daemon's to fill in
+};
+
+// `cascades` are the names of the daemon's cascades (selection/cascades). Throws InputError naming the request field
+// that is wrong ("cascade", "object_pose", "frames/1/pose.orientation", "top_k"), the cascade checked first.
+SelectRequest decode_select_request(const nlohmann::json& body, const std::vector<std::string>& cascades);
+
+}  // namespace grasp::daemon

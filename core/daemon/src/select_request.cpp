@@ -1,0 +1,91 @@
+#include <grasp/daemon/select_request.hpp>
+
+#include <grasp/geometry/pose_json.hpp>
+#include <grasp/util/diagnostic.hpp>
+
+#include <algorithm>
+
+namespace grasp::daemon {
+
+using nlohmann::json;
+
+namespace {
+
+[[noreturn]] void refuse(const std::string& field, const std::string& problem) {
+    throw InputError({{Severity::error, {}, field, problem}});
+}
+
+std::string required_string(const json& body, const std::string& object_key, const char* field) {
+    const std::string key = object_key.empty() ? field : object_key + "/" + field;
+    const auto it = body.find(field);
+    if (it == body.end() || !it->is_string() || it->get<std::string>().empty()) {
+        refuse(key, "a non-empty string is required");
+    }
+    return it->get<std::string>();
+}
+
+geometry::Pose required_pose(const json& body, const std::string& key, const char* field) {
+    const auto it = body.find(field);
+    if (it == body.end()) refuse(key, "required");
+    try {
+        return geometry::pose_from_json(*it, key);
+    } catch (const geometry::PoseError& e) {
+        refuse(e.key(), e.problem());
+    }
+}
+
+std::vector<selection::NamedFrame> frames_of(const json& frames) {
+    if (!frames.is_array()) refuse("frames", "expected a list");
+    std::vector<selection::NamedFrame> out;
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        const json& frame = frames[i];
+        const std::string key = "frames/" + std::to_string(i);
+        if (!frame.is_object()) refuse(key, "expected {name, parent, pose}");
+        selection::NamedFrame named;
+        named.name = required_string(frame, key, "name");
+        const auto parent = frame.find("parent");
+        if (parent != frame.end() && !parent->is_string()) refuse(key + "/parent", "expected a frame's name");
+        named.parent = parent != frame.end() ? parent->get<std::string>() : "";
+        named.pose = required_pose(frame, key + "/pose", "pose");
+        out.push_back(std::move(named));
+    }
+    return out;
+}
+
+}  // namespace
+
+SelectRequest decode_select_request(const json& body, const std::vector<std::string>& cascades) {
+    if (!body.is_object()) refuse("", "the body must be a JSON object (docs/api.md)");
+    SelectRequest decoded;
+    if (body.contains("cascade")) {
+        decoded.cascade = required_string(body, "", "cascade");
+    } else if (cascades.size() == 1) {
+        decoded.cascade = cascades.front();
+    }
+    if (std::find(cascades.begin(), cascades.end(), decoded.cascade) == cascades.end()) {
+        refuse("cascade", "no cascade named '" + decoded.cascade + "' (selection/cascades)");
+    }
+    if (body.contains("dataset")) {
+        decoded.dataset = required_string(body, "", "dataset");
+    } else if (body.contains("dataset_file")) {
+        decoded.dataset_file = required_string(body, "", "dataset_file");
+    } else {
+        refuse("dataset", "name a pre-loaded 'dataset' or a 'dataset_file'");
+    }
+    selection::Request& request = decoded.request;
+    request.object_in_world = required_pose(body, "object_pose", "object_pose");
+    if (body.contains("tcp_pose")) request.tcp_in_world = required_pose(body, "tcp_pose", "tcp_pose");
+    if (body.contains("frames")) request.frames = frames_of(body["frames"]);
+    if (body.contains("top_k")) {
+        const json& top_k = body["top_k"];
+        if (!top_k.is_number_unsigned() || top_k.get<std::size_t>() == 0) refuse("top_k", "a positive integer");
+        request.top_k = top_k.get<std::size_t>();
+    }
+    if (body.contains("all")) {
+        if (!body["all"].is_boolean()) refuse("all", "true or false");
+        request.evaluate_all = body["all"].get<bool>();
+    }
+    return decoded;
+}
+
+}  // namespace grasp::daemon

@@ -1,0 +1,100 @@
+#include <grasp/daemon/select_request.hpp>
+
+#include <grasp/util/diagnostic.hpp>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using grasp::InputError;
+using grasp::daemon::decode_select_request;
+using nlohmann::json;
+
+json valid_body() {
+    return json::parse(R"({
+        "cascade": "default", "dataset": "bracket",
+        "object_pose": [0.5, 0, 0.02, 0, 0, 0, 1],
+        "tcp_pose": {"position": [0.4, 0.1, 0.4], "orientation": [1, 0, 0, 0]},
+        "frames": [{"name": "picking_box_center", "parent": "", "pose": [0.5, 0, 0, 0, 0, 0, 1]},
+                   {"name": "camera", "pose": {"position": {"x": 1, "y": 0, "z": 2}}}],
+        "top_k": 3, "all": true})");
+}
+
+// The field the refusal names and its message, or "accepted".
+std::pair<std::string, std::string> refusal(const json& body) {
+    try {
+        decode_select_request(body, {"default", "bin_picking"});
+    } catch (const InputError& e) {
+        if (e.diagnostics().empty()) return {"", e.what()};
+        return {e.diagnostics().front().key, e.diagnostics().front().message};
+    }
+    return {"accepted", ""};
+}
+
+TEST(SelectRequest, DecodesEveryFieldOfTheApiReferencesExample) {
+    const auto decoded = decode_select_request(valid_body(), {"default", "bin_picking"});
+    EXPECT_EQ(decoded.cascade, "default");
+    EXPECT_EQ(decoded.dataset, "bracket");
+    EXPECT_TRUE(decoded.dataset_file.empty());
+    const auto& request = decoded.request;
+    EXPECT_TRUE(request.object_in_world.position.isApprox(Eigen::Vector3d(0.5, 0, 0.02)));
+    EXPECT_EQ(request.tcp_in_world.orientation.x(), 1.0);
+    ASSERT_EQ(request.frames.size(), 2U);
+    EXPECT_EQ(request.frames[0].name, "picking_box_center");
+    EXPECT_EQ(request.frames[1].parent, "") << "no parent is the world";
+    EXPECT_TRUE(request.frames[1].pose.position.isApprox(Eigen::Vector3d(1, 0, 2)));
+    EXPECT_EQ(request.top_k, 3U);
+    EXPECT_TRUE(request.evaluate_all);
+    EXPECT_EQ(request.dataset, nullptr) << "the daemon resolves the dataset";
+}
+
+TEST(SelectRequest, DefaultsAreTheEnginesAndAFileCanStandForTheDataset) {
+    const auto decoded =
+        decode_select_request({{"dataset_file", "/data/b.yaml"}, {"object_pose", {0, 0, 0, 0, 0, 0, 1}}}, {"only"});
+    EXPECT_EQ(decoded.cascade, "only") << "the daemon's only cascade when the request names none";
+    EXPECT_EQ(decoded.dataset_file, "/data/b.yaml");
+    EXPECT_EQ(decoded.request.top_k, grasp::selection::Request{}.top_k);
+    EXPECT_FALSE(decoded.request.evaluate_all);
+    EXPECT_TRUE(decoded.request.tcp_in_world.position.isZero());
+}
+
+TEST(SelectRequest, EveryRefusalNamesTheFieldItIsAbout) {
+    const auto without = [](const char* field) {
+        json body = valid_body();
+        body.erase(field);
+        return body;
+    };
+    const auto with = [](const std::string& pointer, json value) {
+        json body = valid_body();
+        body[json::json_pointer(pointer)] = std::move(value);
+        return body;
+    };
+    EXPECT_EQ(refusal(json::array()).first, "");
+    EXPECT_EQ(refusal(with("/dataset", "")), std::make_pair(std::string("dataset"),
+                                                           std::string("a non-empty string is required")));
+    auto no_dataset = without("dataset");
+    EXPECT_EQ(refusal(no_dataset).first, "dataset");
+    EXPECT_EQ(refusal(without("object_pose")), std::make_pair(std::string("object_pose"), std::string("required")));
+    EXPECT_EQ(refusal(with("/object_pose", json::array({1, 2, 3}))).first, "object_pose");
+    EXPECT_EQ(refusal(with("/tcp_pose/orientation", json::array({0, 0, 0, 0}))).first, "tcp_pose.orientation");
+    EXPECT_EQ(refusal(with("/frames", "camera")).first, "frames");
+    EXPECT_EQ(refusal(with("/frames/1", 3)).first, "frames/1");
+    EXPECT_EQ(refusal(with("/frames/1/name", 7)).first, "frames/1/name");
+    EXPECT_EQ(refusal(with("/frames/0/parent", 7)).first, "frames/0/parent");
+    EXPECT_EQ(refusal(with("/frames/1/pose/orientaton", json::array({0, 0, 0, 1}))).first,
+              "frames/1/pose.orientaton");
+    EXPECT_EQ(refusal(with("/top_k", 0)).first, "top_k");
+    EXPECT_EQ(refusal(with("/top_k", -2)).first, "top_k");
+    EXPECT_EQ(refusal(with("/top_k", 1.5)).first, "top_k");
+    EXPECT_EQ(refusal(with("/all", "yes")).first, "all");
+    EXPECT_EQ(refusal(with("/cascade", 4)).first, "cascade");
+    EXPECT_EQ(refusal(without("cascade")).first, "cascade") << "two cascades: the request must name one";
+    json unknown = valid_body();
+    unknown["cascade"] = "nope";
+    unknown.erase("object_pose");
+    EXPECT_EQ(refusal(unknown), std::make_pair(std::string("cascade"),
+                                              std::string("no cascade named 'nope' (selection/cascades)")))
+        << "the cascade is checked before the rest";
+}
+
+}  // namespace
