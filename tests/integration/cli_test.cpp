@@ -38,7 +38,7 @@ TEST(PluginsList, ListsBuiltinsWithoutAnyEnvironment) {
 
 TEST(PluginsList, BrokenLibrariesOnThePluginPathAreReportedAndListingGoesOn) {
     const ProcessResult result = harness::run_grasp({"plugins", "list", "--json", "--timeout", "3"},
-                                                    {{"GRASP_PLUGIN_PATH", GRASP_BROKEN_PLUGIN_DIR}});
+                                                    {{"GRASP_PLUGIN_PATH", harness::broken_plugin_dir().string()}});
     ASSERT_EQ(result.exit_code, 0) << result.standard_error;
     const json out = json::parse(result.standard_output);
     std::map<std::string, std::string> errors;

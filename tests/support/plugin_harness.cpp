@@ -17,7 +17,8 @@ fs::path grasp_binary() { return build_dir() / "bin" / "grasp"; }
 fs::path probe_helper() { return build_dir() / "libexec" / "grasp" / "grasp-plugin-probe"; }
 fs::path builtin_plugin(const std::string& file_stem) { return build_dir() / "lib" / "grasp" / "plugins" / (file_stem + ".so"); }
 fs::path fixture_plugin_dir() { return GRASP_FIXTURE_PLUGIN_DIR; }
-fs::path broken_plugin(const std::string& kind) { return fs::path(GRASP_BROKEN_PLUGIN_DIR) / ("broken_" + kind + ".so"); }
+fs::path broken_plugin_dir() { return GRASP_BROKEN_PLUGIN_DIR; }
+fs::path broken_plugin(const std::string& kind) { return broken_plugin_dir() / ("broken_" + kind + ".so"); }
 
 TemporaryFolder::TemporaryFolder() {
     std::random_device seed;

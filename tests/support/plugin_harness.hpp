@@ -17,6 +17,7 @@ std::filesystem::path source_dir();
 std::filesystem::path grasp_binary();
 std::filesystem::path probe_helper();
 std::filesystem::path builtin_plugin(const std::string& file_stem);  // e.g. "grasp_scoring_euclidean"
+std::filesystem::path broken_plugin_dir();                           // the deliberately broken plugins
 std::filesystem::path broken_plugin(const std::string& kind);        // e.g. "crash_in_entry"
 std::filesystem::path fixture_plugin_dir();                          // well-behaved plugins for engine tests
 
