@@ -6,10 +6,11 @@
 #include <grasp/geometry/pose_json.hpp>
 #include <grasp/plugins/instance.hpp>
 
+#include "chunk_workers.hpp"
+
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <future>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -62,7 +63,7 @@ struct Selector::Stage {
     bool expensive;
 };
 
-Selector::Selector(Cascade cascade) : cascade_(std::move(cascade)) {
+Selector::Selector(Cascade cascade) : cascade_(std::move(cascade)), workers_(std::make_unique<ChunkWorkers>()) {
     for (const plugins::Step& step : cascade_.stages) {
         plugins::HostOptions host;
         host.config_dir = cascade_.file.parent_path();
@@ -180,188 +181,225 @@ grasp_status collect_detail(void* data, uint64_t candidate_index, const char* ke
     return GRASP_OK;
 }
 
-// Candidates per thread below which a batch is not split (a thread start costs about as much as scoring these
-// with a cheap heuristic).
+// Candidates per thread below which a batch is not split (handing a chunk to a worker costs about as much as
+// scoring these with a cheap heuristic).
 constexpr std::size_t min_chunk = 2;
 
+// (cost, candidate number, index): a strict order, so rankings never depend on evaluation order.
+bool ranks_before(const PreparedDataset& data, double cost_a, uint32_t a, double cost_b, uint32_t b) {
+    if (cost_a != cost_b) return cost_a < cost_b;
+    if (data.number_of(a) != data.number_of(b)) return data.number_of(a) < data.number_of(b);
+    return a < b;
+}
+
 }  // namespace
+
+// One request's evaluation: the stage runner over batches of candidates, and the eager and lazy rankings.
+class Selector::Evaluation {
+public:
+    Evaluation(const Selector& selector, const Request& request)
+        : stages_(selector.stages_), workers_(*selector.workers_), request_(request), data_(*request.dataset),
+          context_(request), threads_(std::max<std::size_t>(1, request.threads)), prepared_(stages_.size(), false) {
+        const std::size_t count = data_.views().size();
+        ledger_ = {std::vector<double>(count, 0.0), std::vector<double>(count, 0.0),
+                   std::vector<double>(count * stages_.size(), not_evaluated),
+                   std::vector<std::map<std::string, std::vector<double>>>(count), stages_.size()};
+        answer_.candidates = count;
+        for (const auto& stage : stages_) {
+            answer_.stages.push_back({stage->step->key, stage->step->method, stage->expensive, 0, 0, {}, 0.0});
+        }
+    }
+
+    Answer run() {
+        std::vector<uint32_t> alive(data_.views().size());
+        std::iota(alive.begin(), alive.end(), 0u);
+        // Cheap stages on everything (or every stage, in cascade order, when asked to evaluate all).
+        for (std::size_t s = 0; s < stages_.size() && !alive.empty(); ++s) {
+            if (stages_[s]->expensive && !request_.evaluate_all) continue;
+            alive = run_stage(s, alive);
+        }
+        std::sort(alive.begin(), alive.end(), [&](uint32_t a, uint32_t b) {
+            return ranks_before(data_, ledger_.cost[a], a, ledger_.cost[b], b);
+        });
+        const bool lazy = !request_.evaluate_all &&
+                          std::any_of(stages_.begin(), stages_.end(), [](const auto& stage) { return stage->expensive; });
+        for (uint32_t i : lazy ? rank_lazily(alive) : rank_eagerly(alive)) answer_.ranking.push_back(ranked(i));
+        answer_.feasible = !answer_.ranking.empty();
+        return std::move(answer_);
+    }
+
+private:
+    bool by_total(uint32_t a, uint32_t b) const {
+        return ranks_before(data_, ledger_.total[a], a, ledger_.total[b], b);
+    }
+
+    // Every stage has run on `alive`: the best top_k by total.
+    std::vector<uint32_t> rank_eagerly(std::vector<uint32_t> alive) {
+        for (uint32_t i : alive) ledger_.finish(i);
+        std::sort(alive.begin(), alive.end(), [&](uint32_t a, uint32_t b) { return by_total(a, b); });
+        alive.resize(std::min(alive.size(), request_.top_k));
+        return alive;
+    }
+
+    // `alive` has passed the cheap stages and is sorted by cost so far. The expensive stages run on small batches in
+    // that order until no candidate left can enter the top_k: its cost so far is a lower bound of its total, since
+    // costs are never negative.
+    std::vector<uint32_t> rank_lazily(const std::vector<uint32_t>& alive) {
+        std::vector<uint32_t> ranking;  // feasible, best first
+        // Small batches keep the overshoot past the certain answer small while amortising plugin calls.
+        const std::size_t batch_size = 8 * threads_;
+        std::size_t next = 0;
+        while (next < alive.size()) {
+            if (ranking.size() >= request_.top_k) {
+                const uint32_t kth = ranking[request_.top_k - 1];
+                if (!ranks_before(data_, ledger_.cost[alive[next]], alive[next], ledger_.total[kth], kth)) break;
+            }
+            const auto first = alive.begin() + static_cast<std::ptrdiff_t>(next);
+            std::vector<uint32_t> batch(first, first + static_cast<std::ptrdiff_t>(std::min(alive.size() - next, batch_size)));
+            next += batch.size();
+            for (std::size_t s = 0; s < stages_.size() && !batch.empty(); ++s) {
+                if (stages_[s]->expensive) batch = run_stage(s, batch);
+            }
+            for (uint32_t i : batch) {
+                ledger_.finish(i);
+                const auto at = std::upper_bound(ranking.begin(), ranking.end(), i,
+                                                 [&](uint32_t a, uint32_t b) { return by_total(a, b); });
+                ranking.insert(at, i);
+            }
+            if (ranking.size() > request_.top_k) ranking.resize(request_.top_k);
+        }
+        return ranking;
+    }
+
+    [[noreturn]] void fail(std::size_t s, const std::string& what) const {
+        throw plugins::PluginError(stages_[s]->step->key + " (" + stages_[s]->step->plugin.path.string() + "): " + what);
+    }
+
+    void check(std::size_t s, grasp_status status, const char* what, const char* message) const {
+        if (status == GRASP_OK) return;
+        fail(s, std::string(what) + ": " + grasp_status_name(status) + (message[0] ? ": " + std::string(message) : ""));
+    }
+
+    void prepare(std::size_t s) {
+        if (prepared_[s]) return;
+        std::array<char, 2048> text{};
+        grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
+        const grasp_status status = stages_[s]->interface->prepare(stages_[s]->instance->raw(), context_.raw(), &message);
+        if (status == GRASP_ERROR_INVALID_ARGUMENT) {  // the stage is fine; the request lacks what it needs
+            throw InputError({{Severity::error, stages_[s]->step->location, stages_[s]->step->key,
+                               "this request does not suit the stage: " + std::string(text.data())}});
+        }
+        check(s, status, "prepare", text.data());
+        prepared_[s] = true;
+    }
+
+    // Runs stage `s` on `batch` (dataset indices); returns the survivors, in the same order.
+    std::vector<uint32_t> run_stage(std::size_t s, const std::vector<uint32_t>& batch) {
+        prepare(s);
+        const Stage& stage = *stages_[s];
+        StageReport& report = answer_.stages[s];
+        const auto stage_start = Clock::now();
+        score(s, batch);
+        std::vector<uint32_t> survivors;
+        survivors.reserve(batch.size());
+        for (std::size_t k = 0; k < batch.size(); ++k) {
+            const uint32_t i = batch[k];
+            if (verdicts_[k] != GRASP_VERDICT_KEEP) {
+                const char* why = stage.interface->describe_verdict(stage.instance->raw(), verdicts_[k]);
+                ++report.reasons[why ? why : "reason " + std::to_string(verdicts_[k])];
+                ++report.discarded;
+                continue;
+            }
+            if (!(costs_[k] >= 0.0) || !std::isfinite(costs_[k])) {
+                fail(s, "score: cost " + std::to_string(costs_[k]) + " for " + data_.candidates()[i].id +
+                            " (costs must be finite and not negative)");
+            }
+            ledger_.term(i, s) = costs_[k];
+            ledger_.cost[i] += costs_[k];
+            survivors.push_back(i);
+        }
+        report.evaluated += batch.size();
+        report.seconds += std::chrono::duration<double>(Clock::now() - stage_start).count();
+        return survivors;
+    }
+
+    // Fills costs_ and verdicts_ for `batch`. A thread-safe stage scores contiguous chunks on up to `threads`
+    // threads (this one included).
+    void score(std::size_t s, const std::vector<uint32_t>& batch) {
+        const Stage& stage = *stages_[s];
+        views_.clear();
+        for (uint32_t i : batch) views_.push_back(data_.views()[i]);
+        costs_.assign(batch.size(), 0.0);
+        verdicts_.assign(batch.size(), GRASP_VERDICT_KEEP);
+        const bool parallel = (stage.step->plugin.flags & GRASP_FLAG_THREAD_SAFE) != 0;
+        const std::size_t chunks = parallel ? std::clamp<std::size_t>(batch.size() / min_chunk, 1, threads_) : 1;
+        texts_.resize(chunks);
+        statuses_.assign(chunks, GRASP_OK);
+        workers_.run(chunks, [&](std::size_t c) {
+            const std::size_t begin = batch.size() * c / chunks, end = batch.size() * (c + 1) / chunks;
+            DetailTarget target{batch.data() + begin, end - begin, &ledger_};
+            grasp_scoring_output output{costs_.data() + begin, verdicts_.data() + begin, end - begin, &target,
+                                        &collect_detail};
+            const grasp_candidate_array array{views_.data() + begin, end - begin, sizeof(grasp_candidate)};
+            texts_[c][0] = '\0';
+            grasp_message message{texts_[c].data(), static_cast<uint32_t>(texts_[c].size()), 0};
+            statuses_[c] = stage.interface->score(stage.instance->raw(), context_.raw(), &array, &output, &message);
+        });
+        for (std::size_t c = 0; c < chunks; ++c) check(s, statuses_[c], "score", texts_[c].data());
+    }
+
+    RankedCandidate ranked(uint32_t i) {
+        const dataset::Candidate& c = data_.candidates()[i];
+        RankedCandidate ranked;
+        ranked.index = i;
+        ranked.id = c.id;
+        ranked.cost = ledger_.total[i];
+        ranked.terms.assign(ledger_.terms.begin() + static_cast<std::ptrdiff_t>(i * stages_.size()),
+                            ledger_.terms.begin() + static_cast<std::ptrdiff_t>((i + 1) * stages_.size()));
+        const std::string parent = c.parent_frame_id.empty() ? "object" : c.parent_frame_id;
+        if (!context_.tree().contains(parent)) {
+            throw InputError({{Severity::error, c.source.location(), c.id + "/parent_frame_id",
+                               "frame '" + parent + "' is not known to the request"}});
+        }
+        ranked.in_world = context_.tree().pose_of(parent) * c.pose;
+        ranked.in_object = request_.object_in_world.inverse() * ranked.in_world;
+        ranked.approach_in_world = ranked.in_world;
+        ranked.approach_in_world.position -=
+            request_.approach_distance * (ranked.in_world.orientation * Eigen::Vector3d::UnitZ());
+        ranked.method_type = c.method_type;
+        ranked.gripper_type = c.gripper_type;
+        ranked.gripper_parameters = c.gripper_parameters;
+        ranked.dofs = c.dofs;
+        ranked.details = std::move(ledger_.details[i]);
+        return ranked;
+    }
+
+    const std::vector<std::unique_ptr<Stage>>& stages_;
+    ChunkWorkers& workers_;
+    const Request& request_;
+    const PreparedDataset& data_;
+    const Context context_;
+    const std::size_t threads_;
+    std::vector<bool> prepared_;
+    Ledger ledger_;
+    Answer answer_;
+    // A batch's buffers, kept between stages and batches.
+    std::vector<grasp_candidate> views_;
+    std::vector<double> costs_;
+    std::vector<int32_t> verdicts_;
+    std::vector<std::array<char, 2048>> texts_;
+    std::vector<grasp_status> statuses_;
+};
 
 Answer Selector::select(const Request& request) {
     const std::lock_guard<std::mutex> lock(mutex_);
     const auto start = Clock::now();
     if (!request.dataset) throw InputError({{Severity::error, {}, "dataset", "the request names no dataset"}});
     if (request.top_k == 0) throw InputError({{Severity::error, {}, "top_k", "must be at least 1"}});
-    const PreparedDataset& data = *request.dataset;
-    const Context context(request);
-    const std::size_t threads = std::max<std::size_t>(1, request.threads);
-    const std::size_t count = data.views().size();
-    Ledger ledger{std::vector<double>(count, 0.0), std::vector<double>(count, 0.0),
-                  std::vector<double>(count * stages_.size(), not_evaluated),
-                  std::vector<std::map<std::string, std::vector<double>>>(count), stages_.size()};
-
-    Answer answer;
-    answer.candidates = count;
-    for (const auto& stage : stages_) {
-        answer.stages.push_back({stage->step->key, stage->step->method, stage->expensive, 0, 0, {}, 0.0});
-    }
-    std::vector<bool> prepared(stages_.size(), false);
-    std::array<char, 2048> text{};
-
-    auto fail = [&](std::size_t s, const std::string& what) {
-        throw plugins::PluginError(stages_[s]->step->key + " (" + stages_[s]->step->plugin.path.string() + "): " + what);
-    };
-    auto call_status = [&](std::size_t s, grasp_status status, const char* what) {
-        if (status == GRASP_OK) return;
-        fail(s, std::string(what) + ": " + grasp_status_name(status) + (text[0] ? ": " + std::string(text.data()) : ""));
-    };
-    auto prepare = [&](std::size_t s) {
-        if (prepared[s]) return;
-        text[0] = '\0';
-        grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
-        const grasp_status status = stages_[s]->interface->prepare(stages_[s]->instance->raw(), context.raw(), &message);
-        if (status == GRASP_ERROR_INVALID_ARGUMENT) {  // the stage is fine; the request lacks what it needs
-            throw InputError({{Severity::error, stages_[s]->step->location, stages_[s]->step->key,
-                               "this request does not suit the stage: " + std::string(text.data())}});
-        }
-        call_status(s, status, "prepare");
-        prepared[s] = true;
-    };
-
-    // Runs stage `s` on `batch` (dataset indices); returns the survivors, in the same order.
-    std::vector<grasp_candidate> views;
-    std::vector<double> costs;
-    std::vector<int32_t> verdicts;
-    auto run_stage = [&](std::size_t s, const std::vector<uint32_t>& batch) {
-        prepare(s);
-        const Stage& stage = *stages_[s];
-        StageReport& report = answer.stages[s];
-        const auto stage_start = Clock::now();
-        views.clear();
-        for (uint32_t i : batch) views.push_back(data.views()[i]);
-        costs.assign(batch.size(), 0.0);
-        verdicts.assign(batch.size(), GRASP_VERDICT_KEEP);
-        // A thread-safe stage scores contiguous chunks on up to `threads` threads (this one included).
-        const bool parallel = (stage.step->plugin.flags & GRASP_FLAG_THREAD_SAFE) != 0;
-        const std::size_t chunks = parallel ? std::clamp<std::size_t>(batch.size() / min_chunk, 1, threads) : 1;
-        auto score_chunk = [&](std::size_t c, std::array<char, 2048>& chunk_text) {
-            const std::size_t begin = batch.size() * c / chunks, end = batch.size() * (c + 1) / chunks;
-            DetailTarget target{batch.data() + begin, end - begin, &ledger};
-            grasp_scoring_output output{costs.data() + begin, verdicts.data() + begin, end - begin, &target, &collect_detail};
-            const grasp_candidate_array array{views.data() + begin, end - begin, sizeof(grasp_candidate)};
-            chunk_text[0] = '\0';
-            grasp_message message{chunk_text.data(), static_cast<uint32_t>(chunk_text.size()), 0};
-            return stage.interface->score(stage.instance->raw(), context.raw(), &array, &output, &message);
-        };
-        std::vector<std::array<char, 2048>> texts(chunks);
-        std::vector<std::future<grasp_status>> others;
-        for (std::size_t c = 1; c < chunks; ++c) others.push_back(std::async(std::launch::async, score_chunk, c, std::ref(texts[c])));
-        std::vector<grasp_status> statuses{score_chunk(0, texts[0])};
-        for (auto& other : others) statuses.push_back(other.get());
-        for (std::size_t c = 0; c < chunks; ++c) {
-            text = texts[c];
-            call_status(s, statuses[c], "score");
-        }
-        std::vector<uint32_t> survivors;
-        survivors.reserve(batch.size());
-        for (std::size_t k = 0; k < batch.size(); ++k) {
-            const uint32_t i = batch[k];
-            if (verdicts[k] != GRASP_VERDICT_KEEP) {
-                const char* why = stage.interface->describe_verdict(stage.instance->raw(), verdicts[k]);
-                ++report.reasons[why ? why : "reason " + std::to_string(verdicts[k])];
-                ++report.discarded;
-                continue;
-            }
-            if (!(costs[k] >= 0.0) || !std::isfinite(costs[k])) {
-                fail(s, "score: cost " + std::to_string(costs[k]) + " for " + data.candidates()[i].id +
-                            " (costs must be finite and not negative)");
-            }
-            ledger.term(i, s) = costs[k];
-            ledger.cost[i] += costs[k];
-            survivors.push_back(i);
-        }
-        report.evaluated += batch.size();
-        report.seconds += std::chrono::duration<double>(Clock::now() - stage_start).count();
-        return survivors;
-    };
-
-    std::vector<uint32_t> alive(count);
-    std::iota(alive.begin(), alive.end(), 0u);
-    // Cheap stages on everything (or every stage, in cascade order, when asked to evaluate all).
-    for (std::size_t s = 0; s < stages_.size() && !alive.empty(); ++s) {
-        if (stages_[s]->expensive && !request.evaluate_all) continue;
-        alive = run_stage(s, alive);
-    }
-    // (cost, candidate number, index): a strict order, so rankings never depend on evaluation order.
-    auto key_before = [&](double cost_a, uint32_t a, double cost_b, uint32_t b) {
-        if (cost_a != cost_b) return cost_a < cost_b;
-        if (data.number_of(a) != data.number_of(b)) return data.number_of(a) < data.number_of(b);
-        return a < b;
-    };
-    auto by_cost_so_far = [&](uint32_t a, uint32_t b) { return key_before(ledger.cost[a], a, ledger.cost[b], b); };
-    auto by_total = [&](uint32_t a, uint32_t b) { return key_before(ledger.total[a], a, ledger.total[b], b); };
-    std::sort(alive.begin(), alive.end(), by_cost_so_far);
-
-    std::vector<uint32_t> ranking;  // feasible, best first
-    const bool lazy = !request.evaluate_all &&
-                      std::any_of(stages_.begin(), stages_.end(), [](const auto& stage) { return stage->expensive; });
-    if (!lazy) {
-        for (uint32_t i : alive) ledger.finish(i);
-        std::sort(alive.begin(), alive.end(), by_total);
-        ranking.assign(alive.begin(), alive.begin() + static_cast<std::ptrdiff_t>(std::min(alive.size(), request.top_k)));
-    } else {
-        // Small batches keep the overshoot past the certain answer small while amortising plugin calls.
-        const std::size_t batch_size = 8 * threads;
-        std::size_t next = 0;
-        while (next < alive.size()) {
-            const uint32_t kth = ranking.size() >= request.top_k ? ranking[request.top_k - 1] : 0;
-            if (ranking.size() >= request.top_k && !key_before(ledger.cost[alive[next]], alive[next], ledger.total[kth], kth)) break;
-            std::vector<uint32_t> batch(alive.begin() + static_cast<std::ptrdiff_t>(next),
-                                        alive.begin() + static_cast<std::ptrdiff_t>(std::min(alive.size(), next + batch_size)));
-            next += batch.size();
-            for (std::size_t s = 0; s < stages_.size() && !batch.empty(); ++s) {
-                if (stages_[s]->expensive) batch = run_stage(s, batch);
-            }
-            for (uint32_t i : batch) {
-                ledger.finish(i);
-                ranking.insert(std::upper_bound(ranking.begin(), ranking.end(), i, by_total), i);
-            }
-            if (ranking.size() > request.top_k) ranking.resize(request.top_k);
-        }
-    }
-
-    for (uint32_t i : ranking) {
-        const dataset::Candidate& c = data.candidates()[i];
-        RankedCandidate ranked;
-        ranked.index = i;
-        ranked.id = c.id;
-        ranked.cost = ledger.total[i];
-        ranked.terms.assign(ledger.terms.begin() + static_cast<std::ptrdiff_t>(i * stages_.size()),
-                            ledger.terms.begin() + static_cast<std::ptrdiff_t>((i + 1) * stages_.size()));
-        const std::string parent = c.parent_frame_id.empty() ? "object" : c.parent_frame_id;
-        if (!context.tree().contains(parent)) {
-            throw InputError({{Severity::error, c.source.location(), c.id + "/parent_frame_id",
-                               "frame '" + parent + "' is not known to the request"}});
-        }
-        ranked.in_world = context.tree().pose_of(parent) * c.pose;
-        ranked.in_object = request.object_in_world.inverse() * ranked.in_world;
-        ranked.approach_in_world = ranked.in_world;
-        ranked.approach_in_world.position -= request.approach_distance * (ranked.in_world.orientation * Eigen::Vector3d::UnitZ());
-        ranked.method_type = c.method_type;
-        ranked.gripper_type = c.gripper_type;
-        ranked.gripper_parameters = c.gripper_parameters;
-        ranked.dofs = c.dofs;
-        ranked.details = std::move(ledger.details[i]);
-        answer.ranking.push_back(std::move(ranked));
-    }
-    answer.feasible = !answer.ranking.empty();
+    Answer answer = Evaluation(*this, request).run();
     answer.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return answer;
 }
-
-namespace {
-
-
-}  // namespace
 
 nlohmann::json to_json(const Answer& answer) {
     nlohmann::json ranking = nlohmann::json::array();

@@ -118,6 +118,8 @@ struct Answer {
     const RankedCandidate* best() const { return ranking.empty() ? nullptr : &ranking.front(); }
 };
 
+class ChunkWorkers;
+
 class Selector {
 public:
     // Creates every stage's plugin instance (relative paths in their parameters resolve against the cascade's
@@ -137,8 +139,10 @@ public:
 
 private:
     struct Stage;
+    class Evaluation;
     Cascade cascade_;
     std::vector<std::unique_ptr<Stage>> stages_;
+    std::unique_ptr<ChunkWorkers> workers_;  // the threads of thread-safe stages, started on first need
     std::mutex mutex_;
 };
 
