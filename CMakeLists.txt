@@ -98,6 +98,15 @@ endif()
 add_subdirectory(hosts)
 add_subdirectory(plugins)
 add_subdirectory(firmware)
+# What the run command needs and nothing more (scripts/run.sh builds only this target): the hosts, their helpers,
+# every plugin that is installed and the firmware; not the tests and benchmarks.
+get_property(installed_plugins GLOBAL PROPERTY GRASP_INSTALLED_PLUGINS)
+add_custom_target(grasp_runtime)
+add_dependencies(grasp_runtime grasp graspd tracker-sim grasp-plugin-probe handler-tool-twin handler-tool-sim
+                 ${installed_plugins})
+if(GRASP_BUILD_FIRMWARE)
+  add_dependencies(grasp_runtime handler_tool_firmware)
+endif()
 if(GRASP_BUILD_TESTS)
   add_subdirectory(tests)
   add_subdirectory(bench)

@@ -7,7 +7,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 scripts/install-deps.sh
-scripts/build.sh build >/dev/null
+scripts/build.sh build --target grasp_runtime >/dev/null
 grasp=build/bin/grasp
 sample=examples/postprocess/support_bracket
 
