@@ -6,6 +6,8 @@ grasp_add_component(daemon
   PRIVATE grasp_config grasp_dataset grasp_geometry grasp_teaching grasp_tool_link grasp_util
           Threads::Threads)
 if(GRASP_BUILD_TESTS)
-  grasp_add_component_test(daemon SOURCES tests/select_request_test.cpp tests/session_phase_test.cpp
-                           LINK grasp_test_support)
+  grasp_add_component_test(daemon SOURCES tests/config_test.cpp tests/select_request_test.cpp
+                                          tests/session_phase_test.cpp
+    LINK grasp_test_support
+    DEPENDS grasp-plugin-probe grasp_localisation_static_pose grasp_localisation_stereo_tracker_tcp)
 endif()

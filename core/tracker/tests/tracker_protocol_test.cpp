@@ -1,0 +1,69 @@
+#include <grasp/tracker/tracker_protocol.hpp>
+
+#include <gtest/gtest.h>
+
+#include <functional>
+
+namespace {
+
+using namespace grasp::tracker;
+
+std::string refusal(const std::function<void()>& decode) {
+    try {
+        decode();
+    } catch (const ProtocolError& e) {
+        return e.what();
+    }
+    return "accepted";
+}
+
+TEST(TrackerProtocol, EveryMessageRoundTripsThroughItsOneLine) {
+    Hello hello;
+    hello.server = "tracker-sim 1.0";
+    hello.markers = {"tool", "wand"};
+    const auto hello_back = decode_hello(parse_line(encode(hello)));
+    EXPECT_EQ(type_of(parse_line(encode(hello))), "hello");
+    EXPECT_EQ(hello_back.server, "tracker-sim 1.0");
+    EXPECT_EQ(hello_back.markers, hello.markers);
+    EXPECT_EQ(hello_back.protocol, protocol_version);
+
+    EXPECT_EQ(decode_heartbeat(parse_line(encode(Heartbeat{12.5}))).time_s, 12.5);
+
+    const auto request = decode_pose_request(parse_line(encode(PoseRequest{7, "tool", 3.0})));
+    EXPECT_EQ(request.id, 7U);
+    EXPECT_EQ(request.marker, "tool");
+    EXPECT_EQ(request.window_s, 3.0);
+
+    PoseReply reply{7, "tool", {}};
+    reply.samples.push_back({1.0, {{0.1, 0.2, 0.3}, Eigen::Quaterniond(0, 1, 0, 0)}, 0.9});
+    const auto reply_back = decode_pose_reply(parse_line(encode(reply)));
+    ASSERT_EQ(reply_back.samples.size(), 1U);
+    EXPECT_TRUE(reply_back.samples[0].pose.position.isApprox(Eigen::Vector3d(0.1, 0.2, 0.3)));
+    EXPECT_EQ(reply_back.samples[0].pose.orientation.x(), 1.0);
+    EXPECT_EQ(reply_back.samples[0].quality, 0.9);
+
+    const auto error = decode_error(parse_line(encode(ErrorReply{7, "not_visible", "the marker is hidden"})));
+    EXPECT_EQ(error.code, "not_visible");
+    EXPECT_EQ(error.message, "the marker is hidden");
+}
+
+TEST(TrackerProtocol, ABadMessageIsRefusedNamingTheMessageAndTheField) {
+    EXPECT_EQ(refusal([] { decode_pose_request(parse_line(R"({"type":"pose_request","marker":"tool","window_s":1})")); }),
+              "pose_request: missing 'id'");
+    EXPECT_EQ(refusal([] {
+                  decode_pose_request(parse_line(R"({"type":"pose_request","id":-1,"marker":"tool","window_s":1})"));
+              }),
+              "pose_request: 'id' must be an unsigned integer");
+    EXPECT_EQ(refusal([] {
+                  decode_pose_request(parse_line(R"({"type":"pose_request","id":1,"marker":"tool","window_s":61})"));
+              }),
+              "pose_request: 'window_s' must be in [0, 60]");
+    EXPECT_NE(refusal([] { parse_line("{not json"); }), "accepted");
+    EXPECT_NE(refusal([] { decode_pose(nlohmann::json::parse(R"({"position":[0,0,0],"orientation":[0,0,0,0]})"), "s"); }),
+              "accepted")
+        << "a zero quaternion";
+    EXPECT_NE(refusal([] { decode_pose(nlohmann::json::parse(R"({"position":[0,0],"orientation":[0,0,0,1]})"), "s"); }),
+              "accepted");
+}
+
+}  // namespace
