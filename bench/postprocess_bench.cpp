@@ -41,7 +41,8 @@ std::vector<dataset::Candidate> make_candidates(std::size_t count, bool demonstr
     for (std::size_t i = 0; i < count; ++i) {
         if (!demonstrations || i % 20 == 0) {
             grasp = {{coordinate(random), coordinate(random), coordinate(random)},
-                     Eigen::Quaterniond(gaussian(random), gaussian(random), gaussian(random), gaussian(random)).normalized()};
+                     Eigen::Quaterniond(gaussian(random), gaussian(random), gaussian(random), gaussian(random))
+                         .normalized()};
         }
         dataset::Candidate& c = candidates[i];
         c.id = dataset::candidate_id(i);
@@ -52,10 +53,11 @@ std::vector<dataset::Candidate> make_candidates(std::size_t count, bool demonstr
         c.pose = grasp;
         if (demonstrations) {
             c.pose.position += 0.0015 * Eigen::Vector3d(gaussian(random), gaussian(random), gaussian(random));
-            c.pose.orientation = (grasp.orientation * geometry::from_zyx({geometry::degrees_to_radians(2 * gaussian(random)),
-                                                                          geometry::degrees_to_radians(2 * gaussian(random)),
-                                                                          geometry::degrees_to_radians(2 * gaussian(random))}))
-                                     .normalized();
+            c.pose.orientation =
+                (grasp.orientation * geometry::from_zyx({geometry::degrees_to_radians(2 * gaussian(random)),
+                                                         geometry::degrees_to_radians(2 * gaussian(random)),
+                                                         geometry::degrees_to_radians(2 * gaussian(random))}))
+                    .normalized();
         }
     }
     return candidates;
@@ -97,7 +99,8 @@ struct FilterRun {
 };
 
 FilterRun plugin_filter(const std::vector<dataset::Candidate>& input) {
-    auto library = plugins::PluginLibrary::open(installation::builtin_plugin_dir() / "grasp_postprocessing_distance_filter.so");
+    auto library =
+        plugins::PluginLibrary::open(installation::builtin_plugin_dir() / "grasp_postprocessing_distance_filter.so");
     plugins::PluginInstance filter(library, library->descriptors().at(0)->id, filter_config);
     const auto start = Clock::now();
     const plugins::CandidateViews views(input);
@@ -121,12 +124,15 @@ void compare_filters(std::size_t sample, std::size_t full, bool demonstrations) 
     // The reference costs N x kept comparisons; extrapolated with the kept fraction the full run measured.
     const double scale = (static_cast<double>(full) * static_cast<double>(fast_full.kept)) /
                          (static_cast<double>(sample) * static_cast<double>(reference_kept));
-    std::printf("distance filter, %-14s sample %7zu: reference %8.3f s, plugin %7.4f s, ratio %7.1fx, same result: %s\n",
-                demonstrations ? "demonstrations" : "distinct", sample, reference_s, fast.seconds, reference_s / fast.seconds,
-                fast.kept == reference_kept ? "yes" : "NO");
-    std::printf("distance filter, %-14s N = %7zu: plugin %7.3f s (kept %zu); reference extrapolated (N x kept) %9.1f s, ratio %8.0fx\n",
-                demonstrations ? "demonstrations" : "distinct", full, fast_full.seconds, fast_full.kept,
-                reference_s * scale, reference_s * scale / fast_full.seconds);
+    std::printf(
+        "distance filter, %-14s sample %7zu: reference %8.3f s, plugin %7.4f s, ratio %7.1fx, same result: %s\n",
+        demonstrations ? "demonstrations" : "distinct", sample, reference_s, fast.seconds, reference_s / fast.seconds,
+        fast.kept == reference_kept ? "yes" : "NO");
+    std::printf(
+        "distance filter, %-14s N = %7zu: plugin %7.3f s (kept %zu); "
+        "reference extrapolated (N x kept) %9.1f s, ratio %8.0fx\n",
+        demonstrations ? "demonstrations" : "distinct", full, fast_full.seconds, fast_full.kept, reference_s * scale,
+        reference_s * scale / fast_full.seconds);
 }
 
 void end_to_end(const plugins::Catalog& catalog, std::size_t count, bool demonstrations) {
@@ -141,7 +147,8 @@ void end_to_end(const plugins::Catalog& catalog, std::size_t count, bool demonst
     const auto start = Clock::now();
     const auto pipeline = postprocess::load_pipeline(folder / "pipeline.yaml", catalog);
     std::vector<double> peaks;
-    const auto result = postprocess::run_pipeline(pipeline, {false, [&](const postprocess::StepSummary&) { peaks.push_back(peak_mib()); }});
+    const auto result = postprocess::run_pipeline(
+        pipeline, {false, [&](const postprocess::StepSummary&) { peaks.push_back(peak_mib()); }});
     const double total = seconds_since(start);
     double steps = 0;
     std::printf("pipeline, %-14s N = %7zu:", demonstrations ? "demonstrations" : "distinct", count);

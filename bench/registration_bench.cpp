@@ -46,22 +46,25 @@ int main(int argc, char** argv) {
             Eigen::Map<Eigen::Vector3f> p(&model[i]);
             p = (moved * p.cast<double>()).cast<float>();
         }
-        cases.push_back({"milk carton, PCL clutter", cloud_model(model, moved.translation().cast<float>()),
-                         grasp::scene::read_point_cloud(scenes / "pcl_milk_clutter/milk_cartoon_all_small_clorox.pcd").xyz,
-                         moved.inverse()});
+        cases.push_back(
+            {"milk carton, PCL clutter", cloud_model(model, moved.translation().cast<float>()),
+             grasp::scene::read_point_cloud(scenes / "pcl_milk_clutter/milk_cartoon_all_small_clorox.pcd").xyz,
+             moved.inverse()});
     }
     const grasp::scene::Mesh mesh = grasp::scene::read_mesh(scenes / "support_bracket_table/support_bracket.stl", 0.1);
     const Model bracket = sample_mesh(mesh.vertices, mesh.triangles, 50000, 1);
     for (const double yaw : {0.0, 60.0, 135.0, 250.0}) {
         SyntheticScene scene;
         scene.object = sample_mesh(mesh.vertices, mesh.triangles, 400000, 7);
-        scene.object_to_world = Eigen::Translation3d(0.5, 0, 0.02) * Eigen::AngleAxisd(yaw * M_PI / 180, Eigen::Vector3d::UnitZ());
+        scene.object_to_world =
+            Eigen::Translation3d(0.5, 0, 0.02) * Eigen::AngleAxisd(yaw * M_PI / 180, Eigen::Vector3d::UnitZ());
         scene.table_height_m = lowest_point(scene);
         SyntheticCamera camera;
         camera.camera_to_world = look_at({0.5, -0.45, 0.55}, {0.5, 0, 0.06});
         char name[64];
         std::snprintf(name, sizeof name, "bracket, synthetic, yaw %.0f", yaw);
-        cases.push_back({name, bracket, render(scene, camera), camera.camera_to_world.inverse() * scene.object_to_world});
+        cases.push_back(
+            {name, bracket, render(scene, camera), camera.camera_to_world.inverse() * scene.object_to_world});
     }
     Settings reference;
     reference.ransac_accept_fraction = 2.0;  // never accepted early
@@ -79,6 +82,7 @@ int main(int argc, char** argv) {
                     slow.translation_mm, slow.rotation_deg, slow.fitness, slow.fitness < 0.6 ? "*" : " ", slow.seconds,
                     slow.seconds / ours.seconds);
     }
-    std::printf("total: plugin %.1f s, reference %.1f s, %.1fx  (* below min_fitness 0.6: the plugin answers \"not found\")\n",
-                plugin_total, reference_total, reference_total / plugin_total);
+    std::printf(
+        "total: plugin %.1f s, reference %.1f s, %.1fx  (* below min_fitness 0.6: the plugin answers \"not found\")\n",
+        plugin_total, reference_total, reference_total / plugin_total);
 }

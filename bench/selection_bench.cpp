@@ -49,8 +49,10 @@ std::vector<dataset::Candidate> make_candidates(std::size_t count, uint32_t seed
         c.dofs = {0.02};
         c.pose.position = {across(random), across(random), height(random)};
         const Eigen::Quaterniond down(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
-        c.pose.orientation = geometry::from_zyx({geometry::degrees_to_radians(tilt(random)), geometry::degrees_to_radians(tilt(random)),
-                                                 geometry::degrees_to_radians(yaw(random))}) * down;
+        c.pose.orientation =
+            geometry::from_zyx({geometry::degrees_to_radians(tilt(random)), geometry::degrees_to_radians(tilt(random)),
+                                geometry::degrees_to_radians(yaw(random))}) *
+            down;
     }
     return candidates;
 }
@@ -64,10 +66,13 @@ std::vector<float> synthetic_scene(std::size_t count) {
     for (std::size_t i = 0; i < count; ++i) {
         if (i % 4 == 0) {  // clutter: 6 boxes of 8 x 8 x 10 cm around the object
             const int box = static_cast<int>(i / 4 % 6);
-            const float cx = 0.45f + 0.18f * std::cos(static_cast<float>(box)), cy = 0.1f + 0.18f * std::sin(static_cast<float>(box));
-            xyz.insert(xyz.end(), {cx + 0.08f * (unit(random) - 0.5f), cy + 0.08f * (unit(random) - 0.5f), 0.1f * unit(random)});
+            const float cx = 0.45f + 0.18f * std::cos(static_cast<float>(box)),
+                        cy = 0.1f + 0.18f * std::sin(static_cast<float>(box));
+            xyz.insert(xyz.end(),
+                       {cx + 0.08f * (unit(random) - 0.5f), cy + 0.08f * (unit(random) - 0.5f), 0.1f * unit(random)});
         } else {
-            xyz.insert(xyz.end(), {0.15f + 0.6f * unit(random), -0.2f + 0.6f * unit(random), 0.0005f * (unit(random) - 0.5f)});
+            xyz.insert(xyz.end(),
+                       {0.15f + 0.6f * unit(random), -0.2f + 0.6f * unit(random), 0.0005f * (unit(random) - 0.5f)});
         }
     }
     return xyz;
@@ -82,14 +87,16 @@ const char* const finger_boxes = R"(  collisions:
 
 fs::path write_cascade(const fs::path& folder) {
     const fs::path file = folder / "cascade.yaml";
-    std::ofstream(file) << "0_depth: {weight: 1, distance_threshold: 2}\n"
-                           "1_roll: {weight: 150, min_angle_threshold: -35, max_angle_threshold: 35}\n"
-                           "2_joints: {chain_start: base_link, chain_end: gripper_urdf, timeout: 0.005, insist: 10,\n"
-                           "           urdf_param: robots/ur5_with_gripper.urdf}\n"
-                           "3_workspace: {ws_base_frame: picking_box_center, min_polar_threshold: -70, max_polar_threshold: 70,\n"
-                           "              max_radius_threshold: 0.55}\n"
-                           "4_collision:\n  collision_threshold: 5\n  voxel_grid_filter: {activate: true, leaf_sizes: [0.005, 0.005, 0.005]}\n"
-                        << finger_boxes;
+    std::ofstream(file)
+        << "0_depth: {weight: 1, distance_threshold: 2}\n"
+           "1_roll: {weight: 150, min_angle_threshold: -35, max_angle_threshold: 35}\n"
+           "2_joints: {chain_start: base_link, chain_end: gripper_urdf, timeout: 0.005, insist: 10,\n"
+           "           urdf_param: robots/ur5_with_gripper.urdf}\n"
+           "3_workspace: {ws_base_frame: picking_box_center, min_polar_threshold: -70, max_polar_threshold: 70,\n"
+           "              max_radius_threshold: 0.55}\n"
+           "4_collision:\n  collision_threshold: 5\n"
+           "  voxel_grid_filter: {activate: true, leaf_sizes: [0.005, 0.005, 0.005]}\n"
+        << finger_boxes;
     return file;
 }
 
@@ -128,7 +135,8 @@ struct Reference {
         const auto deadline = Clock::now() + std::chrono::milliseconds(5);
         KDL::JntArray seed(static_cast<unsigned>(chain.dof())), out(static_cast<unsigned>(chain.dof()));
         for (int attempt = 0; attempt <= 10 && Clock::now() < deadline; ++attempt) {
-            for (unsigned j = 0; j < chain.dof(); ++j) seed(j) = attempt == 0 ? 0.0 : std::uniform_real_distribution<double>(-M_PI, M_PI)(random);
+            for (unsigned j = 0; j < chain.dof(); ++j)
+                seed(j) = attempt == 0 ? 0.0 : std::uniform_real_distribution<double>(-M_PI, M_PI)(random);
             if (lma.CartToJnt(seed, goal, out) < 0) continue;
             bool within = true;
             for (unsigned j = 0; j < chain.dof(); ++j) {
@@ -161,16 +169,19 @@ struct Reference {
         std::mt19937_64 random(5);
         double best_cost = std::numeric_limits<double>::infinity();
         std::string best = "none";
-        const Eigen::Isometry3d tcp = tcp_in_world.isometry(), box_frame = Eigen::Isometry3d(Eigen::Translation3d(0.45, 0.1, 0.0));
+        const Eigen::Isometry3d tcp = tcp_in_world.isometry(),
+                                box_frame = Eigen::Isometry3d(Eigen::Translation3d(0.45, 0.1, 0.0));
         for (const dataset::Candidate& c : candidates) {
             const Eigen::Isometry3d world = object_in_world.isometry() * c.pose.isometry();
             const double depth = std::abs((tcp.inverse() * world.translation()).z());
-            const double roll = geometry::radians_to_degrees(geometry::to_zyx(Eigen::Quaterniond(tcp.linear().transpose() * world.linear())).roll);
+            const double roll = geometry::radians_to_degrees(
+                geometry::to_zyx(Eigen::Quaterniond(tcp.linear().transpose() * world.linear())).roll);
             bool keep = depth <= 2 && roll >= -35 && roll <= 35;
             const Eigen::Isometry3d approach = Eigen::Translation3d(-0.1 * world.linear().col(2)) * world;
             for (const Eigen::Vector3d p : {world.translation(), approach.translation()}) {
                 const Eigen::Vector3d local = box_frame.inverse() * p;
-                const double polar = geometry::radians_to_degrees(std::acos(std::clamp(local.z() / local.norm(), -1.0, 1.0)));
+                const double polar =
+                    geometry::radians_to_degrees(std::acos(std::clamp(local.z() / local.norm(), -1.0, 1.0)));
                 keep = keep && local.norm() <= 0.55 && polar <= 70;
             }
             Eigen::VectorXd q;
@@ -186,7 +197,8 @@ struct Reference {
                 crop.setTranslation(placed.translation().cast<float>());
                 // CropBox turns by Rz(yaw) Ry(pitch) Rx(roll), given as (roll, pitch, yaw).
                 const Eigen::Vector3d ypr = placed.linear().eulerAngles(2, 1, 0);
-                crop.setRotation(Eigen::Vector3f(static_cast<float>(ypr[2]), static_cast<float>(ypr[1]), static_cast<float>(ypr[0])));
+                crop.setRotation(Eigen::Vector3f(static_cast<float>(ypr[2]), static_cast<float>(ypr[1]),
+                                                 static_cast<float>(ypr[0])));
                 pcl::PointCloud<pcl::PointXYZ> out;
                 crop.filter(out);
                 inside += out.size();
@@ -225,8 +237,10 @@ void voxel_filters(const std::string& name, const std::vector<float>& scene) {
     }
     std::sort(ours.begin(), ours.end());
     std::sort(pcl_times.begin(), pcl_times.end());
-    std::printf("voxel filter 5 mm, %s: index with voxels %.1f ms (%zu voxels); PCL VoxelGrid alone %.1f ms (%zu); ratio %.1fx (medians of 5)\n",
-                name.c_str(), ours[2], our_count, pcl_times[2], pcl_count, pcl_times[2] / ours[2]);
+    std::printf(
+        "voxel filter 5 mm, %s: index with voxels %.1f ms (%zu voxels); PCL VoxelGrid alone %.1f ms (%zu); ratio %.1fx "
+        "(medians of 5)\n",
+        name.c_str(), ours[2], our_count, pcl_times[2], pcl_count, pcl_times[2] / ours[2]);
 }
 
 void ik_alone(const joints::KinematicChain& chain, int targets) {
@@ -242,15 +256,17 @@ void ik_alone(const joints::KinematicChain& chain, int targets) {
     }
     int solved = 0;
     auto start = Clock::now();
-    for (int t = 0; t < targets; ++t) solved += solver.solve(goals[t], solver.middle(), static_cast<uint64_t>(t)).solution.has_value();
+    for (int t = 0; t < targets; ++t)
+        solved += solver.solve(goals[t], solver.middle(), static_cast<uint64_t>(t)).solution.has_value();
     const double ours = seconds_since(start) / targets;
     int kdl_solved = 0;
     start = Clock::now();
     for (int t = 0; t < targets; ++t) kdl_solved += reference.reachable(goals[t], random);
     const double kdl = seconds_since(start) / targets;
-    std::printf("IK alone, UR5, %d reachable targets: ours %.1f %% solved, mean %.1f us; KDL LMA (same restarts, 5 ms) %.1f %%, "
-                "mean %.1f us; ratio %.1fx\n",
-                targets, 100.0 * solved / targets, ours * 1e6, 100.0 * kdl_solved / targets, kdl * 1e6, kdl / ours);
+    std::printf(
+        "IK alone, UR5, %d reachable targets: ours %.1f %% solved, mean %.1f us; "
+        "KDL LMA (same restarts, 5 ms) %.1f %%, mean %.1f us; ratio %.1fx\n",
+        targets, 100.0 * solved / targets, ours * 1e6, 100.0 * kdl_solved / targets, kdl * 1e6, kdl / ours);
 }
 
 }  // namespace
@@ -274,9 +290,11 @@ int main(int argc, char** argv) {
         pcl::io::loadPCDFile(real.string(), cloud);
         std::vector<float> xyz;
         for (const auto& p : cloud) {
-            if (std::isfinite(p.x)) xyz.insert(xyz.end(), {p.x + 0.45f, p.y + 0.1f, p.z - 1.0f});  // the table near z = 0
+            if (std::isfinite(p.x))
+                xyz.insert(xyz.end(), {p.x + 0.45f, p.y + 0.1f, p.z - 1.0f});  // the table near z = 0
         }
-        scenes.emplace_back("real " + real.filename().string() + " (" + std::to_string(xyz.size() / 3) + " points)", std::move(xyz));
+        scenes.emplace_back("real " + real.filename().string() + " (" + std::to_string(xyz.size() / 3) + " points)",
+                            std::move(xyz));
     } else {
         std::printf("(%s is absent: the real-cloud run is skipped)\n", real.string().c_str());
     }
@@ -298,13 +316,16 @@ int main(int argc, char** argv) {
             // The reference on a sample (it is slow), extrapolated linearly to the full count.
             const std::size_t sample = std::min<std::size_t>(count, quick ? 50 : 200);
             double voxel_s = 0.0, loop_s = 0.0;
-            const std::vector<dataset::Candidate> head(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(sample));
+            const std::vector<dataset::Candidate> head(candidates.begin(),
+                                                       candidates.begin() + static_cast<std::ptrdiff_t>(sample));
             reference.select(head, scene, voxel_s, loop_s);
-            const double extrapolated_ms = (voxel_s + loop_s * static_cast<double>(count) / static_cast<double>(sample)) * 1e3;
-            std::printf("%s, N = %5zu: Run-GPT median %.2f ms (1 thread), %.2f ms (2 threads), best %s; naive reference: "
-                        "voxelising %.1f ms + %zu candidates %.1f ms, extrapolated to %zu: %.0f ms; ratio %.0fx (1 thread)\n",
-                        name.c_str(), count, one.median_ms, two.median_ms, one.best.c_str(), voxel_s * 1e3, sample,
-                        loop_s * 1e3, count, extrapolated_ms, extrapolated_ms / one.median_ms);
+            const double extrapolated_ms =
+                (voxel_s + loop_s * static_cast<double>(count) / static_cast<double>(sample)) * 1e3;
+            std::printf(
+                "%s, N = %5zu: Run-GPT median %.2f ms (1 thread), %.2f ms (2 threads), best %s; naive reference: "
+                "voxelising %.1f ms + %zu candidates %.1f ms, extrapolated to %zu: %.0f ms; ratio %.0fx (1 thread)\n",
+                name.c_str(), count, one.median_ms, two.median_ms, one.best.c_str(), voxel_s * 1e3, sample,
+                loop_s * 1e3, count, extrapolated_ms, extrapolated_ms / one.median_ms);
         }
     }
     fs::remove_all(folder);

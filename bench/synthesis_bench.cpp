@@ -41,14 +41,22 @@ Pass run(const antipodal::Sampler& sampler, int samples) {
 
 const char* verdict_name(antipodal::Verdict v) {
     switch (v) {
-    case antipodal::Verdict::grasp: return "grasp";
-    case antipodal::Verdict::no_partner: return "no partner";
-    case antipodal::Verdict::too_wide: return "too wide";
-    case antipodal::Verdict::too_narrow: return "too narrow";
-    case antipodal::Verdict::not_antipodal: return "not antipodal";
-    case antipodal::Verdict::no_closure: return "no closure";
-    case antipodal::Verdict::collides: return "collides";
-    default: return "below quality";
+    case antipodal::Verdict::grasp:
+        return "grasp";
+    case antipodal::Verdict::no_partner:
+        return "no partner";
+    case antipodal::Verdict::too_wide:
+        return "too wide";
+    case antipodal::Verdict::too_narrow:
+        return "too narrow";
+    case antipodal::Verdict::not_antipodal:
+        return "not antipodal";
+    case antipodal::Verdict::no_closure:
+        return "no closure";
+    case antipodal::Verdict::collides:
+        return "collides";
+    default:
+        return "below quality";
     }
 }
 
@@ -71,7 +79,8 @@ double percentile(std::vector<double> values, double share) {
 int main(int argc, char** argv) {
     const fs::path configs = argc > 1 ? argv[1] : "configs";
     const fs::path shared = argc > 2 ? argv[2] : "../shared/data";
-    std::vector<Object> objects{{"support bracket (704 triangles)", configs / "scenes/support_bracket_table/support_bracket.stl", 0.1}};
+    std::vector<Object> objects{
+        {"support bracket (704 triangles)", configs / "scenes/support_bracket_table/support_bracket.stl", 0.1}};
     const fs::path ycb = shared / "meshes/ycb/005_tomato_soup_can_textured.obj";
     if (fs::exists(ycb)) {
         objects.push_back({"YCB tomato soup can (16 k triangles)", ycb, 1.0});
@@ -101,8 +110,8 @@ int main(int argc, char** argv) {
                     a.evaluation.pairs ? 100.0 * closed / a.evaluation.pairs : 0.0);
         std::vector<double> epsilons;
         for (const auto& g : a.grasps) epsilons.push_back(g.epsilon);
-        std::printf("  epsilon of the %zu grasps: min %.4f, p10 %.4f, median %.4f, p90 %.4f, max %.4f\n", epsilons.size(),
-                    percentile(epsilons, 0.0), percentile(epsilons, 0.1), percentile(epsilons, 0.5),
+        std::printf("  epsilon of the %zu grasps: min %.4f, p10 %.4f, median %.4f, p90 %.4f, max %.4f\n",
+                    epsilons.size(), percentile(epsilons, 0.0), percentile(epsilons, 0.1), percentile(epsilons, 0.5),
                     percentile(epsilons, 0.9), percentile(epsilons, 1.0));
         const double candidates_a = evaluated_candidates(a) / a.seconds;
         const double candidates_r = evaluated_candidates(r) / r.seconds;
@@ -121,7 +130,8 @@ int main(int argc, char** argv) {
             worst = std::max(worst, std::abs(a_head.grasps[i].epsilon - r.grasps[i].epsilon));
         }
         std::printf("  same grasps both ways: %s (%zu and %zu); largest epsilon difference %.2g\n",
-                    a_head.grasps.size() == r.grasps.size() ? "yes" : "NO", a_head.grasps.size(), r.grasps.size(), worst);
+                    a_head.grasps.size() == r.grasps.size() ? "yes" : "NO", a_head.grasps.size(), r.grasps.size(),
+                    worst);
     }
     return 0;
 }

@@ -38,6 +38,8 @@ export CTEST_OUTPUT_ON_FAILURE=1
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}"
 
+begin_phase "check the sources' layout (.clang-format)"
+scripts/check-format.sh
 begin_phase "build"
 scripts/build.sh build
 begin_phase "test"

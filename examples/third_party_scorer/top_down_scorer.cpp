@@ -24,8 +24,13 @@ Quaternion orientation(const grasp_pose& pose) {
 class TopDown final : public grasp::sdk::ScoringPlugin {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "com.example.scoring.top-down", "top_down", "Example Integrator Ltd", "1.0.0",
-        "Prefers candidates approaching from above; discards those steeper than max_angle.", "MIT", "",
+        "com.example.scoring.top-down",
+        "top_down",
+        "Example Integrator Ltd",
+        "1.0.0",
+        "Prefers candidates approaching from above; discards those steeper than max_angle.",
+        "MIT",
+        "",
         GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC,
         R"schema({
   "type": "object",
@@ -59,7 +64,8 @@ public:
                 continue;
             }
             // World z of the approach axis: the (2, 2) entry of the rotation matrix, for any non-zero quaternion.
-            const double approach_z = (world.w * world.w + world.z * world.z - world.x * world.x - world.y * world.y) / norm2;
+            const double approach_z =
+                (world.w * world.w + world.z * world.z - world.x * world.x - world.y * world.y) / norm2;
             const double cosine = -approach_z;
             const double angle = std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
             output.costs[i] = angle / weight_;

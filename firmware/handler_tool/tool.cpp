@@ -30,8 +30,8 @@ void Tool::enter(uint8_t next) {
 void Tool::report_state() {
     const Outputs o = outputs(now_);
     const uint8_t payload[3] = {state_, gripper_type_,
-                                static_cast<uint8_t>((o.two_finger_relay || o.suction_relay ? 1 : 0) | (o.save_request ? 2 : 0) |
-                                                     (o.remove_request ? 4 : 0))};
+                                static_cast<uint8_t>((o.two_finger_relay || o.suction_relay ? 1 : 0) |
+                                                     (o.save_request ? 2 : 0) | (o.remove_request ? 4 : 0))};
     send_reliable(type::state_report, payload, 3);
 }
 
@@ -177,10 +177,15 @@ void Tool::handle(const handler_protocol::Message& m) {
     switch (m.type) {
     case type::hello: {
         if (m.length != 1) return refuse(m, handler_protocol::refusal::bad_payload);
-        if (m.payload[0] != handler_protocol::protocol_version) return refuse(m, handler_protocol::refusal::incompatible_version);
+        if (m.payload[0] != handler_protocol::protocol_version)
+            return refuse(m, handler_protocol::refusal::incompatible_version);
         accept();
-        const uint8_t reply[6] = {handler_protocol::protocol_version, firmware_major, firmware_minor, firmware_patch,
-                                  static_cast<uint8_t>(capabilities & 0xFF), static_cast<uint8_t>(capabilities >> 8)};
+        const uint8_t reply[6] = {handler_protocol::protocol_version,
+                                  firmware_major,
+                                  firmware_minor,
+                                  firmware_patch,
+                                  static_cast<uint8_t>(capabilities & 0xFF),
+                                  static_cast<uint8_t>(capabilities >> 8)};
         send_reliable(type::hello_reply, reply, 6);
         return;
     }
@@ -207,20 +212,23 @@ void Tool::handle(const handler_protocol::Message& m) {
         return;
     }
     case type::start:
-        if (m.length != 1 || m.payload[0] == 0 || m.payload[0] > 3) return refuse(m, handler_protocol::refusal::bad_payload);
+        if (m.length != 1 || m.payload[0] == 0 || m.payload[0] > 3)
+            return refuse(m, handler_protocol::refusal::bad_payload);
         if (state_ != state::waiting_server) return refuse(m, handler_protocol::refusal::not_now);
         accept();
         gripper_type_ = m.payload[0];
         enter(state::running);
         return;
     case type::save_result:
-        if (m.length != 2 || m.payload[0] > handler_protocol::result::error) return refuse(m, handler_protocol::refusal::bad_payload);
+        if (m.length != 2 || m.payload[0] > handler_protocol::result::error)
+            return refuse(m, handler_protocol::refusal::bad_payload);
         if (state_ != state::saving) return refuse(m, handler_protocol::refusal::not_now);
         accept();
         enter(m.payload[0] == handler_protocol::result::success ? state::success : state::error);
         return;
     case type::cancel_result:
-        if (m.length != 2 || m.payload[0] > handler_protocol::result::error) return refuse(m, handler_protocol::refusal::bad_payload);
+        if (m.length != 2 || m.payload[0] > handler_protocol::result::error)
+            return refuse(m, handler_protocol::refusal::bad_payload);
         if (state_ != state::cancelling) return refuse(m, handler_protocol::refusal::not_now);
         accept();
         // Cancelled: the grasp is gone and the part still held, so the operator may save again. Not cancelled:
@@ -245,24 +253,44 @@ void Tool::handle(const handler_protocol::Message& m) {
 }
 
 Outputs Tool::outputs(uint32_t now) const {
-    auto blink = [&](uint8_t lit, uint16_t half_period) {
-        return (now / half_period) % 2 == 0 ? lit : colour::off;
-    };
+    auto blink = [&](uint8_t lit, uint16_t half_period) { return (now / half_period) % 2 == 0 ? lit : colour::off; };
     Outputs o;
     bool holding = false;
     switch (state_) {
-    case state::waiting_server: o.led = blink(colour::yellow, timing_.slow_blink_ms); break;
-    case state::running: o.led = colour::white; break;
-    case state::active_gripper: o.led = colour::cyan; holding = true; break;
-    case state::saving: o.led = blink(colour::blue, timing_.slow_blink_ms); holding = true; o.save_request = true; break;
-    case state::success: o.led = colour::green; holding = true; break;
-    case state::cancelling: o.led = blink(colour::green, timing_.fast_blink_ms); holding = true; o.remove_request = true; break;
-    case state::error: o.led = blink(colour::red, timing_.slow_blink_ms); holding = true; break;
+    case state::waiting_server:
+        o.led = blink(colour::yellow, timing_.slow_blink_ms);
+        break;
+    case state::running:
+        o.led = colour::white;
+        break;
+    case state::active_gripper:
+        o.led = colour::cyan;
+        holding = true;
+        break;
+    case state::saving:
+        o.led = blink(colour::blue, timing_.slow_blink_ms);
+        holding = true;
+        o.save_request = true;
+        break;
+    case state::success:
+        o.led = colour::green;
+        holding = true;
+        break;
+    case state::cancelling:
+        o.led = blink(colour::green, timing_.fast_blink_ms);
+        holding = true;
+        o.remove_request = true;
+        break;
+    case state::error:
+        o.led = blink(colour::red, timing_.slow_blink_ms);
+        holding = true;
+        break;
     case state::host_lost:  // relays keep what they held, so a part in the gripper is not dropped
         o.led = blink(colour::magenta, timing_.fast_blink_ms);
         holding = state_before_loss_ != state::waiting_server && state_before_loss_ != state::running;
         break;
-    default: break;
+    default:
+        break;
     }
     o.two_finger_relay = holding && (gripper_type_ == 1 || gripper_type_ == 2);
     o.suction_relay = holding && gripper_type_ == 3;

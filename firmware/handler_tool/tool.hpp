@@ -22,7 +22,7 @@ struct Outputs {
     uint8_t led = colour::off;  // the colour lit now (blinking already applied)
     bool two_finger_relay = false;
     bool suction_relay = false;
-    bool save_request = false;    // Table 4.1's outputs, for the state report
+    bool save_request = false;  // Table 4.1's outputs, for the state report
     bool remove_request = false;
 };
 
@@ -33,7 +33,6 @@ struct Timing {
     uint16_t heartbeat_timeout_ms = handler_protocol::timing::loss_timeout_ms;
     uint16_t debounce_ms = 20;
 };
-
 
 // A push button: a level is accepted after it has been stable for the debounce time.
 class Button {

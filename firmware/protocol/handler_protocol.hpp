@@ -13,10 +13,10 @@ constexpr uint8_t protocol_version = 1;
 // Frame: 0x00, COBS(body), 0x00. Body: type, seq, length, payload[length], CRC-16/CCITT-FALSE (big-endian) of
 // the bytes before it. The leading 0x00 ends whatever noise came before, so noise never costs the next frame.
 constexpr uint8_t max_payload = 24;
-constexpr uint8_t body_overhead = 5;                              // type, seq, length, two CRC bytes
-constexpr uint8_t max_body = max_payload + body_overhead;         // 29
-constexpr uint8_t max_frame = max_body + 3;                       // COBS adds one byte (bodies < 254), two 0x00
-constexpr uint8_t unsequenced = 0;                                // seq of messages that are not acknowledged
+constexpr uint8_t body_overhead = 5;                       // type, seq, length, two CRC bytes
+constexpr uint8_t max_body = max_payload + body_overhead;  // 29
+constexpr uint8_t max_frame = max_body + 3;                // COBS adds one byte (bodies < 254), two 0x00
+constexpr uint8_t unsequenced = 0;                         // seq of messages that are not acknowledged
 
 namespace type {
 // Host -> tool.
@@ -29,14 +29,14 @@ constexpr uint8_t configure = 0x06;      // payload: five u16 (see Configuration
 constexpr uint8_t test_outputs = 0x07;   // payload: led colour, relays bit mask (bench test; only when Running)
 constexpr uint8_t get_state = 0x08;      // no payload; answered by state_report
 // Tool -> host.
-constexpr uint8_t hello_reply = 0x81;    // payload: protocol version, firmware major, minor, patch, capabilities (u16)
-constexpr uint8_t state_report = 0x82;   // payload: state, gripper type, outputs bit mask
-constexpr uint8_t save_request = 0x83;   // no payload
-constexpr uint8_t cancel_request = 0x84; // no payload
+constexpr uint8_t hello_reply = 0x81;     // payload: protocol version, firmware major, minor, patch, capabilities (u16)
+constexpr uint8_t state_report = 0x82;    // payload: state, gripper type, outputs bit mask
+constexpr uint8_t save_request = 0x83;    // no payload
+constexpr uint8_t cancel_request = 0x84;  // no payload
 // Both ways.
-constexpr uint8_t heartbeat = 0x7D;      // no payload, unsequenced
-constexpr uint8_t ack = 0x7E;            // payload: the acknowledged seq; unsequenced
-constexpr uint8_t nak = 0x7F;            // payload: the refused seq, reason; unsequenced
+constexpr uint8_t heartbeat = 0x7D;  // no payload, unsequenced
+constexpr uint8_t ack = 0x7E;        // payload: the acknowledged seq; unsequenced
+constexpr uint8_t nak = 0x7F;        // payload: the refused seq, reason; unsequenced
 }  // namespace type
 
 namespace result {
@@ -59,7 +59,7 @@ constexpr uint8_t internal = 6;
 namespace refusal {
 constexpr uint8_t unknown_type = 1;
 constexpr uint8_t bad_payload = 2;
-constexpr uint8_t not_now = 3;           // not enabled in the current state
+constexpr uint8_t not_now = 3;  // not enabled in the current state
 constexpr uint8_t incompatible_version = 4;
 }  // namespace refusal
 
@@ -94,11 +94,11 @@ uint16_t encode(const Message& message, uint8_t* out, uint16_t capacity);
 class Decoder {
 public:
     enum Status : uint8_t {
-        incomplete = 0,   // feed more bytes
-        complete = 1,     // `out` holds a message
-        bad_frame = 2,    // COBS error, too long or too short: dropped
-        bad_checksum = 3, // dropped
-        bad_length = 4,   // the length byte disagrees with the frame: dropped
+        incomplete = 0,    // feed more bytes
+        complete = 1,      // `out` holds a message
+        bad_frame = 2,     // COBS error, too long or too short: dropped
+        bad_checksum = 3,  // dropped
+        bad_length = 4,    // the length byte disagrees with the frame: dropped
     };
 
     Status feed(uint8_t byte, Message& out);
@@ -122,18 +122,18 @@ inline uint16_t get_u16(const uint8_t* at) { return static_cast<uint16_t>(at[0] 
 
 // The link layer's timing, the same at both ends (docs/protocol/handler-tool.md §2 and §3).
 namespace timing {
-constexpr uint16_t retry_ms = 100;         // an unacknowledged message is sent again after this
-constexpr uint8_t max_retries = 5;         // then the link is taken as lost
-constexpr uint16_t heartbeat_ms = 250;     // a heartbeat goes out when nothing else has for this long
-constexpr uint16_t loss_timeout_ms = 1000; // nothing heard for this long: the link is lost (the tool's default)
+constexpr uint16_t retry_ms = 100;          // an unacknowledged message is sent again after this
+constexpr uint8_t max_retries = 5;          // then the link is taken as lost
+constexpr uint16_t heartbeat_ms = 250;      // a heartbeat goes out when nothing else has for this long
+constexpr uint16_t loss_timeout_ms = 1000;  // nothing heard for this long: the link is lost (the tool's default)
 }  // namespace timing
 
 // configure's payload (§6): five u16 in milliseconds; 0 keeps the tool's current value.
 struct Configuration {
-    uint16_t hold_ms = 0;              // save held this long in Success requests a cancel
-    uint16_t slow_blink_ms = 0;        // half-periods of the LED's blinks
+    uint16_t hold_ms = 0;        // save held this long in Success requests a cancel
+    uint16_t slow_blink_ms = 0;  // half-periods of the LED's blinks
     uint16_t fast_blink_ms = 0;
-    uint16_t heartbeat_timeout_ms = 0; // the tool's loss timeout
+    uint16_t heartbeat_timeout_ms = 0;  // the tool's loss timeout
     uint16_t debounce_ms = 0;
 };
 constexpr uint8_t configuration_size = 10;

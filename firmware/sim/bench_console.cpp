@@ -13,9 +13,7 @@
 
 namespace handler_tool::bench {
 
-std::string pin_name(pins::Pin pin) {
-    return "D" + std::to_string(pin.port == pins::Port::d ? pin.bit : pin.bit + 8);
-}
+std::string pin_name(pins::Pin pin) { return "D" + std::to_string(pin.port == pins::Port::d ? pin.bit : pin.bit + 8); }
 
 std::optional<pins::Pin> parse_pin(const std::string& name) {
     for (const pins::Pin& pin : inputs) {
@@ -45,7 +43,8 @@ std::optional<Command> parse_command(const std::string& line, std::string& error
         in >> pin >> level;
         const auto parsed = parse_pin(pin);
         bool is_input = false;
-        for (const pins::Pin& p : inputs) is_input = is_input || (parsed && p.port == parsed->port && p.bit == parsed->bit);
+        for (const pins::Pin& p : inputs)
+            is_input = is_input || (parsed && p.port == parsed->port && p.bit == parsed->bit);
         if (!is_input) {
             error = "'" + pin + "' is not an input of the tool (D2 grasp, D3 save)";
             return std::nullopt;
@@ -135,7 +134,8 @@ void PtyPort::write_to_host(std::deque<uint8_t>& from) {
 
 namespace {
 void line(const std::string& text) {
-    std::fputs((text + "\n").c_str(), stdout);  // one call: stdio locks it, so the reader thread's lines never interleave
+    std::fputs((text + "\n").c_str(),
+               stdout);  // one call: stdio locks it, so the reader thread's lines never interleave
     std::fflush(stdout);
 }
 }  // namespace

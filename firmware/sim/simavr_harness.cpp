@@ -197,15 +197,23 @@ int main(int argc, char** argv) {
     auto run_commands = [&] {
         for (const bench::Command& c : commands.take()) {
             switch (c.kind) {
-            case bench::Command::Kind::go: running = true; break;
-            case bench::Command::Kind::set_input: drive_input(avr, c.pin, c.level); break;
+            case bench::Command::Kind::go:
+                running = true;
+                break;
+            case bench::Command::Kind::set_input:
+                drive_input(avr, c.pin, c.level);
+                break;
             case bench::Command::Kind::pulse:
                 drive_input(avr, c.pin, c.level);
                 pulses.push_back({avr, c.pin, !c.level});
                 avr_cycle_timer_register_usec(avr, c.ms * 1000, end_pulse, &pulses.back());
                 break;
-            case bench::Command::Kind::time: bench::report_time(sim_us(avr)); break;
-            case bench::Command::Kind::quit: quit = true; break;
+            case bench::Command::Kind::time:
+                bench::report_time(sim_us(avr));
+                break;
+            case bench::Command::Kind::quit:
+                quit = true;
+                break;
             }
         }
     };

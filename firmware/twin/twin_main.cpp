@@ -24,7 +24,8 @@ struct TwinBoard {
     static inline bool levels[5] = {};
 
     static uint64_t now_us() {
-        return static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - started).count());
+        return static_cast<uint64_t>(
+            std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - started).count());
     }
     static uint32_t now() { return static_cast<uint32_t>(now_us() / 1000); }
     static bool read_byte(uint8_t& byte) {
@@ -85,13 +86,19 @@ int main(int argc, char** argv) {
                 if (!running) TwinBoard::started = Clock::now();  // the tool's clock starts at power-up, as the sim's
                 running = true;
                 break;
-            case bench::Command::Kind::set_input: TwinBoard::level_of(c.pin) = c.level; break;
+            case bench::Command::Kind::set_input:
+                TwinBoard::level_of(c.pin) = c.level;
+                break;
             case bench::Command::Kind::pulse:
                 TwinBoard::level_of(c.pin) = c.level;
                 pulses.push_back({c.pin, !c.level, TwinBoard::now_us() + c.ms * 1000ull});
                 break;
-            case bench::Command::Kind::time: bench::report_time(TwinBoard::now_us()); break;
-            case bench::Command::Kind::quit: quit = true; break;
+            case bench::Command::Kind::time:
+                bench::report_time(TwinBoard::now_us());
+                break;
+            case bench::Command::Kind::quit:
+                quit = true;
+                break;
             }
         }
         if (!running) {

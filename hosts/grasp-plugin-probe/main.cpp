@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
     }
     if (mode == "check" && argc == 4) {
         const grasp::conformance::CheckResult result = grasp::conformance::run_check(argv[2], argv[3]);
-        const nlohmann::json answer{{"outcome", grasp::conformance::outcome_name(result.outcome)}, {"detail", result.detail}};
+        const nlohmann::json answer{{"outcome", grasp::conformance::outcome_name(result.outcome)},
+                                    {"detail", result.detail}};
         std::cout << answer.dump() << std::endl;
         return 0;
     }

@@ -12,7 +12,7 @@ namespace grasp::cli {
 struct Globals {
     std::vector<std::filesystem::path> plugin_dirs;  // --plugin-dir, searched after the built-in folder
     std::vector<std::filesystem::path> registries;   // --registry, merged over the shipped registry
-    bool log_level_given = false;                     // --log-level on the command line overrides a config's level
+    bool log_level_given = false;                    // --log-level on the command line overrides a config's level
     int exit_code = 0;
 };
 

@@ -110,8 +110,10 @@ void add_info(CLI::App& parent, Globals& globals) {
         auto gripper_name = [&](int id) { return registry.gripper(id) ? registry.gripper(id)->name : "unregistered"; };
         if (*json) {
             nlohmann::json out{{"file", file->string()}, {"candidates", data.candidates.size()}};
-            for (const auto& [id, n] : methods) out["method_types"].push_back({{"type", id}, {"name", method_name(id)}, {"count", n}});
-            for (const auto& [id, n] : grippers) out["gripper_types"].push_back({{"type", id}, {"name", gripper_name(id)}, {"count", n}});
+            for (const auto& [id, n] : methods)
+                out["method_types"].push_back({{"type", id}, {"name", method_name(id)}, {"count", n}});
+            for (const auto& [id, n] : grippers)
+                out["gripper_types"].push_back({{"type", id}, {"name", gripper_name(id)}, {"count", n}});
             for (const auto& [name, n] : frames) out["parent_frames"][name] = n;
             if (!data.candidates.empty()) {
                 out["bounding_box"] = {{"min", {low.x(), low.y(), low.z()}}, {"max", {high.x(), high.y(), high.z()}}};
@@ -119,8 +121,10 @@ void add_info(CLI::App& parent, Globals& globals) {
             std::cout << out.dump(2) << "\n";
         } else {
             std::cout << file->string() << ": " << data.candidates.size() << " candidates\n";
-            for (const auto& [id, n] : methods) std::cout << "  method type  " << id << " (" << method_name(id) << "): " << n << "\n";
-            for (const auto& [id, n] : grippers) std::cout << "  gripper type " << id << " (" << gripper_name(id) << "): " << n << "\n";
+            for (const auto& [id, n] : methods)
+                std::cout << "  method type  " << id << " (" << method_name(id) << "): " << n << "\n";
+            for (const auto& [id, n] : grippers)
+                std::cout << "  gripper type " << id << " (" << gripper_name(id) << "): " << n << "\n";
             for (const auto& [name, n] : frames) std::cout << "  parent frame " << name << ": " << n << "\n";
             if (!data.candidates.empty()) {
                 std::cout << "  positions from (" << low.x() << ", " << low.y() << ", " << low.z() << ") to ("

@@ -82,11 +82,14 @@ private:
         const fs::path elf = installation::firmware_elf();
         const fs::path sim = installation::helper_program("handler-tool-sim");
         if (!twin_ && fs::exists(elf) && fs::exists(sim)) {
-            tool_ = std::make_unique<StandIn>(std::vector<std::string>{sim.string(), "--wait-go", "--realtime", elf.string()});
+            tool_ = std::make_unique<StandIn>(
+                std::vector<std::string>{sim.string(), "--wait-go", "--realtime", elf.string()});
             tool_->go();
-            std::printf("handler tool  the real firmware (%s) in simavr, on %s\n", elf.string().c_str(), tool_->pty().c_str());
+            std::printf("handler tool  the real firmware (%s) in simavr, on %s\n", elf.string().c_str(),
+                        tool_->pty().c_str());
         } else {
-            tool_ = std::make_unique<StandIn>(std::vector<std::string>{installation::helper_program("handler-tool-twin").string()});
+            tool_ = std::make_unique<StandIn>(
+                std::vector<std::string>{installation::helper_program("handler-tool-twin").string()});
             std::printf("handler tool  its software twin (the firmware's logic built for this machine), on %s\n",
                         tool_->pty().c_str());
         }
@@ -104,21 +107,24 @@ private:
                    "2_euclidean: {weight: 1, distance_threshold: 1}\n"
                    "3_joints: {chain_start: base_link, chain_end: gripper_urdf, timeout: 0.005,\n"
                    "           urdf_param: robots/ur5_with_gripper.urdf, insist: 10}\n");
-        write_file(dir_ / "graspd.yaml",
-                   "# Written by grasp demo. The acquisition window is 0.5 s (3 s by default) to keep the demo short.\n"
-                   "tool:\n  device: " + (dir_ / "tool-tty").string() +
-                       "\n  gripper_type: 1\n  gripper_parameters: [125, 0.085, 0.14, 0.11, 0.14, 3, 70.65, 0.028, 0.0016]\n"
-                       "  dofs: [0.16049]\n"
-                       "localisation:\n  tool:\n    plugin_name: stereo_tracker_tcp\n    plugin_config_file: tracker.yaml\n"
-                       "    executor_cmd: exec '" + installation::helper_program("tracker-sim").string() +
-                       "' --port " + std::to_string(tracker_port_) +
-                       " --noise-mm 0.1 --noise-deg 0.02 --pose '0.5 0 0.4 1 0 0 0'\n"
-                       "    acquisition_window_s: 0.5\n"
-                       "  object:\n    plugin_name: object_registration\n    plugin_config_file: " +
-                       scene_config().string() + "\n    ready_timeout_s: 120\n"
-                       "teaching:\n  output_dir: taught\n  dataset_file: taught/file_0.yaml\n"
-                       "selection:\n  cascades: {snippet_4_11: cascade.yaml}\n"
-                       "api:\n  port: 0\n");
+        write_file(
+            dir_ / "graspd.yaml",
+            "# Written by grasp demo. The acquisition window is 0.5 s (3 s by default) to keep the demo short.\n"
+            "tool:\n  device: " +
+                (dir_ / "tool-tty").string() +
+                "\n  gripper_type: 1\n  gripper_parameters: [125, 0.085, 0.14, 0.11, 0.14, 3, 70.65, 0.028, 0.0016]\n"
+                "  dofs: [0.16049]\n"
+                "localisation:\n  tool:\n    plugin_name: stereo_tracker_tcp\n    plugin_config_file: tracker.yaml\n"
+                "    executor_cmd: exec '" +
+                installation::helper_program("tracker-sim").string() + "' --port " + std::to_string(tracker_port_) +
+                " --noise-mm 0.1 --noise-deg 0.02 --pose '0.5 0 0.4 1 0 0 0'\n"
+                "    acquisition_window_s: 0.5\n"
+                "  object:\n    plugin_name: object_registration\n    plugin_config_file: " +
+                scene_config().string() +
+                "\n    ready_timeout_s: 120\n"
+                "teaching:\n  output_dir: taught\n  dataset_file: taught/file_0.yaml\n"
+                "selection:\n  cascades: {snippet_4_11: cascade.yaml}\n"
+                "api:\n  port: 0\n");
     }
 
     static fs::path scene_config() {
@@ -128,19 +134,23 @@ private:
     void start_graspd() {
         const std::string command = "exec '" + installation::helper_program("graspd").string() + "' --config '" +
                                     (dir_ / "graspd.yaml").string() + "' 2>'" + (dir_ / "graspd.log").string() + "'";
-        graspd_ = std::make_unique<ChildProcess>(std::vector<std::string>{command}, ChildProcess::Options{.capture_output = true, .through_shell = true});
+        graspd_ = std::make_unique<ChildProcess>(std::vector<std::string>{command},
+                                                 ChildProcess::Options{.capture_output = true, .through_shell = true});
         const auto port = graspd_->wait_for_line("LISTENING ", 30s);
         if (!port) throw DemoError("graspd did not start; see " + (dir_ / "graspd.log").string());
         port_ = static_cast<unsigned short>(std::stoi(*port));
-        std::printf("graspd        API on http://127.0.0.1:%u, log in %s\n", port_, (dir_ / "graspd.log").string().c_str());
+        std::printf("graspd        API on http://127.0.0.1:%u, log in %s\n", port_,
+                    (dir_ / "graspd.log").string().c_str());
         std::printf("tracker       tracker-sim on 127.0.0.1:%u, started by graspd as the tool localiser's executor\n",
                     tracker_port_);
         std::printf("object        object_registration: the bracket's mesh against a depth camera's scene (%s)\n\n",
                     scene_config().parent_path().string().c_str());
-        if (!eventually([&] {
-                const json s = status();
-                return s.value("phase", "") == "teaching" && s["tool"].value("state", "") == "running";
-            }, 150s)) {
+        if (!eventually(
+                [&] {
+                    const json s = status();
+                    return s.value("phase", "") == "teaching" && s["tool"].value("state", "") == "running";
+                },
+                150s)) {
             throw DemoError("graspd never got to teaching: " + status().dump());
         }
         std::printf("The tool is connected (firmware %s) and Running: its LED is white.\n\n",
@@ -162,7 +172,8 @@ private:
     void press(pins::Pin button, uint32_t ms = 80) {
         const std::size_t ended = tool_->pulses_ended();
         tool_->press(button, ms);
-        if (!eventually([&] { return tool_->pulses_ended() > ended; }, 10s)) throw DemoError("the button never came up");
+        if (!eventually([&] { return tool_->pulses_ended() > ended; }, 10s))
+            throw DemoError("the button never came up");
         std::this_thread::sleep_for(80ms);
     }
     void expect_led(uint8_t wanted, const char* what) {
@@ -179,11 +190,15 @@ private:
     }
     // The operator brings the tool (TCP pointing down) to `position`, turned `yaw` degrees, and closes the gripper.
     void grasp_at(const Eigen::Vector3d& position, double yaw) {
-        const Eigen::Quaterniond down = Eigen::Quaterniond(Eigen::AngleAxisd(yaw * M_PI / 180.0, Eigen::Vector3d::UnitZ())) *
-                                        Eigen::Quaterniond(0, 1, 0, 0);
+        const Eigen::Quaterniond down =
+            Eigen::Quaterniond(Eigen::AngleAxisd(yaw * M_PI / 180.0, Eigen::Vector3d::UnitZ())) *
+            Eigen::Quaterniond(0, 1, 0, 0);
         const Eigen::Vector3d marker = position - down * Eigen::Vector3d(0, 0, 0.12);  // the marker sits behind the TCP
-        tracker({{"type", "sim_set"}, {"marker", "tool"}, {"position", {marker.x(), marker.y(), marker.z()}},
-                 {"orientation", {down.x(), down.y(), down.z(), down.w()}}, {"velocity", {0, 0, 0}}});
+        tracker({{"type", "sim_set"},
+                 {"marker", "tool"},
+                 {"position", {marker.x(), marker.y(), marker.z()}},
+                 {"orientation", {down.x(), down.y(), down.z(), down.w()}},
+                 {"velocity", {0, 0, 0}}});
         press(pins::grasp_button);
         expect_led(colour::cyan, "cyan (Active gripper)");
     }
@@ -201,8 +216,9 @@ private:
             const auto saved = std::chrono::steady_clock::now();
             press(pins::save_button);
             expect_led(colour::green, "green (Success)");
-            std::printf("%d. grasp taught at (%.2f, %.2f, %.2f), yaw %+.0f°: the LED blinked blue for %.1f s, then green\n",
-                        step++, position.x(), position.y(), position.z(), yaw, seconds_since(saved));
+            std::printf(
+                "%d. grasp taught at (%.2f, %.2f, %.2f), yaw %+.0f°: the LED blinked blue for %.1f s, then green\n",
+                step++, position.x(), position.y(), position.z(), yaw, seconds_since(saved));
             release();
         }
         grasp_at({0.51, 0.0, 0.05}, 30);
@@ -225,16 +241,18 @@ private:
         const json first = daemon::http_call(port_, "GET", "/grasps").body["grasps"].at(0);
         object_pose_ = first["object_in_world"];
         const auto& o = object_pose_["position"];
-        std::printf("\nThe object localiser registered the bracket at (%.4f, %.4f, %.4f), %.1f mm from where the scene "
-                    "put it, fitness %.2f; every grasp is stored in the bracket's frame\n",
-                    o[0].get<double>(), o[1].get<double>(), o[2].get<double>(),
-                    1000.0 * std::hypot(o[0].get<double>() - 0.5, o[1].get<double>(), o[2].get<double>() - 0.02),
-                    first["object_quality"].get<double>());
+        std::printf(
+            "\nThe object localiser registered the bracket at (%.4f, %.4f, %.4f), %.1f mm from where the scene "
+            "put it, fitness %.2f; every grasp is stored in the bracket's frame\n",
+            o[0].get<double>(), o[1].get<double>(), o[2].get<double>(),
+            1000.0 * std::hypot(o[0].get<double>() - 0.5, o[1].get<double>(), o[2].get<double>() - 0.02),
+            first["object_quality"].get<double>());
         const json latency = s["save_to_ack_latency"];
-        std::printf("\n%zu grasps taught and kept, each made durable (journal, fsync, atomic export) before the tool "
-                    "heard \"success\": %.1f ms on average from the save request to the answer, without the 0.5 s "
-                    "acquisition window (worst %.1f ms)\n",
-                    taught_, latency.value("mean_ms", 0.0), latency.value("max_ms", 0.0));
+        std::printf(
+            "\n%zu grasps taught and kept, each made durable (journal, fsync, atomic export) before the tool "
+            "heard \"success\": %.1f ms on average from the save request to the answer, without the 0.5 s "
+            "acquisition window (worst %.1f ms)\n",
+            taught_, latency.value("mean_ms", 0.0), latency.value("max_ms", 0.0));
         const auto exported = daemon::http_call(port_, "POST", "/export", "{}");
         if (exported.status != 200) throw DemoError("export failed: " + exported.body.dump());
     }
@@ -248,31 +266,38 @@ private:
     }
 
     void postprocess() {
-        write_file(dir_ / "pipeline.yaml",
-                   "# The thesis' pipeline (Snippet 4.5) on the taught grasps.\n"
-                   "output_file_path: postprocessed.yaml\noutput_log_path: postprocess.log\napm_mode: false\n"
-                   "ros_verbosity_level: 'INFO'\npipeline:\n"
-                   "  0_LOAD_CANDIDATES: {model_file_name: taught, ns_filename_of_candidate: 'file_', number_of_files: 1}\n"
-                   "  1_DISTANCE_FILTER: {abs_euclidean_distance_threshold: 0.01, abs_roll_distance_threshold: 20,\n"
-                   "                      abs_pitch_distance_threshold: 20, abs_yaw_distance_threshold: 20}\n"
-                   "  2_TCP_ANGLE_TWIN: {Rz: 180, Ry: 0, Rx: 0}\n");
+        write_file(
+            dir_ / "pipeline.yaml",
+            "# The thesis' pipeline (Snippet 4.5) on the taught grasps.\n"
+            "output_file_path: postprocessed.yaml\noutput_log_path: postprocess.log\napm_mode: false\n"
+            "ros_verbosity_level: 'INFO'\npipeline:\n"
+            "  0_LOAD_CANDIDATES: {model_file_name: taught, ns_filename_of_candidate: 'file_', number_of_files: 1}\n"
+            "  1_DISTANCE_FILTER: {abs_euclidean_distance_threshold: 0.01, abs_roll_distance_threshold: 20,\n"
+            "                      abs_pitch_distance_threshold: 20, abs_yaw_distance_threshold: 20}\n"
+            "  2_TCP_ANGLE_TWIN: {Rz: 180, Ry: 0, Rx: 0}\n");
         const ProcessResult r = run_process({installation::executable_path().string(), "--log-level", "warn",
                                              "postprocess", (dir_ / "pipeline.yaml").string()},
                                             {std::chrono::seconds(60), {}});
         if (!r.succeeded()) throw DemoError("the pipeline failed: " + r.standard_error);
         const auto dataset = dataset::load_dataset(dir_ / "postprocessed.yaml");
-        std::printf("\nPost-processing (Snippet 4.5: load, distance filter, 180° TCP twins): %zu taught grasps became "
-                    "%zu candidates\n", taught_, dataset.candidates.size());
+        std::printf(
+            "\nPost-processing (Snippet 4.5: load, distance filter, 180° TCP twins): %zu taught grasps became "
+            "%zu candidates\n",
+            taught_, dataset.candidates.size());
     }
 
     void select() {
-        const auto loaded = daemon::http_call(port_, "POST", "/datasets",
-                                              json{{"name", "bracket"}, {"file", (dir_ / "postprocessed.yaml").string()}}.dump());
+        const auto loaded =
+            daemon::http_call(port_, "POST", "/datasets",
+                              json{{"name", "bracket"}, {"file", (dir_ / "postprocessed.yaml").string()}}.dump());
         if (loaded.status != 200) throw DemoError("pre-loading failed: " + loaded.body.dump());
         json object_pose = object_pose_["position"];
         for (const json& q : object_pose_["orientation"]) object_pose.push_back(q);
-        const json request = {{"cascade", "snippet_4_11"}, {"dataset", "bracket"}, {"object_pose", object_pose},
-                              {"tcp_pose", {0.4, 0.1, 0.4, 1, 0, 0, 0}}, {"top_k", 3}};
+        const json request = {{"cascade", "snippet_4_11"},
+                              {"dataset", "bracket"},
+                              {"object_pose", object_pose},
+                              {"tcp_pose", {0.4, 0.1, 0.4, 1, 0, 0, 0}},
+                              {"top_k", 3}};
         std::vector<double> ms;
         daemon::HttpReply answer;
         for (int i = 0; i < 20; ++i) {
@@ -289,16 +314,18 @@ private:
             return;
         }
         const auto& p = best["pose"]["position"];
-        std::printf("\nThe robot asked graspd over HTTP for the best grasp (Snippet 4.11: depth, roll, euclidean, UR5 "
-                    "IK): %s at (%.3f, %.3f, %.3f) in the world, cost %.3f; %zu requests, median %.1f ms each\n",
-                    best.value("id", "?").c_str(), p[0].get<double>(), p[1].get<double>(), p[2].get<double>(),
-                    best.value("cost", 0.0), ms.size(), ms[ms.size() / 2]);
+        std::printf(
+            "\nThe robot asked graspd over HTTP for the best grasp (Snippet 4.11: depth, roll, euclidean, UR5 "
+            "IK): %s at (%.3f, %.3f, %.3f) in the world, cost %.3f; %zu requests, median %.1f ms each\n",
+            best.value("id", "?").c_str(), p[0].get<double>(), p[1].get<double>(), p[2].get<double>(),
+            best.value("cost", 0.0), ms.size(), ms[ms.size() / 2]);
     }
 
     void stop() {
         graspd_->stop(10s);
         tool_->stop();
-        std::printf("graspd stopped (exit %d): its executor (tracker-sim) ended with it\n", graspd_->exit_status().value_or(-1));
+        std::printf("graspd stopped (exit %d): its executor (tracker-sim) ended with it\n",
+                    graspd_->exit_status().value_or(-1));
     }
 
     fs::path dir_;
@@ -313,15 +340,17 @@ private:
 }  // namespace
 
 void add_demo_command(CLI::App& app, Globals& globals) {
-    auto* command = app.add_subcommand("demo", "teach grasps with a simulated handler tool and tracker, post-process "
-                                               "them and select one over HTTP; no hardware needed");
+    auto* command = app.add_subcommand("demo",
+                                       "teach grasps with a simulated handler tool and tracker, post-process "
+                                       "them and select one over HTTP; no hardware needed");
     auto keep = std::make_shared<std::string>();
     auto twin = std::make_shared<bool>(false);
     command->add_option("--keep", *keep, "leave every file the demo makes in this folder");
     command->add_flag("--twin", *twin, "use the tool's software twin even when the firmware and simavr are there");
     command->callback([keep, twin, &globals] {
         const bool temporary = keep->empty();
-        const fs::path dir = temporary ? fs::temp_directory_path() / ("grasp-demo-" + std::to_string(::getpid())) : fs::path(*keep);
+        const fs::path dir =
+            temporary ? fs::temp_directory_path() / ("grasp-demo-" + std::to_string(::getpid())) : fs::path(*keep);
         try {
             Demo(fs::absolute(dir), *twin).run();
             globals.exit_code = 0;

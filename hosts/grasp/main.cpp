@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", GRASP_PLANNER_VERSION);
     grasp::cli::Globals globals;
     std::string log_level = "warn";
-    auto* level = app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")->capture_default_str();
+    auto* level =
+        app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")->capture_default_str();
     app.add_option("--plugin-dir", globals.plugin_dirs, "another folder of plugins (repeatable)");
     app.add_option("--registry", globals.registries, "a registry of method and gripper types to merge (repeatable)")
         ->check(CLI::ExistingFile);

@@ -38,7 +38,8 @@ void add_list(CLI::App& parent, Globals& globals) {
     auto timeout = std::make_shared<double>(5.0);
     command->add_flag("--json", *json, "print the list as JSON");
     command->add_option("--timeout", *timeout, "seconds a library may take to answer its probe")
-        ->capture_default_str()->check(CLI::PositiveNumber);
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
     command->callback([json, timeout, &globals] {
         const plugins::Catalog catalog = scan(globals, *timeout);
         if (*json) {
@@ -48,13 +49,15 @@ void add_list(CLI::App& parent, Globals& globals) {
                 entry.erase("config_schema");
                 out["plugins"].push_back(entry);
             }
-            for (const auto& error : catalog.errors()) out["errors"].push_back({{"path", error.path.string()}, {"error", error.error}});
+            for (const auto& error : catalog.errors())
+                out["errors"].push_back({{"path", error.path.string()}, {"error", error.error}});
             std::cout << out.dump(2) << "\n";
         } else {
             std::cout << std::left << std::setw(16) << "KIND" << std::setw(20) << "NAME" << std::setw(10) << "VERSION"
                       << "ID\n";
             for (const auto& p : catalog.plugins()) {
-                std::cout << std::setw(16) << p.kind << std::setw(20) << p.name << std::setw(10) << p.version << p.id << "\n";
+                std::cout << std::setw(16) << p.kind << std::setw(20) << p.name << std::setw(10) << p.version << p.id
+                          << "\n";
             }
             for (const auto& error : catalog.errors()) std::cerr << "error: " << error.error << "\n";
         }
@@ -103,12 +106,14 @@ void print_report(const conformance::PluginReport& report) {
     for (const conformance::CheckResult& check : report.checks) {
         std::string outcome = conformance::outcome_name(check.outcome);
         for (char& c : outcome) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-        std::cout << "  " << std::left << std::setw(6) << outcome << std::setw(30) << check.name << check.detail << "\n";
+        std::cout << "  " << std::left << std::setw(6) << outcome << std::setw(30) << check.name << check.detail
+                  << "\n";
     }
 }
 
 void add_conformance(CLI::App& app, Globals& globals) {
-    auto* command = app.add_subcommand("conformance", "check plugin libraries against the ABI and their kind's contract");
+    auto* command =
+        app.add_subcommand("conformance", "check plugin libraries against the ABI and their kind's contract");
     auto files = std::make_shared<std::vector<fs::path>>();
     auto json = std::make_shared<bool>(false);
     auto junit = std::make_shared<fs::path>();
@@ -118,9 +123,12 @@ void add_conformance(CLI::App& app, Globals& globals) {
     command->add_flag("--json", *json, "print the results as JSON");
     command->add_option("--junit", *junit, "also write a JUnit XML report to this file");
     command->add_flag("--in-process", *in_process, "run the checks in this process (for a debugger; no protection)");
-    command->add_option("--timeout", *timeout, "seconds each check may take")->capture_default_str()->check(CLI::PositiveNumber);
+    command->add_option("--timeout", *timeout, "seconds each check may take")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
     command->callback([=, &globals] {
-        conformance::RunOptions options{*in_process, std::chrono::duration<double>(*timeout), installation::probe_helper()};
+        conformance::RunOptions options{*in_process, std::chrono::duration<double>(*timeout),
+                                        installation::probe_helper()};
         std::vector<conformance::PluginReport> reports;
         for (const fs::path& file : *files) reports.push_back(conformance::run_suite(file, options));
         if (*json) {

@@ -46,7 +46,8 @@ void add_postprocess_command(CLI::App& app, Globals& globals) {
             std::cout << "and would " << (pipeline.append ? "append to " : "write ") << pipeline.output_file.string()
                       << "; nothing was written\n";
         } else {
-            std::cout << "order method             " << std::string(8, ' ') << "in      out    added  removed     time\n";
+            std::cout << "order method             " << std::string(8, ' ')
+                      << "in      out    added  removed     time\n";
             for (const auto& s : result.steps) {
                 std::printf("%5lld %-18s %10zu %8zu %8zu %8zu %7.1f ms\n", s.order, s.method.c_str(), s.in, s.out,
                             s.added, s.removed, s.seconds * 1e3);

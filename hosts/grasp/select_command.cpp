@@ -27,8 +27,8 @@ void print_human(const selection::Answer& answer) {
     if (const selection::RankedCandidate* best = answer.best()) {
         const auto& p = best->in_world.position;
         const auto& q = best->in_world.orientation;
-        std::printf("best: %s  cost %.6g\n  pose in world: %.6g %.6g %.6g  %.6g %.6g %.6g %.6g\n", best->id.c_str(), best->cost,
-                    p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w());
+        std::printf("best: %s  cost %.6g\n  pose in world: %.6g %.6g %.6g  %.6g %.6g %.6g %.6g\n", best->id.c_str(),
+                    best->cost, p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w());
         const auto& a = best->approach_in_world.position;
         std::printf("  approach:      %.6g %.6g %.6g\n", a.x(), a.y(), a.z());
         for (const auto& [key, values] : best->details) {
@@ -84,19 +84,33 @@ void add_select_command(CLI::App& app, Globals& globals) {
     auto options = std::make_shared<SelectOptions>();
     command->add_option("--cascade", options->cascade, "cascade file")->required()->check(CLI::ExistingFile);
     command->add_option("--dataset", options->dataset, "dataset file")->required()->check(CLI::ExistingFile);
-    command->add_option("--object-pose", options->object_pose, "object in the world: \"x y z qx qy qz qw\"")->required();
+    command->add_option("--object-pose", options->object_pose, "object in the world: \"x y z qx qy qz qw\"")
+        ->required();
     command->add_option("--tcp-pose", options->tcp_pose, "current TCP in the world: \"x y z qx qy qz qw\"")->required();
-    command->add_option("--frame", options->frames, "a named frame: NAME=\"x y z qx qy qz qw\" (in the world) or NAME@PARENT=... (repeatable)");
-    command->add_option("--cloud", options->cloud, "the scene: a PCD or PLY point cloud (for collision)")->check(CLI::ExistingFile);
-    command->add_option("--cloud-frame", options->cloud_frame, "the frame the cloud's points are in (default: the world)");
-    command->add_option("--model", options->model, "the object model: PLY, STL, OBJ ... in the object frame (cog_distance, cobb_distance)")
+    command->add_option("--frame", options->frames,
+                        "a named frame: NAME=\"x y z qx qy qz qw\" (in the world) or NAME@PARENT=... (repeatable)");
+    command->add_option("--cloud", options->cloud, "the scene: a PCD or PLY point cloud (for collision)")
         ->check(CLI::ExistingFile);
-    command->add_option("--model-scale", options->model_scale, "model units to metres (0.001 for mm, 0.0254 for inches)")
-        ->capture_default_str()->check(CLI::PositiveNumber);
-    command->add_option("--top", options->top, "how many candidates to rank")->capture_default_str()->check(CLI::PositiveNumber);
-    command->add_option("--approach-distance", options->approach, "metres back along the approach axis for the approach pose")
-        ->capture_default_str()->check(CLI::NonNegativeNumber);
-    command->add_option("--threads", options->threads, "threads for stages flagged thread-safe")->capture_default_str()
+    command->add_option("--cloud-frame", options->cloud_frame,
+                        "the frame the cloud's points are in (default: the world)");
+    command
+        ->add_option("--model", options->model,
+                     "the object model: PLY, STL, OBJ ... in the object frame (cog_distance, cobb_distance)")
+        ->check(CLI::ExistingFile);
+    command
+        ->add_option("--model-scale", options->model_scale, "model units to metres (0.001 for mm, 0.0254 for inches)")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    command->add_option("--top", options->top, "how many candidates to rank")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    command
+        ->add_option("--approach-distance", options->approach,
+                     "metres back along the approach axis for the approach pose")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    command->add_option("--threads", options->threads, "threads for stages flagged thread-safe")
+        ->capture_default_str()
         ->check(CLI::Range(1, 64));
     command->add_flag("--all", options->all, "evaluate every stage on every candidate (no lazy evaluation)");
     command->add_flag("--json", options->json, "print the answer as JSON");
@@ -124,7 +138,8 @@ void run_select(const SelectOptions& options, Globals& globals) {
     request.tcp_in_world = parse_pose("--tcp-pose", options.tcp_pose);
     for (const std::string& frame : options.frames) {
         const std::size_t equals = frame.find('=');
-        if (equals == std::string::npos || equals == 0) throw CLI::ValidationError("--frame", "expected NAME=\"x y z qx qy qz qw\", got \"" + frame + "\"");
+        if (equals == std::string::npos || equals == 0)
+            throw CLI::ValidationError("--frame", "expected NAME=\"x y z qx qy qz qw\", got \"" + frame + "\"");
         std::string name = frame.substr(0, equals), parent;
         if (const std::size_t at = name.find('@'); at != std::string::npos) {
             parent = name.substr(at + 1);

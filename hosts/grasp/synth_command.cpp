@@ -34,7 +34,8 @@ double quantile(std::vector<double> sorted, double f) {
 }  // namespace
 
 void add_synth_command(CLI::App& app, Globals& globals) {
-    auto* command = app.add_subcommand("synth", "synthesise grasp candidates for a mesh and a gripper (configs/synthesis)");
+    auto* command =
+        app.add_subcommand("synth", "synthesise grasp candidates for a mesh and a gripper (configs/synthesis)");
     struct Options {
         std::filesystem::path config;
         std::filesystem::path output;
@@ -60,7 +61,8 @@ void add_synth_command(CLI::App& app, Globals& globals) {
         auto progress = [terminal](double fraction, std::string_view stage) {
             if (!terminal) return;
             const int filled = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 30.0);
-            std::fprintf(stderr, "\r[%s%s] %3.0f%% %.*s\033[K", std::string(static_cast<std::size_t>(filled), '#').c_str(),
+            std::fprintf(stderr, "\r[%s%s] %3.0f%% %.*s\033[K",
+                         std::string(static_cast<std::size_t>(filled), '#').c_str(),
                          std::string(static_cast<std::size_t>(30 - filled), '.').c_str(), 100.0 * fraction,
                          static_cast<int>(stage.size()), stage.data());
         };
@@ -81,14 +83,17 @@ void add_synth_command(CLI::App& app, Globals& globals) {
                                    {"output", job.output.string()}, {"candidates", run.dataset.candidates.size()},
                                    {"seconds", run.seconds},        {"seed", job.seed}};
             if (!q.empty()) {
-                summary["quality"] = {{"min", quantile(q, 0.0)}, {"p25", quantile(q, 0.25)}, {"median", quantile(q, 0.5)},
-                                      {"p75", quantile(q, 0.75)}, {"max", quantile(q, 1.0)}};
+                summary["quality"] = {{"min", quantile(q, 0.0)},
+                                      {"p25", quantile(q, 0.25)},
+                                      {"median", quantile(q, 0.5)},
+                                      {"p75", quantile(q, 0.75)},
+                                      {"max", quantile(q, 1.0)}};
             }
             std::cout << summary.dump(2) << "\n";
         } else {
-            std::printf("%zu candidates from %s on %s in %.2f s (seed %llu), written to %s\n", run.dataset.candidates.size(),
-                        job.plugin.name.c_str(), job.mesh.filename().string().c_str(), run.seconds,
-                        static_cast<unsigned long long>(job.seed), job.output.string().c_str());
+            std::printf("%zu candidates from %s on %s in %.2f s (seed %llu), written to %s\n",
+                        run.dataset.candidates.size(), job.plugin.name.c_str(), job.mesh.filename().string().c_str(),
+                        run.seconds, static_cast<unsigned long long>(job.seed), job.output.string().c_str());
             if (!q.empty()) {
                 std::printf("quality: min %.4g, p25 %.4g, median %.4g, p75 %.4g, max %.4g\n", quantile(q, 0.0),
                             quantile(q, 0.25), quantile(q, 0.5), quantile(q, 0.75), quantile(q, 1.0));

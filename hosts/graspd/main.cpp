@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
         grasp::configure_logging(grasp::parse_log_level(log_level));
         std::vector<std::filesystem::path> dirs(plugin_dirs.begin(), plugin_dirs.end());
         const auto files = grasp::plugins::find_plugin_files(grasp::plugins::plugin_search_dirs(dirs));
-        auto catalog = grasp::plugins::Catalog::scan(files, std::chrono::seconds(5), grasp::installation::probe_helper());
+        auto catalog =
+            grasp::plugins::Catalog::scan(files, std::chrono::seconds(5), grasp::installation::probe_helper());
         for (const auto& e : catalog.errors()) spdlog::warn("plugin {} skipped: {}", e.path.string(), e.error);
         auto config = grasp::daemon::load_daemon_config(config_file, catalog);
         grasp::daemon::Daemon daemon(std::move(config), std::move(catalog));

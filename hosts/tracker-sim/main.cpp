@@ -40,7 +40,7 @@ struct Options {
 struct Marker {
     Pose pose;
     bool visible = true;
-    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();       // m/s
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();          // m/s
     Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  // rad/s, about the world axes
 };
 
@@ -73,9 +73,10 @@ struct Pending {
 
 class Server {
 public:
-    Server(asio::io_context& io, const Options& options)
-        : options_(options), acceptor_(io), sampler_(io), heartbeat_(io), reopen_(io), random_(options.seed) {
-        for (const std::string& name : options.markers) markers_[name].pose = grasp::geometry::pose_from_text(options.pose, "--pose");
+    Server(asio::io_context& io, const Options& options) :
+        options_(options), acceptor_(io), sampler_(io), heartbeat_(io), reopen_(io), random_(options.seed) {
+        for (const std::string& name : options.markers)
+            markers_[name].pose = grasp::geometry::pose_from_text(options.pose, "--pose");
     }
 
     unsigned short listen(unsigned short port) {
@@ -127,8 +128,8 @@ private:
         std::normal_distribution<double> angle_noise(0.0, grasp::geometry::degrees_to_radians(options_.noise_deg));
         tracker::Sample s;
         s.time_s = now_s();
-        s.pose.position = m.pose.position + Eigen::Vector3d(position_noise(random_), position_noise(random_),
-                                                             position_noise(random_));
+        s.pose.position = m.pose.position +
+                          Eigen::Vector3d(position_noise(random_), position_noise(random_), position_noise(random_));
         s.pose.orientation = turned(m.pose.orientation,
                                     Eigen::Vector3d(angle_noise(random_), angle_noise(random_), angle_noise(random_)));
         s.quality = 0.97;
@@ -154,9 +155,9 @@ private:
                 it = pending_.erase(it);
             } else if (now >= it->until + std::chrono::seconds(1) && !muted(now)) {  // never seen in the window
                 if (auto session = it->session.lock()) {
-                    session->send(tracker::encode(tracker::ErrorReply{it->request.id, "not_visible",
-                                                                      "marker '" + it->request.marker +
-                                                                          "' was not visible during the window"}));
+                    session->send(tracker::encode(
+                        tracker::ErrorReply{it->request.id, "not_visible",
+                                            "marker '" + it->request.marker + "' was not visible during the window"}));
                 }
                 it = pending_.erase(it);
             } else {
@@ -182,7 +183,8 @@ private:
             const std::string beat = tracker::encode(tracker::Heartbeat{now_s()});
             for (const auto& session : sessions_) session->send(beat);
         }
-        heartbeat_.expires_after(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.heartbeat_s)));
+        heartbeat_.expires_after(
+            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.heartbeat_s)));
         heartbeat_.async_wait([this](boost::system::error_code error) {
             if (!error) heartbeat_tick();
         });
@@ -221,16 +223,18 @@ private:
 void Session::start() { read(); }
 
 void Session::read() {
-    asio::async_read_until(socket_, input_, '\n', [self = shared_from_this()](boost::system::error_code error, std::size_t n) {
-        if (error) {
-            self->server_.forget(self);
-            return;
-        }
-        std::string line(asio::buffers_begin(self->input_.data()), asio::buffers_begin(self->input_.data()) + n - 1);
-        self->input_.consume(n);
-        self->server_.handle(self, line);
-        if (self->open()) self->read();
-    });
+    asio::async_read_until(socket_, input_, '\n',
+                           [self = shared_from_this()](boost::system::error_code error, std::size_t n) {
+                               if (error) {
+                                   self->server_.forget(self);
+                                   return;
+                               }
+                               std::string line(asio::buffers_begin(self->input_.data()),
+                                                asio::buffers_begin(self->input_.data()) + n - 1);
+                               self->input_.consume(n);
+                               self->server_.handle(self, line);
+                               if (self->open()) self->read();
+                           });
 }
 
 void Session::send(const std::string& line) {
@@ -240,14 +244,15 @@ void Session::send(const std::string& line) {
 }
 
 void Session::write() {
-    asio::async_write(socket_, asio::buffer(output_.front()), [self = shared_from_this()](boost::system::error_code error, std::size_t) {
-        if (error) {
-            self->close();
-            return;
-        }
-        self->output_.pop_front();
-        if (!self->output_.empty()) self->write();
-    });
+    asio::async_write(socket_, asio::buffer(output_.front()),
+                      [self = shared_from_this()](boost::system::error_code error, std::size_t) {
+                          if (error) {
+                              self->close();
+                              return;
+                          }
+                          self->output_.pop_front();
+                          if (!self->output_.empty()) self->write();
+                      });
 }
 
 void Session::close() {
@@ -264,11 +269,12 @@ void Server::handle(const std::shared_ptr<Session>& session, const std::string& 
         if (type == "pose_request") {
             const tracker::PoseRequest request = tracker::decode_pose_request(m);
             if (!markers_.count(request.marker)) {
-                session->send(tracker::encode(tracker::ErrorReply{request.id, "unknown_marker",
-                                                                  "no marker named '" + request.marker + "'"}));
+                session->send(tracker::encode(
+                    tracker::ErrorReply{request.id, "unknown_marker", "no marker named '" + request.marker + "'"}));
                 return;
             }
-            const auto window = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(request.window_s));
+            const auto window =
+                std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(request.window_s));
             pending_.push_back({session, request, Clock::now() + window, {}});
             return;
         }
@@ -296,7 +302,8 @@ void Server::control(const json& m) {
         }
         if (m.contains("angular_velocity")) {
             const auto w = m["angular_velocity"].get<std::vector<double>>();
-            if (w.size() != 3) throw tracker::ProtocolError("sim_set: 'angular_velocity' must be [wx, wy, wz] in rad/s");
+            if (w.size() != 3)
+                throw tracker::ProtocolError("sim_set: 'angular_velocity' must be [wx, wy, wz] in rad/s");
             marker.angular_velocity = {w[0], w[1], w[2]};
         }
     } else if (type == "sim_drop") {
@@ -316,14 +323,25 @@ int main(int argc, char** argv) {
     Options options;
     CLI::App app{"tracker-sim: a stereo tracking server (docs/protocol/stereo-tracker.md) with simulated markers"};
     app.add_option("--address", options.address, "address to listen on")->capture_default_str();
-    app.add_option("--port", options.port, "TCP port; 0 picks a free one (printed as LISTENING <port>)")->capture_default_str();
-    app.add_option("--rate", options.rate_hz, "samples per second")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
-    app.add_option("--heartbeat", options.heartbeat_s, "seconds between heartbeats")->check(CLI::Range(0.01, 10.0))->capture_default_str();
+    app.add_option("--port", options.port, "TCP port; 0 picks a free one (printed as LISTENING <port>)")
+        ->capture_default_str();
+    app.add_option("--rate", options.rate_hz, "samples per second")
+        ->check(CLI::Range(1.0, 1000.0))
+        ->capture_default_str();
+    app.add_option("--heartbeat", options.heartbeat_s, "seconds between heartbeats")
+        ->check(CLI::Range(0.01, 10.0))
+        ->capture_default_str();
     app.add_option("--marker", options.markers, "marker names")->capture_default_str();
     app.add_option("--pose", options.pose, "initial pose of every marker: x y z qx qy qz qw")->capture_default_str();
-    app.add_option("--noise-mm", options.noise_mm, "position noise, standard deviation")->check(CLI::NonNegativeNumber)->capture_default_str();
-    app.add_option("--noise-deg", options.noise_deg, "rotation noise, standard deviation")->check(CLI::NonNegativeNumber)->capture_default_str();
-    app.add_option("--random-walk", options.random_walk_mm_s, "random walk of every marker, mm per √s")->check(CLI::NonNegativeNumber)->capture_default_str();
+    app.add_option("--noise-mm", options.noise_mm, "position noise, standard deviation")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app.add_option("--noise-deg", options.noise_deg, "rotation noise, standard deviation")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app.add_option("--random-walk", options.random_walk_mm_s, "random walk of every marker, mm per √s")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
     app.add_option("--seed", options.seed, "random seed")->capture_default_str();
     CLI11_PARSE(app, argc, argv);
     try {

@@ -12,10 +12,18 @@ namespace {
 class Thrower final : public grasp::sdk::PostprocessingPlugin {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "org.example.test.thrower", "THROWER", "tests", "1.2.3", "throws what it is told", "MIT", "", 0,
+        "org.example.test.thrower",
+        "THROWER",
+        "tests",
+        "1.2.3",
+        "throws what it is told",
+        "MIT",
+        "",
+        0,
         R"schema({"type": "object", "properties": {"throw": {"type": "string"}}})schema"};
 
-    Thrower(const grasp::sdk::Host&, const nlohmann::json& json) : what_(grasp::sdk::Config(json).get<std::string>("throw", "")) {
+    Thrower(const grasp::sdk::Host&, const nlohmann::json& json) :
+        what_(grasp::sdk::Config(json).get<std::string>("throw", "")) {
         if (what_ == "in-constructor") throw std::runtime_error("constructor failed");
     }
 
@@ -32,10 +40,11 @@ private:
 class Scorer final : public grasp::sdk::ScoringPlugin {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "org.example.test.scorer", "scorer", "tests", "0.1.0", "scores one", "MIT", "", GRASP_FLAG_THREAD_SAFE,
+        "org.example.test.scorer",          "scorer", "tests", "0.1.0", "scores one", "MIT", "", GRASP_FLAG_THREAD_SAFE,
         R"schema({"type": "object"})schema"};
     Scorer(const grasp::sdk::Host&, const nlohmann::json&) {}
-    void score(const grasp_scoring_context&, const grasp::sdk::Candidates& candidates, grasp_scoring_output& output) override {
+    void score(const grasp_scoring_context&, const grasp::sdk::Candidates& candidates,
+               grasp_scoring_output& output) override {
         for (std::size_t i = 0; i < candidates.size(); ++i) output.costs[i] = candidates[i].pose.position[0];
     }
 };
@@ -75,7 +84,8 @@ grasp_status run_thrower(const char* what, std::string& message_out) {
     const auto* interface = static_cast<const grasp_postprocessing_interface*>(
         created.plugin->get_interface(created.plugin, GRASP_POSTPROCESSING_INTERFACE_ID));
     grasp_dataset_view input{sizeof(grasp_dataset_view), 0, nullptr, {nullptr, 0, sizeof(grasp_candidate)}};
-    grasp_candidate_sink sink{nullptr, [](void*, const grasp_candidate*, int64_t, const char*) -> grasp_status { return GRASP_OK; }};
+    grasp_candidate_sink sink{
+        nullptr, [](void*, const grasp_candidate*, int64_t, const char*) -> grasp_status { return GRASP_OK; }};
     std::array<char, 256> text{};
     grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
     const grasp_status status = interface->process(created.plugin, &input, &sink, &message);
@@ -95,7 +105,8 @@ TEST(Sdk, EntryCarriesTheAbiVersionFirst) {
 }
 
 TEST(Sdk, DescriptorsComeFromMetadataWithTheKindOfTheBaseClass) {
-    const auto* factory = static_cast<const grasp_plugin_factory*>(Library::entry()->get_factory(GRASP_PLUGIN_FACTORY_ID));
+    const auto* factory =
+        static_cast<const grasp_plugin_factory*>(Library::entry()->get_factory(GRASP_PLUGIN_FACTORY_ID));
     ASSERT_EQ(factory->plugin_count(factory), 2u);
     const grasp_plugin_descriptor* thrower = factory->get_descriptor(factory, 0);
     const grasp_plugin_descriptor* scorer = factory->get_descriptor(factory, 1);

@@ -19,10 +19,10 @@ public:
     }
 };
 
-#define BROKEN_METADATA(name_)                                                                                   \
-    static constexpr grasp::sdk::Metadata metadata {                                                           \
-        "org.adaptive-grasp.test.broken-" name_, "broken_" name_, "Adaptive Grasp Planner tests", "0.0.1",     \
-            "A plugin broken on purpose.", "Apache-2.0", "", 0, broken::schema                                  \
+#define BROKEN_METADATA(name_)                                                                             \
+    static constexpr grasp::sdk::Metadata metadata {                                                       \
+        "org.adaptive-grasp.test.broken-" name_, "broken_" name_, "Adaptive Grasp Planner tests", "0.0.1", \
+            "A plugin broken on purpose.", "Apache-2.0", "", 0, broken::schema                             \
     }
 
 }  // namespace broken

@@ -5,10 +5,17 @@
 #include <stdexcept>
 
 namespace {
-const grasp_plugin_descriptor descriptor{sizeof(grasp_plugin_descriptor), GRASP_KIND_SCORING, 0,
-                                         "org.adaptive-grasp.test.broken-throws", "broken_throws",
-                                         "Adaptive Grasp Planner tests", "0.0.1", "A plugin broken on purpose.",
-                                         "Apache-2.0", "", R"({"type": "object"})"};
+const grasp_plugin_descriptor descriptor{sizeof(grasp_plugin_descriptor),
+                                         GRASP_KIND_SCORING,
+                                         0,
+                                         "org.adaptive-grasp.test.broken-throws",
+                                         "broken_throws",
+                                         "Adaptive Grasp Planner tests",
+                                         "0.0.1",
+                                         "A plugin broken on purpose.",
+                                         "Apache-2.0",
+                                         "",
+                                         R"({"type": "object"})"};
 uint32_t count(const grasp_plugin_factory*) { return 1; }
 const grasp_plugin_descriptor* get(const grasp_plugin_factory*, uint32_t i) { return i == 0 ? &descriptor : nullptr; }
 grasp_status create(const grasp_plugin_factory*, const char* id, const grasp_host*, const char*, grasp_plugin** out,
@@ -20,7 +27,9 @@ grasp_status create(const grasp_plugin_factory*, const char* id, const grasp_hos
 const grasp_plugin_factory factory{count, get, create};
 int32_t init() { return 1; }
 void deinit() {}
-const void* get_factory(const char* id) { return id && std::strcmp(id, GRASP_PLUGIN_FACTORY_ID) == 0 ? &factory : nullptr; }
+const void* get_factory(const char* id) {
+    return id && std::strcmp(id, GRASP_PLUGIN_FACTORY_ID) == 0 ? &factory : nullptr;
+}
 const grasp_plugin_entry_t entry{GRASP_ABI_VERSION_INIT, sizeof(grasp_plugin_entry_t), init, deinit, get_factory};
 }  // namespace
 

@@ -18,9 +18,14 @@ uint64_t mix(uint64_t h) {
 class ExpensiveHash final : public grasp::sdk::ScoringPlugin {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.test.expensive-hash", "expensive_hash", "Adaptive Grasp Planner tests", "1.0.0",
-        "Test fixture: a deterministic pseudo-random cost and verdict per candidate, flagged expensive.", "Apache-2.0",
-        "", GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_EXPENSIVE,
+        "org.adaptive-grasp.test.expensive-hash",
+        "expensive_hash",
+        "Adaptive Grasp Planner tests",
+        "1.0.0",
+        "Test fixture: a deterministic pseudo-random cost and verdict per candidate, flagged expensive.",
+        "Apache-2.0",
+        "",
+        GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_EXPENSIVE,
         R"schema({
   "type": "object",
   "properties": {
@@ -38,7 +43,8 @@ public:
         discard_percent_ = config.get<int64_t>("discard_percent", 30);
     }
 
-    void score(const grasp_scoring_context&, const grasp::sdk::Candidates& candidates, grasp_scoring_output& output) override {
+    void score(const grasp_scoring_context&, const grasp::sdk::Candidates& candidates,
+               grasp_scoring_output& output) override {
         for (std::size_t i = 0; i < candidates.size(); ++i) {
             uint64_t h = mix(static_cast<uint64_t>(salt_));
             for (double value : candidates[i].pose.position) {

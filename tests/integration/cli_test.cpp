@@ -29,7 +29,8 @@ TEST(PluginsList, ListsBuiltinsWithoutAnyEnvironment) {
     std::set<std::string> kinds;
     for (const json& plugin : out.at("plugins")) {
         kinds.insert(plugin.at("kind").get<std::string>());
-        for (const char* field : {"id", "name", "version", "kind", "abi", "path"}) EXPECT_TRUE(plugin.contains(field)) << field;
+        for (const char* field : {"id", "name", "version", "kind", "abi", "path"})
+            EXPECT_TRUE(plugin.contains(field)) << field;
         EXPECT_EQ(plugin.at("abi"), "1.0.0");
     }
     EXPECT_EQ(kinds, (std::set<std::string>{"localisation", "synthesis", "postprocessing", "scoring"}));
@@ -78,28 +79,34 @@ TEST(DatasetValidate, AValidFilePasses) {
 
 TEST(DatasetValidate, ErrorsCarryFileLineAndKeyAndTheExitCodeIsOne) {
     const auto bad = data("invalid_dataset.yaml").string();
-    const ProcessResult result = harness::run_grasp({"dataset", "validate", data("thesis_snippet_4_1.yaml").string(), bad});
+    const ProcessResult result =
+        harness::run_grasp({"dataset", "validate", data("thesis_snippet_4_1.yaml").string(), bad});
     EXPECT_EQ(result.exit_code, 1);
     EXPECT_NE(result.standard_error.find(bad + ":5:44: error: candidate_0/orientation/w: expected a finite number"),
-              std::string::npos) << result.standard_error;
+              std::string::npos)
+        << result.standard_error;
     EXPECT_NE(result.standard_error.find(bad + ":11:1: error: candidate_0: duplicate key (first defined at line 1)"),
-              std::string::npos) << result.standard_error;
+              std::string::npos)
+        << result.standard_error;
     const ProcessResult json_result = harness::run_grasp({"dataset", "validate", "--json", bad});
     const json report = json::parse(json_result.standard_output);
     EXPECT_FALSE(report[0].at("valid"));
     bool has_line = false;
-    for (const json& d : report[0].at("diagnostics")) has_line |= d.at("line") == 5 && d.at("key") == "candidate_0/orientation/w";
+    for (const json& d : report[0].at("diagnostics"))
+        has_line |= d.at("line") == 5 && d.at("key") == "candidate_0/orientation/w";
     EXPECT_TRUE(has_line) << report.dump(2);
 }
 
 TEST(DatasetValidate, RegistryLayoutsAreChecked) {
     harness::TemporaryFolder folder;
     const auto file = folder.path() / "short.yaml";
-    std::ofstream(file) << "candidate_0:\n  method: {type: 1}\n  gripper: {type: 1, parameters: [125, 0.085], DOFs: []}\n"
-                           "  position: {x: 0, y: 0, z: 0}\n  orientation: {x: 0, y: 0, z: 0, w: 1}\n";
+    std::ofstream(file)
+        << "candidate_0:\n  method: {type: 1}\n  gripper: {type: 1, parameters: [125, 0.085], DOFs: []}\n"
+           "  position: {x: 0, y: 0, z: 0}\n  orientation: {x: 0, y: 0, z: 0, w: 1}\n";
     const ProcessResult result = harness::run_grasp({"dataset", "validate", file.string()});
     EXPECT_EQ(result.exit_code, 1);
-    EXPECT_NE(result.standard_error.find(":1:1: error: candidate_0/gripper/parameters: gripper type 1"), std::string::npos)
+    EXPECT_NE(result.standard_error.find(":1:1: error: candidate_0/gripper/parameters: gripper type 1"),
+              std::string::npos)
         << result.standard_error;
     const auto registry = folder.path() / "registry.yaml";
     std::ofstream(registry) << "gripper_types:\n  1: {name: tiny, parameters: [{name: force}, {name: speed}]}\n";
@@ -110,27 +117,32 @@ TEST(DatasetFormat, RewritesCanonicallyWithEveryValueUnchanged) {
     harness::TemporaryFolder folder;
     const auto once = folder.path() / "once.yaml";
     const auto twice = folder.path() / "twice.yaml";
-    ASSERT_EQ(harness::run_grasp({"dataset", "format", data("thesis_snippet_4_1.yaml").string(), "-o", once.string()}).exit_code, 0);
+    ASSERT_EQ(harness::run_grasp({"dataset", "format", data("thesis_snippet_4_1.yaml").string(), "-o", once.string()})
+                  .exit_code,
+              0);
     ASSERT_EQ(harness::run_grasp({"dataset", "format", once.string(), "-o", twice.string()}).exit_code, 0);
     EXPECT_EQ(slurp(once), slurp(twice)) << "canonical form is a fixed point";
     const auto original = dataset::load_dataset(data("thesis_snippet_4_1.yaml"));
     const auto formatted = dataset::load_dataset(once);
     EXPECT_EQ(dataset::format_dataset(original), dataset::format_dataset(formatted));
-    EXPECT_NE(slurp(once).find("    parameters: [125, 0.085, 0.14, 0.11, 0.14, 3, 70.65, 0.028, 0.0016]"), std::string::npos);
+    EXPECT_NE(slurp(once).find("    parameters: [125, 0.085, 0.14, 0.11, 0.14, 3, 70.65, 0.028, 0.0016]"),
+              std::string::npos);
     EXPECT_NE(slurp(once).find("  parent_frame_id: \"picking_box_center\""), std::string::npos);
 }
 
 TEST(DatasetFormat, AnInvalidInputWritesNothing) {
     harness::TemporaryFolder folder;
     const auto out = folder.path() / "out.yaml";
-    const ProcessResult result = harness::run_grasp({"dataset", "format", data("invalid_dataset.yaml").string(), "-o", out.string()});
+    const ProcessResult result =
+        harness::run_grasp({"dataset", "format", data("invalid_dataset.yaml").string(), "-o", out.string()});
     EXPECT_EQ(result.exit_code, 1);
     EXPECT_NE(result.standard_error.find("invalid_dataset.yaml:5:44"), std::string::npos);
     EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 TEST(DatasetInfo, CountsTypesAndBoundsPositions) {
-    const ProcessResult result = harness::run_grasp({"dataset", "info", "--json", data("thesis_snippet_4_1.yaml").string()});
+    const ProcessResult result =
+        harness::run_grasp({"dataset", "info", "--json", data("thesis_snippet_4_1.yaml").string()});
     ASSERT_EQ(result.exit_code, 0) << result.standard_error;
     const json info = json::parse(result.standard_output);
     EXPECT_EQ(info.at("candidates"), 2);

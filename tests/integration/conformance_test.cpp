@@ -70,7 +70,8 @@ TEST_P(BrokenPlugin, IsClassifiedByTheRightCheck) {
 INSTANTIATE_TEST_SUITE_P(
     Conformance, BrokenPlugin,
     ::testing::Values(Expectation{"crash_in_entry", "entry.version",
-                                  sanitized ? "store to null pointer" : "crashed: killed by signal 11", "kind.contract"},
+                                  sanitized ? "store to null pointer" : "crashed: killed by signal 11",
+                                  "kind.contract"},
                       Expectation{"abort_at_load", "library.loads", "signal 6", "entry.version"},
                       Expectation{"hang_at_load", "library.loads", "timed out after 3 s", "entry.version"},
                       Expectation{"hang_in_create", "lifecycle.create_destroy", "timed out after 3 s", "kind.contract"},
@@ -91,7 +92,8 @@ TEST(Conformance, AHangCostsOneTimeoutNotOnePerCheck) {
     const auto took = std::chrono::steady_clock::now() - start;
     EXPECT_LT(took, std::chrono::seconds(2 * 3 + 8)) << "create is reached by at most three checks";
     std::size_t timeouts = 0;
-    for (const json& c : report.at("checks")) timeouts += c.at("detail").get<std::string>().find("timed out") != std::string::npos;
+    for (const json& c : report.at("checks"))
+        timeouts += c.at("detail").get<std::string>().find("timed out") != std::string::npos;
     EXPECT_EQ(timeouts, 1u) << report.dump(2);
 }
 
@@ -127,7 +129,8 @@ TEST(Conformance, SeveralFilesGiveAnArrayAndAJunitReport) {
 }
 
 TEST(Conformance, InProcessModeRunsTheSameChecks) {
-    const json report = run_conformance(harness::builtin_plugin("grasp_postprocessing_tcp_angle_twin"), {"--in-process"});
+    const json report =
+        run_conformance(harness::builtin_plugin("grasp_postprocessing_tcp_angle_twin"), {"--in-process"});
     EXPECT_TRUE(report.at("passed")) << report.dump(2);
     EXPECT_EQ(report.at("checks").size(), 16u);
 }
@@ -135,7 +138,10 @@ TEST(Conformance, InProcessModeRunsTheSameChecks) {
 TEST(Conformance, UsageErrorsExitWithTwo) {
     EXPECT_EQ(harness::run_grasp({"conformance"}).exit_code, 2);
     EXPECT_EQ(harness::run_grasp({"conformance", "/no/such/plugin.so"}).exit_code, 2);
-    EXPECT_EQ(harness::run_grasp({"conformance", "--timeout", "-1", harness::builtin_plugin("grasp_scoring_euclidean").string()}).exit_code, 2);
+    EXPECT_EQ(harness::run_grasp(
+                  {"conformance", "--timeout", "-1", harness::builtin_plugin("grasp_scoring_euclidean").string()})
+                  .exit_code,
+              2);
     const ProcessResult text = harness::run_grasp({"conformance", harness::broken_plugin("future_abi").string()});
     EXPECT_EQ(text.exit_code, 1);
     EXPECT_NE(text.standard_output.find("FAIL  entry.version"), std::string::npos) << text.standard_output;

@@ -33,7 +33,8 @@ using handler_tool::bench::StandIn;
 
 using daemon::HttpReply;
 
-HttpReply call(unsigned short port, const std::string& method, const std::string& target, const std::string& body = "") {
+HttpReply call(unsigned short port, const std::string& method, const std::string& target,
+               const std::string& body = "") {
     return daemon::http_call(port, method, target, body);
 }
 HttpReply get(unsigned short port, const std::string& target) { return call(port, "GET", target); }
@@ -48,7 +49,8 @@ public:
     EventClient(unsigned short port, const std::string& token = "") : socket_(io_) {
         boost::beast::get_lowest_layer(socket_).connect({asio::ip::make_address("127.0.0.1"), port});
         const timeval timeout{5, 0};
-        setsockopt(boost::beast::get_lowest_layer(socket_).native_handle(), SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+        setsockopt(boost::beast::get_lowest_layer(socket_).native_handle(), SOL_SOCKET, SO_RCVTIMEO, &timeout,
+                   sizeof timeout);
         if (!token.empty()) {
             socket_.set_option(boost::beast::websocket::stream_base::decorator(
                 [token](boost::beast::websocket::request_type& r) { r.set("Authorization", "Bearer " + token); }));
@@ -116,9 +118,11 @@ protected:
         config_ = "tool:\n  device: " + (dir() / "tty").string() +
                   "\n  gripper_type: 1\n  gripper_parameters: [125, 0.085, 0.14, 0.11, 0.14]\n  hold_ms: 600\n"
                   "localisation:\n  tool:\n    plugin_name: stereo_tracker_tcp\n    plugin_config_file: tracker.yaml\n"
-                  "    executor_cmd: exec " GRASP_TRACKER_SIM " --port " + std::to_string(tracker_port_) +
+                  "    executor_cmd: exec " GRASP_TRACKER_SIM " --port " +
+                  std::to_string(tracker_port_) +
                   " --heartbeat 0.1 --noise-mm 0.05 --pose '0.5 0.1 0.3 0 0 0 1'\n"
-                  "    terminator_cmd: touch " + (dir() / "terminated").string() +
+                  "    terminator_cmd: touch " +
+                  (dir() / "terminated").string() +
                   "\n    acquisition_window_s: 0.5\n    ready_timeout_s: 10\n"
                   "  object:\n    plugin_name: static_pose\n    plugin_config_file: object.yaml\n"
                   "teaching:\n  output_dir: session\n"
@@ -141,19 +145,21 @@ protected:
     }
 
     void start_daemon() {
-        daemon_ = std::make_unique<ChildProcess>(
-            std::vector<std::string>{(harness::build_dir() / "bin" / "graspd").string(), "--config",
-                                     (dir() / "graspd.yaml").string()});
+        daemon_ = std::make_unique<ChildProcess>(std::vector<std::string>{
+            (harness::build_dir() / "bin" / "graspd").string(), "--config", (dir() / "graspd.yaml").string()});
         const auto port = daemon_->wait_for_line("LISTENING ", 20s);
         ASSERT_TRUE(port) << "graspd did not start";
         port_ = static_cast<unsigned short>(std::stoi(*port));
     }
     json status() { return get(port_, "/status").body; }
     void wait_teaching() {
-        ASSERT_TRUE(eventually([&] {
-            const json s = status();
-            return s["phase"] == "teaching" && s["tool"]["state"] == "running";
-        }, 15s)) << status().dump(2);
+        ASSERT_TRUE(eventually(
+            [&] {
+                const json s = status();
+                return s["phase"] == "teaching" && s["tool"]["state"] == "running";
+            },
+            15s))
+            << status().dump(2);
     }
     std::size_t grasps() { return status()["grasps"].get<std::size_t>(); }
 
@@ -177,8 +183,9 @@ protected:
     // Grasp, save, and wait for the answer: green (stored) or red (refused).
     void teach_one() {
         press(pins::grasp_button);
-        ASSERT_TRUE(led(handler_tool::colour::cyan)) << "LED " << int(tool_->levels().led) << ", " << tool_->changes().size()
-                                                     << " output changes; graspd: " << status().dump();
+        ASSERT_TRUE(led(handler_tool::colour::cyan))
+            << "LED " << int(tool_->levels().led) << ", " << tool_->changes().size()
+            << " output changes; graspd: " << status().dump();
         press(pins::save_button);
         ASSERT_TRUE(led(handler_tool::colour::green)) << status().dump(2);
         press(pins::grasp_button);  // back to Running
@@ -214,12 +221,16 @@ TEST_F(Cell, TeachRefuseCancelExportAndSelect) {
     tracker({{"type", "sim_set"}, {"marker", "tool"}, {"velocity", {0.05, 0, 0}}});
     press(pins::save_button);
     ASSERT_TRUE(led(handler_tool::colour::red)) << status().dump(2);
-    tracker({{"type", "sim_set"}, {"marker", "tool"}, {"velocity", {0, 0, 0}},
-             {"position", {0.5, 0.1, 0.3}}, {"orientation", {0, 0, 0, 1}}});
+    tracker({{"type", "sim_set"},
+             {"marker", "tool"},
+             {"velocity", {0, 0, 0}},
+             {"position", {0.5, 0.1, 0.3}},
+             {"orientation", {0, 0, 0, 1}}});
     EXPECT_EQ(grasps(), 1u);
     const json events = get(port_, "/events").body["events"];
     bool moving = false;
-    for (const json& e : events) moving = moving || (e["event"] == "save_refused" && e.value("reason", "") == "tool moving");
+    for (const json& e : events)
+        moving = moving || (e["event"] == "save_refused" && e.value("reason", "") == "tool moving");
     EXPECT_TRUE(moving) << events.dump(2);
 
     // Save again, then hold save: the cancel removes it.
@@ -235,8 +246,10 @@ TEST_F(Cell, TeachRefuseCancelExportAndSelect) {
     EXPECT_EQ(grasps(), 1u);
 
     // Selection over HTTP, on the exported file.
-    const json request = {{"cascade", "default"}, {"dataset_file", file.string()},
-                          {"object_pose", {0.5, 0, 0.02, 0, 0, 0, 1}}, {"tcp_pose", {0.5, 0.1, 0.4, 0, 0, 0, 1}}};
+    const json request = {{"cascade", "default"},
+                          {"dataset_file", file.string()},
+                          {"object_pose", {0.5, 0, 0.02, 0, 0, 0, 1}},
+                          {"tcp_pose", {0.5, 0.1, 0.4, 0, 0, 0, 1}}};
     const HttpReply selected = post(port_, "/select", request);
     ASSERT_EQ(selected.status, 200u) << selected.body.dump(2);
     EXPECT_TRUE(selected.body["feasible"].get<bool>());
@@ -282,8 +295,8 @@ TEST_F(Cell, BadRequestsGetFourHundredsNamingTheField) {
     EXPECT_EQ(pose.body["field"], "object_pose");
     const HttpReply cascade = post(port_, "/select", {{"cascade", "nope"}, {"dataset_file", "x.yaml"}});
     EXPECT_EQ(cascade.body["field"], "cascade");
-    const HttpReply file = post(port_, "/select", {{"dataset_file", (dir() / "absent.yaml").string()},
-                                               {"object_pose", {0, 0, 0, 0, 0, 0, 1}}});
+    const HttpReply file = post(
+        port_, "/select", {{"dataset_file", (dir() / "absent.yaml").string()}, {"object_pose", {0, 0, 0, 0, 0, 0, 1}}});
     EXPECT_EQ(file.status, 400u) << file.body.dump();
     EXPECT_NE(file.body["error"].get<std::string>().find("absent.yaml"), std::string::npos) << file.body.dump();
     EXPECT_EQ(post(port_, "/datasets", {{"name", "x"}}).body["field"], "file");
@@ -355,9 +368,10 @@ TEST_F(Cell, ALocaliserThatNeverGetsReadyIsFatalAndNamed) {
 }
 
 TEST_F(Cell, ABadConfigurationNamesFileLineAndKey) {
-    write("graspd.yaml", "tool:\n  device: /dev/null\n  gripper_type: 7\nlocalisation: {}\nteaching:\n  output_dir: s\n");
-    const ProcessResult r = run_process({(harness::build_dir() / "bin" / "graspd").string(), "--config",
-                                         (dir() / "graspd.yaml").string()});
+    write("graspd.yaml",
+          "tool:\n  device: /dev/null\n  gripper_type: 7\nlocalisation: {}\nteaching:\n  output_dir: s\n");
+    const ProcessResult r =
+        run_process({(harness::build_dir() / "bin" / "graspd").string(), "--config", (dir() / "graspd.yaml").string()});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.standard_error.find("graspd.yaml:3:17: error: tool/gripper_type: must be in 1..3"), std::string::npos)
         << r.standard_error;
@@ -365,8 +379,8 @@ TEST_F(Cell, ABadConfigurationNamesFileLineAndKey) {
     std::string open_to_all = config_;
     open_to_all.replace(open_to_all.find("api:\n  port: 0\n"), 15, "api:\n  port: 0\n  address: 0.0.0.0\n");
     write("graspd.yaml", open_to_all);
-    const ProcessResult no_token = run_process({(harness::build_dir() / "bin" / "graspd").string(), "--config",
-                                                (dir() / "graspd.yaml").string()});
+    const ProcessResult no_token =
+        run_process({(harness::build_dir() / "bin" / "graspd").string(), "--config", (dir() / "graspd.yaml").string()});
     EXPECT_EQ(no_token.exit_code, 2);
     EXPECT_NE(no_token.standard_error.find("needs api/token"), std::string::npos) << no_token.standard_error;
 }

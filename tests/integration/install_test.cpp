@@ -18,7 +18,8 @@ ProcessResult run(const std::vector<std::string>& argv, std::vector<std::pair<st
 TEST(Install, APluginBuiltOutOfTreeAgainstTheInstalledSdkWorks) {
     harness::TemporaryFolder folder;
     const auto prefix = folder.path() / "prefix with space";
-    const ProcessResult install = run({"/usr/bin/cmake", "--install", harness::build_dir().string(), "--prefix", prefix.string()});
+    const ProcessResult install =
+        run({"/usr/bin/cmake", "--install", harness::build_dir().string(), "--prefix", prefix.string()});
     ASSERT_TRUE(install.succeeded()) << install.standard_output << install.standard_error;
     const auto grasp = (prefix / "bin" / "grasp").string();
     for (const char* file : {"include/grasp/plugin_api.h", "include/grasp/sdk/plugin.hpp",
@@ -36,20 +37,23 @@ TEST(Install, APluginBuiltOutOfTreeAgainstTheInstalledSdkWorks) {
     }
     std::set<std::string> libraries;  // a library may hold several plugins
     for (const json& plugin : builtin.at("plugins")) {
-        EXPECT_EQ(plugin.at("path").get<std::string>().rfind(prefix.string(), 0), 0u) << "found beside the installed grasp";
+        EXPECT_EQ(plugin.at("path").get<std::string>().rfind(prefix.string(), 0), 0u)
+            << "found beside the installed grasp";
         libraries.insert(plugin.at("path").get<std::string>());
     }
     ASSERT_EQ(libraries.size(), built) << "every built-in plugin library is installed and found";
 
     const auto example_build = folder.path() / "example-build";
-    const ProcessResult configure = run({"/usr/bin/cmake", "-S", (harness::source_dir() / "examples" / "third_party_scorer").string(),
-                                         "-B", example_build.string(), "-DCMAKE_PREFIX_PATH=" + prefix.string(),
-                                         "-DCMAKE_CXX_FLAGS=-Wall -Wextra -Wpedantic -Werror"});
+    const ProcessResult configure =
+        run({"/usr/bin/cmake", "-S", (harness::source_dir() / "examples" / "third_party_scorer").string(), "-B",
+             example_build.string(), "-DCMAKE_PREFIX_PATH=" + prefix.string(),
+             "-DCMAKE_CXX_FLAGS=-Wall -Wextra -Wpedantic -Werror"});
     ASSERT_TRUE(configure.succeeded()) << configure.standard_output << configure.standard_error;
     const ProcessResult build = run({"/usr/bin/cmake", "--build", example_build.string()});
     ASSERT_TRUE(build.succeeded()) << build.standard_output << build.standard_error;
 
-    const ProcessResult with_example = run({grasp, "plugins", "list", "--json"}, {{"GRASP_PLUGIN_PATH", example_build.string()}});
+    const ProcessResult with_example =
+        run({grasp, "plugins", "list", "--json"}, {{"GRASP_PLUGIN_PATH", example_build.string()}});
     const json all = json::parse(with_example.standard_output);
     bool found = false;
     for (const json& plugin : all.at("plugins")) found |= plugin.at("id") == "com.example.scoring.top-down";

@@ -12,10 +12,17 @@ using nlohmann::json;
 namespace {
 
 std::vector<std::string> request(const std::filesystem::path& cascade) {
-    return {"select", "--cascade", cascade.string(), "--dataset",
+    return {"select",
+            "--cascade",
+            cascade.string(),
+            "--dataset",
             (harness::source_dir() / "examples/postprocess/support_bracket/file_0.yaml").string(),
-            "--object-pose", "0.5 0 0.02 0 0 0 1", "--tcp-pose", "0.4 0.1 0.4 1 0 0 0",
-            "--frame", "picking_box_center=0.5 0 0 0 0 0 1"};
+            "--object-pose",
+            "0.5 0 0.02 0 0 0 1",
+            "--tcp-pose",
+            "0.4 0.1 0.4 1 0 0 0",
+            "--frame",
+            "picking_box_center=0.5 0 0 0 0 0 1"};
 }
 
 const std::filesystem::path shipped = harness::source_dir() / "examples/selection/geometric_cascade.yaml";
@@ -39,21 +46,24 @@ TEST(Select, TheShippedCascadeChoosesAndExplainsItself) {
     }
     std::size_t discarded = 0;
     for (const auto& [stage, count] : answer.at("discarded").items()) discarded += count.get<std::size_t>();
-    EXPECT_EQ(discarded + answer.at("ranking").size(), 20u) << "every candidate is either ranked or discarded (top 5 > feasible)";
+    EXPECT_EQ(discarded + answer.at("ranking").size(), 20u)
+        << "every candidate is either ranked or discarded (top 5 > feasible)";
     EXPECT_EQ(answer.at("best").at("pose").at("position").size(), 3u);
     EXPECT_EQ(answer.at("best").at("gripper").at("type"), 1);
 
     const ProcessResult human = harness::run_grasp(request(shipped));
     EXPECT_EQ(human.exit_code, 0);
     EXPECT_NE(human.standard_output.find("best: " + answer.at("best").at("id").get<std::string>()), std::string::npos);
-    EXPECT_NE(human.standard_output.find("angle above max_angle_threshold"), std::string::npos) << human.standard_output;
+    EXPECT_NE(human.standard_output.find("angle above max_angle_threshold"), std::string::npos)
+        << human.standard_output;
 }
 
 TEST(Select, EveryHeuristicWithModelAndCloudAgreesWithTheExhaustiveRun) {
     const auto selection = harness::source_dir() / "examples/selection";
     auto arguments = request(selection / "every_heuristic.yaml");
-    const std::vector<std::string> scene{"--model", (selection / "support_bracket.stl").string(), "--model-scale", "0.1",
-                                         "--cloud", (selection / "table_scene.pcd").string(), "--json"};
+    const std::vector<std::string> scene{
+        "--model", (selection / "support_bracket.stl").string(), "--model-scale", "0.1",
+        "--cloud", (selection / "table_scene.pcd").string(),     "--json"};
     arguments.insert(arguments.end(), scene.begin(), scene.end());
     const ProcessResult lazy = harness::run_grasp(arguments);
     ASSERT_EQ(lazy.exit_code, 0) << lazy.standard_error;

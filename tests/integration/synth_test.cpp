@@ -28,15 +28,18 @@ void write(const fs::path& file, const std::string& text) { std::ofstream(file) 
 
 TEST(Synth, TheShippedJobWritesADatasetThatValidatesAndIsReproducible) {
     harness::TemporaryFolder folder;
-    const auto first = folder.path() / "first.yaml", again = folder.path() / "again.yaml", other = folder.path() / "other.yaml";
+    const auto first = folder.path() / "first.yaml", again = folder.path() / "again.yaml",
+               other = folder.path() / "other.yaml";
     const ProcessResult run = harness::run_grasp({"synth", shipped_job.string(), "--output", first.string()});
     ASSERT_EQ(run.exit_code, 0) << run.standard_error;
-    EXPECT_NE(run.standard_output.find("400 candidates from surface_sampler"), std::string::npos) << run.standard_output;
+    EXPECT_NE(run.standard_output.find("400 candidates from surface_sampler"), std::string::npos)
+        << run.standard_output;
     EXPECT_EQ(harness::run_grasp({"dataset", "validate", first.string()}).exit_code, 0);
     EXPECT_EQ(dataset::load_dataset(first).candidates.size(), 400u);
     ASSERT_EQ(harness::run_grasp({"synth", shipped_job.string(), "--output", again.string()}).exit_code, 0);
     EXPECT_EQ(read(first), read(again)) << "the same seed gives the same dataset";
-    const ProcessResult seeded = harness::run_grasp({"synth", shipped_job.string(), "--output", other.string(), "--seed", "2", "--json"});
+    const ProcessResult seeded =
+        harness::run_grasp({"synth", shipped_job.string(), "--output", other.string(), "--seed", "2", "--json"});
     ASSERT_EQ(seeded.exit_code, 0) << seeded.standard_error;
     EXPECT_NE(read(first), read(other));
     const json summary = json::parse(seeded.standard_output);
@@ -51,15 +54,18 @@ TEST(Synth, BadJobsNameFileLineAndKey) {
     write(job, "plugin: no_such_sampler\nmesh: scenes/support_bracket_table/support_bracket.stl\n");
     ProcessResult r = harness::run_grasp({"synth", job.string()});
     EXPECT_NE(r.exit_code, 0);
-    EXPECT_NE(r.standard_error.find(job.string() + ":1:9: error: plugin: no synthesis plugin is called 'no_such_sampler'"),
-              std::string::npos) << r.standard_error;
+    EXPECT_NE(
+        r.standard_error.find(job.string() + ":1:9: error: plugin: no synthesis plugin is called 'no_such_sampler'"),
+        std::string::npos)
+        << r.standard_error;
     write(job, "plugin: surface_sampler\nconfig: {turns: 0}\nmesh: missing.stl\nmax_candidates: -3\ncolour: red\n");
     r = harness::run_grasp({"synth", job.string()});
     EXPECT_NE(r.exit_code, 0);
     EXPECT_NE(r.standard_error.find("config/turns"), std::string::npos) << r.standard_error;
     EXPECT_NE(r.standard_error.find(":3:7: error: mesh: no such file"), std::string::npos) << r.standard_error;
     EXPECT_NE(r.standard_error.find(":4:17: error: max_candidates"), std::string::npos) << r.standard_error;
-    EXPECT_NE(r.standard_error.find(":5:1: error: colour: is not a synthesis key"), std::string::npos) << r.standard_error;
+    EXPECT_NE(r.standard_error.find(":5:1: error: colour: is not a synthesis key"), std::string::npos)
+        << r.standard_error;
     EXPECT_FALSE(fs::exists(folder.path() / "job.dataset.yaml")) << "nothing is written for a bad job";
 }
 
@@ -81,7 +87,8 @@ TEST(Synth, AntipodalGraspsValidatePostProcessAndSelect) {
     const ProcessResult validated = harness::run_grasp({"dataset", "validate", synthesized.string()});
     EXPECT_EQ(validated.exit_code, 0) << validated.standard_output << validated.standard_error;
 
-    fs::copy_file(harness::source_dir() / "examples" / "postprocess" / "snippet_4_5.yaml", folder.path() / "pipeline.yaml");
+    fs::copy_file(harness::source_dir() / "examples" / "postprocess" / "snippet_4_5.yaml",
+                  folder.path() / "pipeline.yaml");
     const fs::path processed = folder.path() / "processed.yaml";
     const ProcessResult pipeline =
         harness::run_grasp({"postprocess", (folder.path() / "pipeline.yaml").string(), "-o", processed.string()});
@@ -90,9 +97,9 @@ TEST(Synth, AntipodalGraspsValidatePostProcessAndSelect) {
     EXPECT_GT(kept, 0u);
 
     const ProcessResult selected = harness::run_grasp(
-        {"select", "--cascade", (harness::source_dir() / "examples/selection/geometric_cascade.yaml").string(), "--dataset",
-         processed.string(), "--object-pose", "0.5 0 0.02 0 0 0 1", "--tcp-pose", "0.4 0.1 0.4 1 0 0 0", "--frame",
-         "picking_box_center=0.5 0 0 0 0 0 1", "--json"});
+        {"select", "--cascade", (harness::source_dir() / "examples/selection/geometric_cascade.yaml").string(),
+         "--dataset", processed.string(), "--object-pose", "0.5 0 0.02 0 0 0 1", "--tcp-pose", "0.4 0.1 0.4 1 0 0 0",
+         "--frame", "picking_box_center=0.5 0 0 0 0 0 1", "--json"});
     ASSERT_EQ(selected.exit_code, 0) << selected.standard_error;
     const json answer = json::parse(selected.standard_output);
     std::size_t discarded = 0;
@@ -109,7 +116,8 @@ TEST(Synth, EveryShippedJobMakesAValidDataset) {
         if (entry.path().extension() != ".yaml") continue;
         ++jobs;
         const fs::path output = folder.path() / entry.path().filename();
-        const ProcessResult run = harness::run_grasp({"synth", entry.path().string(), "--output", output.string(), "--json"});
+        const ProcessResult run =
+            harness::run_grasp({"synth", entry.path().string(), "--output", output.string(), "--json"});
         ASSERT_EQ(run.exit_code, 0) << entry.path() << ": " << run.standard_error;
         const json summary = json::parse(run.standard_output);
         EXPECT_GT(summary.at("candidates").get<int>(), 0) << entry.path();

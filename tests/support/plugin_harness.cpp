@@ -15,7 +15,9 @@ fs::path build_dir() { return GRASP_BUILD_DIR; }
 fs::path source_dir() { return GRASP_SOURCE_DIR; }
 fs::path grasp_binary() { return build_dir() / "bin" / "grasp"; }
 fs::path probe_helper() { return build_dir() / "libexec" / "grasp" / "grasp-plugin-probe"; }
-fs::path builtin_plugin(const std::string& file_stem) { return build_dir() / "lib" / "grasp" / "plugins" / (file_stem + ".so"); }
+fs::path builtin_plugin(const std::string& file_stem) {
+    return build_dir() / "lib" / "grasp" / "plugins" / (file_stem + ".so");
+}
 fs::path fixture_plugin_dir() { return GRASP_FIXTURE_PLUGIN_DIR; }
 fs::path broken_plugin_dir() { return GRASP_BROKEN_PLUGIN_DIR; }
 fs::path broken_plugin(const std::string& kind) { return broken_plugin_dir() / ("broken_" + kind + ".so"); }
@@ -110,8 +112,8 @@ ProcessedDataset process(const plugins::PluginInstance& step, const std::vector<
 SynthesisRun synthesize(plugins::PluginInstance& instance, const grasp_mesh_view& mesh, const nlohmann::json& gripper,
                         uint64_t seed, uint64_t max_candidates, double min_quality) {
     const std::string gripper_json = gripper.dump();
-    const grasp_synthesis_request request{sizeof(grasp_synthesis_request), 0, &mesh, gripper_json.c_str(), seed,
-                                          max_candidates, min_quality};
+    const grasp_synthesis_request request{
+        sizeof(grasp_synthesis_request), 0, &mesh, gripper_json.c_str(), seed, max_candidates, min_quality};
     plugins::CandidateCollector collector;
     std::array<char, 1024> text{};
     grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};

@@ -40,7 +40,8 @@ std::unique_ptr<plugins::PluginInstance> make_instance(const std::filesystem::pa
                                                        const nlohmann::json& config = nlohmann::json::object(),
                                                        plugins::HostOptions options = {});
 // The plugin called `name` in a library that holds several.
-std::unique_ptr<plugins::PluginInstance> make_named_instance(const std::filesystem::path& library, const std::string& name,
+std::unique_ptr<plugins::PluginInstance> make_named_instance(const std::filesystem::path& library,
+                                                             const std::string& name,
                                                              const nlohmann::json& config = nlohmann::json::object());
 
 struct SynthesisRun {

@@ -10,12 +10,27 @@ namespace {
 
 using json = nlohmann::json;
 
-const std::set<std::string> annotation_keywords{"title", "description", "default", "examples", "$schema", "$id",
-                                                "$comment"};
-const std::set<std::string> assertion_keywords{
-    "type",     "properties", "required", "additionalProperties", "enum",     "const",    "minimum",
-    "maximum",  "exclusiveMinimum", "exclusiveMaximum", "minLength", "maxLength", "pattern", "items",
-    "minItems", "maxItems",   "allOf",    "anyOf",    "oneOf"};
+const std::set<std::string> annotation_keywords{"title",   "description", "default", "examples",
+                                                "$schema", "$id",         "$comment"};
+const std::set<std::string> assertion_keywords{"type",
+                                               "properties",
+                                               "required",
+                                               "additionalProperties",
+                                               "enum",
+                                               "const",
+                                               "minimum",
+                                               "maximum",
+                                               "exclusiveMinimum",
+                                               "exclusiveMaximum",
+                                               "minLength",
+                                               "maxLength",
+                                               "pattern",
+                                               "items",
+                                               "minItems",
+                                               "maxItems",
+                                               "allOf",
+                                               "anyOf",
+                                               "oneOf"};
 const std::set<std::string> type_names{"null", "boolean", "object", "array", "number", "integer", "string"};
 
 bool has_type(const json& value, const std::string& type) {
@@ -26,9 +41,8 @@ bool has_type(const json& value, const std::string& type) {
     if (type == "string") return value.is_string();
     if (type == "number") return value.is_number();
     if (type == "integer") {
-        return value.is_number_integer() ||
-               (value.is_number_float() && std::isfinite(value.get<double>()) &&
-                std::floor(value.get<double>()) == value.get<double>());
+        return value.is_number_integer() || (value.is_number_float() && std::isfinite(value.get<double>()) &&
+                                             std::floor(value.get<double>()) == value.get<double>());
     }
     return false;
 }
@@ -46,7 +60,9 @@ std::string escape_pointer_token(const std::string& token) {
 }
 
 void check_schema_at(const json& schema, const std::string& where, std::vector<std::string>& problems) {
-    auto problem = [&](const std::string& text) { problems.push_back((where.empty() ? "(root)" : where) + ": " + text); };
+    auto problem = [&](const std::string& text) {
+        problems.push_back((where.empty() ? "(root)" : where) + ": " + text);
+    };
     if (schema.is_boolean()) return;
     if (!schema.is_object()) {
         problem("a schema must be an object or a boolean");
@@ -64,10 +80,14 @@ void check_schema_at(const json& schema, const std::string& where, std::vector<s
                 if (!t.is_string() || !type_names.count(t.get<std::string>())) problem("invalid type " + t.dump());
             }
         } else if (keyword == "properties") {
-            if (!value.is_object()) problem("'properties' must be an object");
-            else for (const auto& [name, sub] : value.items()) check_schema_at(sub, where + "/properties/" + name, problems);
+            if (!value.is_object())
+                problem("'properties' must be an object");
+            else
+                for (const auto& [name, sub] : value.items())
+                    check_schema_at(sub, where + "/properties/" + name, problems);
         } else if (keyword == "required") {
-            if (!value.is_array() || !std::all_of(value.begin(), value.end(), [](const json& v) { return v.is_string(); }))
+            if (!value.is_array() ||
+                !std::all_of(value.begin(), value.end(), [](const json& v) { return v.is_string(); }))
                 problem("'required' must be an array of strings");
         } else if (keyword == "additionalProperties" || keyword == "items") {
             check_schema_at(value, where + "/" + keyword, problems);
@@ -85,8 +105,11 @@ void check_schema_at(const json& schema, const std::string& where, std::vector<s
                 problem("'pattern' must be a valid regular expression");
             }
         } else if (keyword == "allOf" || keyword == "anyOf" || keyword == "oneOf") {
-            if (!value.is_array() || value.empty()) problem("'" + keyword + "' must be a non-empty array");
-            else for (std::size_t i = 0; i < value.size(); ++i) check_schema_at(value[i], where + "/" + keyword + "/" + std::to_string(i), problems);
+            if (!value.is_array() || value.empty())
+                problem("'" + keyword + "' must be a non-empty array");
+            else
+                for (std::size_t i = 0; i < value.size(); ++i)
+                    check_schema_at(value[i], where + "/" + keyword + "/" + std::to_string(i), problems);
         }
     }
     if (schema.contains("default")) {
@@ -106,10 +129,12 @@ void validate_at(const json& value, const json& schema, const std::string& point
 
     if (auto it = schema.find("type"); it != schema.end()) {
         const json types = it->is_array() ? *it : json::array({*it});
-        const bool matches = std::any_of(types.begin(), types.end(),
-                                         [&](const json& t) { return t.is_string() && has_type(value, t.get<std::string>()); });
+        const bool matches = std::any_of(types.begin(), types.end(), [&](const json& t) {
+            return t.is_string() && has_type(value, t.get<std::string>());
+        });
         if (!matches) {
-            fail("expected " + (types.size() == 1 ? types[0].get<std::string>() : types.dump()) + ", got " + type_of(value));
+            fail("expected " + (types.size() == 1 ? types[0].get<std::string>() : types.dump()) + ", got " +
+                 type_of(value));
             return;
         }
     }
@@ -123,10 +148,14 @@ void validate_at(const json& value, const json& schema, const std::string& point
             if (auto it = schema.find(keyword); it != schema.end() && it->is_number() && !ok(number, it->get<double>()))
                 fail(std::string("must be ") + words + " " + it->dump());
         };
-        bound("minimum", [](double v, double b) { return v >= b; }, "at least");
-        bound("maximum", [](double v, double b) { return v <= b; }, "at most");
-        bound("exclusiveMinimum", [](double v, double b) { return v > b; }, "greater than");
-        bound("exclusiveMaximum", [](double v, double b) { return v < b; }, "less than");
+        bound(
+            "minimum", [](double v, double b) { return v >= b; }, "at least");
+        bound(
+            "maximum", [](double v, double b) { return v <= b; }, "at most");
+        bound(
+            "exclusiveMinimum", [](double v, double b) { return v > b; }, "greater than");
+        bound(
+            "exclusiveMaximum", [](double v, double b) { return v < b; }, "less than");
     }
     if (value.is_string()) {
         const auto length = value.get<std::string>().size();
@@ -134,7 +163,8 @@ void validate_at(const json& value, const json& schema, const std::string& point
             fail("must have at least " + it->dump() + " characters");
         if (auto it = schema.find("maxLength"); it != schema.end() && length > it->get<std::size_t>())
             fail("must have at most " + it->dump() + " characters");
-        if (auto it = schema.find("pattern"); it != schema.end() && it->is_string() &&
+        if (auto it = schema.find("pattern");
+            it != schema.end() && it->is_string() &&
             !std::regex_search(value.get<std::string>(), std::regex(it->get<std::string>(), std::regex::ECMAScript)))
             fail("must match the pattern " + it->dump());
     }
@@ -144,7 +174,8 @@ void validate_at(const json& value, const json& schema, const std::string& point
         if (auto it = schema.find("maxItems"); it != schema.end() && value.size() > it->get<std::size_t>())
             fail("must have at most " + it->dump() + " items");
         if (auto it = schema.find("items"); it != schema.end()) {
-            for (std::size_t i = 0; i < value.size(); ++i) validate_at(value[i], *it, pointer + "/" + std::to_string(i), out);
+            for (std::size_t i = 0; i < value.size(); ++i)
+                validate_at(value[i], *it, pointer + "/" + std::to_string(i), out);
         }
     }
     if (value.is_object()) {
@@ -152,7 +183,8 @@ void validate_at(const json& value, const json& schema, const std::string& point
         if (auto it = schema.find("required"); it != schema.end() && it->is_array()) {
             for (const json& name : *it) {
                 if (name.is_string() && !value.contains(name.get<std::string>()))
-                    out.push_back({pointer + "/" + escape_pointer_token(name.get<std::string>()), "required key is missing"});
+                    out.push_back(
+                        {pointer + "/" + escape_pointer_token(name.get<std::string>()), "required key is missing"});
             }
         }
         for (const auto& [name, member] : value.items()) {
@@ -207,7 +239,8 @@ json defaults_of(const json& schema) {
     if (auto it = schema.find("properties"); it != schema.end() && it->is_object()) {
         for (const auto& [name, sub] : it->items()) {
             json value = defaults_of(sub);
-            if (!value.is_null() && !(value.is_object() && value.empty() && !sub.contains("default"))) result[name] = value;
+            if (!value.is_null() && !(value.is_object() && value.empty() && !sub.contains("default")))
+                result[name] = value;
         }
     }
     return result;

@@ -41,8 +41,12 @@ void convert(const YAML::Node& node, const std::filesystem::path& file, const st
             convert(node[i], file, pointer + "/" + std::to_string(i), out, target.back());
         }
         break;
-    case YAML::NodeType::Scalar: target = scalar_to_json(node); break;
-    default: target = nullptr; break;
+    case YAML::NodeType::Scalar:
+        target = scalar_to_json(node);
+        break;
+    default:
+        target = nullptr;
+        break;
     }
 }
 

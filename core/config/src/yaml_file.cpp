@@ -55,15 +55,15 @@ bool parse_double(std::string_view text, bool plain, double& value) {
     if (!plain) return false;
     // Only ".inf", "-.inf", ".nan" and the like start with a dot after the sign.
     const std::size_t dot = !text.empty() && (text[0] == '+' || text[0] == '-') ? 1 : 0;
-    if (text.size() > dot && text[dot] == '.' && text.size() >= 4 + dot && !std::isdigit(static_cast<unsigned char>(text[dot + 1]))) {
+    if (text.size() > dot && text[dot] == '.' && text.size() >= 4 + dot &&
+        !std::isdigit(static_cast<unsigned char>(text[dot + 1]))) {
         static const std::pair<const char*, double> specials[] = {
             {".inf", std::numeric_limits<double>::infinity()},   {".Inf", std::numeric_limits<double>::infinity()},
             {".INF", std::numeric_limits<double>::infinity()},   {"+.inf", std::numeric_limits<double>::infinity()},
             {"-.inf", -std::numeric_limits<double>::infinity()}, {"-.Inf", -std::numeric_limits<double>::infinity()},
             {"+.Inf", std::numeric_limits<double>::infinity()},  {"+.INF", std::numeric_limits<double>::infinity()},
-            {"-.INF", -std::numeric_limits<double>::infinity()},
-            {".nan", std::numeric_limits<double>::quiet_NaN()},  {".NaN", std::numeric_limits<double>::quiet_NaN()},
-            {".NAN", std::numeric_limits<double>::quiet_NaN()}};
+            {"-.INF", -std::numeric_limits<double>::infinity()}, {".nan", std::numeric_limits<double>::quiet_NaN()},
+            {".NaN", std::numeric_limits<double>::quiet_NaN()},  {".NAN", std::numeric_limits<double>::quiet_NaN()}};
         for (const auto& [name, special] : specials) {
             if (text == name) {
                 value = special;

@@ -32,7 +32,9 @@ std::vector<std::string> pointers(const json& instance) {
 
 TEST(JsonSchema, AcceptsValidInstances) {
     EXPECT_TRUE(validate(json::parse(R"({"weight": 2, "count": 3, "mode": "exact", "name": "ab",
-                                        "sizes": [1, 2, 3], "nested": {"on": false}})"), schema).empty());
+                                        "sizes": [1, 2, 3], "nested": {"on": false}})"),
+                         schema)
+                    .empty());
     EXPECT_TRUE(validate(json::parse(R"({"weight": 1.0, "count": 4.0})"), schema).empty()) << "4.0 is an integer";
 }
 
@@ -45,7 +47,8 @@ TEST(JsonSchema, ReportsEveryViolationWithItsPointer) {
     EXPECT_EQ(pointers(json::parse(R"({"weight": 1, "count": 11})")), std::vector<std::string>{"/count"});
     EXPECT_EQ(pointers(json::parse(R"({"weight": 1, "mode": "slow"})")), std::vector<std::string>{"/mode"});
     EXPECT_EQ(pointers(json::parse(R"({"weight": 1, "name": "A"})")), (std::vector<std::string>{"/name", "/name"}));
-    EXPECT_EQ(pointers(json::parse(R"({"weight": 1, "sizes": [1, "x"]})")), (std::vector<std::string>{"/sizes", "/sizes/1"}));
+    EXPECT_EQ(pointers(json::parse(R"({"weight": 1, "sizes": [1, "x"]})")),
+              (std::vector<std::string>{"/sizes", "/sizes/1"}));
     EXPECT_EQ(pointers(json::parse(R"({"weight": 1, "nested": {}})")), std::vector<std::string>{"/nested/on"});
     const auto unknown = validate(json::parse(R"({"weight": 1, "wieght": 2})"), schema);
     ASSERT_EQ(unknown.size(), 1u);
@@ -66,7 +69,8 @@ TEST(JsonSchema, CombinatorsAndTypeLists) {
 }
 
 TEST(JsonSchema, DefaultsMakeAnObject) {
-    EXPECT_EQ(defaults_of(schema), json::parse(R"({"weight": 1, "threshold": 0.5, "mode": "fast", "nested": {"on": true}})"));
+    EXPECT_EQ(defaults_of(schema),
+              json::parse(R"({"weight": 1, "threshold": 0.5, "mode": "fast", "nested": {"on": true}})"));
 }
 
 TEST(JsonSchema, ChecksTheSchemaItself) {

@@ -19,7 +19,8 @@ const nlohmann::json schema = nlohmann::json::parse(R"({
 })");
 
 TEST(PluginConfig, YamlScalarsFollowTheCoreSchema) {
-    const YAML::Node node = config::parse_yaml("a: 1\nb: 1.5\nc: true\nd: ~\ne: '12'\nf: text\ng: [1, x]\nh: -3e2\n", "f.yaml");
+    const YAML::Node node =
+        config::parse_yaml("a: 1\nb: 1.5\nc: true\nd: ~\ne: '12'\nf: text\ng: [1, x]\nh: -3e2\n", "f.yaml");
     const nlohmann::json json = config::yaml_to_json(node, "f.yaml").json;
     EXPECT_EQ(json, nlohmann::json::parse(R"({"a": 1, "b": 1.5, "c": true, "d": null, "e": "12", "f": "text",
                                               "g": [1, "x"], "h": -300.0})"));
@@ -27,7 +28,8 @@ TEST(PluginConfig, YamlScalarsFollowTheCoreSchema) {
 
 TEST(PluginConfig, ViolationsNameFileLineAndTheFullKey) {
     const YAML::Node pipeline = config::parse_yaml(
-        "pipeline:\n  1_STEP:\n    weight: 0.5\n    frame: 3\n    leaf_sizes: [0.01, big]\n    wieght: 2\n", "cascade.yaml");
+        "pipeline:\n  1_STEP:\n    weight: 0.5\n    frame: 3\n    leaf_sizes: [0.01, big]\n    wieght: 2\n",
+        "cascade.yaml");
     try {
         config::checked_plugin_config(pipeline["pipeline"]["1_STEP"], "cascade.yaml", "pipeline/1_STEP", schema);
         FAIL() << "expected an InputError";

@@ -41,7 +41,7 @@ struct Cube {
     std::vector<float> vertices;
     std::vector<uint32_t> triangles;
     grasp_mesh_view view() const {
-        return {vertices.data(), vertices.size() / 3, 3 * sizeof(float), triangles.data(), triangles.size() / 3, "",
+        return {vertices.data(),   vertices.size() / 3, 3 * sizeof(float), triangles.data(), triangles.size() / 3, "",
                 "conformance-cube"};
     }
 };

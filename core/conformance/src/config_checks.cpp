@@ -59,7 +59,8 @@ json random_value(const json& schema, std::mt19937& random, int depth = 0) {
         return options[std::uniform_int_distribution<std::size_t>(0, options.size() - 1)(random)];
     }
     std::string type = "null";
-    if (schema.contains("type")) type = schema["type"].is_array() ? schema["type"][0].get<std::string>() : schema["type"].get<std::string>();
+    if (schema.contains("type"))
+        type = schema["type"].is_array() ? schema["type"][0].get<std::string>() : schema["type"].get<std::string>();
     if (type == "boolean") return std::bernoulli_distribution(0.5)(random);
     if (type == "number" || type == "integer") {
         double low = schema.value("minimum", schema.value("exclusiveMinimum", -1000.0));
@@ -85,7 +86,8 @@ json random_value(const json& schema, std::mt19937& random, int depth = 0) {
         const std::size_t low = schema.value("minItems", 0u);
         const std::size_t high = schema.value("maxItems", low + 4);
         const std::size_t count = low + (high > low ? random() % (high - low + 1) : 0);
-        for (std::size_t i = 0; i < count && depth < 4; ++i) array.push_back(random_value(schema.value("items", json::object()), random, depth + 1));
+        for (std::size_t i = 0; i < count && depth < 4; ++i)
+            array.push_back(random_value(schema.value("items", json::object()), random, depth + 1));
         return array;
     }
     if (type == "object") {
@@ -94,7 +96,8 @@ json random_value(const json& schema, std::mt19937& random, int depth = 0) {
         const json properties = schema.value("properties", json::object());
         for (const auto& [name, sub] : properties.items()) {
             const bool needed = std::find(required.begin(), required.end(), name) != required.end();
-            if ((needed || std::bernoulli_distribution(0.7)(random)) && depth < 4) object[name] = random_value(sub, random, depth + 1);
+            if ((needed || std::bernoulli_distribution(0.7)(random)) && depth < 4)
+                object[name] = random_value(sub, random, depth + 1);
         }
         return object;
     }
@@ -125,7 +128,8 @@ std::string config_fuzz(const fs::path& path) {
                            created.status == GRASP_ERROR_NOT_READY,
                        plugin_label(*d) + ": a schema-valid configuration " + config.dump() + " failed with " +
                            grasp_status_name(created.status) + ": " + created.message);
-                expect(!created.message.empty(), plugin_label(*d) + ": refused " + config.dump() + " without a message");
+                expect(!created.message.empty(),
+                       plugin_label(*d) + ": refused " + config.dump() + " without a message");
                 ++refused;
             }
         }

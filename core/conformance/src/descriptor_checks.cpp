@@ -12,7 +12,8 @@ namespace grasp::conformance::detail {
 namespace {
 
 bool is_semver(const std::string& text) {
-    static const std::regex semver(R"(^(0|[1-9]\d*)\.(0|[1-9]\d*)\.(0|[1-9]\d*)(-[0-9A-Za-z.-]+)?(\+[0-9A-Za-z.-]+)?$)");
+    static const std::regex semver(
+        R"(^(0|[1-9]\d*)\.(0|[1-9]\d*)\.(0|[1-9]\d*)(-[0-9A-Za-z.-]+)?(\+[0-9A-Za-z.-]+)?$)");
     return std::regex_match(text, semver);
 }
 
@@ -76,9 +77,9 @@ std::string descriptor_config_schema(const fs::path& path) {
         const std::vector<std::string> problems = config::check_schema(schema);
         expect(problems.empty(), plugin_label(*d) + ": config_schema: " + (problems.empty() ? "" : problems.front()));
         const auto violations = config::validate(config::sample_config_of(schema), schema);
-        expect(violations.empty(), plugin_label(*d) + ": the schema's defaults (and examples) do not satisfy it: " +
-                                       (violations.empty() ? "" : violations.front().pointer + " " +
-                                                                      violations.front().message));
+        expect(violations.empty(),
+               plugin_label(*d) + ": the schema's defaults (and examples) do not satisfy it: " +
+                   (violations.empty() ? "" : violations.front().pointer + " " + violations.front().message));
     }
     return "every schema is a usable JSON Schema whose defaults satisfy it";
 }

@@ -44,8 +44,9 @@ ScoreRun score_guarded(const PluginInstance& instance, const grasp_scoring_conte
     const std::size_t n = candidates.size();
     std::vector<double> costs(n + 2 * guard, canary_cost);
     std::vector<int32_t> verdicts(n + 2 * guard, canary_verdict);
-    grasp_scoring_output output{costs.data() + guard, verdicts.data() + guard, n, nullptr,
-                                [](void*, uint64_t, const char*, const double*, uint64_t) -> grasp_status { return GRASP_OK; }};
+    grasp_scoring_output output{
+        costs.data() + guard, verdicts.data() + guard, n, nullptr,
+        [](void*, uint64_t, const char*, const double*, uint64_t) -> grasp_status { return GRASP_OK; }};
     std::array<char, 1024> text{};
     grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
     const grasp_candidate_array array = views.array();
@@ -148,7 +149,8 @@ std::string postprocessing_contract(const Loaded& loaded, const grasp_plugin_des
     grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
     const grasp_status status = interface.process(instance->raw(), &input, collector.sink(), &message);
     expect(collector.first_error().empty(), "emitted an invalid candidate: " + collector.first_error());
-    expect(status == GRASP_OK, "process failed on " + std::to_string(count) + " valid candidates: " + grasp_status_name(status) + ": " + text.data());
+    expect(status == GRASP_OK, "process failed on " + std::to_string(count) +
+                                   " valid candidates: " + grasp_status_name(status) + ": " + text.data());
     for (const dataset::Candidate& c : collector.candidates()) {
         expect(std::abs(c.pose.orientation.norm() - 1.0) < 1e-6, c.id + ": emitted a non-unit quaternion");
     }
@@ -195,7 +197,8 @@ std::string localisation_call(PluginInstance& instance, double timeout_s) {
     const auto start = std::chrono::steady_clock::now();
     const grasp_status status = interface.get_pose(instance.raw(), &request, &result, &message);
     const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    expect(took < timeout_s + 0.5, "get_pose took " + std::to_string(took) + " s with a " + std::to_string(timeout_s) + " s timeout");
+    expect(took < timeout_s + 0.5,
+           "get_pose took " + std::to_string(took) + " s with a " + std::to_string(timeout_s) + " s timeout");
     if (status != GRASP_OK) {
         expect(status == GRASP_ERROR_NOT_READY || status == GRASP_ERROR_TIMEOUT || status == GRASP_ERROR_MOVING,
                std::string("get_pose returned ") + grasp_status_name(status) + ": " + text.data());
@@ -252,14 +255,17 @@ SynthesisRun synthesize(const Loaded& loaded, const grasp_plugin_descriptor& d, 
 std::string synthesis_contract(const Loaded& loaded, const grasp_plugin_descriptor& d) {
     const Cube cube = cube_mesh();
     const SynthesisRun run = synthesize(loaded, d, cube.view(), 20, false);
-    expect(run.status == GRASP_OK, std::string("synthesis on a cube failed: ") + grasp_status_name(run.status) + ": " + run.message);
-    expect(run.candidates.size() <= 20, "emitted " + std::to_string(run.candidates.size()) + " candidates, max_candidates was 20");
+    expect(run.status == GRASP_OK,
+           std::string("synthesis on a cube failed: ") + grasp_status_name(run.status) + ": " + run.message);
+    expect(run.candidates.size() <= 20,
+           "emitted " + std::to_string(run.candidates.size()) + " candidates, max_candidates was 20");
     for (const auto& c : run.candidates) {
         expect(std::abs(c.pose.orientation.norm() - 1.0) < 1e-6, "emitted a non-unit quaternion");
     }
     if (d.flags & GRASP_FLAG_DETERMINISTIC) {
         const SynthesisRun again = synthesize(loaded, d, cube.view(), 20, false);
-        expect(again.candidates.size() == run.candidates.size(), "flagged deterministic, but the count differs between runs");
+        expect(again.candidates.size() == run.candidates.size(),
+               "flagged deterministic, but the count differs between runs");
         for (std::size_t i = 0; i < run.candidates.size(); ++i) {
             expect(run.candidates[i].pose.position == again.candidates[i].pose.position &&
                        run.candidates[i].pose.orientation.coeffs() == again.candidates[i].pose.orientation.coeffs(),
@@ -304,10 +310,14 @@ std::string for_each_plugin(const fs::path& path,
 std::string kind_contract(const fs::path& path) {
     return for_each_plugin(path, [](const Loaded& loaded, const grasp_plugin_descriptor& d) -> std::string {
         switch (d.kind) {
-        case GRASP_KIND_SCORING: return scoring_contract(loaded, d);
-        case GRASP_KIND_POSTPROCESSING: return postprocessing_contract(loaded, d, 32);
-        case GRASP_KIND_LOCALISATION: return localisation_contract(loaded, d, 1.0);
-        default: return synthesis_contract(loaded, d);
+        case GRASP_KIND_SCORING:
+            return scoring_contract(loaded, d);
+        case GRASP_KIND_POSTPROCESSING:
+            return postprocessing_contract(loaded, d, 32);
+        case GRASP_KIND_LOCALISATION:
+            return localisation_contract(loaded, d, 1.0);
+        default:
+            return synthesis_contract(loaded, d);
         }
     });
 }
@@ -315,10 +325,14 @@ std::string kind_contract(const fs::path& path) {
 std::string kind_robustness(const fs::path& path) {
     return for_each_plugin(path, [](const Loaded& loaded, const grasp_plugin_descriptor& d) -> std::string {
         switch (d.kind) {
-        case GRASP_KIND_SCORING: return scoring_robustness(loaded, d);
-        case GRASP_KIND_POSTPROCESSING: return postprocessing_robustness(loaded, d);
-        case GRASP_KIND_LOCALISATION: return localisation_contract(loaded, d, 0.05);
-        default: return synthesis_robustness(loaded, d);
+        case GRASP_KIND_SCORING:
+            return scoring_robustness(loaded, d);
+        case GRASP_KIND_POSTPROCESSING:
+            return postprocessing_robustness(loaded, d);
+        case GRASP_KIND_LOCALISATION:
+            return localisation_contract(loaded, d, 0.05);
+        default:
+            return synthesis_robustness(loaded, d);
         }
     });
 }

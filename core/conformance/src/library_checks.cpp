@@ -60,15 +60,17 @@ std::string library_exports_only_entry(const fs::path& path) {
     std::vector<std::string> extra;
     bool has_entry = false;
     for (const std::string& name : exported_symbols(path)) {
-        if (name == GRASP_PLUGIN_ENTRY_SYMBOL) has_entry = true;
-        else if (!linker_symbols.count(name)) extra.push_back(name);
+        if (name == GRASP_PLUGIN_ENTRY_SYMBOL)
+            has_entry = true;
+        else if (!linker_symbols.count(name))
+            extra.push_back(name);
     }
     expect(has_entry, "does not export " GRASP_PLUGIN_ENTRY_SYMBOL);
     if (!extra.empty()) {
         std::string list;
         for (std::size_t i = 0; i < extra.size() && i < 5; ++i) list += (i ? ", " : "") + extra[i];
-        throw Failure{"exports " + std::to_string(extra.size()) + " symbol(s) besides " GRASP_PLUGIN_ENTRY_SYMBOL
-                      " (" + list + (extra.size() > 5 ? ", ..." : "") +
+        throw Failure{"exports " + std::to_string(extra.size()) + " symbol(s) besides " GRASP_PLUGIN_ENTRY_SYMBOL " (" +
+                      list + (extra.size() > 5 ? ", ..." : "") +
                       "): build with hidden visibility and the version script (grasp_add_plugin does both)"};
     }
     return "exports " GRASP_PLUGIN_ENTRY_SYMBOL " only";

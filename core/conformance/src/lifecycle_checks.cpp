@@ -10,10 +10,14 @@ namespace {
 
 const char* interface_id_of(uint32_t kind) {
     switch (kind) {
-    case GRASP_KIND_LOCALISATION: return GRASP_LOCALISATION_INTERFACE_ID;
-    case GRASP_KIND_SYNTHESIS: return GRASP_SYNTHESIS_INTERFACE_ID;
-    case GRASP_KIND_POSTPROCESSING: return GRASP_POSTPROCESSING_INTERFACE_ID;
-    default: return GRASP_SCORING_INTERFACE_ID;
+    case GRASP_KIND_LOCALISATION:
+        return GRASP_LOCALISATION_INTERFACE_ID;
+    case GRASP_KIND_SYNTHESIS:
+        return GRASP_SYNTHESIS_INTERFACE_ID;
+    case GRASP_KIND_POSTPROCESSING:
+        return GRASP_POSTPROCESSING_INTERFACE_ID;
+    default:
+        return GRASP_SCORING_INTERFACE_ID;
     }
 }
 
@@ -27,12 +31,14 @@ std::string lifecycle_create_destroy(const fs::path& path) {
         for (int round = 0; round < 50; ++round) {
             auto instance = create_default(loaded, *d);
             grasp_plugin* raw = instance->raw();
-            expect(raw->descriptor == d, plugin_label(*d) + ": the instance's descriptor is not the one it was created from");
+            expect(raw->descriptor == d,
+                   plugin_label(*d) + ": the instance's descriptor is not the one it was created from");
             for (const char* id : kinds) {
                 const bool own = std::strcmp(id, interface_id_of(d->kind)) == 0;
                 const void* found = raw->get_interface(raw, id);
-                expect(own ? found != nullptr : found == nullptr,
-                       plugin_label(*d) + (own ? ": lacks its kind's interface " : ": offers a foreign interface ") + id);
+                expect(
+                    own ? found != nullptr : found == nullptr,
+                    plugin_label(*d) + (own ? ": lacks its kind's interface " : ": offers a foreign interface ") + id);
             }
             expect(raw->get_interface(raw, "org.example.unknown/1") == nullptr,
                    plugin_label(*d) + ": an unknown interface id did not return NULL");
@@ -47,10 +53,12 @@ std::string lifecycle_unknown_id(const fs::path& path) {
     const Loaded loaded = load(path);
     plugins::HostServices host("conformance", {});
     const std::string first_id = loaded.descriptors.front()->id;
-    for (const std::string& id : {std::string("org.example.no-such-plugin"), first_id + "x", first_id.substr(0, first_id.size() - 1)}) {
+    for (const std::string& id :
+         {std::string("org.example.no-such-plugin"), first_id + "x", first_id.substr(0, first_id.size() - 1)}) {
         RawCreate created = raw_create(loaded, id.c_str(), "{}", host.raw());
         if (created.plugin) created.plugin->destroy(created.plugin);
-        expect(created.status != GRASP_OK && created.plugin == nullptr, "create('" + id + "') did not refuse an unknown id");
+        expect(created.status != GRASP_OK && created.plugin == nullptr,
+               "create('" + id + "') did not refuse an unknown id");
         expect(!created.message.empty(), "create('" + id + "') refused without a message");
     }
     return "unknown ids, and ids with trailing or missing characters, are refused with a message";

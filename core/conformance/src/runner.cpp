@@ -49,7 +49,8 @@ CheckResult run_in_child(const CheckSpec& check, const std::filesystem::path& pl
 }  // namespace
 
 bool PluginReport::passed() const {
-    return std::none_of(checks.begin(), checks.end(), [](const CheckResult& c) { return c.outcome == Outcome::fail; }) &&
+    return std::none_of(checks.begin(), checks.end(),
+                        [](const CheckResult& c) { return c.outcome == Outcome::fail; }) &&
            std::any_of(checks.begin(), checks.end(), [](const CheckResult& c) { return c.outcome == Outcome::pass; });
 }
 
@@ -95,10 +96,18 @@ std::string xml_escape(const std::string& text) {
     std::string out;
     for (char c : text) {
         switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
         default:
             if (static_cast<unsigned char>(c) >= 0x20 || c == '\n' || c == '\t') out += c;
         }
@@ -126,7 +135,8 @@ std::string to_junit(const std::vector<PluginReport>& reports) {
                 xml += "/>\n";
             } else {
                 const char* tag = c.outcome == Outcome::fail ? "failure" : "skipped";
-                xml += ">\n      <" + std::string(tag) + " message=\"" + xml_escape(c.detail) + "\"/>\n    </testcase>\n";
+                xml +=
+                    ">\n      <" + std::string(tag) + " message=\"" + xml_escape(c.detail) + "\"/>\n    </testcase>\n";
             }
         }
         xml += "  </testsuite>\n";

@@ -32,8 +32,8 @@ TEST(CheckTable, EveryCheckHasAFunctionAndDependsOnlyOnChecksBeforeIt) {
         EXPECT_NE(check.function, nullptr) << check.name;
         EXPECT_FALSE(check.summary.empty()) << check.name;
         for (const std::string& dependency : check.depends_on) {
-            EXPECT_TRUE(earlier.count(dependency)) << check.name << " depends on " << dependency
-                                                   << ", which does not run before it";
+            EXPECT_TRUE(earlier.count(dependency))
+                << check.name << " depends on " << dependency << ", which does not run before it";
         }
         EXPECT_TRUE(earlier.insert(check.name).second) << check.name << " is listed twice";
     }

@@ -117,7 +117,8 @@ LocaliserConfig read_localiser(Reader& r, const YAML::Node& parent, const std::s
     c.executor_cmd = r.text(node, "executor_cmd", key + "/executor_cmd", false);
     c.terminator_cmd = r.text(node, "terminator_cmd", key + "/terminator_cmd", false);
     c.ready_timeout_s = r.number(node, "ready_timeout_s", key + "/ready_timeout_s", 10.0, 0.1, 600.0);
-    c.acquisition_window_s = r.number(node, "acquisition_window_s", key + "/acquisition_window_s", default_window, 0.0, 60.0);
+    c.acquisition_window_s =
+        r.number(node, "acquisition_window_s", key + "/acquisition_window_s", default_window, 0.0, 60.0);
     c.timeout_s = r.number(node, "timeout_s", key + "/timeout_s", 5.0, 0.1, 600.0);
     if (name.empty()) return c;
     const plugins::PluginDescription* plugin = catalog.find(name, "localisation");
@@ -126,8 +127,9 @@ LocaliserConfig read_localiser(Reader& r, const YAML::Node& parent, const std::s
         for (const auto& p : catalog.plugins()) {
             if (p.kind == "localisation") names += (names.empty() ? "" : ", ") + p.name;
         }
-        r.error(node["plugin_name"], key + "/plugin_name",
-                "no localisation plugin named '" + name + "' (available: " + (names.empty() ? "none found" : names) + ")");
+        r.error(
+            node["plugin_name"], key + "/plugin_name",
+            "no localisation plugin named '" + name + "' (available: " + (names.empty() ? "none found" : names) + ")");
         return c;
     }
     c.plugin = *plugin;
@@ -147,7 +149,8 @@ LocaliserConfig read_localiser(Reader& r, const YAML::Node& parent, const std::s
     }
     c.config_dir = plugin_file.parent_path();
     try {
-        c.plugin_config = config::checked_plugin_config(plugin_yaml, plugin_file, "", nlohmann::json::parse(plugin->config_schema));
+        c.plugin_config =
+            config::checked_plugin_config(plugin_yaml, plugin_file, "", nlohmann::json::parse(plugin->config_schema));
     } catch (const InputError& e) {
         r.diagnostics().insert(r.diagnostics().end(), e.diagnostics().begin(), e.diagnostics().end());
     }
@@ -221,8 +224,9 @@ DaemonConfig load_daemon_config(const std::filesystem::path& given, const plugin
         r.error(api ? api["address"] : root, "api/address", "not an IP address: '" + c.listen_address + "'");
     } else if (!is_loopback(c.listen_address) && c.token.empty()) {
         r.error(api["address"], "api/address",
-                "listening on " + c.listen_address + " needs api/token: the API moves a robot, so only this machine "
-                "may use it without one");
+                "listening on " + c.listen_address +
+                    " needs api/token: the API moves a robot, so only this machine "
+                    "may use it without one");
     }
     if (has_errors(r.diagnostics())) throw InputError(r.diagnostics());
     return c;

@@ -38,8 +38,9 @@ public:
     void start() {
         if (!config_.executor_cmd.empty()) {
             spdlog::info("{} localiser: starting '{}'", config_.role, config_.executor_cmd);
-            executor_ = std::make_unique<ChildProcess>(std::vector<std::string>{config_.executor_cmd},
-                                                       ChildProcess::Options{.capture_output = false, .output_to_stderr = true, .through_shell = true});
+            executor_ = std::make_unique<ChildProcess>(
+                std::vector<std::string>{config_.executor_cmd},
+                ChildProcess::Options{.capture_output = false, .output_to_stderr = true, .through_shell = true});
         }
         plugins::HostOptions options;
         options.config_dir = config_.config_dir;
@@ -70,7 +71,8 @@ public:
         std::array<char, 512> text{};
         grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
         const grasp_pose_request request{sizeof(grasp_pose_request), 0,
-                                         config_.acquisition_window_s + config_.timeout_s, config_.acquisition_window_s};
+                                         config_.acquisition_window_s + config_.timeout_s,
+                                         config_.acquisition_window_s};
         o.status = api_->get_pose(instance_->raw(), &request, &o.result, &message);
         o.message = text.data();
         return o;
@@ -81,7 +83,8 @@ public:
         instance_.reset();
         if (!config_.terminator_cmd.empty()) {
             spdlog::info("{} localiser: running '{}'", config_.role, config_.terminator_cmd);
-            const ProcessResult r = run_process({"/bin/sh", "-c", config_.terminator_cmd}, {std::chrono::seconds(10), {}});
+            const ProcessResult r =
+                run_process({"/bin/sh", "-c", config_.terminator_cmd}, {std::chrono::seconds(10), {}});
             if (!r.succeeded()) spdlog::warn("{} localiser: the terminator {}", config_.role, r.describe_end());
         }
         executor_.reset();
@@ -114,7 +117,7 @@ struct Daemon::Impl final : ApiHandler {
     std::map<std::string, std::shared_ptr<const selection::PreparedDataset>> datasets;
 
     SessionPhase phase = SessionPhase::waiting_for_localisers;
-    std::string problem;            // the last thing that went wrong, for /status
+    std::string problem;  // the last thing that went wrong, for /status
     int exit_code = 0;
     bool tool_connected = false, saving = false;
     std::optional<uint8_t> tool_state;  // as the tool last reported it on this connection
@@ -123,9 +126,11 @@ struct Daemon::Impl final : ApiHandler {
     EventHub events;
     std::shared_ptr<spdlog::logger> previous_logger = spdlog::default_logger();
 
-    Impl(DaemonConfig c, plugins::Catalog cat)
-        : config(std::move(c)), catalog(std::move(cat)), tool_localiser(config.tool_localiser),
-          object_localiser(config.object_localiser) {
+    Impl(DaemonConfig c, plugins::Catalog cat) :
+        config(std::move(c)),
+        catalog(std::move(cat)),
+        tool_localiser(config.tool_localiser),
+        object_localiser(config.object_localiser) {
         // Every log line also goes to the event stream, for the GUI; the previous logger comes back at the end.
         auto sinks = previous_logger->sinks();
         sinks.push_back(make_event_log_sink(io, events));
@@ -150,7 +155,8 @@ struct Daemon::Impl final : ApiHandler {
         journal = std::make_unique<teaching::Journal>(config.output_dir / "journal.jsonl", &warnings);
         for (const auto& w : warnings) spdlog::warn("{}", w.to_string());
         if (!journal->grasps().empty()) {
-            note("resumed", std::to_string(journal->grasps().size()) + " taught grasps from " + journal->file().string());
+            note("resumed",
+                 std::to_string(journal->grasps().size()) + " taught grasps from " + journal->file().string());
         }
         export_dataset();
         for (const auto& [name, file] : config.cascades) {
@@ -274,8 +280,12 @@ struct Daemon::Impl final : ApiHandler {
                 tool->link().send(handler_protocol::type::start, {static_cast<uint8_t>(config.tool.gripper_type)});
             }
             break;
-        case Kind::save_request: begin_save(); break;
-        case Kind::cancel_request: cancel_last(); break;
+        case Kind::save_request:
+            begin_save();
+            break;
+        case Kind::cancel_request:
+            cancel_last();
+            break;
         case Kind::refused:
             note("tool_refused", "the tool refused message " + std::to_string(e.refused_type) + ": " +
                                      tool_link::refusal_name(e.refusal));
@@ -297,9 +307,11 @@ struct Daemon::Impl final : ApiHandler {
 
     void begin_save() {
         if (phase != SessionPhase::teaching || saving) {
-            answer(handler_protocol::type::save_result, handler_protocol::result::error, handler_protocol::reason::internal);
-            note("save_refused", phase != SessionPhase::teaching ? "not teaching (" + std::string(to_string(phase)) + ")"
-                                                                 : "a save is in progress");
+            answer(handler_protocol::type::save_result, handler_protocol::result::error,
+                   handler_protocol::reason::internal);
+            note("save_refused", phase != SessionPhase::teaching
+                                     ? "not teaching (" + std::string(to_string(phase)) + ")"
+                                     : "a save is in progress");
             return;
         }
         saving = true;
@@ -309,7 +321,8 @@ struct Daemon::Impl final : ApiHandler {
             auto tool_pose = tool_localiser.acquire();
             Localiser::Outcome object_pose;
             if (tool_pose.status == GRASP_OK) object_pose = object_localiser.acquire();
-            asio::post(io, [this, requested, tool_pose, object_pose] { finish_save(requested, tool_pose, object_pose); });
+            asio::post(io,
+                       [this, requested, tool_pose, object_pose] { finish_save(requested, tool_pose, object_pose); });
         });
     }
 
@@ -324,7 +337,8 @@ struct Daemon::Impl final : ApiHandler {
             return;
         }
         if (object_pose.status != GRASP_OK) {
-            answer(handler_protocol::type::save_result, handler_protocol::result::error, handler_protocol::reason::object_not_found);
+            answer(handler_protocol::type::save_result, handler_protocol::result::error,
+                   handler_protocol::reason::object_not_found);
             note("save_refused", "object pose: " + object_pose.message, {{"reason", "object not found"}});
             return;
         }
@@ -341,13 +355,16 @@ struct Daemon::Impl final : ApiHandler {
         try {
             const teaching::TaughtGrasp& stored = journal->add(std::move(g));
             export_dataset();
-            answer(handler_protocol::type::save_result, handler_protocol::result::success, handler_protocol::reason::none);
-            const double windows = config.tool_localiser.acquisition_window_s + config.object_localiser.acquisition_window_s;
+            answer(handler_protocol::type::save_result, handler_protocol::result::success,
+                   handler_protocol::reason::none);
+            const double windows =
+                config.tool_localiser.acquisition_window_s + config.object_localiser.acquisition_window_s;
             const double ms = (seconds_since(requested) - windows) * 1000.0;
             save_ack_ms.push_back(ms);
             note("grasp_taught", "grasp " + std::to_string(stored.sequence) + " stored", teaching::to_json(stored));
         } catch (const std::exception& e) {
-            answer(handler_protocol::type::save_result, handler_protocol::result::error, handler_protocol::reason::storage_failed);
+            answer(handler_protocol::type::save_result, handler_protocol::result::error,
+                   handler_protocol::reason::storage_failed);
             note("save_refused", std::string("storage failed: ") + e.what(), {{"reason", "storage failed"}});
         }
     }
@@ -364,13 +381,16 @@ struct Daemon::Impl final : ApiHandler {
     void cancel_last() {
         try {
             if (!remove_last_grasp("by the tool's cancel")) {
-                answer(handler_protocol::type::cancel_result, handler_protocol::result::error, handler_protocol::reason::nothing_to_cancel);
+                answer(handler_protocol::type::cancel_result, handler_protocol::result::error,
+                       handler_protocol::reason::nothing_to_cancel);
                 note("cancel_refused", "nothing to cancel");
                 return;
             }
-            answer(handler_protocol::type::cancel_result, handler_protocol::result::success, handler_protocol::reason::none);
+            answer(handler_protocol::type::cancel_result, handler_protocol::result::success,
+                   handler_protocol::reason::none);
         } catch (const std::exception& e) {
-            answer(handler_protocol::type::cancel_result, handler_protocol::result::error, handler_protocol::reason::storage_failed);
+            answer(handler_protocol::type::cancel_result, handler_protocol::result::error,
+                   handler_protocol::reason::storage_failed);
             note("cancel_refused", std::string("storage failed: ") + e.what());
         }
     }
@@ -408,22 +428,26 @@ struct Daemon::Impl final : ApiHandler {
                 sum += v;
                 worst = std::max(worst, v);
             }
-            latency = {{"count", save_ack_ms.size()}, {"last_ms", save_ack_ms.back()},
-                       {"mean_ms", sum / save_ack_ms.size()}, {"max_ms", worst}};
+            latency = {{"count", save_ack_ms.size()},
+                       {"last_ms", save_ack_ms.back()},
+                       {"mean_ms", sum / save_ack_ms.size()},
+                       {"max_ms", worst}};
         }
         return {{"phase", std::string(to_string(phase))},
                 {"problem", problem},
-                {"tool", {{"device", config.tool.device},
-                          {"connected", tool_connected},
-                          {"state", !tool_connected ? "disconnected"
-                                    : tool_state   ? tool_link::state_name(*tool_state)
-                                                   : "unknown"},
-                          {"firmware", tool_connected ? firmware.version() : ""}}},
+                {"tool",
+                 {{"device", config.tool.device},
+                  {"connected", tool_connected},
+                  {"state", !tool_connected ? "disconnected"
+                            : tool_state    ? tool_link::state_name(*tool_state)
+                                            : "unknown"},
+                  {"firmware", tool_connected ? firmware.version() : ""}}},
                 {"grasps", journal ? journal->grasps().size() : 0},
                 {"dataset_file", config.dataset_file.string()},
                 {"journal_file", journal ? journal->file().string() : ""},
                 {"save_to_ack_latency", latency},
-                {"cascades", [&] {
+                {"cascades",
+                 [&] {
                      json names = json::array();
                      for (const auto& [name, s] : selectors) names.push_back(name);
                      return names;
@@ -505,7 +529,8 @@ struct Daemon::Impl final : ApiHandler {
                     respond({200, {{"name", name}, {"candidates", dataset->candidates().size()}}});
                 });
             } catch (const std::exception& e) {
-                asio::post(io, [respond, message = std::string(e.what())] { respond(api_error(400, message, "file")); });
+                asio::post(io,
+                           [respond, message = std::string(e.what())] { respond(api_error(400, message, "file")); });
             }
         });
     }
@@ -544,8 +569,8 @@ struct Daemon::Impl final : ApiHandler {
     }
 };
 
-Daemon::Daemon(DaemonConfig config, plugins::Catalog catalog)
-    : impl_(std::make_unique<Impl>(std::move(config), std::move(catalog))) {}
+Daemon::Daemon(DaemonConfig config, plugins::Catalog catalog) :
+    impl_(std::make_unique<Impl>(std::move(config), std::move(catalog))) {}
 
 Daemon::~Daemon() = default;
 

@@ -75,12 +75,13 @@ private:
         if (ended_ || queue_.empty()) return;
         writing_ = true;
         socket_.text(true);
-        socket_.async_write(asio::buffer(queue_.front()), [self = shared_from_this()](beast::error_code error, std::size_t) {
-            self->writing_ = false;
-            if (error) return self->end();
-            self->queue_.pop_front();
-            self->write_next();
-        });
+        socket_.async_write(asio::buffer(queue_.front()),
+                            [self = shared_from_this()](beast::error_code error, std::size_t) {
+                                self->writing_ = false;
+                                if (error) return self->end();
+                                self->queue_.pop_front();
+                                self->write_next();
+                            });
     }
 
     void end() {
@@ -100,8 +101,8 @@ private:
 
 class Connection : public std::enable_shared_from_this<Connection> {
 public:
-    Connection(tcp::socket socket, const std::string& token, ApiHandler& handler, EventHub& events)
-        : stream_(std::move(socket)), token_(token), handler_(handler), events_(events) {}
+    Connection(tcp::socket socket, const std::string& token, ApiHandler& handler, EventHub& events) :
+        stream_(std::move(socket)), token_(token), handler_(handler), events_(events) {}
 
     void start() { read(); }
 
@@ -151,20 +152,22 @@ private:
     }
 
     void reply(ApiResponse response, bool keep_alive) {
-        auto message = std::make_shared<http::response<http::string_body>>(static_cast<http::status>(response.status), 11);
+        auto message =
+            std::make_shared<http::response<http::string_body>>(static_cast<http::status>(response.status), 11);
         message->set(http::field::server, "graspd");
         message->set(http::field::content_type, "application/json");
         message->keep_alive(keep_alive);
         message->body() = response.body.dump(2) + "\n";
         message->prepare_payload();
-        http::async_write(stream_, *message, [self = shared_from_this(), message](beast::error_code error, std::size_t) {
-            if (error || !message->keep_alive()) {
-                beast::error_code ignored;
-                self->stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
-                return;
-            }
-            self->read();
-        });
+        http::async_write(stream_, *message,
+                          [self = shared_from_this(), message](beast::error_code error, std::size_t) {
+                              if (error || !message->keep_alive()) {
+                                  beast::error_code ignored;
+                                  self->stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+                                  return;
+                              }
+                              self->read();
+                          });
     }
 
     beast::tcp_stream stream_;
@@ -179,8 +182,8 @@ private:
 
 struct HttpApi::Impl {
     Impl(asio::io_context& io, const std::string& address, unsigned short port, std::string t, ApiHandler& h,
-         EventHub& e)
-        : acceptor(io), token(std::move(t)), handler(h), events(e) {
+         EventHub& e) :
+        acceptor(io), token(std::move(t)), handler(h), events(e) {
         const tcp::endpoint endpoint(asio::ip::make_address(address), port);
         acceptor.open(endpoint.protocol());
         acceptor.set_option(tcp::acceptor::reuse_address(true));
@@ -202,8 +205,8 @@ struct HttpApi::Impl {
 };
 
 HttpApi::HttpApi(asio::io_context& io, const std::string& address, unsigned short port, std::string token,
-                 ApiHandler& handler, EventHub& events)
-    : impl_(std::make_unique<Impl>(io, address, port, std::move(token), handler, events)) {}
+                 ApiHandler& handler, EventHub& events) :
+    impl_(std::make_unique<Impl>(io, address, port, std::move(token), handler, events)) {}
 
 HttpApi::~HttpApi() = default;
 

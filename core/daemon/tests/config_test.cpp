@@ -16,10 +16,10 @@ using grasp::daemon::load_daemon_config;
 using grasp::harness::TemporaryFolder;
 
 const grasp::plugins::Catalog& localisers() {
-    static const auto catalog = grasp::plugins::Catalog::scan(
-        {grasp::harness::builtin_plugin("grasp_localisation_static_pose"),
-         grasp::harness::builtin_plugin("grasp_localisation_stereo_tracker_tcp")},
-        std::chrono::seconds(10), grasp::harness::probe_helper());
+    static const auto catalog =
+        grasp::plugins::Catalog::scan({grasp::harness::builtin_plugin("grasp_localisation_static_pose"),
+                                       grasp::harness::builtin_plugin("grasp_localisation_stereo_tracker_tcp")},
+                                      std::chrono::seconds(10), grasp::harness::probe_helper());
     return catalog;
 }
 

@@ -70,8 +70,8 @@ TEST(SelectRequest, EveryRefusalNamesTheFieldItIsAbout) {
         return body;
     };
     EXPECT_EQ(refusal(json::array()).first, "");
-    EXPECT_EQ(refusal(with("/dataset", "")), std::make_pair(std::string("dataset"),
-                                                           std::string("a non-empty string is required")));
+    EXPECT_EQ(refusal(with("/dataset", "")),
+              std::make_pair(std::string("dataset"), std::string("a non-empty string is required")));
     auto no_dataset = without("dataset");
     EXPECT_EQ(refusal(no_dataset).first, "dataset");
     EXPECT_EQ(refusal(without("object_pose")), std::make_pair(std::string("object_pose"), std::string("required")));
@@ -81,8 +81,7 @@ TEST(SelectRequest, EveryRefusalNamesTheFieldItIsAbout) {
     EXPECT_EQ(refusal(with("/frames/1", 3)).first, "frames/1");
     EXPECT_EQ(refusal(with("/frames/1/name", 7)).first, "frames/1/name");
     EXPECT_EQ(refusal(with("/frames/0/parent", 7)).first, "frames/0/parent");
-    EXPECT_EQ(refusal(with("/frames/1/pose/orientaton", json::array({0, 0, 0, 1}))).first,
-              "frames/1/pose.orientaton");
+    EXPECT_EQ(refusal(with("/frames/1/pose/orientaton", json::array({0, 0, 0, 1}))).first, "frames/1/pose.orientaton");
     EXPECT_EQ(refusal(with("/top_k", 0)).first, "top_k");
     EXPECT_EQ(refusal(with("/top_k", -2)).first, "top_k");
     EXPECT_EQ(refusal(with("/top_k", 1.5)).first, "top_k");
@@ -92,8 +91,8 @@ TEST(SelectRequest, EveryRefusalNamesTheFieldItIsAbout) {
     json unknown = valid_body();
     unknown["cascade"] = "nope";
     unknown.erase("object_pose");
-    EXPECT_EQ(refusal(unknown), std::make_pair(std::string("cascade"),
-                                              std::string("no cascade named 'nope' (selection/cascades)")))
+    EXPECT_EQ(refusal(unknown),
+              std::make_pair(std::string("cascade"), std::string("no cascade named 'nope' (selection/cascades)")))
         << "the cascade is checked before the rest";
 }
 

@@ -130,7 +130,8 @@ void Document::skip_spaces(bool newlines_too) {
         const char c = peek();
         if (is_space(c) || (newlines_too && (c == '\n' || c == '\r'))) {
             advance();
-        } else if (newlines_too && c == '#' && (position_ == 0 || text_[position_ - 1] == ' ' || text_[position_ - 1] == '\n')) {
+        } else if (newlines_too && c == '#' &&
+                   (position_ == 0 || text_[position_ - 1] == ' ' || text_[position_ - 1] == '\n')) {
             while (!is_line_end(peek())) advance();
         } else {
             return;
@@ -199,7 +200,8 @@ uint32_t Document::parse_value_after_colon(int indent) {
         const std::size_t empty_at = position_;
         const bool more = next_content_line();
         if (more && indentation() > indent) {
-            if (peek() == '-' && (position_ + 1 >= text_.size() || text_[position_ + 1] == ' ' || text_[position_ + 1] == '\n')) {
+            if (peek() == '-' &&
+                (position_ + 1 >= text_.size() || text_[position_ + 1] == ' ' || text_[position_ + 1] == '\n')) {
                 unsupported();  // block sequence
             }
             return parse_block_map(indentation());
@@ -347,8 +349,8 @@ uint32_t Document::parse_plain(bool in_flow, bool is_key) {
     for (;;) {
         const char c = peek();
         if (is_line_end(c)) break;
-        if (c == ':' && (position_ + 1 >= text_.size() || is_space(text_[position_ + 1]) || is_line_end(text_[position_ + 1]) ||
-                         (in_flow && is_flow_indicator(text_[position_ + 1])))) {
+        if (c == ':' && (position_ + 1 >= text_.size() || is_space(text_[position_ + 1]) ||
+                         is_line_end(text_[position_ + 1]) || (in_flow && is_flow_indicator(text_[position_ + 1])))) {
             if (!is_key) unsupported();  // "a: b: c"
             break;
         }

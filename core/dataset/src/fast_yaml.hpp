@@ -21,10 +21,10 @@ struct Unsupported {};
 struct Node {
     enum class Kind : uint8_t { scalar, map, sequence };
     Kind kind = Kind::scalar;
-    bool plain = true;      // an unquoted scalar (YAML's "?" tag)
-    int line = 0;           // 0-based, like yaml-cpp's marks
+    bool plain = true;  // an unquoted scalar (YAML's "?" tag)
+    int line = 0;       // 0-based, like yaml-cpp's marks
     int column = 0;
-    std::string_view text;  // a scalar's value (unescaped)
+    std::string_view text;                         // a scalar's value (unescaped)
     std::size_t source_begin = 0, source_end = 0;  // the node's bytes in the file, for re-parsing with yaml-cpp
     uint32_t first_child = 0;  // into Document's child list: map: key, value, key, value ...; sequence: items
     uint32_t child_count = 0;
@@ -117,7 +117,8 @@ template <class F>
 void Ref::for_each_entry(F&& f) const {
     if (!IsMap()) return;
     const Node& map = node();
-    for (uint32_t i = 0; i + 1 < map.child_count; i += 2) f(Ref(document_, document_->child(map, i)), Ref(document_, document_->child(map, i + 1)));
+    for (uint32_t i = 0; i + 1 < map.child_count; i += 2)
+        f(Ref(document_, document_->child(map, i)), Ref(document_, document_->child(map, i + 1)));
 }
 
 }  // namespace grasp::dataset::fast_yaml

@@ -77,8 +77,8 @@ private:
 template <class Node>
 class Reader {
 public:
-    Reader(const std::filesystem::path& file, std::vector<Diagnostic>& diagnostics)
-        : file_(std::make_shared<const std::filesystem::path>(file)), diagnostics_(diagnostics) {}
+    Reader(const std::filesystem::path& file, std::vector<Diagnostic>& diagnostics) :
+        file_(std::make_shared<const std::filesystem::path>(file)), diagnostics_(diagnostics) {}
 
     // A whole document, as yaml-cpp gives it.
     void read(const Node& root, Dataset& dataset) {
@@ -105,7 +105,8 @@ public:
         std::size_t index = 0;
         if (parse_candidate_id(key, index)) {
             // Duplicates among candidates are found in `finish`, by sorting: a map entry per candidate is slow.
-            candidate_keys_.push_back({index, dataset.candidates.size(), key_node.Mark().line + 1, key_node.Mark().column + 1});
+            candidate_keys_.push_back(
+                {index, dataset.candidates.size(), key_node.Mark().line + 1, key_node.Mark().column + 1});
             dataset.candidates.push_back(read_candidate(key, key_node, value));
             return;
         }
@@ -165,7 +166,8 @@ private:
         }
         if (const Node position = section(node, "position", id)) {
             const KeyPath key = id / "position";
-            candidate.pose.position = {number(position, "x", key).value_or(0.0), number(position, "y", key).value_or(0.0),
+            candidate.pose.position = {number(position, "x", key).value_or(0.0),
+                                       number(position, "y", key).value_or(0.0),
                                        number(position, "z", key).value_or(0.0)};
             keep_extras(candidate, "position", position, {"x", "y", "z"}, id);
         }
@@ -284,7 +286,8 @@ private:
     void report_unknown_keys() {
         for (auto& [path, unknown] : unknown_keys_) {
             unknown.first_seen.message = "not part of the dataset standard; kept as it is";
-            if (unknown.count > 1) unknown.first_seen.message += " (in " + std::to_string(unknown.count) + " candidates)";
+            if (unknown.count > 1)
+                unknown.first_seen.message += " (in " + std::to_string(unknown.count) + " candidates)";
             diagnostics_.push_back(std::move(unknown.first_seen));
         }
         unknown_keys_.clear();
@@ -302,8 +305,9 @@ private:
                 continue;
             }
             const SourceLocation repeat{*file_, candidate_keys_[i].line, candidate_keys_[i].column};
-            diagnostics_.push_back({Severity::error, repeat, candidate_id(candidate_keys_[i].index),
-                                    "duplicate key (first defined at line " + std::to_string(candidate_keys_[first].line) + ")"});
+            diagnostics_.push_back(
+                {Severity::error, repeat, candidate_id(candidate_keys_[i].index),
+                 "duplicate key (first defined at line " + std::to_string(candidate_keys_[first].line) + ")"});
             repeated[candidate_keys_[i].position] = true;
             any = true;
         }
@@ -399,7 +403,9 @@ void append_extras(std::string& out, const Candidate& candidate, const std::stri
 // Lines starting with "candidate_": enough to size the candidate array once.
 std::size_t count_candidate_lines(std::string_view text) {
     std::size_t count = text.rfind("candidate_", 0) == 0 ? 1 : 0;
-    for (std::size_t at = text.find("\ncandidate_"); at != std::string_view::npos; at = text.find("\ncandidate_", at + 1)) ++count;
+    for (std::size_t at = text.find("\ncandidate_"); at != std::string_view::npos;
+         at = text.find("\ncandidate_", at + 1))
+        ++count;
     return count;
 }
 
@@ -417,7 +423,8 @@ ReadResult read_dataset_text(std::string_view text, const std::filesystem::path&
         fast_yaml::Document document(text);
         Reader<fast_yaml::Ref> reader(file, result.diagnostics);
         result.dataset.candidates.reserve(count_candidate_lines(text));
-        document.for_each_entry([&](fast_yaml::Ref key, fast_yaml::Ref value) { reader.read_entry(key, value, result.dataset); });
+        document.for_each_entry(
+            [&](fast_yaml::Ref key, fast_yaml::Ref value) { reader.read_entry(key, value, result.dataset); });
         reader.finish(result.dataset);
         return result;
     } catch (const fast_yaml::Unsupported&) {

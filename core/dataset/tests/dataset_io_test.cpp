@@ -105,7 +105,9 @@ TEST(DatasetRoundTrip, EveryFiniteDoubleSurvivesBitForBit) {
         const Candidate& b = back.dataset.candidates[i];
         for (int k = 0; k < 3; ++k) EXPECT_EQ(std::memcmp(&a.pose.position[k], &b.pose.position[k], sizeof(double)), 0);
         ASSERT_EQ(a.gripper_parameters.size(), b.gripper_parameters.size());
-        EXPECT_EQ(std::memcmp(a.gripper_parameters.data(), b.gripper_parameters.data(), a.gripper_parameters.size() * sizeof(double)), 0);
+        EXPECT_EQ(std::memcmp(a.gripper_parameters.data(), b.gripper_parameters.data(),
+                              a.gripper_parameters.size() * sizeof(double)),
+                  0);
         EXPECT_EQ(std::memcmp(a.dofs.data(), b.dofs.data(), sizeof(double)), 0);
     }
     EXPECT_EQ(format_dataset(back.dataset), text);
@@ -186,20 +188,23 @@ TEST(DatasetErrors, WrongTypesAndMissingKeys) {
 }
 
 TEST(DatasetErrors, ZeroQuaternionIsAnErrorAndANonUnitOneIsNormalised) {
-    const ReadResult zero = read("candidate_0:\n  method: {type: 1}\n  gripper: {type: 1}\n  position: {x: 0, y: 0, z: 0}\n"
-                                 "  orientation: {x: 0, y: 0, z: 0, w: 0}\n");
+    const ReadResult zero = read(
+        "candidate_0:\n  method: {type: 1}\n  gripper: {type: 1}\n  position: {x: 0, y: 0, z: 0}\n"
+        "  orientation: {x: 0, y: 0, z: 0, w: 0}\n");
     const Diagnostic* d = find(zero.diagnostics, Severity::error, "candidate_0/orientation");
     ASSERT_NE(d, nullptr);
     EXPECT_NE(d->message.find("zero"), std::string::npos);
-    const ReadResult scaled = read("candidate_0:\n  method: {type: 1}\n  gripper: {type: 1}\n  position: {x: 0, y: 0, z: 0}\n"
-                                   "  orientation: {x: 0, y: 0, z: 0, w: 2}\n");
+    const ReadResult scaled = read(
+        "candidate_0:\n  method: {type: 1}\n  gripper: {type: 1}\n  position: {x: 0, y: 0, z: 0}\n"
+        "  orientation: {x: 0, y: 0, z: 0, w: 2}\n");
     EXPECT_FALSE(has_errors(scaled.diagnostics));
     EXPECT_NE(find(scaled.diagnostics, Severity::warning, "candidate_0/orientation"), nullptr);
     EXPECT_EQ(scaled.dataset.candidates.at(0).pose.orientation.w(), 1.0);
 }
 
 TEST(DatasetErrors, BadIdsSyntaxAndShapes) {
-    EXPECT_NE(find(read("candidate_007:\n  method: {type: 1}\n").diagnostics, Severity::error, "candidate_007"), nullptr);
+    EXPECT_NE(find(read("candidate_007:\n  method: {type: 1}\n").diagnostics, Severity::error, "candidate_007"),
+              nullptr);
     EXPECT_NE(find(read("candidate_-1: {}\n").diagnostics, Severity::error, "candidate_-1"), nullptr);
     const ReadResult syntax = read("candidate_0:\n  method: {type: 1\n  gripper: [\n");
     ASSERT_TRUE(has_errors(syntax.diagnostics));
@@ -277,20 +282,23 @@ std::string describe(const ReadResult& r) {
 TEST(DatasetFastPath, AgreesWithYamlCpp) {
     const std::vector<std::string> documents{
         snippet_4_1,
-        "# a comment\n---\ncandidate_0:  # trailing comment\n  method: {type: 1}\n  gripper: {type: 1, parameters: [1,2 , 3], DOFs: []}\n"
+        "# a comment\n---\ncandidate_0:  # trailing comment\n  method: {type: 1}\n  gripper: {type: 1, parameters: "
+        "[1,2 , 3], DOFs: []}\n"
         "  parent_frame_id: 'o''brien'\n  position: {x: +1.5e-3, y: -0, z: .5}\n"
         "  orientation:\n    x: 0\n    y: 0\n    z: 0\n    w: 1\n\n  note: \"tab\\there \\\"q\\\"\"\n",
         "candidate_0:\r\n  method: {type: 1}\r\n  gripper: {type: 1, parameters: [\r\n      1, 2]}\r\n"
         "  position: {x: 1, y: 2, z: 3}\r\n  orientation: {x: 0, y: 0, z: 0, w: 1}\r\n",
         "candidate_0:\n  method: {type: 1}\n  gripper: {type: 1, parameters: [1, .nan]}\n  position: {x: 1, y: 2}\n"
         "  orientation: {x: 0, y: 0, z: 0, w: 0}\ncandidate_0: {}\nextra_top: {a: [1, {b: c}]}\ncandidate_07: {}\n",
-        "candidate_1:\n  method:\n    type: 2\n    type: 3\n  gripper:\n  position: [1, 2, 3]\n  orientation: {x: '0', y: 0, z: 0, w: 1}\n"
+        "candidate_1:\n  method:\n    type: 2\n    type: 3\n  gripper:\n  position: [1, 2, 3]\n  orientation: {x: '0', "
+        "y: 0, z: 0, w: 1}\n"
         "  meta:\n    operator: ana\n    shift:\n      day: 2\n",
         "",
         "# only a comment\n",
     };
     for (const std::string& text : documents) {
-        EXPECT_EQ(describe(read_dataset_text(text, "f.yaml")), describe(read_dataset_text_with_yaml_cpp(text, "f.yaml")))
+        EXPECT_EQ(describe(read_dataset_text(text, "f.yaml")),
+                  describe(read_dataset_text_with_yaml_cpp(text, "f.yaml")))
             << text;
     }
 }
@@ -299,12 +307,14 @@ TEST(DatasetFastPath, AgreesWithYamlCpp) {
 TEST(DatasetFastPath, HandsTheRestOfYamlToYamlCpp) {
     const ReadResult anchors = read_dataset_text(
         "candidate_0: &grasp\n  method: {type: 1}\n  gripper: {type: 1, parameters: [1], DOFs: []}\n"
-        "  position: {x: 1, y: 2, z: 3}\n  orientation: {x: 0, y: 0, z: 0, w: 1}\ncandidate_1: *grasp\n", "f.yaml");
+        "  position: {x: 1, y: 2, z: 3}\n  orientation: {x: 0, y: 0, z: 0, w: 1}\ncandidate_1: *grasp\n",
+        "f.yaml");
     ASSERT_FALSE(has_errors(anchors.diagnostics));
     EXPECT_EQ(anchors.dataset.candidates.size(), 2u);
     const ReadResult block_list = read_dataset_text(
         "candidate_0:\n  method: {type: 1}\n  gripper:\n    type: 1\n    parameters:\n      - 125\n      - 0.5\n"
-        "  position: {x: 1, y: 2, z: 3}\n  orientation: {x: 0, y: 0, z: 0, w: 1}\n  note: |\n    two\n    lines\n", "f.yaml");
+        "  position: {x: 1, y: 2, z: 3}\n  orientation: {x: 0, y: 0, z: 0, w: 1}\n  note: |\n    two\n    lines\n",
+        "f.yaml");
     ASSERT_FALSE(has_errors(block_list.diagnostics));
     EXPECT_EQ(block_list.dataset.candidates.at(0).gripper_parameters, (std::vector<double>{125, 0.5}));
     const ReadResult broken = read_dataset_text("candidate_0:\n  method: {type: 1\n", "f.yaml");

@@ -26,8 +26,8 @@ bool crosses(const Eigen::AlignedBox3f& box, const Eigen::Vector3d& origin, cons
 
 }  // namespace
 
-MeshBvh::MeshBvh(std::vector<float> vertices, std::vector<uint32_t> triangles)
-    : vertices_(std::move(vertices)), triangles_(std::move(triangles)) {
+MeshBvh::MeshBvh(std::vector<float> vertices, std::vector<uint32_t> triangles) :
+    vertices_(std::move(vertices)), triangles_(std::move(triangles)) {
     if (vertices_.size() % 3 != 0 || triangles_.size() % 3 != 0) {
         throw std::invalid_argument("a mesh needs xyz vertex triplets and index triplets");
     }

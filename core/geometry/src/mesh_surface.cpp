@@ -6,8 +6,8 @@
 
 namespace grasp::geometry {
 
-MeshSurface::MeshSurface(const std::vector<float>& vertices, const std::vector<uint32_t>& triangles)
-    : vertices_(vertices), triangles_(triangles) {
+MeshSurface::MeshSurface(const std::vector<float>& vertices, const std::vector<uint32_t>& triangles) :
+    vertices_(vertices), triangles_(triangles) {
     if (vertices_.size() % 3 != 0 || triangles_.size() % 3 != 0) {
         throw std::invalid_argument("a mesh needs xyz vertex triplets and index triplets");
     }
@@ -40,12 +40,14 @@ MeshSurface::MeshSurface(const std::vector<float>& vertices, const std::vector<u
     volume_ = closed ? std::abs(volume) : 0.0;
     centre_of_mass_ = closed ? Eigen::Vector3d(volume_moment / volume) : Eigen::Vector3d(area_moment / total);
     for (std::size_t v = 0; v < vertex_count; ++v) {
-        radius_ = std::max(radius_, (Eigen::Map<const Eigen::Vector3f>(&vertices_[3 * v]).cast<double>() - centre_of_mass_).norm());
+        radius_ = std::max(
+            radius_, (Eigen::Map<const Eigen::Vector3f>(&vertices_[3 * v]).cast<double>() - centre_of_mass_).norm());
     }
 }
 
 Eigen::Vector3d MeshSurface::corner(std::size_t face, int k) const {
-    return Eigen::Map<const Eigen::Vector3f>(&vertices_[3 * triangles_[3 * face + static_cast<std::size_t>(k)]]).cast<double>();
+    return Eigen::Map<const Eigen::Vector3f>(&vertices_[3 * triangles_[3 * face + static_cast<std::size_t>(k)]])
+        .cast<double>();
 }
 
 SurfacePoint MeshSurface::sample(std::mt19937_64& random) const {

@@ -7,8 +7,8 @@
 
 namespace grasp::geometry {
 
-PoseError::PoseError(const std::string& key, const std::string& problem)
-    : std::invalid_argument(key.empty() ? problem : key + ": " + problem), key_(key), problem_(problem) {}
+PoseError::PoseError(const std::string& key, const std::string& problem) :
+    std::invalid_argument(key.empty() ? problem : key + ": " + problem), key_(key), problem_(problem) {}
 
 nlohmann::json pose_to_json(const Pose& pose) {
     const auto& p = pose.position;
@@ -32,15 +32,16 @@ double finite_number(const nlohmann::json& value, const std::string& key) {
 // `fallback`'s, as the dataset's maps allow).
 template <std::size_t count>
 std::array<double, count> numbers(const nlohmann::json& value, const std::string& key,
-                                  const std::array<const char*, count>& names, const std::array<double, count>& fallback,
-                                  const char* form) {
+                                  const std::array<const char*, count>& names,
+                                  const std::array<double, count>& fallback, const char* form) {
     std::array<double, count> out = fallback;
     if (value.is_array()) {
         if (value.size() != count) throw PoseError(key, std::string("expected ") + form);
         for (std::size_t i = 0; i < count; ++i) out[i] = finite_number(value[i], key);
     } else if (value.is_object()) {
         for (const auto& [member, item] : value.items()) {
-            const auto* const name = std::find_if(names.begin(), names.end(), [&](const char* n) { return member == n; });
+            const auto* const name =
+                std::find_if(names.begin(), names.end(), [&](const char* n) { return member == n; });
             if (name == names.end()) throw PoseError(key + "." + member, std::string("not part of ") + form);
             out[static_cast<std::size_t>(name - names.begin())] = finite_number(item, key + "." + member);
         }

@@ -35,7 +35,8 @@ std::optional<double> brute_force(const std::vector<float>& v, const std::vector
         const double s = n.dot(a - o) / n.dot(d);
         if (s <= 0) continue;
         const Eigen::Vector3d x = o + s * d;
-        if (n.dot((b - a).cross(x - a)) < 0 || n.dot((c - b).cross(x - b)) < 0 || n.dot((a - c).cross(x - c)) < 0) continue;
+        if (n.dot((b - a).cross(x - a)) < 0 || n.dot((c - b).cross(x - b)) < 0 || n.dot((a - c).cross(x - c)) < 0)
+            continue;
         if (!best || s < *best) best = s;
     }
     return best;
@@ -62,8 +63,8 @@ TEST(MeshBvh, HitsAUnitCubeWhereItMust) {
 }
 
 TEST(MeshBvh, AgreesWithTestingEveryTriangleOnARealPart) {
-    const grasp::scene::Mesh mesh =
-        grasp::scene::read_mesh(grasp::harness::source_dir() / "configs/scenes/support_bracket_table/support_bracket.stl", 0.1);
+    const grasp::scene::Mesh mesh = grasp::scene::read_mesh(
+        grasp::harness::source_dir() / "configs/scenes/support_bracket_table/support_bracket.stl", 0.1);
     const MeshBvh bvh(mesh.vertices, mesh.triangles);
     ASSERT_EQ(bvh.triangle_count(), mesh.triangles.size() / 3);
     const Eigen::AlignedBox3d box = bvh.bounds();
@@ -72,8 +73,10 @@ TEST(MeshBvh, AgreesWithTestingEveryTriangleOnARealPart) {
     std::normal_distribution<double> gauss;
     int hits = 0;
     for (int i = 0; i < 3000; ++i) {
-        const Eigen::Vector3d origin = box.center() + 0.15 * Eigen::Vector3d(gauss(random), gauss(random), gauss(random));
-        const Eigen::Vector3d target = box.min() + box.sizes().cwiseProduct(Eigen::Vector3d(unit(random), unit(random), unit(random)));
+        const Eigen::Vector3d origin =
+            box.center() + 0.15 * Eigen::Vector3d(gauss(random), gauss(random), gauss(random));
+        const Eigen::Vector3d target =
+            box.min() + box.sizes().cwiseProduct(Eigen::Vector3d(unit(random), unit(random), unit(random)));
         const Eigen::Vector3d direction = (target - origin).normalized();
         const auto fast = bvh.first_hit(origin, direction);
         const auto slow = brute_force(mesh.vertices, mesh.triangles, origin, direction);

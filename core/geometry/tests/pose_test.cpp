@@ -88,8 +88,8 @@ TEST(PoseAverage, TheMeanOfNoisySamplesIsTheTruePoseAndSignFlipsDoNotMatter) {
     for (int i = 0; i < 400; ++i) {
         Pose s = truth;
         s.position += Eigen::Vector3d(noise(random), noise(random), noise(random));
-        s.orientation = (truth.orientation * Eigen::Quaterniond(1.0, noise(random), noise(random), noise(random)))
-                            .normalized();
+        s.orientation =
+            (truth.orientation * Eigen::Quaterniond(1.0, noise(random), noise(random), noise(random))).normalized();
         if (i % 2 == 1) s.orientation.coeffs() *= -1.0;  // the same rotation, the other sign
         samples.push_back(s);
     }
@@ -138,8 +138,9 @@ TEST(PoseJson, NamesTheKeyOfWhatIsWrong) {
         }
         return "accepted";
     };
-    EXPECT_EQ(message("up"), "camera_to_world: expected [x, y, z, qx, qy, qz, qw] or {position: [x, y, z], "
-                             "orientation: [x, y, z, w]}");
+    EXPECT_EQ(message("up"),
+              "camera_to_world: expected [x, y, z, qx, qy, qz, qw] or {position: [x, y, z], "
+              "orientation: [x, y, z, w]}");
     EXPECT_EQ(message({{"position", {1, 2}}}), "camera_to_world.position: expected [x, y, z]");
     EXPECT_EQ(message({{"position", {1, "2", 3}}}), "camera_to_world.position: expected a number");
     EXPECT_EQ(message({{"orientation", {0, 0, 0, 0}}}), "camera_to_world.orientation: must be a non-zero quaternion");
@@ -147,8 +148,9 @@ TEST(PoseJson, NamesTheKeyOfWhatIsWrong) {
               "camera_to_world.orientaton: unknown; a pose has a position and an orientation")
         << "a misspelt member must not silently mean the identity";
     EXPECT_EQ(message({{"position", {{"x", 1}, {"q", 2}}}}), "camera_to_world.position.q: not part of [x, y, z]");
-    EXPECT_EQ(message({1, 2, 3, 0, 0, 0}), "camera_to_world: expected [x, y, z, qx, qy, qz, qw] or {position: "
-                                           "[x, y, z], orientation: [x, y, z, w]}");
+    EXPECT_EQ(message({1, 2, 3, 0, 0, 0}),
+              "camera_to_world: expected [x, y, z, qx, qy, qz, qw] or {position: "
+              "[x, y, z], orientation: [x, y, z, w]}");
     EXPECT_EQ(message({1, 2, 3, 0, 0, 0, 0}), "camera_to_world: must be a non-zero quaternion");
 }
 
@@ -157,7 +159,8 @@ TEST(PoseJson, ReadsTheRequestArrayAndTheDatasetsMapForms) {
     EXPECT_TRUE(from_array.position.isApprox(Eigen::Vector3d(0.5, 0, 0.02)));
     EXPECT_EQ(from_array.orientation.w(), 1.0) << "normalised";
     const Pose from_maps = pose_from_json(
-        {{"position", {{"x", 0.1}, {"z", 0.3}}}, {"orientation", {{"x", 1}, {"y", 0}, {"z", 0}, {"w", 0}}}}, "tcp_offset");
+        {{"position", {{"x", 0.1}, {"z", 0.3}}}, {"orientation", {{"x", 1}, {"y", 0}, {"z", 0}, {"w", 0}}}},
+        "tcp_offset");
     EXPECT_TRUE(from_maps.position.isApprox(Eigen::Vector3d(0.1, 0, 0.3))) << "a missing coordinate is 0";
     EXPECT_EQ(from_maps.orientation.x(), 1.0);
 }

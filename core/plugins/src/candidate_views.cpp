@@ -35,7 +35,8 @@ std::vector<dataset::ExtraKey> extras_from_json(const nlohmann::json& object) {
     for (const auto& [key, value] : object.items()) {
         const bool is_section = std::find(sections.begin(), sections.end(), key) != sections.end();
         if (is_section && value.is_object()) {
-            for (const auto& [inner, inner_value] : value.items()) extras.push_back({key, inner, json_to_yaml(inner_value)});
+            for (const auto& [inner, inner_value] : value.items())
+                extras.push_back({key, inner, json_to_yaml(inner_value)});
         } else {
             extras.push_back({"", key, json_to_yaml(value)});
         }
@@ -88,8 +89,11 @@ CandidateViews::CandidateViews(const std::vector<dataset::Candidate>& candidates
 grasp_candidate_array CandidateViews::array() const { return {views_.data(), views_.size(), sizeof(grasp_candidate)}; }
 
 CandidateCollector::CandidateCollector(const std::vector<dataset::Candidate>* sources,
-                                       const CandidateViews* source_views, bool keep_origins)
-    : sources_(sources), source_views_(source_views), sink_{this, &CandidateCollector::emit}, keep_origins_(keep_origins) {
+                                       const CandidateViews* source_views, bool keep_origins) :
+    sources_(sources),
+    source_views_(source_views),
+    sink_{this, &CandidateCollector::emit},
+    keep_origins_(keep_origins) {
     if (sources_ != nullptr) {  // most steps emit about as many candidates as they read
         candidates_.reserve(sources_->size());
         source_indices_.reserve(sources_->size());
@@ -143,7 +147,8 @@ grasp_status CandidateCollector::add(const grasp_candidate& view, int64_t source
     dataset::Candidate candidate;
     candidate.id = view.id ? view.id : dataset::candidate_id(next_index_);
     std::size_t index = 0;
-    if (!dataset::parse_candidate_id(candidate.id, index)) return refuse("id '" + candidate.id + "' is not candidate_<n>");
+    if (!dataset::parse_candidate_id(candidate.id, index))
+        return refuse("id '" + candidate.id + "' is not candidate_<n>");
     if (seen(index)) return refuse("id '" + candidate.id + "' was emitted twice");
     candidate.method_type = view.method_type;
     candidate.gripper_type = view.gripper_type;

@@ -51,22 +51,33 @@ std::vector<fs::path> find_plugin_files(const std::vector<fs::path>& locations) 
 
 PluginDescription describe(const grasp_plugin_descriptor& d, const PluginLibrary& library) {
     auto text = [](const char* s) { return std::string(s ? s : ""); };
-    return {text(d.id),          text(d.name),    text(d.vendor), text(d.version),
-            text(d.description), text(d.license), text(d.url),    grasp_kind_name(d.kind),
-            d.flags,             text(d.config_schema), format_version(library.abi_version()), library.path()};
+    return {text(d.id),
+            text(d.name),
+            text(d.vendor),
+            text(d.version),
+            text(d.description),
+            text(d.license),
+            text(d.url),
+            grasp_kind_name(d.kind),
+            d.flags,
+            text(d.config_schema),
+            format_version(library.abi_version()),
+            library.path()};
 }
 
 nlohmann::json to_json(const PluginDescription& d) {
-    return {{"id", d.id},           {"name", d.name},       {"version", d.version},
-            {"kind", d.kind},       {"abi", d.abi},         {"path", d.path.string()},
-            {"vendor", d.vendor},   {"description", d.description}, {"license", d.license},
-            {"url", d.url},         {"flags", d.flags},     {"config_schema", d.config_schema}};
+    return {{"id", d.id},           {"name", d.name},
+            {"version", d.version}, {"kind", d.kind},
+            {"abi", d.abi},         {"path", d.path.string()},
+            {"vendor", d.vendor},   {"description", d.description},
+            {"license", d.license}, {"url", d.url},
+            {"flags", d.flags},     {"config_schema", d.config_schema}};
 }
 
 PluginDescription description_from_json(const nlohmann::json& j) {
-    return {j.at("id"),      j.at("name"),    j.at("vendor"), j.at("version"), j.at("description"),
-            j.at("license"), j.at("url"),     j.at("kind"),   j.at("flags"),   j.at("config_schema"),
-            j.at("abi"),     j.at("path").get<std::string>()};
+    return {j.at("id"),          j.at("name"),          j.at("vendor"), j.at("version"),
+            j.at("description"), j.at("license"),       j.at("url"),    j.at("kind"),
+            j.at("flags"),       j.at("config_schema"), j.at("abi"),    j.at("path").get<std::string>()};
 }
 
 nlohmann::json to_json(const ProbeReport& report) {
@@ -81,7 +92,8 @@ ProbeReport probe_in_process(const fs::path& path) {
     ProbeReport report{path, std::nullopt, {}};
     try {
         const auto library = PluginLibrary::open(path);
-        for (const grasp_plugin_descriptor* d : library->descriptors()) report.plugins.push_back(describe(*d, *library));
+        for (const grasp_plugin_descriptor* d : library->descriptors())
+            report.plugins.push_back(describe(*d, *library));
         if (report.plugins.empty()) report.error = path.string() + ": the library holds no plugin";
     } catch (const std::exception& e) {
         report.error = e.what();
@@ -107,7 +119,8 @@ ProbeReport probe_in_child(const fs::path& path, std::chrono::duration<double> t
     return report;
 }
 
-Catalog Catalog::scan(const std::vector<fs::path>& files, std::chrono::duration<double> timeout, const fs::path& helper) {
+Catalog Catalog::scan(const std::vector<fs::path>& files, std::chrono::duration<double> timeout,
+                      const fs::path& helper) {
     constexpr std::size_t parallel_probes = 4;
     std::vector<ProbeReport> reports(files.size());
     for (std::size_t start = 0; start < files.size(); start += parallel_probes) {
@@ -139,7 +152,8 @@ Catalog Catalog::scan(const std::vector<fs::path>& files, std::chrono::duration<
 const PluginDescription* Catalog::find(const std::string& id_or_name, const std::string& kind) const {
     for (const bool by_id : {true, false}) {
         for (const PluginDescription& plugin : plugins_) {
-            if ((by_id ? plugin.id : plugin.name) == id_or_name && (kind.empty() || plugin.kind == kind)) return &plugin;
+            if ((by_id ? plugin.id : plugin.name) == id_or_name && (kind.empty() || plugin.kind == kind))
+                return &plugin;
         }
     }
     return nullptr;

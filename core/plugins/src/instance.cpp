@@ -18,18 +18,23 @@ namespace {
 
 spdlog::level::level_enum to_spdlog(int32_t level) {
     switch (level) {
-    case GRASP_LOG_TRACE: return spdlog::level::trace;
-    case GRASP_LOG_DEBUG: return spdlog::level::debug;
-    case GRASP_LOG_INFO: return spdlog::level::info;
-    case GRASP_LOG_WARN: return spdlog::level::warn;
-    default: return spdlog::level::err;
+    case GRASP_LOG_TRACE:
+        return spdlog::level::trace;
+    case GRASP_LOG_DEBUG:
+        return spdlog::level::debug;
+    case GRASP_LOG_INFO:
+        return spdlog::level::info;
+    case GRASP_LOG_WARN:
+        return spdlog::level::warn;
+    default:
+        return spdlog::level::err;
     }
 }
 
 }  // namespace
 
-HostServices::HostServices(std::string plugin_name, HostOptions options)
-    : plugin_name_(std::move(plugin_name)), options_(std::move(options)), host_{} {
+HostServices::HostServices(std::string plugin_name, HostOptions options) :
+    plugin_name_(std::move(plugin_name)), options_(std::move(options)), host_{} {
     if (!options_.cancelled) options_.cancelled = std::make_shared<std::atomic<bool>>(false);
     // Absolute, so a path the plugin got from resolve_path and hands back (to read_dataset, say) is not resolved twice.
     options_.config_dir = std::filesystem::absolute(options_.config_dir).lexically_normal();
@@ -44,12 +49,15 @@ HostServices::HostServices(std::string plugin_name, HostOptions options)
     host_.report_progress = [](const grasp_host* host, double fraction, const char* stage) {
         if (const auto& callback = self(host).options_.on_progress) callback(fraction, stage ? stage : "");
     };
-    host_.is_cancelled = [](const grasp_host* host) -> int32_t { return self(host).options_.cancelled->load() ? 1 : 0; };
+    host_.is_cancelled = [](const grasp_host* host) -> int32_t {
+        return self(host).options_.cancelled->load() ? 1 : 0;
+    };
     host_.resolve_path = [](const grasp_host* host, const char* path, char* out, uint32_t capacity,
                             uint32_t* required) -> grasp_status {
         if (path == nullptr) return GRASP_ERROR_INVALID_ARGUMENT;
         const std::filesystem::path given(path);
-        std::filesystem::path found = given.is_absolute() ? given : (self(host).options_.config_dir / given).lexically_normal();
+        std::filesystem::path found =
+            given.is_absolute() ? given : (self(host).options_.config_dir / given).lexically_normal();
         // A relative path that is not beside the config may name a file grasp ships (robots/ur5_robot.urdf).
         if (std::error_code error; !given.is_absolute() && !std::filesystem::exists(found, error) &&
                                    std::filesystem::exists(installation::configs_dir() / given, error)) {
@@ -88,8 +96,8 @@ HostServices::HostServices(std::string plugin_name, HostOptions options)
 HostServices& HostServices::self(const grasp_host* host) { return *static_cast<HostServices*>(host->host_data); }
 
 PluginInstance::PluginInstance(std::shared_ptr<PluginLibrary> library, const std::string& plugin_id,
-                               const nlohmann::json& config, HostOptions options)
-    : library_(std::move(library)), descriptor_(library_->find(plugin_id)) {
+                               const nlohmann::json& config, HostOptions options) :
+    library_(std::move(library)), descriptor_(library_->find(plugin_id)) {
     const std::string where = library_->path().string() + ": plugin '" + plugin_id + "'";
     if (descriptor_ == nullptr) throw PluginError(where + ": no such plugin in the library");
     host_ = std::make_unique<HostServices>(descriptor_->name ? descriptor_->name : plugin_id, std::move(options));
@@ -101,7 +109,8 @@ PluginInstance::PluginInstance(std::shared_ptr<PluginLibrary> library, const std
         factory.create(&factory, plugin_id.c_str(), host_->raw(), config_text.c_str(), &plugin_, &error);
     if (status != GRASP_OK || plugin_ == nullptr) {
         if (plugin_ != nullptr && plugin_->destroy != nullptr) plugin_->destroy(plugin_);
-        throw PluginError(where + ": " + grasp_status_name(status) + (message[0] ? ": " + std::string(message.data()) : ""));
+        throw PluginError(where + ": " + grasp_status_name(status) +
+                          (message[0] ? ": " + std::string(message.data()) : ""));
     }
     if (plugin_->destroy == nullptr || plugin_->get_interface == nullptr) {
         throw PluginError(where + ": the instance has a NULL function");

@@ -22,8 +22,8 @@ std::string format_version(const grasp_abi_version& version) {
     return std::to_string(version.major) + "." + std::to_string(version.minor) + "." + std::to_string(version.patch);
 }
 
-PluginLibrary::PluginLibrary(std::filesystem::path path, std::unique_ptr<Handle> handle)
-    : path_(std::move(path)), handle_(std::move(handle)) {}
+PluginLibrary::PluginLibrary(std::filesystem::path path, std::unique_ptr<Handle> handle) :
+    path_(std::move(path)), handle_(std::move(handle)) {}
 
 std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& path) {
     const std::lock_guard<std::mutex> lock(loading_mutex());

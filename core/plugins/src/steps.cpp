@@ -37,8 +37,8 @@ std::vector<Step> read_steps(const YAML::Node& map, const std::filesystem::path&
         const char* begin = name.data();
         const auto [last, failure] =
             std::from_chars(begin, begin + (underscore == std::string::npos ? 0 : underscore), step.order);
-        if (underscore == std::string::npos || underscore == 0 || failure != std::errc() || last != begin + underscore ||
-            step.order < 0 || underscore + 1 == name.size()) {
+        if (underscore == std::string::npos || underscore == 0 || failure != std::errc() ||
+            last != begin + underscore || step.order < 0 || underscore + 1 == name.size()) {
             error(entry.first, step.key, "a step is named <order>_<" + spec.method_label + ">, e.g. " + spec.example);
             continue;
         }
@@ -50,13 +50,14 @@ std::vector<Step> read_steps(const YAML::Node& map, const std::filesystem::path&
         const PluginDescription* plugin = catalog.find(step.method, spec.kind);
         if (plugin == nullptr) {
             error(entry.first, step.key,
-                  "no " + spec.kind_label + " plugin named '" + step.method + "' (available: " + available(catalog, spec.kind) + ")");
+                  "no " + spec.kind_label + " plugin named '" + step.method +
+                      "' (available: " + available(catalog, spec.kind) + ")");
             continue;
         }
         step.plugin = *plugin;
         try {
-            step.config =
-                config::checked_plugin_config(entry.second, file, step.key, nlohmann::json::parse(plugin->config_schema));
+            step.config = config::checked_plugin_config(entry.second, file, step.key,
+                                                        nlohmann::json::parse(plugin->config_schema));
         } catch (const InputError& e) {
             diagnostics.insert(diagnostics.end(), e.diagnostics().begin(), e.diagnostics().end());
             continue;

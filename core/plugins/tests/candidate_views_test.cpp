@@ -25,7 +25,8 @@ TEST(CandidateViews, ViewsPointAtTheCandidates) {
     EXPECT_EQ(view.gripper_parameter_count, 2u);
     EXPECT_EQ(view.gripper_parameters[0], 1.5);
     EXPECT_EQ(view.pose.position[0], 0.1);
-    EXPECT_EQ(nlohmann::json::parse(view.extra_json), nlohmann::json::parse(R"({"method": {"operator": "ana"}, "quality": 0.25})"));
+    EXPECT_EQ(nlohmann::json::parse(view.extra_json),
+              nlohmann::json::parse(R"({"method": {"operator": "ana"}, "quality": 0.25})"));
 }
 
 TEST(CandidateCollector, KeepsTheSourcesUnknownKeysExactlyAsRead) {
@@ -38,7 +39,8 @@ TEST(CandidateCollector, KeepsTheSourcesUnknownKeysExactlyAsRead) {
     const auto& out = collector.candidates().at(0);
     EXPECT_EQ(out.id, "candidate_0");
     ASSERT_EQ(out.extras.size(), 2u);
-    const auto quality = std::find_if(out.extras.begin(), out.extras.end(), [](const auto& e) { return e.key == "quality"; });
+    const auto quality =
+        std::find_if(out.extras.begin(), out.extras.end(), [](const auto& e) { return e.key == "quality"; });
     ASSERT_NE(quality, out.extras.end());
     EXPECT_EQ(quality->value.Scalar(), "0.250") << "the text as written, not a re-encoding";
     EXPECT_EQ(collector.origins().at(0), "twin");

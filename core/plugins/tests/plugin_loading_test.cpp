@@ -39,8 +39,9 @@ TEST(PluginLibrary, OpensABuiltinAndCreatesAnInstance) {
 TEST(PluginLibrary, AnInstanceKeepsItsLibraryLoaded) {
     auto instance = harness::make_instance(harness::builtin_plugin("grasp_scoring_euclidean"));
     // No other reference to the library is left: calling into it must still work.
-    const auto result = harness::score(*instance, harness::make_context({}, {{0, 0, 1}, Eigen::Quaterniond::Identity()}),
-                                       {harness::make_candidate({0, 0, 0})});
+    const auto result =
+        harness::score(*instance, harness::make_context({}, {{0, 0, 1}, Eigen::Quaterniond::Identity()}),
+                       {harness::make_candidate({0, 0, 0})});
     EXPECT_EQ(result.status, GRASP_OK);
     EXPECT_DOUBLE_EQ(result.costs[0], 1.0);
 }
@@ -69,7 +70,8 @@ TEST(PluginLibrary, AFutureAbiIsRefusedNamingTheFileAndBothVersions) {
 TEST(PluginLibrary, LoadFailuresSayWhy) {
     EXPECT_NE(open_error(harness::broken_plugin("missing_symbol")).find("undefined symbol"), std::string::npos);
     EXPECT_NE(open_error(harness::broken_plugin("null_entry")).find("returned NULL"), std::string::npos);
-    EXPECT_NE(open_error("/lib/x86_64-linux-gnu/libm.so.6").find("does not export grasp_plugin_entry"), std::string::npos);
+    EXPECT_NE(open_error("/lib/x86_64-linux-gnu/libm.so.6").find("does not export grasp_plugin_entry"),
+              std::string::npos);
     harness::TemporaryFolder folder;
     std::ofstream(folder.path() / "garbage.so") << "not an ELF file";
     EXPECT_NE(open_error(folder.path() / "garbage.so").find("cannot load"), std::string::npos);
@@ -80,7 +82,8 @@ TEST(HostServices, ResolvedPathsAreAbsoluteSoTheyAreNotResolvedTwice) {
     options.config_dir = "examples/postprocess";
     plugins::HostServices services("test", options);
     std::array<char, 4096> out{};
-    ASSERT_EQ(services.raw()->resolve_path(services.raw(), "support_bracket", out.data(), out.size(), nullptr), GRASP_OK);
+    ASSERT_EQ(services.raw()->resolve_path(services.raw(), "support_bracket", out.data(), out.size(), nullptr),
+              GRASP_OK);
     const fs::path once(out.data());
     EXPECT_TRUE(once.is_absolute()) << once;
     EXPECT_EQ(once, fs::absolute("examples/postprocess/support_bracket").lexically_normal());
@@ -110,8 +113,9 @@ TEST(Discovery, FindsSharedObjectsOnceInNameOrder) {
 
 TEST(Catalog, BrokenLibrariesBecomeErrorsAndTheRestIsListed) {
     const std::vector<fs::path> files{harness::builtin_plugin("grasp_scoring_euclidean"),
-                                      harness::broken_plugin("crash_in_entry"), harness::broken_plugin("hang_in_create"),
-                                      harness::broken_plugin("future_abi"), harness::broken_plugin("missing_symbol")};
+                                      harness::broken_plugin("crash_in_entry"),
+                                      harness::broken_plugin("hang_in_create"), harness::broken_plugin("future_abi"),
+                                      harness::broken_plugin("missing_symbol")};
     const Catalog catalog = Catalog::scan(files, std::chrono::seconds(5), harness::probe_helper());
     ASSERT_EQ(catalog.plugins().size(), 2u) << "euclidean, and the hanging plugin, whose probe does not create it";
     EXPECT_NE(catalog.find("euclidean", "scoring"), nullptr);
@@ -132,7 +136,8 @@ TEST(Catalog, DuplicateIdsKeepTheFirstLibrary) {
     const auto file = harness::builtin_plugin("grasp_scoring_euclidean");
     harness::TemporaryFolder folder;
     fs::copy_file(file, folder.path() / "copy.so");
-    const Catalog catalog = Catalog::scan({file, folder.path() / "copy.so"}, std::chrono::seconds(5), harness::probe_helper());
+    const Catalog catalog =
+        Catalog::scan({file, folder.path() / "copy.so"}, std::chrono::seconds(5), harness::probe_helper());
     ASSERT_EQ(catalog.plugins().size(), 1u);
     EXPECT_EQ(catalog.plugins()[0].path, file);
     ASSERT_EQ(catalog.errors().size(), 1u);

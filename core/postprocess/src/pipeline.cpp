@@ -30,18 +30,21 @@ public:
             error(root, "", "a pipeline file is a map with a 'pipeline' entry");
             throw InputError(diagnostics_);
         }
-        const std::set<std::string> known{"output_file_path", "output_log_path", "apm_mode", "ros_verbosity_level",
-                                          "log_level", "pipeline"};
+        const std::set<std::string> known{"output_file_path",    "output_log_path", "apm_mode",
+                                          "ros_verbosity_level", "log_level",       "pipeline"};
         for (const auto& entry : root) {
             if (!known.count(entry.first.Scalar())) {
-                error(entry.first, entry.first.Scalar(), "unknown key (known keys: apm_mode, output_file_path, "
-                                                         "output_log_path, pipeline, ros_verbosity_level)");
+                error(entry.first, entry.first.Scalar(),
+                      "unknown key (known keys: apm_mode, output_file_path, "
+                      "output_log_path, pipeline, ros_verbosity_level)");
             }
         }
         const fs::path folder = file_.parent_path();
         const std::string output = text(root, "output_file_path");
-        pipeline.output_file = output.empty() ? folder / (file_.stem().string() + ".output.yaml") : resolve(folder, output);
-        if (const std::string log = text(root, "output_log_path"); !log.empty()) pipeline.log_file = resolve(folder, log);
+        pipeline.output_file =
+            output.empty() ? folder / (file_.stem().string() + ".output.yaml") : resolve(folder, output);
+        if (const std::string log = text(root, "output_log_path"); !log.empty())
+            pipeline.log_file = resolve(folder, log);
         pipeline.append = flag(root, "apm_mode");
         read_level(root, pipeline);
         read_steps(root, pipeline);
@@ -93,9 +96,11 @@ private:
             error(steps ? steps : root, "pipeline", "expected a map of <order>_<METHOD> steps");
             return;
         }
-        pipeline.steps = plugins::read_steps(steps, file_, {"pipeline/", "postprocessing", "post-processing", "METHOD", "1_DISTANCE_FILTER"},
-                                             catalog_, diagnostics_);
-        if (!pipeline.steps.empty() && !has_errors(diagnostics_) && !(pipeline.steps.front().plugin.flags & GRASP_FLAG_LOADER)) {
+        pipeline.steps = plugins::read_steps(
+            steps, file_, {"pipeline/", "postprocessing", "post-processing", "METHOD", "1_DISTANCE_FILTER"}, catalog_,
+            diagnostics_);
+        if (!pipeline.steps.empty() && !has_errors(diagnostics_) &&
+            !(pipeline.steps.front().plugin.flags & GRASP_FLAG_LOADER)) {
             const Step& first = pipeline.steps.front();
             diagnostics_.push_back({Severity::error, first.location, first.key,
                                     "the first step (lowest order) must be a loader such as LOAD_CANDIDATES"});
@@ -138,7 +143,8 @@ StepRun run_step(const Step& step, plugins::PluginInstance& instance, const std:
     run.candidates = std::move(collector.candidates());
     if (debug) {
         for (std::size_t i = 0; i < run.candidates.size(); ++i) {
-            if (!collector.origins()[i].empty()) spdlog::debug("{}: {} <- {}", step.key, run.candidates[i].id, collector.origins()[i]);
+            if (!collector.origins()[i].empty())
+                spdlog::debug("{}: {} <- {}", step.key, run.candidates[i].id, collector.origins()[i]);
         }
     }
     std::vector<bool> used(input.size(), false);
@@ -149,8 +155,13 @@ StepRun run_step(const Step& step, plugins::PluginInstance& instance, const std:
             ++derived;
         }
     }
-    run.summary = {step.order, step.method, input.size(), run.candidates.size(), run.candidates.size() - derived,
-                   input.size() - derived, seconds};
+    run.summary = {step.order,
+                   step.method,
+                   input.size(),
+                   run.candidates.size(),
+                   run.candidates.size() - derived,
+                   input.size() - derived,
+                   seconds};
     return run;
 }
 
@@ -171,8 +182,8 @@ RunResult run_pipeline(const Pipeline& pipeline, const RunOptions& options) {
         plugins::HostOptions host;
         host.config_dir = pipeline.file.parent_path();
         try {
-            instances.push_back(std::make_unique<plugins::PluginInstance>(plugins::PluginLibrary::open(step.plugin.path),
-                                                                          step.plugin.id, step.config, host));
+            instances.push_back(std::make_unique<plugins::PluginInstance>(
+                plugins::PluginLibrary::open(step.plugin.path), step.plugin.id, step.config, host));
         } catch (const plugins::PluginError& e) {
             throw plugins::PluginError(step.key + ": " + e.what());
         }
@@ -184,8 +195,8 @@ RunResult run_pipeline(const Pipeline& pipeline, const RunOptions& options) {
         const Step& step = pipeline.steps[i];
         StepRun run = run_step(step, *instances[i], candidates, pipeline.file);
         const StepSummary& s = run.summary;
-        spdlog::info("{:>3} {:<18} in {:>8}  out {:>8}  added {:>8}  removed {:>8}  {:>9.3f} ms", s.order, s.method, s.in,
-                     s.out, s.added, s.removed, s.seconds * 1e3);
+        spdlog::info("{:>3} {:<18} in {:>8}  out {:>8}  added {:>8}  removed {:>8}  {:>9.3f} ms", s.order, s.method,
+                     s.in, s.out, s.added, s.removed, s.seconds * 1e3);
         result.steps.push_back(s);
         candidates = std::move(run.candidates);
         if (options.on_step) options.on_step(s);
@@ -201,8 +212,9 @@ RunResult run_pipeline(const Pipeline& pipeline, const RunOptions& options) {
                                     std::make_move_iterator(candidates.end()));
     dataset::write_dataset(pipeline.output_file, result.output);
     result.written = true;
-    spdlog::info("wrote {} candidates to {}{}", result.output.candidates.size(), pipeline.output_file.string(),
-                 result.kept_from_existing ? " (" + std::to_string(result.kept_from_existing) + " were already there)" : "");
+    spdlog::info(
+        "wrote {} candidates to {}{}", result.output.candidates.size(), pipeline.output_file.string(),
+        result.kept_from_existing ? " (" + std::to_string(result.kept_from_existing) + " were already there)" : "");
     return result;
 }
 
@@ -210,11 +222,12 @@ nlohmann::json to_json(const Pipeline& pipeline, const RunResult& result) {
     nlohmann::json steps = nlohmann::json::array();
     for (std::size_t i = 0; i < pipeline.steps.size(); ++i) {
         const Step& step = pipeline.steps[i];
-        nlohmann::json entry{{"order", step.order}, {"method", step.method}, {"plugin", step.plugin.id},
-                             {"config", step.config}};
+        nlohmann::json entry{
+            {"order", step.order}, {"method", step.method}, {"plugin", step.plugin.id}, {"config", step.config}};
         if (i < result.steps.size()) {
             const StepSummary& s = result.steps[i];
-            entry.update({{"in", s.in}, {"out", s.out}, {"added", s.added}, {"removed", s.removed}, {"seconds", s.seconds}});
+            entry.update(
+                {{"in", s.in}, {"out", s.out}, {"added", s.added}, {"removed", s.removed}, {"seconds", s.seconds}});
         }
         steps.push_back(entry);
     }

@@ -13,9 +13,9 @@ namespace fs = std::filesystem;
 namespace {
 
 const plugins::Catalog& builtins() {
-    static const plugins::Catalog catalog = plugins::Catalog::scan(
-        plugins::find_plugin_files({harness::build_dir() / "lib" / "grasp" / "plugins"}), std::chrono::seconds(10),
-        harness::probe_helper());
+    static const plugins::Catalog catalog =
+        plugins::Catalog::scan(plugins::find_plugin_files({harness::build_dir() / "lib" / "grasp" / "plugins"}),
+                               std::chrono::seconds(10), harness::probe_helper());
     return catalog;
 }
 
@@ -23,7 +23,8 @@ const plugins::Catalog& builtins() {
 struct Workspace {
     harness::TemporaryFolder folder;
     Workspace() {
-        fs::copy(harness::source_dir() / "examples" / "postprocess" / "support_bracket", folder.path() / "support_bracket");
+        fs::copy(harness::source_dir() / "examples" / "postprocess" / "support_bracket",
+                 folder.path() / "support_bracket");
     }
     fs::path write(const std::string& text) const {
         const fs::path file = folder.path() / "pipeline.yaml";
@@ -63,14 +64,16 @@ TEST(Pipeline, TheThesisSnippetRunsAsWritten) {
     EXPECT_EQ(result.steps[2].added, result.steps[1].out);
     const auto written = dataset::load_dataset(pipeline.output_file);
     ASSERT_EQ(written.candidates.size(), result.steps[2].out);
-    for (std::size_t i = 0; i < written.candidates.size(); ++i) EXPECT_EQ(written.candidates[i].id, dataset::candidate_id(i));
+    for (std::size_t i = 0; i < written.candidates.size(); ++i)
+        EXPECT_EQ(written.candidates[i].id, dataset::candidate_id(i));
     EXPECT_EQ(written.candidates[0].extras.size(), 1u) << "the demonstration note survives the pipeline";
 }
 
 TEST(Pipeline, StepsRunInIntegerOrderNotFileOrder) {
     Workspace workspace;
-    const auto file = workspace.write(std::string("pipeline:\n  10_TCP_ANGLE_TWIN: {Rz: 90}\n  9_DISTANCE_FILTER: {}\n") +
-                                      "  2_LOAD_CANDIDATES: {model_file_name: support_bracket}\n");
+    const auto file =
+        workspace.write(std::string("pipeline:\n  10_TCP_ANGLE_TWIN: {Rz: 90}\n  9_DISTANCE_FILTER: {}\n") +
+                        "  2_LOAD_CANDIDATES: {model_file_name: support_bracket}\n");
     const auto pipeline = postprocess::load_pipeline(file, builtins());
     ASSERT_EQ(pipeline.steps.size(), 3u);
     EXPECT_EQ(pipeline.steps[0].method, "LOAD_CANDIDATES");
@@ -88,12 +91,15 @@ TEST(Pipeline, BadConfigsGetFileLineAndKey) {
     const auto lines = errors_of(file);
     const std::string f = file.string();
     auto has = [&](const std::string& text) {
-        return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(text) != std::string::npos; });
+        return std::any_of(lines.begin(), lines.end(),
+                           [&](const std::string& l) { return l.find(text) != std::string::npos; });
     };
     EXPECT_TRUE(has(f + ":1:11: error: apm_mode: expected true or false")) << ::testing::PrintToString(lines);
     EXPECT_TRUE(has(f + ":2:1: error: verbosity: unknown key"));
-    EXPECT_TRUE(has(f + ":8:39: error: pipeline/1_DISTANCE_FILTER/abs_euclidean_distance_threshold: must be at least 0"));
-    EXPECT_TRUE(has(f + ":9:3: error: pipeline/2_MAGIC_FILTER: no post-processing plugin named 'MAGIC_FILTER' (available: "));
+    EXPECT_TRUE(
+        has(f + ":8:39: error: pipeline/1_DISTANCE_FILTER/abs_euclidean_distance_threshold: must be at least 0"));
+    EXPECT_TRUE(
+        has(f + ":9:3: error: pipeline/2_MAGIC_FILTER: no post-processing plugin named 'MAGIC_FILTER' (available: "));
     EXPECT_TRUE(has("DISTANCE_FILTER, LOAD_CANDIDATES, OBJ_ANGLE_TWIN, TCP_ANGLE_TWIN)"));
     EXPECT_TRUE(has(f + ":10:") && has("pipeline/3_TCP_ANGLE_TWIN/Rq: unknown key"));
     EXPECT_TRUE(has(f + ":11:3: error: pipeline/x_OOPS: a step is named <order>_<METHOD>"));
@@ -102,16 +108,19 @@ TEST(Pipeline, BadConfigsGetFileLineAndKey) {
 
 TEST(Pipeline, TheFirstStepMustBeALoader) {
     Workspace workspace;
-    const auto lines = errors_of(workspace.write(std::string("pipeline:\n  0_TCP_ANGLE_TWIN: {}\n") + "  1_LOAD_CANDIDATES: {}\n"));
+    const auto lines =
+        errors_of(workspace.write(std::string("pipeline:\n  0_TCP_ANGLE_TWIN: {}\n") + "  1_LOAD_CANDIDATES: {}\n"));
     ASSERT_EQ(lines.size(), 1u);
     EXPECT_NE(lines[0].find(":2:3: error: pipeline/0_TCP_ANGLE_TWIN: the first step (lowest order) must be a loader"),
-              std::string::npos) << lines[0];
+              std::string::npos)
+        << lines[0];
     EXPECT_FALSE(errors_of(workspace.write("pipeline: {}\n")).empty());
 }
 
 TEST(Pipeline, AppendModeAddsAfterTheExistingOutputWithoutCollisions) {
     Workspace workspace;
-    const auto file = workspace.write(std::string("output_file_path: out/merged.yaml\napm_mode: true\npipeline:\n") + loader);
+    const auto file =
+        workspace.write(std::string("output_file_path: out/merged.yaml\napm_mode: true\npipeline:\n") + loader);
     fs::create_directories(workspace.folder.path() / "out");
     const auto pipeline = postprocess::load_pipeline(file, builtins());
     const auto first = postprocess::run_pipeline(pipeline);

@@ -31,7 +31,8 @@ FILE* quiet() {
 
 }  // namespace
 
-std::vector<Wrench> primitive_wrenches(const std::vector<Contact>& contacts, const ContactModel& model, const Frame& frame) {
+std::vector<Wrench> primitive_wrenches(const std::vector<Contact>& contacts, const ContactModel& model,
+                                       const Frame& frame) {
     std::vector<Wrench> wrenches;
     const int edges = std::max(model.cone_edges, 3);
     wrenches.reserve(contacts.size() * static_cast<std::size_t>(edges) * (model.soft_finger ? 2 : 1));
@@ -75,10 +76,12 @@ Quality evaluate(const std::vector<Wrench>& wrenches) {
     qhT* qh = &state;
     qh_zero(qh, quiet());
     char options[] = "qhull Qt";
-    const int status = qh_new_qhull(qh, 6, static_cast<int>(wrenches.size()), points.data(), False, options, nullptr, quiet());
+    const int status =
+        qh_new_qhull(qh, 6, static_cast<int>(wrenches.size()), points.data(), False, options, nullptr, quiet());
     if (status != 0) {
-        quality.why = "the wrenches span fewer than 6 dimensions (two hard contacts cannot resist torque about "
-                      "the line between them)";
+        quality.why =
+            "the wrenches span fewer than 6 dimensions (two hard contacts cannot resist torque about "
+            "the line between them)";
     } else {
         double nearest = std::numeric_limits<double>::infinity();
         facetT* facet;

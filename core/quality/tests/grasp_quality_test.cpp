@@ -53,8 +53,9 @@ TEST(GraspQuality, OppositeFacesOfACubeWithSoftFingersAreInForceClosure) {
         smallest = std::min(smallest, h);
     }
     EXPECT_LT(smallest, 3.0 * q.epsilon) << "sampled directions never came near the hull's nearest facet";
-    std::printf("cube, opposite faces, soft fingers, mu 0.5: epsilon %.4f, smallest sampled support %.4f, volume %.3g\n",
-                q.epsilon, smallest, q.volume);
+    std::printf(
+        "cube, opposite faces, soft fingers, mu 0.5: epsilon %.4f, smallest sampled support %.4f, volume %.3g\n",
+        q.epsilon, smallest, q.volume);
 }
 
 TEST(GraspQuality, TwoHardContactsAreRankDeficient) {
@@ -120,7 +121,8 @@ TEST(GraspQuality, RobustQualityIsSeededAndFallsAtTheConesEdge) {
     const double centred = probability_of_force_closure(opposite_faces(), ContactModel{}, cube_frame(), noise);
     EXPECT_DOUBLE_EQ(centred, 1.0);
     // The contact line 25° off the normals, just inside μ = 0.5's 26.6°: noise tips it out some of the time.
-    const std::vector<Contact> marginal{{{half, 0, 0}, {1, 0, 0}}, {{-half, 2 * half * std::tan(25.0 * M_PI / 180.0), 0}, {-1, 0, 0}}};
+    const std::vector<Contact> marginal{{{half, 0, 0}, {1, 0, 0}},
+                                        {{-half, 2 * half * std::tan(25.0 * M_PI / 180.0), 0}, {-1, 0, 0}}};
     Noise wide = noise;
     wide.normal_rad = 0.1;
     const double edge = probability_of_force_closure(marginal, ContactModel{}, cube_frame(), wide);

@@ -39,7 +39,8 @@ void append_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& pa
         for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
             const aiFace& face = mesh.mFaces[f];
             if (face.mNumIndices != 3) continue;  // points and lines left by triangulation
-            out.triangles.insert(out.triangles.end(), {first + face.mIndices[0], first + face.mIndices[1], first + face.mIndices[2]});
+            out.triangles.insert(out.triangles.end(),
+                                 {first + face.mIndices[0], first + face.mIndices[1], first + face.mIndices[2]});
         }
     }
     for (unsigned c = 0; c < node.mNumChildren; ++c) append_node(scene, *node.mChildren[c], transform, scale, out);
@@ -64,7 +65,8 @@ PointCloud read_point_cloud(const std::filesystem::path& file, std::string frame
     out.frame = std::move(frame);
     out.xyz.reserve(cloud.size() * 3);
     for (const auto& p : cloud) {
-        if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) out.xyz.insert(out.xyz.end(), {p.x, p.y, p.z});
+        if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
+            out.xyz.insert(out.xyz.end(), {p.x, p.y, p.z});
     }
     if (out.xyz.empty()) throw file_error(file, "the point cloud has no finite point");
     return out;

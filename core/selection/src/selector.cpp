@@ -30,8 +30,8 @@ Cascade load_cascade(const fs::path& file, const plugins::Catalog& catalog) {
                                "a cascade is a map of <order>_<heuristic> entries, e.g. 0_depth"});
         throw InputError(diagnostics);
     }
-    cascade.stages = plugins::read_steps(root, cascade.file, {"", "scoring", "scoring", "heuristic", "0_depth"}, catalog,
-                                         diagnostics);
+    cascade.stages = plugins::read_steps(root, cascade.file, {"", "scoring", "scoring", "heuristic", "0_depth"},
+                                         catalog, diagnostics);
     if (has_errors(diagnostics)) throw InputError(diagnostics);
     return cascade;
 }
@@ -41,16 +41,19 @@ namespace {
 std::vector<std::size_t> numbers_of(const std::vector<dataset::Candidate>& candidates) {
     std::vector<std::size_t> numbers(candidates.size());
     for (std::size_t i = 0; i < candidates.size(); ++i) {
-        if (!dataset::parse_candidate_id(candidates[i].id, numbers[i])) numbers[i] = std::numeric_limits<std::size_t>::max();
+        if (!dataset::parse_candidate_id(candidates[i].id, numbers[i]))
+            numbers[i] = std::numeric_limits<std::size_t>::max();
     }
     return numbers;
 }
 
 }  // namespace
 
-PreparedDataset::PreparedDataset(dataset::Dataset dataset, fs::path source)
-    : dataset_(std::move(dataset)), views_(dataset_.candidates), numbers_(numbers_of(dataset_.candidates)),
-      source_(std::move(source)) {}
+PreparedDataset::PreparedDataset(dataset::Dataset dataset, fs::path source) :
+    dataset_(std::move(dataset)),
+    views_(dataset_.candidates),
+    numbers_(numbers_of(dataset_.candidates)),
+    source_(std::move(source)) {}
 
 std::shared_ptr<const PreparedDataset> PreparedDataset::load(const fs::path& file) {
     return std::make_shared<const PreparedDataset>(dataset::load_dataset(file), file);
@@ -96,7 +99,9 @@ public:
         tree.set("tcp", geometry::FrameTree::world, request.tcp_in_world);
         for (const NamedFrame& frame : request.frames) {
             if (frame.name.empty() || frame.name == "world" || frame.name == "object" || frame.name == "tcp") {
-                throw InputError({{Severity::error, {}, "frames/" + frame.name,
+                throw InputError({{Severity::error,
+                                   {},
+                                   "frames/" + frame.name,
                                    "a named frame may not be empty or be called world, object or tcp"}});
             }
         }
@@ -119,8 +124,11 @@ public:
                 it = pending.erase(it);
             }
             if (pending.size() == before) {
-                throw InputError({{Severity::error, {}, "frames/" + pending.front()->name,
-                                   "parent frame '" + pending.front()->parent + "' is not given (or the frames form a cycle)"}});
+                throw InputError(
+                    {{Severity::error,
+                      {},
+                      "frames/" + pending.front()->name,
+                      "parent frame '" + pending.front()->parent + "' is not given (or the frames form a cycle)"}});
             }
         }
         for (const NamedFrame& frame : request.frames) names_.push_back(frame.name);
@@ -148,9 +156,9 @@ private:
 
 // Per-candidate state of one request.
 struct Ledger {
-    std::vector<double> cost;     // so far, summed in the order the stages ran
-    std::vector<double> total;    // every evaluated term summed in cascade order: the same whatever ran first
-    std::vector<double> terms;    // candidate-major, one per stage
+    std::vector<double> cost;   // so far, summed in the order the stages ran
+    std::vector<double> total;  // every evaluated term summed in cascade order: the same whatever ran first
+    std::vector<double> terms;  // candidate-major, one per stage
     std::vector<std::map<std::string, std::vector<double>>> details;
     std::size_t stage_count;
     double& term(std::size_t candidate, std::size_t stage) { return terms[candidate * stage_count + stage]; }
@@ -197,9 +205,14 @@ bool ranks_before(const PreparedDataset& data, double cost_a, uint32_t a, double
 // One request's evaluation: the stage runner over batches of candidates, and the eager and lazy rankings.
 class Selector::Evaluation {
 public:
-    Evaluation(const Selector& selector, const Request& request)
-        : stages_(selector.stages_), workers_(*selector.workers_), request_(request), data_(*request.dataset),
-          context_(request), threads_(std::max<std::size_t>(1, request.threads)), prepared_(stages_.size(), false) {
+    Evaluation(const Selector& selector, const Request& request) :
+        stages_(selector.stages_),
+        workers_(*selector.workers_),
+        request_(request),
+        data_(*request.dataset),
+        context_(request),
+        threads_(std::max<std::size_t>(1, request.threads)),
+        prepared_(stages_.size(), false) {
         const std::size_t count = data_.views().size();
         ledger_ = {std::vector<double>(count, 0.0), std::vector<double>(count, 0.0),
                    std::vector<double>(count * stages_.size(), not_evaluated),
@@ -218,11 +231,10 @@ public:
             if (stages_[s]->expensive && !request_.evaluate_all) continue;
             alive = run_stage(s, alive);
         }
-        std::sort(alive.begin(), alive.end(), [&](uint32_t a, uint32_t b) {
-            return ranks_before(data_, ledger_.cost[a], a, ledger_.cost[b], b);
-        });
-        const bool lazy = !request_.evaluate_all &&
-                          std::any_of(stages_.begin(), stages_.end(), [](const auto& stage) { return stage->expensive; });
+        std::sort(alive.begin(), alive.end(),
+                  [&](uint32_t a, uint32_t b) { return ranks_before(data_, ledger_.cost[a], a, ledger_.cost[b], b); });
+        const bool lazy = !request_.evaluate_all && std::any_of(stages_.begin(), stages_.end(),
+                                                                [](const auto& stage) { return stage->expensive; });
         for (uint32_t i : lazy ? rank_lazily(alive) : rank_eagerly(alive)) answer_.ranking.push_back(ranked(i));
         answer_.feasible = !answer_.ranking.empty();
         return std::move(answer_);
@@ -255,7 +267,8 @@ private:
                 if (!ranks_before(data_, ledger_.cost[alive[next]], alive[next], ledger_.total[kth], kth)) break;
             }
             const auto first = alive.begin() + static_cast<std::ptrdiff_t>(next);
-            std::vector<uint32_t> batch(first, first + static_cast<std::ptrdiff_t>(std::min(alive.size() - next, batch_size)));
+            std::vector<uint32_t> batch(first,
+                                        first + static_cast<std::ptrdiff_t>(std::min(alive.size() - next, batch_size)));
             next += batch.size();
             for (std::size_t s = 0; s < stages_.size() && !batch.empty(); ++s) {
                 if (stages_[s]->expensive) batch = run_stage(s, batch);
@@ -272,7 +285,8 @@ private:
     }
 
     [[noreturn]] void fail(std::size_t s, const std::string& what) const {
-        throw plugins::PluginError(stages_[s]->step->key + " (" + stages_[s]->step->plugin.path.string() + "): " + what);
+        throw plugins::PluginError(stages_[s]->step->key + " (" + stages_[s]->step->plugin.path.string() +
+                                   "): " + what);
     }
 
     void check(std::size_t s, grasp_status status, const char* what, const char* message) const {
@@ -284,7 +298,8 @@ private:
         if (prepared_[s]) return;
         std::array<char, 2048> text{};
         grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
-        const grasp_status status = stages_[s]->interface->prepare(stages_[s]->instance->raw(), context_.raw(), &message);
+        const grasp_status status =
+            stages_[s]->interface->prepare(stages_[s]->instance->raw(), context_.raw(), &message);
         if (status == GRASP_ERROR_INVALID_ARGUMENT) {  // the stage is fine; the request lacks what it needs
             throw InputError({{Severity::error, stages_[s]->step->location, stages_[s]->step->key,
                                "this request does not suit the stage: " + std::string(text.data())}});
@@ -429,13 +444,15 @@ nlohmann::json to_json(const Answer& answer) {
                        {"stages", stages},
                        {"seconds", answer.seconds}};
     if (const RankedCandidate* best = answer.best()) {
-        nlohmann::json b{{"id", best->id},
-                         {"cost", best->cost},
-                         {"pose", geometry::pose_to_json(best->in_world)},
-                         {"pose_in_object", geometry::pose_to_json(best->in_object)},
-                         {"approach_pose", geometry::pose_to_json(best->approach_in_world)},
-                         {"method_type", best->method_type},
-                         {"gripper", {{"type", best->gripper_type}, {"parameters", best->gripper_parameters}, {"DOFs", best->dofs}}}};
+        nlohmann::json b{
+            {"id", best->id},
+            {"cost", best->cost},
+            {"pose", geometry::pose_to_json(best->in_world)},
+            {"pose_in_object", geometry::pose_to_json(best->in_object)},
+            {"approach_pose", geometry::pose_to_json(best->approach_in_world)},
+            {"method_type", best->method_type},
+            {"gripper",
+             {{"type", best->gripper_type}, {"parameters", best->gripper_parameters}, {"DOFs", best->dofs}}}};
         for (const auto& [key, values] : best->details) b[key] = values;
         out["best"] = b;
     } else {

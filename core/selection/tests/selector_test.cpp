@@ -38,7 +38,8 @@ selection::Request request(std::shared_ptr<const selection::PreparedDataset> dat
     selection::Request r;
     r.dataset = std::move(data);
     r.object_in_world = {{1, 0, 0}, Eigen::Quaterniond::Identity()};
-    r.tcp_in_world = {{1, 0, 1}, Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))};  // looking down
+    r.tcp_in_world = {{1, 0, 1},
+                      Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))};  // looking down
     return r;
 }
 
@@ -72,12 +73,13 @@ TEST(Selection, TiesBreakByCandidateNumber) {
 
 TEST(Selection, DiscardsAreCountedPerStageWithReasonsAndNoneFeasibleIsAnAnswer) {
     harness::TemporaryFolder folder;
-    selection::Selector selector(cascade(folder, "0_depth: {weight: 1, distance_threshold: 0.6}\n"
-                                                 "1_roll: {weight: 150, min_angle_threshold: -35, max_angle_threshold: 35}\n"));
+    selection::Selector selector(cascade(folder,
+                                         "0_depth: {weight: 1, distance_threshold: 0.6}\n"
+                                         "1_roll: {weight: 150, min_angle_threshold: -35, max_angle_threshold: 35}\n"));
     const Eigen::Quaterniond down(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
     const Eigen::Quaterniond rolled = down * Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 3, Eigen::Vector3d::UnitX()));
-    auto answer = selector.select(request(dataset({make_candidate({0, 0, 0}, down),       // 1 m deep: depth discards
-                                                   make_candidate({0, 0, 0.5}, rolled),   // roll 60°: roll discards
+    auto answer = selector.select(request(dataset({make_candidate({0, 0, 0}, down),        // 1 m deep: depth discards
+                                                   make_candidate({0, 0, 0.5}, rolled),    // roll 60°: roll discards
                                                    make_candidate({0, 0, 0.5}, down)})));  // kept
     ASSERT_TRUE(answer.feasible);
     EXPECT_EQ(answer.best()->id, "candidate_2");
@@ -106,17 +108,21 @@ TEST(Selection, LazyAndThreadedEvaluationGiveTheExhaustiveAnswerOnRandomCascades
         add("euclidean: {weight: " + std::to_string(1 + 5 * unit(random)) + "}");
         // Expensive stages add little cost next to the cheap ones, as IK and collision checks do (they mostly filter).
         add("expensive_hash: {salt: " + std::to_string(trial) + ", scale: " + std::to_string(0.2 * unit(random)) + "}");
-        if (unit(random) < 0.7) add("depth: {weight: " + std::to_string(1 + 5 * unit(random)) + ", distance_threshold: 1.2}");
+        if (unit(random) < 0.7)
+            add("depth: {weight: " + std::to_string(1 + 5 * unit(random)) + ", distance_threshold: 1.2}");
         if (unit(random) < 0.5) add("yaw: {weight: 100, min_angle_threshold: -150, max_angle_threshold: 150}");
-        if (unit(random) < 0.5) add("expensive_hash: {salt: " + std::to_string(100 + trial) + ", scale: 0.05, discard_percent: 60}");
+        if (unit(random) < 0.5)
+            add("expensive_hash: {salt: " + std::to_string(100 + trial) + ", scale: 0.05, discard_percent: 60}");
         selection::Selector selector(cascade(folder, yaml));
         std::vector<dataset::Candidate> candidates;
         std::uniform_real_distribution<double> coordinate(-0.3, 0.3);
         for (int i = 0; i < 300; ++i) {
             const Eigen::Quaterniond q = Eigen::Quaterniond::UnitRandom();
             // Coarse positions make equal costs (ties) common.
-            candidates.push_back(make_candidate({std::round(coordinate(random) * 20) / 20, std::round(coordinate(random) * 20) / 20,
-                                                 std::round(coordinate(random) * 20) / 20}, q));
+            candidates.push_back(
+                make_candidate({std::round(coordinate(random) * 20) / 20, std::round(coordinate(random) * 20) / 20,
+                                std::round(coordinate(random) * 20) / 20},
+                               q));
         }
         std::shuffle(candidates.begin() + 1, candidates.end(), random);
         auto r = request(dataset(candidates));
@@ -128,10 +134,12 @@ TEST(Selection, LazyAndThreadedEvaluationGiveTheExhaustiveAnswerOnRandomCascades
         r.evaluate_all = true;
         const selection::Answer exhaustive = selector.select(r);
         ASSERT_EQ(threaded.ranking.size(), lazy.ranking.size());
-        for (std::size_t k = 0; k < lazy.ranking.size(); ++k) EXPECT_EQ(threaded.ranking[k].id, lazy.ranking[k].id) << "2 threads";
+        for (std::size_t k = 0; k < lazy.ranking.size(); ++k)
+            EXPECT_EQ(threaded.ranking[k].id, lazy.ranking[k].id) << "2 threads";
         ASSERT_EQ(lazy.ranking.size(), exhaustive.ranking.size()) << yaml;
         for (std::size_t k = 0; k < lazy.ranking.size(); ++k) {
-            EXPECT_EQ(lazy.ranking[k].id, exhaustive.ranking[k].id) << "trial " << trial << " rank " << k << "\n" << yaml;
+            EXPECT_EQ(lazy.ranking[k].id, exhaustive.ranking[k].id) << "trial " << trial << " rank " << k << "\n"
+                                                                    << yaml;
             EXPECT_EQ(lazy.ranking[k].cost, exhaustive.ranking[k].cost);
         }
         for (std::size_t s = 0; s < lazy.stages.size(); ++s) {
@@ -158,8 +166,11 @@ TEST(Selection, BadCascadesAndRequestsNameWhatIsWrong) {
         FAIL() << "expected an InputError";
     } catch (const InputError& e) {
         const std::string text = e.what();
-        EXPECT_NE(text.find("cascade.yaml:2:1: error: 1_teleport: no scoring plugin named 'teleport' (available: "), std::string::npos) << text;
-        EXPECT_NE(text.find("cascade.yaml:3:1: error: x_roll: a step is named <order>_<heuristic>"), std::string::npos) << text;
+        EXPECT_NE(text.find("cascade.yaml:2:1: error: 1_teleport: no scoring plugin named 'teleport' (available: "),
+                  std::string::npos)
+            << text;
+        EXPECT_NE(text.find("cascade.yaml:3:1: error: x_roll: a step is named <order>_<heuristic>"), std::string::npos)
+            << text;
         EXPECT_NE(text.find("cascade.yaml:4:"), std::string::npos) << text;
         EXPECT_NE(text.find("2_roll/weight"), std::string::npos) << text;
     }
@@ -174,9 +185,11 @@ TEST(Selection, BadCascadesAndRequestsNameWhatIsWrong) {
         selector.select(r);
         FAIL() << "expected an InputError";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("cascade.yaml:1:1: error: 0_workspace: this request does not suit the stage: "
-                                             "ws_base_frame 'bin' is not a frame of the request"),
-                  std::string::npos) << e.what();
+        EXPECT_NE(
+            std::string(e.what()).find("cascade.yaml:1:1: error: 0_workspace: this request does not suit the stage: "
+                                       "ws_base_frame 'bin' is not a frame of the request"),
+            std::string::npos)
+            << e.what();
     }
 }
 

@@ -26,21 +26,24 @@ public:
         Job job;
         job.file = file_;
         if (!root.IsMap()) {
-            throw InputError({{Severity::error, config::location_of(root, file_), "", "expected a map (plugin, mesh, ...)"}});
+            throw InputError(
+                {{Severity::error, config::location_of(root, file_), "", "expected a map (plugin, mesh, ...)"}});
         }
         for (const auto& entry : root) {
             const std::string key = entry.first.as<std::string>();
-            static const std::array<const char*, 9> known{"plugin", "config", "mesh", "mesh_scale", "gripper",
-                                                          "max_candidates", "min_quality", "seed", "output"};
+            static const std::array<const char*, 9> known{
+                "plugin", "config", "mesh", "mesh_scale", "gripper", "max_candidates", "min_quality", "seed", "output"};
             if (std::find(known.begin(), known.end(), key) == known.end()) {
-                error(entry.first, key, "is not a synthesis key (plugin, config, mesh, mesh_scale, gripper, "
-                                        "max_candidates, min_quality, seed, output)");
+                error(entry.first, key,
+                      "is not a synthesis key (plugin, config, mesh, mesh_scale, gripper, "
+                      "max_candidates, min_quality, seed, output)");
             }
         }
         read_plugin(root, job);
         job.mesh = path(root, "mesh", true);
         job.mesh_scale = number(root, "mesh_scale", 1.0);
-        if (!(job.mesh_scale > 0.0)) error(root["mesh_scale"], "mesh_scale", "must be positive (0.001 for millimetres)");
+        if (!(job.mesh_scale > 0.0))
+            error(root["mesh_scale"], "mesh_scale", "must be positive (0.001 for millimetres)");
         if (const fs::path gripper = path(root, "gripper", false); !gripper.empty()) {
             try {
                 job.gripper = config::yaml_to_json(config::load_yaml_file(gripper), gripper).json;
@@ -73,7 +76,8 @@ private:
         job.plugin = *found;
         const YAML::Node config = root["config"] ? root["config"] : YAML::Node(YAML::NodeType::Map);
         try {
-            job.config = config::checked_plugin_config(config, file_, "config", nlohmann::json::parse(found->config_schema));
+            job.config =
+                config::checked_plugin_config(config, file_, "config", nlohmann::json::parse(found->config_schema));
         } catch (const InputError& e) {
             diagnostics_.insert(diagnostics_.end(), e.diagnostics().begin(), e.diagnostics().end());
         }
@@ -152,8 +156,8 @@ Run run_job(const Job& job, std::function<void(double, std::string_view)> on_pro
     const auto& interface = instance.interface<grasp_synthesis_interface>(GRASP_SYNTHESIS_INTERFACE_ID);
     const grasp_mesh_view view = mesh.view();
     const std::string gripper = job.gripper.dump();
-    const grasp_synthesis_request request{sizeof(grasp_synthesis_request), 0, &view, gripper.c_str(), job.seed,
-                                          job.max_candidates, job.min_quality};
+    const grasp_synthesis_request request{
+        sizeof(grasp_synthesis_request), 0, &view, gripper.c_str(), job.seed, job.max_candidates, job.min_quality};
     plugins::CandidateCollector collector(nullptr, nullptr, false);
     std::array<char, 2048> text{};
     grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
@@ -163,8 +167,8 @@ Run run_job(const Job& job, std::function<void(double, std::string_view)> on_pro
     run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if ((status != GRASP_OK && status != GRASP_ERROR_CANCELLED) || !collector.first_error().empty()) {
         const std::string why = text[0] ? std::string(text.data()) : collector.first_error();
-        throw plugins::PluginError(job.plugin.name + " (" + job.plugin.path.string() + "): " + grasp_status_name(status) +
-                                   (why.empty() ? "" : ": " + why));
+        throw plugins::PluginError(job.plugin.name + " (" + job.plugin.path.string() +
+                                   "): " + grasp_status_name(status) + (why.empty() ? "" : ": " + why));
     }
     run.cancelled = status == GRASP_ERROR_CANCELLED;
     run.dataset.candidates = std::move(collector.candidates());

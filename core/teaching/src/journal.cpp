@@ -124,13 +124,16 @@ void Journal::replay(std::vector<Diagnostic>* warnings) {
         } catch (const std::exception& e) {
             if (!complete) {  // torn by a crash mid-write: it was never acknowledged, so nothing is lost
                 if (warnings) {
-                    warnings->push_back({Severity::warning, {file_, line, 1}, "",
+                    warnings->push_back({Severity::warning,
+                                         {file_, line, 1},
+                                         "",
                                          "an unfinished last record (a crash while writing it) was dropped"});
                 }
                 std::filesystem::resize_file(file_, good_end);
                 return;
             }
-            throw InputError({{Severity::error, {file_, line, 1}, "", std::string("unreadable journal record: ") + e.what()}});
+            throw InputError(
+                {{Severity::error, {file_, line, 1}, "", std::string("unreadable journal record: ") + e.what()}});
         }
         start = end + 1;
         good_end = start;

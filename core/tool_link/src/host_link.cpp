@@ -45,7 +45,8 @@ void HostLink::send(uint8_t kind, std::vector<uint8_t> payload) {
     out.message.type = kind;
     out.message.seq = next_seq_;
     next_seq_ = next_seq_ == 255 ? 1 : static_cast<uint8_t>(next_seq_ + 1);
-    out.message.length = static_cast<uint8_t>(payload.size() < handler_protocol::max_payload ? payload.size() : handler_protocol::max_payload);
+    out.message.length = static_cast<uint8_t>(
+        payload.size() < handler_protocol::max_payload ? payload.size() : handler_protocol::max_payload);
     for (uint8_t i = 0; i < out.message.length; ++i) out.message.payload[i] = payload[i];
     queue_.push_back(out);
 }
@@ -113,7 +114,8 @@ void HostLink::receive(const handler_protocol::Message& m, Millis now) {
     last_heard_ = now;
     if (m.type == type::heartbeat) return;
     if (m.type == type::ack || m.type == type::nak) {
-        if (!queue_.empty() && queue_.front().in_flight && m.length >= 1 && m.payload[0] == queue_.front().message.seq) {
+        if (!queue_.empty() && queue_.front().in_flight && m.length >= 1 &&
+            m.payload[0] == queue_.front().message.seq) {
             if (m.type == type::nak) {
                 ToolEvent event(ToolEvent::Kind::refused);
                 event.refused_type = queue_.front().message.type;
@@ -160,9 +162,15 @@ void HostLink::accept_from_tool(const handler_protocol::Message& m) {
         events_.push_back(event);
         break;
     }
-    case type::save_request: events_.emplace_back(ToolEvent::Kind::save_request); break;
-    case type::cancel_request: events_.emplace_back(ToolEvent::Kind::cancel_request); break;
-    default: control(type::nak, {m.seq, handler_protocol::refusal::unknown_type}); return;
+    case type::save_request:
+        events_.emplace_back(ToolEvent::Kind::save_request);
+        break;
+    case type::cancel_request:
+        events_.emplace_back(ToolEvent::Kind::cancel_request);
+        break;
+    default:
+        control(type::nak, {m.seq, handler_protocol::refusal::unknown_type});
+        return;
     }
     last_accepted_seq_ = m.seq;
     control(type::ack, {m.seq});

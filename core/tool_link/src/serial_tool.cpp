@@ -9,9 +9,7 @@
 
 namespace grasp::tool_link {
 
-Millis steady_now() {
-    return std::chrono::duration_cast<Millis>(std::chrono::steady_clock::now().time_since_epoch());
-}
+Millis steady_now() { return std::chrono::duration_cast<Millis>(std::chrono::steady_clock::now().time_since_epoch()); }
 
 namespace {
 // LibSerial 1.0 calls std::terminate when it closes a port whose device has gone (it restores the old line settings
@@ -46,7 +44,6 @@ void SerialTool::open() {
     decoder_ = handler_protocol::Decoder();
     link_.connect(steady_now());
 }
-
 
 void SerialTool::close() {
     if (port_) bury(std::move(port_));

@@ -31,9 +31,10 @@ public:
         const Millis t{now};
         if (tool_powered) tool.tick(now, grasp, save);
         handler_protocol::Message m;
-        while (tool_powered && tool.next_outgoing(m, now)) carry(m, host_decoder, [&](const handler_protocol::Message& x) {
-            if (host_running) host.receive(x, t);
-        });
+        while (tool_powered && tool.next_outgoing(m, now))
+            carry(m, host_decoder, [&](const handler_protocol::Message& x) {
+                if (host_running) host.receive(x, t);
+            });
         while (host_running) {
             auto out = host.next_outgoing(t);
             if (!out) break;

@@ -53,7 +53,6 @@ std::vector<double> numbers(const json& m, const char* key, std::size_t count, c
 
 }  // namespace
 
-
 geometry::Pose decode_pose(const json& m, const std::string& where) {
     const auto p = numbers(m, "position", 3, where);
     const auto q = numbers(m, "orientation", 4, where);
@@ -63,7 +62,7 @@ geometry::Pose decode_pose(const json& m, const std::string& where) {
 }
 
 std::string encode(const Hello& m) {
-    return json{{"type", "hello"}, {"protocol", m.protocol}, {"server", m.server}, {"heartbeat_s", m.heartbeat_s},
+    return json{{"type", "hello"},      {"protocol", m.protocol}, {"server", m.server}, {"heartbeat_s", m.heartbeat_s},
                 {"rate_hz", m.rate_hz}, {"markers", m.markers}}
         .dump();
 }

@@ -48,8 +48,9 @@ TEST(TrackerProtocol, EveryMessageRoundTripsThroughItsOneLine) {
 }
 
 TEST(TrackerProtocol, ABadMessageIsRefusedNamingTheMessageAndTheField) {
-    EXPECT_EQ(refusal([] { decode_pose_request(parse_line(R"({"type":"pose_request","marker":"tool","window_s":1})")); }),
-              "pose_request: missing 'id'");
+    EXPECT_EQ(
+        refusal([] { decode_pose_request(parse_line(R"({"type":"pose_request","marker":"tool","window_s":1})")); }),
+        "pose_request: missing 'id'");
     EXPECT_EQ(refusal([] {
                   decode_pose_request(parse_line(R"({"type":"pose_request","id":-1,"marker":"tool","window_s":1})"));
               }),
@@ -59,8 +60,9 @@ TEST(TrackerProtocol, ABadMessageIsRefusedNamingTheMessageAndTheField) {
               }),
               "pose_request: 'window_s' must be in [0, 60]");
     EXPECT_NE(refusal([] { parse_line("{not json"); }), "accepted");
-    EXPECT_NE(refusal([] { decode_pose(nlohmann::json::parse(R"({"position":[0,0,0],"orientation":[0,0,0,0]})"), "s"); }),
-              "accepted")
+    EXPECT_NE(
+        refusal([] { decode_pose(nlohmann::json::parse(R"({"position":[0,0,0],"orientation":[0,0,0,0]})"), "s"); }),
+        "accepted")
         << "a zero quaternion";
     EXPECT_NE(refusal([] { decode_pose(nlohmann::json::parse(R"({"position":[0,0],"orientation":[0,0,0,1]})"), "s"); }),
               "accepted");

@@ -57,7 +57,8 @@ std::optional<std::string> ChildProcess::read_line(std::chrono::milliseconds tim
             return line;
         }
         if (output_ < 0) return std::nullopt;
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+        const auto left =
+            std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
         if (left.count() <= 0) return std::nullopt;
         pollfd fd{output_, POLLIN, 0};
         const int ready = ::poll(&fd, 1, static_cast<int>(left.count()));
@@ -77,7 +78,8 @@ std::optional<std::string> ChildProcess::read_line(std::chrono::milliseconds tim
 std::optional<std::string> ChildProcess::wait_for_line(const std::string& prefix, std::chrono::milliseconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     while (std::chrono::steady_clock::now() < deadline) {
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+        const auto left =
+            std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
         const auto line = read_line(left);
         if (!line) return std::nullopt;
         if (line->rfind(prefix, 0) == 0) return line->substr(prefix.size());

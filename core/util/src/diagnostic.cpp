@@ -27,8 +27,8 @@ std::string join_errors(const std::vector<Diagnostic>& diagnostics) {
 }
 }  // namespace
 
-InputError::InputError(std::vector<Diagnostic> diagnostics)
-    : std::runtime_error(join_errors(diagnostics)), diagnostics_(std::move(diagnostics)) {}
+InputError::InputError(std::vector<Diagnostic> diagnostics) :
+    std::runtime_error(join_errors(diagnostics)), diagnostics_(std::move(diagnostics)) {}
 
 bool has_errors(const std::vector<Diagnostic>& diagnostics) {
     return std::any_of(diagnostics.begin(), diagnostics.end(),

@@ -7,7 +7,8 @@ std::filesystem::path executable_path() { return std::filesystem::canonical("/pr
 // <prefix>/bin/<exe>, or <prefix>/libexec/grasp/<helper>.
 std::filesystem::path prefix() {
     const std::filesystem::path folder = executable_path().parent_path();
-    if (folder.filename() == "grasp" && folder.parent_path().filename() == "libexec") return folder.parent_path().parent_path();
+    if (folder.filename() == "grasp" && folder.parent_path().filename() == "libexec")
+        return folder.parent_path().parent_path();
     return folder.parent_path();
 }
 

@@ -14,8 +14,8 @@ spdlog::level::level_enum parse_log_level(const std::string& name) {
     std::string lower = name;
     std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
     static const std::map<std::string, spdlog::level::level_enum> levels{
-        {"trace", spdlog::level::trace}, {"debug", spdlog::level::debug}, {"info", spdlog::level::info},
-        {"warn", spdlog::level::warn},   {"warning", spdlog::level::warn}, {"error", spdlog::level::err},
+        {"trace", spdlog::level::trace},    {"debug", spdlog::level::debug},       {"info", spdlog::level::info},
+        {"warn", spdlog::level::warn},      {"warning", spdlog::level::warn},      {"error", spdlog::level::err},
         {"fatal", spdlog::level::critical}, {"critical", spdlog::level::critical}, {"off", spdlog::level::off}};
     auto it = levels.find(lower);
     if (it == levels.end()) {

@@ -16,8 +16,8 @@ MappedFile::MappedFile(const std::filesystem::path& file) {
     try {
         mapping_ = boost::interprocess::file_mapping(file.c_str(), boost::interprocess::read_only);
         // Populated up front: one call maps the whole file instead of a page fault per 4 KiB.
-        region_ = boost::interprocess::mapped_region(mapping_, boost::interprocess::read_only, 0, 0, nullptr,
-                                                     MAP_POPULATE);
+        region_ =
+            boost::interprocess::mapped_region(mapping_, boost::interprocess::read_only, 0, 0, nullptr, MAP_POPULATE);
     } catch (const boost::interprocess::interprocess_exception& e) {
         throw refuse(std::string("cannot read the file: ") + e.what());
     }

@@ -59,7 +59,8 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOpt
     ProcessResult result;
     pid_t pid = -1;
     try {
-        pid = spawn(argv, {.environment = options.environment, .standard_output = out.write, .standard_error = err.write});
+        pid = spawn(argv,
+                    {.environment = options.environment, .standard_output = out.write, .standard_error = err.write});
     } catch (const SpawnError& error) {
         result.exit_code = 127;
         result.standard_error = std::string(error.what()) + "\n";

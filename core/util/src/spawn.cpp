@@ -15,8 +15,8 @@ extern char** environ;
 
 namespace grasp {
 
-SpawnError::SpawnError(int error, const std::string& program)
-    : std::system_error(error, std::generic_category(), "cannot execute " + program), program_(program) {}
+SpawnError::SpawnError(int error, const std::string& program) :
+    std::system_error(error, std::generic_category(), "cannot execute " + program), program_(program) {}
 
 namespace {
 

@@ -41,7 +41,8 @@ TEST(Process, ATimeoutHoldsEvenWhenTheChildClosesItsOutput) {
 }
 
 TEST(Process, PassesEnvironmentAndReportsAMissingProgram) {
-    const auto result = run_process({"/bin/sh", "-c", "echo $GRASP_TEST_VALUE"}, {std::nullopt, {{"GRASP_TEST_VALUE", "42"}}});
+    const auto result =
+        run_process({"/bin/sh", "-c", "echo $GRASP_TEST_VALUE"}, {std::nullopt, {{"GRASP_TEST_VALUE", "42"}}});
     EXPECT_EQ(result.standard_output, "42\n");
     const auto missing = run_process({"/nonexistent/program"});
     EXPECT_EQ(missing.exit_code, 127);
@@ -82,7 +83,8 @@ TEST(ChildProcess, AGracefulStopIsSigtermThenSigkill) {
     ChildProcess polite({"/bin/sh", "-c", "sleep 30"});
     polite.stop(2s);
     EXPECT_EQ(polite.exit_status(), -SIGTERM);
-    ChildProcess stubborn({"trap '' TERM; echo ready; while :; do sleep 0.05; done"}, {.capture_output = true, .through_shell = true});
+    ChildProcess stubborn({"trap '' TERM; echo ready; while :; do sleep 0.05; done"},
+                          {.capture_output = true, .through_shell = true});
     ASSERT_TRUE(stubborn.read_line(5s));
     const auto start = std::chrono::steady_clock::now();
     stubborn.stop(300ms);

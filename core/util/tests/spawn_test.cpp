@@ -60,8 +60,9 @@ TEST(Spawn, TheChildLeadsAProcessGroupOfItsOwn) {
 TEST(Spawn, TheEnvironmentIsTheParentsWithTheOverrides) {
     ::setenv("GRASP_SPAWN_KEPT", "kept", 1);
     ::setenv("GRASP_SPAWN_REPLACED", "old", 1);
-    const auto result = run_process({"/bin/sh", "-c", "echo $GRASP_SPAWN_KEPT $GRASP_SPAWN_REPLACED $GRASP_SPAWN_ADDED"},
-                                    {std::nullopt, {{"GRASP_SPAWN_REPLACED", "new"}, {"GRASP_SPAWN_ADDED", "added"}}});
+    const auto result =
+        run_process({"/bin/sh", "-c", "echo $GRASP_SPAWN_KEPT $GRASP_SPAWN_REPLACED $GRASP_SPAWN_ADDED"},
+                    {std::nullopt, {{"GRASP_SPAWN_REPLACED", "new"}, {"GRASP_SPAWN_ADDED", "added"}}});
     EXPECT_EQ(result.standard_output, "kept new added\n");
     ::unsetenv("GRASP_SPAWN_KEPT");
     ::unsetenv("GRASP_SPAWN_REPLACED");
@@ -73,7 +74,8 @@ TEST(Spawn, TheChildStartsWithNoBlockedSignalsAndSigpipeAtItsDefault) {
     sigaddset(&terminate, SIGTERM);
     sigset_t before;
     ASSERT_EQ(::pthread_sigmask(SIG_BLOCK, &terminate, &before), 0);
-    struct sigaction ignore {}, previous {};
+    struct sigaction ignore {
+    }, previous{};
     ignore.sa_handler = SIG_IGN;
     ASSERT_EQ(::sigaction(SIGPIPE, &ignore, &previous), 0);
 

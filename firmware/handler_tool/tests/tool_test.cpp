@@ -124,7 +124,8 @@ TEST(Tool, TableFourOneRowByRow) {
     b.host(handler_protocol::type::cancel_result, {handler_protocol::result::success, 0});
     EXPECT_EQ(b.tool.state(), st::active_gripper) << "cancelled: the part is still held, save again";
     b.press(false);
-    b.host(handler_protocol::type::save_result, {handler_protocol::result::error, handler_protocol::reason::tool_moving});
+    b.host(handler_protocol::type::save_result,
+           {handler_protocol::result::error, handler_protocol::reason::tool_moving});
     check(rows[6]);
     b.press(true);
     EXPECT_EQ(b.tool.state(), st::running) << "grasp releases from Error";
@@ -155,7 +156,8 @@ TEST(Tool, EveryTransitionOfTheMachine) {
     b.host(handler_protocol::type::save_result, {handler_protocol::result::success, 0});
     b.run(1100, false, true);
     b.run(60);
-    b.host(handler_protocol::type::cancel_result, {handler_protocol::result::error, handler_protocol::reason::storage_failed});
+    b.host(handler_protocol::type::cancel_result,
+           {handler_protocol::result::error, handler_protocol::reason::storage_failed});
     EXPECT_EQ(b.tool.state(), st::success) << "cancel refused: the grasp stands";
 }
 
@@ -165,7 +167,8 @@ TEST(Tool, ResetReturnsEveryStateToWaitingServer) {
         if (target >= st::running) b.host(handler_protocol::type::start, {1});
         if (target >= st::active_gripper) b.press(true);
         if (target >= st::saving) b.press(false);
-        if (target == st::success || target == st::cancelling) b.host(handler_protocol::type::save_result, {handler_protocol::result::success, 0});
+        if (target == st::success || target == st::cancelling)
+            b.host(handler_protocol::type::save_result, {handler_protocol::result::success, 0});
         if (target == st::cancelling) b.run(1100, false, true);
         if (target == st::error) b.host(handler_protocol::type::save_result, {handler_protocol::result::error, 1});
         ASSERT_EQ(b.tool.state(), target);
@@ -253,7 +256,8 @@ TEST(Tool, ProtocolErrorsAreRefusedWithAReason) {
     b.host(handler_protocol::type::start, {9});
     EXPECT_EQ(b.last(handler_protocol::type::nak)->payload[1], handler_protocol::refusal::bad_payload);
     b.host(handler_protocol::type::save_result, {0, 0});
-    EXPECT_EQ(b.last(handler_protocol::type::nak)->payload[1], handler_protocol::refusal::not_now) << "no save is pending";
+    EXPECT_EQ(b.last(handler_protocol::type::nak)->payload[1], handler_protocol::refusal::not_now)
+        << "no save is pending";
     b.host(0x55);
     EXPECT_EQ(b.last(handler_protocol::type::nak)->payload[1], handler_protocol::refusal::unknown_type);
     EXPECT_EQ(b.tool.state(), st::waiting_server);
@@ -262,7 +266,8 @@ TEST(Tool, ProtocolErrorsAreRefusedWithAReason) {
 TEST(Tool, TheBenchTestDrivesTheOutputsWhileRunningAndEndsWhenTheStateChanges) {
     Bench b;
     b.host(handler_protocol::type::test_outputs, {colour::red, 1});
-    EXPECT_EQ(b.last(handler_protocol::type::nak)->payload[1], handler_protocol::refusal::not_now) << "not before start";
+    EXPECT_EQ(b.last(handler_protocol::type::nak)->payload[1], handler_protocol::refusal::not_now)
+        << "not before start";
     b.host(handler_protocol::type::start, {1});
     b.host(handler_protocol::type::test_outputs, {colour::blue, 3});
     ASSERT_EQ(b.last(handler_protocol::type::ack)->payload[0], b.host_seq - 1);
@@ -292,7 +297,8 @@ TEST(Tool, ARepeatedMessageIsAcknowledgedAgainButActedOnOnce) {
     b.host(handler_protocol::type::start, {1}, 7);
     b.press(true);
     b.press(false);
-    const handler_protocol::Message result = b.host(handler_protocol::type::save_result, {handler_protocol::result::success, 0}, 8);
+    const handler_protocol::Message result =
+        b.host(handler_protocol::type::save_result, {handler_protocol::result::success, 0}, 8);
     ASSERT_EQ(b.tool.state(), st::success);
     b.press(true);  // back to Running
     const std::size_t acks = b.count(handler_protocol::type::ack);
@@ -310,7 +316,8 @@ TEST(Tool, UnacknowledgedMessagesAreRetriedThenTheHostIsLost) {
     b.press(true);
     b.run(800);
     const std::size_t reports = b.count(handler_protocol::type::state_report);
-    EXPECT_EQ(reports, 2u + handler_protocol::timing::max_retries) << "the first report (acked), then Active gripper sent 1 + 5 times";
+    EXPECT_EQ(reports, 2u + handler_protocol::timing::max_retries)
+        << "the first report (acked), then Active gripper sent 1 + 5 times";
     EXPECT_EQ(b.tool.state(), st::host_lost);
     EXPECT_TRUE(b.tool.outputs(b.now).two_finger_relay) << "a held part is not dropped";
     // The host comes back: the tool returns to where the operator was and reports it.

@@ -18,7 +18,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         Message copy;
         Decoder::Status status = Decoder::incomplete;
         for (uint16_t k = 0; k < length; ++k) status = again.feed(frame[k], copy);
-        if (status != Decoder::complete || copy.type != message.type || copy.seq != message.seq || copy.length != message.length) std::abort();
+        if (status != Decoder::complete || copy.type != message.type || copy.seq != message.seq ||
+            copy.length != message.length)
+            std::abort();
         for (uint8_t k = 0; k < message.length; ++k) {
             if (copy.payload[k] != message.payload[k]) std::abort();
         }

@@ -125,7 +125,7 @@ TEST(Protocol, PartialReadsAndBackToBackFramesDecode) {
 TEST(Protocol, NoiseAndCorruptionAreDroppedAndTheNextFrameStillArrives) {
     const Message first = make(type::save_request, 3, {}), second = make(type::state_report, 0, {1, 2, 3});
     auto corrupted = frame_of(first);
-    corrupted[2] ^= 0x10;  // a flipped bit
+    corrupted[2] ^= 0x10;                           // a flipped bit
     std::vector<uint8_t> stream{0x55, 0xAA, 0x13};  // line noise before anything
     stream.insert(stream.end(), corrupted.begin(), corrupted.end());
     std::vector<uint8_t> garbage(100, 0x42);  // a long run without delimiter: overflow, then resync
@@ -137,7 +137,8 @@ TEST(Protocol, NoiseAndCorruptionAreDroppedAndTheNextFrameStillArrives) {
     const auto received = decode_all(stream, decoder);
     ASSERT_EQ(received.size(), 1u);
     EXPECT_TRUE(same(received[0], second));
-    EXPECT_EQ(decoder.dropped(), 3u) << "the noise (ended by the frame's leading 0x00), the corrupted frame, the overlong run";
+    EXPECT_EQ(decoder.dropped(), 3u)
+        << "the noise (ended by the frame's leading 0x00), the corrupted frame, the overlong run";
 }
 
 TEST(Protocol, RandomBitErrorsNeverDeliverAWrongMessage) {
@@ -163,10 +164,17 @@ TEST(Protocol, RandomBitErrorsNeverDeliverAWrongMessage) {
 // read what an independent implementation writes.
 TEST(Protocol, FramesFromTheIndependentPythonEncoderDecode) {
     const std::string corpus = GRASP_PROTOCOL_CORPUS_DIR;
-    const std::vector<std::pair<int, std::vector<uint8_t>>> expected{
-        {0, {type::hello}}, {1, {type::hello_reply}}, {2, {type::start}}, {3, {type::reset}},
-        {4, {type::save_result}}, {6, {type::configure}}, {8, {type::heartbeat, type::ack}},
-        {10, {type::save_request}}, {11, {type::cancel_request}}, {12, {type::get_state}}, {13, {type::cancel_result}}};
+    const std::vector<std::pair<int, std::vector<uint8_t>>> expected{{0, {type::hello}},
+                                                                     {1, {type::hello_reply}},
+                                                                     {2, {type::start}},
+                                                                     {3, {type::reset}},
+                                                                     {4, {type::save_result}},
+                                                                     {6, {type::configure}},
+                                                                     {8, {type::heartbeat, type::ack}},
+                                                                     {10, {type::save_request}},
+                                                                     {11, {type::cancel_request}},
+                                                                     {12, {type::get_state}},
+                                                                     {13, {type::cancel_result}}};
     for (const auto& [seed, types] : expected) {
         std::ifstream in(corpus + "/seed_" + std::to_string(seed), std::ios::binary);
         const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -46,7 +46,8 @@ Backend software_twin() { return {"software_twin", {GRASP_TOOL_TWIN, "--wait-go"
 // keeps a transcript of what the tool said and showed, to compare the firmware with its twin.
 class Session {
 public:
-    explicit Session(const Backend& backend) : stand_in_(backend.argv), tool_(std::make_unique<SerialTool>(stand_in_.pty())) {
+    explicit Session(const Backend& backend) :
+        stand_in_(backend.argv), tool_(std::make_unique<SerialTool>(stand_in_.pty())) {
         tool_->open();
         stand_in_.go();
     }
@@ -89,9 +90,9 @@ public:
         }
         std::ostringstream said;
         for (const ToolEvent& e : events_) said << describe(e) << "; ";
-        return ::testing::AssertionFailure() << "waited " << timeout.count() << " ms for "
-                                             << describe(ToolEvent(kind)) << (state >= 0 ? state_name(state) : "")
-                                             << "; the tool said: " << said.str();
+        return ::testing::AssertionFailure()
+               << "waited " << timeout.count() << " ms for " << describe(ToolEvent(kind))
+               << (state >= 0 ? state_name(state) : "") << "; the tool said: " << said.str();
     }
     void pump(milliseconds budget) {
         tool_->pump(budget);
@@ -101,8 +102,8 @@ public:
         }
     }
     // Keeps the link alive while the outputs settle into `condition`.
-    ::testing::AssertionResult outputs(const std::function<bool(const OutputLevels&)>& condition, const std::string& what,
-                                       milliseconds timeout = milliseconds(3000)) {
+    ::testing::AssertionResult outputs(const std::function<bool(const OutputLevels&)>& condition,
+                                       const std::string& what, milliseconds timeout = milliseconds(3000)) {
         const auto deadline = std::chrono::steady_clock::now() + timeout;
         while (std::chrono::steady_clock::now() < deadline) {
             if (condition(stand_in_.levels())) {
@@ -112,9 +113,9 @@ public:
             pump(milliseconds(10));
         }
         const OutputLevels l = stand_in_.levels();
-        return ::testing::AssertionFailure() << "the outputs never showed " << what << "; now LED " << int(l.led)
-                                             << ", two-finger relay " << l.two_finger_relay << ", suction relay "
-                                             << l.suction_relay;
+        return ::testing::AssertionFailure()
+               << "the outputs never showed " << what << "; now LED " << int(l.led) << ", two-finger relay "
+               << l.two_finger_relay << ", suction relay " << l.suction_relay;
     }
     ::testing::AssertionResult led(uint8_t colour_bits, const std::string& what) {
         return outputs([=](const OutputLevels& l) { return l.led == colour_bits; }, what);
@@ -128,15 +129,19 @@ public:
 
     static std::string describe(const ToolEvent& e) {
         switch (e.kind) {
-        case ToolEvent::Kind::connected: return "connected " + e.firmware.version();
+        case ToolEvent::Kind::connected:
+            return "connected " + e.firmware.version();
         case ToolEvent::Kind::state_report:
             return std::string("state ") + state_name(e.state) + " gripper " + std::to_string(e.gripper_type) +
                    " outputs " + std::to_string(e.outputs);
-        case ToolEvent::Kind::save_request: return "save request";
-        case ToolEvent::Kind::cancel_request: return "cancel request";
+        case ToolEvent::Kind::save_request:
+            return "save request";
+        case ToolEvent::Kind::cancel_request:
+            return "cancel request";
         case ToolEvent::Kind::refused:
             return "refused type " + std::to_string(e.refused_type) + ": " + refusal_name(e.refusal);
-        case ToolEvent::Kind::link_lost: return "link lost (" + e.detail + ")";
+        case ToolEvent::Kind::link_lost:
+            return "link lost (" + e.detail + ")";
         }
         return "?";
     }
@@ -307,8 +312,8 @@ TEST_P(Scenario, TheBenchTestDrivesTheOutputs) {
 TEST_P(Scenario, ASilentHostIsShownAndTheSessionCarriesOnWhenItSpeaksAgain) {
     ASSERT_NO_FATAL_FAILURE(to_active());
     // The host stops (a hung daemon): nothing is read or written for 1.5 s.
-    ASSERT_TRUE(s().stand_in().wait_for([](const OutputLevels& l) { return l.led == colour::magenta; },
-                                        milliseconds(3000)))
+    ASSERT_TRUE(
+        s().stand_in().wait_for([](const OutputLevels& l) { return l.led == colour::magenta; }, milliseconds(3000)))
         << "the fast magenta blink of Host lost";
     EXPECT_TRUE(s().stand_in().levels().two_finger_relay) << "a held part is not dropped";
     s().pump(milliseconds(50));
@@ -367,7 +372,9 @@ std::vector<std::string> full_session(const Backend& backend) {
     EXPECT_TRUE(s.until(ToolEvent::Kind::connected));
     auto& link = s.tool().link();
     auto& tool = s.stand_in();
-    auto relays = [](const OutputLevels& l) { return std::to_string(l.two_finger_relay) + std::to_string(l.suction_relay); };
+    auto relays = [](const OutputLevels& l) {
+        return std::to_string(l.two_finger_relay) + std::to_string(l.suction_relay);
+    };
     link.send(type::get_state, {});
     EXPECT_TRUE(s.until(ToolEvent::Kind::state_report, st::waiting_server));
     link.send(type::save_result, {0, 0});

@@ -51,7 +51,8 @@ std::vector<ModelView> model_views(const pcl::PointCloud<pcl::PointNormal>& surf
     for (const double a : {-1.0, 1.0}) {
         for (const double b : {-1.0, 1.0}) {
             directions.insert(directions.end(), {{0, a, b * phi}, {a, b * phi, 0}, {a * phi, 0, b}});
-            directions.insert(directions.end(), {{0, a * iphi, b * phi}, {a * iphi, b * phi, 0}, {a * phi, 0, b * iphi}});
+            directions.insert(directions.end(),
+                              {{0, a * iphi, b * phi}, {a * iphi, b * phi, 0}, {a * phi, 0, b * iphi}});
             for (const double c : {-1.0, 1.0}) directions.emplace_back(a, b, c);
         }
     }

@@ -80,11 +80,15 @@ private:
 class ObjectRegistration final : public grasp::sdk::LocalisationPlugin {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.localisation.object-registration", "object_registration", "Adaptive Grasp Planner",
+        "org.adaptive-grasp.localisation.object-registration",
+        "object_registration",
+        "Adaptive Grasp Planner",
         "1.0.0",
         "The object's pose from registering its CAD model or model cloud against a scene point cloud (FPFH + "
         "RANSAC, then ICP), with a fitness threshold.",
-        "Apache-2.0", "", GRASP_FLAG_THREAD_SAFE,
+        "Apache-2.0",
+        "",
+        GRASP_FLAG_THREAD_SAFE,
         R"schema({
   "type": "object",
   "properties": {
@@ -181,7 +185,8 @@ public:
         const Eigen::Quaterniond q(pose.rotation());
         grasp_pose_result out{};
         out.sample_count = 1;
-        out.pose = {{pose.translation().x(), pose.translation().y(), pose.translation().z()}, {q.x(), q.y(), q.z(), q.w()}};
+        out.pose = {{pose.translation().x(), pose.translation().y(), pose.translation().z()},
+                    {q.x(), q.y(), q.z(), q.w()}};
         out.quality = result_.fitness;
         out.timestamp_s = captured_at_;
         return out;
@@ -208,7 +213,8 @@ private:
         s.ransac_iterations = config.get<int>("ransac_iterations", s.ransac_iterations);
         s.ransac_retry_iterations = config.get<int>("ransac_retry_iterations", s.ransac_retry_iterations);
         s.ransac_similarity = config.get<double>("ransac_similarity", s.ransac_similarity);
-        s.ransac_max_correspondence_m = config.get<double>("ransac_max_correspondence_m", s.ransac_max_correspondence_m);
+        s.ransac_max_correspondence_m =
+            config.get<double>("ransac_max_correspondence_m", s.ransac_max_correspondence_m);
         s.ransac_inlier_fraction = config.get<double>("ransac_inlier_fraction", s.ransac_inlier_fraction);
         s.ransac_accept_fraction = config.get<double>("ransac_accept_fraction", s.ransac_accept_fraction);
         s.icp_iterations = config.get<int>("icp_iterations", s.icp_iterations);
@@ -218,8 +224,10 @@ private:
         s.inlier_distance_m = config.get<double>("inlier_distance_m", s.inlier_distance_m);
         s.seed = static_cast<unsigned>(config.get<int64_t>("seed", s.seed));
         // The voxel grid indexes cells in 32 bits; a leaf far below the features' radii only wastes time.
-        if (s.normal_radius_m < 2.0 * s.voxel_leaf_m) throw config_error("normal_radius_m: must be at least 2 voxel_leaf_m");
-        if (s.feature_radius_m <= s.normal_radius_m) throw config_error("feature_radius_m: must exceed normal_radius_m");
+        if (s.normal_radius_m < 2.0 * s.voxel_leaf_m)
+            throw config_error("normal_radius_m: must be at least 2 voxel_leaf_m");
+        if (s.feature_radius_m <= s.normal_radius_m)
+            throw config_error("feature_radius_m: must exceed normal_radius_m");
         return s;
     }
 
@@ -264,9 +272,10 @@ private:
         }
         if (!failure_.empty()) return failure_;
         if (result_.fitness < min_fitness_) {
-            return format("object not found: the best registration explains %.0f%% of the visible model, "
-                          "min_fitness is %.0f%% (%.0f RANSAC iterations)",
-                          100.0 * result_.fitness, 100.0 * min_fitness_, result_.ransac_iterations);
+            return format(
+                "object not found: the best registration explains %.0f%% of the visible model, "
+                "min_fitness is %.0f%% (%.0f RANSAC iterations)",
+                100.0 * result_.fitness, 100.0 * min_fitness_, result_.ransac_iterations);
         }
         return {};
     }
@@ -287,7 +296,8 @@ private:
             std::string failure;
             try {
                 const std::vector<float> scene = scene_->capture();
-                result = object_registration::register_model(model_, scene, settings_, [this] { return stop_requested(); });
+                result =
+                    object_registration::register_model(model_, scene, settings_, [this] { return stop_requested(); });
             } catch (const object_registration::Cancelled&) {
                 return;
             } catch (const std::exception& e) {

@@ -39,7 +39,8 @@ typename Cloud::Ptr voxel(const Cloud& input, double leaf) {
 pcl::PointCloud<pcl::PointXYZ>::Ptr to_pcl(const std::vector<float>& xyz) {
     auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     cloud->resize(xyz.size() / 3);
-    for (std::size_t i = 0; i < cloud->size(); ++i) (*cloud)[i].getVector3fMap() = Eigen::Map<const Eigen::Vector3f>(&xyz[3 * i]);
+    for (std::size_t i = 0; i < cloud->size(); ++i)
+        (*cloud)[i].getVector3fMap() = Eigen::Map<const Eigen::Vector3f>(&xyz[3 * i]);
     return cloud;
 }
 
@@ -70,8 +71,8 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr without_support_plane(pcl::PointCloud<pcl::P
     pcl::PointIndices inliers;
     pcl::ModelCoefficients plane;
     segmentation.segment(inliers, plane);
-    if (plane.values.size() != 4 ||
-        static_cast<double>(inliers.indices.size()) < settings.plane_min_fraction * static_cast<double>(coarse->size())) {
+    if (plane.values.size() != 4 || static_cast<double>(inliers.indices.size()) <
+                                        settings.plane_min_fraction * static_cast<double>(coarse->size())) {
         return cloud;
     }
     const Eigen::Vector4f coefficients(plane.values[0], plane.values[1], plane.values[2], plane.values[3]);
@@ -188,8 +189,8 @@ struct Fit {
 
 // Only model points whose normal faces the camera can be seen; a cloud model's normals carry no such meaning, so
 // all of its points count.
-Fit fit(const SceneCloud& model, bool normals_meaningful, const SceneCloud::Ptr& scene, const Eigen::Matrix4f& transform,
-        double inlier_distance) {
+Fit fit(const SceneCloud& model, bool normals_meaningful, const SceneCloud::Ptr& scene,
+        const Eigen::Matrix4f& transform, double inlier_distance) {
     SceneCloud placed;
     pcl::transformPointCloudWithNormals(model, placed, transform);
     pcl::KdTreeFLANN<pcl::PointNormal> tree;
@@ -303,7 +304,8 @@ Result register_model(const Model& model, const std::vector<float>& scene_xyz, c
     // PCL samples with rand(): seeding it is the only handle on its randomness.
     std::srand(settings.seed);
     search(model, scene, settings, settings.ransac_iterations, cancelled, result);
-    if (result.fitness < settings.retry_below_fitness && settings.ransac_retry_iterations > settings.ransac_iterations) {
+    if (result.fitness < settings.retry_below_fitness &&
+        settings.ransac_retry_iterations > settings.ransac_iterations) {
         search(model, scene, settings, settings.ransac_retry_iterations, cancelled, result);
         result.retried = true;
     }
@@ -320,7 +322,8 @@ Model sample_mesh(const std::vector<float>& vertices, const std::vector<uint32_t
     double total = 0.0;
     auto vertex = [&](uint32_t index) { return Eigen::Map<const Eigen::Vector3f>(&vertices[3 * index]); };
     for (std::size_t f = 0; f < faces; ++f) {
-        const Eigen::Vector3f a = vertex(triangles[3 * f]), b = vertex(triangles[3 * f + 1]), c = vertex(triangles[3 * f + 2]);
+        const Eigen::Vector3f a = vertex(triangles[3 * f]), b = vertex(triangles[3 * f + 1]),
+                              c = vertex(triangles[3 * f + 2]);
         const Eigen::Vector3f cross = (b - a).cross(c - a);
         total += 0.5 * cross.norm();
         cumulative_area[f] = total;

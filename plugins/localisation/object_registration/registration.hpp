@@ -45,7 +45,7 @@ struct Settings {
     double plane_min_fraction = 0.1;  // a smaller "plane" is not a support
     double normal_radius_m = 0.03;
     double feature_radius_m = 0.05;
-    int ransac_iterations = 5000;  // per view
+    int ransac_iterations = 5000;        // per view
     int ransac_chunk_iterations = 1000;  // cancellation and early acceptance are checked between chunks
     int ransac_samples = 3;
     int ransac_correspondence_randomness = 5;
@@ -69,11 +69,11 @@ struct Result {
     Eigen::Matrix4f model_to_scene = Eigen::Matrix4f::Identity();
     // [0, 1]: the share of the model points facing the camera that have a scene point near (-1 until registered)
     double fitness = -1.0;
-    double rmse_m = 0.0;   // of those inliers
-    std::size_t scene_points = 0;   // after crop and plane removal, at the coarse resolution
-    std::size_t model_points = 0;   // of the chosen view, at the coarse resolution
-    int view = -1;                  // the chosen view
-    int ransac_iterations = 0;      // over all views
+    double rmse_m = 0.0;           // of those inliers
+    std::size_t scene_points = 0;  // after crop and plane removal, at the coarse resolution
+    std::size_t model_points = 0;  // of the chosen view, at the coarse resolution
+    int view = -1;                 // the chosen view
+    int ransac_iterations = 0;     // over all views
     bool coarse_found = false;
     bool retried = false;
     double seconds = 0.0;

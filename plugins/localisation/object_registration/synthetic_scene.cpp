@@ -9,12 +9,14 @@ namespace object_registration {
 namespace {
 
 // Surface samples in the world frame; a z-buffer keeps the nearest per pixel, so they must be denser than pixels.
-void add_box(std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& min, const Eigen::Vector3d& max, double step) {
+void add_box(std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& min, const Eigen::Vector3d& max,
+             double step) {
     for (double x = min.x(); x <= max.x(); x += step) {
         for (double y = min.y(); y <= max.y(); y += step) {
             points.emplace_back(x, y, max.z());
             for (double z = min.z(); z <= max.z(); z += step) {
-                if (x == min.x() || y == min.y() || x + step > max.x() || y + step > max.y()) points.emplace_back(x, y, z);
+                if (x == min.x() || y == min.y() || x + step > max.x() || y + step > max.y())
+                    points.emplace_back(x, y, z);
             }
         }
     }
@@ -32,7 +34,8 @@ double lowest_point(const SyntheticScene& scene) {
 
 std::vector<float> render(const SyntheticScene& scene, const SyntheticCamera& camera) {
     std::vector<Eigen::Vector3d> world;
-    for (const auto& p : scene.object.points) world.push_back(scene.object_to_world * p.getVector3fMap().cast<double>());
+    for (const auto& p : scene.object.points)
+        world.push_back(scene.object_to_world * p.getVector3fMap().cast<double>());
     const Eigen::Vector3d centre = scene.object_to_world.translation();
     const double step = 0.0015;
     for (double x = -scene.table_half_size_m; x <= scene.table_half_size_m; x += step) {
@@ -52,7 +55,8 @@ std::vector<float> render(const SyntheticScene& scene, const SyntheticCamera& ca
     std::vector<float> xyz;
     for (const Eigen::Vector3d& c : visible) {
         const Eigen::Vector3d noisy = c * (1.0 + noise(random) / c.norm());  // along the viewing ray
-        xyz.insert(xyz.end(), {static_cast<float>(noisy.x()), static_cast<float>(noisy.y()), static_cast<float>(noisy.z())});
+        xyz.insert(xyz.end(),
+                   {static_cast<float>(noisy.x()), static_cast<float>(noisy.y()), static_cast<float>(noisy.z())});
     }
     return xyz;
 }

@@ -21,8 +21,8 @@ struct SyntheticCamera {
 struct SyntheticScene {
     Model object;  // the mesh's surface samples, in the object's frame
     Eigen::Isometry3d object_to_world = Eigen::Isometry3d::Identity();
-    double table_height_m = 0.0;            // world z of the table top
-    double table_half_size_m = 0.4;         // around the object
+    double table_height_m = 0.0;                        // world z of the table top
+    double table_half_size_m = 0.4;                     // around the object
     Eigen::Vector3d distractor_offset{0.15, 0.1, 0.0};  // of a 6 x 6 x 10 cm box standing on the table, from the object
     unsigned seed = 1;
 };

@@ -11,8 +11,13 @@ namespace {
 class StaticPose final : public grasp::sdk::LocalisationPlugin {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.localisation.static-pose", "static_pose", "Adaptive Grasp Planner", "1.0.0",
-        "A fixed pose from the configuration, for objects in fixtures or jigs.", "Apache-2.0", "",
+        "org.adaptive-grasp.localisation.static-pose",
+        "static_pose",
+        "Adaptive Grasp Planner",
+        "1.0.0",
+        "A fixed pose from the configuration, for objects in fixtures or jigs.",
+        "Apache-2.0",
+        "",
         GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC,
         R"schema({
   "type": "object",
@@ -56,8 +61,7 @@ public:
         result.sample_count = 1;
         result.pose = pose_;
         result.quality = quality_;
-        result.timestamp_s =
-            std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+        result.timestamp_s = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
         return result;
     }
 

@@ -38,9 +38,14 @@ std::string format(const char* pattern, double a, double b, double c, double d, 
 class StereoTrackerTcp final : public grasp::sdk::LocalisationPlugin {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.localisation.stereo-tracker-tcp", "stereo_tracker_tcp", "Adaptive Grasp Planner", "1.0.0",
+        "org.adaptive-grasp.localisation.stereo-tracker-tcp",
+        "stereo_tracker_tcp",
+        "Adaptive Grasp Planner",
+        "1.0.0",
         "The handler tool's TCP pose from a stereo tracking server over TCP, averaged over the acquisition window.",
-        "Apache-2.0", "", GRASP_FLAG_THREAD_SAFE,
+        "Apache-2.0",
+        "",
+        GRASP_FLAG_THREAD_SAFE,
         R"schema({
   "type": "object",
   "properties": {
@@ -92,14 +97,18 @@ public:
 
     grasp_pose_result get_pose(const grasp_pose_request& request) override {
         const double timeout = request.timeout_s > 0 ? request.timeout_s : request.acquisition_window_s + 2.0;
-        auto answer = client_->request(marker_, request.acquisition_window_s, timeout,
-                                       [this] { return host_.cancelled(); });
+        auto answer =
+            client_->request(marker_, request.acquisition_window_s, timeout, [this] { return host_.cancelled(); });
         if (auto* failure = std::get_if<RequestError>(&answer)) {
             switch (failure->kind) {
-            case RequestError::Kind::not_connected: throw grasp::sdk::Error(GRASP_ERROR_NOT_READY, failure->message);
-            case RequestError::Kind::refused: throw grasp::sdk::Error(GRASP_ERROR_NOT_READY, failure->message);
-            case RequestError::Kind::timeout: throw grasp::sdk::Error(GRASP_ERROR_TIMEOUT, failure->message);
-            case RequestError::Kind::cancelled: throw grasp::sdk::Error(GRASP_ERROR_CANCELLED, failure->message);
+            case RequestError::Kind::not_connected:
+                throw grasp::sdk::Error(GRASP_ERROR_NOT_READY, failure->message);
+            case RequestError::Kind::refused:
+                throw grasp::sdk::Error(GRASP_ERROR_NOT_READY, failure->message);
+            case RequestError::Kind::timeout:
+                throw grasp::sdk::Error(GRASP_ERROR_TIMEOUT, failure->message);
+            case RequestError::Kind::cancelled:
+                throw grasp::sdk::Error(GRASP_ERROR_CANCELLED, failure->message);
             }
         }
         const auto& reply = std::get<grasp::tracker::PoseReply>(answer);

@@ -13,7 +13,8 @@ std::chrono::steady_clock::duration seconds(double s) {
 }
 }  // namespace
 
-TrackerClient::TrackerClient(Settings settings) : settings_(std::move(settings)), backoff_s_(settings_.reconnect_min_s) {
+TrackerClient::TrackerClient(Settings settings) :
+    settings_(std::move(settings)), backoff_s_(settings_.reconnect_min_s) {
     connect();
     watch();
     thread_ = std::thread([this] { io_.run(); });
@@ -41,7 +42,8 @@ void TrackerClient::connect() {
         socket_.async_connect(*found.begin(), [this](boost::system::error_code e) { on_connected(e); });
         return;
     }
-    socket_.async_connect(tcp::endpoint(address, settings_.port), [this](boost::system::error_code e) { on_connected(e); });
+    socket_.async_connect(tcp::endpoint(address, settings_.port),
+                          [this](boost::system::error_code e) { on_connected(e); });
 }
 
 void TrackerClient::on_connected(boost::system::error_code error) {

@@ -74,8 +74,8 @@ private:
 
     mutable std::mutex mutex_;  // guards what request() shares with the I/O thread
     std::condition_variable answered_;
-    bool connected_ = false;    // the hello has arrived
-    uint64_t generation_ = 0;   // counts connections, so a request knows its link went away
+    bool connected_ = false;   // the hello has arrived
+    uint64_t generation_ = 0;  // counts connections, so a request knows its link went away
     Clock::time_point last_heard_{};
     std::string last_failure_ = "not connected yet";
     uint64_t next_id_ = 1;

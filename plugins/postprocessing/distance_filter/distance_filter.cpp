@@ -70,8 +70,7 @@ public:
     static constexpr std::size_t max_cells_per_candidate = 8;
 
     // Empty (`usable` false) when the box has too many cells for `count` candidates.
-    DenseGrid(const Cell& low, const Cell& high, uint32_t frames, uint32_t yaw_buckets, std::size_t count)
-        : low_(low) {
+    DenseGrid(const Cell& low, const Cell& high, uint32_t frames, uint32_t yaw_buckets, std::size_t count) : low_(low) {
         // One cell of margin on each side, so neighbours never leave the array.
         const double nx = static_cast<double>(high.x - low.x) + 3, ny = static_cast<double>(high.y - low.y) + 3,
                      nz = static_cast<double>(high.z - low.z) + 3;
@@ -114,8 +113,13 @@ private:
 class DistanceFilter final : public grasp::sdk::PostprocessingPlugin {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.postprocessing.distance-filter", "DISTANCE_FILTER", "Adaptive Grasp Planner", "1.0.0",
-        "Drops candidates that duplicate an earlier kept one in position and roll, pitch and yaw.", "Apache-2.0", "",
+        "org.adaptive-grasp.postprocessing.distance-filter",
+        "DISTANCE_FILTER",
+        "Adaptive Grasp Planner",
+        "1.0.0",
+        "Drops candidates that duplicate an earlier kept one in position and roll, pitch and yaw.",
+        "Apache-2.0",
+        "",
         GRASP_FLAG_DETERMINISTIC,
         R"schema({
   "type": "object",
@@ -177,8 +181,8 @@ public:
 
 private:
     template <class Grid>
-    void filter(const grasp::sdk::Candidates& candidates, const std::vector<Item>& items, const std::vector<Cell>& cells,
-                Grid& grid, const grasp::sdk::CandidateSink& output) const {
+    void filter(const grasp::sdk::Candidates& candidates, const std::vector<Item>& items,
+                const std::vector<Cell>& cells, Grid& grid, const grasp::sdk::CandidateSink& output) const {
         std::vector<uint32_t> next_in_cell(candidates.size(), none);  // kept candidates, as linked lists per cell
         for (std::size_t i = 0; i < candidates.size(); ++i) {
             if (i % 4096 == 0) host_.throw_if_cancelled();
@@ -212,7 +216,8 @@ private:
     template <class Grid>
     bool is_duplicate(const std::vector<Item>& items, std::size_t i, const Cell& home, const Grid& grid,
                       const std::vector<uint32_t>& next_in_cell) const {
-        const uint32_t yaws[3] = {home.yaw, (home.yaw + 1) % yaw_buckets_, (home.yaw + yaw_buckets_ - 1) % yaw_buckets_};
+        const uint32_t yaws[3] = {home.yaw, (home.yaw + 1) % yaw_buckets_,
+                                  (home.yaw + yaw_buckets_ - 1) % yaw_buckets_};
         const int yaw_count = yaw_buckets_ == 1 ? 1 : 3;
         for (int y = 0; y < yaw_count; ++y) {
             for (int64_t dx = -1; dx <= 1; ++dx) {

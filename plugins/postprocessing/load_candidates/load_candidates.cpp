@@ -10,9 +10,14 @@ namespace {
 class LoadCandidates final : public grasp::sdk::PostprocessingPlugin {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.postprocessing.load-candidates", "LOAD_CANDIDATES", "Adaptive Grasp Planner", "1.0.0",
-        "Loads and merges the dataset files of one object, renumbering candidates without collisions.", "Apache-2.0",
-        "", GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_LOADER,
+        "org.adaptive-grasp.postprocessing.load-candidates",
+        "LOAD_CANDIDATES",
+        "Adaptive Grasp Planner",
+        "1.0.0",
+        "Loads and merges the dataset files of one object, renumbering candidates without collisions.",
+        "Apache-2.0",
+        "",
+        GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_LOADER,
         R"schema({
   "type": "object",
   "properties": {
@@ -35,14 +40,16 @@ public:
         base_ = config.get<std::string>("dataset_path", "");
         if (files_ < 1) throw grasp::sdk::Error(GRASP_ERROR_INVALID_CONFIG, "number_of_files: must be at least 1");
         if (prefix_.find('/') != std::string::npos) {
-            throw grasp::sdk::Error(GRASP_ERROR_INVALID_CONFIG, "ns_filename_of_candidate: a file name prefix, not a path");
+            throw grasp::sdk::Error(GRASP_ERROR_INVALID_CONFIG,
+                                    "ns_filename_of_candidate: a file name prefix, not a path");
         }
     }
 
     void process(const grasp_dataset_view& input, const grasp::sdk::CandidateSink& output) override {
         const grasp::sdk::Candidates given(input.candidates);
         for (std::size_t i = 0; i < given.size(); ++i) output.emit(given[i], static_cast<int64_t>(i));
-        const std::filesystem::path folder = std::filesystem::path(host_.resolve_path(base_.empty() ? "." : base_)) / model_;
+        const std::filesystem::path folder =
+            std::filesystem::path(host_.resolve_path(base_.empty() ? "." : base_)) / model_;
         for (long long i = 0; i < files_; ++i) {
             host_.throw_if_cancelled();
             const std::filesystem::path file = (folder / (prefix_ + std::to_string(i) + ".yaml")).lexically_normal();

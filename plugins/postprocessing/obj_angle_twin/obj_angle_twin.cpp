@@ -14,9 +14,14 @@ namespace {
 class ObjAngleTwin final : public grasp::sdk::PostprocessingPlugin {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.postprocessing.obj-angle-twin", "OBJ_ANGLE_TWIN", "Adaptive Grasp Planner", "1.0.0",
+        "org.adaptive-grasp.postprocessing.obj-angle-twin",
+        "OBJ_ANGLE_TWIN",
+        "Adaptive Grasp Planner",
+        "1.0.0",
         "Adds replicas of every candidate turned about the object frame by azimuth (about z) and polar (about x).",
-        "Apache-2.0", "", GRASP_FLAG_DETERMINISTIC,
+        "Apache-2.0",
+        "",
+        GRASP_FLAG_DETERMINISTIC,
         R"schema({
   "type": "object",
   "properties": {
@@ -39,8 +44,9 @@ public:
         if (replicas_ < 2 || replicas_ > 3600) {
             throw grasp::sdk::Error(GRASP_ERROR_INVALID_CONFIG, "replicas: must be in [2, 3600]");
         }
-        turn_ = Eigen::Quaterniond(Eigen::AngleAxisd(grasp::geometry::degrees_to_radians(azimuth), Eigen::Vector3d::UnitZ()) *
-                                   Eigen::AngleAxisd(grasp::geometry::degrees_to_radians(polar), Eigen::Vector3d::UnitX()));
+        turn_ = Eigen::Quaterniond(
+            Eigen::AngleAxisd(grasp::geometry::degrees_to_radians(azimuth), Eigen::Vector3d::UnitZ()) *
+            Eigen::AngleAxisd(grasp::geometry::degrees_to_radians(polar), Eigen::Vector3d::UnitX()));
     }
 
     void process(const grasp_dataset_view& input, const grasp::sdk::CandidateSink& output) override {

@@ -12,10 +12,15 @@ namespace {
 class TcpAngleTwin final : public grasp::sdk::PostprocessingPlugin {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.postprocessing.tcp-angle-twin", "TCP_ANGLE_TWIN", "Adaptive Grasp Planner", "1.0.0",
+        "org.adaptive-grasp.postprocessing.tcp-angle-twin",
+        "TCP_ANGLE_TWIN",
+        "Adaptive Grasp Planner",
+        "1.0.0",
         "Adds one replica of every candidate rotated about its own TCP axes (ZYX degrees), e.g. the 180 degree "
         "mirror twin of a two-finger grasp.",
-        "Apache-2.0", "", GRASP_FLAG_DETERMINISTIC,
+        "Apache-2.0",
+        "",
+        GRASP_FLAG_DETERMINISTIC,
         R"schema({
   "type": "object",
   "properties": {
@@ -30,7 +35,8 @@ public:
         const grasp::sdk::Config config(json);
         auto radians = [&](const char* key, double fallback) {
             const double degrees = config.get<double>(key, fallback);
-            if (!std::isfinite(degrees)) throw grasp::sdk::Error(GRASP_ERROR_INVALID_CONFIG, std::string(key) + ": must be finite");
+            if (!std::isfinite(degrees))
+                throw grasp::sdk::Error(GRASP_ERROR_INVALID_CONFIG, std::string(key) + ": must be finite");
             return degrees * std::numbers::pi / 180.0;
         };
         twist_ = Eigen::AngleAxisd(radians("Rz", 180.0), Eigen::Vector3d::UnitZ()) *

@@ -34,18 +34,22 @@ struct Box {
 Box box_from_config(const std::string& name, const nlohmann::json& config) {
     const auto value = [&](const char* section, const char* axis, double fallback) {
         const nlohmann::json part = config.value(section, nlohmann::json::object());
-        if (!part.is_object()) throw Error(GRASP_ERROR_INVALID_CONFIG, "collisions/shapes/" + name + "/" + section + ": expected a map");
+        if (!part.is_object())
+            throw Error(GRASP_ERROR_INVALID_CONFIG, "collisions/shapes/" + name + "/" + section + ": expected a map");
         return part.value(axis, fallback);
     };
     Box box;
-    box.pose.translation() = Eigen::Vector3d(value("position", "x", 0), value("position", "y", 0), value("position", "z", 0));
+    box.pose.translation() =
+        Eigen::Vector3d(value("position", "x", 0), value("position", "y", 0), value("position", "z", 0));
     const Eigen::Quaterniond q(value("orientation", "w", 1), value("orientation", "x", 0), value("orientation", "y", 0),
                                value("orientation", "z", 0));
-    if (!(q.norm() > 0.0)) throw Error(GRASP_ERROR_INVALID_CONFIG, "collisions/shapes/" + name + "/orientation: the quaternion is zero");
+    if (!(q.norm() > 0.0))
+        throw Error(GRASP_ERROR_INVALID_CONFIG, "collisions/shapes/" + name + "/orientation: the quaternion is zero");
     box.pose.linear() = q.normalized().toRotationMatrix();
     box.dimension = Eigen::Vector3d(value("dimension", "x", 0), value("dimension", "y", 0), value("dimension", "z", 0));
     if (!(box.dimension.minCoeff() > 0.0)) {
-        throw Error(GRASP_ERROR_INVALID_CONFIG, "collisions/shapes/" + name + "/dimension: every side must be positive");
+        throw Error(GRASP_ERROR_INVALID_CONFIG,
+                    "collisions/shapes/" + name + "/dimension: every side must be positive");
     }
     return box;
 }
@@ -72,10 +76,15 @@ std::vector<float> read_cloud(const std::string& path) {
 class Collision final : public grasp::sdk::ScoringPlugin {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.scoring.collision", "collision", "Adaptive Grasp Planner", "1.0.0",
+        "org.adaptive-grasp.scoring.collision",
+        "collision",
+        "Adaptive Grasp Planner",
+        "1.0.0",
         "Discards candidates whose finger boxes, swept from the pre-grasp to the grasp width, hold more scene points "
         "than collision_threshold.",
-        "Apache-2.0", "", GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_EXPENSIVE,
+        "Apache-2.0",
+        "",
+        GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_EXPENSIVE,
         R"schema({
   "type": "object",
   "properties": {
@@ -121,8 +130,9 @@ public:
         const std::string topic = config.get<std::string>("cloud_topic", "");
         if (file.empty() && !topic.empty()) {
             if (!std::filesystem::is_regular_file(host.resolve_path(topic))) {
-                throw Error(GRASP_ERROR_INVALID_CONFIG, "cloud_topic: '" + topic + "' is not a file (a ROS topic cannot be read here); "
-                                                        "give the scene as cloud_file or in the request");
+                throw Error(GRASP_ERROR_INVALID_CONFIG, "cloud_topic: '" + topic +
+                                                            "' is not a file (a ROS topic cannot be read here); "
+                                                            "give the scene as cloud_file or in the request");
             }
             file = topic;
         }
@@ -133,16 +143,20 @@ public:
         grasp::collision::PointSource source{};
         if (context.scene_cloud != nullptr && context.scene_cloud->count > 0) {
             const grasp_point_cloud_view& cloud = *context.scene_cloud;
-            if (cloud.xyz == nullptr || cloud.stride < 3 * sizeof(float)) throw Error(GRASP_ERROR_INVALID_ARGUMENT, "the scene cloud has no points");
-            source = {cloud.xyz, cloud.count, cloud.stride, frame(context, cloud.frame_id ? cloud.frame_id : "").cast<float>()};
+            if (cloud.xyz == nullptr || cloud.stride < 3 * sizeof(float))
+                throw Error(GRASP_ERROR_INVALID_ARGUMENT, "the scene cloud has no points");
+            source = {cloud.xyz, cloud.count, cloud.stride,
+                      frame(context, cloud.frame_id ? cloud.frame_id : "").cast<float>()};
         } else if (file_points_) {
-            source = {file_points_->data(), file_points_->size() / 3, 3 * sizeof(float), frame(context, cloud_frame_).cast<float>()};
+            source = {file_points_->data(), file_points_->size() / 3, 3 * sizeof(float),
+                      frame(context, cloud_frame_).cast<float>()};
         } else {
-            throw Error(GRASP_ERROR_INVALID_ARGUMENT, "collision needs a scene cloud: in the request (--cloud) or as cloud_file");
+            throw Error(GRASP_ERROR_INVALID_ARGUMENT,
+                        "collision needs a scene cloud: in the request (--cloud) or as cloud_file");
         }
         // Indexed in the world frame, like the candidates, straight from the borrowed points.
-        auto index = std::make_shared<const SceneIndex>(source, index_cell_,
-                                                        voxel_ ? std::optional<Eigen::Vector3d>(leaf_.cast<double>()) : std::nullopt);
+        auto index = std::make_shared<const SceneIndex>(
+            source, index_cell_, voxel_ ? std::optional<Eigen::Vector3d>(leaf_.cast<double>()) : std::nullopt);
         const std::lock_guard<std::mutex> lock(index_mutex_);
         index_ = std::move(index);
     }
@@ -153,15 +167,16 @@ public:
         const std::shared_ptr<const SceneIndex> index = current_index();
         if (!index) throw Error(GRASP_ERROR_INVALID_ARGUMENT, "score before prepare");
         std::vector<OrientedBox> boxes;
-        grasp::sdk::score_in_world(context, candidates, output, [&](std::size_t i, const Eigen::Isometry3d& pose) -> int32_t {
-            swept_boxes(candidates[i], pose, boxes);
-            const std::size_t inside = index->count_inside(boxes, threshold_);
-            if (output.emit_detail) {
-                const double value = static_cast<double>(inside);
-                output.emit_detail(output.detail_data, i, "collision_points", &value, 1);
-            }
-            return inside > threshold_ ? in_collision : GRASP_VERDICT_KEEP;
-        });
+        grasp::sdk::score_in_world(context, candidates, output,
+                                   [&](std::size_t i, const Eigen::Isometry3d& pose) -> int32_t {
+                                       swept_boxes(candidates[i], pose, boxes);
+                                       const std::size_t inside = index->count_inside(boxes, threshold_);
+                                       if (output.emit_detail) {
+                                           const double value = static_cast<double>(inside);
+                                           output.emit_detail(output.detail_data, i, "collision_points", &value, 1);
+                                       }
+                                       return inside > threshold_ ? in_collision : GRASP_VERDICT_KEEP;
+                                   });
     }
 
     const char* describe_verdict(int32_t verdict) const override {
@@ -177,7 +192,9 @@ private:
 
     static Eigen::Isometry3d frame(const grasp_scoring_context& context, const std::string& name) {
         const auto pose = grasp::sdk::frame_in_world(context, name);
-        if (!pose) throw Error(GRASP_ERROR_INVALID_ARGUMENT, "the scene cloud's frame '" + name + "' is not a frame of the request");
+        if (!pose)
+            throw Error(GRASP_ERROR_INVALID_ARGUMENT,
+                        "the scene cloud's frame '" + name + "' is not a frame of the request");
         return *pose;
     }
 
@@ -195,17 +212,21 @@ private:
     void read_shapes(const nlohmann::json& collisions) {
         if (!collisions.is_object()) throw Error(GRASP_ERROR_INVALID_CONFIG, "collisions: expected a map");
         const grasp::sdk::Config config(collisions);
-        config.get<std::string>("gripper_tcp_frame", "");  // type-checked; the shapes are in the TCP frame by definition
+        config.get<std::string>("gripper_tcp_frame",
+                                "");  // type-checked; the shapes are in the TCP frame by definition
         config.get<bool>("show_shapes", false);
         const nlohmann::json shapes = collisions.value("shapes", nlohmann::json::object());
-        if (!shapes.is_object() || shapes.empty()) throw Error(GRASP_ERROR_INVALID_CONFIG, "collisions/shapes: at least one box");
+        if (!shapes.is_object() || shapes.empty())
+            throw Error(GRASP_ERROR_INVALID_CONFIG, "collisions/shapes: at least one box");
         std::map<long long, Box> ordered;  // <n>_box, in n order
         for (const auto& [name, shape] : shapes.items()) {
-            if (!shape.is_object()) throw Error(GRASP_ERROR_INVALID_CONFIG, "collisions/shapes/" + name + ": expected a map");
+            if (!shape.is_object())
+                throw Error(GRASP_ERROR_INVALID_CONFIG, "collisions/shapes/" + name + ": expected a map");
             char* end = nullptr;
             const long long order = std::strtoll(name.c_str(), &end, 10);
             if (end == name.c_str() || std::string(end) != "_box" || order < 0 || ordered.count(order)) {
-                throw Error(GRASP_ERROR_INVALID_CONFIG, "collisions/shapes/" + name + ": shapes are named <n>_box, each n once");
+                throw Error(GRASP_ERROR_INVALID_CONFIG,
+                            "collisions/shapes/" + name + ": shapes are named <n>_box, each n once");
             }
             ordered.emplace(order, box_from_config(name, shape));
         }
@@ -226,7 +247,8 @@ private:
     // The boxes of one candidate, in the world. A finger's box at opening w sits w/2 further out along the closing
     // axis than when closed; sweeping it from the pre-grasp to the grasp width covers a box longer along that axis
     // when the box is aligned with it, and several boxes along the way when it is turned.
-    void swept_boxes(const grasp_candidate& candidate, const Eigen::Isometry3d& tcp, std::vector<OrientedBox>& out) const {
+    void swept_boxes(const grasp_candidate& candidate, const Eigen::Isometry3d& tcp,
+                     std::vector<OrientedBox>& out) const {
         out.clear();
         double open = 0.0, closed = 0.0;
         if (const auto it = widths_.find(candidate.gripper_type); it != widths_.end()) {
@@ -240,7 +262,7 @@ private:
         const Eigen::Vector3d axis = Eigen::Vector3d::Unit(closing_axis_);
         for (const Box& box : boxes_) {
             const double side = box.pose.translation().dot(axis) >= 0.0 ? 1.0 : -1.0;  // which finger
-            const Eigen::Vector3d along = box.pose.linear().transpose() * axis;            // the sweep in box axes
+            const Eigen::Vector3d along = box.pose.linear().transpose() * axis;        // the sweep in box axes
             Eigen::Index aligned_axis = 0;
             const bool aligned = along.cwiseAbs().maxCoeff(&aligned_axis) > 1.0 - 1e-9;
             const Eigen::Vector3d half = box.dimension / 2.0;

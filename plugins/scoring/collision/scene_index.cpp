@@ -28,15 +28,16 @@ SceneIndex::Cell SceneIndex::cell_of(const Eigen::Vector3d& p) const {
     return {axis(0), axis(1), axis(2)};
 }
 
-SceneIndex::SceneIndex(const std::vector<float>& points, double cell_size, std::optional<Eigen::Vector3d> voxel_leaf)
-    : SceneIndex(PointSource{points.data(), points.size() / 3, 3 * sizeof(float), Eigen::Isometry3f::Identity()}, cell_size,
-                 voxel_leaf) {}
+SceneIndex::SceneIndex(const std::vector<float>& points, double cell_size, std::optional<Eigen::Vector3d> voxel_leaf) :
+    SceneIndex(PointSource{points.data(), points.size() / 3, 3 * sizeof(float), Eigen::Isometry3f::Identity()},
+               cell_size, voxel_leaf) {}
 
-SceneIndex::SceneIndex(const PointSource& source, double cell_size, std::optional<Eigen::Vector3d> voxel_leaf)
-    : cell_size_(voxel_leaf ? *voxel_leaf : Eigen::Vector3d::Constant(cell_size)) {
+SceneIndex::SceneIndex(const PointSource& source, double cell_size, std::optional<Eigen::Vector3d> voxel_leaf) :
+    cell_size_(voxel_leaf ? *voxel_leaf : Eigen::Vector3d::Constant(cell_size)) {
     const bool moved = !source.transform.isApprox(Eigen::Isometry3f::Identity());
     auto point = [&](std::size_t index) -> Eigen::Vector3f {
-        const auto* xyz = reinterpret_cast<const float*>(reinterpret_cast<const unsigned char*>(source.xyz) + index * source.stride);
+        const auto* xyz =
+            reinterpret_cast<const float*>(reinterpret_cast<const unsigned char*>(source.xyz) + index * source.stride);
         const Eigen::Vector3f p(xyz[0], xyz[1], xyz[2]);
         return moved ? Eigen::Vector3f(source.transform * p) : p;
     };
@@ -58,10 +59,12 @@ SceneIndex::SceneIndex(const PointSource& source, double cell_size, std::optiona
     high_ = cell_of(highest.cast<double>());
     const double box_cells = static_cast<double>(high_.x - low_.x + 1) * static_cast<double>(high_.y - low_.y + 1) *
                              static_cast<double>(high_.z - low_.z + 1);
-    const bool dense = box_cells <= static_cast<double>(std::max<std::size_t>(dense_cells_per_point * finite.size(), 1u << 20));
+    const bool dense =
+        box_cells <= static_cast<double>(std::max<std::size_t>(dense_cells_per_point * finite.size(), 1u << 20));
     const auto nx = static_cast<uint64_t>(high_.x - low_.x + 1), ny = static_cast<uint64_t>(high_.y - low_.y + 1);
     auto dense_key = [&](const Cell& c) {
-        return (static_cast<uint64_t>(c.z - low_.z) * ny + static_cast<uint64_t>(c.y - low_.y)) * nx + static_cast<uint64_t>(c.x - low_.x);
+        return (static_cast<uint64_t>(c.z - low_.z) * ny + static_cast<uint64_t>(c.y - low_.y)) * nx +
+               static_cast<uint64_t>(c.x - low_.x);
     };
     auto point_cell = [&](uint32_t index) { return cell_of(point(index).cast<double>()); };
 
@@ -156,7 +159,8 @@ std::size_t SceneIndex::count_inside(const std::vector<OrientedBox>& boxes, std:
     std::vector<std::pair<uint32_t, uint32_t>> ranges;  // point ranges to test; merged, so a point counts once
     for (const OrientedBox& box : boxes) {
         const Eigen::Isometry3d to_box = box.pose.inverse();
-        local.push_back({to_box.linear().cast<float>(), to_box.translation().cast<float>(), box.half_extent.cast<float>()});
+        local.push_back(
+            {to_box.linear().cast<float>(), to_box.translation().cast<float>(), box.half_extent.cast<float>()});
         const Eigen::Vector3d reach = box.pose.linear().cwiseAbs() * box.half_extent;
         Cell from = cell_of(box.pose.translation() - reach), to = cell_of(box.pose.translation() + reach);
         from = {std::max(from.x, low_.x), std::max(from.y, low_.y), std::max(from.z, low_.z)};
@@ -165,8 +169,10 @@ std::size_t SceneIndex::count_inside(const std::vector<OrientedBox>& boxes, std:
         for (int64_t z = from.z; z <= to.z; ++z) {
             for (int64_t y = from.y; y <= to.y; ++y) {
                 if (!dense_starts_.empty()) {  // a row of cells is one contiguous range of points
-                    const auto nx = static_cast<std::size_t>(high_.x - low_.x + 1), ny = static_cast<std::size_t>(high_.y - low_.y + 1);
-                    const std::size_t row = (static_cast<std::size_t>(z - low_.z) * ny + static_cast<std::size_t>(y - low_.y)) * nx;
+                    const auto nx = static_cast<std::size_t>(high_.x - low_.x + 1),
+                               ny = static_cast<std::size_t>(high_.y - low_.y + 1);
+                    const std::size_t row =
+                        (static_cast<std::size_t>(z - low_.z) * ny + static_cast<std::size_t>(y - low_.y)) * nx;
                     const uint32_t begin = dense_starts_[row + static_cast<std::size_t>(from.x - low_.x)];
                     const uint32_t end = dense_starts_[row + static_cast<std::size_t>(to.x - low_.x) + 1];
                     if (begin < end) ranges.emplace_back(begin, end);
@@ -187,7 +193,8 @@ std::size_t SceneIndex::count_inside(const std::vector<OrientedBox>& boxes, std:
             const Eigen::Vector3f point(x_[p], y_[p], z_[p]);
             for (const Local& box : local) {
                 const Eigen::Vector3f inside = box.rotation * point + box.offset;
-                if (std::abs(inside.x()) <= box.half.x() && std::abs(inside.y()) <= box.half.y() && std::abs(inside.z()) <= box.half.z()) {
+                if (std::abs(inside.x()) <= box.half.x() && std::abs(inside.y()) <= box.half.y() &&
+                    std::abs(inside.z()) <= box.half.z()) {
                     if (++count > limit) return count;
                     break;
                 }

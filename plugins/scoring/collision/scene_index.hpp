@@ -32,7 +32,8 @@ public:
     // its points' centroid) when one is given.
     SceneIndex(const PointSource& source, double cell_size, std::optional<Eigen::Vector3d> voxel_leaf = std::nullopt);
     // `points` are xyz triples, already in the index's frame.
-    SceneIndex(const std::vector<float>& points, double cell_size, std::optional<Eigen::Vector3d> voxel_leaf = std::nullopt);
+    SceneIndex(const std::vector<float>& points, double cell_size,
+               std::optional<Eigen::Vector3d> voxel_leaf = std::nullopt);
 
     std::size_t size() const { return x_.size(); }
 

@@ -7,13 +7,18 @@ namespace {
 class Depth final : public grasp::sdk::MetricScorer {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.scoring.depth", "depth", "Adaptive Grasp Planner", "1.0.0",
+        "org.adaptive-grasp.scoring.depth",
+        "depth",
+        "Adaptive Grasp Planner",
+        "1.0.0",
         "Depth of the candidate along the current TCP's z axis, divided by the weight; deep candidates are discarded.",
-        "Apache-2.0", "", GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC,
+        "Apache-2.0",
+        "",
+        GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC,
         grasp::sdk::distance_metric_schema};
 
-    Depth(const grasp::sdk::Host&, const nlohmann::json& json)
-        : MetricScorer(json, "deeper along the TCP's z axis than distance_threshold") {}
+    Depth(const grasp::sdk::Host&, const nlohmann::json& json) :
+        MetricScorer(json, "deeper along the TCP's z axis than distance_threshold") {}
 
 private:
     double metric(const grasp_scoring_context& context, const Eigen::Isometry3d& candidate) const override {

@@ -7,13 +7,18 @@ namespace {
 class Euclidean final : public grasp::sdk::MetricScorer {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.scoring.euclidean", "euclidean", "Adaptive Grasp Planner", "1.1.0",
+        "org.adaptive-grasp.scoring.euclidean",
+        "euclidean",
+        "Adaptive Grasp Planner",
+        "1.1.0",
         "Distance from the current TCP to the candidate, divided by the weight; far candidates are discarded.",
-        "Apache-2.0", "", GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC,
+        "Apache-2.0",
+        "",
+        GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC,
         grasp::sdk::distance_metric_schema};
 
-    Euclidean(const grasp::sdk::Host&, const nlohmann::json& json)
-        : MetricScorer(json, "farther from the TCP than distance_threshold") {}
+    Euclidean(const grasp::sdk::Host&, const nlohmann::json& json) :
+        MetricScorer(json, "farther from the TCP than distance_threshold") {}
 
 private:
     double metric(const grasp_scoring_context& context, const Eigen::Isometry3d& candidate) const override {

@@ -23,7 +23,9 @@ double wrap_angle(double angle) {
 // Bounded joints are clamped; unbounded ones are left free during the iterations and wrapped at the end.
 void project(Eigen::VectorXd& q, const std::vector<JointLimits>& limits) {
     for (std::size_t i = 0; i < limits.size(); ++i) {
-        if (limits[i].bounded) q(static_cast<Eigen::Index>(i)) = std::clamp(q(static_cast<Eigen::Index>(i)), limits[i].lower, limits[i].upper);
+        if (limits[i].bounded)
+            q(static_cast<Eigen::Index>(i)) =
+                std::clamp(q(static_cast<Eigen::Index>(i)), limits[i].lower, limits[i].upper);
     }
 }
 
@@ -34,7 +36,8 @@ Eigen::VectorXd random_configuration(const std::vector<JointLimits>& limits, std
     for (std::size_t i = 0; i < limits.size(); ++i) {
         const double low = limits[i].bounded ? std::max(limits[i].lower, -M_PI) : -M_PI;
         const double high = limits[i].bounded ? std::min(limits[i].upper, M_PI) : M_PI;
-        q(static_cast<Eigen::Index>(i)) = low < high ? std::uniform_real_distribution<double>(low, high)(random) : limits[i].lower;
+        q(static_cast<Eigen::Index>(i)) =
+            low < high ? std::uniform_real_distribution<double>(low, high)(random) : limits[i].lower;
     }
     return q;
 }
@@ -70,7 +73,8 @@ Eigen::VectorXd IkSolver::middle() const {
 }
 
 bool IkSolver::within_tolerance(const Vector6& error) const {
-    return error.head<3>().norm() <= options_.position_tolerance && error.tail<3>().norm() <= options_.orientation_tolerance;
+    return error.head<3>().norm() <= options_.position_tolerance &&
+           error.tail<3>().norm() <= options_.orientation_tolerance;
 }
 
 bool IkSolver::verified(const Eigen::VectorXd& q, const Eigen::Isometry3d& target) const {
@@ -81,7 +85,8 @@ bool IkSolver::verified(const Eigen::VectorXd& q, const Eigen::Isometry3d& targe
     if (fk.JntToCart(joints, reached) < 0) return false;
     const KDL::Twist difference = KDL::diff(reached, to_kdl(target));
     // A little slack over the solver's own tolerance: the two FKs round differently.
-    return difference.vel.Norm() <= 2.0 * options_.position_tolerance && difference.rot.Norm() <= 2.0 * options_.orientation_tolerance;
+    return difference.vel.Norm() <= 2.0 * options_.position_tolerance &&
+           difference.rot.Norm() <= 2.0 * options_.orientation_tolerance;
 }
 
 IkResult IkSolver::solve(const Eigen::Isometry3d& target, const Eigen::VectorXd& seed, uint64_t random_seed) const {
@@ -108,7 +113,8 @@ IkResult IkSolver::solve(const Eigen::Isometry3d& target, const Eigen::VectorXd&
             if (within_tolerance(error)) {
                 Eigen::VectorXd solution = q;
                 for (std::size_t i = 0; i < chain_.dof(); ++i) {
-                    if (!chain_.limits()[i].bounded) solution(static_cast<Eigen::Index>(i)) = wrap_angle(solution(static_cast<Eigen::Index>(i)));
+                    if (!chain_.limits()[i].bounded)
+                        solution(static_cast<Eigen::Index>(i)) = wrap_angle(solution(static_cast<Eigen::Index>(i)));
                 }
                 if (verified(solution, target)) {
                     result.solution = std::move(solution);

@@ -17,7 +17,7 @@ struct IkOptions {
     double position_tolerance = 1e-5;     // metres
     double orientation_tolerance = 1e-5;  // radians
     int iterations_per_attempt = 80;
-    int restarts = 10;                    // random restarts after the first attempt ("insist")
+    int restarts = 10;                             // random restarts after the first attempt ("insist")
     std::chrono::duration<double> timeout{0.005};  // for the whole solve, restarts included
 };
 

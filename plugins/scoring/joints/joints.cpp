@@ -42,10 +42,15 @@ uint64_t seed_of(const Eigen::Isometry3d& target) {
 class Joints final : public grasp::sdk::ScoringPlugin {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.scoring.joints", "joints", "Adaptive Grasp Planner", "1.0.0",
+        "org.adaptive-grasp.scoring.joints",
+        "joints",
+        "Adaptive Grasp Planner",
+        "1.0.0",
         "Discards candidates the robot (a URDF chain) cannot reach, or whose approach pose it cannot reach, within "
         "its joint limits.",
-        "Apache-2.0", "", GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_EXPENSIVE,
+        "Apache-2.0",
+        "",
+        GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_EXPENSIVE,
         R"schema({
   "type": "object",
   "properties": {
@@ -70,12 +75,13 @@ public:
   "additionalProperties": false
 })schema"};
 
-    Joints(const grasp::sdk::Host& host, const nlohmann::json& json)
-        : chain_(load(host, grasp::sdk::Config(json))), solver_(chain_, options(grasp::sdk::Config(json))) {
+    Joints(const grasp::sdk::Host& host, const nlohmann::json& json) :
+        chain_(load(host, grasp::sdk::Config(json))), solver_(chain_, options(grasp::sdk::Config(json))) {
         const grasp::sdk::Config config(json);
         chain_start_ = config.require<std::string>("chain_start");
         approach_offset_ = config.get<double>("approach_offset", 0.1);
-        if (!(approach_offset_ >= 0.0)) throw Error(GRASP_ERROR_INVALID_CONFIG, "approach_offset: must not be negative");
+        if (!(approach_offset_ >= 0.0))
+            throw Error(GRASP_ERROR_INVALID_CONFIG, "approach_offset: must not be negative");
         if (json.contains("tcp_offset")) tcp_offset_ = pose_from_config(json.at("tcp_offset"));
     }
 
@@ -86,25 +92,30 @@ public:
         const auto base = grasp::sdk::frame_in_world(context, chain_start_);
         const Eigen::Isometry3d world_to_base = base ? base->inverse() : Eigen::Isometry3d::Identity();
         const Eigen::Isometry3d end_from_tcp = tcp_offset_.inverse();
-        grasp::sdk::score_in_world(context, candidates, output, [&](std::size_t i, const Eigen::Isometry3d& pose) -> int32_t {
-            const Eigen::Isometry3d target = world_to_base * pose * end_from_tcp;
-            const grasp::joints::IkResult grasp = solver_.solve(target, solver_.middle(), seed_of(target));
-            if (!grasp.solution) return unreachable;
-            emit(output, i, "joints", *grasp.solution);
-            if (approach_offset_ == 0.0) return GRASP_VERDICT_KEEP;
-            const Eigen::Isometry3d approach = world_to_base * grasp::sdk::approach_of(pose, approach_offset_) * end_from_tcp;
-            const grasp::joints::IkResult before = solver_.solve(approach, *grasp.solution, seed_of(approach));
-            if (!before.solution) return approach_unreachable;
-            emit(output, i, "approach_joints", *before.solution);
-            return GRASP_VERDICT_KEEP;
-        });
+        grasp::sdk::score_in_world(
+            context, candidates, output, [&](std::size_t i, const Eigen::Isometry3d& pose) -> int32_t {
+                const Eigen::Isometry3d target = world_to_base * pose * end_from_tcp;
+                const grasp::joints::IkResult grasp = solver_.solve(target, solver_.middle(), seed_of(target));
+                if (!grasp.solution) return unreachable;
+                emit(output, i, "joints", *grasp.solution);
+                if (approach_offset_ == 0.0) return GRASP_VERDICT_KEEP;
+                const Eigen::Isometry3d approach =
+                    world_to_base * grasp::sdk::approach_of(pose, approach_offset_) * end_from_tcp;
+                const grasp::joints::IkResult before = solver_.solve(approach, *grasp.solution, seed_of(approach));
+                if (!before.solution) return approach_unreachable;
+                emit(output, i, "approach_joints", *before.solution);
+                return GRASP_VERDICT_KEEP;
+            });
     }
 
     const char* describe_verdict(int32_t verdict) const override {
         switch (verdict) {
-        case unreachable: return "no IK solution within the joint limits";
-        case approach_unreachable: return "no IK solution within the joint limits for the approach pose";
-        default: return grasp::sdk::describe_common_verdict(verdict);
+        case unreachable:
+            return "no IK solution within the joint limits";
+        case approach_unreachable:
+            return "no IK solution within the joint limits for the approach pose";
+        default:
+            return grasp::sdk::describe_common_verdict(verdict);
         }
     }
 
@@ -112,17 +123,20 @@ private:
     static grasp::joints::KinematicChain load(const grasp::sdk::Host& host, const grasp::sdk::Config& config) {
         std::string file = config.get<std::string>("urdf_file", "");
         const std::string param = config.get<std::string>("urdf_param", "");
-        if (!file.empty() && !param.empty()) throw Error(GRASP_ERROR_INVALID_CONFIG, "urdf_param: give urdf_file or urdf_param, not both");
+        if (!file.empty() && !param.empty())
+            throw Error(GRASP_ERROR_INVALID_CONFIG, "urdf_param: give urdf_file or urdf_param, not both");
         if (file.empty()) {
             if (param.empty()) throw Error(GRASP_ERROR_INVALID_CONFIG, "urdf_file: required (the robot's URDF)");
             if (!std::filesystem::is_regular_file(host.resolve_path(param))) {
-                throw Error(GRASP_ERROR_INVALID_CONFIG, "urdf_param: '" + param +
-                                                            "' is not a file (a ROS parameter cannot be read here); give the URDF as urdf_file");
+                throw Error(GRASP_ERROR_INVALID_CONFIG,
+                            "urdf_param: '" + param +
+                                "' is not a file (a ROS parameter cannot be read here); give the URDF as urdf_file");
             }
             file = param;
         }
         const std::string path = host.resolve_path(file);
-        if (!std::filesystem::is_regular_file(path)) throw Error(GRASP_ERROR_INVALID_CONFIG, "urdf_file: " + path + " does not exist");
+        if (!std::filesystem::is_regular_file(path))
+            throw Error(GRASP_ERROR_INVALID_CONFIG, "urdf_file: " + path + " does not exist");
         try {
             return grasp::joints::KinematicChain::from_urdf(path, config.require<std::string>("chain_start"),
                                                             config.require<std::string>("chain_end"));
@@ -146,7 +160,8 @@ private:
     }
 
     static void emit(grasp_scoring_output& output, std::size_t i, const char* key, const Eigen::VectorXd& q) {
-        if (output.emit_detail) output.emit_detail(output.detail_data, i, key, q.data(), static_cast<uint64_t>(q.size()));
+        if (output.emit_detail)
+            output.emit_detail(output.detail_data, i, key, q.data(), static_cast<uint64_t>(q.size()));
     }
 
     grasp::joints::KinematicChain chain_;

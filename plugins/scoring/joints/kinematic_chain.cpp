@@ -29,7 +29,8 @@ Eigen::Isometry3d translation(const KDL::Vector& v) {
 bool moves(const KDL::Joint& joint) { return joint.getType() != KDL::Joint::Fixed; }
 bool slides(const KDL::Joint& joint) {
     const auto type = joint.getType();
-    return type == KDL::Joint::TransAxis || type == KDL::Joint::TransX || type == KDL::Joint::TransY || type == KDL::Joint::TransZ;
+    return type == KDL::Joint::TransAxis || type == KDL::Joint::TransX || type == KDL::Joint::TransY ||
+           type == KDL::Joint::TransZ;
 }
 
 std::string link_names(const KDL::Tree& tree) {
@@ -40,15 +41,18 @@ std::string link_names(const KDL::Tree& tree) {
 
 }  // namespace
 
-KinematicChain KinematicChain::from_urdf(const std::filesystem::path& file, const std::string& start, const std::string& end) {
+KinematicChain KinematicChain::from_urdf(const std::filesystem::path& file, const std::string& start,
+                                         const std::string& end) {
     const std::string where = file.string() + ": ";
     const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(file.string());
     if (!model) throw std::runtime_error(where + "not a readable URDF (urdfdom could not parse it)");
     KDL::Tree tree;
-    if (!kdl_parser::treeFromUrdfModel(*model, tree)) throw std::runtime_error(where + "kdl_parser could not build a tree");
+    if (!kdl_parser::treeFromUrdfModel(*model, tree))
+        throw std::runtime_error(where + "kdl_parser could not build a tree");
     KDL::Chain chain;
     if (!tree.getChain(start, end, chain)) {
-        throw std::runtime_error(where + "no chain from '" + start + "' to '" + end + "' (links: " + link_names(tree) + ")");
+        throw std::runtime_error(where + "no chain from '" + start + "' to '" + end + "' (links: " + link_names(tree) +
+                                 ")");
     }
     std::vector<JointLimits> limits;
     for (const KDL::Segment& segment : chain.segments) {
@@ -60,16 +64,18 @@ KinematicChain KinematicChain::from_urdf(const std::filesystem::path& file, cons
         } else {
             limit.lower = joint->limits->lower;
             limit.upper = joint->limits->upper;
-            if (!(limit.lower <= limit.upper)) throw std::runtime_error(where + "joint '" + joint->name + "' has lower > upper");
+            if (!(limit.lower <= limit.upper))
+                throw std::runtime_error(where + "joint '" + joint->name + "' has lower > upper");
         }
         limits.push_back(limit);
     }
-    if (limits.empty()) throw std::runtime_error(where + "the chain from '" + start + "' to '" + end + "' has no moving joint");
+    if (limits.empty())
+        throw std::runtime_error(where + "the chain from '" + start + "' to '" + end + "' has no moving joint");
     return KinematicChain(std::move(chain), std::move(limits));
 }
 
-KinematicChain::KinematicChain(KDL::Chain chain, std::vector<JointLimits> limits)
-    : kdl_(std::move(chain)), limits_(std::move(limits)) {
+KinematicChain::KinematicChain(KDL::Chain chain, std::vector<JointLimits> limits) :
+    kdl_(std::move(chain)), limits_(std::move(limits)) {
     if (kdl_.getNrOfJoints() != limits_.size()) throw std::runtime_error("one joint limit per moving joint is needed");
     // KDL: segment pose(q) = joint.pose(q) * f_tip with f_tip = joint.pose(0)^-1 * FrameToTip, and joint.pose(q) =
     // Trans(origin) * Rot(axis, q) (or * Trans(axis q)). Fold every fixed transform into the joint frames.
@@ -95,7 +101,8 @@ KinematicChain::KinematicChain(KDL::Chain chain, std::vector<JointLimits> limits
     for (double probe : {0.0, 0.37, -1.1}) {
         Eigen::VectorXd q(static_cast<Eigen::Index>(dof()));
         KDL::JntArray kq(static_cast<unsigned>(dof()));
-        for (std::size_t i = 0; i < dof(); ++i) q(static_cast<Eigen::Index>(i)) = kq(static_cast<unsigned>(i)) = probe * (1.0 + 0.1 * i);
+        for (std::size_t i = 0; i < dof(); ++i)
+            q(static_cast<Eigen::Index>(i)) = kq(static_cast<unsigned>(i)) = probe * (1.0 + 0.1 * i);
         KDL::Frame expected;
         reference.JntToCart(kq, expected);
         if (!forward(q).isApprox(to_eigen(expected), 1e-9)) {

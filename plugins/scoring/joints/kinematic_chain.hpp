@@ -23,7 +23,8 @@ public:
 
     // The chain from link `start` to link `end` of the URDF `file`. Throws std::runtime_error naming the file and
     // the links (with the links that exist) when something is wrong.
-    static KinematicChain from_urdf(const std::filesystem::path& file, const std::string& start, const std::string& end);
+    static KinematicChain from_urdf(const std::filesystem::path& file, const std::string& start,
+                                    const std::string& end);
     // From a KDL chain and one limit per joint (tests and the reference).
     KinematicChain(KDL::Chain chain, std::vector<JointLimits> limits);
 

@@ -12,7 +12,8 @@ namespace {
 using grasp::sdk::Error;
 
 Eigen::Vector3d vertex(const grasp_mesh_view& mesh, uint32_t index) {
-    const auto* bytes = reinterpret_cast<const unsigned char*>(mesh.vertices) + static_cast<std::size_t>(index) * mesh.vertex_stride;
+    const auto* bytes =
+        reinterpret_cast<const unsigned char*>(mesh.vertices) + static_cast<std::size_t>(index) * mesh.vertex_stride;
     const auto* xyz = reinterpret_cast<const float*>(bytes);
     return {xyz[0], xyz[1], xyz[2]};
 }
@@ -23,7 +24,9 @@ Eigen::Isometry3d model_in_object(const grasp_scoring_context& context, const gr
         return Eigen::Isometry3d::Identity();
     }
     const auto frame = grasp::sdk::frame_in_world(context, mesh.frame_id);
-    if (!frame) throw Error(GRASP_ERROR_INVALID_ARGUMENT, std::string("the model's frame '") + mesh.frame_id + "' is not in the request");
+    if (!frame)
+        throw Error(GRASP_ERROR_INVALID_ARGUMENT,
+                    std::string("the model's frame '") + mesh.frame_id + "' is not in the request");
     return grasp::sdk::to_isometry(context.object_in_world).inverse() * *frame;
 }
 
@@ -32,7 +35,8 @@ void check_mesh(const grasp_mesh_view& mesh) {
         throw Error(GRASP_ERROR_INVALID_ARGUMENT, "the object model has no vertices");
     }
     for (uint64_t t = 0; t < mesh.triangle_count * 3; ++t) {
-        if (mesh.triangles[t] >= mesh.vertex_count) throw Error(GRASP_ERROR_INVALID_ARGUMENT, "a model triangle names a missing vertex");
+        if (mesh.triangles[t] >= mesh.vertex_count)
+            throw Error(GRASP_ERROR_INVALID_ARGUMENT, "a model triangle names a missing vertex");
     }
 }
 
@@ -71,8 +75,7 @@ Eigen::Vector3d bounding_box_centre(const grasp_mesh_view& mesh, const Eigen::Is
 // Distance from the candidate to `reference_` (in the object frame), which `prepare` sets per request.
 class ObjectPointDistance : public grasp::sdk::MetricScorer {
 public:
-    ObjectPointDistance(const nlohmann::json& json, const char* reason)
-        : MetricScorer(json, reason) {}
+    ObjectPointDistance(const nlohmann::json& json, const char* reason) : MetricScorer(json, reason) {}
 
 protected:
     Eigen::Vector3d reference_in_world_ = Eigen::Vector3d::Zero();
@@ -86,12 +89,18 @@ private:
 class CogDistance final : public ObjectPointDistance {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.scoring.cog-distance", "cog_distance", "Adaptive Grasp Planner", "1.0.0",
+        "org.adaptive-grasp.scoring.cog-distance",
+        "cog_distance",
+        "Adaptive Grasp Planner",
+        "1.0.0",
         "Distance from the candidate to the object's centre of mass (the model's, else the object frame's origin).",
-        "Apache-2.0", "", GRASP_FLAG_DETERMINISTIC, grasp::sdk::distance_metric_schema};
+        "Apache-2.0",
+        "",
+        GRASP_FLAG_DETERMINISTIC,
+        grasp::sdk::distance_metric_schema};
 
-    CogDistance(const grasp::sdk::Host&, const nlohmann::json& json)
-        : ObjectPointDistance(json, "farther from the centre of mass than distance_threshold") {}
+    CogDistance(const grasp::sdk::Host&, const nlohmann::json& json) :
+        ObjectPointDistance(json, "farther from the centre of mass than distance_threshold") {}
 
     void prepare(const grasp_scoring_context& context) override {
         const Eigen::Isometry3d object = grasp::sdk::to_isometry(context.object_in_world);
@@ -107,20 +116,27 @@ public:
 class CobbDistance final : public ObjectPointDistance {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.scoring.cobb-distance", "cobb_distance", "Adaptive Grasp Planner", "1.0.0",
+        "org.adaptive-grasp.scoring.cobb-distance",
+        "cobb_distance",
+        "Adaptive Grasp Planner",
+        "1.0.0",
         "Distance from the candidate to the centre of the object model's bounding box (in the object frame).",
-        "Apache-2.0", "", GRASP_FLAG_DETERMINISTIC, grasp::sdk::distance_metric_schema};
+        "Apache-2.0",
+        "",
+        GRASP_FLAG_DETERMINISTIC,
+        grasp::sdk::distance_metric_schema};
 
-    CobbDistance(const grasp::sdk::Host&, const nlohmann::json& json)
-        : ObjectPointDistance(json, "farther from the bounding box centre than distance_threshold") {}
+    CobbDistance(const grasp::sdk::Host&, const nlohmann::json& json) :
+        ObjectPointDistance(json, "farther from the bounding box centre than distance_threshold") {}
 
     void prepare(const grasp_scoring_context& context) override {
         if (context.object_model == nullptr) {
             throw Error(GRASP_ERROR_INVALID_ARGUMENT, "cobb_distance needs the object model in the request (--model)");
         }
         check_mesh(*context.object_model);
-        reference_in_world_ = grasp::sdk::to_isometry(context.object_in_world) *
-                              bounding_box_centre(*context.object_model, model_in_object(context, *context.object_model));
+        reference_in_world_ =
+            grasp::sdk::to_isometry(context.object_in_world) *
+            bounding_box_centre(*context.object_model, model_in_object(context, *context.object_model));
     }
 };
 

@@ -34,26 +34,33 @@ public:
         weight_ = grasp::sdk::checked_weight(config);
         min_ = config.get<double>("min_angle_threshold", -180.0);
         max_ = config.get<double>("max_angle_threshold", 180.0);
-        if (!(min_ <= max_)) throw Error(GRASP_ERROR_INVALID_CONFIG, "min_angle_threshold: must not exceed max_angle_threshold");
+        if (!(min_ <= max_))
+            throw Error(GRASP_ERROR_INVALID_CONFIG, "min_angle_threshold: must not exceed max_angle_threshold");
     }
 
     void score(const grasp_scoring_context& context, const grasp::sdk::Candidates& candidates,
                grasp_scoring_output& output) override {
         const Eigen::Quaterniond tcp(grasp::sdk::to_isometry(context.tcp_in_world).linear());
-        grasp::sdk::score_in_world(context, candidates, output, [&](std::size_t i, const Eigen::Isometry3d& pose) -> int32_t {
-            const auto angles = grasp::geometry::to_zyx(tcp.conjugate() * Eigen::Quaterniond(pose.linear()));
-            const double radians = axis == Axis::roll ? angles.roll : axis == Axis::pitch ? angles.pitch : angles.yaw;
-            const double degrees = grasp::geometry::radians_to_degrees(radians);
-            output.costs[i] = std::abs(degrees) / weight_;
-            return degrees < min_ ? below_minimum : degrees > max_ ? above_maximum : GRASP_VERDICT_KEEP;
-        });
+        grasp::sdk::score_in_world(
+            context, candidates, output, [&](std::size_t i, const Eigen::Isometry3d& pose) -> int32_t {
+                const auto angles = grasp::geometry::to_zyx(tcp.conjugate() * Eigen::Quaterniond(pose.linear()));
+                const double radians = axis == Axis::roll    ? angles.roll
+                                       : axis == Axis::pitch ? angles.pitch
+                                                             : angles.yaw;
+                const double degrees = grasp::geometry::radians_to_degrees(radians);
+                output.costs[i] = std::abs(degrees) / weight_;
+                return degrees < min_ ? below_minimum : degrees > max_ ? above_maximum : GRASP_VERDICT_KEEP;
+            });
     }
 
     const char* describe_verdict(int32_t verdict) const override {
         switch (verdict) {
-        case below_minimum: return "angle below min_angle_threshold";
-        case above_maximum: return "angle above max_angle_threshold";
-        default: return grasp::sdk::describe_common_verdict(verdict);
+        case below_minimum:
+            return "angle below min_angle_threshold";
+        case above_maximum:
+            return "angle above max_angle_threshold";
+        default:
+            return grasp::sdk::describe_common_verdict(verdict);
         }
     }
 
@@ -65,27 +72,45 @@ class Roll final : public TcpAngle<Axis::roll> {
 public:
     using TcpAngle::TcpAngle;
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.scoring.roll", "roll", "Adaptive Grasp Planner", "1.0.0",
-        "Roll (about x, ZYX) from the current TCP to the candidate; outside [min, max] is discarded.", "Apache-2.0", "",
-        GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC, schema};
+        "org.adaptive-grasp.scoring.roll",
+        "roll",
+        "Adaptive Grasp Planner",
+        "1.0.0",
+        "Roll (about x, ZYX) from the current TCP to the candidate; outside [min, max] is discarded.",
+        "Apache-2.0",
+        "",
+        GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC,
+        schema};
 };
 
 class Pitch final : public TcpAngle<Axis::pitch> {
 public:
     using TcpAngle::TcpAngle;
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.scoring.pitch", "pitch", "Adaptive Grasp Planner", "1.0.0",
-        "Pitch (about y, ZYX) from the current TCP to the candidate; outside [min, max] is discarded.", "Apache-2.0", "",
-        GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC, schema};
+        "org.adaptive-grasp.scoring.pitch",
+        "pitch",
+        "Adaptive Grasp Planner",
+        "1.0.0",
+        "Pitch (about y, ZYX) from the current TCP to the candidate; outside [min, max] is discarded.",
+        "Apache-2.0",
+        "",
+        GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC,
+        schema};
 };
 
 class Yaw final : public TcpAngle<Axis::yaw> {
 public:
     using TcpAngle::TcpAngle;
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.scoring.yaw", "yaw", "Adaptive Grasp Planner", "1.0.0",
-        "Yaw (about z, ZYX) from the current TCP to the candidate; outside [min, max] is discarded.", "Apache-2.0", "",
-        GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC, schema};
+        "org.adaptive-grasp.scoring.yaw",
+        "yaw",
+        "Adaptive Grasp Planner",
+        "1.0.0",
+        "Yaw (about z, ZYX) from the current TCP to the candidate; outside [min, max] is discarded.",
+        "Apache-2.0",
+        "",
+        GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC,
+        schema};
 };
 
 }  // namespace

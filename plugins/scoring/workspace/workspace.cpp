@@ -27,9 +27,14 @@ struct Range {
 class Workspace final : public grasp::sdk::ScoringPlugin {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.scoring.workspace", "workspace", "Adaptive Grasp Planner", "1.0.0",
+        "org.adaptive-grasp.scoring.workspace",
+        "workspace",
+        "Adaptive Grasp Planner",
+        "1.0.0",
         "Discards candidates whose position or approach position is outside spherical limits about a workspace frame.",
-        "Apache-2.0", "", GRASP_FLAG_DETERMINISTIC,
+        "Apache-2.0",
+        "",
+        GRASP_FLAG_DETERMINISTIC,
         R"schema({
   "type": "object",
   "properties": {
@@ -52,7 +57,8 @@ public:
 
     Workspace(const grasp::sdk::Host& host, const nlohmann::json& json) {
         const grasp::sdk::Config config(json);
-        if (config.get<bool>("plot_ws", false)) host.info("plot_ws: there is no 3-D viewer here; the setting is ignored");
+        if (config.get<bool>("plot_ws", false))
+            host.info("plot_ws: there is no 3-D viewer here; the setting is ignored");
         frame_ = config.require<std::string>("ws_base_frame");
         azimuth_ = range(config, "azimuth", -180.0, 180.0);
         polar_ = range(config, "polar", -180.0, 180.0);
@@ -63,7 +69,8 @@ public:
 
     void prepare(const grasp_scoring_context& context) override {
         const auto frame = grasp::sdk::frame_in_world(context, frame_);
-        if (!frame) throw Error(GRASP_ERROR_INVALID_ARGUMENT, "ws_base_frame '" + frame_ + "' is not a frame of the request");
+        if (!frame)
+            throw Error(GRASP_ERROR_INVALID_ARGUMENT, "ws_base_frame '" + frame_ + "' is not a frame of the request");
         world_to_workspace_ = frame->inverse();
     }
 
@@ -75,21 +82,30 @@ public:
 
     const char* describe_verdict(int32_t verdict) const override {
         switch (verdict) {
-        case radius_out: return "candidate outside the radius limits";
-        case azimuth_out: return "candidate outside the azimuth limits";
-        case polar_out: return "candidate outside the polar limits";
-        case approach_radius_out: return "approach position outside the radius limits";
-        case approach_azimuth_out: return "approach position outside the azimuth limits";
-        case approach_polar_out: return "approach position outside the polar limits";
-        default: return grasp::sdk::describe_common_verdict(verdict);
+        case radius_out:
+            return "candidate outside the radius limits";
+        case azimuth_out:
+            return "candidate outside the azimuth limits";
+        case polar_out:
+            return "candidate outside the polar limits";
+        case approach_radius_out:
+            return "approach position outside the radius limits";
+        case approach_azimuth_out:
+            return "approach position outside the azimuth limits";
+        case approach_polar_out:
+            return "approach position outside the polar limits";
+        default:
+            return grasp::sdk::describe_common_verdict(verdict);
         }
     }
 
 private:
     static Range range(const grasp::sdk::Config& config, const std::string& name, double low, double high) {
-        const Range r{config.get<double>("min_" + name + "_threshold", low), config.get<double>("max_" + name + "_threshold", high)};
+        const Range r{config.get<double>("min_" + name + "_threshold", low),
+                      config.get<double>("max_" + name + "_threshold", high)};
         if (!(r.min <= r.max) && !(name == "radius" && r.max == 0.0)) {
-            throw Error(GRASP_ERROR_INVALID_CONFIG, "min_" + name + "_threshold: must not exceed max_" + name + "_threshold");
+            throw Error(GRASP_ERROR_INVALID_CONFIG,
+                        "min_" + name + "_threshold: must not exceed max_" + name + "_threshold");
         }
         return r;
     }
@@ -101,7 +117,8 @@ private:
         if (!radius_.contains(radius)) return first;
         const double azimuth = grasp::geometry::radians_to_degrees(std::atan2(p.y(), p.x()));
         if (!azimuth_.contains(azimuth)) return first + 1;
-        const double polar = radius > 0.0 ? grasp::geometry::radians_to_degrees(std::acos(std::clamp(p.z() / radius, -1.0, 1.0))) : 0.0;
+        const double polar =
+            radius > 0.0 ? grasp::geometry::radians_to_degrees(std::acos(std::clamp(p.z() / radius, -1.0, 1.0))) : 0.0;
         if (!polar_.contains(polar)) return first + 2;
         return GRASP_VERDICT_KEEP;
     }

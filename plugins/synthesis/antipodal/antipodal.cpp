@@ -17,10 +17,15 @@ grasp::sdk::Error config_error(const std::string& message) {
 class Antipodal final : public grasp::sdk::SynthesisPlugin {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.synthesis.antipodal", "antipodal", "Adaptive Grasp Planner", "1.0.0",
+        "org.adaptive-grasp.synthesis.antipodal",
+        "antipodal",
+        "Adaptive Grasp Planner",
+        "1.0.0",
         "Antipodal grasps for parallel-jaw grippers: contact pairs by ray casting, friction cones, Ferrari-Canny "
         "epsilon, stroke, and finger and palm collision along the approach and the closing motion.",
-        "Apache-2.0", "", GRASP_FLAG_DETERMINISTIC,
+        "Apache-2.0",
+        "",
+        GRASP_FLAG_DETERMINISTIC,
         R"schema({
   "type": "object",
   "properties": {
@@ -63,8 +68,7 @@ public:
         if (settings_.contact.cone_edges < 3) throw config_error("cone_edges: must be at least 3");
         if (!(settings_.contact.torsion_m > 0.0)) throw config_error("torsion_m: must be above 0");
         if (settings_.approach_samples < 1) throw config_error("approach_samples: must be at least 1");
-        if (settings_.clearance_m < 0 || settings_.contact_tolerance_m < 0 ||
-            settings_.torque_scale_m < 0) {
+        if (settings_.clearance_m < 0 || settings_.contact_tolerance_m < 0 || settings_.torque_scale_m < 0) {
             throw config_error("clearance_m, contact_tolerance_m, torque_scale_m: must be >= 0");
         }
         if (settings_.collision_grid < 1) throw config_error("collision_grid: must be at least 1");
@@ -100,8 +104,9 @@ public:
         }
         host_.progress(1.0, "sampling contact pairs");
         char summary[200];
-        std::snprintf(summary, sizeof summary, "%llu candidates from %llu surface samples (%d contact pairs in closure checked)",
-                      static_cast<unsigned long long>(emitted), static_cast<unsigned long long>(samples), evaluation.pairs);
+        std::snprintf(
+            summary, sizeof summary, "%llu candidates from %llu surface samples (%d contact pairs in closure checked)",
+            static_cast<unsigned long long>(emitted), static_cast<unsigned long long>(samples), evaluation.pairs);
         host_.info(summary);
         if (emitted < wanted) {
             host_.warn("stopped after " + std::to_string(samples) + " surface samples (max_samples_per_candidate " +
@@ -119,7 +124,8 @@ private:
             throw grasp::sdk::Error(GRASP_ERROR_INVALID_ARGUMENT, std::string("gripper: ") + e.what());
         }
         try {
-            return antipodal::Sampler(std::move(mesh.vertices), std::move(mesh.triangles), std::move(gripper), settings_);
+            return antipodal::Sampler(std::move(mesh.vertices), std::move(mesh.triangles), std::move(gripper),
+                                      settings_);
         } catch (const std::invalid_argument& e) {
             throw grasp::sdk::Error(GRASP_ERROR_INVALID_ARGUMENT, e.what());
         }
@@ -129,17 +135,20 @@ private:
               const antipodal::Grasp& g) const {
         std::vector<double> parameters;
         if (gripper.gripper_type == 1) {
-            parameters = {gripper.force_n, gripper.velocity_mps, g.pre_grasp_width, g.width, g.release_width,
-                          gripper.grasping_model};
+            parameters = {gripper.force_n, gripper.velocity_mps, g.pre_grasp_width,
+                          g.width,         g.release_width,      gripper.grasping_model};
         } else {
             parameters = {g.pre_grasp_width, g.width, g.release_width};
         }
         std::vector<double> dofs;
         if (gripper.finger_joint) {
-            const double closed_share = 1.0 - (g.width - gripper.stroke_min_m) / (gripper.stroke_max_m - gripper.stroke_min_m);
-            dofs.push_back(gripper.finger_joint->first + closed_share * (gripper.finger_joint->second - gripper.finger_joint->first));
+            const double closed_share =
+                1.0 - (g.width - gripper.stroke_min_m) / (gripper.stroke_max_m - gripper.stroke_min_m);
+            dofs.push_back(gripper.finger_joint->first +
+                           closed_share * (gripper.finger_joint->second - gripper.finger_joint->first));
         }
-        const std::string extra = nlohmann::json{{"quality", g.quality}, {"epsilon", g.epsilon}, {"width", g.width}}.dump();
+        const std::string extra =
+            nlohmann::json{{"quality", g.quality}, {"epsilon", g.epsilon}, {"width", g.width}}.dump();
         grasp_candidate candidate{};
         candidate.struct_size = sizeof(grasp_candidate);
         candidate.method_type = method_type_;

@@ -49,9 +49,19 @@ std::vector<double> grid(double size, int count) {
 
 ParallelJaw parallel_jaw_from_json(const nlohmann::json& json) {
     if (!json.is_object()) throw std::invalid_argument("the gripper description must be a mapping");
-    static const std::vector<std::string> known{"name", "gripper_type", "stroke_m", "finger", "pad", "palm", "force_n",
-                                                "velocity_mps", "grasping_model", "approach_width_multiplier",
-                                                "release_width_multiplier", "min_width_threshold", "finger_joint",
+    static const std::vector<std::string> known{"name",
+                                                "gripper_type",
+                                                "stroke_m",
+                                                "finger",
+                                                "pad",
+                                                "palm",
+                                                "force_n",
+                                                "velocity_mps",
+                                                "grasping_model",
+                                                "approach_width_multiplier",
+                                                "release_width_multiplier",
+                                                "min_width_threshold",
+                                                "finger_joint",
                                                 "description"};
     for (const auto& [key, value] : json.items()) {
         if (std::find(known.begin(), known.end(), key) == known.end()) {
@@ -111,9 +121,11 @@ ParallelJaw parallel_jaw_from_json(const nlohmann::json& json) {
     return g;
 }
 
-Sampler::Sampler(std::vector<float> vertices, std::vector<uint32_t> triangles, ParallelJaw gripper, Settings settings)
-    : surface_(vertices, triangles), bvh_(std::move(vertices), std::move(triangles)), gripper_(std::move(gripper)),
-      settings_(settings) {
+Sampler::Sampler(std::vector<float> vertices, std::vector<uint32_t> triangles, ParallelJaw gripper, Settings settings) :
+    surface_(vertices, triangles),
+    bvh_(std::move(vertices), std::move(triangles)),
+    gripper_(std::move(gripper)),
+    settings_(settings) {
     frame_.centre_of_mass = surface_.centre_of_mass();
     frame_.characteristic_length_m =
         settings_.torque_scale_m > 0.0 ? settings_.torque_scale_m : std::max(surface_.radius(), 1e-6);
@@ -146,19 +158,18 @@ Verdict Sampler::grasps_at(const Eigen::Vector3d& point, const Eigen::Vector3d& 
     ++evaluation.pairs;
     const double epsilon =
         settings_.epsilon_from_hull
-            ? grasp::quality::evaluate(grasp::quality::primitive_wrenches({near, far}, settings_.contact, frame_)).epsilon
+            ? grasp::quality::evaluate(grasp::quality::primitive_wrenches({near, far}, settings_.contact, frame_))
+                  .epsilon
             : grasp::quality::two_contact_epsilon(near, far, settings_.contact, frame_);
     if (!(epsilon > 0.0)) return verdict(Verdict::no_closure);
-    const double quality =
-        settings_.robust_samples > 0
-            ? grasp::quality::probability_of_force_closure(
-                  {near, far}, settings_.contact, frame_,
-                  [&] {
-                      grasp::quality::Noise noise = settings_.noise;
-                      noise.samples = settings_.robust_samples;
-                      return noise;
-                  }())
-            : epsilon;
+    const double quality = settings_.robust_samples > 0 ? grasp::quality::probability_of_force_closure(
+                                                              {near, far}, settings_.contact, frame_,
+                                                              [&] {
+                                                                  grasp::quality::Noise noise = settings_.noise;
+                                                                  noise.samples = settings_.robust_samples;
+                                                                  return noise;
+                                                              }())
+                                                        : epsilon;
     if (quality < min_quality) return verdict(Verdict::below_quality);
 
     const double pre_grasp = std::min(gripper_.stroke_max_m, std::max(width * gripper_.approach_width_multiplier,
@@ -214,7 +225,8 @@ bool Sampler::collides(const Eigen::Isometry3d& tcp, double pre_grasp_width, dou
         const double closing = 0.5 * (pre_grasp_width - width) - settings_.contact_tolerance_m;
         for (const double py : grid(g.finger_width_m, n)) {
             for (const double pz : grid(g.pad_length_m, n)) {
-                if (path_hits(tcp * Eigen::Vector3d(side * 0.5 * pre_grasp_width, py, pz), -side * x, closing)) return true;
+                if (path_hits(tcp * Eigen::Vector3d(side * 0.5 * pre_grasp_width, py, pz), -side * x, closing))
+                    return true;
             }
         }
     }

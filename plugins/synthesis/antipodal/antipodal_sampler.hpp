@@ -58,7 +58,7 @@ struct Settings {
     double torque_scale_m = 0.0;           // ε's characteristic length; 0: the object's radius about its centroid
     int robust_samples = 0;                // > 0: quality is the probability of force closure under noise
     grasp::quality::Noise noise;
-    bool epsilon_from_hull = false;        // the reference: ε from a qhull hull per grasp
+    bool epsilon_from_hull = false;  // the reference: ε from a qhull hull per grasp
 };
 
 struct Grasp {
@@ -75,8 +75,8 @@ struct Grasp {
 enum class Verdict { grasp, no_partner, too_wide, too_narrow, not_antipodal, no_closure, collides, below_quality };
 
 struct Evaluation {
-    int pairs = 0;        // contact pairs that reached the quality step
-    int approaches = 0;   // approach directions checked for collision
+    int pairs = 0;       // contact pairs that reached the quality step
+    int approaches = 0;  // approach directions checked for collision
     std::vector<Verdict> verdicts;
 };
 
@@ -86,11 +86,12 @@ public:
     Sampler(std::vector<float> vertices, std::vector<uint32_t> triangles, ParallelJaw gripper, Settings settings);
 
     // One surface sample: its grasps (up to approach_samples) at or above `min_quality`, appended to `grasps`.
-    Verdict sample(std::mt19937_64& random, double min_quality, std::vector<Grasp>& grasps, Evaluation& evaluation) const;
+    Verdict sample(std::mt19937_64& random, double min_quality, std::vector<Grasp>& grasps,
+                   Evaluation& evaluation) const;
 
     // The grasps of the contact pair at surface point `point` (outward normal `normal`), for tests.
-    Verdict grasps_at(const Eigen::Vector3d& point, const Eigen::Vector3d& normal, double first_angle, double min_quality,
-                      std::vector<Grasp>& grasps, Evaluation& evaluation) const;
+    Verdict grasps_at(const Eigen::Vector3d& point, const Eigen::Vector3d& normal, double first_angle,
+                      double min_quality, std::vector<Grasp>& grasps, Evaluation& evaluation) const;
 
     const Eigen::Vector3d& centre_of_mass() const { return frame_.centre_of_mass; }
     double torque_scale() const { return frame_.characteristic_length_m; }

@@ -17,10 +17,15 @@ grasp::sdk::Error config_error(const std::string& message) {
 class Suction final : public grasp::sdk::SynthesisPlugin {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.synthesis.suction", "suction", "Adaptive Grasp Planner", "1.0.0",
+        "org.adaptive-grasp.synthesis.suction",
+        "suction",
+        "Adaptive Grasp Planner",
+        "1.0.0",
         "Suction grasps: the cup's lip sealed on the surface within its compliance, the body clear along the "
         "approach, and the vacuum holding the object's weight against pull-off, sliding, bending and twisting.",
-        "Apache-2.0", "", GRASP_FLAG_DETERMINISTIC,
+        "Apache-2.0",
+        "",
+        GRASP_FLAG_DETERMINISTIC,
         R"schema({
   "type": "object",
   "properties": {
@@ -116,8 +121,10 @@ private:
     void emit(const grasp::sdk::CandidateSink& output, const suction::Cup& cup, const suction::Grasp& g) const {
         // The registry's suction_cup layout: the cup's radius (an oval's: of the circle of the same area) and the
         // approach distance.
-        const std::vector<double> parameters{0.5 * std::sqrt(cup.lip_length_m * cup.lip_width_m), cup.approach_distance_m};
-        const std::string extra = nlohmann::json{{"quality", g.quality}, {"seal", g.seal}, {"load_margin", g.load_margin}}.dump();
+        const std::vector<double> parameters{0.5 * std::sqrt(cup.lip_length_m * cup.lip_width_m),
+                                             cup.approach_distance_m};
+        const std::string extra =
+            nlohmann::json{{"quality", g.quality}, {"seal", g.seal}, {"load_margin", g.load_margin}}.dump();
         grasp_candidate candidate{};
         candidate.struct_size = sizeof(grasp_candidate);
         candidate.method_type = method_type_;

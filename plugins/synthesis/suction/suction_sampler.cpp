@@ -37,9 +37,9 @@ std::vector<Eigen::Vector3d> sphere_directions(int count) {
 
 Cup cup_from_json(const nlohmann::json& json) {
     if (!json.is_object()) throw std::invalid_argument("the gripper description must be a mapping");
-    static const std::vector<std::string> known{"name", "description", "gripper_type", "lip", "compliance_m",
-                                                "cup_height_m", "body_radius_m", "vacuum_kpa", "approach_distance_m",
-                                                "friction"};
+    static const std::vector<std::string> known{
+        "name",          "description", "gripper_type",        "lip",     "compliance_m", "cup_height_m",
+        "body_radius_m", "vacuum_kpa",  "approach_distance_m", "friction"};
     for (const auto& [key, value] : json.items()) {
         if (std::find(known.begin(), known.end(), key) == known.end()) {
             throw std::invalid_argument(key + ": not a suction cup key");
@@ -75,9 +75,11 @@ Cup cup_from_json(const nlohmann::json& json) {
     return cup;
 }
 
-Sampler::Sampler(std::vector<float> vertices, std::vector<uint32_t> triangles, Cup cup, Settings settings)
-    : surface_(vertices, triangles), bvh_(std::move(vertices), std::move(triangles)), cup_(std::move(cup)),
-      settings_(settings) {
+Sampler::Sampler(std::vector<float> vertices, std::vector<uint32_t> triangles, Cup cup, Settings settings) :
+    surface_(vertices, triangles),
+    bvh_(std::move(vertices), std::move(triangles)),
+    cup_(std::move(cup)),
+    settings_(settings) {
     from_outside_ = 2.0 * surface_.bounds().sizes().norm() + cup_.approach_distance_m;
     if (settings_.gravity) {
         gravity_directions_.push_back(settings_.gravity->normalized());
@@ -140,7 +142,8 @@ std::optional<double> Sampler::seal(const Eigen::Isometry3d& tcp) const {
     double highest = 0.0;
     for (int k = 0; k < settings_.lip_points; ++k) {
         const double angle = 2.0 * std::numbers::pi * k / settings_.lip_points;
-        const Eigen::Vector3d on_lip(0.5 * cup_.lip_length_m * std::cos(angle), 0.5 * cup_.lip_width_m * std::sin(angle), 0.0);
+        const Eigen::Vector3d on_lip(0.5 * cup_.lip_length_m * std::cos(angle),
+                                     0.5 * cup_.lip_width_m * std::sin(angle), 0.0);
         const auto hit = bvh_.first_hit(tcp * on_lip - from_outside_ * z, z, 0.0, from_outside_ + cup_.compliance_m);
         if (!hit || hit->normal.dot(z) >= 0.0) return std::nullopt;  // over an edge or a hole, or inside the part
         const double depth = hit->distance - from_outside_;
@@ -160,7 +163,8 @@ bool Sampler::body_collides(const Eigen::Isometry3d& tcp) const {
     const int points = 16;
     for (int k = 0; k < points; ++k) {
         const double angle = 2.0 * std::numbers::pi * k / points;
-        const Eigen::Vector3d rim(cup_.body_radius_m * std::cos(angle), cup_.body_radius_m * std::sin(angle), -from_outside_);
+        const Eigen::Vector3d rim(cup_.body_radius_m * std::cos(angle), cup_.body_radius_m * std::sin(angle),
+                                  -from_outside_);
         if (bvh_.first_hit(tcp * rim, z, 0.0, body_clear)) return true;
     }
     return false;

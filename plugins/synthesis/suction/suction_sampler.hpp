@@ -23,14 +23,14 @@ namespace suction {
 // its long axis along x.
 struct Cup {
     std::string name = "suction cup";
-    double lip_length_m = 0.02;  // along x
-    double lip_width_m = 0.02;   // along y
-    double compliance_m = 0.003; // how far the lip can stretch or compress to follow the surface
-    double cup_height_m = 0.01;  // from the lip back to the body
+    double lip_length_m = 0.02;   // along x
+    double lip_width_m = 0.02;    // along y
+    double compliance_m = 0.003;  // how far the lip can stretch or compress to follow the surface
+    double cup_height_m = 0.01;   // from the lip back to the body
     double body_radius_m = 0.015;
-    double vacuum_kpa = 60.0;    // below ambient
+    double vacuum_kpa = 60.0;  // below ambient
     double approach_distance_m = 0.05;
-    double friction = 0.5;       // lip on the part
+    double friction = 0.5;  // lip on the part
 };
 
 // From a gripper description (configs/grippers/*.yaml as JSON); every key has a default. Throws
@@ -38,11 +38,11 @@ struct Cup {
 Cup cup_from_json(const nlohmann::json& json);
 
 struct Settings {
-    int lip_points = 24;            // rays round the lip
-    int turns = 1;                  // lip orientations about the approach (an oval lip's long axis)
+    int lip_points = 24;  // rays round the lip
+    int turns = 1;        // lip orientations about the approach (an oval lip's long axis)
     double object_mass_kg = 0.2;
     std::optional<Eigen::Vector3d> gravity;  // in the object frame; none: the worst of every direction
-    double safety_factor = 2.0;     // the load may use 1/safety_factor of each capacity
+    double safety_factor = 2.0;              // the load may use 1/safety_factor of each capacity
 };
 
 struct Grasp {

@@ -16,9 +16,14 @@ namespace {
 class SurfaceSampler final : public grasp::sdk::SynthesisPlugin {
 public:
     static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.synthesis.surface-sampler", "surface_sampler", "Adaptive Grasp Planner", "1.0.0",
-        "Area-uniform surface samples approached along the inward face normal (no gripper checks).", "Apache-2.0",
-        "", GRASP_FLAG_DETERMINISTIC,
+        "org.adaptive-grasp.synthesis.surface-sampler",
+        "surface_sampler",
+        "Adaptive Grasp Planner",
+        "1.0.0",
+        "Area-uniform surface samples approached along the inward face normal (no gripper checks).",
+        "Apache-2.0",
+        "",
+        GRASP_FLAG_DETERMINISTIC,
         R"schema({
   "type": "object",
   "properties": {
@@ -67,8 +72,8 @@ public:
                 host_.progress(static_cast<double>(made) / static_cast<double>(wanted), "sampling the surface");
             }
             const double pick = unit(random) * cumulative.back();
-            const auto face = static_cast<std::size_t>(
-                std::upper_bound(cumulative.begin(), cumulative.end(), pick) - cumulative.begin());
+            const auto face = static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), pick) -
+                                                       cumulative.begin());
             const auto [a, b, c] = corners(*mesh, std::min(face, cumulative.size() - 1));
             double u = unit(random);
             double v = unit(random);
@@ -94,9 +99,9 @@ private:
 
     static Eigen::Vector3d vertex(const grasp_mesh_view& mesh, uint32_t index) {
         if (index >= mesh.vertex_count) {
-            throw grasp::sdk::Error(GRASP_ERROR_INVALID_ARGUMENT, "a triangle refers to vertex " +
-                                                                      std::to_string(index) + " of " +
-                                                                      std::to_string(mesh.vertex_count));
+            throw grasp::sdk::Error(
+                GRASP_ERROR_INVALID_ARGUMENT,
+                "a triangle refers to vertex " + std::to_string(index) + " of " + std::to_string(mesh.vertex_count));
         }
         const auto* p = reinterpret_cast<const float*>(reinterpret_cast<const unsigned char*>(mesh.vertices) +
                                                        index * mesh.vertex_stride);

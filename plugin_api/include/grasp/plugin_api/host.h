@@ -9,13 +9,7 @@
 extern "C" {
 #endif
 
-enum {
-    GRASP_LOG_TRACE = 0,
-    GRASP_LOG_DEBUG = 1,
-    GRASP_LOG_INFO = 2,
-    GRASP_LOG_WARN = 3,
-    GRASP_LOG_ERROR = 4
-};
+enum { GRASP_LOG_TRACE = 0, GRASP_LOG_DEBUG = 1, GRASP_LOG_INFO = 2, GRASP_LOG_WARN = 3, GRASP_LOG_ERROR = 4 };
 
 /* Owned by the host and valid from `create` until `destroy` returns. Every function may be called from any
  * thread, and none of them may be NULL. */

@@ -24,10 +24,10 @@ GRASP_ABI_FROZEN_SIZE(grasp_pose_request, 24);
 /* Filled by the plugin. */
 typedef struct grasp_pose_result {
     uint32_t struct_size;
-    uint32_t sample_count;  /* samples averaged into `pose` */
-    grasp_pose pose;        /* in the world frame, unit quaternion */
-    double quality;         /* [0, 1]: tracker quality or registration fitness */
-    double timestamp_s;     /* host monotonic-clock time of the (middle of the) acquisition */
+    uint32_t sample_count; /* samples averaged into `pose` */
+    grasp_pose pose;       /* in the world frame, unit quaternion */
+    double quality;        /* [0, 1]: tracker quality or registration fitness */
+    double timestamp_s;    /* host monotonic-clock time of the (middle of the) acquisition */
 } grasp_pose_result;
 
 GRASP_ABI_FROZEN_SIZE(grasp_pose_result, 80);

@@ -12,7 +12,7 @@ typedef struct grasp_plugin {
     uint32_t struct_size;
     uint32_t reserved;
     const grasp_plugin_descriptor* descriptor; /* the descriptor it was created from */
-    void* plugin_data;                          /* the plugin's own */
+    void* plugin_data;                         /* the plugin's own */
 
     /* Frees the instance; every thread the plugin started is joined before it returns. Called once, on the
      * thread that created it, after every other call on the instance has returned. */

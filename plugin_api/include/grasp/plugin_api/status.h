@@ -36,17 +36,28 @@ GRASP_ABI_FROZEN_OFFSET(grasp_message, capacity, 8);
 
 static inline const char* grasp_status_name(grasp_status status) {
     switch (status) {
-    case GRASP_OK: return "ok";
-    case GRASP_ERROR_INVALID_ARGUMENT: return "invalid argument";
-    case GRASP_ERROR_INVALID_CONFIG: return "invalid config";
-    case GRASP_ERROR_NOT_READY: return "not ready";
-    case GRASP_ERROR_TIMEOUT: return "timeout";
-    case GRASP_ERROR_CANCELLED: return "cancelled";
-    case GRASP_ERROR_IO: return "i/o error";
-    case GRASP_ERROR_UNSUPPORTED: return "unsupported";
-    case GRASP_ERROR_INTERNAL: return "internal error";
-    case GRASP_ERROR_MOVING: return "target moving";
-    default: return "unknown status";
+    case GRASP_OK:
+        return "ok";
+    case GRASP_ERROR_INVALID_ARGUMENT:
+        return "invalid argument";
+    case GRASP_ERROR_INVALID_CONFIG:
+        return "invalid config";
+    case GRASP_ERROR_NOT_READY:
+        return "not ready";
+    case GRASP_ERROR_TIMEOUT:
+        return "timeout";
+    case GRASP_ERROR_CANCELLED:
+        return "cancelled";
+    case GRASP_ERROR_IO:
+        return "i/o error";
+    case GRASP_ERROR_UNSUPPORTED:
+        return "unsupported";
+    case GRASP_ERROR_INTERNAL:
+        return "internal error";
+    case GRASP_ERROR_MOVING:
+        return "target moving";
+    default:
+        return "unknown status";
     }
 }
 

@@ -15,10 +15,10 @@ typedef struct grasp_synthesis_request {
     uint32_t struct_size;
     uint32_t reserved;
     const grasp_mesh_view* object_model; /* in metres, object frame */
-    const char* gripper_json;  /* the gripper description (JSON object, from configs/grippers); may be "{}" */
-    uint64_t seed;             /* same seed, same output when the plugin is GRASP_FLAG_DETERMINISTIC */
-    uint64_t max_candidates;   /* 0 means the plugin's own default */
-    double min_quality;        /* candidates below it are not emitted */
+    const char* gripper_json;            /* the gripper description (JSON object, from configs/grippers); may be "{}" */
+    uint64_t seed;                       /* same seed, same output when the plugin is GRASP_FLAG_DETERMINISTIC */
+    uint64_t max_candidates;             /* 0 means the plugin's own default */
+    double min_quality;                  /* candidates below it are not emitted */
 } grasp_synthesis_request;
 
 GRASP_ABI_FROZEN_SIZE(grasp_synthesis_request, 48);

@@ -11,7 +11,8 @@ extern "C" {
 #define GRASP_ABI_VERSION_MAJOR 1u
 #define GRASP_ABI_VERSION_MINOR 0u
 #define GRASP_ABI_VERSION_PATCH 0u
-#define GRASP_ABI_VERSION_INIT {GRASP_ABI_VERSION_MAJOR, GRASP_ABI_VERSION_MINOR, GRASP_ABI_VERSION_PATCH}
+#define GRASP_ABI_VERSION_INIT \
+    { GRASP_ABI_VERSION_MAJOR, GRASP_ABI_VERSION_MINOR, GRASP_ABI_VERSION_PATCH }
 
 typedef struct grasp_abi_version {
     uint32_t major; /* a different major is never loaded */

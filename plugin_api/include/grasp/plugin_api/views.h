@@ -41,7 +41,7 @@ typedef struct grasp_candidate {
     uint64_t gripper_parameter_count;
     const double* dofs;
     uint64_t dof_count;
-    const char* extra_json;      /* JSON object of keys outside the standard (kept and written back); may be NULL */
+    const char* extra_json; /* JSON object of keys outside the standard (kept and written back); may be NULL */
 } grasp_candidate;
 
 GRASP_ABI_FROZEN_SIZE(grasp_candidate, 128);

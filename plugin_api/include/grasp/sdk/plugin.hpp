@@ -268,8 +268,8 @@ const void* interface_for(const char* interface_id) {
             [](grasp_plugin* p, const grasp_scoring_context* c, grasp_message* e) {
                 return guarded(e, [&] { object_of<T>(p).prepare(*c); });
             },
-            [](grasp_plugin* p, const grasp_scoring_context* c, const grasp_candidate_array* a,
-               grasp_scoring_output* o, grasp_message* e) {
+            [](grasp_plugin* p, const grasp_scoring_context* c, const grasp_candidate_array* a, grasp_scoring_output* o,
+               grasp_message* e) {
                 return guarded(e, [&] {
                     if (c == nullptr || a == nullptr || o == nullptr || o->count != a->count)
                         throw Error(GRASP_ERROR_INVALID_ARGUMENT, "score: NULL argument or count mismatch");
@@ -321,8 +321,17 @@ const void* interface_for(const char* interface_id) {
 template <class T>
 grasp_plugin_descriptor make_descriptor() {
     const Metadata& m = T::metadata;
-    return grasp_plugin_descriptor{sizeof(grasp_plugin_descriptor), T::kind, m.flags, m.id, m.name, m.vendor,
-                                   m.version, m.description, m.license, m.url, m.config_schema};
+    return grasp_plugin_descriptor{sizeof(grasp_plugin_descriptor),
+                                   T::kind,
+                                   m.flags,
+                                   m.id,
+                                   m.name,
+                                   m.vendor,
+                                   m.version,
+                                   m.description,
+                                   m.license,
+                                   m.url,
+                                   m.config_schema};
 }
 
 template <class T>
@@ -356,15 +365,15 @@ template <class... Plugins>
 class Library {
 public:
     static const grasp_plugin_entry_t* entry() {
-        static const grasp_plugin_entry_t value{GRASP_ABI_VERSION_INIT, sizeof(grasp_plugin_entry_t), &init,
-                                                &deinit, &get_factory};
+        static const grasp_plugin_entry_t value{GRASP_ABI_VERSION_INIT, sizeof(grasp_plugin_entry_t), &init, &deinit,
+                                                &get_factory};
         return &value;
     }
 
 private:
     static constexpr std::size_t count = sizeof...(Plugins);
-    using Creator = grasp_status (*)(const grasp_plugin_descriptor*, const grasp_host*, const char*,
-                                     grasp_plugin**, grasp_message*);
+    using Creator = grasp_status (*)(const grasp_plugin_descriptor*, const grasp_host*, const char*, grasp_plugin**,
+                                     grasp_message*);
 
     static const std::array<grasp_plugin_descriptor, count>& descriptors() {
         static const std::array<grasp_plugin_descriptor, count> value{detail::make_descriptor<Plugins>()...};
@@ -411,9 +420,9 @@ private:
 }  // namespace grasp::sdk
 
 // Exports the library entry for the listed plugin classes. Use once per library, at namespace scope.
-#define GRASP_EXPORT_PLUGINS(...)                                                   \
+#define GRASP_EXPORT_PLUGINS(...)                                                         \
     extern "C" GRASP_PLUGIN_EXPORT const grasp_plugin_entry_t* grasp_plugin_entry(void) { \
-        return ::grasp::sdk::Library<__VA_ARGS__>::entry();                         \
+        return ::grasp::sdk::Library<__VA_ARGS__>::entry();                               \
     }
 
 #endif

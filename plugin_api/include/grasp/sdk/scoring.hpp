@@ -47,7 +47,8 @@ inline std::optional<Eigen::Isometry3d> frame_in_world(const grasp_scoring_conte
 inline std::optional<Eigen::Isometry3d> candidate_in_world(const grasp_scoring_context& context,
                                                            const grasp_candidate& candidate) {
     const char* parent = candidate.parent_frame_id;
-    if (parent == nullptr || parent[0] == '\0') return to_isometry(context.object_in_world) * to_isometry(candidate.pose);
+    if (parent == nullptr || parent[0] == '\0')
+        return to_isometry(context.object_in_world) * to_isometry(candidate.pose);
     const auto frame = frame_in_world(context, parent);
     if (!frame) return std::nullopt;
     return *frame * to_isometry(candidate.pose);
@@ -63,7 +64,8 @@ inline Eigen::Isometry3d approach_of(const Eigen::Isometry3d& grasp, double offs
 // The parameters every heuristic of the thesis has: a weight >= 1 (cost = metric / weight).
 inline double checked_weight(const Config& config) {
     const double weight = config.get<double>("weight", 1.0);
-    if (!(weight >= 1.0) || !std::isfinite(weight)) throw Error(GRASP_ERROR_INVALID_CONFIG, "weight: must be at least 1");
+    if (!(weight >= 1.0) || !std::isfinite(weight))
+        throw Error(GRASP_ERROR_INVALID_CONFIG, "weight: must be at least 1");
     return weight;
 }
 
@@ -84,9 +86,12 @@ enum CommonVerdict : int32_t {
 
 inline const char* describe_common_verdict(int32_t verdict) {
     switch (verdict) {
-    case verdict_unknown_frame: return "a frame it needs is not known to the request";
-    case verdict_non_finite: return "non-finite pose";
-    default: return nullptr;
+    case verdict_unknown_frame:
+        return "a frame it needs is not known to the request";
+    case verdict_non_finite:
+        return "non-finite pose";
+    default:
+        return nullptr;
     }
 }
 
@@ -127,14 +132,15 @@ class MetricScorer : public ScoringPlugin {
 public:
     static constexpr int32_t verdict_above_threshold = 16;
 
-    MetricScorer(double weight, double threshold, const char* threshold_reason)
-        : weight_(weight), threshold_(threshold), threshold_reason_(threshold_reason) {}
+    MetricScorer(double weight, double threshold, const char* threshold_reason) :
+        weight_(weight), threshold_(threshold), threshold_reason_(threshold_reason) {}
     // `weight` and `distance_threshold` from a configuration of distance_metric_schema.
-    MetricScorer(const nlohmann::json& config, const char* threshold_reason)
-        : MetricScorer(checked_weight(Config(config)), checked_threshold(Config(config), "distance_threshold"),
-                       threshold_reason) {}
+    MetricScorer(const nlohmann::json& config, const char* threshold_reason) :
+        MetricScorer(checked_weight(Config(config)), checked_threshold(Config(config), "distance_threshold"),
+                     threshold_reason) {}
 
-    void score(const grasp_scoring_context& context, const Candidates& candidates, grasp_scoring_output& output) override {
+    void score(const grasp_scoring_context& context, const Candidates& candidates,
+               grasp_scoring_output& output) override {
         score_in_world(context, candidates, output, [&](std::size_t i, const Eigen::Isometry3d& pose) -> int32_t {
             const double value = metric(context, pose);
             if (!std::isfinite(value)) return verdict_non_finite;

@@ -80,7 +80,8 @@ TEST(ObjectRegistration, AnswersTheBracketsPoseInTheWorldFromTheDemoScene) {
     const auto instance = harness::make_instance(GRASP_PLUGIN_FILE, demo_config());
     const Answer answer = ask(*instance, 60.0);
     ASSERT_EQ(answer.status, GRASP_OK) << answer.message;
-    const Eigen::Vector3d position(answer.pose.pose.position[0], answer.pose.pose.position[1], answer.pose.pose.position[2]);
+    const Eigen::Vector3d position(answer.pose.pose.position[0], answer.pose.pose.position[1],
+                                   answer.pose.pose.position[2]);
     const Eigen::Quaterniond q(answer.pose.pose.orientation[3], answer.pose.pose.orientation[0],
                                answer.pose.pose.orientation[1], answer.pose.pose.orientation[2]);
     const double position_error = (position - Eigen::Vector3d(0.5, 0.0, 0.02)).norm();
@@ -115,7 +116,8 @@ TEST(ObjectRegistration, DestroyedMidwayItStopsItsRegistration) {
 
 TEST(ObjectRegistration, ASceneWithoutTheObjectIsNotFound) {
     json config = demo_config();
-    config["scene_file"] = (harness::source_dir() / "configs/scenes/pcl_milk_clutter/milk_cartoon_all_small_clorox.pcd").string();
+    config["scene_file"] =
+        (harness::source_dir() / "configs/scenes/pcl_milk_clutter/milk_cartoon_all_small_clorox.pcd").string();
     config.erase("camera_to_world");
     const auto instance = harness::make_instance(GRASP_PLUGIN_FILE, config);
     const Answer answer = ask(*instance, 60.0);

@@ -25,7 +25,9 @@ PoseError error_of(const Eigen::Matrix4f& found, const Eigen::Isometry3d& truth)
     return {difference.translation().norm(), Eigen::AngleAxisd(difference.rotation()).angle() * 180.0 / M_PI};
 }
 
-std::filesystem::path shipped(const std::string& name) { return grasp::harness::source_dir() / "configs" / "scenes" / name; }
+std::filesystem::path shipped(const std::string& name) {
+    return grasp::harness::source_dir() / "configs" / "scenes" / name;
+}
 
 const auto never = [] { return false; };
 
@@ -43,7 +45,8 @@ struct Placed {
 Placed bracket_scene(const Eigen::Vector3d& position, double yaw_deg, const Eigen::Vector3d& eye, unsigned seed) {
     Placed placed;
     placed.scene.object = bracket_model(400000, seed + 100);  // other samples than the model's
-    placed.scene.object_to_world = Eigen::Translation3d(position) * Eigen::AngleAxisd(yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ());
+    placed.scene.object_to_world =
+        Eigen::Translation3d(position) * Eigen::AngleAxisd(yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ());
     placed.scene.table_height_m = lowest_point(placed.scene);
     placed.scene.seed = seed;
     placed.camera.camera_to_world = look_at(eye, position + Eigen::Vector3d(0, 0, 0.04));
@@ -55,7 +58,8 @@ Placed bracket_scene(const Eigen::Vector3d& position, double yaw_deg, const Eige
 TEST(Registration, FindsTheMilkCartonInPclsClutteredScene) {
     // milk.pcd is cut from the scene, so it sits where it is in the scene: moved by `moved`, the registration
     // must find moved⁻¹.
-    const std::vector<float> scene = grasp::scene::read_point_cloud(shipped("pcl_milk_clutter/milk_cartoon_all_small_clorox.pcd")).xyz;
+    const std::vector<float> scene =
+        grasp::scene::read_point_cloud(shipped("pcl_milk_clutter/milk_cartoon_all_small_clorox.pcd")).xyz;
     std::vector<float> model_xyz = grasp::scene::read_point_cloud(shipped("pcl_milk_clutter/milk.pcd")).xyz;
     const Eigen::Isometry3d moved =
         Eigen::Translation3d(0.1, -0.05, 0.2) * Eigen::AngleAxisd(0.6, Eigen::Vector3d(1, 1, 0).normalized());
@@ -64,8 +68,8 @@ TEST(Registration, FindsTheMilkCartonInPclsClutteredScene) {
         p = (moved * p.cast<double>()).cast<float>();
     }
     // The model cloud was taken by the scene's camera, at the origin before the move.
-    const Result result =
-        register_model(cloud_model(model_xyz, (moved * Eigen::Vector3d::Zero()).cast<float>()), scene, Settings{}, never);
+    const Result result = register_model(cloud_model(model_xyz, (moved * Eigen::Vector3d::Zero()).cast<float>()), scene,
+                                         Settings{}, never);
     const PoseError error = error_of(result.model_to_scene, moved.inverse());
     std::printf("milk carton in clutter: %.1f mm, %.2f deg, fitness %.2f, RMSE %.1f mm, %d iterations, %.2f s\n",
                 1000 * error.translation_m, error.rotation_deg, result.fitness, 1000 * result.rmse_m,
@@ -106,15 +110,17 @@ TEST(Registration, RecoversKnownPosesInSyntheticScenes) {
 TEST(Registration, AnAbsentObjectHasALowFitness) {
     Placed placed = bracket_scene({0.5, 0.0, 0.02}, 0.0, {0.5, -0.45, 0.55}, 3);
     placed.scene.object.points.clear();  // the table and the distractor box only
-    const Result result = register_model(bracket_model(50000, 1), render(placed.scene, placed.camera), Settings{}, never);
+    const Result result =
+        register_model(bracket_model(50000, 1), render(placed.scene, placed.camera), Settings{}, never);
     std::printf("no bracket in the scene: fitness %.2f\n", result.fitness);
     EXPECT_LT(result.fitness, 0.5);
 }
 
 TEST(Registration, StopsWhenCancelled) {
     const Placed placed = bracket_scene({0.5, 0.0, 0.02}, 0.0, {0.5, -0.45, 0.55}, 4);
-    EXPECT_THROW(register_model(bracket_model(20000, 1), render(placed.scene, placed.camera), Settings{}, [] { return true; }),
-                 Cancelled);
+    EXPECT_THROW(
+        register_model(bracket_model(20000, 1), render(placed.scene, placed.camera), Settings{}, [] { return true; }),
+        Cancelled);
 }
 
 TEST(Registration, RefusesAScenePlaneOnly) {

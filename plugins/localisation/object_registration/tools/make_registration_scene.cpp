@@ -41,8 +41,8 @@ int main(int argc, char** argv) {
         const grasp::scene::Mesh mesh = grasp::scene::read_mesh(model, scale);
         object_registration::SyntheticScene scene;
         scene.object = object_registration::sample_mesh(mesh.vertices, mesh.triangles, 400000, seed);
-        scene.object_to_world = Eigen::Translation3d(vector3(object)) *
-                                Eigen::AngleAxisd(yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ());
+        scene.object_to_world =
+            Eigen::Translation3d(vector3(object)) * Eigen::AngleAxisd(yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ());
         scene.table_height_m = object_registration::lowest_point(scene);
         scene.seed = seed;
         object_registration::SyntheticCamera camera;
@@ -59,9 +59,10 @@ int main(int argc, char** argv) {
         std::filesystem::rename(temporary, output);
         const Eigen::Quaterniond q(camera.camera_to_world.rotation());
         const Eigen::Vector3d p = camera.camera_to_world.translation();
-        std::printf("%s: %zu points, table at z = %.4f\ncamera_to_world: {position: [%.6f, %.6f, %.6f], "
-                    "orientation: [%.9f, %.9f, %.9f, %.9f]}\n",
-                    output.c_str(), cloud.size(), scene.table_height_m, p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w());
+        std::printf(
+            "%s: %zu points, table at z = %.4f\ncamera_to_world: {position: [%.6f, %.6f, %.6f], "
+            "orientation: [%.9f, %.9f, %.9f, %.9f]}\n",
+            output.c_str(), cloud.size(), scene.table_height_m, p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w());
         return 0;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "make-registration-scene: %s\n", e.what());

@@ -36,7 +36,12 @@ public:
 
 private:
     static std::vector<std::string> command(std::vector<std::string> extra) {
-        std::vector<std::string> argv{GRASP_TRACKER_SIM, "--port", "0", "--heartbeat", "0.1", "--pose",
+        std::vector<std::string> argv{GRASP_TRACKER_SIM,
+                                      "--port",
+                                      "0",
+                                      "--heartbeat",
+                                      "0.1",
+                                      "--pose",
                                       "0.4 0.1 0.3 0 0 0.7071067811865476 0.7071067811865476"};
         argv.insert(argv.end(), extra.begin(), extra.end());
         return argv;
@@ -87,8 +92,9 @@ TEST(StereoTrackerTcp, AveragesTheWindowAndAppliesTheMarkerToTcpTransform) {
     EXPECT_NEAR(tcp.position.x(), 0.4, 3e-4);
     EXPECT_NEAR(tcp.position.y(), 0.1, 3e-4);
     EXPECT_NEAR(tcp.position.z(), 0.4, 3e-4);
-    EXPECT_NEAR(tcp.orientation.angularDistance(Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()))),
-                0.0, 1e-3);
+    EXPECT_NEAR(
+        tcp.orientation.angularDistance(Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()))), 0.0,
+        1e-3);
     EXPECT_NEAR(o.result.quality, 0.97, 1e-9);
 }
 

@@ -12,8 +12,8 @@ using geometry::degrees_to_radians;
 namespace {
 
 dataset::Candidate at(double x, double yaw_degrees = 0.0, double roll_degrees = 0.0, const std::string& frame = "") {
-    return harness::make_candidate({x, 0, 0}, geometry::from_zyx({degrees_to_radians(roll_degrees), 0.0, degrees_to_radians(yaw_degrees)}),
-                                   frame);
+    return harness::make_candidate(
+        {x, 0, 0}, geometry::from_zyx({degrees_to_radians(roll_degrees), 0.0, degrees_to_radians(yaw_degrees)}), frame);
 }
 
 std::vector<std::string> kept_ids(const nlohmann::json& config, std::vector<dataset::Candidate> input) {
@@ -37,7 +37,8 @@ std::vector<std::string> reference(const std::vector<dataset::Candidate>& input,
             if (input[i].parent_frame_id != input[j].parent_frame_id) continue;
             const geometry::ZyxAngles b = geometry::to_zyx(input[j].pose.orientation);
             auto close = [](double x, double y, double limit) {
-                return std::abs(geometry::wrap_degrees(geometry::radians_to_degrees(x) - geometry::radians_to_degrees(y))) < limit;
+                return std::abs(geometry::wrap_degrees(geometry::radians_to_degrees(x) -
+                                                       geometry::radians_to_degrees(y))) < limit;
             };
             if ((input[i].pose.position - input[j].pose.position).norm() < distance && close(a.roll, b.roll, roll) &&
                 close(a.pitch, b.pitch, pitch) && close(a.yaw, b.yaw, yaw)) {
@@ -65,7 +66,8 @@ TEST(DistanceFilter, DropsCandidatesCloseInPositionAndEveryAngle) {
 
 TEST(DistanceFilter, ComparesOnlyWithCandidatesKeptBefore) {
     // 1 duplicates 0 and is dropped; 2 is within reach of 1 but not of 0, so it is kept.
-    EXPECT_EQ(kept_ids(thesis, {at(0.0), at(0.006), at(0.012)}), (std::vector<std::string>{"candidate_0", "candidate_2"}));
+    EXPECT_EQ(kept_ids(thesis, {at(0.0), at(0.006), at(0.012)}),
+              (std::vector<std::string>{"candidate_0", "candidate_2"}));
 }
 
 TEST(DistanceFilter, AngleDifferencesWrapAroundPlusMinus180) {
@@ -95,20 +97,27 @@ TEST(DistanceFilter, EqualsTheQuadraticDefinitionOnRandomDataInBothGridLayouts) 
         for (int i = 0; i < 600; ++i) {
             // Positions on multiples of the threshold (cell borders) give pairs exactly at, or a hair from, the
             // threshold; yaws straddle ±180°.
-            const Eigen::Vector3d p = distance * Eigen::Vector3d(lattice(random), lattice(random), lattice(random)) / 2.0 +
-                                      Eigen::Vector3d(jitter(random), jitter(random), jitter(random));
+            const Eigen::Vector3d p =
+                distance * Eigen::Vector3d(lattice(random), lattice(random), lattice(random)) / 2.0 +
+                Eigen::Vector3d(jitter(random), jitter(random), jitter(random));
             const double y = (i % 2 ? near_180(random) : any(random));
-            auto c = harness::make_candidate(p, geometry::from_zyx({degrees_to_radians(any(random) / 8),
-                                                                   degrees_to_radians(any(random) / 4), degrees_to_radians(y)}),
-                                             i % 7 == 0 ? "tray" : "");
+            auto c = harness::make_candidate(
+                p,
+                geometry::from_zyx(
+                    {degrees_to_radians(any(random) / 8), degrees_to_radians(any(random) / 4), degrees_to_radians(y)}),
+                i % 7 == 0 ? "tray" : "");
             input.push_back(c);
         }
         // One candidate a kilometre away makes the cells' box too large for the dense grid, so odd trials test the
         // hash grid.
-        if (trial % 2) input.insert(input.begin() + 300, harness::make_candidate({1000, 0, 0}, Eigen::Quaterniond::Identity(), ""));
+        if (trial % 2)
+            input.insert(input.begin() + 300,
+                         harness::make_candidate({1000, 0, 0}, Eigen::Quaterniond::Identity(), ""));
         for (std::size_t i = 0; i < input.size(); ++i) input[i].id = dataset::candidate_id(i);
-        const nlohmann::json config{{"abs_euclidean_distance_threshold", distance}, {"abs_roll_distance_threshold", roll},
-                                    {"abs_pitch_distance_threshold", pitch}, {"abs_yaw_distance_threshold", yaw}};
+        const nlohmann::json config{{"abs_euclidean_distance_threshold", distance},
+                                    {"abs_roll_distance_threshold", roll},
+                                    {"abs_pitch_distance_threshold", pitch},
+                                    {"abs_yaw_distance_threshold", yaw}};
         const auto fast = kept_ids(config, input);
         EXPECT_EQ(fast, reference(input, distance, roll, pitch, yaw)) << "trial " << trial;
         EXPECT_LT(fast.size(), input.size()) << "the data must have duplicates to be a test";

@@ -15,8 +15,10 @@ void write_file(const fs::path& file, const std::string& text) {
 }
 
 std::string candidate(int id, double x) {
-    return "candidate_" + std::to_string(id) + ":\n  method: {type: 2}\n  gripper: {type: 1, parameters: [1], DOFs: []}\n"
-           "  position: {x: " + std::to_string(x) + ", y: 0, z: 0}\n  orientation: {x: 0, y: 0, z: 0, w: 1}\n";
+    return "candidate_" + std::to_string(id) +
+           ":\n  method: {type: 2}\n  gripper: {type: 1, parameters: [1], DOFs: []}\n"
+           "  position: {x: " +
+           std::to_string(x) + ", y: 0, z: 0}\n  orientation: {x: 0, y: 0, z: 0, w: 1}\n";
 }
 
 harness::ProcessedDataset load(const fs::path& folder, const nlohmann::json& config,
@@ -31,7 +33,7 @@ TEST(LoadCandidates, MergesFilesInOrderAfterTheInputAndRenumbers) {
     write_file(folder.path() / "bracket" / "file_0.yaml", candidate(0, 0.1) + candidate(1, 0.2));
     write_file(folder.path() / "bracket" / "file_1.yaml", candidate(0, 0.3));
     const auto result = load(folder.path(), {{"model_file_name", "bracket"}, {"number_of_files", 2}},
-                               {harness::make_candidate({9, 9, 9})});
+                             {harness::make_candidate({9, 9, 9})});
     ASSERT_EQ(result.status, GRASP_OK) << result.message;
     ASSERT_EQ(result.candidates.size(), 4u);
     const std::vector<double> xs{9, 0.1, 0.2, 0.3};
@@ -47,8 +49,9 @@ TEST(LoadCandidates, DatasetPathAndPrefixNameOtherFolders) {
     harness::TemporaryFolder data;
     harness::TemporaryFolder config;
     write_file(data.path() / "part" / "demo_0.yaml", candidate(5, 0.5));
-    const auto result = load(config.path(), {{"model_file_name", "part"}, {"ns_filename_of_candidate", "demo_"},
-                                               {"dataset_path", data.path().string()}});
+    const auto result = load(
+        config.path(),
+        {{"model_file_name", "part"}, {"ns_filename_of_candidate", "demo_"}, {"dataset_path", data.path().string()}});
     ASSERT_EQ(result.status, GRASP_OK) << result.message;
     ASSERT_EQ(result.candidates.size(), 1u);
     EXPECT_EQ(result.candidates[0].id, "candidate_0");
@@ -69,7 +72,8 @@ TEST(LoadCandidates, AMissingOrInvalidFileStopsWithTheReadersMessage) {
 
 TEST(LoadCandidates, RefusesBadConfigs) {
     EXPECT_THROW(harness::make_instance(GRASP_PLUGIN_FILE, {{"number_of_files", 0}}), plugins::PluginError);
-    EXPECT_THROW(harness::make_instance(GRASP_PLUGIN_FILE, {{"ns_filename_of_candidate", "a/b"}}), plugins::PluginError);
+    EXPECT_THROW(harness::make_instance(GRASP_PLUGIN_FILE, {{"ns_filename_of_candidate", "a/b"}}),
+                 plugins::PluginError);
 }
 
 }  // namespace

@@ -46,28 +46,30 @@ TEST(ObjAngleTwin, ReplicasAreMultiplesOfTheTurnInBlocks) {
     ASSERT_EQ(result.candidates.size(), 12u);
     for (int k = 1; k < 6; ++k) {
         const double angle = geometry::degrees_to_radians(60.0 * k);
-        EXPECT_TRUE(result.candidates[2 * k].pose.position.isApprox(0.1 * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0), 1e-12));
-        EXPECT_TRUE(result.candidates[2 * k + 1].pose.position.isApprox(0.2 * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0), 1e-12));
+        EXPECT_TRUE(result.candidates[2 * k].pose.position.isApprox(
+            0.1 * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0), 1e-12));
+        EXPECT_TRUE(result.candidates[2 * k + 1].pose.position.isApprox(
+            0.2 * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0), 1e-12));
     }
     EXPECT_EQ(result.candidates[11].id, "candidate_11");
 }
 
 TEST(ObjAngleTwin, NApplicationsOfAnNthTurnReturnEachCandidateToItself) {
     for (const char* axis : {"azimuth", "polar"}) {
-      for (int n : {2, 3, 5, 8, 12}) {
-        const auto original = one_at({0.07, -0.03, 0.02});
-        std::vector<dataset::Candidate> current = original;
-        nlohmann::json config{{"azimuth", 0}, {"polar", 0}};
-        config[axis] = 360.0 / n;
-        const auto step = harness::make_instance(GRASP_PLUGIN_FILE, config);
-        for (int i = 0; i < n; ++i) {
-            auto result = harness::process(*step, current);
-            current = {result.candidates.at(1)};
-            current[0].id = "candidate_0";
+        for (int n : {2, 3, 5, 8, 12}) {
+            const auto original = one_at({0.07, -0.03, 0.02});
+            std::vector<dataset::Candidate> current = original;
+            nlohmann::json config{{"azimuth", 0}, {"polar", 0}};
+            config[axis] = 360.0 / n;
+            const auto step = harness::make_instance(GRASP_PLUGIN_FILE, config);
+            for (int i = 0; i < n; ++i) {
+                auto result = harness::process(*step, current);
+                current = {result.candidates.at(1)};
+                current[0].id = "candidate_0";
+            }
+            EXPECT_TRUE(current[0].pose.position.isApprox(original[0].pose.position, 1e-12)) << n;
+            EXPECT_NEAR(std::abs(current[0].pose.orientation.dot(original[0].pose.orientation)), 1.0, 1e-12) << n;
         }
-        EXPECT_TRUE(current[0].pose.position.isApprox(original[0].pose.position, 1e-12)) << n;
-        EXPECT_NEAR(std::abs(current[0].pose.orientation.dot(original[0].pose.orientation)), 1.0, 1e-12) << n;
-      }
     }
 }
 

@@ -33,16 +33,20 @@ TEST(TcpAngleTwin, TheDefaultIsTheMirrorTwinAboutTheApproachAxis) {
 
 TEST(TcpAngleTwin, RotatesAboutTheCandidatesOwnAxes) {
     const auto input = two_candidates();
-    const auto result = harness::process(*harness::make_instance(GRASP_PLUGIN_FILE, {{"Rz", 90}, {"Ry", 30}, {"Rx", -45}}), input);
+    const auto result =
+        harness::process(*harness::make_instance(GRASP_PLUGIN_FILE, {{"Rz", 90}, {"Ry", 30}, {"Rx", -45}}), input);
     ASSERT_EQ(result.candidates.size(), 4u);
-    const Eigen::Matrix3d twist = geometry::from_zyx({geometry::degrees_to_radians(-45), geometry::degrees_to_radians(30),
-                                                      geometry::degrees_to_radians(90)}).toRotationMatrix();
+    const Eigen::Matrix3d twist =
+        geometry::from_zyx(
+            {geometry::degrees_to_radians(-45), geometry::degrees_to_radians(30), geometry::degrees_to_radians(90)})
+            .toRotationMatrix();
     const Eigen::Matrix3d expected = input[1].pose.orientation.toRotationMatrix() * twist;
     EXPECT_TRUE(result.candidates[3].pose.orientation.toRotationMatrix().isApprox(expected, 1e-12));
     // The twin's approach axis (TCP z) is the original's turned about the original's own axes.
     const Eigen::Vector3d original_z = input[1].pose.orientation * Eigen::Vector3d::UnitZ();
     const Eigen::Vector3d twin_z = result.candidates[3].pose.orientation * Eigen::Vector3d::UnitZ();
-    EXPECT_NEAR(original_z.dot(twin_z), std::cos(geometry::degrees_to_radians(30)) * std::cos(geometry::degrees_to_radians(-45)), 1e-12);
+    EXPECT_NEAR(original_z.dot(twin_z),
+                std::cos(geometry::degrees_to_radians(30)) * std::cos(geometry::degrees_to_radians(-45)), 1e-12);
 }
 
 TEST(TcpAngleTwin, ReplicasKeepGripperDataAndUnknownKeys) {

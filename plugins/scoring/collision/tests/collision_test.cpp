@@ -33,7 +33,8 @@ TEST(SceneIndex, CountsLikeBruteForceAndStopsPastTheLimit) {
     std::mt19937 random(5);
     std::uniform_real_distribution<float> coordinate(-0.2f, 0.2f);
     std::vector<float> points;
-    for (int i = 0; i < 30000; ++i) points.insert(points.end(), {coordinate(random), coordinate(random), coordinate(random)});
+    for (int i = 0; i < 30000; ++i)
+        points.insert(points.end(), {coordinate(random), coordinate(random), coordinate(random)});
     const SceneIndex index(points, 0.01);
     EXPECT_EQ(index.size(), 30000u);
     for (int trial = 0; trial < 100; ++trial) {
@@ -57,7 +58,8 @@ TEST(SceneIndex, AFarOutlierMovesItToTheSparseLayoutWithTheSameCounts) {
     std::mt19937 random(8);
     std::uniform_real_distribution<float> coordinate(-0.2f, 0.2f);
     std::vector<float> points;
-    for (int i = 0; i < 5000; ++i) points.insert(points.end(), {coordinate(random), coordinate(random), coordinate(random)});
+    for (int i = 0; i < 5000; ++i)
+        points.insert(points.end(), {coordinate(random), coordinate(random), coordinate(random)});
     std::vector<float> with_outlier = points;
     with_outlier.insert(with_outlier.end(), {5000.f, 0.f, 0.f});
     const SceneIndex dense(points, 0.01), sparse(with_outlier, 0.01);
@@ -102,14 +104,17 @@ TEST(SceneIndex, ItsVoxelFilterKeepsWhatPclsVoxelGridKeeps) {
     }
 }
 
-const nlohmann::json thesis_collisions{
-    {"gripper_tcp_frame", "gripper"},
-    {"show_shapes", false},
-    {"shapes",
-     {{"0_box", {{"position", {{"x", 0}, {"y", 0.0055}, {"z", 0.011}}}, {"orientation", {{"x", 0}, {"y", 0}, {"z", 0}, {"w", 1}}},
-                 {"dimension", {{"x", 0.020}, {"y", 0.011}, {"z", 0.022}}}}},
-      {"1_box", {{"position", {{"x", 0}, {"y", -0.0055}, {"z", 0.011}}}, {"orientation", {{"x", 0}, {"y", 0}, {"z", 0}, {"w", 1}}},
-                 {"dimension", {{"x", 0.020}, {"y", 0.011}, {"z", 0.022}}}}}}}};
+const nlohmann::json thesis_collisions{{"gripper_tcp_frame", "gripper"},
+                                       {"show_shapes", false},
+                                       {"shapes",
+                                        {{"0_box",
+                                          {{"position", {{"x", 0}, {"y", 0.0055}, {"z", 0.011}}},
+                                           {"orientation", {{"x", 0}, {"y", 0}, {"z", 0}, {"w", 1}}},
+                                           {"dimension", {{"x", 0.020}, {"y", 0.011}, {"z", 0.022}}}}},
+                                         {"1_box",
+                                          {{"position", {{"x", 0}, {"y", -0.0055}, {"z", 0.011}}},
+                                           {"orientation", {{"x", 0}, {"y", 0}, {"z", 0}, {"w", 1}}},
+                                           {"dimension", {{"x", 0.020}, {"y", 0.011}, {"z", 0.022}}}}}}}};
 
 // A two-finger candidate at the world origin: pre-grasp width 4 cm, grasp width 2 cm. Each finger's box then
 // sweeps y in [0.010, 0.031] (and mirrored): closed it spans [0, 0.011], and it opens by 1 to 2 cm.
@@ -126,22 +131,25 @@ struct Cloud {
 };
 
 TEST(CollisionPlugin, CountsPointsInTheFingerSweepAndNotBetweenTheFingers) {
-    const Cloud cloud{{0.f, 0.015f, 0.011f,    // in the right finger's sweep
-                       0.f, -0.025f, 0.02f,    // in the left finger's sweep
-                       0.f, 0.005f, 0.011f,    // between the fingers: the object's place
-                       0.f, 0.035f, 0.011f,    // beyond the pre-grasp opening
-                       0.f, 0.015f, 0.03f}};   // past the finger tips
+    const Cloud cloud{{0.f, 0.015f, 0.011f,   // in the right finger's sweep
+                       0.f, -0.025f, 0.02f,   // in the left finger's sweep
+                       0.f, 0.005f, 0.011f,   // between the fingers: the object's place
+                       0.f, 0.035f, 0.011f,   // beyond the pre-grasp opening
+                       0.f, 0.015f, 0.03f}};  // past the finger tips
     const grasp_point_cloud_view view = cloud.view();
     grasp_scoring_context context = harness::make_context({}, {});
     context.scene_cloud = &view;
-    const auto strict = harness::make_instance(GRASP_PLUGIN_FILE, {{"collisions", thesis_collisions}, {"collision_threshold", 1}});
+    const auto strict =
+        harness::make_instance(GRASP_PLUGIN_FILE, {{"collisions", thesis_collisions}, {"collision_threshold", 1}});
     auto result = harness::score(*strict, context, {two_finger()});
     ASSERT_EQ(result.status, GRASP_OK) << result.message;
     EXPECT_EQ(result.verdicts[0], 16) << "2 points > 1";
-    const auto lenient = harness::make_instance(GRASP_PLUGIN_FILE, {{"collisions", thesis_collisions}, {"collision_threshold", 2}});
+    const auto lenient =
+        harness::make_instance(GRASP_PLUGIN_FILE, {{"collisions", thesis_collisions}, {"collision_threshold", 2}});
     result = harness::score(*lenient, context, {two_finger()});
     EXPECT_EQ(result.verdicts[0], GRASP_VERDICT_KEEP);
-    // Without widths (another gripper type) the boxes are not swept: only the closed fingers count, and no point is there.
+    // Without widths (another gripper type) the boxes are not swept: only the closed fingers count, and no point is
+    // there.
     dataset::Candidate suction = two_finger();
     suction.gripper_type = 3;
     result = harness::score(*strict, context, {suction});
@@ -151,11 +159,13 @@ TEST(CollisionPlugin, CountsPointsInTheFingerSweepAndNotBetweenTheFingers) {
 TEST(CollisionPlugin, ReadsAPcdFileInItsFrameAndNeedsSomeCloud) {
     harness::TemporaryFolder folder;
     // One point 1 m up in a "camera" frame that sits 1 m below the world origin: (0, 0.015, 0.011) in the world.
-    std::ofstream(folder.path() / "scene.pcd") << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
-                                                  "WIDTH 1\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1\nDATA ascii\n0 0.015 1.011\n";
-    const auto plugin = harness::make_instance(GRASP_PLUGIN_FILE, {{"collisions", thesis_collisions},
-                                                                   {"cloud_file", (folder.path() / "scene.pcd").string()},
-                                                                   {"cloud_frame", "camera"}});
+    std::ofstream(folder.path() / "scene.pcd")
+        << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+           "WIDTH 1\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1\nDATA ascii\n0 0.015 1.011\n";
+    const auto plugin =
+        harness::make_instance(GRASP_PLUGIN_FILE, {{"collisions", thesis_collisions},
+                                                   {"cloud_file", (folder.path() / "scene.pcd").string()},
+                                                   {"cloud_frame", "camera"}});
     grasp_scoring_context context = harness::make_context({}, {});
     const grasp_named_pose camera[] = {{"camera", "", {{0, 0, -1}, {0, 0, 0, 1}}}};
     context.frames = camera;
@@ -168,7 +178,8 @@ TEST(CollisionPlugin, ReadsAPcdFileInItsFrameAndNeedsSomeCloud) {
     const auto refused = harness::score(*cloudless, harness::make_context({}, {}), {two_finger()});
     EXPECT_EQ(refused.status, GRASP_ERROR_INVALID_ARGUMENT);
     EXPECT_NE(refused.message.find("needs a scene cloud"), std::string::npos);
-    EXPECT_THROW(harness::make_instance(GRASP_PLUGIN_FILE, {{"collisions", thesis_collisions}, {"cloud_topic", "/ambient_point_cloud"}}),
+    EXPECT_THROW(harness::make_instance(GRASP_PLUGIN_FILE,
+                                        {{"collisions", thesis_collisions}, {"cloud_topic", "/ambient_point_cloud"}}),
                  plugins::PluginError);
 }
 

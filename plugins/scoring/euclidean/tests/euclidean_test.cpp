@@ -34,7 +34,7 @@ TEST(Euclidean, CostIsTheWorldDistanceFromTheTcpOverTheWeight) {
 TEST(Euclidean, TheThresholdDiscardsAndZeroTurnsItOff) {
     const std::vector<dataset::Candidate> candidates{make_candidate({0, 0, 0.4}), make_candidate({0, 0, -0.2})};
     const auto limited = harness::score(*scorer({{"distance_threshold", 0.5}}), context(), candidates);
-    EXPECT_EQ(limited.verdicts[0], GRASP_VERDICT_KEEP);  // 0.1 m away
+    EXPECT_EQ(limited.verdicts[0], GRASP_VERDICT_KEEP);                          // 0.1 m away
     EXPECT_EQ(limited.verdicts[1], sdk::MetricScorer::verdict_above_threshold);  // 0.7 m away
     EXPECT_NEAR(limited.costs[1], 0.7, 1e-12);
     const auto unlimited = harness::score(*scorer(), context(), candidates);
@@ -46,10 +46,10 @@ TEST(Euclidean, CandidatesInNamedFramesUseThoseFrames) {
     const grasp_named_pose frames[] = {{"tray", "", {{1, 0, 0.5}, {0, 0, 0, 1}}}};
     c.frames = frames;
     c.frame_count = 1;
-    const auto result = harness::score(*scorer(), c,
-                                       {make_candidate({0, 0, 0.25}, identity, "tray"),
-                                        make_candidate({0, 0, 0.25}, identity, "world"),
-                                        make_candidate({0, 0, 0}, identity, "conveyor")});
+    const auto result =
+        harness::score(*scorer(), c,
+                       {make_candidate({0, 0, 0.25}, identity, "tray"), make_candidate({0, 0, 0.25}, identity, "world"),
+                        make_candidate({0, 0, 0}, identity, "conveyor")});
     EXPECT_NEAR(result.costs[0], 0.25, 1e-12);
     EXPECT_NEAR(result.costs[1], std::hypot(1.0, 0.25), 1e-12);
     EXPECT_EQ(result.verdicts[2], sdk::verdict_unknown_frame);

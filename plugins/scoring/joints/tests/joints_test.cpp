@@ -86,7 +86,8 @@ TEST(Kinematics, LimitsComeFromTheUrdfAndBadChainsAreNamed) {
         KinematicChain::from_urdf(robot("ur5_robot.urdf"), "base_link", "gripper");
         FAIL() << "expected an error";
     } catch (const std::runtime_error& e) {
-        EXPECT_NE(std::string(e.what()).find("no chain from 'base_link' to 'gripper' (links: "), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("no chain from 'base_link' to 'gripper' (links: "), std::string::npos)
+            << e.what();
         EXPECT_NE(std::string(e.what()).find("ee_link"), std::string::npos);
     }
 }
@@ -180,19 +181,21 @@ TEST(JointsPlugin, KeepsReachableCandidatesWithTheirSolutionsAndDiscardsTheRest)
 }
 
 TEST(JointsPlugin, TheThesisUrdfParamIsAcceptedWhenItNamesAFileAndExplainedWhenNot) {
-    EXPECT_NO_THROW(harness::make_instance(GRASP_PLUGIN_FILE, {{"urdf_param", robot("ur5_robot.urdf").string()},
-                                                               {"chain_start", "base_link"},
-                                                               {"chain_end", "ee_link"}}));
+    EXPECT_NO_THROW(harness::make_instance(
+        GRASP_PLUGIN_FILE,
+        {{"urdf_param", robot("ur5_robot.urdf").string()}, {"chain_start", "base_link"}, {"chain_end", "ee_link"}}));
     try {
-        harness::make_instance(GRASP_PLUGIN_FILE, {{"urdf_param", "/robot_description"}, {"chain_start", "base_link"},
-                                                   {"chain_end", "gripper_urdf"}});
+        harness::make_instance(
+            GRASP_PLUGIN_FILE,
+            {{"urdf_param", "/robot_description"}, {"chain_start", "base_link"}, {"chain_end", "gripper_urdf"}});
         FAIL() << "expected a PluginError";
     } catch (const plugins::PluginError& e) {
         EXPECT_NE(std::string(e.what()).find("a ROS parameter cannot be read here"), std::string::npos) << e.what();
     }
     try {
-        harness::make_instance(GRASP_PLUGIN_FILE, {{"urdf_file", robot("ur5_robot.urdf").string()}, {"chain_start", "base_link"},
-                                                   {"chain_end", "tool0"}});
+        harness::make_instance(
+            GRASP_PLUGIN_FILE,
+            {{"urdf_file", robot("ur5_robot.urdf").string()}, {"chain_start", "base_link"}, {"chain_end", "tool0"}});
         FAIL() << "expected a PluginError";
     } catch (const plugins::PluginError& e) {
         EXPECT_NE(std::string(e.what()).find("no chain from 'base_link' to 'tool0'"), std::string::npos) << e.what();

@@ -14,7 +14,8 @@ struct Box {
     std::vector<float> vertices;
     std::vector<uint32_t> triangles;
     grasp_mesh_view view() const {
-        return {vertices.data(), vertices.size() / 3, 3 * sizeof(float), triangles.data(), triangles.size() / 3, "", nullptr};
+        return {vertices.data(), vertices.size() / 3, 3 * sizeof(float), triangles.data(), triangles.size() / 3, "",
+                nullptr};
     }
 };
 
@@ -24,13 +25,15 @@ Box box(float x, float y, float z) {
         b.vertices.insert(b.vertices.end(), {i & 1 ? x : 0.f, i & 2 ? y : 0.f, i & 4 ? z : 0.f});
     }
     // Twelve outward-facing triangles.
-    b.triangles = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
+    b.triangles = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
+                   2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
     return b;
 }
 
 // Object at (1, 0, 0) turned 90° about z.
 grasp_scoring_context context() {
-    return harness::make_context({{1, 0, 0}, Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()))}, {});
+    return harness::make_context({{1, 0, 0}, Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()))},
+                                 {});
 }
 
 TEST(CogDistance, WithoutAModelTheObjectOriginIsTheCentre) {

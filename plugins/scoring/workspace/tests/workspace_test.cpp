@@ -10,9 +10,14 @@ using harness::make_candidate;
 
 namespace {
 
-const nlohmann::json thesis{{"ws_base_frame", "picking_box_center"}, {"min_azimuth_threshold", -180},
-                            {"max_azimuth_threshold", 180}, {"min_polar_threshold", -70}, {"max_polar_threshold", 70},
-                            {"min_radius_threshold", 0}, {"max_radius_threshold", 0.55}, {"plot_ws", false},
+const nlohmann::json thesis{{"ws_base_frame", "picking_box_center"},
+                            {"min_azimuth_threshold", -180},
+                            {"max_azimuth_threshold", 180},
+                            {"min_polar_threshold", -70},
+                            {"max_polar_threshold", 70},
+                            {"min_radius_threshold", 0},
+                            {"max_radius_threshold", 0.55},
+                            {"plot_ws", false},
                             {"approach_offset", 0.1}};
 
 // The box centre at (0.5, 0, 0); candidates given in the world, pointing down (TCP z = world -z) unless said.

@@ -126,7 +126,8 @@ TEST(AntipodalSampler, AGripperDescriptionNamesTheKeyItRefuses) {
     EXPECT_EQ(error_of({{"finger", {{"length_m", -1}}}}), "finger/length_m: expected a positive number");
     EXPECT_EQ(error_of({{"stroke_m", {0.1, 0.05}}}), "stroke_m: expected [min, max] openings with 0 <= min < max");
     EXPECT_EQ(error_of({{"strokes", 1}}), "strokes: not a parallel-jaw gripper key");
-    EXPECT_EQ(error_of({{"gripper_type", 3}}), "gripper_type: expected 1 (parallel_two_finger) or 2 (pneumatic_two_finger)");
+    EXPECT_EQ(error_of({{"gripper_type", 3}}),
+              "gripper_type: expected 1 (parallel_two_finger) or 2 (pneumatic_two_finger)");
     EXPECT_EQ(error_of({{"pad", {{"length_m", 0.1}}}}), "pad/length_m: longer than finger/length_m");
     EXPECT_EQ(error_of(nlohmann::json::object()), "");
 }
@@ -143,7 +144,8 @@ harness::SynthesisRun synthesize(const Box& box, const nlohmann::json& gripper, 
 
 TEST(AntipodalPlugin, CandidatesCarryTheRegistrysParametersAndTheirQuality) {
     const Box box({0.04, 0.03, 0.05});
-    const harness::SynthesisRun run = synthesize(box, {{"force_n", 80.0}, {"velocity_mps", 0.05}, {"grasping_model", 2}}, 3, 40, 0.0);
+    const harness::SynthesisRun run =
+        synthesize(box, {{"force_n", 80.0}, {"velocity_mps", 0.05}, {"grasping_model", 2}}, 3, 40, 0.0);
     ASSERT_EQ(run.status, GRASP_OK) << run.message;
     ASSERT_EQ(run.candidates.size(), 40u);
     for (const auto& c : run.candidates) {
@@ -160,7 +162,8 @@ TEST(AntipodalPlugin, CandidatesCarryTheRegistrysParametersAndTheirQuality) {
         EXPECT_GT(harness::extra_number(c, "quality"), 0.0);
         EXPECT_NEAR(harness::extra_number(c, "width"), width, 1e-9);
     }
-    const harness::SynthesisRun pneumatic = synthesize(box, {{"gripper_type", 2}, {"stroke_m", {0.02, 0.06}}}, 3, 10, 0.0);
+    const harness::SynthesisRun pneumatic =
+        synthesize(box, {{"gripper_type", 2}, {"stroke_m", {0.02, 0.06}}}, 3, 10, 0.0);
     ASSERT_EQ(pneumatic.status, GRASP_OK) << pneumatic.message;
     for (const auto& c : pneumatic.candidates) {
         EXPECT_EQ(c.gripper_type, 2);
@@ -191,7 +194,8 @@ TEST(AntipodalPlugin, TheQualityFloorTheSeedAndTheCountAreHonoured) {
 
 TEST(AntipodalPlugin, AFingerJointGivesTheDofFromTheWidth) {
     const Box box({0.04, 0.04, 0.04});
-    const harness::SynthesisRun run = synthesize(box, {{"stroke_m", {0.0, 0.08}}, {"finger_joint", {{"open", 0.0}, {"closed", 0.8}}}}, 1, 5, 0.0);
+    const harness::SynthesisRun run =
+        synthesize(box, {{"stroke_m", {0.0, 0.08}}, {"finger_joint", {{"open", 0.0}, {"closed", 0.8}}}}, 1, 5, 0.0);
     ASSERT_EQ(run.status, GRASP_OK) << run.message;
     for (const auto& c : run.candidates) {
         ASSERT_EQ(c.dofs.size(), 1u);

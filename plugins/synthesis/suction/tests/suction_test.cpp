@@ -25,7 +25,8 @@ struct Mesh {
                                              static_cast<float>(i & 2 ? high.y() : low.y()),
                                              static_cast<float>(i & 4 ? high.z() : low.z())});
         }
-        for (const uint32_t i : {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5}) {
+        for (const uint32_t i : {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
+                                 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5}) {
             triangles.push_back(first + i);
         }
     }
@@ -35,11 +36,12 @@ struct Mesh {
         for (int i = 0; i < segments; ++i) {
             const double a = 2.0 * std::numbers::pi * i / segments;
             for (const double z : {-0.5 * length, 0.5 * length}) {
-                vertices.insert(vertices.end(), {static_cast<float>(radius * std::cos(a)), static_cast<float>(radius * std::sin(a)),
-                                                 static_cast<float>(z)});
+                vertices.insert(vertices.end(), {static_cast<float>(radius * std::cos(a)),
+                                                 static_cast<float>(radius * std::sin(a)), static_cast<float>(z)});
             }
         }
-        vertices.insert(vertices.end(), {0.f, 0.f, static_cast<float>(-0.5 * length), 0.f, 0.f, static_cast<float>(0.5 * length)});
+        vertices.insert(vertices.end(),
+                        {0.f, 0.f, static_cast<float>(-0.5 * length), 0.f, 0.f, static_cast<float>(0.5 * length)});
         const uint32_t bottom = first + 2 * segments, top = bottom + 1;
         for (int i = 0; i < segments; ++i) {
             const uint32_t a0 = first + 2 * i, a1 = a0 + 1, b0 = first + 2 * ((i + 1) % segments), b1 = b0 + 1;
@@ -47,7 +49,8 @@ struct Mesh {
         }
     }
     grasp_mesh_view view() const {
-        return {vertices.data(), vertices.size() / 3, 3 * sizeof(float), triangles.data(), triangles.size() / 3, "", "test"};
+        return {vertices.data(), vertices.size() / 3, 3 * sizeof(float), triangles.data(), triangles.size() / 3, "",
+                "test"};
     }
 };
 

@@ -17,7 +17,9 @@ struct Cube {
     std::vector<uint32_t> triangles{0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
                                     2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
     Cube() {
-        for (int i = 0; i < 8; ++i) vertices.insert(vertices.end(), {(i & 1) ? 0.01f : -0.01f, (i & 2) ? 0.01f : -0.01f, (i & 4) ? 0.01f : -0.01f});
+        for (int i = 0; i < 8; ++i)
+            vertices.insert(vertices.end(),
+                            {(i & 1) ? 0.01f : -0.01f, (i & 2) ? 0.01f : -0.01f, (i & 4) ? 0.01f : -0.01f});
     }
     grasp_mesh_view view() const { return {vertices.data(), 8, 3 * sizeof(float), triangles.data(), 12, "", "cube"}; }
 };
@@ -77,7 +79,8 @@ TEST(SurfaceSampler, TurnsAreEqualStepsAboutTheApproachAxis) {
             const auto& next = run.candidates[4 * point + k];
             EXPECT_EQ(next.pose.position, first.pose.position);
             const double angle = std::acos(std::clamp((first.pose.orientation * Eigen::Vector3d::UnitX())
-                                                          .dot(next.pose.orientation * Eigen::Vector3d::UnitX()), -1.0, 1.0));
+                                                          .dot(next.pose.orientation * Eigen::Vector3d::UnitX()),
+                                                      -1.0, 1.0));
             EXPECT_NEAR(angle, (k == 2 ? 2 : 1) * M_PI / 2, 1e-6);
         }
     }
@@ -88,7 +91,8 @@ TEST(SurfaceSampler, TheSameSeedGivesTheSameCandidates) {
     const SynthesisRun b = synthesize({}, 42, 40);
     const SynthesisRun c = synthesize({}, 43, 40);
     ASSERT_EQ(a.candidates.size(), b.candidates.size());
-    for (std::size_t i = 0; i < a.candidates.size(); ++i) EXPECT_EQ(a.candidates[i].pose.position, b.candidates[i].pose.position);
+    for (std::size_t i = 0; i < a.candidates.size(); ++i)
+        EXPECT_EQ(a.candidates[i].pose.position, b.candidates[i].pose.position);
     EXPECT_NE(a.candidates[0].pose.position, c.candidates[0].pose.position);
 }
 

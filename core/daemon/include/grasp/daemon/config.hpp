@@ -17,7 +17,7 @@ struct LocaliserConfig {
     std::string role;  // "tool" or "object"
     plugins::PluginDescription plugin;
     nlohmann::json plugin_config;
-    std::filesystem::path config_dir;  // relative paths in the plugin's config resolve here
+    std::filesystem::path config_dir;          // relative paths in the plugin's config resolve here
     std::string executor_cmd, terminator_cmd;  // shell commands; empty: none
     double ready_timeout_s = 10.0;
     double acquisition_window_s = 0.0;

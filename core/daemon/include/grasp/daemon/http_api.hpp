@@ -1,5 +1,6 @@
 // graspd's control and selection API: HTTP/1.1 with JSON bodies and a WebSocket event stream (Boost.Beast) on the
-// daemon's event loop (docs/api.md). This layer parses, authenticates and answers; what a request means is the handler's business.
+// daemon's event loop (docs/api.md). This layer parses, authenticates and answers; what a request means is the
+// handler's business.
 #pragma once
 
 #include <boost/asio/io_context.hpp>

@@ -12,9 +12,9 @@
 namespace grasp::daemon {
 
 struct SelectRequest {
-    std::string cascade;       // one of the daemon's cascades: the one named, or its only one when none is
-    std::string dataset;       // a pre-loaded dataset's name, or
-    std::string dataset_file;  // a dataset file read for this request; `dataset` wins when a body gives both
+    std::string cascade;         // one of the daemon's cascades: the one named, or its only one when none is
+    std::string dataset;         // a pre-loaded dataset's name, or
+    std::string dataset_file;    // a dataset file read for this request; `dataset` wins when a body gives both
     selection::Request request;  // poses, frames, top_k and `all`; its dataset is the daemon's to fill in
 };
 

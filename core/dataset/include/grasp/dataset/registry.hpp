@@ -28,7 +28,7 @@ struct GripperType {
     std::string name;
     std::string description;
     std::vector<GripperParameter> parameters;  // the layout of gripper/parameters, in order
-    bool extra_parameters = false;            // whether trailing vendor-specific values may follow
+    bool extra_parameters = false;             // whether trailing vendor-specific values may follow
 };
 
 class Registry {

@@ -14,7 +14,7 @@
 namespace grasp::geometry {
 
 struct RayHit {
-    double distance;        // along the (unit) direction
+    double distance;  // along the (unit) direction
     uint32_t triangle;
     Eigen::Vector3d normal;  // the triangle's, by its winding (counter-clockwise is outward)
 };

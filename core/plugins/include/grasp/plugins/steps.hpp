@@ -21,15 +21,15 @@ struct Step {
     std::string key;          // "pipeline/1_DISTANCE_FILTER", for messages
     SourceLocation location;  // of the step's key
     PluginDescription plugin;
-    nlohmann::json config;    // checked against the plugin's schema
+    nlohmann::json config;  // checked against the plugin's schema
 };
 
 struct StepsSpec {
-    std::string key_prefix;  // "pipeline/" or "" (for messages)
-    std::string kind;        // "postprocessing", "scoring"
-    std::string kind_label;  // "post-processing", "scoring"
+    std::string key_prefix;    // "pipeline/" or "" (for messages)
+    std::string kind;          // "postprocessing", "scoring"
+    std::string kind_label;    // "post-processing", "scoring"
     std::string method_label;  // "METHOD", "heuristic"
-    std::string example;     // "1_DISTANCE_FILTER"
+    std::string example;       // "1_DISTANCE_FILTER"
 };
 
 // Reads every entry of `map` (a YAML map from `file`): the order before the first '_' (a non-negative integer,

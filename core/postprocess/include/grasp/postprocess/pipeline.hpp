@@ -25,7 +25,7 @@ struct Pipeline {
     std::optional<std::filesystem::path> log_file;  // resolved; none when output_log_path is empty
     bool append = false;                            // apm_mode
     spdlog::level::level_enum log_level = spdlog::level::info;
-    std::vector<Step> steps;                        // in run order
+    std::vector<Step> steps;  // in run order
 };
 
 // Reads and checks a pipeline file: keys, orders, methods (found in `catalog` by name among post-processing
@@ -43,13 +43,13 @@ struct StepSummary {
 };
 
 struct RunOptions {
-    bool dry_run = false;  // create every plugin, run nothing, write nothing
+    bool dry_run = false;                             // create every plugin, run nothing, write nothing
     std::function<void(const StepSummary&)> on_step;  // after each step (progress, measurements)
 };
 
 struct RunResult {
     std::vector<StepSummary> steps;
-    dataset::Dataset output;   // renumbered candidate_0 ... in output order (after existing ones when appending)
+    dataset::Dataset output;  // renumbered candidate_0 ... in output order (after existing ones when appending)
     std::size_t kept_from_existing = 0;
     bool written = false;
 };

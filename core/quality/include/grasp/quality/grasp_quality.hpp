@@ -35,7 +35,8 @@ struct Frame {
 
 // Each contact's primitive wrenches for a unit normal force: one per cone edge, and with soft fingers each of
 // those with plus and minus the torsion.
-std::vector<Wrench> primitive_wrenches(const std::vector<Contact>& contacts, const ContactModel& model, const Frame& frame);
+std::vector<Wrench> primitive_wrenches(const std::vector<Contact>& contacts, const ContactModel& model,
+                                       const Frame& frame);
 
 struct Quality {
     bool force_closure = false;
@@ -58,9 +59,9 @@ double two_contact_epsilon(const Contact& a, const Contact& b, const ContactMode
 bool antipodal(const Contact& a, const Contact& b, double friction);
 
 struct Noise {
-    double position_m = 0.002;     // standard deviation of each contact's position, per axis
-    double normal_rad = 0.05;      // of the normal's direction
-    double friction = 0.1;         // of μ, relative (0.1: ±10 %)
+    double position_m = 0.002;  // standard deviation of each contact's position, per axis
+    double normal_rad = 0.05;   // of the normal's direction
+    double friction = 0.1;      // of μ, relative (0.1: ±10 %)
     int samples = 100;
     uint64_t seed = 1;
 };

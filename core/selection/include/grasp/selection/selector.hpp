@@ -67,7 +67,7 @@ private:
 
 struct NamedFrame {
     std::string name;
-    std::string parent;  // "" is the world
+    std::string parent;   // "" is the world
     geometry::Pose pose;  // in the parent
 };
 
@@ -75,12 +75,12 @@ struct Request {
     std::shared_ptr<const PreparedDataset> dataset;
     geometry::Pose object_in_world;
     geometry::Pose tcp_in_world;
-    std::vector<NamedFrame> frames;                        // workspace frame, robot base, camera ...
+    std::vector<NamedFrame> frames;                       // workspace frame, robot base, camera ...
     const grasp_point_cloud_view* scene_cloud = nullptr;  // borrowed for the call
     const grasp_mesh_view* object_model = nullptr;        // borrowed for the call
     std::size_t top_k = 5;
     bool evaluate_all = false;
-    std::size_t threads = 1;  // stages flagged thread-safe score chunks of each batch on this many threads
+    std::size_t threads = 1;          // stages flagged thread-safe score chunks of each batch on this many threads
     double approach_distance = 0.10;  // metres back along the approach axis, for the answer's approach pose
 };
 

@@ -21,7 +21,7 @@ struct Job {
     plugins::PluginDescription plugin;
     nlohmann::json config;  // checked against the plugin's schema
     std::filesystem::path mesh;
-    double mesh_scale = 1.0;  // to metres
+    double mesh_scale = 1.0;                            // to metres
     nlohmann::json gripper = nlohmann::json::object();  // the gripper description, as JSON
     uint64_t max_candidates = 1000;
     double min_quality = 0.0;

@@ -17,7 +17,7 @@
 namespace grasp::teaching {
 
 struct TaughtGrasp {
-    uint64_t sequence = 0;        // 1, 2, ... in the order taught; never reused in a journal
+    uint64_t sequence = 0;         // 1, 2, ... in the order taught; never reused in a journal
     dataset::Candidate candidate;  // in the object frame
     geometry::Pose tool_in_world;  // what the localisers said, kept for audits and recalibration
     geometry::Pose object_in_world;

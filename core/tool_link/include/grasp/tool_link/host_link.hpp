@@ -25,12 +25,12 @@ struct FirmwareInfo {
 
 struct ToolEvent {
     enum class Kind {
-        connected,       // hello_reply: `firmware` is set
-        state_report,    // `state`, `gripper_type`, `outputs`
+        connected,     // hello_reply: `firmware` is set
+        state_report,  // `state`, `gripper_type`, `outputs`
         save_request,
         cancel_request,
-        refused,         // the tool nak'ed one of our messages: `refused_type`, `refusal`
-        link_lost,       // nothing heard for the loss timeout, or a message went unacknowledged; `undelivered` dropped
+        refused,    // the tool nak'ed one of our messages: `refused_type`, `refusal`
+        link_lost,  // nothing heard for the loss timeout, or a message went unacknowledged; `undelivered` dropped
     };
     explicit ToolEvent(Kind what) : kind(what) {}
     Kind kind;

@@ -14,9 +14,9 @@ namespace grasp {
 class ChildProcess {
 public:
     struct Options {
-        bool capture_output = true;  // else stdout is inherited (or goes to stderr, below)
+        bool capture_output = true;     // else stdout is inherited (or goes to stderr, below)
         bool output_to_stderr = false;  // without capture: its stdout joins stderr, keeping the parent's stdout clean
-        bool through_shell = false;  // argv is one command line for /bin/sh -c (the config's executor_cmd)
+        bool through_shell = false;     // argv is one command line for /bin/sh -c (the config's executor_cmd)
         std::vector<std::pair<std::string, std::string>> environment = {};
     };
 

@@ -10,8 +10,8 @@
 namespace grasp {
 
 struct ProcessResult {
-    int exit_code = -1;        // when it exited
-    int signal = 0;            // when a signal ended it (SIGKILL after a timeout)
+    int exit_code = -1;  // when it exited
+    int signal = 0;      // when a signal ended it (SIGKILL after a timeout)
     bool timed_out = false;
     std::string standard_output;
     std::string standard_error;
