@@ -23,16 +23,16 @@ Quaternion orientation(const grasp_pose& pose) {
 
 class TopDown final : public grasp::sdk::ScoringPlugin {
 public:
-    static constexpr grasp::sdk::Metadata metadata{
-        "com.example.scoring.top-down",
-        "top_down",
-        "Example Integrator Ltd",
-        "1.0.0",
-        "Prefers candidates approaching from above; discards those steeper than max_angle.",
-        "MIT",
-        "",
-        GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC,
-        R"schema({
+    static constexpr auto metadata =
+        grasp::sdk::Metadata()
+            .id("com.example.scoring.top-down")
+            .name("top_down")
+            .vendor("Example Integrator Ltd")
+            .version("1.0.0")
+            .description("Prefers candidates approaching from above; discards those steeper than max_angle.")
+            .license("MIT")
+            .flags(GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC)
+            .config_schema(R"schema({
   "type": "object",
   "properties": {
     "weight": {"type": "number", "minimum": 1, "default": 1},
@@ -40,7 +40,7 @@ public:
                   "description": "degrees from straight down beyond which a candidate is discarded"}
   },
   "additionalProperties": false
-})schema"};
+})schema");
 
     TopDown(const grasp::sdk::Host&, const nlohmann::json& json) {
         const grasp::sdk::Config config(json);

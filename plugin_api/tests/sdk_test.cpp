@@ -11,16 +11,15 @@ namespace {
 
 class Thrower final : public grasp::sdk::PostprocessingPlugin {
 public:
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.example.test.thrower",
-        "THROWER",
-        "tests",
-        "1.2.3",
-        "throws what it is told",
-        "MIT",
-        "",
-        0,
-        R"schema({"type": "object", "properties": {"throw": {"type": "string"}}})schema"};
+    static constexpr auto metadata =
+        grasp::sdk::Metadata()
+            .id("org.example.test.thrower")
+            .name("THROWER")
+            .vendor("tests")
+            .version("1.2.3")
+            .description("throws what it is told")
+            .license("MIT")
+            .config_schema(R"schema({"type": "object", "properties": {"throw": {"type": "string"}}})schema");
 
     Thrower(const grasp::sdk::Host&, const nlohmann::json& json) :
         what_(grasp::sdk::Config(json).get<std::string>("throw", "")) {
@@ -39,9 +38,15 @@ private:
 
 class Scorer final : public grasp::sdk::ScoringPlugin {
 public:
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.example.test.scorer",          "scorer", "tests", "0.1.0", "scores one", "MIT", "", GRASP_FLAG_THREAD_SAFE,
-        R"schema({"type": "object"})schema"};
+    static constexpr auto metadata = grasp::sdk::Metadata()
+                                         .id("org.example.test.scorer")
+                                         .name("scorer")
+                                         .vendor("tests")
+                                         .version("0.1.0")
+                                         .description("scores one")
+                                         .license("MIT")
+                                         .flags(GRASP_FLAG_THREAD_SAFE)
+                                         .config_schema(R"schema({"type": "object"})schema");
     Scorer(const grasp::sdk::Host&, const nlohmann::json&) {}
     void score(const grasp_scoring_context&, const grasp::sdk::Candidates& candidates,
                grasp_scoring_output& output) override {
@@ -117,6 +122,21 @@ TEST(Sdk, DescriptorsComeFromMetadataWithTheKindOfTheBaseClass) {
     EXPECT_STREQ(scorer->version, "0.1.0");
     EXPECT_EQ(factory->get_descriptor(factory, 2), nullptr);
     EXPECT_EQ(Library::entry()->get_factory("grasp.plugin-factory/2"), nullptr);
+}
+
+TEST(Sdk, MetadataFieldsAreNamedInAnyOrderAndTheOmittedOnesAreEmpty) {
+    constexpr auto metadata = grasp::sdk::Metadata().version("2.0.1").name("late").id("org.example.test.late");
+    static_assert(metadata.fields().flags == 0);
+    EXPECT_STREQ(metadata.fields().id, "org.example.test.late");
+    EXPECT_STREQ(metadata.fields().name, "late");
+    EXPECT_STREQ(metadata.fields().version, "2.0.1");
+    EXPECT_STREQ(metadata.fields().vendor, "");
+    EXPECT_STREQ(metadata.fields().url, "");
+    EXPECT_EQ(nlohmann::json::parse(metadata.fields().config_schema)["additionalProperties"], false)
+        << "the default schema takes only an empty configuration";
+    const auto later = metadata.vendor("Example").flags(GRASP_FLAG_DETERMINISTIC);
+    EXPECT_STREQ(later.fields().vendor, "Example");
+    EXPECT_STREQ(metadata.fields().vendor, "") << "a setter returns a copy";
 }
 
 TEST(Sdk, UnknownIdsAndBadConfigsAreRefusedWithAMessage) {

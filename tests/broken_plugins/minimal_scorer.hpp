@@ -19,10 +19,14 @@ public:
     }
 };
 
-#define BROKEN_METADATA(name_)                                                                             \
-    static constexpr grasp::sdk::Metadata metadata {                                                       \
-        "org.adaptive-grasp.test.broken-" name_, "broken_" name_, "Adaptive Grasp Planner tests", "0.0.1", \
-            "A plugin broken on purpose.", "Apache-2.0", "", 0, broken::schema                             \
-    }
+#define BROKEN_METADATA(name_)                                                        \
+    static constexpr auto metadata = grasp::sdk::Metadata()                           \
+                                         .id("org.adaptive-grasp.test.broken-" name_) \
+                                         .name("broken_" name_)                       \
+                                         .vendor("Adaptive Grasp Planner tests")      \
+                                         .version("0.0.1")                            \
+                                         .description("A plugin broken on purpose.")  \
+                                         .license("Apache-2.0")                       \
+                                         .config_schema(broken::schema)
 
 }  // namespace broken

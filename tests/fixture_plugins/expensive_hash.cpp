@@ -17,16 +17,17 @@ uint64_t mix(uint64_t h) {
 
 class ExpensiveHash final : public grasp::sdk::ScoringPlugin {
 public:
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.test.expensive-hash",
-        "expensive_hash",
-        "Adaptive Grasp Planner tests",
-        "1.0.0",
-        "Test fixture: a deterministic pseudo-random cost and verdict per candidate, flagged expensive.",
-        "Apache-2.0",
-        "",
-        GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_EXPENSIVE,
-        R"schema({
+    static constexpr auto metadata =
+        grasp::sdk::Metadata()
+            .id("org.adaptive-grasp.test.expensive-hash")
+            .name("expensive_hash")
+            .vendor("Adaptive Grasp Planner tests")
+            .version("1.0.0")
+            .description(
+                "Test fixture: a deterministic pseudo-random cost and verdict per candidate, flagged expensive.")
+            .license("Apache-2.0")
+            .flags(GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_EXPENSIVE)
+            .config_schema(R"schema({
   "type": "object",
   "properties": {
     "salt": {"type": "integer", "default": 0},
@@ -34,7 +35,7 @@ public:
     "discard_percent": {"type": "integer", "minimum": 0, "maximum": 100, "default": 30}
   },
   "additionalProperties": false
-})schema"};
+})schema");
 
     ExpensiveHash(const grasp::sdk::Host&, const nlohmann::json& json) {
         const grasp::sdk::Config config(json);

@@ -79,17 +79,18 @@ private:
 
 class ObjectRegistration final : public grasp::sdk::LocalisationPlugin {
 public:
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.localisation.object-registration",
-        "object_registration",
-        "Adaptive Grasp Planner",
-        "1.0.0",
-        "The object's pose from registering its CAD model or model cloud against a scene point cloud (FPFH + "
-        "RANSAC, then ICP), with a fitness threshold.",
-        "Apache-2.0",
-        "",
-        GRASP_FLAG_THREAD_SAFE,
-        R"schema({
+    static constexpr auto metadata =
+        grasp::sdk::Metadata()
+            .id("org.adaptive-grasp.localisation.object-registration")
+            .name("object_registration")
+            .vendor("Adaptive Grasp Planner")
+            .version("1.0.0")
+            .description(
+                "The object's pose from registering its CAD model or model cloud against a scene point cloud (FPFH + "
+                "RANSAC, then ICP), with a fitness threshold.")
+            .license("Apache-2.0")
+            .flags(GRASP_FLAG_THREAD_SAFE)
+            .config_schema(R"schema({
   "type": "object",
   "properties": {
     "model": {"type": "string", "description": "the object model: a mesh (PLY, STL, OBJ, sampled) or a cloud (PCD)",
@@ -139,7 +140,7 @@ public:
   },
   "required": ["model", "scene_file"],
   "additionalProperties": false
-})schema"};
+})schema");
 
     ObjectRegistration(const grasp::sdk::Host& host, const nlohmann::json& json) : host_(host) {
         const grasp::sdk::Config config(json);

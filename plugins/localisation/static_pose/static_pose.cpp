@@ -10,16 +10,16 @@ namespace {
 
 class StaticPose final : public grasp::sdk::LocalisationPlugin {
 public:
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.localisation.static-pose",
-        "static_pose",
-        "Adaptive Grasp Planner",
-        "1.0.0",
-        "A fixed pose from the configuration, for objects in fixtures or jigs.",
-        "Apache-2.0",
-        "",
-        GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC,
-        R"schema({
+    static constexpr auto metadata =
+        grasp::sdk::Metadata()
+            .id("org.adaptive-grasp.localisation.static-pose")
+            .name("static_pose")
+            .vendor("Adaptive Grasp Planner")
+            .version("1.0.0")
+            .description("A fixed pose from the configuration, for objects in fixtures or jigs.")
+            .license("Apache-2.0")
+            .flags(GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC)
+            .config_schema(R"schema({
   "type": "object",
   "properties": {
     "position": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3,
@@ -29,7 +29,7 @@ public:
     "quality": {"type": "number", "minimum": 0, "maximum": 1, "default": 1}
   },
   "additionalProperties": false
-})schema"};
+})schema");
 
     StaticPose(const grasp::sdk::Host&, const nlohmann::json& json) {
         const grasp::sdk::Config config(json);

@@ -37,16 +37,17 @@ std::string format(const char* pattern, double a, double b, double c, double d, 
 
 class StereoTrackerTcp final : public grasp::sdk::LocalisationPlugin {
 public:
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.localisation.stereo-tracker-tcp",
-        "stereo_tracker_tcp",
-        "Adaptive Grasp Planner",
-        "1.0.0",
-        "The handler tool's TCP pose from a stereo tracking server over TCP, averaged over the acquisition window.",
-        "Apache-2.0",
-        "",
-        GRASP_FLAG_THREAD_SAFE,
-        R"schema({
+    static constexpr auto metadata = grasp::sdk::Metadata()
+                                         .id("org.adaptive-grasp.localisation.stereo-tracker-tcp")
+                                         .name("stereo_tracker_tcp")
+                                         .vendor("Adaptive Grasp Planner")
+                                         .version("1.0.0")
+                                         .description(
+                                             "The handler tool's TCP pose from a stereo tracking server over TCP, "
+                                             "averaged over the acquisition window.")
+                                         .license("Apache-2.0")
+                                         .flags(GRASP_FLAG_THREAD_SAFE)
+                                         .config_schema(R"schema({
   "type": "object",
   "properties": {
     "host": {"type": "string", "default": "127.0.0.1", "description": "the tracking server"},
@@ -67,7 +68,7 @@ public:
                       "additionalProperties": false}
   },
   "additionalProperties": false
-})schema"};
+})schema");
 
     StereoTrackerTcp(const grasp::sdk::Host& host, const nlohmann::json& json) : host_(host) {
         const grasp::sdk::Config config(json);

@@ -112,16 +112,16 @@ private:
 
 class DistanceFilter final : public grasp::sdk::PostprocessingPlugin {
 public:
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.postprocessing.distance-filter",
-        "DISTANCE_FILTER",
-        "Adaptive Grasp Planner",
-        "1.0.0",
-        "Drops candidates that duplicate an earlier kept one in position and roll, pitch and yaw.",
-        "Apache-2.0",
-        "",
-        GRASP_FLAG_DETERMINISTIC,
-        R"schema({
+    static constexpr auto metadata =
+        grasp::sdk::Metadata()
+            .id("org.adaptive-grasp.postprocessing.distance-filter")
+            .name("DISTANCE_FILTER")
+            .vendor("Adaptive Grasp Planner")
+            .version("1.0.0")
+            .description("Drops candidates that duplicate an earlier kept one in position and roll, pitch and yaw.")
+            .license("Apache-2.0")
+            .flags(GRASP_FLAG_DETERMINISTIC)
+            .config_schema(R"schema({
   "type": "object",
   "properties": {
     "abs_euclidean_distance_threshold": {"type": "number", "minimum": 0, "default": 0.01,
@@ -131,7 +131,7 @@ public:
     "abs_yaw_distance_threshold": {"type": "number", "minimum": 0, "default": 20, "description": "degrees"}
   },
   "additionalProperties": false
-})schema"};
+})schema");
 
     DistanceFilter(const grasp::sdk::Host& host, const nlohmann::json& json) : host_(host) {
         const grasp::sdk::Config config(json);

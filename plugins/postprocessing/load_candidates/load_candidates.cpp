@@ -9,16 +9,16 @@ namespace {
 
 class LoadCandidates final : public grasp::sdk::PostprocessingPlugin {
 public:
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.postprocessing.load-candidates",
-        "LOAD_CANDIDATES",
-        "Adaptive Grasp Planner",
-        "1.0.0",
-        "Loads and merges the dataset files of one object, renumbering candidates without collisions.",
-        "Apache-2.0",
-        "",
-        GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_LOADER,
-        R"schema({
+    static constexpr auto metadata =
+        grasp::sdk::Metadata()
+            .id("org.adaptive-grasp.postprocessing.load-candidates")
+            .name("LOAD_CANDIDATES")
+            .vendor("Adaptive Grasp Planner")
+            .version("1.0.0")
+            .description("Loads and merges the dataset files of one object, renumbering candidates without collisions.")
+            .license("Apache-2.0")
+            .flags(GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_LOADER)
+            .config_schema(R"schema({
   "type": "object",
   "properties": {
     "model_file_name": {"type": "string", "default": "",
@@ -30,7 +30,7 @@ public:
                      "description": "folder holding model_file_name; default: the pipeline file's folder"}
   },
   "additionalProperties": false
-})schema"};
+})schema");
 
     LoadCandidates(const grasp::sdk::Host& host, const nlohmann::json& json) : host_(host) {
         const grasp::sdk::Config config(json);

@@ -13,16 +13,17 @@ namespace {
 
 class ObjAngleTwin final : public grasp::sdk::PostprocessingPlugin {
 public:
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.postprocessing.obj-angle-twin",
-        "OBJ_ANGLE_TWIN",
-        "Adaptive Grasp Planner",
-        "1.0.0",
-        "Adds replicas of every candidate turned about the object frame by azimuth (about z) and polar (about x).",
-        "Apache-2.0",
-        "",
-        GRASP_FLAG_DETERMINISTIC,
-        R"schema({
+    static constexpr auto metadata = grasp::sdk::Metadata()
+                                         .id("org.adaptive-grasp.postprocessing.obj-angle-twin")
+                                         .name("OBJ_ANGLE_TWIN")
+                                         .vendor("Adaptive Grasp Planner")
+                                         .version("1.0.0")
+                                         .description(
+                                             "Adds replicas of every candidate turned about the object frame by "
+                                             "azimuth (about z) and polar (about x).")
+                                         .license("Apache-2.0")
+                                         .flags(GRASP_FLAG_DETERMINISTIC)
+                                         .config_schema(R"schema({
   "type": "object",
   "properties": {
     "azimuth": {"type": "number", "default": 30, "description": "degrees about the object's +z (counter-clockwise)"},
@@ -31,7 +32,7 @@ public:
                  "description": "n: the original and n - 1 replicas at multiples of the turn"}
   },
   "additionalProperties": false
-})schema"};
+})schema");
 
     ObjAngleTwin(const grasp::sdk::Host& host, const nlohmann::json& json) : host_(host) {
         const grasp::sdk::Config config(json);

@@ -11,17 +11,18 @@ namespace {
 
 class TcpAngleTwin final : public grasp::sdk::PostprocessingPlugin {
 public:
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.postprocessing.tcp-angle-twin",
-        "TCP_ANGLE_TWIN",
-        "Adaptive Grasp Planner",
-        "1.0.0",
-        "Adds one replica of every candidate rotated about its own TCP axes (ZYX degrees), e.g. the 180 degree "
-        "mirror twin of a two-finger grasp.",
-        "Apache-2.0",
-        "",
-        GRASP_FLAG_DETERMINISTIC,
-        R"schema({
+    static constexpr auto metadata =
+        grasp::sdk::Metadata()
+            .id("org.adaptive-grasp.postprocessing.tcp-angle-twin")
+            .name("TCP_ANGLE_TWIN")
+            .vendor("Adaptive Grasp Planner")
+            .version("1.0.0")
+            .description(
+                "Adds one replica of every candidate rotated about its own TCP axes (ZYX degrees), e.g. the 180 degree "
+                "mirror twin of a two-finger grasp.")
+            .license("Apache-2.0")
+            .flags(GRASP_FLAG_DETERMINISTIC)
+            .config_schema(R"schema({
   "type": "object",
   "properties": {
     "Rz": {"type": "number", "default": 180, "description": "degrees about the TCP z (approach) axis, applied first"},
@@ -29,7 +30,7 @@ public:
     "Rx": {"type": "number", "default": 0, "description": "degrees about the new x axis, applied last"}
   },
   "additionalProperties": false
-})schema"};
+})schema");
 
     TcpAngleTwin(const grasp::sdk::Host&, const nlohmann::json& json) {
         const grasp::sdk::Config config(json);

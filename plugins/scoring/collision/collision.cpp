@@ -75,17 +75,19 @@ std::vector<float> read_cloud(const std::string& path) {
 
 class Collision final : public grasp::sdk::ScoringPlugin {
 public:
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.scoring.collision",
-        "collision",
-        "Adaptive Grasp Planner",
-        "1.0.0",
-        "Discards candidates whose finger boxes, swept from the pre-grasp to the grasp width, hold more scene points "
-        "than collision_threshold.",
-        "Apache-2.0",
-        "",
-        GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_EXPENSIVE,
-        R"schema({
+    static constexpr auto metadata =
+        grasp::sdk::Metadata()
+            .id("org.adaptive-grasp.scoring.collision")
+            .name("collision")
+            .vendor("Adaptive Grasp Planner")
+            .version("1.0.0")
+            .description(
+                "Discards candidates whose finger boxes, swept from the pre-grasp to the grasp width, hold more scene "
+                "points "
+                "than collision_threshold.")
+            .license("Apache-2.0")
+            .flags(GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_EXPENSIVE)
+            .config_schema(R"schema({
   "type": "object",
   "properties": {
     "cloud_file": {"type": "string", "minLength": 1, "description": "a PCD or PLY scene, used when the request has no cloud"},
@@ -115,7 +117,7 @@ public:
   },
   "required": ["collisions"],
   "additionalProperties": false
-})schema"};
+})schema");
 
     Collision(const grasp::sdk::Host& host, const nlohmann::json& json) {
         const grasp::sdk::Config config(json);

@@ -6,16 +6,17 @@ namespace {
 
 class Depth final : public grasp::sdk::MetricScorer {
 public:
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.scoring.depth",
-        "depth",
-        "Adaptive Grasp Planner",
-        "1.0.0",
-        "Depth of the candidate along the current TCP's z axis, divided by the weight; deep candidates are discarded.",
-        "Apache-2.0",
-        "",
-        GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC,
-        grasp::sdk::distance_metric_schema};
+    static constexpr auto metadata = grasp::sdk::Metadata()
+                                         .id("org.adaptive-grasp.scoring.depth")
+                                         .name("depth")
+                                         .vendor("Adaptive Grasp Planner")
+                                         .version("1.0.0")
+                                         .description(
+                                             "Depth of the candidate along the current TCP's z axis, divided by the "
+                                             "weight; deep candidates are discarded.")
+                                         .license("Apache-2.0")
+                                         .flags(GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC)
+                                         .config_schema(grasp::sdk::distance_metric_schema);
 
     Depth(const grasp::sdk::Host&, const nlohmann::json& json) :
         MetricScorer(json, "deeper along the TCP's z axis than distance_threshold") {}

@@ -6,16 +6,17 @@ namespace {
 
 class Euclidean final : public grasp::sdk::MetricScorer {
 public:
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.scoring.euclidean",
-        "euclidean",
-        "Adaptive Grasp Planner",
-        "1.1.0",
-        "Distance from the current TCP to the candidate, divided by the weight; far candidates are discarded.",
-        "Apache-2.0",
-        "",
-        GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC,
-        grasp::sdk::distance_metric_schema};
+    static constexpr auto metadata =
+        grasp::sdk::Metadata()
+            .id("org.adaptive-grasp.scoring.euclidean")
+            .name("euclidean")
+            .vendor("Adaptive Grasp Planner")
+            .version("1.1.0")
+            .description(
+                "Distance from the current TCP to the candidate, divided by the weight; far candidates are discarded.")
+            .license("Apache-2.0")
+            .flags(GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC)
+            .config_schema(grasp::sdk::distance_metric_schema);
 
     Euclidean(const grasp::sdk::Host&, const nlohmann::json& json) :
         MetricScorer(json, "farther from the TCP than distance_threshold") {}

@@ -41,17 +41,19 @@ uint64_t seed_of(const Eigen::Isometry3d& target) {
 
 class Joints final : public grasp::sdk::ScoringPlugin {
 public:
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.scoring.joints",
-        "joints",
-        "Adaptive Grasp Planner",
-        "1.0.0",
-        "Discards candidates the robot (a URDF chain) cannot reach, or whose approach pose it cannot reach, within "
-        "its joint limits.",
-        "Apache-2.0",
-        "",
-        GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_EXPENSIVE,
-        R"schema({
+    static constexpr auto metadata =
+        grasp::sdk::Metadata()
+            .id("org.adaptive-grasp.scoring.joints")
+            .name("joints")
+            .vendor("Adaptive Grasp Planner")
+            .version("1.0.0")
+            .description(
+                "Discards candidates the robot (a URDF chain) cannot reach, or whose approach pose it cannot reach, "
+                "within "
+                "its joint limits.")
+            .license("Apache-2.0")
+            .flags(GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_EXPENSIVE)
+            .config_schema(R"schema({
   "type": "object",
   "properties": {
     "urdf_file": {"type": "string", "minLength": 1, "examples": ["robots/ur5_robot.urdf"],
@@ -73,7 +75,7 @@ public:
   },
   "required": ["chain_start", "chain_end"],
   "additionalProperties": false
-})schema"};
+})schema");
 
     Joints(const grasp::sdk::Host& host, const nlohmann::json& json) :
         chain_(load(host, grasp::sdk::Config(json))), solver_(chain_, options(grasp::sdk::Config(json))) {

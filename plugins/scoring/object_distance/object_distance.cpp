@@ -88,16 +88,17 @@ private:
 
 class CogDistance final : public ObjectPointDistance {
 public:
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.scoring.cog-distance",
-        "cog_distance",
-        "Adaptive Grasp Planner",
-        "1.0.0",
-        "Distance from the candidate to the object's centre of mass (the model's, else the object frame's origin).",
-        "Apache-2.0",
-        "",
-        GRASP_FLAG_DETERMINISTIC,
-        grasp::sdk::distance_metric_schema};
+    static constexpr auto metadata = grasp::sdk::Metadata()
+                                         .id("org.adaptive-grasp.scoring.cog-distance")
+                                         .name("cog_distance")
+                                         .vendor("Adaptive Grasp Planner")
+                                         .version("1.0.0")
+                                         .description(
+                                             "Distance from the candidate to the object's centre of mass (the model's, "
+                                             "else the object frame's origin).")
+                                         .license("Apache-2.0")
+                                         .flags(GRASP_FLAG_DETERMINISTIC)
+                                         .config_schema(grasp::sdk::distance_metric_schema);
 
     CogDistance(const grasp::sdk::Host&, const nlohmann::json& json) :
         ObjectPointDistance(json, "farther from the centre of mass than distance_threshold") {}
@@ -115,16 +116,17 @@ public:
 
 class CobbDistance final : public ObjectPointDistance {
 public:
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.scoring.cobb-distance",
-        "cobb_distance",
-        "Adaptive Grasp Planner",
-        "1.0.0",
-        "Distance from the candidate to the centre of the object model's bounding box (in the object frame).",
-        "Apache-2.0",
-        "",
-        GRASP_FLAG_DETERMINISTIC,
-        grasp::sdk::distance_metric_schema};
+    static constexpr auto metadata =
+        grasp::sdk::Metadata()
+            .id("org.adaptive-grasp.scoring.cobb-distance")
+            .name("cobb_distance")
+            .vendor("Adaptive Grasp Planner")
+            .version("1.0.0")
+            .description(
+                "Distance from the candidate to the centre of the object model's bounding box (in the object frame).")
+            .license("Apache-2.0")
+            .flags(GRASP_FLAG_DETERMINISTIC)
+            .config_schema(grasp::sdk::distance_metric_schema);
 
     CobbDistance(const grasp::sdk::Host&, const nlohmann::json& json) :
         ObjectPointDistance(json, "farther from the bounding box centre than distance_threshold") {}

@@ -13,7 +13,7 @@ enum class Axis { roll, pitch, yaw };
 constexpr int32_t below_minimum = 16;
 constexpr int32_t above_maximum = 17;
 
-const char* const schema = R"schema({
+constexpr const char schema[] = R"schema({
   "type": "object",
   "properties": {
     "weight": {"type": "number", "minimum": 1, "default": 1,
@@ -71,46 +71,46 @@ private:
 class Roll final : public TcpAngle<Axis::roll> {
 public:
     using TcpAngle::TcpAngle;
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.scoring.roll",
-        "roll",
-        "Adaptive Grasp Planner",
-        "1.0.0",
-        "Roll (about x, ZYX) from the current TCP to the candidate; outside [min, max] is discarded.",
-        "Apache-2.0",
-        "",
-        GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC,
-        schema};
+    static constexpr auto metadata =
+        grasp::sdk::Metadata()
+            .id("org.adaptive-grasp.scoring.roll")
+            .name("roll")
+            .vendor("Adaptive Grasp Planner")
+            .version("1.0.0")
+            .description("Roll (about x, ZYX) from the current TCP to the candidate; outside [min, max] is discarded.")
+            .license("Apache-2.0")
+            .flags(GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC)
+            .config_schema(schema);
 };
 
 class Pitch final : public TcpAngle<Axis::pitch> {
 public:
     using TcpAngle::TcpAngle;
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.scoring.pitch",
-        "pitch",
-        "Adaptive Grasp Planner",
-        "1.0.0",
-        "Pitch (about y, ZYX) from the current TCP to the candidate; outside [min, max] is discarded.",
-        "Apache-2.0",
-        "",
-        GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC,
-        schema};
+    static constexpr auto metadata =
+        grasp::sdk::Metadata()
+            .id("org.adaptive-grasp.scoring.pitch")
+            .name("pitch")
+            .vendor("Adaptive Grasp Planner")
+            .version("1.0.0")
+            .description("Pitch (about y, ZYX) from the current TCP to the candidate; outside [min, max] is discarded.")
+            .license("Apache-2.0")
+            .flags(GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC)
+            .config_schema(schema);
 };
 
 class Yaw final : public TcpAngle<Axis::yaw> {
 public:
     using TcpAngle::TcpAngle;
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.scoring.yaw",
-        "yaw",
-        "Adaptive Grasp Planner",
-        "1.0.0",
-        "Yaw (about z, ZYX) from the current TCP to the candidate; outside [min, max] is discarded.",
-        "Apache-2.0",
-        "",
-        GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC,
-        schema};
+    static constexpr auto metadata =
+        grasp::sdk::Metadata()
+            .id("org.adaptive-grasp.scoring.yaw")
+            .name("yaw")
+            .vendor("Adaptive Grasp Planner")
+            .version("1.0.0")
+            .description("Yaw (about z, ZYX) from the current TCP to the candidate; outside [min, max] is discarded.")
+            .license("Apache-2.0")
+            .flags(GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC)
+            .config_schema(schema);
 };
 
 }  // namespace

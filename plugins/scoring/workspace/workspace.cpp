@@ -26,16 +26,17 @@ struct Range {
 
 class Workspace final : public grasp::sdk::ScoringPlugin {
 public:
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.scoring.workspace",
-        "workspace",
-        "Adaptive Grasp Planner",
-        "1.0.0",
-        "Discards candidates whose position or approach position is outside spherical limits about a workspace frame.",
-        "Apache-2.0",
-        "",
-        GRASP_FLAG_DETERMINISTIC,
-        R"schema({
+    static constexpr auto metadata = grasp::sdk::Metadata()
+                                         .id("org.adaptive-grasp.scoring.workspace")
+                                         .name("workspace")
+                                         .vendor("Adaptive Grasp Planner")
+                                         .version("1.0.0")
+                                         .description(
+                                             "Discards candidates whose position or approach position is outside "
+                                             "spherical limits about a workspace frame.")
+                                         .license("Apache-2.0")
+                                         .flags(GRASP_FLAG_DETERMINISTIC)
+                                         .config_schema(R"schema({
   "type": "object",
   "properties": {
     "ws_base_frame": {"type": "string", "minLength": 1, "examples": ["picking_box_center"],
@@ -53,7 +54,7 @@ public:
   },
   "required": ["ws_base_frame"],
   "additionalProperties": false
-})schema"};
+})schema");
 
     Workspace(const grasp::sdk::Host& host, const nlohmann::json& json) {
         const grasp::sdk::Config config(json);

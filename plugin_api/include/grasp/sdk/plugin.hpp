@@ -1,4 +1,4 @@
-// Header-only C++17 SDK for plugin authors: derive from one kind's base class, give it `metadata` and a
+// Header-only C++17 SDK for plugin authors: derive from one kind's base class, give it `metadata` (a Metadata) and a
 // constructor taking (const Host&, const nlohmann::json& config), and export it with GRASP_EXPORT_PLUGINS.
 // Every C entry point is wrapped here so that no exception ever crosses the boundary.
 #ifndef GRASP_SDK_PLUGIN_HPP
@@ -31,6 +31,9 @@ public:
 private:
     grasp_status status_;
 };
+
+// The error a plugin's constructor throws for a configuration it refuses; `message` starts with the key.
+inline Error config_error(const std::string& message) { return Error(GRASP_ERROR_INVALID_CONFIG, message); }
 
 inline void write_message(grasp_message* message, std::string_view text) noexcept {
     if (message == nullptr || message->data == nullptr || message->capacity == 0) return;
@@ -200,17 +203,58 @@ private:
     const grasp_candidate_sink* sink_;
 };
 
-// What a plugin class declares about itself as `static constexpr grasp::sdk::Metadata metadata{...}`.
-struct Metadata {
-    const char* id;
-    const char* name;
-    const char* vendor;
-    const char* version;
-    const char* description;
-    const char* license;
-    const char* url;
-    uint64_t flags;
-    const char* config_schema;
+// What a plugin class declares about itself, field by named field (a swapped vendor and version cannot compile):
+//
+//   static constexpr auto metadata = grasp::sdk::Metadata()
+//                                        .id("com.example.scoring.top-down")
+//                                        .name("top_down")
+//                                        .vendor("Example Ltd")
+//                                        .version("1.0.0")
+//                                        .description("Prefers candidates approaching from above.")
+//                                        .license("MIT")
+//                                        .flags(GRASP_FLAG_THREAD_SAFE)
+//                                        .config_schema(R"({"type": "object"})");
+//
+// A field left out is empty ("", flags 0); the schema's default accepts only an empty configuration. The
+// conformance suite (grasp plugins check) says which fields a plugin must fill and how.
+class Metadata {
+public:
+    struct Fields {
+        const char* id = "";
+        const char* name = "";
+        const char* vendor = "";
+        const char* version = "";
+        const char* description = "";
+        const char* license = "";
+        const char* url = "";
+        uint64_t flags = 0;
+        const char* config_schema = R"({"type": "object", "properties": {}, "additionalProperties": false})";
+    };
+
+    constexpr Metadata id(const char* value) const { return with(&Fields::id, value); }
+    constexpr Metadata name(const char* value) const { return with(&Fields::name, value); }
+    constexpr Metadata vendor(const char* value) const { return with(&Fields::vendor, value); }
+    constexpr Metadata version(const char* value) const { return with(&Fields::version, value); }
+    constexpr Metadata description(const char* value) const { return with(&Fields::description, value); }
+    constexpr Metadata license(const char* value) const { return with(&Fields::license, value); }
+    constexpr Metadata url(const char* value) const { return with(&Fields::url, value); }
+    constexpr Metadata config_schema(const char* value) const { return with(&Fields::config_schema, value); }
+    constexpr Metadata flags(uint64_t value) const {
+        Metadata copy = *this;
+        copy.fields_.flags = value;
+        return copy;
+    }
+
+    constexpr const Fields& fields() const { return fields_; }
+
+private:
+    constexpr Metadata with(const char* Fields::*field, const char* value) const {
+        Metadata copy = *this;
+        copy.fields_.*field = value;
+        return copy;
+    }
+
+    Fields fields_;
 };
 
 // The four kinds' base classes. Each method may throw grasp::sdk::Error (or anything else) to fail the call.
@@ -320,7 +364,7 @@ const void* interface_for(const char* interface_id) {
 
 template <class T>
 grasp_plugin_descriptor make_descriptor() {
-    const Metadata& m = T::metadata;
+    const Metadata::Fields& m = T::metadata.fields();
     return grasp_plugin_descriptor{sizeof(grasp_plugin_descriptor),
                                    T::kind,
                                    m.flags,
