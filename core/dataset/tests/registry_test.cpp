@@ -3,6 +3,8 @@
 
 #include "plugin_harness.hpp"
 
+#include <grasp/sdk/registry.hpp>
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -24,6 +26,31 @@ TEST(Registry, TheShippedRegistryDescribesTheThesisGripper) {
     EXPECT_FALSE(registry.parameter_index(1, "nonsense"));
     ASSERT_NE(registry.method(2), nullptr);
     EXPECT_EQ(registry.method(2)->name, "mimic");
+}
+
+// The SDK's constants are what plugins write into candidates; they must say what the shipped file says.
+TEST(Registry, TheSdkConstantsAreTheShippedRegistry) {
+    const Registry registry = shipped();
+    namespace sdk = grasp::sdk::registry;
+    for (const sdk::Entry& method : sdk::method::all) {
+        ASSERT_NE(registry.method(method.number), nullptr) << method.name;
+        EXPECT_EQ(registry.method(method.number)->name, method.name);
+    }
+    EXPECT_EQ(registry.methods().size(), std::size(sdk::method::all)) << "a method type the SDK does not name";
+    for (const sdk::Entry& gripper : sdk::gripper::all) {
+        ASSERT_NE(registry.gripper(gripper.number), nullptr) << gripper.name;
+        EXPECT_EQ(registry.gripper(gripper.number)->name, gripper.name);
+    }
+    EXPECT_EQ(registry.grippers().size(), std::size(sdk::gripper::all)) << "a gripper type the SDK does not name";
+    const auto layout_is = [&](int32_t type, const auto& names) {
+        const std::vector<GripperParameter>& layout = registry.gripper(type)->parameters;
+        ASSERT_EQ(layout.size(), std::size(names)) << registry.gripper(type)->name;
+        for (std::size_t i = 0; i < layout.size(); ++i) EXPECT_EQ(layout[i].name, names[i]);
+    };
+    layout_is(sdk::gripper::parallel_two_finger, sdk::parallel_two_finger::names);
+    layout_is(sdk::gripper::pneumatic_two_finger, sdk::pneumatic_two_finger::names);
+    layout_is(sdk::gripper::suction_cup, sdk::suction_cup::names);
+    EXPECT_TRUE(registry.gripper(sdk::gripper::generic)->parameters.empty());
 }
 
 TEST(Registry, ValidationChecksTypesAndParameterLayouts) {

@@ -2,7 +2,7 @@
 add_library(grasp_antipodal_sampler STATIC antipodal_sampler.cpp)
 set_target_properties(grasp_antipodal_sampler PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(grasp_antipodal_sampler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(grasp_antipodal_sampler PUBLIC grasp_geometry grasp_quality nlohmann_json::nlohmann_json)
+target_link_libraries(grasp_antipodal_sampler PUBLIC grasp_geometry grasp_quality grasp_sdk)
 
 grasp_add_plugin(grasp_synthesis_antipodal SOURCES antipodal.cpp LINK grasp_antipodal_sampler)
 if(GRASP_BUILD_TESTS)

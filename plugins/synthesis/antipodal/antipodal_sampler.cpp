@@ -1,5 +1,7 @@
 #include "antipodal_sampler.hpp"
 
+#include <grasp/sdk/synthesis.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -8,33 +10,6 @@
 namespace antipodal {
 
 namespace {
-
-double positive(const nlohmann::json& json, const std::string& key, double fallback, bool zero_allowed = false) {
-    if (!json.contains(key)) return fallback;
-    const auto& value = json.at(key);
-    if (!value.is_number() || !std::isfinite(value.get<double>()) || value.get<double>() < 0.0 ||
-        (!zero_allowed && value.get<double>() == 0.0)) {
-        throw std::invalid_argument(key + ": expected a " + (zero_allowed ? "non-negative" : "positive") + " number");
-    }
-    return value.get<double>();
-}
-
-const nlohmann::json& section(const nlohmann::json& json, const std::string& key) {
-    static const nlohmann::json empty = nlohmann::json::object();
-    if (!json.contains(key)) return empty;
-    if (!json.at(key).is_object()) throw std::invalid_argument(key + ": expected a mapping");
-    return json.at(key);
-}
-
-// Prefixes a nested key's error with its section.
-template <class Read>
-auto in_section(const std::string& name, Read read) {
-    try {
-        return read();
-    } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument(name + "/" + e.what());
-    }
-}
 
 // Equally spaced offsets across a section `size` wide, the outermost just inside its edges.
 std::vector<double> grid(double size, int count) {
@@ -48,75 +23,51 @@ std::vector<double> grid(double size, int count) {
 }  // namespace
 
 ParallelJaw parallel_jaw_from_json(const nlohmann::json& json) {
-    if (!json.is_object()) throw std::invalid_argument("the gripper description must be a mapping");
-    static const std::vector<std::string> known{"name",
-                                                "gripper_type",
-                                                "stroke_m",
-                                                "finger",
-                                                "pad",
-                                                "palm",
-                                                "force_n",
-                                                "velocity_mps",
-                                                "grasping_model",
-                                                "approach_width_multiplier",
-                                                "release_width_multiplier",
-                                                "min_width_threshold",
-                                                "finger_joint",
-                                                "description"};
-    for (const auto& [key, value] : json.items()) {
-        if (std::find(known.begin(), known.end(), key) == known.end()) {
-            throw std::invalid_argument(key + ": not a parallel-jaw gripper key");
-        }
-    }
+    namespace registry = grasp::sdk::registry;
+    const grasp::sdk::GripperDescription d(json, "a parallel-jaw gripper",
+                                           {"name", "description", "gripper_type", "stroke_m", "finger", "pad", "palm",
+                                            "force_n", "velocity_mps", "grasping_model", "approach_width_multiplier",
+                                            "release_width_multiplier", "min_width_threshold", "finger_joint"});
     ParallelJaw g;
-    if (json.contains("name")) g.name = json.at("name").is_string() ? json.at("name").get<std::string>() : g.name;
-    if (json.contains("gripper_type")) {
-        const auto& type = json.at("gripper_type");
-        if (!type.is_number_integer() || (type.get<int>() != 1 && type.get<int>() != 2)) {
-            throw std::invalid_argument("gripper_type: expected 1 (parallel_two_finger) or 2 (pneumatic_two_finger)");
-        }
-        g.gripper_type = type.get<int>();
-    }
-    if (json.contains("stroke_m")) {
+    g.name = d.text("name", g.name);
+    g.gripper_type = d.registry_number("gripper_type", g.gripper_type,
+                                       {{registry::gripper::parallel_two_finger, "parallel_two_finger"},
+                                        {registry::gripper::pneumatic_two_finger, "pneumatic_two_finger"}});
+    if (d.contains("stroke_m")) {
         const auto& stroke = json.at("stroke_m");
         if (!stroke.is_array() || stroke.size() != 2 || !stroke[0].is_number() || !stroke[1].is_number() ||
             !(stroke[0].get<double>() >= 0.0) || !(stroke[1].get<double>() > stroke[0].get<double>())) {
-            throw std::invalid_argument("stroke_m: expected [min, max] openings with 0 <= min < max");
+            d.refuse("stroke_m", "expected [min, max] openings with 0 <= min < max");
         }
         g.stroke_min_m = stroke[0].get<double>();
         g.stroke_max_m = stroke[1].get<double>();
     }
-    const auto& finger = section(json, "finger");
-    in_section("finger", [&] {
-        g.finger_length_m = positive(finger, "length_m", g.finger_length_m);
-        g.finger_width_m = positive(finger, "width_m", g.finger_width_m);
-        g.finger_thickness_m = positive(finger, "thickness_m", g.finger_thickness_m);
-        return 0;
-    });
-    in_section("pad", [&] { return g.pad_length_m = positive(section(json, "pad"), "length_m", g.pad_length_m); });
-    const auto& palm = section(json, "palm");
-    in_section("palm", [&] {
-        g.palm_width_m = positive(palm, "width_m", g.palm_width_m);
-        g.palm_depth_m = positive(palm, "depth_m", g.palm_depth_m);
-        return 0;
-    });
-    if (g.pad_length_m > g.finger_length_m) throw std::invalid_argument("pad/length_m: longer than finger/length_m");
-    g.force_n = positive(json, "force_n", g.force_n);
-    g.velocity_mps = positive(json, "velocity_mps", g.velocity_mps);
-    g.grasping_model = positive(json, "grasping_model", g.grasping_model, true);
-    g.approach_width_multiplier = positive(json, "approach_width_multiplier", g.approach_width_multiplier);
-    g.release_width_multiplier = positive(json, "release_width_multiplier", g.release_width_multiplier);
+    const grasp::sdk::GripperDescription finger = d.section("finger", {"length_m", "width_m", "thickness_m"});
+    g.finger_length_m = finger.positive("length_m", g.finger_length_m);
+    g.finger_width_m = finger.positive("width_m", g.finger_width_m);
+    g.finger_thickness_m = finger.positive("thickness_m", g.finger_thickness_m);
+    const grasp::sdk::GripperDescription pad = d.section("pad", {"length_m"});
+    g.pad_length_m = pad.positive("length_m", g.pad_length_m);
+    const grasp::sdk::GripperDescription palm = d.section("palm", {"width_m", "depth_m"});
+    g.palm_width_m = palm.positive("width_m", g.palm_width_m);
+    g.palm_depth_m = palm.positive("depth_m", g.palm_depth_m);
+    if (g.pad_length_m > g.finger_length_m) pad.refuse("length_m", "longer than finger/length_m");
+    g.force_n = d.positive("force_n", g.force_n);
+    g.velocity_mps = d.positive("velocity_mps", g.velocity_mps);
+    g.grasping_model = d.non_negative("grasping_model", g.grasping_model);
+    g.approach_width_multiplier = d.positive("approach_width_multiplier", g.approach_width_multiplier);
+    g.release_width_multiplier = d.positive("release_width_multiplier", g.release_width_multiplier);
     if (g.approach_width_multiplier < 1.0 || g.release_width_multiplier < 1.0) {
-        throw std::invalid_argument("approach_width_multiplier: the multipliers open the gripper, they must be >= 1");
+        d.refuse("approach_width_multiplier", "the multipliers open the gripper, they must be >= 1");
     }
-    g.min_width_threshold_m = positive(json, "min_width_threshold", g.min_width_threshold_m, true);
-    if (json.contains("finger_joint")) {
-        const auto& joint = section(json, "finger_joint");
-        if (!joint.contains("open") || !joint.contains("closed") || !joint.at("open").is_number() ||
-            !joint.at("closed").is_number()) {
-            throw std::invalid_argument("finger_joint: expected {open: radians, closed: radians}");
+    g.min_width_threshold_m = d.non_negative("min_width_threshold", g.min_width_threshold_m);
+    if (d.contains("finger_joint")) {
+        const grasp::sdk::GripperDescription joint = d.section("finger_joint", {"open", "closed"});
+        const nlohmann::json& j = joint.json();
+        if (!j.contains("open") || !j.contains("closed") || !j.at("open").is_number() || !j.at("closed").is_number()) {
+            d.refuse("finger_joint", "expected {open: radians, closed: radians}");
         }
-        g.finger_joint = std::make_pair(joint.at("open").get<double>(), joint.at("closed").get<double>());
+        g.finger_joint = std::make_pair(j.at("open").get<double>(), j.at("closed").get<double>());
     }
     return g;
 }
@@ -131,6 +82,9 @@ Sampler::Sampler(std::vector<float> vertices, std::vector<uint32_t> triangles, P
         settings_.torque_scale_m > 0.0 ? settings_.torque_scale_m : std::max(surface_.radius(), 1e-6);
     // Twice the diagonal: every approach ray starts outside the bounds whatever the grasp pose on the object.
     approach_length_ = 2.0 * surface_.bounds().sizes().norm() + gripper_.finger_length_m;
+    const int n = std::max(settings_.collision_grid, 1);
+    grids_ = {grid(gripper_.finger_thickness_m, n), grid(gripper_.finger_width_m, n), grid(gripper_.pad_length_m, n),
+              grid(gripper_.palm_width_m, n), grid(gripper_.palm_depth_m, n)};
 }
 
 Verdict Sampler::sample(std::mt19937_64& random, double min_quality, std::vector<Grasp>& grasps,
@@ -176,13 +130,11 @@ Verdict Sampler::grasps_at(const Eigen::Vector3d& point, const Eigen::Vector3d& 
                                                                       width + 2.0 * settings_.clearance_m));
     const double release = std::min(gripper_.stroke_max_m, width * gripper_.release_width_multiplier);
     const Eigen::Vector3d centre = point + 0.5 * width * axis;
-    const Eigen::Vector3d helper = std::abs(axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-    const Eigen::Vector3d e1 = axis.cross(helper).normalized();
-    const Eigen::Vector3d e2 = axis.cross(e1);
     const std::size_t before = grasps.size();
     for (int k = 0; k < settings_.approach_samples; ++k) {
         const double angle = first_angle + 2.0 * std::numbers::pi * k / settings_.approach_samples;
-        const Eigen::Vector3d approach = std::cos(angle) * e1 + std::sin(angle) * e2;
+        // The approach turns about the grasp axis: a perpendicular of a frame about that axis.
+        const Eigen::Vector3d approach = grasp::sdk::frame_about_axis(axis, angle).col(1);
         Eigen::Matrix3d r;
         r.col(0) = axis;
         r.col(1) = approach.cross(axis);
@@ -206,7 +158,6 @@ bool Sampler::path_hits(const Eigen::Vector3d& origin, const Eigen::Vector3d& di
 // pre-grasp opening, must meet nothing before its contact.
 bool Sampler::collides(const Eigen::Isometry3d& tcp, double pre_grasp_width, double width) const {
     const ParallelJaw& g = gripper_;
-    const int n = std::max(settings_.collision_grid, 1);
     const Eigen::Vector3d x = tcp.linear().col(0);
     const Eigen::Vector3d z = tcp.linear().col(2);
     const double tip = 0.5 * g.pad_length_m;
@@ -216,22 +167,22 @@ bool Sampler::collides(const Eigen::Isometry3d& tcp, double pre_grasp_width, dou
         return path_hits(tcp * Eigen::Vector3d(px, py, pz) - from_outside * z, z, from_outside);
     };
     for (const double side : {-1.0, 1.0}) {
-        for (const double across : grid(g.finger_thickness_m, n)) {
+        for (const double across : grids_.finger_thickness) {
             const double px = side * (0.5 * pre_grasp_width + 0.5 * g.finger_thickness_m + across);
-            for (const double py : grid(g.finger_width_m, n)) {
+            for (const double py : grids_.finger_width) {
                 if (swept(px, py, tip)) return true;
             }
         }
         const double closing = 0.5 * (pre_grasp_width - width) - settings_.contact_tolerance_m;
-        for (const double py : grid(g.finger_width_m, n)) {
-            for (const double pz : grid(g.pad_length_m, n)) {
+        for (const double py : grids_.finger_width) {
+            for (const double pz : grids_.pad_length) {
                 if (path_hits(tcp * Eigen::Vector3d(side * 0.5 * pre_grasp_width, py, pz), -side * x, closing))
                     return true;
             }
         }
     }
-    for (const double px : grid(g.palm_width_m, n)) {
-        for (const double py : grid(g.palm_depth_m, n)) {
+    for (const double px : grids_.palm_width) {
+        for (const double py : grids_.palm_depth) {
             if (swept(px, py, palm_face)) return true;
         }
     }

@@ -107,6 +107,10 @@ private:
     Settings settings_;
     grasp::quality::Frame frame_;
     double approach_length_ = 0.0;
+    // The collision rays' offsets across each finger, pad and palm section, fixed by the gripper.
+    struct Grids {
+        std::vector<double> finger_thickness, finger_width, pad_length, palm_width, palm_depth;
+    } grids_;
 };
 
 }  // namespace antipodal

@@ -3,30 +3,27 @@
 // Candidates carry the registry's suction_cup parameters and their quality as extra keys.
 #include "suction_sampler.hpp"
 
-#include <grasp/sdk/plugin.hpp>
+#include <grasp/sdk/synthesis.hpp>
 
 #include <cmath>
 #include <cstdio>
 
 namespace {
 
-grasp::sdk::Error config_error(const std::string& message) {
-    return grasp::sdk::Error(GRASP_ERROR_INVALID_CONFIG, message);
-}
-
-class Suction final : public grasp::sdk::SynthesisPlugin {
+class Suction final : public grasp::sdk::SamplingSynthesisPlugin {
 public:
-    static constexpr grasp::sdk::Metadata metadata{
-        "org.adaptive-grasp.synthesis.suction",
-        "suction",
-        "Adaptive Grasp Planner",
-        "1.0.0",
-        "Suction grasps: the cup's lip sealed on the surface within its compliance, the body clear along the "
-        "approach, and the vacuum holding the object's weight against pull-off, sliding, bending and twisting.",
-        "Apache-2.0",
-        "",
-        GRASP_FLAG_DETERMINISTIC,
-        R"schema({
+    static constexpr auto metadata =
+        grasp::sdk::Metadata()
+            .id("org.adaptive-grasp.synthesis.suction")
+            .name("suction")
+            .vendor("Adaptive Grasp Planner")
+            .version("1.0.0")
+            .description(
+                "Suction grasps: the cup's lip sealed on the surface within its compliance, the body clear along the "
+                "approach, and the vacuum holding the object's weight against pull-off, sliding, bending and twisting.")
+            .license("Apache-2.0")
+            .flags(GRASP_FLAG_DETERMINISTIC)
+            .config_schema(R"schema({
   "type": "object",
   "properties": {
     "object_mass_kg": {"type": "number", "exclusiveMinimum": 0, "maximum": 1000, "default": 0.2},
@@ -41,9 +38,11 @@ public:
     "default_max_candidates": {"type": "integer", "minimum": 1, "default": 100}
   },
   "additionalProperties": false
-})schema"};
+})schema");
 
-    Suction(const grasp::sdk::Host& host, const nlohmann::json& json) : host_(host) {
+    Suction(const grasp::sdk::Host& host, const nlohmann::json& json) :
+        SamplingSynthesisPlugin(host, json, grasp::sdk::registry::method::suction_sampler,
+                                {"sampling seals", 200, "the cup seals or holds in few places"}) {
         const grasp::sdk::Config config(json);
         settings_.object_mass_kg = config.get<double>("object_mass_kg", 0.2);
         settings_.safety_factor = config.get<double>("safety_factor", 2.0);
@@ -52,97 +51,66 @@ public:
         if (json.contains("gravity")) {
             const auto g = config.require<std::vector<double>>("gravity");
             if (g.size() != 3 || !(Eigen::Vector3d(g[0], g[1], g[2]).norm() > 0.0)) {
-                throw config_error("gravity: expected a non-zero [x, y, z]");
+                throw grasp::sdk::config_error("gravity: expected a non-zero [x, y, z]");
             }
             settings_.gravity = Eigen::Vector3d(g[0], g[1], g[2]);
         }
-        samples_per_candidate_ = config.get<uint64_t>("max_samples_per_candidate", 200);
-        method_type_ = config.get<int>("method_type", 4);
-        default_max_ = config.get<uint64_t>("default_max_candidates", 100);
-        if (!(settings_.object_mass_kg > 0.0)) throw config_error("object_mass_kg: must be above 0");
-        if (!(settings_.safety_factor >= 1.0)) throw config_error("safety_factor: must be at least 1");
-        if (settings_.lip_points < 6) throw config_error("lip_points: must be at least 6");
-        if (settings_.turns < 1) throw config_error("turns: must be at least 1");
-        if (samples_per_candidate_ < 1) throw config_error("max_samples_per_candidate: must be at least 1");
-        if (method_type_ < 0) throw config_error("method_type: a registry number (>= 0)");
-        if (default_max_ < 1) throw config_error("default_max_candidates: must be at least 1");
-    }
-
-    void synthesize(const grasp_synthesis_request& request, const grasp::sdk::CandidateSink& output) override {
-        host_.throw_if_cancelled();
-        const suction::Sampler sampler = sampler_for(request);
-        const uint64_t wanted = request.max_candidates ? request.max_candidates : default_max_;
-        const uint64_t budget = wanted * samples_per_candidate_;
-        std::mt19937_64 random(request.seed);
-        std::vector<suction::Grasp> grasps;
-        uint64_t emitted = 0;
-        uint64_t samples = 0;
-        for (; samples < budget && emitted < wanted; ++samples) {
-            if (samples % 32 == 0) {
-                host_.throw_if_cancelled();
-                host_.progress(static_cast<double>(emitted) / static_cast<double>(wanted), "sampling seals");
-            }
-            grasps.clear();
-            sampler.sample(random, request.min_quality, grasps);
-            for (const suction::Grasp& g : grasps) {
-                if (emitted == wanted) break;
-                emit(output, sampler.cup(), g);
-                ++emitted;
-            }
-        }
-        host_.progress(1.0, "sampling seals");
-        char summary[160];
-        std::snprintf(summary, sizeof summary, "%llu candidates from %llu surface samples; the vacuum holds %.1f N",
-                      static_cast<unsigned long long>(emitted), static_cast<unsigned long long>(samples),
-                      sampler.holding_force());
-        host_.info(summary);
-        if (emitted < wanted) {
-            host_.warn("stopped after " + std::to_string(samples) + " surface samples (max_samples_per_candidate " +
-                       std::to_string(samples_per_candidate_) + "): the cup seals or holds in few places");
-        }
+        if (!(settings_.object_mass_kg > 0.0)) throw grasp::sdk::config_error("object_mass_kg: must be above 0");
+        if (!(settings_.safety_factor >= 1.0)) throw grasp::sdk::config_error("safety_factor: must be at least 1");
+        if (settings_.lip_points < 6) throw grasp::sdk::config_error("lip_points: must be at least 6");
+        if (settings_.turns < 1) throw grasp::sdk::config_error("turns: must be at least 1");
     }
 
 private:
-    suction::Sampler sampler_for(const grasp_synthesis_request& request) const {
+    // Seals on one request's object; each becomes a candidate in the registry's suction_cup layout: the cup's
+    // radius (an oval's: of the circle of the same area) and the approach distance, with its quality as extra keys.
+    class Request final : public RequestSampler {
+    public:
+        Request(suction::Sampler sampler, int32_t method_type) : sampler_(std::move(sampler)) {
+            namespace registry = grasp::sdk::registry;
+            const suction::Cup& cup = sampler_.cup();
+            draft_.method_type = method_type;
+            draft_.gripper_type = registry::gripper::suction_cup;
+            draft_.gripper_parameters.assign(registry::suction_cup::count, 0.0);
+            draft_.gripper_parameters[registry::suction_cup::cup_radius] =
+                0.5 * std::sqrt(cup.lip_length_m * cup.lip_width_m);
+            draft_.gripper_parameters[registry::suction_cup::approach_distance] = cup.approach_distance_m;
+        }
+
+        void sample(std::mt19937_64& random, double min_quality, grasp::sdk::CandidateEmitter& output) override {
+            grasps_.clear();
+            sampler_.sample(random, min_quality, grasps_);
+            for (const suction::Grasp& g : grasps_) {
+                if (!output.wants_more()) break;
+                draft_.position = g.position;
+                draft_.orientation = g.orientation;
+                draft_.extra_json =
+                    nlohmann::json{{"quality", g.quality}, {"seal", g.seal}, {"load_margin", g.load_margin}}.dump();
+                output.emit(draft_);
+            }
+        }
+
+        std::string summary() const override {
+            char text[64];
+            std::snprintf(text, sizeof text, "; the vacuum holds %.1f N", sampler_.holding_force());
+            return text;
+        }
+
+    private:
+        suction::Sampler sampler_;
+        std::vector<suction::Grasp> grasps_;
+        grasp::sdk::CandidateDraft draft_;
+    };
+
+    std::unique_ptr<RequestSampler> start(const grasp_synthesis_request& request) override {
         grasp::sdk::MeshCopy mesh = grasp::sdk::copy_mesh(request.object_model);
-        suction::Cup cup;
-        try {
-            cup = suction::cup_from_json(grasp::sdk::gripper_description(request));
-        } catch (const std::invalid_argument& e) {
-            throw grasp::sdk::Error(GRASP_ERROR_INVALID_ARGUMENT, std::string("gripper: ") + e.what());
-        }
-        try {
-            return suction::Sampler(std::move(mesh.vertices), std::move(mesh.triangles), std::move(cup), settings_);
-        } catch (const std::invalid_argument& e) {
-            throw grasp::sdk::Error(GRASP_ERROR_INVALID_ARGUMENT, e.what());
-        }
+        suction::Cup cup = read_gripper(request, suction::cup_from_json);
+        return std::make_unique<Request>(
+            suction::Sampler(std::move(mesh.vertices), std::move(mesh.triangles), std::move(cup), settings_),
+            method_type());
     }
 
-    void emit(const grasp::sdk::CandidateSink& output, const suction::Cup& cup, const suction::Grasp& g) const {
-        // The registry's suction_cup layout: the cup's radius (an oval's: of the circle of the same area) and the
-        // approach distance.
-        const std::vector<double> parameters{0.5 * std::sqrt(cup.lip_length_m * cup.lip_width_m),
-                                             cup.approach_distance_m};
-        const std::string extra =
-            nlohmann::json{{"quality", g.quality}, {"seal", g.seal}, {"load_margin", g.load_margin}}.dump();
-        grasp_candidate candidate{};
-        candidate.struct_size = sizeof(grasp_candidate);
-        candidate.method_type = method_type_;
-        candidate.gripper_type = 3;
-        candidate.parent_frame_id = "";
-        candidate.pose = {{g.position.x(), g.position.y(), g.position.z()},
-                          {g.orientation.x(), g.orientation.y(), g.orientation.z(), g.orientation.w()}};
-        candidate.gripper_parameters = parameters.data();
-        candidate.gripper_parameter_count = parameters.size();
-        candidate.extra_json = extra.c_str();
-        output.emit(candidate);
-    }
-
-    grasp::sdk::Host host_;
     suction::Settings settings_;
-    uint64_t samples_per_candidate_ = 200;
-    int method_type_ = 4;
-    uint64_t default_max_ = 100;
 };
 
 }  // namespace

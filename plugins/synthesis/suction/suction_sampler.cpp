@@ -1,5 +1,7 @@
 #include "suction_sampler.hpp"
 
+#include <grasp/sdk/synthesis.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,15 +13,6 @@ namespace suction {
 namespace {
 
 constexpr double standard_gravity = 9.80665;
-
-double positive(const nlohmann::json& json, const std::string& key, double fallback) {
-    if (!json.contains(key)) return fallback;
-    const auto& value = json.at(key);
-    if (!value.is_number() || !std::isfinite(value.get<double>()) || !(value.get<double>() > 0.0)) {
-        throw std::invalid_argument(key + ": expected a positive number");
-    }
-    return value.get<double>();
-}
 
 // Directions spread evenly over the sphere (a Fibonacci lattice).
 std::vector<Eigen::Vector3d> sphere_directions(int count) {
@@ -36,42 +29,33 @@ std::vector<Eigen::Vector3d> sphere_directions(int count) {
 }  // namespace
 
 Cup cup_from_json(const nlohmann::json& json) {
-    if (!json.is_object()) throw std::invalid_argument("the gripper description must be a mapping");
-    static const std::vector<std::string> known{
-        "name",          "description", "gripper_type",        "lip",     "compliance_m", "cup_height_m",
-        "body_radius_m", "vacuum_kpa",  "approach_distance_m", "friction"};
-    for (const auto& [key, value] : json.items()) {
-        if (std::find(known.begin(), known.end(), key) == known.end()) {
-            throw std::invalid_argument(key + ": not a suction cup key");
-        }
-    }
+    namespace registry = grasp::sdk::registry;
+    const grasp::sdk::GripperDescription d(
+        json, "a suction cup",
+        {"name", "description", "gripper_type", "lip", "compliance_m", "cup_height_m", "body_radius_m", "vacuum_kpa",
+         "approach_distance_m", "friction"});
     Cup cup;
-    if (json.contains("name") && json.at("name").is_string()) cup.name = json.at("name").get<std::string>();
-    if (json.contains("gripper_type") && json.at("gripper_type") != 3) {
-        throw std::invalid_argument("gripper_type: a suction cup is the registry's suction_cup (3)");
-    }
-    if (json.contains("lip")) {
-        const auto& lip = json.at("lip");
-        if (!lip.is_object()) throw std::invalid_argument("lip: expected {length_m, width_m} or {diameter_m}");
-        try {
-            if (lip.contains("diameter_m")) {
-                cup.lip_length_m = cup.lip_width_m = positive(lip, "diameter_m", cup.lip_length_m);
-            } else {
-                cup.lip_length_m = positive(lip, "length_m", cup.lip_length_m);
-                cup.lip_width_m = positive(lip, "width_m", cup.lip_width_m);
-            }
-        } catch (const std::invalid_argument& e) {
-            throw std::invalid_argument(std::string("lip/") + e.what());
+    cup.name = d.text("name", cup.name);
+    d.registry_number("gripper_type", registry::gripper::suction_cup,
+                      {{registry::gripper::suction_cup, "suction_cup"}});
+    if (d.contains("lip")) {
+        if (!json.at("lip").is_object()) d.refuse("lip", "expected {length_m, width_m} or {diameter_m}");
+        const grasp::sdk::GripperDescription lip = d.section("lip", {"diameter_m", "length_m", "width_m"});
+        if (lip.contains("diameter_m")) {
+            cup.lip_length_m = cup.lip_width_m = lip.positive("diameter_m", cup.lip_length_m);
+        } else {
+            cup.lip_length_m = lip.positive("length_m", cup.lip_length_m);
+            cup.lip_width_m = lip.positive("width_m", cup.lip_width_m);
         }
-        if (cup.lip_width_m > cup.lip_length_m) throw std::invalid_argument("lip/width_m: wider than lip/length_m");
+        if (cup.lip_width_m > cup.lip_length_m) lip.refuse("width_m", "wider than lip/length_m");
     }
-    cup.compliance_m = positive(json, "compliance_m", cup.compliance_m);
-    cup.cup_height_m = positive(json, "cup_height_m", cup.cup_height_m);
-    cup.body_radius_m = positive(json, "body_radius_m", cup.body_radius_m);
-    cup.vacuum_kpa = positive(json, "vacuum_kpa", cup.vacuum_kpa);
-    if (cup.vacuum_kpa > 101.325) throw std::invalid_argument("vacuum_kpa: more than the atmosphere (101.3 kPa)");
-    cup.approach_distance_m = positive(json, "approach_distance_m", cup.approach_distance_m);
-    cup.friction = positive(json, "friction", cup.friction);
+    cup.compliance_m = d.positive("compliance_m", cup.compliance_m);
+    cup.cup_height_m = d.positive("cup_height_m", cup.cup_height_m);
+    cup.body_radius_m = d.positive("body_radius_m", cup.body_radius_m);
+    cup.vacuum_kpa = d.positive("vacuum_kpa", cup.vacuum_kpa);
+    if (cup.vacuum_kpa > 101.325) d.refuse("vacuum_kpa", "more than the atmosphere (101.3 kPa)");
+    cup.approach_distance_m = d.positive("approach_distance_m", cup.approach_distance_m);
+    cup.friction = d.positive("friction", cup.friction);
     return cup;
 }
 
@@ -101,17 +85,11 @@ Verdict Sampler::sample(std::mt19937_64& random, double min_quality, std::vector
 Verdict Sampler::grasps_at(const Eigen::Vector3d& point, const Eigen::Vector3d& normal, double first_angle,
                            double min_quality, std::vector<Grasp>& grasps) const {
     std::optional<double> share;  // the load does not depend on the lip's turn: computed once, when needed
-    const Eigen::Vector3d z = -normal;
-    const Eigen::Vector3d helper = std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-    const Eigen::Vector3d x0 = (helper - helper.dot(z) * z).normalized();
     Verdict verdict = Verdict::no_seal;
     for (int k = 0; k < settings_.turns; ++k) {
         // An ellipse is the same turned by half a turn.
-        const Eigen::Vector3d x = Eigen::AngleAxisd(first_angle + std::numbers::pi * k / settings_.turns, z) * x0;
-        Eigen::Matrix3d r;
-        r.col(0) = x;
-        r.col(1) = z.cross(x);
-        r.col(2) = z;
+        const Eigen::Matrix3d r =
+            grasp::sdk::frame_about_axis(-normal, first_angle + std::numbers::pi * k / settings_.turns);
         Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
         tcp.linear() = r;
         tcp.translation() = point;
