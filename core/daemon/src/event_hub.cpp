@@ -3,6 +3,7 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/post.hpp>
 #include <spdlog/sinks/base_sink.h>
+#include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <mutex>
@@ -19,6 +20,13 @@ void EventHub::publish(nlohmann::json event) {
         const auto current = it++;
         current->second(event);
     }
+}
+
+void EventHub::announce(const std::string& kind, const std::string& text, nlohmann::json data) {
+    spdlog::info("{}: {}", kind, text);
+    data["event"] = kind;
+    data["message"] = text;
+    publish(std::move(data));
 }
 
 std::size_t EventHub::subscribe(Subscriber subscriber) {

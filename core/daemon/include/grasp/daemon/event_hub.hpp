@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <string>
 
 namespace spdlog::sinks {
 class sink;
@@ -26,6 +27,8 @@ public:
 
     // Adds "seq" (from 1) and "time" (Unix seconds), keeps it and gives it to every subscriber.
     void publish(nlohmann::json event);
+    // Logs "<kind>: <text>" and publishes `data` with "event": kind and "message": text.
+    void announce(const std::string& kind, const std::string& text, nlohmann::json data = nlohmann::json::object());
     const std::deque<nlohmann::json>& backlog() const { return backlog_; }
 
     std::size_t subscribe(Subscriber subscriber);

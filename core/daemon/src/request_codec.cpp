@@ -1,4 +1,4 @@
-#include <grasp/daemon/select_request.hpp>
+#include <grasp/daemon/request_codec.hpp>
 
 #include <grasp/geometry/pose_json.hpp>
 #include <grasp/util/diagnostic.hpp>
@@ -86,6 +86,11 @@ SelectRequest decode_select_request(const json& body, const std::vector<std::str
         request.evaluate_all = body["all"].get<bool>();
     }
     return decoded;
+}
+
+DatasetRequest decode_dataset_request(const json& body) {
+    if (!body.is_object()) refuse("", "the body must be a JSON object (docs/api.md)");
+    return {required_string(body, "", "name"), required_string(body, "", "file")};
 }
 
 }  // namespace grasp::daemon

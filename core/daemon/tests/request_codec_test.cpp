@@ -1,4 +1,4 @@
-#include <grasp/daemon/select_request.hpp>
+#include <grasp/daemon/request_codec.hpp>
 
 #include <grasp/util/diagnostic.hpp>
 
@@ -94,6 +94,24 @@ TEST(SelectRequest, EveryRefusalNamesTheFieldItIsAbout) {
     EXPECT_EQ(refusal(unknown),
               std::make_pair(std::string("cascade"), std::string("no cascade named 'nope' (selection/cascades)")))
         << "the cascade is checked before the rest";
+}
+
+TEST(DatasetRequest, NeedsANameAndAFile) {
+    const auto decoded = grasp::daemon::decode_dataset_request(json{{"name", "bracket"}, {"file", "/data/b.yaml"}});
+    EXPECT_EQ(decoded.name, "bracket");
+    EXPECT_EQ(decoded.file, "/data/b.yaml");
+    auto field_refused = [](const json& body) {
+        try {
+            grasp::daemon::decode_dataset_request(body);
+        } catch (const InputError& e) {
+            return e.diagnostics().front().key + ": " + e.diagnostics().front().message;
+        }
+        return std::string("accepted");
+    };
+    EXPECT_EQ(field_refused(json{{"file", "b.yaml"}}), "name: a non-empty string is required");
+    EXPECT_EQ(field_refused(json{{"name", "b"}, {"file", ""}}), "file: a non-empty string is required");
+    EXPECT_EQ(field_refused(json{{"name", 3}, {"file", "b.yaml"}}), "name: a non-empty string is required");
+    EXPECT_EQ(field_refused(json::array()), ": the body must be a JSON object (docs/api.md)");
 }
 
 }  // namespace

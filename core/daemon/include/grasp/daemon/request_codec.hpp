@@ -1,5 +1,6 @@
-// POST /select's body (docs/api.md) decoded into a selection request, apart from the daemon so that every field's
-// handling is unit-tested. Poses are read by geometry::pose_from_json, the one pose reader.
+// The API's request bodies (docs/api.md) decoded apart from the daemon, so that every field's handling is
+// unit-tested: POST /select into a selection request, POST /datasets into a dataset to pre-load. Poses are read by
+// geometry::pose_from_json, the one pose reader. Every refusal is an InputError naming the request's field.
 #pragma once
 
 #include <grasp/selection/selector.hpp>
@@ -21,5 +22,13 @@ struct SelectRequest {
 // `cascades` are the names of the daemon's cascades (selection/cascades). Throws InputError naming the request field
 // that is wrong ("cascade", "object_pose", "frames/1/pose.orientation", "top_k"), the cascade checked first.
 SelectRequest decode_select_request(const nlohmann::json& body, const std::vector<std::string>& cascades);
+
+struct DatasetRequest {
+    std::string name;  // what later selections call it
+    std::string file;  // the dataset file, read on a worker
+};
+
+// POST /datasets: {"name": ..., "file": ...}, both non-empty strings.
+DatasetRequest decode_dataset_request(const nlohmann::json& body);
 
 }  // namespace grasp::daemon

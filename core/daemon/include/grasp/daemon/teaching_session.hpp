@@ -1,0 +1,93 @@
+// The teaching half of graspd (docs/domain.md §4, thesis §4.1.3): the handler tool's events drive a mimic-grasping
+// session. A save request acquires the tool's and the object's poses (on a worker: seconds), then the grasp goes into
+// the journal (fsync) and the exported dataset (atomic rename) before the tool hears "success"; a cancel removes the
+// last grasp the same way. Everything else runs on the daemon's event loop, which is the only thread that calls it.
+#pragma once
+
+#include <grasp/daemon/config.hpp>
+#include <grasp/daemon/localiser.hpp>
+#include <grasp/daemon/session_phase.hpp>
+#include <grasp/teaching/journal.hpp>
+#include <grasp/tool_link/host_link.hpp>
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/thread_pool.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace grasp::daemon {
+
+class EventHub;
+
+// Where the session's messages to the tool go; the daemon's serial link, or a test's record of them.
+class ToolPort {
+public:
+    virtual ~ToolPort() = default;
+    // Queues a message (a no-op while no tool is connected).
+    virtual void send(uint8_t type, const std::vector<uint8_t>& payload) = 0;
+    // Queues an answer the operator waits for and writes it at once.
+    virtual void answer(uint8_t type, const std::vector<uint8_t>& payload) = 0;
+};
+
+class TeachingSession {
+public:
+    // The references must outlive the session; `workers` runs pose acquisitions, `io` the rest.
+    TeachingSession(const DaemonConfig& config, Localiser& tool_pose, Localiser& object_pose,
+                    boost::asio::io_context& io, boost::asio::thread_pool& workers, ToolPort& tool, EventHub& events);
+    ~TeachingSession();
+
+    // Opens (or resumes) the journal in the output folder and writes the export. Throws when either fails.
+    void open();
+
+    void on_tool_event(const tool_link::ToolEvent& event);
+    // The serial device went away (unplugged, or the link closed it); a later `connected` event brings it back.
+    void tool_closed() { tool_connected_ = false; }
+
+    // Both localisers answered: from waiting_for_localisers to teaching.
+    void localisers_ready();
+    // POST /session/stop and /session/start: pause and resume teaching (the tool waits for the server meanwhile).
+    SessionPhase stop_teaching();
+    SessionPhase resume_teaching();
+    // The daemon is ending: no save or reconnection starts after this.
+    void end();
+
+    // The journal first, then the export: the removal is durable before anyone is told. Throws when storage fails.
+    std::optional<teaching::TaughtGrasp> remove_last_grasp(const std::string& by);
+    void export_dataset();
+
+    SessionPhase phase() const { return phase_; }
+    const std::vector<teaching::TaughtGrasp>& grasps() const;
+    // The session's part of GET /status: phase, tool, grasps, dataset_file, journal_file, save_to_ack_latency.
+    nlohmann::json status() const;
+
+private:
+    void begin_save();
+    void finish_save(std::chrono::steady_clock::time_point requested, const Localiser::Outcome& tool_pose,
+                     const Localiser::Outcome& object_pose);
+    void cancel_last();
+    void refuse(uint8_t type, uint8_t reason);
+    void note(const std::string& kind, const std::string& text, nlohmann::json data = nlohmann::json::object());
+
+    const DaemonConfig& config_;
+    Localiser& tool_pose_;
+    Localiser& object_pose_;
+    boost::asio::io_context& io_;
+    boost::asio::thread_pool& workers_;
+    ToolPort& tool_;
+    EventHub& events_;
+    std::unique_ptr<teaching::Journal> journal_;
+    SessionPhase phase_ = SessionPhase::waiting_for_localisers;
+    bool saving_ = false;
+    bool tool_connected_ = false;
+    std::optional<uint8_t> tool_state_;  // as the tool last reported it on this connection
+    tool_link::FirmwareInfo firmware_;
+    std::vector<double> save_ack_ms_;
+};
+
+}  // namespace grasp::daemon

@@ -1,0 +1,226 @@
+#include <grasp/daemon/teaching_session.hpp>
+
+#include <grasp/daemon/event_hub.hpp>
+#include <grasp/dataset/io.hpp>
+#include <grasp/geometry/pose.hpp>
+
+#include <boost/asio/post.hpp>
+#include <spdlog/spdlog.h>
+
+namespace grasp::daemon {
+
+namespace asio = boost::asio;
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+TeachingSession::TeachingSession(const DaemonConfig& config, Localiser& tool_pose, Localiser& object_pose,
+                                 asio::io_context& io, asio::thread_pool& workers, ToolPort& tool, EventHub& events) :
+    config_(config),
+    tool_pose_(tool_pose),
+    object_pose_(object_pose),
+    io_(io),
+    workers_(workers),
+    tool_(tool),
+    events_(events) {}
+
+TeachingSession::~TeachingSession() = default;
+
+void TeachingSession::note(const std::string& kind, const std::string& text, json data) {
+    events_.announce(kind, text, std::move(data));
+}
+
+void TeachingSession::open() {
+    std::vector<Diagnostic> warnings;
+    journal_ = std::make_unique<teaching::Journal>(config_.output_dir / "journal.jsonl", &warnings);
+    for (const auto& w : warnings) spdlog::warn("{}", w.to_string());
+    if (!journal_->grasps().empty()) {
+        note("resumed", std::to_string(journal_->grasps().size()) + " taught grasps from " + journal_->file().string());
+    }
+    export_dataset();
+}
+
+const std::vector<teaching::TaughtGrasp>& TeachingSession::grasps() const { return journal_->grasps(); }
+
+void TeachingSession::localisers_ready() {
+    if (phase_ != SessionPhase::waiting_for_localisers) return;
+    phase_ = SessionPhase::teaching;
+    note("ready", "both localisers are ready");
+    if (tool_connected_) tool_.send(handler_protocol::type::get_state, {});
+}
+
+SessionPhase TeachingSession::stop_teaching() {
+    if (phase_ == SessionPhase::teaching) {
+        phase_ = SessionPhase::stopped;
+        tool_.send(handler_protocol::type::reset, {});
+    }
+    return phase_;
+}
+
+SessionPhase TeachingSession::resume_teaching() {
+    if (phase_ == SessionPhase::stopped) {
+        phase_ = SessionPhase::teaching;
+        tool_.send(handler_protocol::type::get_state, {});
+    }
+    return phase_;
+}
+
+void TeachingSession::end() { phase_ = SessionPhase::stopping; }
+
+void TeachingSession::on_tool_event(const tool_link::ToolEvent& e) {
+    using Kind = tool_link::ToolEvent::Kind;
+    switch (e.kind) {
+    case Kind::connected:
+        tool_connected_ = true;
+        tool_state_.reset();  // a new connection: nothing is known until the tool reports
+        firmware_ = e.firmware;
+        note("tool_connected", "handler tool firmware " + e.firmware.version() + " on " + config_.tool.device);
+        if (config_.tool.hold_ms > 0) {
+            handler_protocol::Configuration wanted;  // zeros keep the tool's other values
+            wanted.hold_ms = static_cast<uint16_t>(config_.tool.hold_ms);
+            std::vector<uint8_t> payload(handler_protocol::configuration_size);
+            handler_protocol::encode_configuration(wanted, payload.data());
+            tool_.send(handler_protocol::type::configure, payload);
+        }
+        tool_.send(handler_protocol::type::get_state, {});
+        break;
+    case Kind::state_report:
+        tool_state_ = e.state;
+        note("tool_state", tool_link::state_name(e.state), {{"state", tool_link::state_name(e.state)}});
+        if (e.state == handler_protocol::state::waiting_server && phase_ == SessionPhase::teaching) {
+            tool_.send(handler_protocol::type::start, {static_cast<uint8_t>(config_.tool.gripper_type)});
+        }
+        break;
+    case Kind::save_request:
+        begin_save();
+        break;
+    case Kind::cancel_request:
+        cancel_last();
+        break;
+    case Kind::refused:
+        note("tool_refused",
+             "the tool refused message " + std::to_string(e.refused_type) + ": " + tool_link::refusal_name(e.refusal));
+        break;
+    case Kind::link_lost:
+        tool_connected_ = false;
+        note("tool_lost", "tool link lost: " + e.detail + "; teaching resumes when it is back");
+        break;
+    }
+}
+
+void TeachingSession::refuse(uint8_t type, uint8_t reason) {
+    tool_.answer(type, {handler_protocol::result::error, reason});
+}
+
+void TeachingSession::begin_save() {
+    if (phase_ != SessionPhase::teaching || saving_) {
+        refuse(handler_protocol::type::save_result, handler_protocol::reason::internal);
+        note("save_refused", phase_ != SessionPhase::teaching ? "not teaching (" + std::string(to_string(phase_)) + ")"
+                                                              : "a save is in progress");
+        return;
+    }
+    saving_ = true;
+    const auto requested = Clock::now();
+    note("save_requested", "acquiring the tool and object poses");
+    asio::post(workers_, [this, requested] {
+        const Localiser::Outcome tool_pose = tool_pose_.acquire();
+        Localiser::Outcome object_pose;
+        if (tool_pose.status == GRASP_OK) object_pose = object_pose_.acquire();
+        asio::post(io_, [this, requested, tool_pose, object_pose] { finish_save(requested, tool_pose, object_pose); });
+    });
+}
+
+void TeachingSession::finish_save(Clock::time_point requested, const Localiser::Outcome& tool_pose,
+                                  const Localiser::Outcome& object_pose) {
+    saving_ = false;
+    if (tool_pose.status != GRASP_OK) {
+        const uint8_t reason = tool_pose.status == GRASP_ERROR_MOVING ? handler_protocol::reason::tool_moving
+                                                                      : handler_protocol::reason::tracker_silent;
+        refuse(handler_protocol::type::save_result, reason);
+        note("save_refused", "tool pose: " + tool_pose.message, {{"reason", tool_link::reason_name(reason)}});
+        return;
+    }
+    if (object_pose.status != GRASP_OK) {
+        refuse(handler_protocol::type::save_result, handler_protocol::reason::object_not_found);
+        note("save_refused", "object pose: " + object_pose.message, {{"reason", "object not found"}});
+        return;
+    }
+    teaching::TaughtGrasp g;
+    g.tool_in_world = geometry::from_abi(tool_pose.result.pose);
+    g.object_in_world = geometry::from_abi(object_pose.result.pose);
+    g.tool_quality = tool_pose.result.quality;
+    g.object_quality = object_pose.result.quality;
+    g.candidate.method_type = config_.tool.method_type;
+    g.candidate.gripper_type = config_.tool.gripper_type;
+    g.candidate.gripper_parameters = config_.tool.gripper_parameters;
+    g.candidate.dofs = config_.tool.dofs;
+    g.candidate.pose = teaching::grasp_in_object(g.tool_in_world, g.object_in_world);
+    try {
+        const teaching::TaughtGrasp& stored = journal_->add(std::move(g));
+        export_dataset();
+        tool_.answer(handler_protocol::type::save_result,
+                     {handler_protocol::result::success, handler_protocol::reason::none});
+        // The acquisition windows are the operator holding still, not the daemon's latency.
+        const double windows =
+            config_.tool_localiser.acquisition_window_s + config_.object_localiser.acquisition_window_s;
+        save_ack_ms_.push_back((std::chrono::duration<double>(Clock::now() - requested).count() - windows) * 1000.0);
+        note("grasp_taught", "grasp " + std::to_string(stored.sequence) + " stored", teaching::to_json(stored));
+    } catch (const std::exception& e) {
+        refuse(handler_protocol::type::save_result, handler_protocol::reason::storage_failed);
+        note("save_refused", std::string("storage failed: ") + e.what(), {{"reason", "storage failed"}});
+    }
+}
+
+std::optional<teaching::TaughtGrasp> TeachingSession::remove_last_grasp(const std::string& by) {
+    auto removed = journal_->remove_last();
+    if (!removed) return removed;
+    export_dataset();
+    note("grasp_removed", "grasp " + std::to_string(removed->sequence) + " removed " + by);
+    return removed;
+}
+
+void TeachingSession::cancel_last() {
+    try {
+        if (!remove_last_grasp("by the tool's cancel")) {
+            refuse(handler_protocol::type::cancel_result, handler_protocol::reason::nothing_to_cancel);
+            note("cancel_refused", "nothing to cancel");
+            return;
+        }
+        tool_.answer(handler_protocol::type::cancel_result,
+                     {handler_protocol::result::success, handler_protocol::reason::none});
+    } catch (const std::exception& e) {
+        refuse(handler_protocol::type::cancel_result, handler_protocol::reason::storage_failed);
+        note("cancel_refused", std::string("storage failed: ") + e.what());
+    }
+}
+
+void TeachingSession::export_dataset() { dataset::write_dataset(config_.dataset_file, journal_->dataset()); }
+
+json TeachingSession::status() const {
+    json latency = json::object();
+    if (!save_ack_ms_.empty()) {
+        double sum = 0, worst = 0;
+        for (double v : save_ack_ms_) {
+            sum += v;
+            worst = std::max(worst, v);
+        }
+        latency = {{"count", save_ack_ms_.size()},
+                   {"last_ms", save_ack_ms_.back()},
+                   {"mean_ms", sum / static_cast<double>(save_ack_ms_.size())},
+                   {"max_ms", worst}};
+    }
+    const std::string state = !tool_connected_ ? "disconnected"
+                              : tool_state_    ? tool_link::state_name(*tool_state_)
+                                               : "unknown";
+    return {{"phase", std::string(to_string(phase_))},
+            {"tool",
+             {{"device", config_.tool.device},
+              {"connected", tool_connected_},
+              {"state", state},
+              {"firmware", tool_connected_ ? firmware_.version() : ""}}},
+            {"grasps", journal_ ? journal_->grasps().size() : 0},
+            {"dataset_file", config_.dataset_file.string()},
+            {"journal_file", journal_ ? journal_->file().string() : ""},
+            {"save_to_ack_latency", latency}};
+}
+
+}  // namespace grasp::daemon

@@ -1,0 +1,250 @@
+// The teaching session on its own: real localisation plugins (static_pose; stereo_tracker_tcp against a port nobody
+// listens on), a real journal and export in a temporary folder, a real event loop and worker pool. Only the tool's
+// side is a record of what the session sent it.
+#include <grasp/daemon/teaching_session.hpp>
+
+#include <grasp/daemon/event_hub.hpp>
+#include <grasp/dataset/io.hpp>
+
+#include "plugin_harness.hpp"
+
+#include <boost/asio/ip/tcp.hpp>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace asio = boost::asio;
+namespace hp = handler_protocol;
+using grasp::daemon::SessionPhase;
+using grasp::daemon::TeachingSession;
+using grasp::tool_link::ToolEvent;
+
+const grasp::plugins::Catalog& localisers() {
+    static const auto catalog =
+        grasp::plugins::Catalog::scan({grasp::harness::builtin_plugin("grasp_localisation_static_pose"),
+                                       grasp::harness::builtin_plugin("grasp_localisation_stereo_tracker_tcp")},
+                                      std::chrono::seconds(10), grasp::harness::probe_helper());
+    return catalog;
+}
+
+grasp::daemon::LocaliserConfig static_pose(const std::string& role, std::vector<double> position,
+                                           std::vector<double> orientation) {
+    grasp::daemon::LocaliserConfig config;
+    config.role = role;
+    config.plugin = *localisers().find("static_pose");
+    config.plugin_config = {{"position", position}, {"orientation", orientation}};
+    return config;
+}
+
+// A port that was free a moment ago: connections to it are refused.
+unsigned short closed_port() {
+    asio::io_context io;
+    asio::ip::tcp::acceptor acceptor(io, {asio::ip::address_v4::loopback(), 0});
+    return acceptor.local_endpoint().port();
+}
+
+struct Message {
+    uint8_t type;
+    std::vector<uint8_t> payload;
+    bool answered_at_once;
+    std::size_t candidates_on_disk;  // in the export when the message was sent
+};
+
+// The tool's side: every message the session sends, with what the export held at that moment.
+class RecordedTool final : public grasp::daemon::ToolPort {
+public:
+    explicit RecordedTool(fs::path export_file) : export_file_(std::move(export_file)) {}
+    void send(uint8_t type, const std::vector<uint8_t>& payload) override { record(type, payload, false); }
+    void answer(uint8_t type, const std::vector<uint8_t>& payload) override { record(type, payload, true); }
+    std::vector<Message> messages;
+
+private:
+    void record(uint8_t type, const std::vector<uint8_t>& payload, bool now) {
+        const std::size_t on_disk =
+            fs::exists(export_file_) ? grasp::dataset::load_dataset(export_file_).candidates.size() : 0;
+        messages.push_back({type, payload, now, on_disk});
+    }
+    fs::path export_file_;
+};
+
+class Teaching : public ::testing::Test {
+protected:
+    Teaching() {
+        config.output_dir = folder.path() / "session";
+        config.dataset_file = folder.path() / "session" / "taught.yaml";
+        config.tool.device = "/dev/ttyTEST";
+        config.tool.gripper_type = 2;
+        config.tool.gripper_parameters = {0.03, 0.02, 0.03};
+        config.tool_localiser = static_pose("tool", {0.5, 0.1, 0.4}, {1, 0, 0, 0});
+        config.object_localiser = static_pose("object", {0.5, 0.0, 0.02}, {0, 0, 0, 1});
+        fs::create_directories(config.output_dir);
+    }
+
+    // Relative paths in a localiser's configuration resolve in the test's folder.
+    void start_localisers() {
+        config.tool_localiser.config_dir = config.object_localiser.config_dir = folder.path();
+        tool_localiser = std::make_unique<grasp::daemon::Localiser>(config.tool_localiser);
+        object_localiser = std::make_unique<grasp::daemon::Localiser>(config.object_localiser);
+        tool_localiser->start();
+        object_localiser->start();
+    }
+
+    // A session whose localisers have started; `ready` also takes it to teaching.
+    std::unique_ptr<TeachingSession> open_session(bool ready = true) {
+        start_localisers();
+        auto session =
+            std::make_unique<TeachingSession>(config, *tool_localiser, *object_localiser, io, workers, tool, events);
+        session->open();
+        if (ready) session->localisers_ready();
+        return session;
+    }
+
+    // Runs the loop until the tool has been sent `count` messages (or 20 s pass).
+    void run_until_sent(std::size_t count) {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+        while (tool.messages.size() < count && std::chrono::steady_clock::now() < deadline) {
+            io.restart();
+            io.run_for(std::chrono::milliseconds(10));
+        }
+        ASSERT_GE(tool.messages.size(), count);
+    }
+
+    const Message& last() const { return tool.messages.back(); }
+
+    std::vector<std::string> events_of_kind(const std::string& kind) const {
+        std::vector<std::string> texts;
+        for (const auto& e : events.backlog()) {
+            if (e.value("event", "") == kind) texts.push_back(e.value("message", ""));
+        }
+        return texts;
+    }
+
+    grasp::harness::TemporaryFolder folder;
+    grasp::daemon::DaemonConfig config;
+    asio::io_context io;
+    asio::thread_pool workers{2};
+    grasp::daemon::EventHub events;
+    RecordedTool tool{folder.path() / "session" / "taught.yaml"};
+    std::unique_ptr<grasp::daemon::Localiser> tool_localiser, object_localiser;
+};
+
+ToolEvent state_report(uint8_t state) {
+    ToolEvent e(ToolEvent::Kind::state_report);
+    e.state = state;
+    return e;
+}
+
+TEST_F(Teaching, AConnectedToolWaitingForTheServerIsStartedWithTheGrippersType) {
+    const auto session = open_session();
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::connected));
+    ASSERT_EQ(tool.messages.size(), 1u);
+    EXPECT_EQ(last().type, hp::type::get_state);
+    session->on_tool_event(state_report(hp::state::waiting_server));
+    EXPECT_EQ(last().type, hp::type::start);
+    EXPECT_EQ(last().payload, std::vector<uint8_t>{2});
+    EXPECT_EQ(session->status()["tool"]["state"], "waiting server");
+}
+
+TEST_F(Teaching, ASavedGraspIsInTheJournalAndTheExportBeforeTheToolHearsSuccess) {
+    const auto session = open_session();
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::save_request));
+    run_until_sent(1);
+    EXPECT_EQ(last().type, hp::type::save_result);
+    EXPECT_EQ(last().payload, (std::vector<uint8_t>{hp::result::success, hp::reason::none}));
+    EXPECT_TRUE(last().answered_at_once);
+    EXPECT_EQ(last().candidates_on_disk, 1u) << "the export held the grasp when the tool was told";
+
+    ASSERT_EQ(session->grasps().size(), 1u);
+    const grasp::dataset::Candidate& taught = session->grasps()[0].candidate;
+    // The grasp in the object frame: the tool 0.1 m along y and 0.38 m above the object, turned about x.
+    EXPECT_TRUE(taught.pose.position.isApprox(Eigen::Vector3d(0.0, 0.1, 0.38), 1e-12));
+    EXPECT_NEAR(std::abs(taught.pose.orientation.x()), 1.0, 1e-12);
+    EXPECT_EQ(taught.gripper_type, 2);
+    EXPECT_EQ(taught.method_type, 2) << "mimic";
+    EXPECT_EQ(taught.gripper_parameters, config.tool.gripper_parameters);
+    EXPECT_EQ(session->status()["save_to_ack_latency"]["count"], 1);
+    EXPECT_EQ(events_of_kind("grasp_taught").size(), 1u);
+
+    // A second session on the same folder resumes with it.
+    auto resumed =
+        std::make_unique<TeachingSession>(config, *tool_localiser, *object_localiser, io, workers, tool, events);
+    resumed->open();
+    EXPECT_EQ(resumed->grasps().size(), 1u);
+    EXPECT_EQ(events_of_kind("resumed").size(), 1u);
+}
+
+TEST_F(Teaching, SavesAreRefusedUntilBothLocalisersAreReadyAndWhileOneIsInProgress) {
+    const auto session = open_session(false);
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::save_request));
+    ASSERT_EQ(tool.messages.size(), 1u) << "refused at once, without acquiring";
+    EXPECT_EQ(last().payload, (std::vector<uint8_t>{hp::result::error, hp::reason::internal}));
+    EXPECT_EQ(events_of_kind("save_refused").back(), "not teaching (waiting_for_localisers)");
+
+    session->localisers_ready();
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::save_request));
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::save_request));
+    ASSERT_EQ(tool.messages.size(), 2u);
+    EXPECT_EQ(events_of_kind("save_refused").back(), "a save is in progress");
+    run_until_sent(3);
+    EXPECT_EQ(last().payload[0], hp::result::success);
+    EXPECT_EQ(session->grasps().size(), 1u);
+}
+
+TEST_F(Teaching, AToolPoseThatCannotBeHadIsAnsweredTrackerSilentAndStoresNothing) {
+    config.tool_localiser.plugin = *localisers().find("stereo_tracker_tcp");
+    config.tool_localiser.plugin_config = {{"port", closed_port()}};
+    config.tool_localiser.timeout_s = 0.3;
+    const auto session = open_session();
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::save_request));
+    run_until_sent(1);
+    EXPECT_EQ(last().payload, (std::vector<uint8_t>{hp::result::error, hp::reason::tracker_silent}));
+    EXPECT_TRUE(session->grasps().empty());
+    EXPECT_EQ(last().candidates_on_disk, 0u);
+}
+
+TEST_F(Teaching, CancelRemovesTheLastGraspDurablyAndRefusesWhenThereIsNone) {
+    const auto session = open_session();
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::cancel_request));
+    EXPECT_EQ(last().type, hp::type::cancel_result);
+    EXPECT_EQ(last().payload, (std::vector<uint8_t>{hp::result::error, hp::reason::nothing_to_cancel}));
+
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::save_request));
+    run_until_sent(2);
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::cancel_request));
+    EXPECT_EQ(last().payload, (std::vector<uint8_t>{hp::result::success, hp::reason::none}));
+    EXPECT_EQ(last().candidates_on_disk, 0u) << "the export lost the grasp before the tool was told";
+    EXPECT_TRUE(session->grasps().empty());
+    EXPECT_EQ(events_of_kind("grasp_removed").back(), "grasp 1 removed by the tool's cancel");
+}
+
+TEST_F(Teaching, StoppingResetsTheToolAndStartingAsksItsStateAgain) {
+    const auto session = open_session();
+    EXPECT_EQ(session->stop_teaching(), SessionPhase::stopped);
+    EXPECT_EQ(last().type, hp::type::reset);
+    session->on_tool_event(state_report(hp::state::waiting_server));
+    EXPECT_EQ(last().type, hp::type::reset) << "a stopped session does not start the tool";
+    EXPECT_EQ(session->resume_teaching(), SessionPhase::teaching);
+    EXPECT_EQ(last().type, hp::type::get_state);
+    session->end();
+    EXPECT_EQ(session->resume_teaching(), SessionPhase::stopping) << "the end is final";
+}
+
+TEST_F(Teaching, ALostOrClosedLinkShowsTheToolDisconnected) {
+    const auto session = open_session();
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::connected));
+    EXPECT_TRUE(session->status()["tool"]["connected"].get<bool>());
+    ToolEvent lost(ToolEvent::Kind::link_lost);
+    lost.detail = "nothing heard for 1 s";
+    session->on_tool_event(lost);
+    EXPECT_EQ(session->status()["tool"]["state"], "disconnected");
+    EXPECT_EQ(events_of_kind("tool_lost").back(),
+              "tool link lost: nothing heard for 1 s; teaching resumes when it is back");
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::connected));
+    session->tool_closed();
+    EXPECT_FALSE(session->status()["tool"]["connected"].get<bool>());
+}
+
+}  // namespace
