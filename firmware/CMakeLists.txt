@@ -64,11 +64,9 @@ install(TARGETS handler-tool-twin handler-tool-sim RUNTIME DESTINATION ${GRASP_L
 
 if(GRASP_BUILD_TESTS)
   add_executable(handler_tool_scenario_tests sim/tests/scenarios_test.cpp)
+  # The programs' and the ELF's paths come from the test harness, so the test compiles the same in every clone.
   target_link_libraries(handler_tool_scenario_tests PRIVATE grasp_tool_link grasp_handler_tool_bench_console
-                        grasp_handler_tool_logic GTest::gtest_main)
-  target_compile_definitions(handler_tool_scenario_tests PRIVATE GRASP_TOOL_SIM="$<TARGET_FILE:handler-tool-sim>"
-                             GRASP_TOOL_TWIN="$<TARGET_FILE:handler-tool-twin>"
-                             GRASP_FIRMWARE_ELF="${PROJECT_BINARY_DIR}/firmware/handler_tool.elf")
+                        grasp_handler_tool_logic grasp_test_support GTest::gtest_main)
   add_dependencies(handler_tool_scenario_tests handler-tool-sim handler-tool-twin)
   if(GRASP_BUILD_FIRMWARE)
     add_dependencies(handler_tool_scenario_tests handler_tool_firmware)

@@ -32,8 +32,12 @@ void apply_change(OutputLevels& levels, pins::Pin pin, bool level) {
 
 StandIn::StandIn(std::vector<std::string> argv, std::chrono::milliseconds start_timeout) {
     int in_pipe[2], out_pipe[2];
-    if (::pipe2(in_pipe, O_CLOEXEC) != 0 || ::pipe2(out_pipe, O_CLOEXEC) != 0) {
-        throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+    if (::pipe2(in_pipe, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+    if (::pipe2(out_pipe, O_CLOEXEC) != 0) {
+        const int error = errno;
+        ::close(in_pipe[0]);
+        ::close(in_pipe[1]);
+        throw std::runtime_error(std::string("pipe: ") + std::strerror(error));
     }
     try {
         pid_ = grasp::spawn(argv, {.standard_input = in_pipe[0], .standard_output = out_pipe[1]});

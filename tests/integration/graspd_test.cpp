@@ -118,8 +118,8 @@ protected:
         config_ = "tool:\n  device: " + (dir() / "tty").string() +
                   "\n  gripper_type: 1\n  gripper_parameters: [125, 0.085, 0.14, 0.11, 0.14]\n  hold_ms: 600\n"
                   "localisation:\n  tool:\n    plugin_name: stereo_tracker_tcp\n    plugin_config_file: tracker.yaml\n"
-                  "    executor_cmd: exec " GRASP_TRACKER_SIM " --port " +
-                  std::to_string(tracker_port_) +
+                  "    executor_cmd: exec " +
+                  grasp::harness::program("tracker-sim").string() + " --port " + std::to_string(tracker_port_) +
                   " --heartbeat 0.1 --noise-mm 0.05 --pose '0.5 0.1 0.3 0 0 0 1'\n"
                   "    terminator_cmd: touch " +
                   (dir() / "terminated").string() +
@@ -135,7 +135,8 @@ protected:
     void write(const std::string& name, const std::string& text) { std::ofstream(dir() / name) << text; }
 
     void plug_tool() {
-        tool_ = std::make_unique<StandIn>(std::vector<std::string>{GRASP_TOOL_TWIN});
+        tool_ =
+            std::make_unique<StandIn>(std::vector<std::string>{grasp::harness::program("handler-tool-twin").string()});
         std::filesystem::remove(dir() / "tty");
         std::filesystem::create_symlink(tool_->pty(), dir() / "tty");
     }

@@ -13,7 +13,8 @@ namespace fs = std::filesystem;
 
 fs::path build_dir() { return GRASP_BUILD_DIR; }
 fs::path source_dir() { return GRASP_SOURCE_DIR; }
-fs::path grasp_binary() { return build_dir() / "bin" / "grasp"; }
+fs::path grasp_binary() { return program("grasp"); }
+fs::path program(const std::string& name) { return build_dir() / "bin" / name; }
 fs::path probe_helper() { return build_dir() / "libexec" / "grasp" / "grasp-plugin-probe"; }
 fs::path builtin_plugin(const std::string& file_stem) {
     return build_dir() / "lib" / "grasp" / "plugins" / (file_stem + ".so");

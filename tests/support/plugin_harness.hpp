@@ -15,6 +15,7 @@ namespace grasp::harness {
 std::filesystem::path build_dir();
 std::filesystem::path source_dir();
 std::filesystem::path grasp_binary();
+std::filesystem::path program(const std::string& name);  // a built program in bin/, e.g. "tracker-sim"
 std::filesystem::path probe_helper();
 std::filesystem::path builtin_plugin(const std::string& file_stem);  // e.g. "grasp_scoring_euclidean"
 std::filesystem::path broken_plugin_dir();                           // the deliberately broken plugins

@@ -5,6 +5,8 @@
 #include "stand_in.hpp"
 #include "tool.hpp"
 
+#include "plugin_harness.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -34,13 +36,18 @@ struct Backend {
 void PrintTo(const Backend& backend, std::ostream* os) { *os << backend.name; }
 
 Backend firmware_in_simavr() {
-    Backend b{"firmware_in_simavr", {GRASP_TOOL_SIM, "--wait-go", "--realtime", GRASP_FIRMWARE_ELF}, ""};
-    if (!std::filesystem::exists(GRASP_FIRMWARE_ELF)) {
-        b.missing = std::string("no firmware ELF at ") + GRASP_FIRMWARE_ELF + " (built with GRASP_BUILD_FIRMWARE=OFF?)";
+    const std::string elf = (grasp::harness::build_dir() / "firmware" / "handler_tool.elf").string();
+    Backend b{"firmware_in_simavr",
+              {grasp::harness::program("handler-tool-sim").string(), "--wait-go", "--realtime", elf},
+              ""};
+    if (!std::filesystem::exists(elf)) {
+        b.missing = "no firmware ELF at " + elf + " (built with GRASP_BUILD_FIRMWARE=OFF?)";
     }
     return b;
 }
-Backend software_twin() { return {"software_twin", {GRASP_TOOL_TWIN, "--wait-go"}, ""}; }
+Backend software_twin() {
+    return {"software_twin", {grasp::harness::program("handler-tool-twin").string(), "--wait-go"}, ""};
+}
 
 // One session with a fresh stand-in: the host side pumps the link until what a step waits for has happened, and
 // keeps a transcript of what the tool said and showed, to compare the firmware with its twin.
