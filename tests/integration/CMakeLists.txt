@@ -12,8 +12,7 @@ gtest_discover_tests(integration_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOU
 
 # graspd end to end, with the tool's twin, tracker-sim and real sockets.
 add_executable(graspd_tests graspd_test.cpp)
-target_link_libraries(graspd_tests PRIVATE grasp_test_support grasp_daemon grasp_handler_tool_bench_console grasp_handler_tool_logic
-                      GTest::gtest_main)
-add_dependencies(graspd_tests graspd handler-tool-twin tracker-sim grasp_localisation_stereo_tracker_tcp
+target_link_libraries(graspd_tests PRIVATE grasp_test_support grasp_teaching_cell GTest::gtest_main)
+add_dependencies(graspd_tests graspd grasp-demo handler-tool-twin tracker-sim grasp_localisation_stereo_tracker_tcp
                  grasp_localisation_static_pose grasp_scoring_euclidean grasp-plugin-probe)
 gtest_discover_tests(graspd_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)

@@ -2,8 +2,7 @@
 // executor over real TCP, static_pose for the object, and its HTTP API. Teaching, refusals, cancels, export and
 // selection; kill -9 and resume; the tracker dropping and the serial cable pulled; executors, terminators, bad input.
 #include "plugin_harness.hpp"
-#include "stand_in.hpp"
-#include "tool.hpp"
+#include "teaching_cell.hpp"
 
 #include <grasp/daemon/http_client.hpp>
 #include <grasp/dataset/io.hpp>
@@ -28,8 +27,6 @@ using namespace std::chrono_literals;
 using nlohmann::json;
 namespace asio = boost::asio;
 namespace pins = handler_tool::pins;
-using handler_tool::bench::OutputLevels;
-using handler_tool::bench::StandIn;
 
 using daemon::HttpReply;
 
@@ -81,48 +78,22 @@ private:
     std::vector<json> seen_;
 };
 
-unsigned short free_port() {
-    asio::io_context io;
-    asio::ip::tcp::acceptor a(io, {asio::ip::make_address("127.0.0.1"), 0});
-    return a.local_endpoint().port();
-}
-
-bool port_open(unsigned short port) {
-    asio::io_context io;
-    asio::ip::tcp::socket s(io);
-    boost::system::error_code error;
-    s.connect({asio::ip::make_address("127.0.0.1"), port}, error);
-    return !error;
-}
-
-template <typename Condition>
-bool eventually(Condition condition, std::chrono::milliseconds timeout) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < deadline) {
-        if (condition()) return true;
-        std::this_thread::sleep_for(20ms);
-    }
-    return condition();
-}
-
-// A teaching cell on this machine: the tool's twin behind a symlink (so the "cable" can be replugged), the tracker
-// simulator started by graspd itself, the object in a fixture.
+// graspd in a teaching cell (hosts/teaching_cell): the tool's twin behind a symlink (so the "cable" can be
+// replugged), the tracker simulator started by graspd itself, the object in a fixture.
 class Cell : public ::testing::Test {
 protected:
     void SetUp() override {
-        tracker_port_ = free_port();
+        tracker_port_ = cell_.tracker_port();
         plug_tool();
         write("tracker.yaml", "port: " + std::to_string(tracker_port_) + "\nheartbeat_timeout_s: 0.5\n");
         write("object.yaml", "position: [0.5, 0.0, 0.02]\norientation: [0, 0, 0, 1]\n");
         write("cascade.yaml", "1_euclidean:\n  weight: 1.0\n");
-        config_ = "tool:\n  device: " + (dir() / "tty").string() +
+        config_ = "tool:\n  device: " + cell_.tool_device().string() +
                   "\n  gripper_type: 1\n  gripper_parameters: [125, 0.085, 0.14, 0.11, 0.14]\n  hold_ms: 600\n"
                   "localisation:\n  tool:\n    plugin_name: stereo_tracker_tcp\n    plugin_config_file: tracker.yaml\n"
-                  "    executor_cmd: exec " +
-                  grasp::harness::program("tracker-sim").string() + " --port " + std::to_string(tracker_port_) +
-                  " --heartbeat 0.1 --noise-mm 0.05 --pose '0.5 0.1 0.3 0 0 0 1'\n"
-                  "    terminator_cmd: touch " +
-                  (dir() / "terminated").string() +
+                  "    executor_cmd: " +
+                  cell_.tracker_command("--heartbeat 0.1 --noise-mm 0.05 --pose '0.5 0.1 0.3 0 0 0 1'") +
+                  "\n    terminator_cmd: touch " + (dir() / "terminated").string() +
                   "\n    acquisition_window_s: 0.5\n    ready_timeout_s: 10\n"
                   "  object:\n    plugin_name: static_pose\n    plugin_config_file: object.yaml\n"
                   "teaching:\n  output_dir: session\n"
@@ -131,61 +102,35 @@ protected:
         write("graspd.yaml", config_);
     }
 
+    static cell::Programs built_programs() {
+        return {harness::program("graspd"), harness::program("tracker-sim"), harness::program("handler-tool-twin"),
+                harness::program("handler-tool-sim"), harness::build_dir() / "firmware" / "handler_tool.elf"};
+    }
+
     const std::filesystem::path& dir() const { return folder_.path(); }
     void write(const std::string& name, const std::string& text) { std::ofstream(dir() / name) << text; }
 
-    void plug_tool() {
-        tool_ =
-            std::make_unique<StandIn>(std::vector<std::string>{grasp::harness::program("handler-tool-twin").string()});
-        std::filesystem::remove(dir() / "tty");
-        std::filesystem::create_symlink(tool_->pty(), dir() / "tty");
-    }
-    void unplug_tool() {
-        tool_.reset();
-        std::filesystem::remove(dir() / "tty");
-    }
+    void plug_tool() { cell_.plug_tool(); }
+    void unplug_tool() { cell_.unplug_tool(); }
 
     void start_daemon() {
-        daemon_ = std::make_unique<ChildProcess>(std::vector<std::string>{
-            (harness::build_dir() / "bin" / "graspd").string(), "--config", (dir() / "graspd.yaml").string()});
-        const auto port = daemon_->wait_for_line("LISTENING ", 20s);
-        ASSERT_TRUE(port) << "graspd did not start";
-        port_ = static_cast<unsigned short>(std::stoi(*port));
+        cell_.start_graspd(dir() / "graspd.yaml");
+        port_ = cell_.api_port();
     }
-    json status() { return get(port_, "/status").body; }
-    void wait_teaching() {
-        ASSERT_TRUE(eventually(
-            [&] {
-                const json s = status();
-                return s["phase"] == "teaching" && s["tool"]["state"] == "running";
-            },
-            15s))
-            << status().dump(2);
-    }
+    ChildProcess& daemon() { return cell_.graspd(); }
+    handler_tool::bench::StandIn& tool() { return cell_.tool(); }
+    json status() { return cell_.status(); }
+    void wait_teaching() { ASSERT_TRUE(cell_.wait_teaching(15s)) << status().dump(2); }
     std::size_t grasps() { return status()["grasps"].get<std::size_t>(); }
 
-    // The operator: a press, let go, and a pause longer than the debounce.
-    void press(pins::Pin button, uint32_t ms = 60) {
-        const std::size_t ended = tool_->pulses_ended();
-        tool_->press(button, ms);
-        ASSERT_TRUE(eventually([&] { return tool_->pulses_ended() > ended; }, 5s));
-        std::this_thread::sleep_for(60ms);
-    }
-    bool led(uint8_t colour, std::chrono::milliseconds timeout = 5s) {
-        return tool_->wait_for([&](const OutputLevels& l) { return l.led == colour; }, timeout);
-    }
-    void tracker(const json& message) {
-        asio::io_context io;
-        asio::ip::tcp::socket socket(io);
-        socket.connect({asio::ip::make_address("127.0.0.1"), tracker_port_});
-        asio::write(socket, asio::buffer(message.dump() + "\n"));
-        std::this_thread::sleep_for(50ms);
-    }
+    void press(pins::Pin button, uint32_t ms = 60) { cell_.press(button, ms); }
+    bool led(uint8_t colour, std::chrono::milliseconds timeout = 5s) { return cell_.led_shows(colour, timeout); }
+    void tracker(const json& message) { cell_.tell_tracker(message); }
     // Grasp, save, and wait for the answer: green (stored) or red (refused).
     void teach_one() {
         press(pins::grasp_button);
         ASSERT_TRUE(led(handler_tool::colour::cyan))
-            << "LED " << int(tool_->levels().led) << ", " << tool_->changes().size()
+            << "LED " << int(tool().levels().led) << ", " << tool().changes().size()
             << " output changes; graspd: " << status().dump();
         press(pins::save_button);
         ASSERT_TRUE(led(handler_tool::colour::green)) << status().dump(2);
@@ -194,10 +139,9 @@ protected:
     }
 
     harness::TemporaryFolder folder_;
+    cell::TeachingCell cell_{folder_.path(), built_programs()};
     unsigned short tracker_port_ = 0, port_ = 0;
     std::string config_;
-    std::unique_ptr<StandIn> tool_;
-    std::unique_ptr<ChildProcess> daemon_;
 };
 
 TEST_F(Cell, TeachRefuseCancelExportAndSelect) {
@@ -309,9 +253,10 @@ TEST_F(Cell, KillNineKeepsEveryAcknowledgedGraspAndTakesItsChildrenAlong) {
     ASSERT_NO_FATAL_FAILURE(wait_teaching());
     ASSERT_NO_FATAL_FAILURE(teach_one());
     ASSERT_NO_FATAL_FAILURE(teach_one());
-    ::kill(daemon_->pid(), SIGKILL);
-    daemon_->stop();
-    EXPECT_TRUE(eventually([&] { return !port_open(tracker_port_); }, 5s)) << "the tracker executor outlived graspd";
+    ::kill(daemon().pid(), SIGKILL);
+    daemon().stop();
+    EXPECT_TRUE(cell::eventually([&] { return !cell::port_open(tracker_port_); }, 5s))
+        << "the tracker executor outlived graspd";
     ASSERT_NO_FATAL_FAILURE(start_daemon());
     EXPECT_EQ(grasps(), 2u) << "both acknowledged grasps are back";
     ASSERT_NO_FATAL_FAILURE(wait_teaching());
@@ -330,8 +275,25 @@ TEST_F(Cell, TheTrackerDropsAndComesBack) {
     EXPECT_EQ(grasps(), 0u);
     press(pins::grasp_button);
     ASSERT_TRUE(led(handler_tool::colour::white));
-    std::this_thread::sleep_for(2500ms);  // back, and reconnected by the plugin on its own
-    ASSERT_NO_FATAL_FAILURE(teach_one());
+    // Back after 2 s, and reconnected by the plugin on its own (its back-off is at most 2 s): a save succeeds again
+    // within 10 s. Saves that come before the reconnection are refused like the first.
+    const auto deadline = std::chrono::steady_clock::now() + 10s;
+    bool stored = false;
+    while (!stored && std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(500ms);
+        press(pins::grasp_button);
+        ASSERT_TRUE(led(handler_tool::colour::cyan));
+        press(pins::save_button);
+        stored = cell_.tool().wait_for(
+                     [](const handler_tool::bench::OutputLevels& l) {
+                         return l.led == handler_tool::colour::green || l.led == handler_tool::colour::red;
+                     },
+                     5s) &&
+                 tool().levels().led == handler_tool::colour::green;
+        press(pins::grasp_button);  // back to Running, from Success or Error
+        ASSERT_TRUE(led(handler_tool::colour::white));
+    }
+    EXPECT_TRUE(stored) << status().dump(2);
     EXPECT_EQ(grasps(), 1u);
 }
 
@@ -339,7 +301,7 @@ TEST_F(Cell, TheSerialCableIsPulledAndPluggedBackIn) {
     ASSERT_NO_FATAL_FAILURE(start_daemon());
     ASSERT_NO_FATAL_FAILURE(wait_teaching());
     unplug_tool();
-    ASSERT_TRUE(eventually([&] { return !status()["tool"]["connected"].get<bool>(); }, 5s));
+    ASSERT_TRUE(cell::eventually([&] { return !status()["tool"]["connected"].get<bool>(); }, 5s));
     EXPECT_NE(status()["problem"].get<std::string>().find("tool"), std::string::npos) << status().dump(2);
     plug_tool();  // a fresh tool: it restarts in Waiting server, and graspd starts it again
     ASSERT_NO_FATAL_FAILURE(wait_teaching());
@@ -350,21 +312,22 @@ TEST_F(Cell, TheSerialCableIsPulledAndPluggedBackIn) {
 TEST_F(Cell, SigtermRunsTheTerminatorsAndEndsTheExecutors) {
     ASSERT_NO_FATAL_FAILURE(start_daemon());
     ASSERT_NO_FATAL_FAILURE(wait_teaching());
-    EXPECT_TRUE(port_open(tracker_port_));
-    daemon_->stop(10s);
-    EXPECT_EQ(daemon_->exit_status(), 0);
+    EXPECT_TRUE(cell::port_open(tracker_port_));
+    daemon().stop(10s);
+    EXPECT_EQ(daemon().exit_status(), 0);
     EXPECT_TRUE(std::filesystem::exists(dir() / "terminated")) << "the terminator ran";
-    EXPECT_TRUE(eventually([&] { return !port_open(tracker_port_); }, 3s)) << "the executor ended with graspd";
+    EXPECT_TRUE(cell::eventually([&] { return !cell::port_open(tracker_port_); }, 3s))
+        << "the executor ended with graspd";
 }
 
 TEST_F(Cell, ALocaliserThatNeverGetsReadyIsFatalAndNamed) {
-    write("tracker.yaml", "port: " + std::to_string(free_port()) + "\n");  // nothing listens there
+    write("tracker.yaml", "port: " + std::to_string(cell::free_port()) + "\n");  // nothing listens there
     std::string config = config_;
     config.replace(config.find("ready_timeout_s: 10"), 19, "ready_timeout_s: 1");
     write("graspd.yaml", config);
     ASSERT_NO_FATAL_FAILURE(start_daemon());
-    ASSERT_TRUE(eventually([&] { return !daemon_->running(); }, 15s));
-    EXPECT_EQ(daemon_->exit_status(), 1);
+    ASSERT_TRUE(cell::eventually([&] { return !daemon().running(); }, 15s));
+    EXPECT_EQ(daemon().exit_status(), 1);
     EXPECT_TRUE(std::filesystem::exists(dir() / "terminated")) << "terminators run after a fatal error too";
 }
 

@@ -1,0 +1,117 @@
+#include "teaching_cell.hpp"
+
+#include <boost/asio.hpp>
+
+namespace grasp::cell {
+
+namespace asio = boost::asio;
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+unsigned short free_port() {
+    asio::io_context io;
+    asio::ip::tcp::acceptor acceptor(io, {asio::ip::address_v4::loopback(), 0});
+    return acceptor.local_endpoint().port();
+}
+
+bool port_open(unsigned short port) {
+    asio::io_context io;
+    asio::ip::tcp::socket socket(io);
+    boost::system::error_code error;
+    socket.connect({asio::ip::address_v4::loopback(), port}, error);
+    return !error;
+}
+
+TeachingCell::TeachingCell(fs::path folder, Programs programs) :
+    folder_(std::move(folder)), programs_(std::move(programs)), tracker_port_(free_port()) {
+    fs::create_directories(folder_);
+}
+
+TeachingCell::~TeachingCell() {
+    graspd_.reset();  // graspd first: it must not see the tool vanish while it still teaches
+    tool_.reset();
+}
+
+std::string TeachingCell::plug_tool(bool firmware_in_simavr) {
+    std::string what;
+    if (firmware_in_simavr && fs::exists(programs_.firmware_elf) && fs::exists(programs_.tool_simulator)) {
+        tool_ = std::make_unique<handler_tool::bench::StandIn>(std::vector<std::string>{
+            programs_.tool_simulator.string(), "--wait-go", "--realtime", programs_.firmware_elf.string()});
+        tool_->go();
+        what = "the real firmware (" + programs_.firmware_elf.string() + ") in simavr";
+    } else {
+        tool_ = std::make_unique<handler_tool::bench::StandIn>(std::vector<std::string>{programs_.tool_twin.string()});
+        what = "its software twin (the firmware's logic built for this machine)";
+    }
+    fs::remove(tool_device());
+    fs::create_symlink(tool_->pty(), tool_device());
+    return what + ", on " + tool_->pty();
+}
+
+void TeachingCell::unplug_tool() {
+    tool_.reset();
+    fs::remove(tool_device());
+}
+
+handler_tool::bench::StandIn& TeachingCell::tool() {
+    if (!tool_) throw CellError("no tool is plugged in");
+    return *tool_;
+}
+
+std::string TeachingCell::tracker_command(const std::string& options) const {
+    return "exec '" + programs_.tracker_sim.string() + "' --port " + std::to_string(tracker_port_) + " " + options;
+}
+
+void TeachingCell::tell_tracker(const nlohmann::json& message) const {
+    asio::io_context io;
+    asio::ip::tcp::socket socket(io);
+    socket.connect({asio::ip::address_v4::loopback(), tracker_port_});
+    asio::write(socket, asio::buffer(message.dump() + "\n"));
+    std::this_thread::sleep_for(50ms);  // tracker-sim applies it before the next sample it sends
+}
+
+void TeachingCell::start_graspd(const fs::path& config, const fs::path& log) {
+    std::string command = "exec '" + programs_.graspd.string() + "' --config '" + config.string() + "'";
+    if (!log.empty()) command += " 2>'" + log.string() + "'";
+    graspd_ = std::make_unique<ChildProcess>(std::vector<std::string>{command},
+                                             ChildProcess::Options{.capture_output = true, .through_shell = true});
+    const auto port = graspd_->wait_for_line("LISTENING ", 30s);
+    if (!port) {
+        throw CellError("graspd did not start" + (log.empty() ? std::string() : "; see " + log.string()));
+    }
+    api_port_ = static_cast<unsigned short>(std::stoi(*port));
+}
+
+ChildProcess& TeachingCell::graspd() {
+    if (!graspd_) throw CellError("graspd was not started");
+    return *graspd_;
+}
+
+daemon::HttpReply TeachingCell::call(const std::string& method, const std::string& target,
+                                     const std::string& body) const {
+    return daemon::http_call(api_port_, method, target, body);
+}
+
+bool TeachingCell::wait_teaching(std::chrono::milliseconds timeout) {
+    return eventually(
+        [&] {
+            const nlohmann::json s = status();
+            return s.value("phase", "") == "teaching" && s["tool"].value("state", "") == "running";
+        },
+        timeout);
+}
+
+void TeachingCell::press(handler_tool::pins::Pin button, uint32_t ms) {
+    const std::size_t ended = tool().pulses_ended();
+    tool().press(button, ms);
+    if (!eventually([&] { return tool().pulses_ended() > ended; }, std::chrono::milliseconds(ms) + 10s)) {
+        throw CellError("the button never came up");
+    }
+    std::this_thread::sleep_for(60ms);
+}
+
+bool TeachingCell::led_shows(uint8_t colour, std::chrono::milliseconds timeout) {
+    return tool().wait_for([&](const handler_tool::bench::OutputLevels& l) { return l.led == colour; }, timeout);
+}
+
+}  // namespace grasp::cell
