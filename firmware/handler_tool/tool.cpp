@@ -22,7 +22,7 @@ void Tool::enter(uint8_t next) {
     if (next == state_) return;
     state_ = next;
     entered_at_ = now_;
-    bench_test_ = false;
+    output_test_ = false;
     if (next == state::waiting_server) gripper_type_ = 0;
     report_state();
 }
@@ -236,15 +236,15 @@ void Tool::handle(const handler_protocol::Message& m) {
         enter(m.payload[0] == handler_protocol::result::success ? state::active_gripper : state::success);
         return;
     case type::test_outputs:
-        // The bench test needs the tool idle, so that no part is held when a relay is switched.
+        // The output test needs the tool idle, so that no part is held when a relay is switched.
         if (m.length != 2 || m.payload[0] > colour::white || m.payload[1] > 3) {
             return refuse(m, handler_protocol::refusal::bad_payload);
         }
         if (state_ != state::running) return refuse(m, handler_protocol::refusal::not_now);
         accept();
-        bench_test_ = true;
-        bench_led_ = m.payload[0];
-        bench_relays_ = m.payload[1];
+        output_test_ = true;
+        test_led_ = m.payload[0];
+        test_relays_ = m.payload[1];
         return;
     default:
         refuse(m, handler_protocol::refusal::unknown_type);
@@ -294,10 +294,10 @@ Outputs Tool::outputs(uint32_t now) const {
     }
     o.two_finger_relay = holding && (gripper_type_ == 1 || gripper_type_ == 2);
     o.suction_relay = holding && gripper_type_ == 3;
-    if (bench_test_) {
-        o.led = bench_led_;
-        o.two_finger_relay = (bench_relays_ & 1) != 0;
-        o.suction_relay = (bench_relays_ & 2) != 0;
+    if (output_test_) {
+        o.led = test_led_;
+        o.two_finger_relay = (test_relays_ & 1) != 0;
+        o.suction_relay = (test_relays_ & 2) != 0;
     }
     return o;
 }

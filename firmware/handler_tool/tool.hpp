@@ -76,9 +76,9 @@ private:
     uint8_t gripper_type_ = 0;
     Timing timing_;
     Button grasp_, save_;
-    // The bench test of test_outputs: shown instead of Running's outputs until the tool leaves Running.
-    bool bench_test_ = false;
-    uint8_t bench_led_ = colour::off, bench_relays_ = 0;
+    // The output test of test_outputs: shown instead of Running's outputs until the tool leaves Running.
+    bool output_test_ = false;
+    uint8_t test_led_ = colour::off, test_relays_ = 0;
     uint32_t now_ = 0;
     uint32_t entered_at_ = 0;  // when the current state began
     uint32_t last_heard_ = 0, last_sent_ = 0;

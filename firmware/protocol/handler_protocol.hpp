@@ -26,7 +26,7 @@ constexpr uint8_t reset = 0x03;          // no payload
 constexpr uint8_t save_result = 0x04;    // payload: result, reason
 constexpr uint8_t cancel_result = 0x05;  // payload: result, reason
 constexpr uint8_t configure = 0x06;      // payload: five u16 (see Configuration)
-constexpr uint8_t test_outputs = 0x07;   // payload: led colour, relays bit mask (bench test; only when Running)
+constexpr uint8_t test_outputs = 0x07;   // payload: led colour, relays bit mask (output test; only when Running)
 constexpr uint8_t get_state = 0x08;      // no payload; answered by state_report
 // Tool -> host.
 constexpr uint8_t hello_reply = 0x81;     // payload: protocol version, firmware major, minor, patch, capabilities (u16)

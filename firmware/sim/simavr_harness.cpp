@@ -4,7 +4,7 @@
 //
 // The UART bridge is our own and runs on the simulation thread: simavr's stock uart_pty part hands bytes to a helper
 // thread through a small FIFO and drops them when that thread is descheduled (../../docs/decisions/0010).
-#include "bench_console.hpp"
+#include "stand_in_console.hpp"
 
 extern "C" {
 #include <avr_ioport.h>
@@ -87,7 +87,7 @@ void report_line_settings(const avr_t* avr) {
     const unsigned ubrr = avr->data[ubrr0l] | ((avr->data[ubrr0h] & 0x0F) << 8);
     const unsigned divisor = (avr->data[ucsr0a] & 0x02) != 0 ? 8 : 16;  // U2X0 doubles the speed
     const unsigned bits = 5 + ((avr->data[ucsr0c] >> 1) & 0x03);
-    bench::report_uart(static_cast<unsigned>(avr->frequency / (divisor * (ubrr + 1))), bits);
+    stand_in::report_uart(static_cast<unsigned>(avr->frequency / (divisor * (ubrr + 1))), bits);
 }
 
 void on_uart_output(avr_irq_t*, uint32_t value, void* param) {
@@ -106,7 +106,7 @@ void on_pin(avr_irq_t*, uint32_t value, void* param) {
     const bool level = value != 0;
     if (level == w->level) return;  // the firmware rewrites its outputs on every pass; only changes are news
     w->level = level;
-    bench::report_output(w->pin, level, sim_us(watched_avr));
+    stand_in::report_output(w->pin, level, sim_us(watched_avr));
 }
 
 // A button drives its pin from outside, as the real switch to ground does. Raising the pin's IRQ alone is not enough:
@@ -128,7 +128,7 @@ void drive_input(avr_t* avr, pins::Pin pin, bool level) {
 avr_cycle_count_t end_pulse(avr_t* avr, avr_cycle_count_t, void* param) {
     auto* p = static_cast<Pulse*>(param);
     drive_input(avr, p->pin, p->restore);
-    bench::report_pulse_end(p->pin, sim_us(avr));
+    stand_in::report_pulse_end(p->pin, sim_us(avr));
     pulses.remove_if([p](const Pulse& q) { return &q == p; });
     return 0;
 }
@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
     avr_load_firmware(avr, &firmware);
     watched_avr = avr;
 
-    bench::PtyPort pty;
+    stand_in::PtyPort pty;
     Bridge bridge;
     uint32_t flags = 0;
     avr_ioctl(avr, AVR_IOCTL_UART_GET_FLAGS('0'), &flags);
@@ -183,35 +183,35 @@ int main(int argc, char** argv) {
     avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUT_XON), on_xon, &bridge);
     avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUT_XOFF), on_xoff, &bridge);
 
-    for (const pins::Pin& button : bench::inputs) drive_input(avr, button, true);  // released
+    for (const pins::Pin& button : stand_in::inputs) drive_input(avr, button, true);  // released
     std::list<Watched> watched;
-    for (const pins::Pin& pin : bench::outputs) {
+    for (const pins::Pin& pin : stand_in::outputs) {
         watched.push_back({pin, false});
         avr_irq_register_notify(pin_irq(avr, pin), on_pin, &watched.back());
     }
 
-    bench::CommandReader commands;
-    bench::report_ready(pty.path());
+    stand_in::CommandReader commands;
+    stand_in::report_ready(pty.path());
     bool running = !options.wait_go, quit = false;
     const auto wall_start = Clock::now();
     auto run_commands = [&] {
-        for (const bench::Command& c : commands.take()) {
+        for (const stand_in::Command& c : commands.take()) {
             switch (c.kind) {
-            case bench::Command::Kind::go:
+            case stand_in::Command::Kind::go:
                 running = true;
                 break;
-            case bench::Command::Kind::set_input:
+            case stand_in::Command::Kind::set_input:
                 drive_input(avr, c.pin, c.level);
                 break;
-            case bench::Command::Kind::pulse:
+            case stand_in::Command::Kind::pulse:
                 drive_input(avr, c.pin, c.level);
                 pulses.push_back({avr, c.pin, !c.level});
                 avr_cycle_timer_register_usec(avr, c.ms * 1000, end_pulse, &pulses.back());
                 break;
-            case bench::Command::Kind::time:
-                bench::report_time(sim_us(avr));
+            case stand_in::Command::Kind::time:
+                stand_in::report_time(sim_us(avr));
                 break;
-            case bench::Command::Kind::quit:
+            case stand_in::Command::Kind::quit:
                 quit = true;
                 break;
             }
@@ -250,7 +250,7 @@ int main(int argc, char** argv) {
     }
     pty.write_to_host(bridge.to_host);
     const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
-    bench::report_exit(reason, static_cast<double>(sim_us(avr)) / 1e6, wall_s);
+    stand_in::report_exit(reason, static_cast<double>(sim_us(avr)) / 1e6, wall_s);
     avr_terminate(avr);
     free_firmware(firmware);
     return reason == "crashed" ? 1 : 0;

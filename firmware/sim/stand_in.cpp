@@ -1,6 +1,6 @@
 #include "stand_in.hpp"
 
-#include "bench_console.hpp"
+#include "stand_in_console.hpp"
 
 #include <grasp/util/spawn.hpp>
 
@@ -13,7 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-namespace handler_tool::bench {
+namespace handler_tool::stand_in {
 
 namespace {
 bool same(pins::Pin a, pins::Pin b) { return a.port == b.port && a.bit == b.bit; }
@@ -187,4 +187,4 @@ StandIn::End StandIn::stop() {
     return end_;
 }
 
-}  // namespace handler_tool::bench
+}  // namespace handler_tool::stand_in

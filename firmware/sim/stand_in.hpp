@@ -14,7 +14,7 @@
 #include <thread>
 #include <vector>
 
-namespace handler_tool::bench {
+namespace handler_tool::stand_in {
 
 struct OutputChange {
     pins::Pin pin;
@@ -81,4 +81,4 @@ private:
     std::thread reader_;
 };
 
-}  // namespace handler_tool::bench
+}  // namespace handler_tool::stand_in

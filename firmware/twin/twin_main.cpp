@@ -2,7 +2,7 @@
 // daemon can be developed and demonstrated with it where simavr is not installed; it runs the same MainLoop as the
 // firmware and speaks the same console as handler-tool-sim, and the end-to-end tests check that both answer every
 // scenario alike.
-#include "bench_console.hpp"
+#include "stand_in_console.hpp"
 #include "main_loop.hpp"
 
 #include <chrono>
@@ -43,7 +43,7 @@ struct TwinBoard {
         for (int i = 0; i < 5; ++i) {
             if (wanted[i] == levels[i]) continue;
             levels[i] = wanted[i];
-            bench::report_output(bench::outputs[i], wanted[i], now_us());
+            stand_in::report_output(stand_in::outputs[i], wanted[i], now_us());
         }
     }
     static bool& level_of(pins::Pin pin) {
@@ -71,32 +71,32 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    bench::PtyPort pty;
-    bench::CommandReader commands;
-    bench::report_ready(pty.path());
-    bench::report_uart(115200, 8);  // nominal: the twin has no baud-rate register to get wrong
+    stand_in::PtyPort pty;
+    stand_in::CommandReader commands;
+    stand_in::report_ready(pty.path());
+    stand_in::report_uart(115200, 8);  // nominal: the twin has no baud-rate register to get wrong
     static MainLoop<TwinBoard> loop;
     std::vector<PendingPulse> pulses;
     bool running = !wait_go, quit = false;
     const auto wall_start = Clock::now();
     while (!quit) {
-        for (const bench::Command& c : commands.take()) {
+        for (const stand_in::Command& c : commands.take()) {
             switch (c.kind) {
-            case bench::Command::Kind::go:
+            case stand_in::Command::Kind::go:
                 if (!running) TwinBoard::started = Clock::now();  // the tool's clock starts at power-up, as the sim's
                 running = true;
                 break;
-            case bench::Command::Kind::set_input:
+            case stand_in::Command::Kind::set_input:
                 TwinBoard::level_of(c.pin) = c.level;
                 break;
-            case bench::Command::Kind::pulse:
+            case stand_in::Command::Kind::pulse:
                 TwinBoard::level_of(c.pin) = c.level;
                 pulses.push_back({c.pin, !c.level, TwinBoard::now_us() + c.ms * 1000ull});
                 break;
-            case bench::Command::Kind::time:
-                bench::report_time(TwinBoard::now_us());
+            case stand_in::Command::Kind::time:
+                stand_in::report_time(TwinBoard::now_us());
                 break;
-            case bench::Command::Kind::quit:
+            case stand_in::Command::Kind::quit:
                 quit = true;
                 break;
             }
@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
         for (auto it = pulses.begin(); it != pulses.end();) {
             if (TwinBoard::now_us() >= it->until_us) {
                 TwinBoard::level_of(it->pin) = it->restore;
-                bench::report_pulse_end(it->pin, TwinBoard::now_us());
+                stand_in::report_pulse_end(it->pin, TwinBoard::now_us());
                 it = pulses.erase(it);
             } else {
                 ++it;
@@ -123,6 +123,6 @@ int main(int argc, char** argv) {
     }
     pty.write_to_host(TwinBoard::to_host);
     const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
-    bench::report_exit("quit", static_cast<double>(TwinBoard::now_us()) / 1e6, wall_s);
+    stand_in::report_exit("quit", static_cast<double>(TwinBoard::now_us()) / 1e6, wall_s);
     return 0;
 }

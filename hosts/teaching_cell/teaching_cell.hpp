@@ -61,7 +61,7 @@ public:
     // Returns what it plugged in, for the operator's log.
     std::string plug_tool(bool firmware_in_simavr = false);
     void unplug_tool();
-    handler_tool::bench::StandIn& tool();
+    handler_tool::stand_in::StandIn& tool();
     std::filesystem::path tool_device() const { return folder_ / "tool-tty"; }
 
     // The tracker ----------------------------------------------------------------------------------------------------
@@ -90,7 +90,7 @@ private:
     std::filesystem::path folder_;
     Programs programs_;
     unsigned short tracker_port_ = 0, api_port_ = 0;
-    std::unique_ptr<handler_tool::bench::StandIn> tool_;
+    std::unique_ptr<handler_tool::stand_in::StandIn> tool_;
     std::unique_ptr<ChildProcess> graspd_;
 };
 

@@ -118,7 +118,7 @@ protected:
         port_ = cell_.api_port();
     }
     ChildProcess& daemon() { return cell_.graspd(); }
-    handler_tool::bench::StandIn& tool() { return cell_.tool(); }
+    handler_tool::stand_in::StandIn& tool() { return cell_.tool(); }
     json status() { return cell_.status(); }
     void wait_teaching() { ASSERT_TRUE(cell_.wait_teaching(15s)) << status().dump(2); }
     std::size_t grasps() { return status()["grasps"].get<std::size_t>(); }
@@ -285,7 +285,7 @@ TEST_F(Cell, TheTrackerDropsAndComesBack) {
         ASSERT_TRUE(led(handler_tool::colour::cyan));
         press(pins::save_button);
         stored = cell_.tool().wait_for(
-                     [](const handler_tool::bench::OutputLevels& l) {
+                     [](const handler_tool::stand_in::OutputLevels& l) {
                          return l.led == handler_tool::colour::green || l.led == handler_tool::colour::red;
                      },
                      5s) &&

@@ -13,7 +13,7 @@ namespace st = handler_protocol::state;
 namespace {
 
 // Drives a Tool the way the firmware's main loop does, with a scripted host that acknowledges what it receives.
-class Bench {
+class Rig {
 public:
     uint32_t now = 1000;
     Tool tool;
@@ -77,7 +77,7 @@ public:
 };
 
 TEST(Tool, TableFourOneRowByRow) {
-    Bench b;
+    Rig b;
     struct Row {
         uint8_t state;
         uint8_t led;  // when lit
@@ -132,7 +132,7 @@ TEST(Tool, TableFourOneRowByRow) {
 }
 
 TEST(Tool, TheGripperTypeChoosesTheRelay) {
-    Bench b;
+    Rig b;
     b.host(handler_protocol::type::start, {3});
     b.press(true);
     const Outputs o = b.tool.outputs(b.now);
@@ -141,7 +141,7 @@ TEST(Tool, TheGripperTypeChoosesTheRelay) {
 }
 
 TEST(Tool, EveryTransitionOfTheMachine) {
-    Bench b;
+    Rig b;
     b.host(handler_protocol::type::start, {1});
     b.press(true);
     b.press(true);
@@ -163,7 +163,7 @@ TEST(Tool, EveryTransitionOfTheMachine) {
 
 TEST(Tool, ResetReturnsEveryStateToWaitingServer) {
     for (uint8_t target = st::waiting_server; target <= st::error; ++target) {
-        Bench b;
+        Rig b;
         if (target >= st::running) b.host(handler_protocol::type::start, {1});
         if (target >= st::active_gripper) b.press(true);
         if (target >= st::saving) b.press(false);
@@ -180,7 +180,7 @@ TEST(Tool, ResetReturnsEveryStateToWaitingServer) {
 }
 
 TEST(Tool, InputsAStateDoesNotEnableAreIgnored) {
-    Bench b;
+    Rig b;
     b.press(true);
     b.press(false);
     EXPECT_EQ(b.tool.state(), st::waiting_server) << "buttons do nothing before start";
@@ -200,7 +200,7 @@ TEST(Tool, InputsAStateDoesNotEnableAreIgnored) {
 }
 
 TEST(Tool, ButtonsAreDebouncedAndHoldIsTimed) {
-    Bench b;
+    Rig b;
     b.host(handler_protocol::type::start, {1});
     for (int bounce = 0; bounce < 10; ++bounce) {  // contact bounce: 5 ms on, 5 ms off, never stable for 20 ms
         b.run(5, true);
@@ -217,14 +217,14 @@ TEST(Tool, ButtonsAreDebouncedAndHoldIsTimed) {
     b.run(200, false, true);
     EXPECT_EQ(b.tool.state(), st::cancelling);
     // The hold duration is configurable.
-    Bench c;
+    Rig c;
     c.host(handler_protocol::type::configure, {0xF4, 0x01, 0, 0, 0, 0, 0, 0, 0, 0});  // hold 500 ms, the rest unchanged
     EXPECT_EQ(c.tool.timing().hold_ms, 500);
     EXPECT_EQ(c.tool.timing().slow_blink_ms, 500);
 }
 
 TEST(Tool, ASaveHeldThroughTheSuccessIsNotACancel) {
-    Bench b;
+    Rig b;
     b.host(handler_protocol::type::start, {1});
     b.press(true);
     b.run(40, false, true);  // save pressed, and kept down
@@ -238,7 +238,7 @@ TEST(Tool, ASaveHeldThroughTheSuccessIsNotACancel) {
 }
 
 TEST(Tool, TheHandshakeReportsVersionsAndRefusesAnotherProtocol) {
-    Bench b;
+    Rig b;
     b.host(handler_protocol::type::hello, {handler_protocol::protocol_version});
     const handler_protocol::Message* reply = b.last(handler_protocol::type::hello_reply);
     ASSERT_NE(reply, nullptr);
@@ -252,7 +252,7 @@ TEST(Tool, TheHandshakeReportsVersionsAndRefusesAnotherProtocol) {
 }
 
 TEST(Tool, ProtocolErrorsAreRefusedWithAReason) {
-    Bench b;
+    Rig b;
     b.host(handler_protocol::type::start, {9});
     EXPECT_EQ(b.last(handler_protocol::type::nak)->payload[1], handler_protocol::refusal::bad_payload);
     b.host(handler_protocol::type::save_result, {0, 0});
@@ -263,8 +263,8 @@ TEST(Tool, ProtocolErrorsAreRefusedWithAReason) {
     EXPECT_EQ(b.tool.state(), st::waiting_server);
 }
 
-TEST(Tool, TheBenchTestDrivesTheOutputsWhileRunningAndEndsWhenTheStateChanges) {
-    Bench b;
+TEST(Tool, TheOutputTestDrivesTheOutputsWhileRunningAndEndsWhenTheStateChanges) {
+    Rig b;
     b.host(handler_protocol::type::test_outputs, {colour::red, 1});
     EXPECT_EQ(b.last(handler_protocol::type::nak)->payload[1], handler_protocol::refusal::not_now)
         << "not before start";
@@ -274,7 +274,7 @@ TEST(Tool, TheBenchTestDrivesTheOutputsWhileRunningAndEndsWhenTheStateChanges) {
     Outputs o = b.tool.outputs(b.now);
     EXPECT_EQ(o.led, colour::blue);
     EXPECT_TRUE(o.two_finger_relay);
-    EXPECT_TRUE(o.suction_relay) << "the bench test may switch either relay whatever the gripper type";
+    EXPECT_TRUE(o.suction_relay) << "the output test may switch either relay whatever the gripper type";
     b.host(handler_protocol::type::test_outputs, {colour::off, 2});
     o = b.tool.outputs(b.now);
     EXPECT_EQ(o.led, colour::off);
@@ -287,13 +287,13 @@ TEST(Tool, TheBenchTestDrivesTheOutputsWhileRunningAndEndsWhenTheStateChanges) {
     b.press(true);
     ASSERT_EQ(b.tool.state(), st::active_gripper);
     o = b.tool.outputs(b.now);
-    EXPECT_EQ(o.led, colour::cyan) << "leaving Running ends the bench test";
+    EXPECT_EQ(o.led, colour::cyan) << "leaving Running ends the output test";
     EXPECT_FALSE(o.suction_relay);
     EXPECT_TRUE(o.two_finger_relay);
 }
 
 TEST(Tool, ARepeatedMessageIsAcknowledgedAgainButActedOnOnce) {
-    Bench b;
+    Rig b;
     b.host(handler_protocol::type::start, {1}, 7);
     b.press(true);
     b.press(false);
@@ -309,7 +309,7 @@ TEST(Tool, ARepeatedMessageIsAcknowledgedAgainButActedOnOnce) {
 }
 
 TEST(Tool, UnacknowledgedMessagesAreRetriedThenTheHostIsLost) {
-    Bench b;
+    Rig b;
     b.host(handler_protocol::type::start, {1});
     b.host_acks = false;
     b.host_alive = false;
@@ -329,7 +329,7 @@ TEST(Tool, UnacknowledgedMessagesAreRetriedThenTheHostIsLost) {
 }
 
 TEST(Tool, ASilentHostIsLostAfterTheHeartbeatTimeoutAndHeartbeatsFlowWhenIdle) {
-    Bench b;
+    Rig b;
     b.host(handler_protocol::type::start, {1});
     b.run(3000);
     EXPECT_EQ(b.tool.state(), st::running) << "heartbeats keep the link";

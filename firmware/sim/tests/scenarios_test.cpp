@@ -20,8 +20,8 @@
 namespace {
 
 using namespace grasp::tool_link;
-using handler_tool::bench::OutputLevels;
-using handler_tool::bench::StandIn;
+using handler_tool::stand_in::OutputLevels;
+using handler_tool::stand_in::StandIn;
 namespace pins = handler_tool::pins;
 namespace colour = handler_tool::colour;
 namespace type = handler_protocol::type;
@@ -304,7 +304,7 @@ TEST_P(Scenario, RefusalsNameTheReason) {
     EXPECT_EQ(t[t.size() - 1], "refused type 85: unknown type");
 }
 
-TEST_P(Scenario, TheBenchTestDrivesTheOutputs) {
+TEST_P(Scenario, TheOutputTestDrivesTheOutputs) {
     ASSERT_NO_FATAL_FAILURE(to_running());
     s().tool().link().send(type::test_outputs, {colour::magenta, 3});
     ASSERT_TRUE(s().outputs(
@@ -313,7 +313,7 @@ TEST_P(Scenario, TheBenchTestDrivesTheOutputs) {
     s().press(pins::grasp_button);
     ASSERT_TRUE(s().until(ToolEvent::Kind::state_report, st::active_gripper));
     ASSERT_TRUE(s().outputs([](const OutputLevels& l) { return lit(l, colour::cyan) && !l.suction_relay; },
-                            "the bench test ends with Running"));
+                            "the output test ends with Running"));
 }
 
 TEST_P(Scenario, ASilentHostIsShownAndTheSessionCarriesOnWhenItSpeaksAgain) {
@@ -390,7 +390,8 @@ std::vector<std::string> full_session(const Backend& backend) {
     EXPECT_TRUE(s.until(ToolEvent::Kind::state_report, st::running));
     EXPECT_TRUE(s.led(colour::white, "white"));
     link.send(type::test_outputs, {colour::green, 2});
-    EXPECT_TRUE(s.outputs([](const OutputLevels& l) { return l.led == colour::green && l.suction_relay; }, "bench"));
+    EXPECT_TRUE(
+        s.outputs([](const OutputLevels& l) { return l.led == colour::green && l.suction_relay; }, "the output test"));
     s.press(pins::grasp_button);
     EXPECT_TRUE(s.until(ToolEvent::Kind::state_report, st::active_gripper));
     EXPECT_TRUE(s.led(colour::cyan, "cyan"));

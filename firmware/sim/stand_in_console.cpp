@@ -1,4 +1,4 @@
-#include "bench_console.hpp"
+#include "stand_in_console.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -11,7 +11,7 @@
 #include <thread>
 #include <unistd.h>
 
-namespace handler_tool::bench {
+namespace handler_tool::stand_in {
 
 std::string pin_name(pins::Pin pin) { return "D" + std::to_string(pin.port == pins::Port::d ? pin.bit : pin.bit + 8); }
 
@@ -164,4 +164,4 @@ void report_exit(const std::string& reason, double tool_s, double wall_s) {
     line(text);
 }
 
-}  // namespace handler_tool::bench
+}  // namespace handler_tool::stand_in

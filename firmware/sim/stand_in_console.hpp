@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace handler_tool::bench {
+namespace handler_tool::stand_in {
 
 // Nano pin names: D0..D7 are port D, D8..D13 port B.
 std::string pin_name(pins::Pin pin);
@@ -79,4 +79,4 @@ void report_time(uint64_t time_us);                                         // T
 void report_error(const std::string& message);                              // ERR <message>
 void report_exit(const std::string& reason, double tool_s, double wall_s);  // EXIT <reason> tool_s=.. wall_s=..
 
-}  // namespace handler_tool::bench
+}  // namespace handler_tool::stand_in
