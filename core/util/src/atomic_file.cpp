@@ -1,6 +1,9 @@
 #include <grasp/util/atomic_file.hpp>
 
 #include <cerrno>
+#include <cstdio>
+#include <optional>
+#include <random>
 #include <fcntl.h>
 #include <string>
 #include <system_error>
@@ -29,13 +32,52 @@ public:
 private:
     int fd_;
 };
+// The file to replace: `target`, or the file a symlink at `target` names (the link stays). Refuses anything but a
+// regular file or nothing; returns the existing file's status, if any.
+std::optional<struct stat> file_to_replace(std::filesystem::path& target) {
+    struct stat status {};
+    if (::lstat(target.c_str(), &status) != 0) {
+        if (errno == ENOENT) return std::nullopt;
+        fail("cannot inspect", target);
+    }
+    if (S_ISLNK(status.st_mode)) {
+        std::error_code error;
+        const std::filesystem::path named = std::filesystem::weakly_canonical(target, error);
+        if (error) throw std::system_error(error, "cannot follow the symlink '" + target.string() + "'");
+        target = named;
+        if (::stat(target.c_str(), &status) != 0) {
+            if (errno == ENOENT) return std::nullopt;  // a dangling link: its file is created
+            fail("cannot inspect", target);
+        }
+    }
+    if (!S_ISREG(status.st_mode)) {
+        errno = EINVAL;
+        fail("refusing to replace what is not a regular file:", target);
+    }
+    return status;
+}
+
+// A new file beside `target`, created with mode 0666 less the umask, as any program's output would be.
+int create_temporary(const std::filesystem::path& target, std::filesystem::path& temporary) {
+    const std::filesystem::path folder = target.parent_path().empty() ? "." : target.parent_path();
+    std::random_device entropy;
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        char suffix[16];
+        std::snprintf(suffix, sizeof suffix, "%08x", entropy());
+        temporary = folder / ("." + target.filename().string() + ".tmp." + suffix);
+        const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd >= 0 || errno != EEXIST) return fd;
+    }
+    return -1;
+}
+
 }  // namespace
 
-void write_file_atomically(const std::filesystem::path& target, std::string_view contents) {
-    const std::filesystem::path folder = target.parent_path().empty() ? "." : target.parent_path();
-    std::string pattern = (folder / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
-    Descriptor file(::mkstemp(pattern.data()));
-    const std::filesystem::path temporary = pattern;
+void write_file_atomically(const std::filesystem::path& requested, std::string_view contents) {
+    std::filesystem::path target = requested;
+    const std::optional<struct stat> existing = file_to_replace(target);
+    std::filesystem::path temporary;
+    Descriptor file(create_temporary(target, temporary));
     if (file.get() < 0) fail("cannot create a temporary file beside", target);
     auto discard = [&](const std::string& what) {
         const int saved = errno;
@@ -49,11 +91,19 @@ void write_file_atomically(const std::filesystem::path& target, std::string_view
         if (n < 0) discard("cannot write");
         written += static_cast<std::size_t>(n);
     }
-    if (::fchmod(file.get(), 0644) != 0 || ::fsync(file.get()) != 0) discard("cannot flush");
+    if (existing) {
+        // The replacement keeps what the user set on the file; the owner only when we may (as root).
+        if (::fchmod(file.get(), existing->st_mode & 07777) != 0) discard("cannot keep the mode of");
+        if (::fchown(file.get(), existing->st_uid, existing->st_gid) != 0 && errno != EPERM) {
+            discard("cannot keep the owner of");
+        }
+    }
+    if (::fsync(file.get()) != 0) discard("cannot flush");
     if (::close(file.release()) != 0) discard("cannot close");
     if (::rename(temporary.c_str(), target.c_str()) != 0) discard("cannot replace");
     // Make the rename itself durable.
-    Descriptor directory(::open(folder.c_str(), O_RDONLY | O_DIRECTORY));
+    const std::filesystem::path folder = target.parent_path().empty() ? "." : target.parent_path();
+    Descriptor directory(::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
     if (directory.get() >= 0) ::fsync(directory.get());
 }
 

@@ -7,7 +7,10 @@
 
 namespace grasp {
 
-// Throws std::system_error naming the file when any step fails; the target is then left untouched.
+// An existing target keeps its mode (and, when the writer may set it, its owner); a new one gets 0666 less the
+// umask. A symlink is followed: the file it names is replaced and the link stays. Anything else at the path (a
+// directory, a device, a FIFO, a socket) is refused. Throws std::system_error naming the file when any step fails;
+// the target is then left untouched.
 void write_file_atomically(const std::filesystem::path& target, std::string_view contents);
 
 }  // namespace grasp
