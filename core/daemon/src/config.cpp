@@ -1,5 +1,7 @@
 #include <grasp/daemon/config.hpp>
 
+#include <cmath>
+
 #include <grasp/config/plugin_config.hpp>
 #include <grasp/config/yaml_file.hpp>
 
@@ -49,7 +51,7 @@ public:
         double value = 0;
         if (!config::parse_double(node, value)) {
             error(node, key, "expected a number");
-        } else if (value < minimum || value > maximum) {
+        } else if (!(value >= minimum && value <= maximum)) {  // NaN is in no range
             error(node, key, "must be in [" + format(minimum) + ", " + format(maximum) + "]");
         } else {
             return value;
@@ -82,6 +84,8 @@ public:
             double value = 0;
             if (!config::parse_double(node[i], value)) {
                 error(node[i], key + "/" + std::to_string(i), "expected a number");
+            } else if (!std::isfinite(value)) {
+                error(node[i], key + "/" + std::to_string(i), "expected a finite number, not " + node[i].Scalar());
             }
             out.push_back(value);
         }

@@ -86,6 +86,26 @@ TEST_F(DaemonConfig, AnErrorNamesTheFileTheLineAndTheKey) {
         << message;
 }
 
+// A NaN would be taught into every grasp and written to the journal as null (docs/domain.md §4).
+TEST_F(DaemonConfig, NotANumberAndInfinityAreRefusedWhereANumberIsRead) {
+    std::string nan_parameter = valid;
+    nan_parameter.replace(nan_parameter.find("gripper_type: 1\n"), 16,
+                          "gripper_type: 1\n  gripper_parameters: [125, .nan, 0.14]\n");
+    EXPECT_NE(refusal(config(nan_parameter))
+                  .find("graspd.yaml:4:29: error: tool/gripper_parameters/1: expected a finite number, not .nan"),
+              std::string::npos)
+        << refusal(config(nan_parameter));
+    std::string infinite_dof = valid;
+    infinite_dof.replace(infinite_dof.find("gripper_type: 1\n"), 16, "gripper_type: 1\n  dofs: [-.inf]\n");
+    EXPECT_NE(refusal(config(infinite_dof)).find("tool/dofs/0: expected a finite number"), std::string::npos)
+        << refusal(config(infinite_dof));
+    std::string nan_window = valid;
+    nan_window.replace(nan_window.find("acquisition_window_s: 0.5"), 25, "acquisition_window_s: .nan");
+    EXPECT_NE(refusal(config(nan_window)).find("localisation/tool/acquisition_window_s: must be in [0, 60]"),
+              std::string::npos)
+        << refusal(config(nan_window));
+}
+
 TEST_F(DaemonConfig, ListeningBeyondLoopbackNeedsAToken) {
     const std::string open_to_all = valid + "  address: 0.0.0.0\n";
     EXPECT_NE(refusal(config(open_to_all)).find("needs api/token"), std::string::npos) << refusal(config(open_to_all));

@@ -3,6 +3,9 @@
 #include <grasp/geometry/pose_json.hpp>
 
 #include <cerrno>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
 #include <chrono>
 #include <cstring>
 #include <ctime>
@@ -152,7 +155,31 @@ void Journal::append(const json& record) {
     if (::fdatasync(fd_) != 0) fail(file_, "cannot sync the journal");
 }
 
+namespace {
+
+// The first number of the grasp that JSON cannot hold (NaN or infinite), by its key in the record.
+std::optional<std::string> non_finite(const TaughtGrasp& g) {
+    auto pose = [](const geometry::Pose& p) { return p.position.allFinite() && p.orientation.coeffs().allFinite(); };
+    if (!pose(g.candidate.pose)) return "candidate pose";
+    for (std::size_t i = 0; i < g.candidate.gripper_parameters.size(); ++i) {
+        if (!std::isfinite(g.candidate.gripper_parameters[i]))
+            return "candidate/gripper/parameters/" + std::to_string(i);
+    }
+    for (std::size_t i = 0; i < g.candidate.dofs.size(); ++i) {
+        if (!std::isfinite(g.candidate.dofs[i])) return "candidate/gripper/DOFs/" + std::to_string(i);
+    }
+    if (!pose(g.tool_in_world)) return "tool_in_world";
+    if (!pose(g.object_in_world)) return "object_in_world";
+    if (!std::isfinite(g.tool_quality) || !std::isfinite(g.object_quality)) return "pose quality";
+    return std::nullopt;
+}
+
+}  // namespace
+
 const TaughtGrasp& Journal::add(TaughtGrasp grasp) {
+    if (const auto field = non_finite(grasp)) {
+        throw std::invalid_argument("refusing to journal a grasp whose " + *field + " is not finite");
+    }
     grasp.sequence = ++last_sequence_;
     if (grasp.taught_at.empty()) grasp.taught_at = utc_now();
     append({{"op", "add"}, {"grasp", to_json(grasp)}});

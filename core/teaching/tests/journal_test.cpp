@@ -8,6 +8,7 @@
 
 #include <csignal>
 #include <fstream>
+#include <limits>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -25,6 +26,28 @@ TaughtGrasp grasp_at(double x) {
     g.candidate.pose.position = {x, 0.01, 0.02};
     g.tool_in_world.position = {x, 0, 0.5};
     return g;
+}
+
+// JSON has no NaN: a journal that took one would write null and refuse itself at the next start.
+TEST(Journal, AGraspWithANonFiniteNumberIsRefusedAndNothingIsWritten) {
+    harness::TemporaryFolder folder;
+    const auto file = folder.path() / "journal.jsonl";
+    Journal journal(file);
+    journal.add(grasp_at(0.1));
+    TaughtGrasp broken = grasp_at(0.2);
+    broken.candidate.gripper_parameters[1] = std::numeric_limits<double>::quiet_NaN();
+    try {
+        journal.add(broken);
+        FAIL() << "expected std::invalid_argument";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_STREQ(e.what(), "refusing to journal a grasp whose candidate/gripper/parameters/1 is not finite");
+    }
+    TaughtGrasp far = grasp_at(0.3);
+    far.object_in_world.position.x() = std::numeric_limits<double>::infinity();
+    EXPECT_THROW(journal.add(far), std::invalid_argument);
+    EXPECT_EQ(journal.add(grasp_at(0.4)).sequence, 2u) << "a refusal uses no sequence number";
+    Journal reopened(file);
+    ASSERT_EQ(reopened.grasps().size(), 2u);
 }
 
 TEST(Journal, GraspsSurviveAReopenAndRemovalsToo) {

@@ -33,7 +33,8 @@ public:
     Journal(const Journal&) = delete;
     Journal& operator=(const Journal&) = delete;
 
-    // Appends and syncs; returns the grasp as stored (with its sequence number).
+    // Appends and syncs; returns the grasp as stored (with its sequence number). A grasp with a number JSON cannot
+    // hold (NaN, infinity) is refused with std::invalid_argument naming it, and nothing is written.
     const TaughtGrasp& add(TaughtGrasp grasp);
     // Removes the most recent grasp still present (the tool's cancel); nothing when there is none.
     std::optional<TaughtGrasp> remove_last();
