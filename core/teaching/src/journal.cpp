@@ -1,6 +1,7 @@
 #include <grasp/teaching/journal.hpp>
 
 #include <grasp/geometry/pose_json.hpp>
+#include <grasp/util/atomic_file.hpp>
 
 #include <cerrno>
 #include <cmath>
@@ -108,29 +109,19 @@ void Journal::replay(std::vector<Diagnostic>* warnings) {
         const bool complete = end != std::string::npos;
         const std::string record_text = text.substr(start, complete ? end - start : std::string::npos);
         try {
-            if (!complete) throw std::invalid_argument("the line has no end");
-            const json record = json::parse(record_text);
-            const std::string op = record.at("op").get<std::string>();
-            if (op == "add") {
-                TaughtGrasp g = grasp_from(record.at("grasp"));
-                last_sequence_ = std::max(last_sequence_, g.sequence);
-                grasps_.push_back(std::move(g));
-            } else if (op == "remove") {
-                const uint64_t sequence = record.at("sequence").get<uint64_t>();
-                if (grasps_.empty() || grasps_.back().sequence != sequence) {
-                    throw std::invalid_argument("removes grasp " + std::to_string(sequence) + ", not the last one");
-                }
-                grasps_.pop_back();
-            } else {
-                throw std::invalid_argument("unknown op '" + op + "'");
-            }
+            apply(json::parse(record_text));
         } catch (const std::exception& e) {
-            if (!complete) {  // torn by a crash mid-write: it was never acknowledged, so nothing is lost
+            if (!complete) {  // torn by a crash mid-write: it was never acknowledged, so no grasp is lost
+                std::filesystem::path aside = file_.string() + ".torn";
+                for (int n = 2; std::filesystem::exists(aside); ++n)
+                    aside = file_.string() + ".torn." + std::to_string(n);
+                write_file_atomically(aside, record_text);
                 if (warnings) {
-                    warnings->push_back({Severity::warning,
-                                         {file_, line, 1},
-                                         "",
-                                         "an unfinished last record (a crash while writing it) was dropped"});
+                    warnings->push_back(
+                        {Severity::warning,
+                         {file_, line, 1},
+                         "",
+                         "an unfinished last record (a crash while writing it) was moved to " + aside.string()});
                 }
                 std::filesystem::resize_file(file_, good_end);
                 return;
@@ -138,8 +129,29 @@ void Journal::replay(std::vector<Diagnostic>* warnings) {
             throw InputError(
                 {{Severity::error, {file_, line, 1}, "", std::string("unreadable journal record: ") + e.what()}});
         }
+        if (!complete) {  // the record was written whole but for its line end: end the line so the next one starts
+            std::ofstream(file_, std::ios::binary | std::ios::app) << '\n';
+            return;
+        }
         start = end + 1;
         good_end = start;
+    }
+}
+
+void Journal::apply(const json& record) {
+    const std::string op = record.at("op").get<std::string>();
+    if (op == "add") {
+        TaughtGrasp g = grasp_from(record.at("grasp"));
+        last_sequence_ = std::max(last_sequence_, g.sequence);
+        grasps_.push_back(std::move(g));
+    } else if (op == "remove") {
+        const uint64_t sequence = record.at("sequence").get<uint64_t>();
+        if (grasps_.empty() || grasps_.back().sequence != sequence) {
+            throw std::invalid_argument("removes grasp " + std::to_string(sequence) + ", not the last one");
+        }
+        grasps_.pop_back();
+    } else {
+        throw std::invalid_argument("unknown op '" + op + "'");
     }
 }
 

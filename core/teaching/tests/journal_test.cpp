@@ -72,7 +72,7 @@ TEST(Journal, GraspsSurviveAReopenAndRemovalsToo) {
     EXPECT_EQ(d.candidates[2].method_type, 2);
 }
 
-TEST(Journal, ATornLastRecordIsDroppedWithAWarning) {
+TEST(Journal, ATornLastRecordIsMovedAsideWithAWarning) {
     harness::TemporaryFolder folder;
     const auto file = folder.path() / "journal.jsonl";
     {
@@ -87,6 +87,32 @@ TEST(Journal, ATornLastRecordIsDroppedWithAWarning) {
     EXPECT_NE(warnings[0].to_string().find("journal.jsonl:2"), std::string::npos) << warnings[0].to_string();
     journal.add(grasp_at(0.2));
     EXPECT_EQ(Journal(file).grasps().size(), 2u) << "the torn bytes were cut, so the next record starts clean";
+    std::ifstream aside(folder.path() / "journal.jsonl.torn");
+    std::string kept((std::istreambuf_iterator<char>(aside)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(kept, R"({"op":"add","grasp":{"sequ)") << "no byte is destroyed: the torn tail is moved aside";
+    EXPECT_NE(warnings[0].message.find("journal.jsonl.torn"), std::string::npos) << warnings[0].message;
+}
+
+// A record complete but for its newline was written whole; only the line end is missing. It is kept.
+TEST(Journal, ALastRecordMissingOnlyItsNewlineIsKept) {
+    harness::TemporaryFolder folder;
+    const auto file = folder.path() / "journal.jsonl";
+    std::string second;
+    {
+        Journal journal(file);
+        journal.add(grasp_at(0.1));
+        journal.add(grasp_at(0.2));
+    }
+    std::filesystem::resize_file(file, std::filesystem::file_size(file) - 1);  // the last '\n'
+    std::vector<Diagnostic> warnings;
+    {
+        Journal journal(file, &warnings);
+        ASSERT_EQ(journal.grasps().size(), 2u);
+        EXPECT_TRUE(warnings.empty()) << warnings.front().to_string();
+        journal.add(grasp_at(0.3));
+    }
+    EXPECT_EQ(Journal(file).grasps().size(), 3u) << "the next record starts on a line of its own";
+    EXPECT_FALSE(std::filesystem::exists(folder.path() / "journal.jsonl.torn"));
 }
 
 TEST(Journal, ACorruptRecordInTheMiddleIsRefusedWithItsLine) {

@@ -1,8 +1,9 @@
 // The taught grasps of a mimic-grasping session, made durable one by one (docs/domain.md §4: no grasp acknowledged to
 // the tool may be lost). Every change is one JSON line appended to the journal and fsync'ed before the call returns, so
 // after a crash, kill -9 or power cut the session reopens with every grasp the tool was told about. A line torn by the
-// crash itself (the last one, without its newline) is dropped with a warning; anything else unreadable is an error that
-// names the line, and the journal is left as it was.
+// crash itself (the last one, without its newline, unparseable) is moved aside to <journal>.torn with a warning; a last
+// record complete but for its newline is kept. Anything else unreadable is an error that names the line, and the
+// journal is left as it was.
 #pragma once
 
 #include <grasp/dataset/candidate.hpp>
@@ -46,6 +47,8 @@ public:
 
 private:
     void append(const nlohmann::json& record);
+    // Replays one record; throws what is wrong with it.
+    void apply(const nlohmann::json& record);
     void replay(std::vector<Diagnostic>* warnings);
 
     std::filesystem::path file_;
