@@ -8,6 +8,8 @@
 
 #include <deque>
 
+#include <spdlog/spdlog.h>
+
 namespace grasp::daemon {
 
 namespace asio = boost::asio;
@@ -193,12 +195,23 @@ struct HttpApi::Impl {
     }
     void accept() {
         acceptor.async_accept([this](beast::error_code error, tcp::socket socket) {
-            if (error) return;  // closed
+            if (error == asio::error::operation_aborted || !acceptor.is_open()) return;  // closed
+            if (error) {
+                // Out of descriptors (EMFILE, ENFILE) or memory: the connection waits in the backlog; try again soon
+                // rather than stop serving.
+                spdlog::warn("graspd API: cannot accept a connection ({}); retrying", error.message());
+                retry.expires_after(std::chrono::milliseconds(100));
+                retry.async_wait([this](beast::error_code timer_error) {
+                    if (!timer_error) accept();
+                });
+                return;
+            }
             std::make_shared<Connection>(std::move(socket), token, handler, events)->start();
             accept();
         });
     }
     tcp::acceptor acceptor;
+    asio::steady_timer retry{acceptor.get_executor()};
     std::string token;
     ApiHandler& handler;
     EventHub& events;
@@ -214,6 +227,7 @@ unsigned short HttpApi::port() const { return impl_->acceptor.local_endpoint().p
 
 void HttpApi::close() {
     beast::error_code ignored;
+    impl_->retry.cancel();
     impl_->acceptor.close(ignored);
 }
 

@@ -10,7 +10,14 @@
 #include <boost/beast/websocket.hpp>
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <future>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
+#include <unistd.h>
 #include <thread>
 
 namespace {
@@ -142,6 +149,33 @@ TEST_F(Api, TheEventStreamSendsTheBacklogThenEachEventAsItHappens) {
     EXPECT_EQ(live["event"], "after");
     EXPECT_EQ(live["seq"], 2);
     ws.close(websocket::close_code::normal);
+}
+
+// Running out of file descriptors (EMFILE) fails one accept; the API must take connections again once they are back.
+TEST_F(Api, AcceptingSurvivesRunningOutOfFileDescriptors) {
+    start();
+    rlimit original{};
+    ASSERT_EQ(::getrlimit(RLIMIT_NOFILE, &original), 0);
+    std::size_t open_now = 0;
+    for ([[maybe_unused]] const auto& fd : std::filesystem::directory_iterator("/proc/self/fd")) ++open_now;
+    rlimit tight = original;
+    tight.rlim_cur = open_now + 8;
+    ASSERT_EQ(::setrlimit(RLIMIT_NOFILE, &tight), 0);
+    std::vector<int> clients;
+    for (int fd; (fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0)) >= 0;) {
+        sockaddr_in address{};
+        address.sin_family = AF_INET;
+        address.sin_port = htons(port());
+        address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        clients.push_back(fd);
+        if (::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the server's accepts meet EMFILE meanwhile
+    for (const int fd : clients) ::close(fd);
+    ASSERT_EQ(::setrlimit(RLIMIT_NOFILE, &original), 0);
+    auto later = std::async(std::launch::async, [this] { return http_call(port(), "GET", "/status").status; });
+    ASSERT_EQ(later.wait_for(std::chrono::seconds(5)), std::future_status::ready) << "the API stopped accepting";
+    EXPECT_EQ(later.get(), 200u);
 }
 
 TEST_F(Api, OnlyTheEventStreamIsAWebSocket) {
