@@ -15,7 +15,12 @@ int main(int argc, char** argv) {
     app.add_option("--config", config_file, "the daemon's YAML configuration")->required()->check(CLI::ExistingFile);
     app.add_option("--plugin-dir", plugin_dirs, "more folders to find plugins in");
     app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->capture_default_str();
-    CLI11_PARSE(app, argc, argv);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int help = app.exit(e);  // prints the help, or the error and a pointer to --help
+        return e.get_exit_code() == 0 ? help : 2;
+    }
     try {
         grasp::configure_logging(grasp::parse_log_level(log_level));
         std::vector<std::filesystem::path> dirs(plugin_dirs.begin(), plugin_dirs.end());

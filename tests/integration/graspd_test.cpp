@@ -349,6 +349,21 @@ TEST_F(Cell, ABadConfigurationNamesFileLineAndKey) {
     EXPECT_NE(no_token.standard_error.find("needs api/token"), std::string::npos) << no_token.standard_error;
 }
 
+// Usage errors are exit code 2, as for grasp (CLI11's own codes, 105 and up, mean nothing to a service manager).
+TEST_F(Cell, UsageErrorsExitWithTwoAndSayWhy) {
+    const std::string graspd = harness::program("graspd").string();
+    const ProcessResult unknown = run_process({graspd, "--config", (dir() / "graspd.yaml").string(), "--colour"});
+    EXPECT_EQ(unknown.exit_code, 2);
+    EXPECT_NE(unknown.standard_error.find("--colour"), std::string::npos) << unknown.standard_error;
+    const ProcessResult missing = run_process({graspd});
+    EXPECT_EQ(missing.exit_code, 2);
+    EXPECT_NE(missing.standard_error.find("--config is required"), std::string::npos) << missing.standard_error;
+    const ProcessResult absent = run_process({graspd, "--config", (dir() / "absent.yaml").string()});
+    EXPECT_EQ(absent.exit_code, 2);
+    EXPECT_NE(absent.standard_error.find("absent.yaml"), std::string::npos) << absent.standard_error;
+    EXPECT_EQ(run_process({graspd, "--help"}).exit_code, 0);
+}
+
 TEST_F(Cell, WithATokenEveryRequestMustCarryIt) {
     write("graspd.yaml", config_ + "  token: s3cret\n");
     ASSERT_NO_FATAL_FAILURE(start_daemon());
