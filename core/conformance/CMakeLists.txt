@@ -5,5 +5,5 @@ grasp_add_component(conformance
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE grasp_config grasp_dataset grasp_plugins grasp_util)
 if(GRASP_BUILD_TESTS)
-  grasp_add_component_test(conformance SOURCES tests/check_table_test.cpp LINK grasp_test_support)
+  grasp_add_component_test(conformance SOURCES tests/check_table_test.cpp tests/runner_test.cpp LINK grasp_test_support)
 endif()

@@ -54,8 +54,10 @@ bool PluginReport::passed() const {
            std::any_of(checks.begin(), checks.end(), [](const CheckResult& c) { return c.outcome == Outcome::pass; });
 }
 
-PluginReport run_suite(const std::filesystem::path& plugin, const RunOptions& options) {
-    PluginReport report{plugin, {}};
+PluginReport run_suite(const std::filesystem::path& named, const RunOptions& options) {
+    PluginReport report{named, {}};
+    // An absolute path: dlopen searches the system's library path for a name without a slash.
+    const std::filesystem::path plugin = std::filesystem::absolute(named);
     std::map<std::string, Outcome> outcomes;
     std::map<std::string, bool> blocked;  // failed, or skipped because of a failure
     for (const CheckSpec& check : all_checks()) {

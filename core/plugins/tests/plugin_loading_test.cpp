@@ -36,6 +36,20 @@ TEST(PluginLibrary, OpensABuiltinAndCreatesAnInstance) {
     EXPECT_THROW(instance.interface<grasp_synthesis_interface>(GRASP_SYNTHESIS_INTERFACE_ID), PluginError);
 }
 
+// dlopen searches the system's library path for a name without a slash: `grasp conformance libm.so.6` would test
+// the system's libm, and a plugin named by its bare file name in the current folder would not load.
+TEST(PluginLibrary, ABareFileNameIsTheFileInTheCurrentFolderNotASystemLibrary) {
+    const fs::path before = fs::current_path();
+    fs::current_path(harness::builtin_plugin("grasp_scoring_euclidean").parent_path());
+    std::shared_ptr<PluginLibrary> local;
+    EXPECT_NO_THROW(local = PluginLibrary::open("grasp_scoring_euclidean.so"));
+    const std::string system = open_error("libm.so.6");
+    fs::current_path(before);
+    ASSERT_TRUE(local);
+    EXPECT_EQ(local->descriptors().size(), 1u);
+    EXPECT_NE(system.find("cannot load"), std::string::npos) << "libm.so.6 is not in the plugin folder: " << system;
+}
+
 TEST(PluginLibrary, AnInstanceKeepsItsLibraryLoaded) {
     auto instance = harness::make_instance(harness::builtin_plugin("grasp_scoring_euclidean"));
     // No other reference to the library is left: calling into it must still work.
