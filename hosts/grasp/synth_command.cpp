@@ -51,7 +51,13 @@ void add_synth_command(CLI::App& app, Globals& globals) {
         const auto files = plugins::find_plugin_files(plugins::plugin_search_dirs(globals.plugin_dirs));
         const auto catalog = plugins::Catalog::scan(files, std::chrono::seconds(5), installation::probe_helper());
         synthesis::Job job = synthesis::load_job(options->config, catalog);
-        if (!options->output.empty()) job.output = options->output;
+        if (!options->output.empty()) {
+            if (const auto input = synthesis::input_named_by(job, options->output)) {
+                throw CLI::ValidationError("--output", "'" + options->output.string() + "' is the " + *input +
+                                                           ": writing it would overwrite it");
+            }
+            job.output = options->output;
+        }
         if (options->seed) job.seed = *options->seed;
 
         auto cancelled = std::make_shared<std::atomic<bool>>(false);

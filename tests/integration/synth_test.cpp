@@ -69,6 +69,24 @@ TEST(Synth, BadJobsNameFileLineAndKey) {
     EXPECT_FALSE(fs::exists(folder.path() / "job.dataset.yaml")) << "nothing is written for a bad job";
 }
 
+TEST(Synth, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
+    harness::TemporaryFolder folder;
+    const auto job = folder.path() / "job.yaml";
+    const std::string text = "plugin: surface_sampler\nmesh: scenes/support_bracket_table/support_bracket.stl\n";
+    write(job, text);
+    ProcessResult r = harness::run_grasp({"synth", job.string(), "-o", job.string()});
+    EXPECT_EQ(r.exit_code, 2) << r.standard_error;
+    EXPECT_NE(r.standard_error.find("is the job file: writing it would overwrite it"), std::string::npos)
+        << r.standard_error;
+    write(job, text + "output: ./job.yaml\n");
+    r = harness::run_grasp({"synth", job.string()});
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_NE(r.standard_error.find(":3:9: error: output: is the job file"), std::string::npos) << r.standard_error;
+    std::ifstream kept(job);
+    EXPECT_EQ(std::string((std::istreambuf_iterator<char>(kept)), std::istreambuf_iterator<char>()),
+              text + "output: ./job.yaml\n");
+}
+
 }  // namespace
 
 // The antipodal plugin's output is a dataset a cell can use: it validates, flows through the thesis' post-processing

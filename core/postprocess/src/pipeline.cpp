@@ -1,5 +1,7 @@
 #include <grasp/postprocess/pipeline.hpp>
 
+#include <grasp/util/atomic_file.hpp>
+
 #include <grasp/config/plugin_config.hpp>
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/dataset/io.hpp>
@@ -45,6 +47,14 @@ public:
             output.empty() ? folder / (file_.stem().string() + ".output.yaml") : resolve(folder, output);
         if (const std::string log = text(root, "output_log_path"); !log.empty())
             pipeline.log_file = resolve(folder, log);
+        // Outputs must not overwrite the configuration they come from, or each other.
+        const char* overwrites = "is the pipeline file itself: writing it would overwrite this configuration";
+        if (is_same_file(pipeline.output_file, file_)) error(root["output_file_path"], "output_file_path", overwrites);
+        if (pipeline.log_file && is_same_file(*pipeline.log_file, file_)) {
+            error(root["output_log_path"], "output_log_path", overwrites);
+        } else if (pipeline.log_file && is_same_file(*pipeline.log_file, pipeline.output_file)) {
+            error(root["output_log_path"], "output_log_path", "is the output dataset (output_file_path) too");
+        }
         pipeline.append = flag(root, "apm_mode");
         read_level(root, pipeline);
         read_steps(root, pipeline);

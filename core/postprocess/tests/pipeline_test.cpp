@@ -106,6 +106,25 @@ TEST(Pipeline, BadConfigsGetFileLineAndKey) {
     EXPECT_TRUE(has(f + ":12:3: error: pipeline/1_TCP_ANGLE_TWIN: order 1 is already used by 1_DISTANCE_FILTER"));
 }
 
+TEST(Pipeline, OutputsThatWouldOverwriteTheConfigurationAreRefused) {
+    Workspace workspace;
+    const std::string steps = std::string("pipeline:\n") + loader;
+    auto first_error = [&](const std::string& head) {
+        const auto lines = errors_of(workspace.write(head + steps));
+        return lines.empty() ? std::string("accepted") : lines.front();
+    };
+    EXPECT_NE(first_error("output_file_path: pipeline.yaml\n")
+                  .find(":1:19: error: output_file_path: is the pipeline file itself"),
+              std::string::npos)
+        << first_error("output_file_path: pipeline.yaml\n");
+    EXPECT_NE(first_error("output_log_path: ./pipeline.yaml\n").find("output_log_path: is the pipeline file itself"),
+              std::string::npos);
+    EXPECT_NE(first_error("output_file_path: out.yaml\noutput_log_path: out.yaml\n")
+                  .find(":2:18: error: output_log_path: is the output dataset"),
+              std::string::npos)
+        << first_error("output_file_path: out.yaml\noutput_log_path: out.yaml\n");
+}
+
 TEST(Pipeline, TheFirstStepMustBeALoader) {
     Workspace workspace;
     const auto lines =

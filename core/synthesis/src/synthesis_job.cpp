@@ -5,6 +5,7 @@
 #include <grasp/plugins/candidate_views.hpp>
 #include <grasp/plugins/instance.hpp>
 #include <grasp/scene/scene_files.hpp>
+#include <grasp/util/atomic_file.hpp>
 #include <grasp/util/installation.hpp>
 
 #include <algorithm>
@@ -14,6 +15,12 @@
 namespace grasp::synthesis {
 
 namespace fs = std::filesystem;
+
+std::optional<std::string> input_named_by(const Job& job, const fs::path& output) {
+    if (is_same_file(output, job.file)) return "job file";
+    if (!job.mesh.empty() && is_same_file(output, job.mesh)) return "object model (mesh)";
+    return std::nullopt;
+}
 
 namespace {
 
@@ -57,6 +64,9 @@ public:
         const YAML::Node output = root["output"];
         job.output = output && output.IsScalar() ? beside(output.Scalar())
                                                  : file_.parent_path() / (file_.stem().string() + ".dataset.yaml");
+        if (const auto input = input_named_by(job, job.output)) {
+            error(output ? output : root, "output", "is the " + *input + ": writing it would overwrite it");
+        }
         if (has_errors(diagnostics_)) throw InputError(diagnostics_);
         return job;
     }

@@ -107,4 +107,12 @@ void write_file_atomically(const std::filesystem::path& requested, std::string_v
     if (directory.get() >= 0) ::fsync(directory.get());
 }
 
+bool is_same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
+    std::error_code error;
+    if (std::filesystem::exists(a, error) && std::filesystem::exists(b, error)) {
+        return std::filesystem::equivalent(a, b, error);
+    }
+    return std::filesystem::weakly_canonical(a, error) == std::filesystem::weakly_canonical(b, error);
+}
+
 }  // namespace grasp

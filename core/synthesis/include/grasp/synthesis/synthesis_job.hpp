@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string_view>
 
 namespace grasp::synthesis {
@@ -29,8 +30,12 @@ struct Job {
     std::filesystem::path output;
 };
 
-// Relative paths resolve beside the file, then among the shipped configs. Throws InputError with every problem.
+// Relative paths resolve beside the file, then among the shipped configs. Throws InputError with every problem
+// (an output that is one of the job's inputs among them).
 Job load_job(const std::filesystem::path& file, const plugins::Catalog& catalog);
+
+// Which of the job's inputs `output` is ("job file", "object model"), if any: writing there would destroy it.
+std::optional<std::string> input_named_by(const Job& job, const std::filesystem::path& output);
 
 struct Run {
     dataset::Dataset dataset;

@@ -13,4 +13,8 @@ namespace grasp {
 // the target is then left untouched.
 void write_file_atomically(const std::filesystem::path& target, std::string_view contents);
 
+// Whether two paths name the same file (through links, "..", or hard links), whether or not it exists yet: an output
+// that is one of a command's inputs would overwrite what the user wrote.
+bool is_same_file(const std::filesystem::path& a, const std::filesystem::path& b);
+
 }  // namespace grasp
