@@ -184,15 +184,16 @@ private:
                                                      number(node, "z", key), number(node, "w", key)};
         if (!q[0] || !q[1] || !q[2] || !q[3]) return;
         const Eigen::Quaterniond orientation(*q[3], *q[0], *q[1], *q[2]);
-        const double norm = orientation.norm();
-        if (norm == 0.0) {
+        // stableNorm scales before squaring, so huge and tiny components keep their direction.
+        const double norm = orientation.coeffs().stableNorm();
+        if (!(norm > 0.0) || !std::isfinite(norm)) {
             error(node, key.str(), "the quaternion is zero; a rotation needs a unit quaternion");
             return;
         }
         candidate.pose.orientation = orientation;
         if (std::abs(norm - 1.0) > unit_norm_tolerance) {
             warn(node, key.str(), "the quaternion has norm " + format_number(norm) + "; normalised");
-            candidate.pose.orientation.normalize();
+            candidate.pose.orientation.coeffs() /= norm;
         }
     }
 

@@ -202,6 +202,20 @@ TEST(DatasetErrors, ZeroQuaternionIsAnErrorAndANonUnitOneIsNormalised) {
     EXPECT_EQ(scaled.dataset.candidates.at(0).pose.orientation.w(), 1.0);
 }
 
+// Squaring 1e200 overflows: a naive norm is infinite and the "normalised" quaternion all zeros, which the writer
+// then writes and the reader refuses. Huge or tiny, the direction is a rotation.
+TEST(DatasetErrors, AQuaternionOfHugeOrTinyNumbersIsNormalisedNotZeroed) {
+    for (const char* scale : {"1e200", "1e-200"}) {
+        const ReadResult r = read(std::string("candidate_0:\n  method: {type: 1}\n  gripper: {type: 1}\n"
+                                              "  position: {x: 0, y: 0, z: 0}\n  orientation: {x: ") +
+                                  scale + ", y: " + scale + ", z: 0, w: 0}\n");
+        ASSERT_FALSE(has_errors(r.diagnostics)) << scale;
+        const Eigen::Quaterniond& q = r.dataset.candidates.at(0).pose.orientation;
+        EXPECT_NEAR(q.x(), std::sqrt(0.5), 1e-15) << scale;
+        EXPECT_NEAR(q.y(), std::sqrt(0.5), 1e-15) << scale;
+    }
+}
+
 TEST(DatasetErrors, BadIdsSyntaxAndShapes) {
     EXPECT_NE(find(read("candidate_007:\n  method: {type: 1}\n").diagnostics, Severity::error, "candidate_007"),
               nullptr);

@@ -53,8 +53,10 @@ std::array<double, count> numbers(const nlohmann::json& value, const std::string
 
 Pose make_pose(const std::array<double, 3>& p, const std::array<double, 4>& q, const std::string& key) {
     const Eigen::Quaterniond orientation(q[3], q[0], q[1], q[2]);
-    if (!(orientation.norm() > 1e-12)) throw PoseError(key, "must be a non-zero quaternion");
-    return {{p[0], p[1], p[2]}, orientation.normalized()};
+    // stableNorm scales before squaring: [1e200, 1e200, 0, 0] has a norm, and a direction.
+    const double norm = orientation.coeffs().stableNorm();
+    if (!(norm > 0.0) || !std::isfinite(norm)) throw PoseError(key, "must be a non-zero quaternion");
+    return {{p[0], p[1], p[2]}, Eigen::Quaterniond(orientation.coeffs() / norm)};
 }
 
 }  // namespace

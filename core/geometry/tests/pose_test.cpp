@@ -129,6 +129,16 @@ TEST(PoseJson, RoundTripsAndFillsWhatIsMissing) {
     EXPECT_NEAR(pose_from_json({{"orientation", {0, 0, 2, 2}}}, "p").orientation.z(), std::sqrt(0.5), 1e-15);
 }
 
+// A naive norm of [1e200, 1e200, 0, 0] overflows and "normalises" to zeros: a robot would get no rotation.
+TEST(PoseJson, HugeAndTinyQuaternionsNormaliseToTheirDirection) {
+    for (const double scale : {1e200, 1e-200}) {
+        const Pose pose = pose_from_json({0, 0, 0, scale, scale, 0, 0}, "object_pose");
+        EXPECT_NEAR(pose.orientation.x(), std::sqrt(0.5), 1e-15) << scale;
+        EXPECT_NEAR(pose.orientation.y(), std::sqrt(0.5), 1e-15) << scale;
+    }
+    EXPECT_THROW(pose_from_json({0, 0, 0, 0, 0, 0, 0}, "object_pose"), PoseError);
+}
+
 TEST(PoseJson, NamesTheKeyOfWhatIsWrong) {
     const auto message = [](const nlohmann::json& value) -> std::string {
         try {
