@@ -7,4 +7,4 @@ mesh_scale: 0.0254
 gripper: grippers/small_bellows.yaml
 max_candidates: 300
 seed: 1
-output: featuretype_bellows_suction.yaml
+output: featuretype_bellows_suction.dataset.yaml

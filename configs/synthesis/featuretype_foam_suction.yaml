@@ -7,4 +7,4 @@ mesh_scale: 0.0254
 gripper: grippers/fm_sw_76x22_like.yaml
 max_candidates: 300
 seed: 1
-output: featuretype_foam_suction.yaml
+output: featuretype_foam_suction.dataset.yaml

@@ -7,4 +7,4 @@ mesh_scale: 1.0
 gripper: grippers/robotiq_2f_85.yaml
 max_candidates: 300
 seed: 1
-output: fuze_bottle_2f85_antipodal.yaml
+output: fuze_bottle_2f85_antipodal.dataset.yaml

@@ -7,4 +7,4 @@ mesh_scale: 1.0
 gripper: grippers/small_bellows.yaml
 max_candidates: 300
 seed: 1
-output: fuze_bottle_bellows_suction.yaml
+output: fuze_bottle_bellows_suction.dataset.yaml

@@ -8,4 +8,4 @@ mesh_scale: 0.001
 gripper: grippers/small_bellows.yaml
 max_candidates: 300
 seed: 1
-output: plate_holes_bellows_suction.yaml
+output: plate_holes_bellows_suction.dataset.yaml

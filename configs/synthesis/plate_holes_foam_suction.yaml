@@ -7,4 +7,4 @@ mesh_scale: 0.001
 gripper: grippers/fm_sw_76x22_like.yaml
 max_candidates: 300
 seed: 1
-output: plate_holes_foam_suction.yaml
+output: plate_holes_foam_suction.dataset.yaml

@@ -7,4 +7,4 @@ mesh_scale: 0.012
 gripper: grippers/robotiq_2f_85.yaml
 max_candidates: 300
 seed: 1
-output: rod_2f85_antipodal.yaml
+output: rod_2f85_antipodal.dataset.yaml

@@ -7,4 +7,4 @@ mesh_scale: 0.012
 gripper: grippers/hgpc_16_a_like.yaml
 max_candidates: 300
 seed: 1
-output: rod_hgpc_antipodal.yaml
+output: rod_hgpc_antipodal.dataset.yaml

@@ -7,4 +7,4 @@ mesh_scale: 0.1
 gripper: grippers/robotiq_2f_140.yaml
 max_candidates: 300
 seed: 1
-output: support_bracket_2f140_antipodal.yaml
+output: support_bracket_2f140_antipodal.dataset.yaml

@@ -7,4 +7,4 @@ mesh_scale: 0.1
 gripper: grippers/small_bellows.yaml
 max_candidates: 300
 seed: 1
-output: support_bracket_bellows_suction.yaml
+output: support_bracket_bellows_suction.dataset.yaml

@@ -69,6 +69,18 @@ TEST(Synth, BadJobsNameFileLineAndKey) {
     EXPECT_FALSE(fs::exists(folder.path() / "job.dataset.yaml")) << "nothing is written for a bad job";
 }
 
+TEST(Synth, AnUnboundedCandidateCountIsRefusedBeforeAnythingRuns) {
+    harness::TemporaryFolder folder;
+    const auto job = folder.path() / "job.yaml";
+    write(job,
+          "plugin: surface_sampler\nmesh: scenes/support_bracket_table/support_bracket.stl\n"
+          "max_candidates: 99999999999\n");
+    const ProcessResult r = harness::run_grasp({"synth", job.string()});
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_NE(r.standard_error.find(":3:17: error: max_candidates: at most 10000000"), std::string::npos)
+        << r.standard_error;
+}
+
 TEST(Synth, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
     harness::TemporaryFolder folder;
     const auto job = folder.path() / "job.yaml";

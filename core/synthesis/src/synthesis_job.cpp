@@ -11,10 +11,14 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <limits>
 
 namespace grasp::synthesis {
 
 namespace fs = std::filesystem;
+
+// Ten million candidates: about 5 GB of YAML and several of memory, far beyond any cell's use.
+constexpr long long max_candidates_limit = 10'000'000;
 
 std::optional<std::string> input_named_by(const Job& job, const fs::path& output) {
     if (is_same_file(output, job.file)) return "job file";
@@ -58,7 +62,9 @@ public:
                 diagnostics_.insert(diagnostics_.end(), e.diagnostics().begin(), e.diagnostics().end());
             }
         }
-        job.max_candidates = static_cast<uint64_t>(integer(root, "max_candidates", 1000, 1));
+        job.max_candidates = static_cast<uint64_t>(
+            integer(root, "max_candidates", 1000, 1, max_candidates_limit,
+                    " (every candidate is held in memory and written as YAML, about 0.5 KB each)"));
         job.min_quality = number(root, "min_quality", 0.0);
         job.seed = static_cast<uint64_t>(integer(root, "seed", 1, 0));
         const YAML::Node output = root["output"];
@@ -129,12 +135,17 @@ private:
         return value;
     }
 
-    long long integer(const YAML::Node& root, const std::string& key, long long fallback, long long minimum) {
+    long long integer(const YAML::Node& root, const std::string& key, long long fallback, long long minimum,
+                      long long maximum = std::numeric_limits<long long>::max(), const char* why = "") {
         const YAML::Node node = root[key];
         if (!node || node.IsNull()) return fallback;
         long long value = 0;
         if (!config::parse_integer(node, value) || value < minimum) {
             error(node, key, "expected an integer of at least " + std::to_string(minimum));
+            return fallback;
+        }
+        if (value > maximum) {
+            error(node, key, "at most " + std::to_string(maximum) + why);
             return fallback;
         }
         return value;
