@@ -2,6 +2,7 @@
 
 #include <grasp/config/json_schema.hpp>
 #include <grasp/config/yaml_file.hpp>
+#include <grasp/util/diagnostic.hpp>
 
 #include <algorithm>
 #include <tuple>
@@ -23,8 +24,17 @@ nlohmann::json scalar_to_json(const YAML::Node& node) {
     return text;
 }
 
+// A YAML alias is a reference, but JSON is a tree: nine levels of ten aliases each expand 2 KB of YAML into a billion
+// values. No plugin configuration comes near this many.
+constexpr std::size_t max_values = 1'000'000;
+
 void convert(const YAML::Node& node, const std::filesystem::path& file, const std::string& pointer, LocatedJson& out,
              nlohmann::json& target) {
+    if (out.locations.size() >= max_values) {
+        throw InputError({{Severity::error, location_of(node, file), pointer.empty() ? "" : pointer.substr(1),
+                           "the configuration expands to more than " + std::to_string(max_values) +
+                               " values (YAML aliases repeat what they name in full)"}});
+    }
     out.locations[pointer] = location_of(node, file);
     switch (node.Type()) {
     case YAML::NodeType::Map:

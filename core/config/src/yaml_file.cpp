@@ -5,6 +5,8 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
+#include <string_view>
 
 namespace grasp::config {
 
@@ -27,7 +29,64 @@ std::string read_text_file(const std::filesystem::path& file) {
     return text;
 }
 
+namespace {
+
+// yaml-cpp recurses once per level of nesting: a hostile file a few thousand levels deep overflows the stack, and from
+// about 600 it fails with "bad file". No configuration or dataset nests more than a few dozen levels, so deeper flow
+// collections ([ and {, outside quotes and comments) and "- - -" runs are refused first, where they start.
+constexpr int max_nesting = 256;
+
+std::optional<SourceLocation> too_deep(std::string_view text, const std::filesystem::path& file) {
+    int flow = 0, line = 1, column = 0, dashes = 0;
+    bool line_start = true;
+    char quote = 0;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        ++column;
+        if (c == '\n') {
+            ++line;
+            column = 0;
+            line_start = true;
+            dashes = 0;
+            if (quote == '\'') quote = 0;  // a single-quoted scalar may span lines; this guard does not need to know
+            continue;
+        }
+        if (quote != 0) {
+            if (quote == '"' && c == '\\') {
+                ++i;
+                ++column;
+            } else if (c == quote) {
+                quote = 0;
+            }
+            continue;
+        }
+        if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n')) {
+            while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+            continue;
+        }
+        if (line_start && c == '-' && (i + 1 == text.size() || text[i + 1] == ' ' || text[i + 1] == '\n')) {
+            ++dashes;
+        } else if (c == '"' || c == '\'') {
+            quote = c;
+        } else if (c == '[' || c == '{') {
+            ++flow;
+        } else if ((c == ']' || c == '}') && flow > 0) {
+            --flow;
+        }
+        if (c != ' ' && c != '-') line_start = false;
+        if (flow + dashes > max_nesting) return SourceLocation{file, line, column};
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
 YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file) {
+    if (const auto where = too_deep(text, file)) {
+        throw InputError({Diagnostic{Severity::error, *where, "",
+                                     "nested more than " + std::to_string(max_nesting) +
+                                         " levels deep; no configuration or dataset needs that many"}});
+    }
     try {
         return YAML::Load(text);
     } catch (const YAML::Exception& e) {

@@ -26,6 +26,45 @@ TEST(PluginConfig, YamlScalarsFollowTheCoreSchema) {
                                               "g": [1, "x"], "h": -300.0})"));
 }
 
+// Nine levels of ten aliases: 2 KB of YAML that a naive conversion expands into a billion values (gigabytes).
+TEST(PluginConfig, AnAliasBombIsRefusedNotExpanded) {
+    std::string bomb = "a: &a [x, x, x, x, x, x, x, x, x, x]\n";
+    for (char level = 'b'; level <= 'j'; ++level) {
+        const char previous = static_cast<char>(level - 1);
+        bomb += std::string(1, level) + ": &" + level + " [";
+        for (int i = 0; i < 10; ++i) bomb += std::string(i ? ", " : "") + "*" + previous;
+        bomb += "]\n";
+    }
+    const YAML::Node node = config::parse_yaml(bomb, "bomb.yaml");
+    try {
+        config::yaml_to_json(node, "bomb.yaml");
+        FAIL() << "expected an InputError";
+    } catch (const InputError& e) {
+        ASSERT_FALSE(e.diagnostics().empty());
+        EXPECT_NE(e.diagnostics()[0].message.find("more than 1000000 values"), std::string::npos);
+        EXPECT_EQ(e.diagnostics()[0].location.file, "bomb.yaml");
+    }
+}
+
+// yaml-cpp recurses per level: 75,000 nested lists (150 KB) overflowed the stack; 600 said "bad file".
+TEST(PluginConfig, NestingDeeperThanAnyConfigurationIsRefusedWhereItStarts) {
+    for (const std::size_t levels : {600u, 75000u}) {
+        const std::string deep = "config: " + std::string(levels, '[') + std::string(levels, ']') + "\n";
+        try {
+            config::parse_yaml(deep, "deep.yaml");
+            FAIL() << "expected an InputError";
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.diagnostics()[0].to_string(),
+                      "deep.yaml:1:265: error: nested more than 256 levels deep; no configuration or dataset needs "
+                      "that many");
+        }
+    }
+    EXPECT_NO_THROW(config::parse_yaml("a: [[[1]]]\nb: '[[[[[[[[[[[[[[[[['\n# [[[[[[[[[[[[[[\n", "fine.yaml"));
+    std::string dashes;
+    for (int i = 0; i < 300; ++i) dashes += "- ";
+    EXPECT_THROW(config::parse_yaml(dashes + "x\n", "dashes.yaml"), InputError) << "block sequences on one line";
+}
+
 TEST(PluginConfig, ViolationsNameFileLineAndTheFullKey) {
     const YAML::Node pipeline = config::parse_yaml(
         "pipeline:\n  1_STEP:\n    weight: 0.5\n    frame: 3\n    leaf_sizes: [0.01, big]\n    wieght: 2\n",

@@ -173,6 +173,7 @@ void Document::for_each_entry(const std::function<void(Ref, Ref)>& entry) {
 }
 
 uint32_t Document::parse_block_map(int indent) {
+    const Nesting level(depth_);
     Node map;
     map.kind = Node::Kind::map;
     map.line = line_;
@@ -245,6 +246,7 @@ uint32_t Document::parse_inline_value(bool in_flow) {
 }
 
 uint32_t Document::parse_flow_map() {
+    const Nesting level(depth_);
     Node map = node_here(Node::Kind::map);
     advance();  // {
     skip_spaces(true);
@@ -279,6 +281,7 @@ uint32_t Document::parse_flow_map() {
 }
 
 uint32_t Document::parse_flow_sequence() {
+    const Nesting level(depth_);
     Node sequence = node_here(Node::Kind::sequence);
     advance();  // [
     skip_spaces(true);

@@ -99,6 +99,19 @@ private:
     char peek() const { return position_ < text_.size() ? text_[position_] : '\0'; }
     void advance();
     [[noreturn]] static void unsupported() { throw Unsupported{}; }
+    // Counts one level of nesting while it lives; deeper than any dataset is yaml-cpp's to judge (the recursion here
+    // would overflow the stack on a hostile file).
+    struct Nesting {
+        explicit Nesting(int& depth) : depth_(depth) {
+            if (++depth_ > max_depth) unsupported();
+        }
+        ~Nesting() { --depth_; }
+        Nesting(const Nesting&) = delete;
+        Nesting& operator=(const Nesting&) = delete;
+        static constexpr int max_depth = 64;
+        int& depth_;
+    };
+    int depth_ = 0;
 
     std::string_view text_;
     std::size_t position_ = 0;

@@ -216,6 +216,15 @@ TEST(DatasetErrors, AQuaternionOfHugeOrTinyNumbersIsNormalisedNotZeroed) {
     }
 }
 
+// 75,000 nested lists overflowed the fast reader's recursion (SIGSEGV); now both readers stop where it gets too deep.
+TEST(DatasetErrors, NestingDeeperThanADatasetIsAnErrorNotACrash) {
+    const ReadResult r = read("candidate_0: " + std::string(75000, '[') + std::string(75000, ']') + "\n");
+    ASSERT_TRUE(has_errors(r.diagnostics));
+    EXPECT_NE(r.diagnostics[0].message.find("nested more than 256 levels"), std::string::npos)
+        << r.diagnostics[0].to_string();
+    EXPECT_EQ(r.diagnostics[0].location.line, 1);
+}
+
 TEST(DatasetErrors, BadIdsSyntaxAndShapes) {
     EXPECT_NE(find(read("candidate_007:\n  method: {type: 1}\n").diagnostics, Severity::error, "candidate_007"),
               nullptr);
