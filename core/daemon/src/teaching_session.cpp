@@ -83,13 +83,16 @@ void TeachingSession::on_tool_event(const tool_link::ToolEvent& e) {
         }
         tool_.send(handler_protocol::type::get_state, {});
         break;
-    case Kind::state_report:
+    case Kind::state_report: {
+        const bool first_on_this_connection = !tool_state_.has_value();
         tool_state_ = e.state;
         note("tool_state", tool_link::state_name(e.state), {{"state", tool_link::state_name(e.state)}});
+        if (first_on_this_connection) resolve_pending_answer(e.state);
         if (e.state == handler_protocol::state::waiting_server && phase_ == SessionPhase::teaching) {
             tool_.send(handler_protocol::type::start, {static_cast<uint8_t>(config_.tool.gripper_type)});
         }
         break;
+    }
     case Kind::save_request:
         begin_save();
         break;
@@ -107,8 +110,30 @@ void TeachingSession::on_tool_event(const tool_link::ToolEvent& e) {
     }
 }
 
-void TeachingSession::refuse(uint8_t type, uint8_t reason) {
-    tool_.answer(type, {handler_protocol::result::error, reason});
+void TeachingSession::answer(uint8_t type, uint8_t result, uint8_t reason) {
+    last_answer_ = Answer{type, result, reason};
+    tool_.answer(type, {result, reason});
+}
+
+void TeachingSession::refuse(uint8_t type, uint8_t reason) { answer(type, handler_protocol::result::error, reason); }
+
+// A tool that (re)connects still Saving or Cancelling waits for an answer the old link lost (a pulled cable, a
+// restarted graspd): both buttons are dead until it comes. It gets the answer this session gave, when it gave one
+// for that request, so that it matches what is durable; otherwise a refusal, and the operator saves again.
+void TeachingSession::resolve_pending_answer(uint8_t state) {
+    const bool waits_for_save = state == handler_protocol::state::saving;
+    const bool waits_for_cancel = state == handler_protocol::state::cancelling;
+    if ((!waits_for_save && !waits_for_cancel) || saving_) return;
+    const uint8_t type = waits_for_save ? handler_protocol::type::save_result : handler_protocol::type::cancel_result;
+    const std::string request = waits_for_save ? "save" : "cancel";
+    if (last_answer_ && last_answer_->type == type) {
+        answer(type, last_answer_->result, last_answer_->reason);
+        note("answer_resent", "the tool reconnected waiting for its " + request + "'s answer: sent again");
+        return;
+    }
+    refuse(type, handler_protocol::reason::internal);
+    note("answer_lost",
+         "the tool reconnected waiting for the answer to a " + request + " this session never saw: refused");
 }
 
 void TeachingSession::begin_save() {
@@ -157,8 +182,7 @@ void TeachingSession::finish_save(Clock::time_point requested, const Localiser::
     try {
         const teaching::TaughtGrasp& stored = journal_->add(std::move(g));
         export_dataset();
-        tool_.answer(handler_protocol::type::save_result,
-                     {handler_protocol::result::success, handler_protocol::reason::none});
+        answer(handler_protocol::type::save_result, handler_protocol::result::success, handler_protocol::reason::none);
         // The acquisition windows are the operator holding still, not the daemon's latency.
         const double windows =
             config_.tool_localiser.acquisition_window_s + config_.object_localiser.acquisition_window_s;
@@ -185,8 +209,8 @@ void TeachingSession::cancel_last() {
             note("cancel_refused", "nothing to cancel");
             return;
         }
-        tool_.answer(handler_protocol::type::cancel_result,
-                     {handler_protocol::result::success, handler_protocol::reason::none});
+        answer(handler_protocol::type::cancel_result, handler_protocol::result::success,
+               handler_protocol::reason::none);
     } catch (const std::exception& e) {
         refuse(handler_protocol::type::cancel_result, handler_protocol::reason::storage_failed);
         note("cancel_refused", std::string("storage failed: ") + e.what());

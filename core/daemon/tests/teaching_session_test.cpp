@@ -220,6 +220,33 @@ TEST_F(Teaching, CancelRemovesTheLastGraspDurablyAndRefusesWhenThereIsNone) {
     EXPECT_EQ(events_of_kind("grasp_removed").back(), "grasp 1 removed by the tool's cancel");
 }
 
+// The cable is pulled (or graspd restarted) between the save request and its answer: the tool reconnects still
+// Saving, its LED blinking blue and both buttons dead, until it hears an answer.
+TEST_F(Teaching, AToolThatReconnectsStillSavingGetsTheAnswerItMissed) {
+    const auto session = open_session();
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::connected));
+    session->on_tool_event(state_report(hp::state::saving));
+    EXPECT_EQ(last().type, hp::type::save_result) << "no save this session knows of: refused, to be repeated";
+    EXPECT_EQ(last().payload, (std::vector<uint8_t>{hp::result::error, hp::reason::internal}));
+
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::save_request));
+    run_until_sent(3);
+    ASSERT_EQ(last().payload[0], hp::result::success);
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::link_lost));  // the answer may not have arrived
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::connected));
+    const std::size_t before = tool.messages.size();
+    session->on_tool_event(state_report(hp::state::saving));
+    ASSERT_GT(tool.messages.size(), before);
+    EXPECT_EQ(last().type, hp::type::save_result);
+    EXPECT_EQ(last().payload, (std::vector<uint8_t>{hp::result::success, hp::reason::none}))
+        << "the grasp is stored: the tool hears success again";
+    EXPECT_EQ(session->grasps().size(), 1u);
+
+    const std::size_t settled = tool.messages.size();
+    session->on_tool_event(state_report(hp::state::saving));  // a report on the same connection: a new save
+    EXPECT_EQ(tool.messages.size(), settled) << "only the first report after a connection is resolved";
+}
+
 TEST_F(Teaching, StoppingResetsTheToolAndStartingAsksItsStateAgain) {
     const auto session = open_session();
     EXPECT_EQ(session->stop_teaching(), SessionPhase::stopped);

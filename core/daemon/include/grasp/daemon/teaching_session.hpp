@@ -71,7 +71,9 @@ private:
     void finish_save(std::chrono::steady_clock::time_point requested, const Localiser::Outcome& tool_pose,
                      const Localiser::Outcome& object_pose);
     void cancel_last();
+    void answer(uint8_t type, uint8_t result, uint8_t reason);
     void refuse(uint8_t type, uint8_t reason);
+    void resolve_pending_answer(uint8_t state);
     void note(const std::string& kind, const std::string& text, nlohmann::json data = nlohmann::json::object());
 
     const DaemonConfig& config_;
@@ -88,6 +90,10 @@ private:
     std::optional<uint8_t> tool_state_;  // as the tool last reported it on this connection
     tool_link::FirmwareInfo firmware_;
     std::vector<double> save_ack_ms_;
+    struct Answer {
+        uint8_t type, result, reason;
+    };
+    std::optional<Answer> last_answer_;  // the last save or cancel answer, for a tool that reconnects without it
 };
 
 }  // namespace grasp::daemon
