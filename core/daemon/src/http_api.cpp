@@ -198,13 +198,19 @@ struct HttpApi::Impl {
             if (error == asio::error::operation_aborted || !acceptor.is_open()) return;  // closed
             if (error) {
                 // Out of descriptors (EMFILE, ENFILE) or memory: the connection waits in the backlog; try again soon
-                // rather than stop serving.
-                spdlog::warn("graspd API: cannot accept a connection ({}); retrying", error.message());
+                // rather than stop serving. Logging waits until accepting works again: a log sink (or a sanitizer's
+                // report) may itself need a descriptor.
+                if (failed_accepts++ == 0) first_accept_error = error;
                 retry.expires_after(std::chrono::milliseconds(100));
                 retry.async_wait([this](beast::error_code timer_error) {
                     if (!timer_error) accept();
                 });
                 return;
+            }
+            if (failed_accepts > 0) {
+                spdlog::warn("graspd API: {} accepts failed ({}) before this one; connections waited meanwhile",
+                             failed_accepts, first_accept_error.message());
+                failed_accepts = 0;
             }
             std::make_shared<Connection>(std::move(socket), token, handler, events)->start();
             accept();
@@ -212,6 +218,8 @@ struct HttpApi::Impl {
     }
     tcp::acceptor acceptor;
     asio::steady_timer retry{acceptor.get_executor()};
+    std::size_t failed_accepts = 0;
+    beast::error_code first_accept_error;
     std::string token;
     ApiHandler& handler;
     EventHub& events;
