@@ -89,7 +89,7 @@ protected:
         write("object.yaml", "position: [0.5, 0.0, 0.02]\norientation: [0, 0, 0, 1]\n");
         write("cascade.yaml", "1_euclidean:\n  weight: 1.0\n");
         config_ = "tool:\n  device: " + cell_.tool_device().string() +
-                  "\n  gripper_type: 1\n  gripper_parameters: [125, 0.085, 0.14, 0.11, 0.14]\n  hold_ms: 600\n"
+                  "\n  gripper_type: 1\n  gripper_parameters: [125, 0.085, 0.14, 0.11, 0.14, 3]\n  hold_ms: 600\n"
                   "localisation:\n  tool:\n    plugin_name: stereo_tracker_tcp\n    plugin_config_file: tracker.yaml\n"
                   "    executor_cmd: " +
                   cell_.tracker_command("--heartbeat 0.1 --noise-mm 0.05 --pose '0.5 0.1 0.3 0 0 0 1'") +
@@ -156,7 +156,7 @@ TEST_F(Cell, TeachRefuseCancelExportAndSelect) {
     const dataset::Dataset exported = dataset::load_dataset(file);
     ASSERT_EQ(exported.candidates.size(), 1u);
     EXPECT_EQ(exported.candidates[0].method_type, 2);
-    EXPECT_EQ(exported.candidates[0].gripper_parameters.size(), 5u);
+    EXPECT_EQ(exported.candidates[0].gripper_parameters.size(), 6u);
     EXPECT_TRUE(exported.candidates[0].pose.position.isApprox(Eigen::Vector3d(0.0, 0.1, 0.28), 1e-3))
         << exported.candidates[0].pose.position.transpose();
 
@@ -245,6 +245,23 @@ TEST_F(Cell, BadRequestsGetFourHundredsNamingTheField) {
     EXPECT_EQ(file.status, 400u) << file.body.dump();
     EXPECT_NE(file.body["error"].get<std::string>().find("absent.yaml"), std::string::npos) << file.body.dump();
     EXPECT_EQ(post(port_, "/datasets", {{"name", "x"}}).body["field"], "file");
+    // Files outside the data folders (here the configuration's folder) are refused alike, existing or not.
+    const json identity = {0, 0, 0, 0, 0, 0, 1};
+    const HttpReply shadow = post(port_, "/select", {{"dataset_file", "/etc/passwd"}, {"object_pose", identity}});
+    const HttpReply nothing =
+        post(port_, "/select", {{"dataset_file", "/etc/no-such-file"}, {"object_pose", identity}});
+    EXPECT_EQ(shadow.status, 400u);
+    EXPECT_EQ(shadow.body["field"], "dataset_file");
+    EXPECT_NE(shadow.body["error"].get<std::string>().find("outside graspd's data folders"), std::string::npos)
+        << shadow.body.dump();
+    const auto after_name = [](const HttpReply& reply) {
+        const std::string error = reply.body["error"];
+        return error.substr(error.find("' is"));
+    };
+    EXPECT_EQ(after_name(nothing), after_name(shadow)) << "no existence oracle: " << nothing.body.dump();
+    const HttpReply climb = post(port_, "/datasets", {{"name", "x"}, {"file", "../../etc/passwd"}});
+    EXPECT_EQ(climb.status, 400u);
+    EXPECT_EQ(climb.body["field"], "file");
     EXPECT_EQ(get(port_, "/status").status, 200u) << "still serving";
 }
 

@@ -1,9 +1,12 @@
 #include <grasp/config/yaml_file.hpp>
 
+#include <grasp/util/file_text.hpp>
+
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
+#include <map>
+#include <set>
 #include <limits>
 #include <optional>
 #include <string_view>
@@ -17,17 +20,7 @@ Diagnostic error_at(const std::filesystem::path& file, int line, int column, con
 
 }  // namespace
 
-std::string read_text_file(const std::filesystem::path& file) {
-    std::ifstream stream(file, std::ios::binary | std::ios::ate);
-    if (!stream) throw InputError({error_at(file, 0, 0, "cannot open the file")});
-    // One read of the whole file: a stringstream copy runs at a tenth of the speed on large datasets.
-    const std::streamoff size = stream.tellg();
-    if (size < 0) throw InputError({error_at(file, 0, 0, "cannot read the file")});
-    std::string text(static_cast<std::size_t>(size), '\0');
-    stream.seekg(0);
-    if (!stream.read(text.data(), size)) throw InputError({error_at(file, 0, 0, "cannot read the file")});
-    return text;
-}
+std::string read_text_file(const std::filesystem::path& file) { return read_whole_file(file); }
 
 namespace {
 
@@ -79,19 +72,65 @@ std::optional<SourceLocation> too_deep(std::string_view text, const std::filesys
     return std::nullopt;
 }
 
+// yaml-cpp keeps every key of a map, and a lookup finds the first: a key written twice would silently lose the
+// second value. Shared (aliased) nodes are visited once, so an alias bomb costs its text, not its expansion.
+void find_duplicate_keys(const YAML::Node& node, const std::filesystem::path& file, const std::string& key,
+                         std::set<int>& visited, std::vector<Diagnostic>& out) {
+    if (!(node.IsMap() || node.IsSequence())) return;
+    if (!node.Mark().is_null() && !visited.insert(node.Mark().pos).second) return;
+    const std::string prefix = key.empty() ? "" : key + "/";
+    if (node.IsSequence()) {
+        for (std::size_t i = 0; i < node.size(); ++i) {
+            find_duplicate_keys(node[i], file, prefix + std::to_string(i), visited, out);
+        }
+        return;
+    }
+    std::map<std::string, YAML::Mark> seen;
+    for (const auto& entry : node) {
+        const std::string name = entry.first.IsScalar() ? entry.first.Scalar() : "?";
+        if (entry.first.IsScalar()) {
+            const auto [first, fresh] = seen.emplace(name, entry.first.Mark());
+            if (!fresh) {
+                const YAML::Mark at = entry.first.Mark();
+                out.push_back(
+                    {Severity::error,
+                     {file, at.line + 1, at.column + 1},
+                     prefix + name,
+                     "key given twice in one map (first at line " + std::to_string(first->second.line + 1) + ")"});
+            }
+        }
+        find_duplicate_keys(entry.second, file, prefix + name, visited, out);
+    }
+}
+
 }  // namespace
 
-YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file) {
+YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file, DuplicateKeys duplicate_keys) {
     if (const auto where = too_deep(text, file)) {
         throw InputError({Diagnostic{Severity::error, *where, "",
                                      "nested more than " + std::to_string(max_nesting) +
                                          " levels deep; no configuration or dataset needs that many"}});
     }
+    std::vector<YAML::Node> documents;
     try {
-        return YAML::Load(text);
+        documents = YAML::LoadAll(text);
     } catch (const YAML::Exception& e) {
         throw InputError({error_at(file, e.mark.line + 1, e.mark.column + 1, "YAML syntax error: " + e.msg)});
     }
+    if (documents.empty()) return YAML::Node();
+    if (documents.size() > 1) {
+        const YAML::Mark second = documents[1].Mark();
+        throw InputError(
+            {error_at(file, second.is_null() ? 0 : second.line + 1, second.is_null() ? 0 : second.column + 1,
+                      "a second YAML document (after ---): a file holds one, and the rest would be "
+                      "ignored")});
+    }
+    if (duplicate_keys == DuplicateKeys::caller_reports) return documents.front();
+    std::vector<Diagnostic> duplicates;
+    std::set<int> visited;
+    find_duplicate_keys(documents.front(), file, "", visited, duplicates);
+    if (!duplicates.empty()) throw InputError(std::move(duplicates));
+    return documents.front();
 }
 
 YAML::Node load_yaml_file(const std::filesystem::path& file) { return parse_yaml(read_text_file(file), file); }

@@ -65,6 +65,27 @@ TEST(PluginConfig, NestingDeeperThanAnyConfigurationIsRefusedWhereItStarts) {
     EXPECT_THROW(config::parse_yaml(dashes + "x\n", "dashes.yaml"), InputError) << "block sequences on one line";
 }
 
+std::string refusal_of(const std::string& text) {
+    try {
+        config::parse_yaml(text, "f.yaml");
+        return "accepted";
+    } catch (const InputError& e) {
+        return e.diagnostics().front().to_string();
+    }
+}
+
+// yaml-cpp keeps the first of two equal keys and the first of two documents; both would drop what the user wrote.
+TEST(PluginConfig, ARepeatedKeyOrASecondDocumentIsRefusedNotDropped) {
+    EXPECT_EQ(refusal_of("a: 1\nb:\n  c: 2\n  c: 3\n"),
+              "f.yaml:4:3: error: b/c: key given twice in one map (first at line 3)");
+    EXPECT_EQ(refusal_of("list:\n  - {x: 1, x: 2}\n"),
+              "f.yaml:2:12: error: list/0/x: key given twice in one map (first at line 2)");
+    EXPECT_EQ(refusal_of("a: 1\n---\nb: 2\n"),
+              "f.yaml:3:1: error: a second YAML document (after ---): a file holds one, and the rest would be ignored");
+    EXPECT_EQ(refusal_of("a: &x {k: 1}\nb: *x\nc: *x\n"), "accepted") << "an alias is the same node, not a repeat";
+    EXPECT_EQ(refusal_of("---\na: 1\n...\n"), "accepted");
+}
+
 TEST(PluginConfig, ViolationsNameFileLineAndTheFullKey) {
     const YAML::Node pipeline = config::parse_yaml(
         "pipeline:\n  1_STEP:\n    weight: 0.5\n    frame: 3\n    leaf_sizes: [0.01, big]\n    wieght: 2\n",

@@ -1,9 +1,12 @@
 #include <grasp/daemon/config.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include <grasp/config/plugin_config.hpp>
 #include <grasp/config/yaml_file.hpp>
+#include <grasp/dataset/registry.hpp>
+#include <grasp/util/installation.hpp>
 
 #include <boost/asio/ip/address.hpp>
 
@@ -91,6 +94,37 @@ public:
         }
         return out;
     }
+    // A misspelt key is an error, not a default silently used instead.
+    void only(const YAML::Node& node, const std::string& key, std::initializer_list<const char*> known) {
+        if (!node || !node.IsMap()) return;
+        for (const auto& entry : node) {
+            const std::string name = entry.first.Scalar();
+            if (std::find_if(known.begin(), known.end(), [&](const char* k) { return name == k; }) != known.end()) {
+                continue;
+            }
+            std::string names;
+            for (const char* k : known) names += (names.empty() ? "" : ", ") + std::string(k);
+            error(entry.first, key.empty() ? name : key + "/" + name, "unknown key (known keys: " + names + ")");
+        }
+    }
+    std::vector<std::filesystem::path> paths(const YAML::Node& parent, const std::string& name,
+                                             const std::string& key) {
+        std::vector<std::filesystem::path> out;
+        const YAML::Node node = parent ? parent[name] : YAML::Node();
+        if (!node) return out;
+        if (!node.IsSequence()) {
+            error(node, key, "expected a list of folders");
+            return out;
+        }
+        for (std::size_t i = 0; i < node.size(); ++i) {
+            if (!node[i].IsScalar() || node[i].Scalar().empty()) {
+                error(node[i], key + "/" + std::to_string(i), "expected a folder's path");
+                continue;
+            }
+            out.push_back(path(node[i].Scalar()));
+        }
+        return out;
+    }
     std::filesystem::path path(const std::string& text) const {
         if (text.empty()) return {};
         const std::filesystem::path p(text);
@@ -117,6 +151,9 @@ LocaliserConfig read_localiser(Reader& r, const YAML::Node& parent, const std::s
     const std::string key = "localisation/" + role;
     const YAML::Node node = r.map(parent, role, key, true);
     if (!node) return c;
+    r.only(node, key,
+           {"plugin_name", "plugin_config_file", "executor_cmd", "terminator_cmd", "ready_timeout_s",
+            "acquisition_window_s", "timeout_s"});
     const std::string name = r.text(node, "plugin_name", key + "/plugin_name", true);
     c.executor_cmd = r.text(node, "executor_cmd", key + "/executor_cmd", false);
     c.terminator_cmd = r.text(node, "terminator_cmd", key + "/terminator_cmd", false);
@@ -161,6 +198,28 @@ LocaliserConfig read_localiser(Reader& r, const YAML::Node& parent, const std::s
     return c;
 }
 
+// Every taught candidate carries these: a layout the registry does not have makes datasets `validate` refuses.
+void check_against_registry(Reader& r, const YAML::Node& tool, const ToolConfig& c) {
+    if (!tool) return;
+    dataset::Registry registry;
+    try {
+        registry = dataset::Registry::load(installation::configs_dir() / "registry.yaml");
+    } catch (const InputError& e) {
+        r.error(tool, "tool/gripper_type", std::string("cannot check it: ") + e.what());
+        return;
+    }
+    dataset::Candidate taught;
+    taught.id = "candidate_0";
+    taught.method_type = c.method_type;
+    taught.gripper_type = c.gripper_type;
+    taught.gripper_parameters = c.gripper_parameters;
+    for (const Diagnostic& d : dataset::validate_against_registry(dataset::Dataset{{taught}, {}}, registry)) {
+        const bool about_parameters = d.key.find("gripper/parameters") != std::string::npos;
+        const char* name = about_parameters ? "gripper_parameters" : "gripper_type";
+        r.error(tool[name] ? tool[name] : tool, std::string("tool/") + name, d.message);
+    }
+}
+
 bool is_loopback(const std::string& address) {
     boost::system::error_code error;
     const auto parsed = boost::asio::ip::make_address(address, error);
@@ -179,7 +238,9 @@ DaemonConfig load_daemon_config(const std::filesystem::path& given, const plugin
         r.error(root, "", "a graspd configuration is a map (tool, localisation, teaching, selection, api)");
         throw InputError(r.diagnostics());
     }
+    r.only(root, "", {"tool", "localisation", "teaching", "selection", "api"});
     const YAML::Node tool = r.map(root, "tool", "tool", true);
+    r.only(tool, "tool", {"device", "baud", "gripper_type", "gripper_parameters", "dofs", "hold_ms"});
     c.tool.device = r.text(tool, "device", "tool/device", true);
     c.tool.baud = r.integer(tool, "baud", "tool/baud", 115200, 1200, 2000000);
     if (c.tool.baud != 115200) r.error(tool["baud"], "tool/baud", "the handler tool speaks 115200 baud only");
@@ -188,19 +249,31 @@ DaemonConfig load_daemon_config(const std::filesystem::path& given, const plugin
     c.tool.dofs = r.numbers(tool, "dofs", "tool/dofs");
     c.tool.hold_ms = r.integer(tool, "hold_ms", "tool/hold_ms", 0, 0, 60000);
 
+    if (!has_errors(r.diagnostics())) check_against_registry(r, tool, c.tool);  // a layout for a type that is valid
+
     const YAML::Node localisation = r.map(root, "localisation", "localisation", true);
+    r.only(localisation, "localisation", {"tool", "object"});
     if (localisation) {
         c.tool_localiser = read_localiser(r, localisation, "tool", 3.0, catalog);
         c.object_localiser = read_localiser(r, localisation, "object", 0.0, catalog);
     }
 
     const YAML::Node teaching = r.map(root, "teaching", "teaching", true);
+    r.only(teaching, "teaching", {"output_dir", "dataset_file", "object_model"});
     c.output_dir = r.path(r.text(teaching, "output_dir", "teaching/output_dir", true));
+    if (teaching && teaching["output_dir"] && c.output_dir.empty()) {
+        r.error(teaching["output_dir"], "teaching/output_dir", "empty: name the folder that keeps the journal");
+    }
     c.dataset_file = r.path(r.text(teaching, "dataset_file", "teaching/dataset_file", false));
     if (c.dataset_file.empty() && !c.output_dir.empty()) c.dataset_file = c.output_dir / "dataset.yaml";
     c.object_model = r.path(r.text(teaching, "object_model", "teaching/object_model", false));
 
+    c.data_dirs = {c.file.parent_path()};
     if (const YAML::Node selection = r.map(root, "selection", "selection", false)) {
+        r.only(selection, "selection", {"cascades", "datasets", "data_dirs", "max_pending_requests"});
+        if (selection["data_dirs"]) c.data_dirs = r.paths(selection, "data_dirs", "selection/data_dirs");
+        c.max_pending_requests = static_cast<std::size_t>(
+            r.integer(selection, "max_pending_requests", "selection/max_pending_requests", 16, 1, 10000));
         for (const char* section : {"cascades", "datasets"}) {
             const YAML::Node entries = r.map(selection, section, std::string("selection/") + section, false);
             if (!entries) continue;
@@ -219,6 +292,7 @@ DaemonConfig load_daemon_config(const std::filesystem::path& given, const plugin
     }
 
     const YAML::Node api = r.map(root, "api", "api", false);
+    r.only(api, "api", {"address", "port", "token"});
     c.listen_address = r.text(api, "address", "api/address", false, "127.0.0.1");
     c.port = static_cast<unsigned short>(r.integer(api, "port", "api/port", 8080, 0, 65535));
     c.token = r.text(api, "token", "api/token", false);

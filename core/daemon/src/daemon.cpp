@@ -1,5 +1,6 @@
 #include <grasp/daemon/daemon.hpp>
 
+#include <grasp/daemon/data_folders.hpp>
 #include <grasp/daemon/event_hub.hpp>
 #include <grasp/daemon/http_api.hpp>
 #include <grasp/daemon/localiser.hpp>
@@ -30,12 +31,17 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
     DaemonConfig config;
     plugins::Catalog catalog;
     asio::io_context io;
-    asio::thread_pool workers{2};
+    // Saves have a thread of their own: a queue of selections on large files must not delay a save's answer or
+    // its acquisition window.
+    asio::thread_pool teaching_worker{1};
+    asio::thread_pool workers{2};      // selections and pre-loads, at most max_pending_requests queued or running
+    std::size_t pending_requests = 0;  // on the event loop only
     asio::signal_set signals{io, SIGINT, SIGTERM};
     asio::steady_timer link_timer{io}, reopen_timer{io};
     std::unique_ptr<asio::posix::stream_descriptor> tool_readable;
     std::unique_ptr<tool_link::SerialTool> tool;
     Localiser tool_localiser, object_localiser;
+    DataFolders data_folders;
     EventHub events;
     TeachingSession session;
     std::unique_ptr<HttpApi> api;
@@ -51,7 +57,8 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
         catalog(std::move(cat)),
         tool_localiser(config.tool_localiser),
         object_localiser(config.object_localiser),
-        session(config, tool_localiser, object_localiser, io, workers, *this, events) {
+        data_folders(config.data_dirs),
+        session(config, tool_localiser, object_localiser, io, teaching_worker, *this, events) {
         // Every log line also goes to the event stream, for the GUI; the previous logger comes back at the end.
         auto sinks = previous_logger->sinks();
         sinks.push_back(make_event_log_sink(io, events));
@@ -81,7 +88,7 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
         });
         tool_localiser.start();
         object_localiser.start();
-        asio::post(workers, [this] { wait_for_localisers(); });
+        asio::post(teaching_worker, [this] { wait_for_localisers(); });
         open_tool();
         service_tool();
     }
@@ -231,7 +238,12 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
                 respond({200, {{"removed", removed->sequence}, {"grasps", session.grasps().size()}}});
             } else if (path == "/export") {
                 if (!only("POST")) return;
-                session.export_dataset();
+                try {
+                    session.export_dataset();
+                } catch (const std::exception& e) {
+                    return respond(
+                        api_error(500, std::string("the export failed (the journal has every grasp): ") + e.what()));
+                }
                 respond({200, {{"file", config.dataset_file.string()}, {"grasps", session.grasps().size()}}});
             } else if (path == "/session/stop") {
                 if (!only("POST")) return;
@@ -252,18 +264,49 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
         }
     }
 
+    // Runs `job` on a worker, or answers 503 at once when max_pending_requests are queued or running already: a
+    // burst of requests on large files waits in no unbounded queue.
+    template <class Job>
+    void on_worker(const Responder& respond, Job job) {
+        if (pending_requests >= config.max_pending_requests) {
+            return respond(api_error(503, "busy: " + std::to_string(pending_requests) +
+                                              " selections and pre-loads are queued or running (selection/"
+                                              "max_pending_requests); retry shortly"));
+        }
+        ++pending_requests;
+        asio::post(workers, [this, respond, job = std::move(job)]() mutable {
+            ApiResponse response = job();
+            asio::post(io, [this, respond, response = std::move(response)] {
+                --pending_requests;
+                respond(response);
+            });
+        });
+    }
+
+    // Read as a copy: the client's file may be truncated while it is read, and a mapping would fault (SIGBUS).
+    static std::shared_ptr<const selection::PreparedDataset> read_clients_dataset(const std::filesystem::path& file) {
+        return selection::PreparedDataset::load(file, FileAccess::copy);
+    }
+
+    static ApiResponse refusal(const InputError& e, const std::string& field) {
+        const auto& d = e.diagnostics();
+        return api_error(400, d.empty() ? e.what() : d.front().to_string(),
+                         d.empty() || d.front().key.empty() ? field : d.front().key);
+    }
+
     void preload(const json& body, const Responder& respond) {
-        const auto [name, file] = decode_dataset_request(body);
-        asio::post(workers, [this, name = name, file = file, respond] {
+        const DatasetRequest request = decode_dataset_request(body);
+        const std::filesystem::path file = data_folders.resolve(request.file, "file");
+        on_worker(respond, [this, name = request.name, file]() -> ApiResponse {
             try {
-                auto dataset = selection::PreparedDataset::load(file);
-                asio::post(io, [this, name, dataset, respond] {
-                    datasets[name] = dataset;
-                    respond({200, {{"name", name}, {"candidates", dataset->candidates().size()}}});
-                });
+                auto dataset = read_clients_dataset(file);
+                const std::size_t count = dataset->candidates().size();
+                asio::post(io, [this, name, dataset] { datasets[name] = dataset; });
+                return {200, {{"name", name}, {"candidates", count}}};
+            } catch (const InputError& e) {
+                return refusal(e, "file");
             } catch (const std::exception& e) {
-                asio::post(io,
-                           [respond, message = std::string(e.what())] { respond(api_error(400, message, "file")); });
+                return api_error(500, e.what());
             }
         });
     }
@@ -274,7 +317,8 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
         SelectRequest decoded = decode_select_request(body, cascades);
         const auto selector = selectors.find(decoded.cascade);
         selection::Request request = std::move(decoded.request);
-        const std::string dataset_file = decoded.dataset_file;
+        std::filesystem::path dataset_file;
+        if (decoded.dataset.empty()) dataset_file = data_folders.resolve(decoded.dataset_file, "dataset_file");
         if (!decoded.dataset.empty()) {
             const auto found = datasets.find(decoded.dataset);
             if (found == datasets.end()) {
@@ -285,19 +329,17 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
         }
         selection::Selector* chosen = selector->second.get();
         const auto received = Clock::now();
-        asio::post(workers, [this, chosen, request, dataset_file, respond, received]() mutable {
-            ApiResponse response;
+        on_worker(respond, [chosen, request, dataset_file, received]() mutable -> ApiResponse {
             try {
-                if (!dataset_file.empty()) request.dataset = selection::PreparedDataset::load(dataset_file);
-                response.body = selection::to_json(chosen->select(request));
+                if (!dataset_file.empty()) request.dataset = read_clients_dataset(dataset_file);
+                ApiResponse response{200, selection::to_json(chosen->select(request))};
                 response.body["server_ms"] = seconds_since(received) * 1000.0;
+                return response;
             } catch (const InputError& e) {
-                const auto& d = e.diagnostics();
-                response = api_error(400, d.empty() ? e.what() : d.front().to_string(), d.empty() ? "" : d.front().key);
+                return refusal(e, dataset_file.empty() ? "" : "dataset_file");
             } catch (const std::exception& e) {
-                response = api_error(500, e.what());
+                return api_error(500, e.what());
             }
-            asio::post(io, [respond, response] { respond(response); });
         });
     }
 };
@@ -314,7 +356,8 @@ int Daemon::run() {
         impl_->shutdown(e.what(), 1);
     }
     impl_->io.run();
-    impl_->workers.join();  // a pose acquisition in flight ends within its timeout
+    impl_->teaching_worker.join();  // a pose acquisition in flight ends within its timeout
+    impl_->workers.join();
     impl_->tool_localiser.stop();
     impl_->object_localiser.stop();
     return impl_->exit_code;

@@ -181,23 +181,35 @@ void TeachingSession::finish_save(Clock::time_point requested, const Localiser::
     g.candidate.pose = teaching::grasp_in_object(g.tool_in_world, g.object_in_world);
     try {
         const teaching::TaughtGrasp& stored = journal_->add(std::move(g));
-        export_dataset();
+        refresh_export("grasp " + std::to_string(stored.sequence));
         answer(handler_protocol::type::save_result, handler_protocol::result::success, handler_protocol::reason::none);
         // The acquisition windows are the operator holding still, not the daemon's latency.
         const double windows =
             config_.tool_localiser.acquisition_window_s + config_.object_localiser.acquisition_window_s;
         save_ack_ms_.push_back((std::chrono::duration<double>(Clock::now() - requested).count() - windows) * 1000.0);
         note("grasp_taught", "grasp " + std::to_string(stored.sequence) + " stored", teaching::to_json(stored));
-    } catch (const std::exception& e) {
+    } catch (const std::exception& e) {  // the journal refused it, so it is not stored
         refuse(handler_protocol::type::save_result, handler_protocol::reason::storage_failed);
         note("save_refused", std::string("storage failed: ") + e.what(), {{"reason", "storage failed"}});
+    }
+}
+
+// The journal is what is durable, and the tool's answer follows it: once a change is journaled the export is only a
+// copy, so a failed export is reported (event, /status) and retried with the next change or POST /export, never
+// turned into a refusal the journal would contradict after a restart.
+void TeachingSession::refresh_export(const std::string& after) {
+    try {
+        export_dataset();
+    } catch (const std::exception& e) {
+        export_problem_ = std::string("the export after ") + after + " failed (the journal has it): " + e.what();
+        note("export_failed", export_problem_);
     }
 }
 
 std::optional<teaching::TaughtGrasp> TeachingSession::remove_last_grasp(const std::string& by) {
     auto removed = journal_->remove_last();
     if (!removed) return removed;
-    export_dataset();
+    refresh_export("removing grasp " + std::to_string(removed->sequence));
     note("grasp_removed", "grasp " + std::to_string(removed->sequence) + " removed " + by);
     return removed;
 }
@@ -217,7 +229,11 @@ void TeachingSession::cancel_last() {
     }
 }
 
-void TeachingSession::export_dataset() { dataset::write_dataset(config_.dataset_file, journal_->dataset()); }
+void TeachingSession::export_dataset() {
+    dataset::write_dataset(config_.dataset_file, journal_->dataset());
+    if (!export_problem_.empty()) note("export_recovered", "the export is up to date again");
+    export_problem_.clear();
+}
 
 json TeachingSession::status() const {
     json latency = json::object();
@@ -244,6 +260,7 @@ json TeachingSession::status() const {
             {"grasps", journal_ ? journal_->grasps().size() : 0},
             {"dataset_file", config_.dataset_file.string()},
             {"journal_file", journal_ ? journal_->file().string() : ""},
+            {"export_problem", export_problem_},
             {"save_to_ack_latency", latency}};
 }
 

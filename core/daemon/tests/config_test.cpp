@@ -26,7 +26,7 @@ const grasp::plugins::Catalog& localisers() {
 void write(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
 
 const std::string valid =
-    "tool:\n  device: /dev/ttyUSB0\n  gripper_type: 1\n"
+    "tool:\n  device: /dev/ttyUSB0\n  gripper_type: 1\n  gripper_parameters: [125, 0.085, 0.14, 0.11, 0.14, 3]\n"
     "localisation:\n"
     "  tool:\n    plugin_name: stereo_tracker_tcp\n    plugin_config_file: tracker.yaml\n"
     "    acquisition_window_s: 0.5\n"
@@ -80,7 +80,7 @@ TEST_F(DaemonConfig, AnErrorNamesTheFileTheLineAndTheKey) {
     std::string unknown_plugin = valid;
     unknown_plugin.replace(unknown_plugin.find("plugin_name: static_pose"), 24, "plugin_name: static_posse");
     const std::string message = refusal(config(unknown_plugin));
-    EXPECT_NE(message.find("graspd.yaml:10:18: error: localisation/object/plugin_name: no localisation plugin named "
+    EXPECT_NE(message.find("graspd.yaml:11:18: error: localisation/object/plugin_name: no localisation plugin named "
                            "'static_posse' (available: static_pose, stereo_tracker_tcp)"),
               std::string::npos)
         << message;
@@ -89,14 +89,13 @@ TEST_F(DaemonConfig, AnErrorNamesTheFileTheLineAndTheKey) {
 // A NaN would be taught into every grasp and written to the journal as null (docs/domain.md §4).
 TEST_F(DaemonConfig, NotANumberAndInfinityAreRefusedWhereANumberIsRead) {
     std::string nan_parameter = valid;
-    nan_parameter.replace(nan_parameter.find("gripper_type: 1\n"), 16,
-                          "gripper_type: 1\n  gripper_parameters: [125, .nan, 0.14]\n");
+    nan_parameter.replace(nan_parameter.find("[125, 0.085"), 11, "[125, .nan");
     EXPECT_NE(refusal(config(nan_parameter))
                   .find("graspd.yaml:4:29: error: tool/gripper_parameters/1: expected a finite number, not .nan"),
               std::string::npos)
         << refusal(config(nan_parameter));
     std::string infinite_dof = valid;
-    infinite_dof.replace(infinite_dof.find("gripper_type: 1\n"), 16, "gripper_type: 1\n  dofs: [-.inf]\n");
+    infinite_dof.replace(infinite_dof.find("device:"), 7, "dofs: [-.inf]\n  device:");
     EXPECT_NE(refusal(config(infinite_dof)).find("tool/dofs/0: expected a finite number"), std::string::npos)
         << refusal(config(infinite_dof));
     std::string nan_window = valid;
@@ -104,6 +103,57 @@ TEST_F(DaemonConfig, NotANumberAndInfinityAreRefusedWhereANumberIsRead) {
     EXPECT_NE(refusal(config(nan_window)).find("localisation/tool/acquisition_window_s: must be in [0, 60]"),
               std::string::npos)
         << refusal(config(nan_window));
+}
+
+// graspd.yaml is read as strictly as every other file: a misspelt or repeated key is an error, not a default.
+TEST_F(DaemonConfig, UnknownAndRepeatedKeysAreRefusedWithTheirLine) {
+    std::string misspelt = valid;
+    misspelt.replace(misspelt.find("acquisition_window_s"), 20, "acquisition_windw_s");
+    EXPECT_NE(refusal(config(misspelt))
+                  .find("graspd.yaml:9:5: error: localisation/tool/acquisition_windw_s: unknown key (known keys: "),
+              std::string::npos)
+        << refusal(config(misspelt));
+    EXPECT_NE(refusal(config(valid + "  porrt: 9\n")).find("api/porrt: unknown key"), std::string::npos);
+    EXPECT_NE(refusal(config(valid + "extra: 1\n")).find("extra: unknown key"), std::string::npos);
+    const std::string twice = valid + "  port: 8081\n";
+    EXPECT_NE(
+        refusal(config(twice)).find("graspd.yaml:17:3: error: api/port: key given twice in one map (first at line 16)"),
+        std::string::npos)
+        << refusal(config(twice));
+    EXPECT_NE(refusal(config(valid + "---\ntool: {}\n")).find("a second YAML document"), std::string::npos);
+}
+
+TEST_F(DaemonConfig, GripperParametersMustFitTheRegistrysLayout) {
+    std::string five = valid;
+    five.replace(five.find(", 3]"), 4, "]");
+    EXPECT_NE(refusal(config(five))
+                  .find("graspd.yaml:4:23: error: tool/gripper_parameters: gripper type 1 "
+                        "(parallel_two_finger) takes 6 parameters [force, velocity, "
+                        "pre_grasp_width, grasp_width, release_width, grasping_model], got 5"),
+              std::string::npos)
+        << refusal(config(five));
+    std::string suction = valid;
+    suction.replace(suction.find("gripper_type: 1"), 15, "gripper_type: 3");
+    suction.replace(suction.find("[125, 0.085, 0.14, 0.11, 0.14, 3]"), 33, "[0.01]");
+    EXPECT_NE(refusal(config(suction)).find("(suction_cup) takes 2 parameters [cup_radius, approach_distance], got 1"),
+              std::string::npos)
+        << refusal(config(suction));
+}
+
+TEST_F(DaemonConfig, AnEmptyOutputFolderIsRefused) {
+    std::string empty = valid;
+    empty.replace(empty.find("output_dir: session"), 19, "output_dir: \"\"");
+    EXPECT_NE(refusal(config(empty)).find("teaching/output_dir: empty"), std::string::npos) << refusal(config(empty));
+}
+
+TEST_F(DaemonConfig, DataFoldersDefaultToTheFilesFolderAndResolveBesideIt) {
+    EXPECT_EQ(load_daemon_config(config(valid), localisers()).data_dirs, std::vector<fs::path>{folder.path()});
+    const auto named = load_daemon_config(
+        config(valid + "selection:\n  data_dirs: [data, /srv/parts]\n  max_pending_requests: 4\n"), localisers());
+    EXPECT_EQ(named.data_dirs, (std::vector<fs::path>{folder.path() / "data", "/srv/parts"}));
+    EXPECT_EQ(named.max_pending_requests, 4u);
+    EXPECT_NE(refusal(config(valid + "selection:\n  data_dirs: data\n")).find("selection/data_dirs: expected a list"),
+              std::string::npos);
 }
 
 TEST_F(DaemonConfig, ListeningBeyondLoopbackNeedsAToken) {

@@ -5,6 +5,7 @@
 
 #include <grasp/daemon/event_hub.hpp>
 #include <grasp/dataset/io.hpp>
+#include <grasp/teaching/journal.hpp>
 
 #include "plugin_harness.hpp"
 
@@ -64,7 +65,7 @@ public:
 private:
     void record(uint8_t type, const std::vector<uint8_t>& payload, bool now) {
         const std::size_t on_disk =
-            fs::exists(export_file_) ? grasp::dataset::load_dataset(export_file_).candidates.size() : 0;
+            fs::is_regular_file(export_file_) ? grasp::dataset::load_dataset(export_file_).candidates.size() : 0;
         messages.push_back({type, payload, now, on_disk});
     }
     fs::path export_file_;
@@ -113,6 +114,11 @@ protected:
     }
 
     const Message& last() const { return tool.messages.back(); }
+
+    // What a restart would resume with.
+    bool teaching_journal_holds(std::size_t grasps) const {
+        return grasp::teaching::Journal(config.output_dir / "journal.jsonl").grasps().size() == grasps;
+    }
 
     std::vector<std::string> events_of_kind(const std::string& kind) const {
         std::vector<std::string> texts;
@@ -218,6 +224,36 @@ TEST_F(Teaching, CancelRemovesTheLastGraspDurablyAndRefusesWhenThereIsNone) {
     EXPECT_EQ(last().candidates_on_disk, 0u) << "the export lost the grasp before the tool was told";
     EXPECT_TRUE(session->grasps().empty());
     EXPECT_EQ(events_of_kind("grasp_removed").back(), "grasp 1 removed by the tool's cancel");
+}
+
+// The export is a copy of the journal: when it cannot be written the tool still hears what the journal holds (a
+// save that is stored is a success, a cancel that is journaled too), and the failure shows in /status until an
+// export works again.
+TEST_F(Teaching, AFailingExportNeitherRefusesAStoredSaveNorKeepsACancelledOne) {
+    const auto session = open_session();
+    fs::remove(config.dataset_file);
+    fs::create_directories(config.dataset_file);  // in the way: the export cannot replace a folder
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::save_request));
+    run_until_sent(1);
+    EXPECT_EQ(last().payload, (std::vector<uint8_t>{hp::result::success, hp::reason::none}))
+        << "the journal has the grasp: after a restart it is there, so the tool must not be told it failed";
+    EXPECT_EQ(session->grasps().size(), 1u);
+    const std::string problem = session->status()["export_problem"];
+    EXPECT_NE(problem.find("the export after grasp 1 failed (the journal has it)"), std::string::npos) << problem;
+    EXPECT_EQ(events_of_kind("export_failed").size(), 1u);
+
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::cancel_request));
+    EXPECT_EQ(last().type, hp::type::cancel_result);
+    EXPECT_EQ(last().payload, (std::vector<uint8_t>{hp::result::success, hp::reason::none}))
+        << "the removal is journaled: it is a success";
+    EXPECT_TRUE(session->grasps().empty());
+    EXPECT_TRUE(teaching_journal_holds(0));
+
+    fs::remove(config.dataset_file);
+    session->export_dataset();
+    EXPECT_EQ(session->status()["export_problem"], "");
+    EXPECT_EQ(events_of_kind("export_recovered").size(), 1u);
+    EXPECT_TRUE(grasp::dataset::load_dataset(config.dataset_file).candidates.empty());
 }
 
 // The cable is pulled (or graspd restarted) between the save request and its answer: the tool reconnects still

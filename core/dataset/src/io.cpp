@@ -2,7 +2,7 @@
 
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/util/atomic_file.hpp>
-#include <grasp/util/mapped_file.hpp>
+#include <grasp/util/file_text.hpp>
 
 #include "fast_yaml.hpp"
 
@@ -437,24 +437,25 @@ ReadResult read_dataset_text(std::string_view text, const std::filesystem::path&
 ReadResult read_dataset_text_with_yaml_cpp(std::string_view text, const std::filesystem::path& file) {
     ReadResult result;
     try {
-        Reader<YAML::Node>(file, result.diagnostics).read(config::parse_yaml(std::string(text), file), result.dataset);
+        Reader<YAML::Node>(file, result.diagnostics)
+            .read(config::parse_yaml(std::string(text), file, config::DuplicateKeys::caller_reports), result.dataset);
     } catch (const InputError& e) {
         result.diagnostics.insert(result.diagnostics.end(), e.diagnostics().begin(), e.diagnostics().end());
     }
     return result;
 }
 
-ReadResult read_dataset_file(const std::filesystem::path& file) {
+ReadResult read_dataset_file(const std::filesystem::path& file, FileAccess access) {
     try {
-        const MappedFile mapped(file);
-        return read_dataset_text(mapped.text(), file);
+        const FileText text(file, access);
+        return read_dataset_text(text.text(), file);
     } catch (const InputError& e) {
         return ReadResult{{}, e.diagnostics()};
     }
 }
 
-Dataset load_dataset(const std::filesystem::path& file, std::vector<Diagnostic>* warnings) {
-    ReadResult result = read_dataset_file(file);
+Dataset load_dataset(const std::filesystem::path& file, std::vector<Diagnostic>* warnings, FileAccess access) {
+    ReadResult result = read_dataset_file(file, access);
     if (has_errors(result.diagnostics)) throw InputError(std::move(result.diagnostics));
     if (warnings) warnings->insert(warnings->end(), result.diagnostics.begin(), result.diagnostics.end());
     return std::move(result.dataset);

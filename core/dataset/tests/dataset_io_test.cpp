@@ -244,7 +244,7 @@ TEST(DatasetFiles, LoadNamesAMissingFileAndWriteIsAtomic) {
         FAIL() << "expected an InputError";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("absent.yaml"), std::string::npos);
-        EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("no such file"), std::string::npos) << e.what();
     }
     const ReadResult snippet = read(snippet_4_1);
     write_dataset(folder.path() / "out.yaml", snippet.dataset);
@@ -263,7 +263,7 @@ TEST(DatasetFiles, EmptyFilesFoldersAndUnreadableFilesAreReportedNotCrashed) {
     EXPECT_TRUE(empty.dataset.candidates.empty());
     const ReadResult folder_read = read_dataset_file(folder.path());
     ASSERT_TRUE(has_errors(folder_read.diagnostics));
-    EXPECT_NE(folder_read.diagnostics[0].message.find("not a regular file"), std::string::npos);
+    EXPECT_EQ(folder_read.diagnostics[0].message, "a folder, not a file");
     std::ofstream(folder.path() / "locked.yaml") << snippet_4_1;
     std::filesystem::permissions(folder.path() / "locked.yaml", std::filesystem::perms::none);
     if (::geteuid() != 0) {  // root reads anything

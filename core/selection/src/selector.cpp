@@ -55,8 +55,8 @@ PreparedDataset::PreparedDataset(dataset::Dataset dataset, fs::path source) :
     numbers_(numbers_of(dataset_.candidates)),
     source_(std::move(source)) {}
 
-std::shared_ptr<const PreparedDataset> PreparedDataset::load(const fs::path& file) {
-    return std::make_shared<const PreparedDataset>(dataset::load_dataset(file), file);
+std::shared_ptr<const PreparedDataset> PreparedDataset::load(const fs::path& file, FileAccess access) {
+    return std::make_shared<const PreparedDataset>(dataset::load_dataset(file, nullptr, access), file);
 }
 
 struct Selector::Stage {

@@ -142,7 +142,12 @@ void Journal::apply(const json& record) {
     const std::string op = record.at("op").get<std::string>();
     if (op == "add") {
         TaughtGrasp g = grasp_from(record.at("grasp"));
-        last_sequence_ = std::max(last_sequence_, g.sequence);
+        // Sequences only grow (a removed grasp's number is not reused): anything else is not a journal we wrote.
+        if (g.sequence <= last_sequence_) {
+            throw std::invalid_argument("adds grasp " + std::to_string(g.sequence) + " after grasp " +
+                                        std::to_string(last_sequence_) + " (sequence numbers only grow)");
+        }
+        last_sequence_ = g.sequence;
         grasps_.push_back(std::move(g));
     } else if (op == "remove") {
         const uint64_t sequence = record.at("sequence").get<uint64_t>();

@@ -131,6 +131,40 @@ TEST(Journal, ACorruptRecordInTheMiddleIsRefusedWithItsLine) {
     }
 }
 
+// Records that a journal of ours never holds: a sequence number used twice, a zero quaternion.
+TEST(Journal, ARepeatedSequenceOrAZeroQuaternionIsRefusedWithItsLine) {
+    harness::TemporaryFolder folder;
+    const auto file = folder.path() / "journal.jsonl";
+    {
+        Journal journal(file);
+        journal.add(grasp_at(0.1));
+    }
+    std::string first;
+    std::getline(std::ifstream(file), first);
+    auto refused = [&](const std::string& second) {
+        std::ofstream(file, std::ios::trunc) << first << "\n" << second << "\n";
+        try {
+            Journal journal(file);
+            return std::string("opened");
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+    };
+    const std::string repeated = refused(first);
+    EXPECT_NE(repeated.find("journal.jsonl:2"), std::string::npos) << repeated;
+    EXPECT_NE(repeated.find("sequence numbers only grow"), std::string::npos) << repeated;
+    std::string zero = first;
+    const std::size_t at = zero.find("\"sequence\":1");
+    ASSERT_NE(at, std::string::npos) << first;
+    zero.replace(at, 12, "\"sequence\":2");
+    const std::size_t orientation = zero.find("\"orientation\":[0.0,0.0,0.0,1.0]");
+    ASSERT_NE(orientation, std::string::npos) << first;
+    zero.replace(orientation, 31, "\"orientation\":[0.0,0.0,0.0,0.0]");
+    const std::string zeroed = refused(zero);
+    EXPECT_NE(zeroed.find("journal.jsonl:2"), std::string::npos) << zeroed;
+    EXPECT_NE(zeroed.find("non-zero quaternion"), std::string::npos) << zeroed;
+}
+
 TEST(Journal, EveryAcknowledgedGraspSurvivesKillNine) {
     harness::TemporaryFolder folder;
     const auto file = folder.path() / "journal.jsonl";

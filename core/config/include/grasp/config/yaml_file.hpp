@@ -11,8 +11,15 @@
 
 namespace grasp::config {
 
-// Parses `text`; a syntax error throws InputError at its line and column in `file`.
-YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file);
+enum class DuplicateKeys {
+    refuse,          // a key given twice in one map is an error here
+    caller_reports,  // the caller reads every map itself and reports them among its other findings (datasets)
+};
+
+// Parses `text`; a syntax error, a second document or (by default) a repeated key throws InputError at its line
+// and column in `file`.
+YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file,
+                      DuplicateKeys duplicates = DuplicateKeys::refuse);
 
 // Reads and parses `file`; an unreadable file throws InputError naming it.
 YAML::Node load_yaml_file(const std::filesystem::path& file);

@@ -42,6 +42,8 @@ struct DaemonConfig {
     std::filesystem::path object_model;  // optional: for selections that need the model
     std::map<std::string, std::filesystem::path> cascades;
     std::map<std::string, std::filesystem::path> datasets;  // pre-loaded at start
+    std::vector<std::filesystem::path> data_dirs;           // where requests may name files; default: file's folder
+    std::size_t max_pending_requests = 16;                  // selections and pre-loads queued or running
     std::string listen_address = "127.0.0.1";
     unsigned short port = 8080;
     std::string token;  // required by the API when not listening on a loopback address

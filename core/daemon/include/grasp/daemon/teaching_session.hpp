@@ -57,13 +57,16 @@ public:
     // The daemon is ending: no save or reconnection starts after this.
     void end();
 
-    // The journal first, then the export: the removal is durable before anyone is told. Throws when storage fails.
+    // The journal first, then the export: the removal is durable before anyone is told. Throws when the journal
+    // fails; a failed export is only reported (status()'s export_problem), as the journal has the change.
     std::optional<teaching::TaughtGrasp> remove_last_grasp(const std::string& by);
+    // Rewrites dataset_file from the journal; throws when it cannot.
     void export_dataset();
 
     SessionPhase phase() const { return phase_; }
     const std::vector<teaching::TaughtGrasp>& grasps() const;
-    // The session's part of GET /status: phase, tool, grasps, dataset_file, journal_file, save_to_ack_latency.
+    // The session's part of GET /status: phase, tool, grasps, dataset_file, journal_file, export_problem,
+    // save_to_ack_latency.
     nlohmann::json status() const;
 
 private:
@@ -71,6 +74,7 @@ private:
     void finish_save(std::chrono::steady_clock::time_point requested, const Localiser::Outcome& tool_pose,
                      const Localiser::Outcome& object_pose);
     void cancel_last();
+    void refresh_export(const std::string& after);
     void answer(uint8_t type, uint8_t result, uint8_t reason);
     void refuse(uint8_t type, uint8_t reason);
     void resolve_pending_answer(uint8_t state);
@@ -90,6 +94,7 @@ private:
     std::optional<uint8_t> tool_state_;  // as the tool last reported it on this connection
     tool_link::FirmwareInfo firmware_;
     std::vector<double> save_ack_ms_;
+    std::string export_problem_;  // why dataset_file lags the journal; empty when it does not
     struct Answer {
         uint8_t type, result, reason;
     };

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <grasp/dataset/candidate.hpp>
+#include <grasp/util/file_text.hpp>
 
 #include <filesystem>
 #include <string_view>
@@ -18,10 +19,11 @@ struct ReadResult {
 ReadResult read_dataset_text(std::string_view text, const std::filesystem::path& file);
 // Always yaml-cpp: the reference the fast path is tested against.
 ReadResult read_dataset_text_with_yaml_cpp(std::string_view text, const std::filesystem::path& file);
-ReadResult read_dataset_file(const std::filesystem::path& file);
+ReadResult read_dataset_file(const std::filesystem::path& file, FileAccess access = FileAccess::map);
 
 // Reads `file`; throws InputError with every error. Warnings are appended to `warnings` when given.
-Dataset load_dataset(const std::filesystem::path& file, std::vector<Diagnostic>* warnings = nullptr);
+Dataset load_dataset(const std::filesystem::path& file, std::vector<Diagnostic>* warnings = nullptr,
+                     FileAccess access = FileAccess::map);
 
 std::string format_dataset(const Dataset& dataset);
 void write_dataset(const std::filesystem::path& file, const Dataset& dataset);

@@ -18,6 +18,7 @@
 #include <grasp/plugins/candidate_views.hpp>
 #include <grasp/plugins/catalog.hpp>
 #include <grasp/plugins/steps.hpp>
+#include <grasp/util/file_text.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -51,7 +52,8 @@ public:
     PreparedDataset(const PreparedDataset&) = delete;  // the views point into the candidates
     PreparedDataset& operator=(const PreparedDataset&) = delete;
     // Reads `file`; throws InputError.
-    static std::shared_ptr<const PreparedDataset> load(const std::filesystem::path& file);
+    static std::shared_ptr<const PreparedDataset> load(const std::filesystem::path& file,
+                                                       FileAccess access = FileAccess::map);
 
     const std::vector<dataset::Candidate>& candidates() const { return dataset_.candidates; }
     const std::vector<grasp_candidate>& views() const { return views_.views(); }

@@ -1,0 +1,40 @@
+// A file's whole text, read one of two ways. Mapped: large datasets are parsed where the page cache holds them,
+// without copying them into (and first zeroing) a buffer of the same size. Copied: for files someone else may
+// truncate while they are read (graspd reads files its clients name), where a mapped page past the new end would
+// kill the process with SIGBUS (docs/decisions/0017-copy-what-others-may-truncate.md).
+#pragma once
+
+#include <boost/interprocess/file_mapping.hpp>
+#include <boost/interprocess/mapped_region.hpp>
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace grasp {
+
+enum class FileAccess {
+    map,   // the reader's own files: fastest
+    copy,  // files others may change underneath: a shrinking file gives a shorter text, never a fault
+};
+
+// The whole file, copied; throws InputError naming the file and why it cannot be read.
+std::string read_whole_file(const std::filesystem::path& file);
+
+class FileText {
+public:
+    // Throws InputError naming the file and why it cannot be read (missing, a folder, no permission, ...).
+    FileText(const std::filesystem::path& file, FileAccess access);
+    FileText(const FileText&) = delete;
+    FileText& operator=(const FileText&) = delete;
+
+    std::string_view text() const { return text_; }
+
+private:
+    boost::interprocess::file_mapping mapping_;
+    boost::interprocess::mapped_region region_;
+    std::string copy_;
+    std::string_view text_;
+};
+
+}  // namespace grasp
