@@ -281,6 +281,60 @@ TEST_F(Cell, KillNineKeepsEveryAcknowledgedGraspAndTakesItsChildrenAlong) {
     EXPECT_EQ(grasps(), 3u);
 }
 
+// Selections on a large dataset_file queue on the selection workers; a save has a thread of its own, so its answer
+// does not wait for them, and the queue is bounded: beyond selection/max_pending_requests a request gets 503.
+TEST_F(Cell, SavesAreAnsweredWhileSelectionsQueueAndTheQueueIsBounded) {
+    dataset::Dataset large;
+    for (std::size_t i = 0; i < 100000; ++i) {
+        dataset::Candidate c;
+        c.id = dataset::candidate_id(i);
+        c.method_type = 3;
+        c.gripper_type = 1;
+        c.gripper_parameters = {125, 0.085, 0.14, 0.11, 0.14, 3};
+        c.pose.position = {0.001 * static_cast<double>(i % 100), 0.0, 0.05};
+        large.candidates.push_back(std::move(c));
+    }
+    dataset::write_dataset(dir() / "large.yaml", large);
+    std::string bounded = config_;
+    bounded.replace(bounded.find("selection:\n"), 11, "selection:\n  max_pending_requests: 4\n");
+    write("graspd.yaml", bounded);
+    ASSERT_NO_FATAL_FAILURE(start_daemon());
+    ASSERT_NO_FATAL_FAILURE(wait_teaching());
+    press(pins::grasp_button);
+    ASSERT_TRUE(led(handler_tool::colour::cyan));
+
+    const json request = {{"dataset_file", "large.yaml"}, {"object_pose", {0.5, 0, 0.02, 0, 0, 0, 1}}};
+    std::vector<std::thread> clients;
+    std::vector<HttpReply> replies(10);
+    for (std::size_t i = 0; i < replies.size(); ++i) {
+        clients.emplace_back([&, i] { replies[i] = post(port_, "/select", request); });
+    }
+    press(pins::save_button);
+    const bool stored = led(handler_tool::colour::green, 60s);
+    for (auto& client : clients) client.join();
+    ASSERT_TRUE(stored) << status().dump(2);
+
+    std::size_t answered = 0, busy = 0;
+    double fastest_selection_ms = 1e300;
+    for (const HttpReply& reply : replies) {
+        if (reply.status == 200u) {
+            ++answered;
+            fastest_selection_ms = std::min(fastest_selection_ms, reply.body["server_ms"].get<double>());
+        } else if (reply.status == 503u) {
+            ++busy;
+            EXPECT_NE(reply.body["error"].get<std::string>().find("max_pending_requests"), std::string::npos);
+        } else {
+            ADD_FAILURE() << reply.status << " " << reply.body.dump();
+        }
+    }
+    EXPECT_GE(answered, 1u);
+    EXPECT_GE(busy, 1u) << "ten requests at once, four allowed to wait";
+    EXPECT_LE(answered, 10u - busy);
+    const double save_ms = status()["save_to_ack_latency"]["last_ms"].get<double>();
+    EXPECT_LT(save_ms, fastest_selection_ms)
+        << "the save waited for the selection workers: " << save_ms << " ms, a selection " << fastest_selection_ms;
+}
+
 TEST_F(Cell, TheTrackerDropsAndComesBack) {
     ASSERT_NO_FATAL_FAILURE(start_daemon());
     ASSERT_NO_FATAL_FAILURE(wait_teaching());
