@@ -51,6 +51,7 @@ void add_list(CLI::App& parent, Globals& globals) {
             }
             for (const auto& error : catalog.errors())
                 out["errors"].push_back({{"path", error.path.string()}, {"error", error.error}});
+            out["notes"] = catalog.notes();
             std::cout << out.dump(2) << "\n";
         } else {
             std::cout << std::left << std::setw(16) << "KIND" << std::setw(20) << "NAME" << std::setw(10) << "VERSION"
@@ -60,6 +61,7 @@ void add_list(CLI::App& parent, Globals& globals) {
                           << "\n";
             }
             for (const auto& error : catalog.errors()) std::cerr << "error: " << error.error << "\n";
+            for (const auto& note : catalog.notes()) std::cerr << "note: " << note << "\n";
         }
         globals.exit_code = 0;
     });

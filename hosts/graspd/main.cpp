@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
         auto catalog =
             grasp::plugins::Catalog::scan(files, std::chrono::seconds(5), grasp::installation::probe_helper());
         for (const auto& e : catalog.errors()) spdlog::warn("plugin {} skipped: {}", e.path.string(), e.error);
+        for (const auto& note : catalog.notes()) spdlog::info("plugins: {}", note);
         auto config = grasp::daemon::load_daemon_config(config_file, catalog);
         grasp::daemon::Daemon daemon(std::move(config), std::move(catalog));
         return daemon.run();

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <future>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -15,7 +16,7 @@ namespace fs = std::filesystem;
 
 std::vector<fs::path> plugin_search_dirs(const std::vector<fs::path>& config_dirs) {
     std::vector<fs::path> dirs{installation::builtin_plugin_dir()};
-    dirs.insert(dirs.end(), config_dirs.begin(), config_dirs.end());
+    for (const fs::path& dir : config_dirs) dirs.push_back(fs::absolute(dir));
     if (const char* env = std::getenv("GRASP_PLUGIN_PATH")) {
         std::stringstream list(env);
         for (std::string dir; std::getline(list, dir, ':');) {
@@ -25,17 +26,55 @@ std::vector<fs::path> plugin_search_dirs(const std::vector<fs::path>& config_dir
     return dirs;
 }
 
-std::vector<fs::path> find_plugin_files(const std::vector<fs::path>& locations) {
-    std::vector<fs::path> files;
+namespace {
+
+bool world_writable(const fs::path& path) {
+    std::error_code error;
+    const fs::perms perms = fs::status(path, error).permissions();
+    return !error && (perms & fs::perms::others_write) != fs::perms::none;
+}
+
+// Why `location` may not be searched, if it may not.
+std::optional<std::string> unsafe(const fs::path& location, bool is_folder) {
+    if (location.is_relative()) {
+        return "a relative location would load code from wherever the command runs; give an absolute path";
+    }
+    if (world_writable(location)) {
+        return std::string(is_folder ? "the folder" : "the file") +
+               " is world-writable: anyone could have put code there (chmod o-w " + location.string() + ")";
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
+PluginFiles find_plugin_files(const std::vector<fs::path>& locations) {
+    PluginFiles found;
     std::set<fs::path> seen;
+    auto skip = [&](const fs::path& path, const std::string& why) {
+        found.skipped.push_back({path, path.string() + ": not searched for plugins: " + why});
+    };
     auto add = [&](const fs::path& file) {
+        if (const auto why = unsafe(file, false)) return skip(file, *why);
         std::error_code error;
         const fs::path canonical = fs::weakly_canonical(file, error);
-        if (seen.insert(error ? file : canonical).second) files.push_back(file);
+        if (seen.insert(error ? file : canonical).second) found.files.push_back(file);
     };
     for (const fs::path& location : locations) {
         std::error_code error;
+        if (location.is_relative()) {
+            skip(location, *unsafe(location, false));
+            continue;
+        }
+        if (fs::is_symlink(location, error)) {
+            found.notes.push_back(location.string() + " is a link to " +
+                                  fs::weakly_canonical(location, error).string() + "; plugins are loaded from there");
+        }
         if (fs::is_directory(location, error)) {
+            if (const auto why = unsafe(location, true)) {
+                skip(location, *why);
+                continue;
+            }
             std::vector<fs::path> in_dir;
             for (const auto& entry : fs::directory_iterator(location, error)) {
                 if (entry.is_regular_file(error) && entry.path().extension() == ".so") in_dir.push_back(entry.path());
@@ -44,9 +83,11 @@ std::vector<fs::path> find_plugin_files(const std::vector<fs::path>& locations) 
             std::for_each(in_dir.begin(), in_dir.end(), add);
         } else if (fs::exists(location, error)) {
             add(location);
+        } else {
+            skip(location, "no such file or folder");
         }
     }
-    return files;
+    return found;
 }
 
 PluginDescription describe(const grasp_plugin_descriptor& d, const PluginLibrary& library) {
@@ -146,6 +187,13 @@ Catalog Catalog::scan(const std::vector<fs::path>& files, std::chrono::duration<
             catalog.plugins_.push_back(std::move(plugin));
         }
     }
+    return catalog;
+}
+
+Catalog Catalog::scan(const PluginFiles& found, std::chrono::duration<double> timeout, const fs::path& helper) {
+    Catalog catalog = scan(found.files, timeout, helper);
+    catalog.errors_.insert(catalog.errors_.begin(), found.skipped.begin(), found.skipped.end());
+    catalog.notes_ = found.notes;
     return catalog;
 }
 

@@ -106,23 +106,63 @@ TEST(HostServices, ResolvedPathsAreAbsoluteSoTheyAreNotResolvedTwice) {
 }
 
 TEST(Discovery, SearchesBuiltinThenConfigThenTheEnvironment) {
-    ::setenv("GRASP_PLUGIN_PATH", "/opt/a::/opt/b", 1);
-    const auto dirs = plugin_search_dirs({"/etc/grasp/plugins"});
+    ::setenv("GRASP_PLUGIN_PATH", "/opt/a::/opt/b:rel", 1);
+    const auto dirs = plugin_search_dirs({"/etc/grasp/plugins", "mine"});
     ::unsetenv("GRASP_PLUGIN_PATH");
-    ASSERT_EQ(dirs.size(), 4u);
+    ASSERT_EQ(dirs.size(), 6u);
     EXPECT_EQ(dirs[0].filename(), "plugins");
     EXPECT_EQ(dirs[1], "/etc/grasp/plugins");
-    EXPECT_EQ(dirs[2], "/opt/a");
-    EXPECT_EQ(dirs[3], "/opt/b");
+    EXPECT_EQ(dirs[2], fs::current_path() / "mine") << "a folder given on the command line is the user's own";
+    EXPECT_EQ(dirs[3], "/opt/a");
+    EXPECT_EQ(dirs[4], "/opt/b");
+    EXPECT_EQ(dirs[5], "rel") << "kept as written, so that the search can refuse it";
 }
 
 TEST(Discovery, FindsSharedObjectsOnceInNameOrder) {
     harness::TemporaryFolder folder;
     for (const char* name : {"b.so", "a.so", "notes.txt", "c.so.1"}) std::ofstream(folder.path() / name) << "x";
-    const auto files = find_plugin_files({folder.path(), folder.path() / "a.so", folder.path() / "missing"});
-    ASSERT_EQ(files.size(), 2u);
-    EXPECT_EQ(files[0].filename(), "a.so");
-    EXPECT_EQ(files[1].filename(), "b.so");
+    const auto found = find_plugin_files({folder.path(), folder.path() / "a.so", folder.path() / "missing"});
+    ASSERT_EQ(found.files.size(), 2u);
+    EXPECT_EQ(found.files[0].filename(), "a.so");
+    EXPECT_EQ(found.files[1].filename(), "b.so");
+    ASSERT_EQ(found.skipped.size(), 1u) << "a missing location is said, not skipped silently";
+    EXPECT_NE(found.skipped[0].error.find("missing: not searched for plugins: no such file or folder"),
+              std::string::npos)
+        << found.skipped[0].error;
+}
+
+// A plugin runs as the host's user: a location anyone could have put it in is skipped, and says why.
+TEST(Discovery, RelativeAndWorldWritableLocationsAreSkippedAndLinksAreNamed) {
+    harness::TemporaryFolder folder;
+    const fs::path open_dir = folder.path() / "open", safe = folder.path() / "safe";
+    fs::create_directories(open_dir);
+    fs::create_directories(safe);
+    std::ofstream(open_dir / "planted.so") << "x";
+    std::ofstream(safe / "good.so") << "x";
+    std::ofstream(safe / "loose.so") << "x";
+    fs::permissions(open_dir, fs::perms::others_write, fs::perm_options::add);
+    fs::permissions(safe / "loose.so", fs::perms::others_write, fs::perm_options::add);
+    fs::create_directory_symlink(safe, folder.path() / "link");
+
+    const auto found = find_plugin_files({"plugins", open_dir, folder.path() / "link"});
+    ASSERT_EQ(found.files.size(), 1u);
+    EXPECT_EQ(found.files[0].filename(), "good.so");
+    ASSERT_EQ(found.skipped.size(), 3u);
+    EXPECT_NE(found.skipped[0].error.find("a relative location would load code from wherever the command runs"),
+              std::string::npos)
+        << found.skipped[0].error;
+    EXPECT_NE(found.skipped[1].error.find("the folder is world-writable"), std::string::npos) << found.skipped[1].error;
+    EXPECT_NE(found.skipped[2].error.find("loose.so: not searched for plugins: the file is world-writable"),
+              std::string::npos)
+        << found.skipped[2].error;
+    ASSERT_EQ(found.notes.size(), 1u);
+    EXPECT_NE(found.notes[0].find("link is a link to " + fs::canonical(safe).string()), std::string::npos)
+        << found.notes[0];
+
+    const auto catalog = Catalog::scan(found, std::chrono::seconds(5), harness::probe_helper());
+    ASSERT_GE(catalog.errors().size(), 3u) << "what the search skipped is in the catalog's errors";
+    EXPECT_EQ(catalog.errors()[0].error, found.skipped[0].error);
+    EXPECT_EQ(catalog.notes(), found.notes);
 }
 
 TEST(Catalog, BrokenLibrariesBecomeErrorsAndTheRestIsListed) {

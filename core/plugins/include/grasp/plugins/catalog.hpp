@@ -14,11 +14,25 @@
 
 namespace grasp::plugins {
 
-// The built-in plugin folder, then `config_dirs`, then the colon-separated GRASP_PLUGIN_PATH.
+// The built-in plugin folder, then `config_dirs` (made absolute: the user named them), then the colon-separated
+// GRASP_PLUGIN_PATH as written.
 std::vector<std::filesystem::path> plugin_search_dirs(const std::vector<std::filesystem::path>& config_dirs = {});
 
+struct CatalogError {
+    std::filesystem::path path;
+    std::string error;
+};
+
+// What a search found, and what it would not load: a plugin is code run as the host's user, so a location anyone
+// could have put it in is skipped (decision 0005).
+struct PluginFiles {
+    std::vector<std::filesystem::path> files;
+    std::vector<CatalogError> skipped;  // relative, missing or world-writable locations, world-writable files
+    std::vector<std::string> notes;     // locations reached through a symlink, and where it leads
+};
+
 // The `.so` files in `locations` (folders are listed, sorted by name; files are taken as they are), each once.
-std::vector<std::filesystem::path> find_plugin_files(const std::vector<std::filesystem::path>& locations);
+PluginFiles find_plugin_files(const std::vector<std::filesystem::path>& locations);
 
 struct PluginDescription {
     std::string id, name, vendor, version, description, license, url, kind;
@@ -47,19 +61,18 @@ ProbeReport probe_in_process(const std::filesystem::path& path);
 ProbeReport probe_in_child(const std::filesystem::path& path, std::chrono::duration<double> timeout,
                            const std::filesystem::path& helper);
 
-struct CatalogError {
-    std::filesystem::path path;
-    std::string error;
-};
-
 class Catalog {
 public:
     // Probes every file (a few at a time); duplicate plugin ids keep the first and report the others.
     static Catalog scan(const std::vector<std::filesystem::path>& files, std::chrono::duration<double> timeout,
                         const std::filesystem::path& helper);
+    // The same for a search's files; what it skipped becomes errors() and its notes notes().
+    static Catalog scan(const PluginFiles& found, std::chrono::duration<double> timeout,
+                        const std::filesystem::path& helper);
 
     const std::vector<PluginDescription>& plugins() const { return plugins_; }
     const std::vector<CatalogError>& errors() const { return errors_; }
+    const std::vector<std::string>& notes() const { return notes_; }
 
     // By id, or by the name configs use ("euclidean"), optionally of one kind ("scoring").
     const PluginDescription* find(const std::string& id_or_name, const std::string& kind = "") const;
@@ -67,6 +80,7 @@ public:
 private:
     std::vector<PluginDescription> plugins_;
     std::vector<CatalogError> errors_;
+    std::vector<std::string> notes_;
 };
 
 }  // namespace grasp::plugins
