@@ -102,6 +102,24 @@ TEST(Select, NoneFeasibleExitsOneAndBadInputExitsTwo) {
     EXPECT_NE(cascade.standard_error.find("broken.yaml:2:"), std::string::npos) << cascade.standard_error;
     EXPECT_NE(cascade.standard_error.find("0_depth/weight"), std::string::npos) << cascade.standard_error;
 
+    // Values only the plugin can judge, or that JSON cannot carry, are still bad input: 2, at the file and line.
+    const auto crossed = folder.path() / "crossed.yaml";
+    std::ofstream(crossed) << "0_roll:\n  weight: 1\n  min_angle_threshold: 30\n  max_angle_threshold: -30\n";
+    const ProcessResult thresholds = harness::run_grasp(request(crossed));
+    EXPECT_EQ(thresholds.exit_code, 2) << thresholds.standard_error;
+    EXPECT_NE(
+        thresholds.standard_error.find("crossed.yaml:1:1: error: 0_roll: the plugin refused its configuration: "
+                                       "invalid config: min_angle_threshold: must not exceed max_angle_threshold"),
+        std::string::npos)
+        << thresholds.standard_error;
+    const auto infinite = folder.path() / "infinite.yaml";
+    std::ofstream(infinite) << "0_euclidean:\n  weight: .inf\n";
+    const ProcessResult inf = harness::run_grasp(request(infinite));
+    EXPECT_EQ(inf.exit_code, 2) << inf.standard_error;
+    EXPECT_NE(inf.standard_error.find("infinite.yaml:2:11: error: 0_euclidean/weight: .inf is not a finite number"),
+              std::string::npos)
+        << inf.standard_error;
+
     auto bad_model = request(shipped);
     bad_model.push_back("--model");
     bad_model.push_back((harness::source_dir() / "README.md").string());

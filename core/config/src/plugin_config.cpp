@@ -5,6 +5,7 @@
 #include <grasp/util/diagnostic.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 
 namespace grasp::config {
@@ -53,6 +54,11 @@ void convert(const YAML::Node& node, const std::filesystem::path& file, const st
         break;
     case YAML::NodeType::Scalar:
         target = scalar_to_json(node);
+        // JSON has no infinity or NaN: the plugin would receive null and report "the wrong type (null)".
+        if (target.is_number_float() && !std::isfinite(target.get<double>())) {
+            throw InputError({{Severity::error, location_of(node, file), pointer.empty() ? "" : pointer.substr(1),
+                               node.Scalar() + " is not a finite number; plugin configurations take finite numbers"}});
+        }
         break;
     default:
         target = nullptr;
@@ -78,7 +84,16 @@ LocatedJson yaml_to_json(const YAML::Node& node, const std::filesystem::path& fi
 
 nlohmann::json checked_plugin_config(const YAML::Node& node, const std::filesystem::path& file,
                                      const std::string& key_prefix, const nlohmann::json& schema) {
-    LocatedJson located = yaml_to_json(node, file);
+    LocatedJson located;
+    try {
+        located = yaml_to_json(node, file);
+    } catch (const InputError& e) {
+        std::vector<Diagnostic> diagnostics = e.diagnostics();
+        for (Diagnostic& d : diagnostics) {
+            d.key = key_prefix.empty() || d.key.empty() ? key_prefix + d.key : key_prefix + "/" + d.key;
+        }
+        throw InputError(std::move(diagnostics));
+    }
     if (located.json.is_null()) located.json = nlohmann::json::object();  // "3_STEP:" with nothing under it
     std::vector<Diagnostic> diagnostics;
     for (const SchemaViolation& violation : validate(located.json, schema)) {

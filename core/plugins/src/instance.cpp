@@ -109,8 +109,10 @@ PluginInstance::PluginInstance(std::shared_ptr<PluginLibrary> library, const std
         factory.create(&factory, plugin_id.c_str(), host_->raw(), config_text.c_str(), &plugin_, &error);
     if (status != GRASP_OK || plugin_ == nullptr) {
         if (plugin_ != nullptr && plugin_->destroy != nullptr) plugin_->destroy(plugin_);
-        throw PluginError(where + ": " + grasp_status_name(status) +
-                          (message[0] ? ": " + std::string(message.data()) : ""));
+        const std::string why =
+            where + ": " + grasp_status_name(status) + (message[0] ? ": " + std::string(message.data()) : "");
+        if (status == GRASP_ERROR_INVALID_CONFIG) throw ConfigRefused(why);
+        throw PluginError(why);
     }
     if (plugin_->destroy == nullptr || plugin_->get_interface == nullptr) {
         throw PluginError(where + ": the instance has a NULL function");

@@ -68,4 +68,19 @@ std::vector<Step> read_steps(const YAML::Node& map, const std::filesystem::path&
     return steps;
 }
 
+std::unique_ptr<PluginInstance> instantiate(const Step& step, HostOptions options) {
+    try {
+        return std::make_unique<PluginInstance>(PluginLibrary::open(step.plugin.path), step.plugin.id, step.config,
+                                                std::move(options));
+    } catch (const ConfigRefused& e) {
+        const std::string what = e.what();
+        const std::size_t status = what.find(grasp_status_name(GRASP_ERROR_INVALID_CONFIG));
+        throw InputError(
+            {{Severity::error, step.location, step.key,
+              "the plugin refused its configuration: " + (status == std::string::npos ? what : what.substr(status))}});
+    } catch (const PluginError& e) {
+        throw PluginError(step.key + ": " + e.what());
+    }
+}
+
 }  // namespace grasp::plugins

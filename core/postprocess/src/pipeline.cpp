@@ -191,12 +191,7 @@ RunResult run_pipeline(const Pipeline& pipeline, const RunOptions& options) {
     for (const Step& step : pipeline.steps) {
         plugins::HostOptions host;
         host.config_dir = pipeline.file.parent_path();
-        try {
-            instances.push_back(std::make_unique<plugins::PluginInstance>(
-                plugins::PluginLibrary::open(step.plugin.path), step.plugin.id, step.config, host));
-        } catch (const plugins::PluginError& e) {
-            throw plugins::PluginError(step.key + ": " + e.what());
-        }
+        instances.push_back(plugins::instantiate(step, host));
     }
     if (options.dry_run) return result;
 

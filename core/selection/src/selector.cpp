@@ -72,9 +72,8 @@ Selector::Selector(Cascade cascade) : cascade_(std::move(cascade)), workers_(std
         host.config_dir = cascade_.file.parent_path();
         auto stage = std::make_unique<Stage>();
         stage->step = &step;
+        stage->instance = plugins::instantiate(step, host);
         try {
-            stage->instance = std::make_unique<plugins::PluginInstance>(plugins::PluginLibrary::open(step.plugin.path),
-                                                                        step.plugin.id, step.config, host);
             stage->interface = &stage->instance->interface<grasp_scoring_interface>(GRASP_SCORING_INTERFACE_ID);
         } catch (const plugins::PluginError& e) {
             throw plugins::PluginError(step.key + ": " + e.what());

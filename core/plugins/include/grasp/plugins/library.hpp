@@ -18,6 +18,13 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// The plugin refused its configuration (GRASP_ERROR_INVALID_CONFIG): a fault of the input, not of the plugin, for
+// the values its schema cannot express ("min must not exceed max").
+class ConfigRefused : public PluginError {
+public:
+    using PluginError::PluginError;
+};
+
 std::string format_version(const grasp_abi_version& version);
 
 class PluginLibrary {

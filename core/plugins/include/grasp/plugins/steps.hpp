@@ -3,6 +3,7 @@
 #pragma once
 
 #include <grasp/plugins/catalog.hpp>
+#include <grasp/plugins/instance.hpp>
 #include <grasp/util/diagnostic.hpp>
 
 #include <yaml-cpp/yaml.h>
@@ -38,5 +39,9 @@ struct StepsSpec {
 // every problem is appended to `diagnostics` with file, line and key.
 std::vector<Step> read_steps(const YAML::Node& map, const std::filesystem::path& file, const StepsSpec& spec,
                              const Catalog& catalog, std::vector<Diagnostic>& diagnostics);
+
+// Creates the step's plugin. A configuration the plugin refuses is bad input: an InputError at the step's key and
+// line. Any other failure is the plugin's: a PluginError naming the step.
+std::unique_ptr<PluginInstance> instantiate(const Step& step, HostOptions options);
 
 }  // namespace grasp::plugins
