@@ -4,6 +4,7 @@ project(GraspPlanner VERSION 0.1.0 DESCRIPTION "Adaptive Grasp Planner" LANGUAGE
 option(GRASP_BUILD_TESTS "Build the tests, test plugins and conformance fixtures" ON)
 option(GRASP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GRASP_WERROR "Treat warnings as errors" OFF)
+option(GRASP_FUZZ "Instrument everything for libFuzzer (clang) and add the fuzzers target (tests/fuzz)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -26,6 +27,13 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(GRASP_WERROR)
   add_compile_options(-Werror)
+endif()
+if(GRASP_FUZZ)
+  # Coverage for libFuzzer in every component a fuzzer links, with the sanitizers that turn bugs into crashes.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)  # as under GRASP_SANITIZE, below
 endif()
 if(GRASP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -110,6 +118,9 @@ endif()
 if(GRASP_BUILD_TESTS)
   add_subdirectory(tests)
   add_subdirectory(bench)
+endif()
+if(GRASP_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Configs are copied into the build tree's share/ so the built binaries find them as installed ones do.

@@ -3,7 +3,7 @@
 grasp_add_component(util
   SOURCES src/atomic_file.cpp src/child_process.cpp src/diagnostic.cpp src/huge_pages.cpp src/installation.cpp
           src/logging.cpp src/file_text.cpp src/process.cpp src/spawn.cpp
-  PUBLIC spdlog::spdlog Boost::headers
+  PUBLIC spdlog::spdlog Boost::headers nlohmann_json::nlohmann_json
   PRIVATE Threads::Threads)
 if(GRASP_BUILD_TESTS)
   grasp_add_component_test(util SOURCES tests/atomic_file_test.cpp tests/file_text_test.cpp tests/process_test.cpp

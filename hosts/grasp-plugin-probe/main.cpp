@@ -4,6 +4,7 @@
 #include <grasp/conformance/checks.hpp>
 #include <grasp/plugins/catalog.hpp>
 #include <grasp/util/logging.hpp>
+#include <grasp/util/json_text.hpp>
 
 #include <iostream>
 #include <string>
@@ -13,14 +14,14 @@ int main(int argc, char** argv) {
     grasp::configure_logging(spdlog::level::warn);
     const std::string mode = argc > 1 ? argv[1] : "";
     if (mode == "probe" && argc == 3) {
-        std::cout << grasp::plugins::to_json(grasp::plugins::probe_in_process(argv[2])).dump() << std::endl;
+        std::cout << grasp::json_text(grasp::plugins::to_json(grasp::plugins::probe_in_process(argv[2]))) << std::endl;
         return 0;
     }
     if (mode == "check" && argc == 4) {
         const grasp::conformance::CheckResult result = grasp::conformance::run_check(argv[2], argv[3]);
         const nlohmann::json answer{{"outcome", grasp::conformance::outcome_name(result.outcome)},
                                     {"detail", result.detail}};
-        std::cout << answer.dump() << std::endl;
+        std::cout << grasp::json_text(answer) << std::endl;
         return 0;
     }
     std::cerr << "usage: grasp-plugin-probe probe PATH | check NAME PATH\n";

@@ -4,9 +4,11 @@
 #include <grasp/dataset/io.hpp>
 #include <grasp/dataset/registry.hpp>
 #include <grasp/util/installation.hpp>
+#include <grasp/util/json_text.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -38,7 +40,10 @@ void add_validate(CLI::App& parent, Globals& globals) {
     auto json = std::make_shared<bool>(false);
     command->add_option("FILE", *files, "dataset files")->required();
     command->add_flag("--json", *json, "print the findings as JSON");
-    command->callback([files, json, &globals] {
+    auto max_findings = std::make_shared<std::size_t>(100);
+    command->add_option("--max-findings", *max_findings, "findings printed per file before a summary (0: all)")
+        ->capture_default_str();
+    command->callback([files, json, max_findings, &globals] {
         const dataset::Registry registry = load_registry(globals);
         nlohmann::json report = nlohmann::json::array();
         bool all_valid = true;
@@ -60,11 +65,18 @@ void add_validate(CLI::App& parent, Globals& globals) {
                                   {"diagnostics", findings}});
                 continue;
             }
-            for (const Diagnostic& d : result.diagnostics) std::cerr << d.to_string() << "\n";
+            // A broken generator can make a million findings: the first ones say what is wrong, a count the rest.
+            const std::size_t shown =
+                *max_findings == 0 ? result.diagnostics.size() : std::min(*max_findings, result.diagnostics.size());
+            for (std::size_t i = 0; i < shown; ++i) std::cerr << result.diagnostics[i].to_string() << "\n";
+            if (shown < result.diagnostics.size()) {
+                std::cerr << file.string() << ": ... and " << result.diagnostics.size() - shown
+                          << " more findings (--max-findings 0 prints them all)\n";
+            }
             std::cout << file.string() << ": " << (valid ? "valid" : "INVALID") << " ("
                       << result.dataset.candidates.size() << " candidates)\n";
         }
-        if (*json) std::cout << report.dump(2) << "\n";
+        if (*json) std::cout << json_text(report, 2) << "\n";
         globals.exit_code = all_valid ? 0 : 1;
     });
 }
@@ -118,7 +130,7 @@ void add_info(CLI::App& parent, Globals& globals) {
             if (!data.candidates.empty()) {
                 out["bounding_box"] = {{"min", {low.x(), low.y(), low.z()}}, {"max", {high.x(), high.y(), high.z()}}};
             }
-            std::cout << out.dump(2) << "\n";
+            std::cout << json_text(out, 2) << "\n";
         } else {
             std::cout << file->string() << ": " << data.candidates.size() << " candidates\n";
             for (const auto& [id, n] : methods)

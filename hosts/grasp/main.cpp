@@ -7,6 +7,26 @@
 
 #include <iostream>
 
+namespace {
+
+// The first word that is neither an option nor an option's value, when it names no command: CLI11 only says "a
+// subcommand is required".
+std::string unknown_command(CLI::App& app, int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string word = argv[i];
+        if (word.rfind("-", 0) == 0) {
+            const CLI::Option* option = app.get_option_no_throw(word.substr(0, word.find('=')));
+            if (option != nullptr && option->get_type_size() > 0 && word.find('=') == std::string::npos) ++i;
+            continue;
+        }
+        const auto subcommands = app.get_subcommands([&](CLI::App* sub) { return sub->check_name(word); });
+        return subcommands.empty() ? word : "";
+    }
+    return "";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
     grasp::restart_with_huge_pages(argv);
     CLI::App app{"Adaptive Grasp Planner: plugins, conformance and grasp datasets", "grasp"};
@@ -42,6 +62,14 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
+        if (const std::string word = unknown_command(app, argc, argv); !word.empty()) {
+            std::string commands;
+            for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+                commands += (commands.empty() ? "" : ", ") + sub->get_name();
+            std::cerr << "grasp: '" << word << "' is not a command (commands: " << commands << ")\n"
+                      << "Run with --help for more information.\n";
+            return 2;
+        }
         app.exit(e);
         return 2;
     } catch (const grasp::InputError& e) {

@@ -5,6 +5,7 @@
 #include <grasp/plugins/catalog.hpp>
 #include <grasp/util/atomic_file.hpp>
 #include <grasp/util/installation.hpp>
+#include <grasp/util/json_text.hpp>
 
 #include <iomanip>
 #include <iostream>
@@ -52,7 +53,7 @@ void add_list(CLI::App& parent, Globals& globals) {
             for (const auto& error : catalog.errors())
                 out["errors"].push_back({{"path", error.path.string()}, {"error", error.error}});
             out["notes"] = catalog.notes();
-            std::cout << out.dump(2) << "\n";
+            std::cout << json_text(out, 2) << "\n";
         } else {
             std::cout << std::left << std::setw(16) << "KIND" << std::setw(20) << "NAME" << std::setw(10) << "VERSION"
                       << "ID\n";
@@ -85,7 +86,7 @@ void add_info(CLI::App& parent, Globals& globals) {
         if (*json) {
             nlohmann::json out = plugins::to_json(*plugin);
             out["config_schema"] = schema;
-            std::cout << out.dump(2) << "\n";
+            std::cout << json_text(out, 2) << "\n";
         } else {
             std::cout << plugin->name << " " << plugin->version << " (" << plugin->kind << " plugin)\n"
                       << "  id:          " << plugin->id << "\n"
@@ -136,7 +137,7 @@ void add_conformance(CLI::App& app, Globals& globals) {
         if (*json) {
             nlohmann::json out = nlohmann::json::array();
             for (const auto& report : reports) out.push_back(conformance::to_json(report));
-            std::cout << (reports.size() == 1 ? out[0] : out).dump(2) << "\n";
+            std::cout << json_text(reports.size() == 1 ? out[0] : out, 2) << "\n";
         } else {
             for (const auto& report : reports) print_report(report);
         }

@@ -4,6 +4,7 @@
 #include <grasp/postprocess/pipeline.hpp>
 #include <grasp/util/installation.hpp>
 #include <grasp/util/logging.hpp>
+#include <grasp/util/json_text.hpp>
 
 #include <cstdio>
 #include <iostream>
@@ -36,7 +37,7 @@ void add_postprocess_command(CLI::App& app, Globals& globals) {
 
         const postprocess::RunResult result = postprocess::run_pipeline(pipeline, {options->dry_run, {}});
         if (options->json) {
-            std::cout << postprocess::to_json(pipeline, result).dump(2) << "\n";
+            std::cout << json_text(postprocess::to_json(pipeline, result), 2) << "\n";
         } else if (options->dry_run) {
             std::cout << pipeline.file.string() << ": valid; " << pipeline.steps.size() << " steps would run:\n";
             for (const auto& step : pipeline.steps) {

@@ -5,6 +5,7 @@
 #include <grasp/scene/scene_files.hpp>
 #include <grasp/selection/selector.hpp>
 #include <grasp/util/installation.hpp>
+#include <grasp/util/json_text.hpp>
 
 #include <cstdio>
 #include <iostream>
@@ -108,7 +109,7 @@ void add_select_command(CLI::App& app, Globals& globals) {
         ->add_option("--approach-distance", options->approach,
                      "metres back along the approach axis for the approach pose")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(non_negative_number());
     command->add_option("--threads", options->threads, "threads for stages flagged thread-safe")
         ->capture_default_str()
         ->check(CLI::Range(1, 64));
@@ -172,7 +173,7 @@ void run_select(const SelectOptions& options, Globals& globals) {
     }
     const selection::Answer answer = selector.select(request);
     if (options.json) {
-        std::cout << selection::to_json(answer).dump(2) << "\n";
+        std::cout << json_text(selection::to_json(answer), 2) << "\n";
     } else {
         print_human(answer);
     }

@@ -5,6 +5,7 @@
 #include <grasp/dataset/io.hpp>
 #include <grasp/synthesis/synthesis_job.hpp>
 #include <grasp/util/installation.hpp>
+#include <grasp/util/json_text.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -45,7 +46,8 @@ void add_synth_command(CLI::App& app, Globals& globals) {
     auto options = std::make_shared<Options>();
     command->add_option("CONFIG", options->config, "synthesis job file")->required()->check(CLI::ExistingFile);
     command->add_option("-o,--output", options->output, "write the dataset here instead of the job's output");
-    command->add_option("--seed", options->seed, "override the job's seed");
+    command->add_option("--seed", options->seed, "override the job's seed (0 .. 2^64 - 1)")
+        ->check(non_negative_integer());
     command->add_flag("--json", options->json, "print the summary as JSON");
     command->callback([options, &globals] {
         const auto files = plugins::find_plugin_files(plugins::plugin_search_dirs(globals.plugin_dirs));
@@ -95,7 +97,7 @@ void add_synth_command(CLI::App& app, Globals& globals) {
                                       {"p75", quantile(q, 0.75)},
                                       {"max", quantile(q, 1.0)}};
             }
-            std::cout << summary.dump(2) << "\n";
+            std::cout << json_text(summary, 2) << "\n";
         } else {
             std::printf("%zu candidates from %s on %s in %.2f s (seed %llu), written to %s\n",
                         run.dataset.candidates.size(), job.plugin.name.c_str(), job.mesh.filename().string().c_str(),

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -152,6 +153,57 @@ TEST(DatasetInfo, CountsTypesAndBoundsPositions) {
     EXPECT_EQ(info.at("parent_frames").at("picking_box_center"), 1);
     EXPECT_EQ(info.at("bounding_box").at("min")[2], 0.0118393);
     EXPECT_EQ(info.at("bounding_box").at("max")[2], 0.133);
+}
+
+TEST(DatasetValidate, ManyFindingsAreSummarisedAfterALimit) {
+    harness::TemporaryFolder folder;
+    const auto file = folder.path() / "broken.yaml";
+    {
+        std::ofstream out(file);
+        for (int i = 0; i < 500; ++i) out << "candidate_" << i << ": {}\n";
+    }
+    const ProcessResult result = harness::run_grasp({"dataset", "validate", file.string()});
+    EXPECT_EQ(result.exit_code, 1);
+    const auto lines = std::count(result.standard_error.begin(), result.standard_error.end(), '\n');
+    EXPECT_EQ(lines, 101) << "100 findings and the summary";
+    EXPECT_NE(result.standard_error.find("... and 1900 more findings (--max-findings 0 prints them all)"),
+              std::string::npos)
+        << result.standard_error.substr(result.standard_error.size() - 300);
+    const ProcessResult all = harness::run_grasp({"dataset", "validate", "--max-findings", "0", file.string()});
+    EXPECT_EQ(std::count(all.standard_error.begin(), all.standard_error.end(), '\n'), 2000);
+}
+
+// A frame name from a file need not be UTF-8; JSON output writes U+FFFD rather than stopping on an exception.
+TEST(DatasetInfo, TextThatIsNotUtf8IsReplacedNotFatal) {
+    harness::TemporaryFolder folder;
+    const auto file = folder.path() / "latin1.yaml";
+    std::string text = slurp(data("thesis_snippet_4_1.yaml"));
+    text.replace(text.find("picking_box_center"), 18,
+                 "caja_peque\xf1"
+                 "a");
+    std::ofstream(file) << text;
+    const ProcessResult result = harness::run_grasp({"dataset", "info", "--json", file.string()});
+    ASSERT_EQ(result.exit_code, 0) << result.standard_error;
+    const json info = json::parse(result.standard_output);
+    EXPECT_EQ(info.at("parent_frames")
+                  .at("caja_peque\xef\xbf\xbd"
+                      "a"),
+              1)
+        << info.dump(2);
+}
+
+TEST(Cli, UnknownWordsAreNamedAndRangeErrorsAreShort) {
+    const ProcessResult unknown = harness::run_grasp({"frobnicate"});
+    EXPECT_EQ(unknown.exit_code, 2);
+    EXPECT_NE(unknown.standard_error.find("frobnicate"), std::string::npos) << unknown.standard_error;
+    const ProcessResult negative =
+        harness::run_grasp({"select", "--cascade", data("thesis_snippet_4_1.yaml").string(), "--dataset",
+                            data("thesis_snippet_4_1.yaml").string(), "--object-pose", "0 0 0 0 0 0 1", "--tcp-pose",
+                            "0 0 0 0 0 0 1", "--approach-distance", "-1"});
+    EXPECT_EQ(negative.exit_code, 2);
+    EXPECT_NE(negative.standard_error.find("'-1' is not a non-negative number"), std::string::npos)
+        << negative.standard_error;
+    EXPECT_LT(negative.standard_error.size(), 300u) << "no 309-digit DBL_MAX: " << negative.standard_error;
 }
 
 TEST(Cli, UsageErrorsExitWithTwoAndHelpWithZero) {

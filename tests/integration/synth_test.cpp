@@ -81,6 +81,29 @@ TEST(Synth, AnUnboundedCandidateCountIsRefusedBeforeAnythingRuns) {
         << r.standard_error;
 }
 
+// Numbers that are no numbers here, or out of any sensible range, are named for what they are.
+TEST(Synth, NonFiniteHugeAndNegativeNumbersAreRefusedForWhatTheyAre) {
+    harness::TemporaryFolder folder;
+    const auto job = folder.path() / "job.yaml";
+    write(job,
+          "plugin: surface_sampler\nmesh: scenes/support_bracket_table/support_bracket.stl\nmesh_scale: 1e300\n"
+          "min_quality: .nan\nseed: 1e23\n");
+    const ProcessResult r = harness::run_grasp({"synth", job.string()});
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_NE(r.standard_error.find(":3:13: error: mesh_scale: must be positive and at most 1000"), std::string::npos)
+        << r.standard_error;
+    EXPECT_NE(r.standard_error.find(":4:14: error: min_quality: expected a finite number, not .nan"), std::string::npos)
+        << r.standard_error;
+    EXPECT_NE(r.standard_error.find(":5:7: error: seed: expected an integer, not 1e23 (beyond 9223372036854775807)"),
+              std::string::npos)
+        << r.standard_error;
+    write(job, "plugin: surface_sampler\nmesh: scenes/support_bracket_table/support_bracket.stl\n");
+    const ProcessResult negative = harness::run_grasp({"synth", job.string(), "--seed", "-1"});
+    EXPECT_EQ(negative.exit_code, 2) << "not wrapped to 2^64 - 1";
+    EXPECT_NE(negative.standard_error.find("'-1' is not a non-negative integer"), std::string::npos)
+        << negative.standard_error;
+}
+
 TEST(Synth, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
     harness::TemporaryFolder folder;
     const auto job = folder.path() / "job.yaml";

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <tuple>
 
 namespace grasp::config {
@@ -29,13 +30,28 @@ nlohmann::json scalar_to_json(const YAML::Node& node) {
 // values. No plugin configuration comes near this many.
 constexpr std::size_t max_values = 1'000'000;
 
+// The number of values `node` becomes in JSON, counted over the YAML graph (each aliased node once, memoised by
+// its position) so that a bomb is measured in the time of its text, not of its expansion. Stops counting past
+// max_values.
+std::size_t expanded_size(const YAML::Node& node, std::map<std::size_t, std::size_t>& sizes) {
+    if (!(node.IsMap() || node.IsSequence())) return 1;
+    const bool shareable = !node.Mark().is_null();
+    if (shareable) {
+        if (const auto known = sizes.find(static_cast<std::size_t>(node.Mark().pos)); known != sizes.end()) {
+            return known->second;
+        }
+    }
+    std::size_t size = 1;
+    for (const auto& item : node) {
+        size += expanded_size(node.IsMap() ? item.second : YAML::Node(item), sizes);
+        if (size > max_values) break;
+    }
+    if (shareable) sizes[static_cast<std::size_t>(node.Mark().pos)] = size;
+    return size;
+}
+
 void convert(const YAML::Node& node, const std::filesystem::path& file, const std::string& pointer, LocatedJson& out,
              nlohmann::json& target) {
-    if (out.locations.size() >= max_values) {
-        throw InputError({{Severity::error, location_of(node, file), pointer.empty() ? "" : pointer.substr(1),
-                           "the configuration expands to more than " + std::to_string(max_values) +
-                               " values (YAML aliases repeat what they name in full)"}});
-    }
     out.locations[pointer] = location_of(node, file);
     switch (node.Type()) {
     case YAML::NodeType::Map:
@@ -77,6 +93,12 @@ SourceLocation nearest_location(const LocatedJson& located, std::string pointer)
 }  // namespace
 
 LocatedJson yaml_to_json(const YAML::Node& node, const std::filesystem::path& file) {
+    std::map<std::size_t, std::size_t> sizes;
+    if (expanded_size(node, sizes) > max_values) {
+        throw InputError({{Severity::error, location_of(node, file), "",
+                           "the configuration expands to more than " + std::to_string(max_values) +
+                               " values (YAML aliases repeat what they name in full)"}});
+    }
     LocatedJson out;
     convert(node, file, "", out, out.json);
     return out;

@@ -1,5 +1,6 @@
 #include <grasp/daemon/event_hub.hpp>
 #include <grasp/daemon/http_api.hpp>
+#include <grasp/util/json_text.hpp>
 
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
@@ -42,10 +43,10 @@ public:
             [](websocket::response_type& response) { response.set(http::field::server, "graspd"); }));
         socket_.async_accept(request, [self = shared_from_this()](beast::error_code error) {
             if (error) return;
-            for (const nlohmann::json& event : self->hub_.backlog()) self->queue_.push_back(event.dump());
+            for (const nlohmann::json& event : self->hub_.backlog()) self->queue_.push_back(json_text(event));
             std::weak_ptr<EventStream> weak = self;
             self->subscription_ = self->hub_.subscribe([weak](const nlohmann::json& event) {
-                if (auto stream = weak.lock()) stream->send(event.dump());
+                if (auto stream = weak.lock()) stream->send(json_text(event));
             });
             self->write_next();
             self->read();
@@ -101,6 +102,13 @@ private:
     bool ended_ = false;
 };
 
+// A parse error of Beast's, as opposed to the client closing (before or within a request) or a timeout.
+bool is_malformed(const beast::error_code& error) {
+    return error.category() == beast::error_code(http::error::bad_method).category() &&
+           error != http::error::end_of_stream && error != http::error::partial_message &&
+           error != http::error::need_more && error != http::error::need_buffer;
+}
+
 class Connection : public std::enable_shared_from_this<Connection> {
 public:
     Connection(tcp::socket socket, const std::string& token, ApiHandler& handler, EventHub& events) :
@@ -117,7 +125,13 @@ private:
             if (error == http::error::body_limit) {
                 return self->reply(api_error(413, "the request body is larger than 1 MiB"), false);
             }
-            if (error) return;  // closed, timed out or not HTTP: nothing to answer
+            if (error == http::error::header_limit) {
+                return self->reply(api_error(431, "the request's header is larger than 8 KiB"), false);
+            }
+            if (is_malformed(error)) {
+                return self->reply(api_error(400, "malformed HTTP request: " + error.message()), false);
+            }
+            if (error) return;  // closed or timed out: nobody to answer
             self->dispatch(self->parser_->release());
         });
     }
@@ -159,7 +173,7 @@ private:
         message->set(http::field::server, "graspd");
         message->set(http::field::content_type, "application/json");
         message->keep_alive(keep_alive);
-        message->body() = response.body.dump(2) + "\n";
+        message->body() = json_text(response.body, 2) + "\n";
         message->prepare_payload();
         http::async_write(stream_, *message,
                           [self = shared_from_this(), message](beast::error_code error, std::size_t) {

@@ -43,6 +43,10 @@ std::vector<selection::NamedFrame> frames_of(const json& frames) {
         if (!frame.is_object()) refuse(key, "expected {name, parent, pose}");
         selection::NamedFrame named;
         named.name = required_string(frame, key, "name");
+        // A tree of frames has one frame per name: a second one would be silently shadowed by the first.
+        if (std::any_of(out.begin(), out.end(), [&](const selection::NamedFrame& f) { return f.name == named.name; })) {
+            refuse(key + "/name", "a second frame named '" + named.name + "'");
+        }
         const auto parent = frame.find("parent");
         if (parent != frame.end() && !parent->is_string()) refuse(key + "/parent", "expected a frame's name");
         named.parent = parent != frame.end() ? parent->get<std::string>() : "";

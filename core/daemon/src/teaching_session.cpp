@@ -51,6 +51,7 @@ void TeachingSession::localisers_ready() {
 SessionPhase TeachingSession::stop_teaching() {
     if (phase_ == SessionPhase::teaching) {
         phase_ = SessionPhase::stopped;
+        start_sent_ = false;
         tool_.send(handler_protocol::type::reset, {});
     }
     return phase_;
@@ -72,6 +73,7 @@ void TeachingSession::on_tool_event(const tool_link::ToolEvent& e) {
     case Kind::connected:
         tool_connected_ = true;
         tool_state_.reset();  // a new connection: nothing is known until the tool reports
+        start_sent_ = false;
         firmware_ = e.firmware;
         note("tool_connected", "handler tool firmware " + e.firmware.version() + " on " + config_.tool.device);
         if (config_.tool.hold_ms > 0) {
@@ -88,9 +90,12 @@ void TeachingSession::on_tool_event(const tool_link::ToolEvent& e) {
         tool_state_ = e.state;
         note("tool_state", tool_link::state_name(e.state), {{"state", tool_link::state_name(e.state)}});
         if (first_on_this_connection) resolve_pending_answer(e.state);
-        if (e.state == handler_protocol::state::waiting_server && phase_ == SessionPhase::teaching) {
+        const bool waiting = e.state == handler_protocol::state::waiting_server;
+        if (waiting && phase_ == SessionPhase::teaching && !start_sent_) {
             tool_.send(handler_protocol::type::start, {static_cast<uint8_t>(config_.tool.gripper_type)});
+            start_sent_ = true;  // a second report of the same wait (two get_states in flight) needs no second start
         }
+        if (!waiting) start_sent_ = false;
         break;
     }
     case Kind::save_request:

@@ -113,6 +113,38 @@ TEST_F(Api, ABodyAnnouncedLargerThanOneMebibyteIsRefusedWithoutReadingIt) {
     EXPECT_EQ(handler.calls, 0);
 }
 
+// Sends `raw` bytes and reads one response: its status and error, or 0 when the connection closed unanswered.
+std::pair<unsigned, std::string> raw_exchange(unsigned short port, const std::string& raw) {
+    asio::io_context client_io;
+    boost::beast::tcp_stream stream(client_io);
+    stream.connect({asio::ip::make_address("127.0.0.1"), port});
+    asio::write(stream, asio::buffer(raw));
+    boost::beast::flat_buffer buffer;
+    http::response<http::string_body> response;
+    boost::beast::error_code error;
+    http::read(stream, buffer, response, error);
+    if (error) return {0, error.message()};
+    return {response.result_int(), json::parse(response.body()).value("error", "")};
+}
+
+// A client that speaks broken HTTP hears why, instead of a connection that just closes.
+TEST_F(Api, MalformedRequestsAreAnsweredFourHundredAndOversizedHeadersFourThirtyOne) {
+    start();
+    const auto two_lengths =
+        raw_exchange(port(), "POST /select HTTP/1.1\r\nHost: x\r\nContent-Length: 2\r\nContent-Length: 3\r\n\r\n{}");
+    EXPECT_EQ(two_lengths.first, 400u) << two_lengths.second;
+    EXPECT_EQ(two_lengths.second.rfind("malformed HTTP request: ", 0), 0u) << two_lengths.second;
+    const auto bad_chunk = raw_exchange(
+        port(), "POST /select HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: chunked\r\n\r\nzz\r\n{}\r\n0\r\n\r\n");
+    EXPECT_EQ(bad_chunk.first, 400u) << bad_chunk.second;
+    const auto huge_header =
+        raw_exchange(port(), "GET /status HTTP/1.1\r\nHost: x\r\nX-Padding: " + std::string(20000, 'a') + "\r\n\r\n");
+    EXPECT_EQ(huge_header.first, 431u) << huge_header.second;
+    EXPECT_EQ(raw_exchange(port(), "GARBAGE\r\n\r\n").first, 400u);
+    EXPECT_EQ(handler.calls, 0);
+    EXPECT_EQ(http_call(port(), "GET", "/status").status, 200u) << "still serving";
+}
+
 TEST_F(Api, WithATokenEveryRequestMustCarryIt) {
     start("s3cret");
     const auto without = http_call(port(), "GET", "/status");

@@ -82,6 +82,10 @@ TEST(SelectRequest, EveryRefusalNamesTheFieldItIsAbout) {
     EXPECT_EQ(refusal(with("/frames/1/name", 7)).first, "frames/1/name");
     EXPECT_EQ(refusal(with("/frames/0/parent", 7)).first, "frames/0/parent");
     EXPECT_EQ(refusal(with("/frames/1/pose/orientaton", json::array({0, 0, 0, 1}))).first, "frames/1/pose.orientaton");
+    json twice = valid_body();
+    twice["frames"].push_back(twice["frames"][0]);
+    EXPECT_EQ(refusal(twice).first, "frames/" + std::to_string(twice["frames"].size() - 1) + "/name");
+    EXPECT_NE(refusal(twice).second.find("a second frame named"), std::string::npos);
     EXPECT_EQ(refusal(with("/top_k", 0)).first, "top_k");
     EXPECT_EQ(refusal(with("/top_k", -2)).first, "top_k");
     EXPECT_EQ(refusal(with("/top_k", 1.5)).first, "top_k");

@@ -12,6 +12,7 @@
 #include <boost/asio/ip/tcp.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 namespace {
@@ -152,6 +153,22 @@ TEST_F(Teaching, AConnectedToolWaitingForTheServerIsStartedWithTheGrippersType) 
     EXPECT_EQ(last().type, hp::type::start);
     EXPECT_EQ(last().payload, std::vector<uint8_t>{2});
     EXPECT_EQ(session->status()["tool"]["state"], "waiting server");
+}
+
+// On a restart the tool is connected before the localisers are ready, so its state is asked for twice and it
+// reports Waiting server twice: one start, or the second is refused ("tool refused message 2 (start)").
+TEST_F(Teaching, AToolReportingWaitingTwiceIsStartedOnce) {
+    const auto session = open_session(false);
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::connected));
+    session->localisers_ready();
+    session->on_tool_event(state_report(hp::state::waiting_server));
+    session->on_tool_event(state_report(hp::state::waiting_server));
+    const auto starts = std::count_if(tool.messages.begin(), tool.messages.end(),
+                                      [](const Message& m) { return m.type == hp::type::start; });
+    EXPECT_EQ(starts, 1);
+    session->on_tool_event(state_report(hp::state::running));
+    session->on_tool_event(state_report(hp::state::waiting_server));  // reset by the operator: started again
+    EXPECT_EQ(last().type, hp::type::start);
 }
 
 TEST_F(Teaching, ASavedGraspIsInTheJournalAndTheExportBeforeTheToolHearsSuccess) {

@@ -154,6 +154,8 @@ void Document::expect_line_end() {
 
 void Document::for_each_entry(const std::function<void(Ref, Ref)>& entry) {
     if (text_.substr(0, 3) == "\xEF\xBB\xBF") unsupported();  // a byte-order mark
+    // peek() answers '\0' at the end of the text; a NUL inside it would read as an end that never advances.
+    if (text_.find('\0') != std::string_view::npos) unsupported();
     if (text_.substr(0, 3) == "---") {
         const std::size_t end = text_.find('\n');
         if (text_.find_first_not_of(" \r", 3) != end) unsupported();  // "--- value" on the marker line

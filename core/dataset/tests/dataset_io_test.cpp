@@ -340,6 +340,9 @@ TEST(DatasetFastPath, HandsTheRestOfYamlToYamlCpp) {
         "f.yaml");
     ASSERT_FALSE(has_errors(block_list.diagnostics));
     EXPECT_EQ(block_list.dataset.candidates.at(0).gripper_parameters, (std::vector<double>{125, 0.5}));
+    // Found by fuzz_dataset: a NUL byte in the text once looped the fast reader forever, growing memory.
+    const std::string with_nul("candidate_0:\0\0 &a\n  method: {type: 5}\ncandidate_2: {}\n", 54);
+    EXPECT_TRUE(has_errors(read_dataset_text(with_nul, "f.yaml").diagnostics));
     const ReadResult broken = read_dataset_text("candidate_0:\n  method: {type: 1\n", "f.yaml");
     ASSERT_TRUE(has_errors(broken.diagnostics));
     EXPECT_NE(broken.diagnostics[0].message.find("YAML syntax error"), std::string::npos);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace grasp::geometry {
@@ -61,6 +62,14 @@ grasp_pose to_abi(const Pose& pose) {
 Pose from_abi(const grasp_pose& pose) {
     return {Eigen::Vector3d(pose.position[0], pose.position[1], pose.position[2]),
             Eigen::Quaterniond(pose.orientation[3], pose.orientation[0], pose.orientation[1], pose.orientation[2])};
+}
+
+std::optional<Eigen::Quaterniond> unit_quaternion(const Eigen::Quaterniond& q) {
+    const double norm = q.coeffs().stableNorm();
+    if (!(norm > 0.0) || !std::isfinite(norm)) return std::nullopt;
+    // A quotient by its own norm is unit to within a few ulps; dividing again would move its last bits.
+    if (std::abs(norm - 1.0) <= 4 * std::numeric_limits<double>::epsilon()) return q;
+    return Eigen::Quaterniond(q.coeffs() / norm);
 }
 
 }  // namespace grasp::geometry

@@ -39,7 +39,9 @@ std::array<double, count> numbers(const nlohmann::json& value, const std::string
         if (value.size() != count) throw PoseError(key, std::string("expected ") + form);
         for (std::size_t i = 0; i < count; ++i) out[i] = finite_number(value[i], key);
     } else if (value.is_object()) {
-        for (const auto& [member, item] : value.items()) {
+        for (const auto& entry : value.items()) {
+            const std::string& member = entry.key();
+            const nlohmann::json& item = entry.value();
             const auto* const name =
                 std::find_if(names.begin(), names.end(), [&](const char* n) { return member == n; });
             if (name == names.end()) throw PoseError(key + "." + member, std::string("not part of ") + form);
@@ -52,11 +54,9 @@ std::array<double, count> numbers(const nlohmann::json& value, const std::string
 }
 
 Pose make_pose(const std::array<double, 3>& p, const std::array<double, 4>& q, const std::string& key) {
-    const Eigen::Quaterniond orientation(q[3], q[0], q[1], q[2]);
-    // stableNorm scales before squaring: [1e200, 1e200, 0, 0] has a norm, and a direction.
-    const double norm = orientation.coeffs().stableNorm();
-    if (!(norm > 0.0) || !std::isfinite(norm)) throw PoseError(key, "must be a non-zero quaternion");
-    return {{p[0], p[1], p[2]}, Eigen::Quaterniond(orientation.coeffs() / norm)};
+    const auto orientation = unit_quaternion(Eigen::Quaterniond(q[3], q[0], q[1], q[2]));
+    if (!orientation) throw PoseError(key, "must be a non-zero quaternion");
+    return {{p[0], p[1], p[2]}, *orientation};
 }
 
 }  // namespace

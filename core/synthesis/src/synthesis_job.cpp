@@ -1,5 +1,7 @@
 #include <grasp/synthesis/synthesis_job.hpp>
 
+#include <cmath>
+
 #include <grasp/config/plugin_config.hpp>
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/plugins/candidate_views.hpp>
@@ -9,6 +11,7 @@
 #include <grasp/util/installation.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <chrono>
 #include <limits>
@@ -19,6 +22,7 @@ namespace fs = std::filesystem;
 
 // Ten million candidates: about 5 GB of YAML and several of memory, far beyond any cell's use.
 constexpr long long max_candidates_limit = 10'000'000;
+constexpr double max_mesh_scale = 1000.0;  // a model unit of a kilometre: beyond that a part is no part
 
 std::optional<std::string> input_named_by(const Job& job, const fs::path& output) {
     if (is_same_file(output, job.file)) return "job file";
@@ -53,8 +57,10 @@ public:
         read_plugin(root, job);
         job.mesh = path(root, "mesh", true);
         job.mesh_scale = number(root, "mesh_scale", 1.0);
-        if (!(job.mesh_scale > 0.0))
-            error(root["mesh_scale"], "mesh_scale", "must be positive (0.001 for millimetres)");
+        if (!(job.mesh_scale > 0.0 && job.mesh_scale <= max_mesh_scale)) {
+            error(root["mesh_scale"], "mesh_scale",
+                  "must be positive and at most 1000 (model units to metres: 0.001 for millimetres)");
+        }
         if (const fs::path gripper = path(root, "gripper", false); !gripper.empty()) {
             try {
                 job.gripper = config::yaml_to_json(config::load_yaml_file(gripper), gripper).json;
@@ -131,7 +137,11 @@ private:
         const YAML::Node node = root[key];
         if (!node || node.IsNull()) return fallback;
         double value = 0.0;
-        if (!config::parse_double(node, value)) error(node, key, "expected a number");
+        if (!config::parse_double(node, value)) {
+            error(node, key, "expected a number");
+        } else if (!std::isfinite(value)) {
+            error(node, key, "expected a finite number, not " + node.Scalar());
+        }
         return value;
     }
 
@@ -140,8 +150,16 @@ private:
         const YAML::Node node = root[key];
         if (!node || node.IsNull()) return fallback;
         long long value = 0;
-        if (!config::parse_integer(node, value) || value < minimum) {
-            error(node, key, "expected an integer of at least " + std::to_string(minimum));
+        if (!config::parse_integer(node, value)) {
+            double number = 0.0;
+            const bool too_large = config::parse_double(node, number) && std::abs(number) >= 9.2e18;
+            error(node, key,
+                  "expected an integer, not " + node.Scalar() +
+                      (too_large ? " (beyond " + std::to_string(std::numeric_limits<long long>::max()) + ")" : ""));
+            return fallback;
+        }
+        if (value < minimum) {
+            error(node, key, "must be at least " + std::to_string(minimum));
             return fallback;
         }
         if (value > maximum) {

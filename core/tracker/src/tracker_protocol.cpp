@@ -56,9 +56,9 @@ std::vector<double> numbers(const json& m, const char* key, std::size_t count, c
 geometry::Pose decode_pose(const json& m, const std::string& where) {
     const auto p = numbers(m, "position", 3, where);
     const auto q = numbers(m, "orientation", 4, where);
-    Eigen::Quaterniond orientation(q[3], q[0], q[1], q[2]);
-    if (orientation.norm() < 1e-9) throw ProtocolError(where + ": 'orientation' is a zero quaternion");
-    return {{p[0], p[1], p[2]}, orientation.normalized()};
+    const auto orientation = geometry::unit_quaternion(Eigen::Quaterniond(q[3], q[0], q[1], q[2]));
+    if (!orientation) throw ProtocolError(where + ": 'orientation' is a zero quaternion");
+    return {{p[0], p[1], p[2]}, *orientation};
 }
 
 std::string encode(const Hello& m) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 
 namespace {
@@ -45,6 +46,19 @@ TEST(TrackerProtocol, EveryMessageRoundTripsThroughItsOneLine) {
     const auto error = decode_error(parse_line(encode(ErrorReply{7, "not_visible", "the marker is hidden"})));
     EXPECT_EQ(error.code, "not_visible");
     EXPECT_EQ(error.message, "the marker is hidden");
+}
+
+// Found by fuzz_tracker_protocol: a pose read, written and read again moved its last bits, because a unit
+// quaternion was divided by its norm once more. And a huge one no longer overflows into zeros.
+TEST(TrackerProtocol, AReadPoseWrittenAndReadAgainIsTheSameBitForBit) {
+    const std::string line =
+        R"({"type":"pose_reply","id":1,"marker":"tool","samples":[{"time_s":5018.21,"position":[4.0,0.1,0.3],)"
+        R"("orientation":[5,0,0.7070,0.7071],"quality":0.97}]},)";
+    const std::string once = encode(decode_pose_reply(parse_line(line.substr(0, line.size() - 1))));
+    EXPECT_EQ(encode(decode_pose_reply(parse_line(once))), once);
+    const auto huge =
+        decode_pose(nlohmann::json::parse(R"({"position":[0,0,0],"orientation":[1e200,1e200,0,0]})"), "sample");
+    EXPECT_NEAR(huge.orientation.x(), std::sqrt(0.5), 1e-15);
 }
 
 TEST(TrackerProtocol, ABadMessageIsRefusedNamingTheMessageAndTheField) {

@@ -161,11 +161,23 @@ public:
                  std::numeric_limits<int64_t>::max(), 0, 0};
         Cell high{std::numeric_limits<int64_t>::min(), std::numeric_limits<int64_t>::min(),
                   std::numeric_limits<int64_t>::min(), 0, 0};
+        double farthest = 0.0;
+        for (std::size_t i = 0; i < candidates.size(); ++i) {
+            items[i] = item_of(candidates[i]);
+            farthest = std::max(farthest, items[i].position.cwiseAbs().maxCoeff());
+        }
+        if (!std::isfinite(farthest)) {
+            throw grasp::sdk::Error(GRASP_ERROR_INVALID_ARGUMENT, "a candidate position is not finite");
+        }
+        // The grid only narrows the search; the threshold decides. Cells are the threshold wide, or wider when a
+        // tiny threshold would number them beyond 64 bits: neighbours within the threshold still share a cell or
+        // touch one.
+        const double cell_size = std::max(thresholds_.distance, farthest * 1e-15);
         for (std::size_t i = 0; i < candidates.size(); ++i) {
             if (i % 4096 == 0) host_.throw_if_cancelled();
-            items[i] = item_of(candidates[i]);
             const char* frame = candidates[i].parent_frame_id ? candidates[i].parent_frame_id : "";
-            cells[i] = cell_of(items[i], frames.emplace(frame, static_cast<uint32_t>(frames.size())).first->second);
+            cells[i] =
+                cell_of(items[i], frames.emplace(frame, static_cast<uint32_t>(frames.size())).first->second, cell_size);
             low = {std::min(low.x, cells[i].x), std::min(low.y, cells[i].y), std::min(low.z, cells[i].z), 0, 0};
             high = {std::max(high.x, cells[i].x), std::max(high.y, cells[i].y), std::max(high.z, cells[i].z), 0, 0};
         }
@@ -194,16 +206,9 @@ private:
         }
     }
 
-    Cell cell_of(const Item& item, uint32_t frame) const {
+    Cell cell_of(const Item& item, uint32_t frame, double cell_size) const {
         const Eigen::Vector3d& position = item.position;
-        auto index = [&](double coordinate) {
-            const double scaled = std::floor(coordinate / thresholds_.distance);
-            if (!(std::abs(scaled) < 4e18)) {
-                throw grasp::sdk::Error(GRASP_ERROR_INVALID_ARGUMENT,
-                                        "a candidate position is not finite or too far out for the distance threshold");
-            }
-            return static_cast<int64_t>(scaled);
-        };
+        auto index = [&](double coordinate) { return static_cast<int64_t>(std::floor(coordinate / cell_size)); };
         return {index(position.x()), index(position.y()), index(position.z()), frame, yaw_bucket(item.yaw)};
     }
 

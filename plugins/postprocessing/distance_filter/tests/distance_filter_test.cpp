@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 using namespace grasp;
@@ -124,11 +125,28 @@ TEST(DistanceFilter, EqualsTheQuadraticDefinitionOnRandomDataInBothGridLayouts) 
     }
 }
 
-TEST(DistanceFilter, RefusesNegativeThresholdsAndFarOutPositions) {
+TEST(DistanceFilter, RefusesNegativeThresholdsAndNonFinitePositions) {
     EXPECT_THROW(harness::make_instance(GRASP_PLUGIN_FILE, {{"abs_yaw_distance_threshold", -1}}), plugins::PluginError);
-    const auto result = harness::process(*harness::make_instance(GRASP_PLUGIN_FILE, thesis), {at(1e300)});
+    const auto result = harness::process(*harness::make_instance(GRASP_PLUGIN_FILE, thesis),
+                                         {at(std::numeric_limits<double>::infinity())});
     EXPECT_EQ(result.status, GRASP_ERROR_INVALID_ARGUMENT);
-    EXPECT_NE(result.message.find("too far out"), std::string::npos);
+    EXPECT_NE(result.message.find("not finite"), std::string::npos) << result.message;
+}
+
+// Valid data with a threshold far below the positions' scale: cells the threshold wide would be numbered beyond
+// 64 bits, which once failed with "too far out". The answer is still the definition's.
+TEST(DistanceFilter, ATinyThresholdOrAFarPositionStillGivesTheDefinitionsAnswer) {
+    std::vector<dataset::Candidate> input{at(0.5), at(0.5), at(0.5 + 1e-12), at(1e300), at(1e300), at(-3.0)};
+    for (std::size_t i = 0; i < input.size(); ++i) input[i].id = dataset::candidate_id(i);
+    for (const double distance : {1e-300, 1e-13, 1e-3}) {
+        const nlohmann::json config{{"abs_euclidean_distance_threshold", distance},
+                                    {"abs_roll_distance_threshold", 20},
+                                    {"abs_pitch_distance_threshold", 20},
+                                    {"abs_yaw_distance_threshold", 20}};
+        const auto kept = kept_ids(config, input);
+        EXPECT_EQ(kept, reference(input, distance, 20, 20, 20)) << "threshold " << distance;
+        EXPECT_LT(kept.size(), input.size()) << "the exact repeats are duplicates at any positive threshold";
+    }
 }
 
 }  // namespace

@@ -91,6 +91,7 @@ private:
     SessionPhase phase_ = SessionPhase::waiting_for_localisers;
     bool saving_ = false;
     bool tool_connected_ = false;
+    bool start_sent_ = false;            // since the tool last reported a state other than Waiting server
     std::optional<uint8_t> tool_state_;  // as the tool last reported it on this connection
     tool_link::FirmwareInfo firmware_;
     std::vector<double> save_ack_ms_;

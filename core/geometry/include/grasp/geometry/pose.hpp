@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>
 
+#include <optional>
+
 namespace grasp::geometry {
 
 struct Pose {
@@ -20,6 +22,11 @@ struct Pose {
     Pose operator*(const Pose& other) const;
     Pose inverse() const;
 };
+
+// The rotation `q` stands for, as a unit quaternion: divided by its norm (stableNorm, so that [1e200, 1e200, 0, 0]
+// keeps its direction), and returned bit for bit when it is unit already to rounding, so that reading back what
+// was written changes nothing. nullopt for a zero or non-finite quaternion.
+std::optional<Eigen::Quaterniond> unit_quaternion(const Eigen::Quaterniond& q);
 
 // Tait–Bryan ZYX angles in radians: R = Rz(yaw) · Ry(pitch) · Rx(roll).
 struct ZyxAngles {

@@ -1,0 +1,2 @@
+weight: 1
+weight: 2

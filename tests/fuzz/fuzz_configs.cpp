@@ -1,0 +1,56 @@
+// The configuration files users write: a post-processing pipeline, a selection cascade, a synthesis job and
+// graspd.yaml (the first byte picks which, the rest is the file). Each reader must end in a value or an
+// InputError naming the file; any other exception is a finding (a raw yaml-cpp or json error reaching the user).
+#include <grasp/daemon/config.hpp>
+#include <grasp/postprocess/pipeline.hpp>
+#include <grasp/selection/selector.hpp>
+#include <grasp/synthesis/synthesis_job.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+namespace {
+
+const std::filesystem::path& scratch() {
+    static const std::filesystem::path folder = [] {
+        std::string name = (std::filesystem::temp_directory_path() / "grasp-fuzz-XXXXXX").string();
+        if (::mkdtemp(name.data()) == nullptr) std::abort();
+        return std::filesystem::path(name);
+    }();
+    return folder;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    if (size == 0) return 0;
+    const std::filesystem::path file = scratch() / "config.yaml";
+    std::ofstream(file, std::ios::binary | std::ios::trunc)
+        .write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
+    static const grasp::plugins::Catalog no_plugins;
+    try {
+        switch (data[0] % 4) {
+        case 0:
+            grasp::postprocess::load_pipeline(file, no_plugins);
+            break;
+        case 1:
+            grasp::selection::load_cascade(file, no_plugins);
+            break;
+        case 2:
+            grasp::synthesis::load_job(file, no_plugins);
+            break;
+        default:
+            grasp::daemon::load_daemon_config(file, no_plugins);
+            break;
+        }
+    } catch (const grasp::InputError&) {
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "not an InputError: %s\n", e.what());
+        std::abort();
+    }
+    return 0;
+}
