@@ -119,7 +119,7 @@ if(GRASP_BUILD_TESTS)
   add_subdirectory(tests)
   add_subdirectory(bench)
 endif()
-if(GRASP_FUZZ)
+if(GRASP_BUILD_TESTS OR GRASP_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 

@@ -16,6 +16,7 @@
 
 #include <csignal>
 #include <fstream>
+#include <random>
 #include <thread>
 
 #include <sys/socket.h>
@@ -333,6 +334,50 @@ TEST_F(Cell, SavesAreAnsweredWhileSelectionsQueueAndTheQueueIsBounded) {
     const double save_ms = status()["save_to_ack_latency"]["last_ms"].get<double>();
     EXPECT_LT(save_ms, fastest_selection_ms)
         << "the save waited for the selection workers: " << save_ms << " ms, a selection " << fastest_selection_ms;
+}
+
+// Fault injection: graspd is killed at a random moment of a save (seeded, so a failure can be replayed), from
+// before the acquisition window to after the answer, and started again. Whatever the moment, the tool's answer,
+// the journal and the exported dataset agree: green if and only if the grasp is stored, red if and only if not.
+TEST_F(Cell, AKillAtAnyMomentOfASaveLeavesToolJournalAndDatasetAgreeing) {
+    ASSERT_NO_FATAL_FAILURE(start_daemon());
+    ASSERT_NO_FATAL_FAILURE(wait_teaching());
+    std::mt19937 random(20261216);
+    std::uniform_int_distribution<int> moment_ms(0, 1200);  // the window is 0.5 s; storing and answering follow
+    const auto exported = dir() / "session" / "dataset.yaml";
+    std::size_t stored = 0, refused = 0;
+    for (int trial = 0; trial < 8; ++trial) {
+        const int moment = moment_ms(random);
+        SCOPED_TRACE("trial " + std::to_string(trial) + ": graspd killed " + std::to_string(moment) +
+                     " ms after the save press");
+        const std::size_t before = grasps();
+        press(pins::grasp_button);
+        ASSERT_TRUE(led(handler_tool::colour::cyan)) << status().dump(2);
+        press(pins::save_button);
+        std::this_thread::sleep_for(std::chrono::milliseconds(moment));
+        ::kill(daemon().pid(), SIGKILL);
+        daemon().stop();
+        ASSERT_NO_FATAL_FAILURE(start_daemon());
+        // The tool waits (Saving, or Host lost over it) until the new graspd resolves its answer.
+        bool green = false, red = false;
+        ASSERT_TRUE(cell::eventually(
+            [&] {
+                green = tool().levels().led == handler_tool::colour::green;
+                red = tool().levels().led == handler_tool::colour::red;
+                return green || red;
+            },
+            20s))
+            << "the tool never heard an answer: " << status().dump(2);
+        const std::size_t after = grasps();
+        EXPECT_EQ(after, before + (green ? 1 : 0)) << (green ? "told stored" : "told refused") << status().dump(2);
+        EXPECT_EQ(dataset::load_dataset(exported).candidates.size(), after) << "the export follows the journal";
+        (green ? stored : refused) += 1;
+        press(pins::grasp_button);  // Success or Error → Running
+        ASSERT_TRUE(led(handler_tool::colour::white)) << status().dump(2);
+        ASSERT_NO_FATAL_FAILURE(wait_teaching());
+    }
+    EXPECT_EQ(stored + refused, 8u);
+    std::printf("fault injection: %zu saves stored, %zu refused\n", stored, refused);
 }
 
 TEST_F(Cell, TheTrackerDropsAndComesBack) {

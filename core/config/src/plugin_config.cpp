@@ -13,6 +13,24 @@ namespace grasp::config {
 
 namespace {
 
+// Whether `text` is UTF-8, as JSON text must be (RFC 8259): nlohmann's dump() throws on anything else.
+bool is_utf8(std::string_view text) {
+    for (std::size_t i = 0; i < text.size();) {
+        const auto byte = static_cast<unsigned char>(text[i]);
+        const std::size_t length = byte < 0x80           ? 1
+                                   : (byte >> 5) == 0x6  ? 2
+                                   : (byte >> 4) == 0xE  ? 3
+                                   : (byte >> 3) == 0x1E ? 4
+                                                         : 0;
+        if (length == 0 || i + length > text.size()) return false;
+        for (std::size_t k = 1; k < length; ++k) {
+            if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return false;
+        }
+        i += length;
+    }
+    return true;
+}
+
 nlohmann::json scalar_to_json(const YAML::Node& node) {
     const std::string& text = node.Scalar();
     if (node.Tag() != "?") return text;  // quoted or explicitly tagged: a string
@@ -29,6 +47,11 @@ nlohmann::json scalar_to_json(const YAML::Node& node) {
 // A YAML alias is a reference, but JSON is a tree: nine levels of ten aliases each expand 2 KB of YAML into a billion
 // values. No plugin configuration comes near this many.
 constexpr std::size_t max_values = 1'000'000;
+
+[[noreturn]] void refuse_text(const YAML::Node& node, const std::filesystem::path& file, const std::string& pointer) {
+    throw InputError({{Severity::error, location_of(node, file), pointer.empty() ? "" : pointer.substr(1),
+                       "not valid UTF-8 text (save the file as UTF-8)"}});
+}
 
 // The number of values `node` becomes in JSON, counted over the YAML graph (each aliased node once, memoised by
 // its position) so that a bomb is measured in the time of its text, not of its expansion. Stops counting past
@@ -58,6 +81,7 @@ void convert(const YAML::Node& node, const std::filesystem::path& file, const st
         target = nlohmann::json::object();
         for (const auto& entry : node) {
             const std::string key = entry.first.Scalar();
+            if (!is_utf8(key)) refuse_text(entry.first, file, pointer);
             convert(entry.second, file, pointer + "/" + key, out, target[key]);
         }
         break;
@@ -69,6 +93,7 @@ void convert(const YAML::Node& node, const std::filesystem::path& file, const st
         }
         break;
     case YAML::NodeType::Scalar:
+        if (!is_utf8(node.Scalar())) refuse_text(node, file, pointer);
         target = scalar_to_json(node);
         // JSON has no infinity or NaN: the plugin would receive null and report "the wrong type (null)".
         if (target.is_number_float() && !std::isfinite(target.get<double>())) {

@@ -5,10 +5,10 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <map>
-#include <set>
 #include <limits>
+#include <map>
 #include <optional>
+#include <set>
 #include <string_view>
 
 namespace grasp::config {
@@ -103,6 +103,39 @@ void find_duplicate_keys(const YAML::Node& node, const std::filesystem::path& fi
     }
 }
 
+// The line of a second document's marker, if the text has one. A line starting "---" or "..." (then a space or its
+// end) is a document marker wherever it stands in YAML 1.2, even inside a scalar, so splitting at them is exact;
+// a part holding only blanks, comments and directives is no document.
+std::optional<int> second_document(std::string_view text) {
+    int documents = 0, line = 0, marker_line = 1;
+    bool content = false;
+    std::size_t start = 0;
+    auto close_part = [&] {
+        if (content) ++documents;
+        content = false;
+    };
+    while (start <= text.size()) {
+        ++line;
+        const std::size_t end = std::min(text.find('\n', start), text.size());
+        std::string_view row = text.substr(start, end - start);
+        if (!row.empty() && row.back() == '\r') row.remove_suffix(1);
+        const bool marker = (row.substr(0, 3) == "---" || row.substr(0, 3) == "...") &&
+                            (row.size() == 3 || row[3] == ' ' || row[3] == '\t');
+        if (marker) {
+            close_part();
+            if (documents >= 1) marker_line = line;
+            row.remove_prefix(3);
+        }
+        const std::size_t first = row.find_first_not_of(" \t");
+        if (first != std::string_view::npos && row[first] != '#' && !(row[first] == '%' && first == 0 && !marker)) {
+            if (!content && documents >= 1) return marker_line;
+            content = true;
+        }
+        start = end + 1;
+    }
+    return std::nullopt;
+}
+
 }  // namespace
 
 YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file, DuplicateKeys duplicate_keys) {
@@ -111,26 +144,23 @@ YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file
                                      "nested more than " + std::to_string(max_nesting) +
                                          " levels deep; no configuration or dataset needs that many"}});
     }
-    std::vector<YAML::Node> documents;
+    if (const auto second = second_document(text)) {
+        throw InputError({error_at(file, *second, 1,
+                                   "a second YAML document (after ---): a file holds one, and the rest would be "
+                                   "ignored")});
+    }
+    YAML::Node document;
     try {
-        documents = YAML::LoadAll(text);
+        document = YAML::Load(text);  // not LoadAll: it loops forever on some malformed input (", 0]}")
     } catch (const YAML::Exception& e) {
         throw InputError({error_at(file, e.mark.line + 1, e.mark.column + 1, "YAML syntax error: " + e.msg)});
     }
-    if (documents.empty()) return YAML::Node();
-    if (documents.size() > 1) {
-        const YAML::Mark second = documents[1].Mark();
-        throw InputError(
-            {error_at(file, second.is_null() ? 0 : second.line + 1, second.is_null() ? 0 : second.column + 1,
-                      "a second YAML document (after ---): a file holds one, and the rest would be "
-                      "ignored")});
-    }
-    if (duplicate_keys == DuplicateKeys::caller_reports) return documents.front();
+    if (duplicate_keys == DuplicateKeys::caller_reports) return document;
     std::vector<Diagnostic> duplicates;
     std::set<int> visited;
-    find_duplicate_keys(documents.front(), file, "", visited, duplicates);
+    find_duplicate_keys(document, file, "", visited, duplicates);
     if (!duplicates.empty()) throw InputError(std::move(duplicates));
-    return documents.front();
+    return document;
 }
 
 YAML::Node load_yaml_file(const std::filesystem::path& file) { return parse_yaml(read_text_file(file), file); }

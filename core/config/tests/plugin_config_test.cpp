@@ -81,9 +81,27 @@ TEST(PluginConfig, ARepeatedKeyOrASecondDocumentIsRefusedNotDropped) {
     EXPECT_EQ(refusal_of("list:\n  - {x: 1, x: 2}\n"),
               "f.yaml:2:12: error: list/0/x: key given twice in one map (first at line 2)");
     EXPECT_EQ(refusal_of("a: 1\n---\nb: 2\n"),
-              "f.yaml:3:1: error: a second YAML document (after ---): a file holds one, and the rest would be ignored");
+              "f.yaml:2:1: error: a second YAML document (after ---): a file holds one, and the rest would be ignored");
+    EXPECT_EQ(refusal_of("a: 1\n...\n# a comment\nb: 2\n").substr(0, 10), "f.yaml:2:1");
+    EXPECT_EQ(refusal_of("%YAML 1.2\n--- # the only one\na: 1\n...\n# done\n"), "accepted");
+    EXPECT_EQ(refusal_of("a: |\n  text\n  --- not a marker: indented\n"), "accepted");
+    // Found by fuzz_configs: yaml-cpp's LoadAll looped forever on this (a hang fails by the test's timeout).
+    refusal_of(", 0, -1]}\nmesh: x\n");
     EXPECT_EQ(refusal_of("a: &x {k: 1}\nb: *x\nc: *x\n"), "accepted") << "an alias is the same node, not a repeat";
     EXPECT_EQ(refusal_of("---\na: 1\n...\n"), "accepted");
+}
+
+// Found by fuzz_plugin_config: a Latin-1 string reached the plugin's JSON text, whose writer threw a raw
+// type_error. It is refused where it is written.
+TEST(PluginConfig, TextThatIsNotUtf8IsRefusedWithItsLine) {
+    const YAML::Node node = config::parse_yaml("weight: 2\nframe: caf\xe9\n", "latin1.yaml");
+    try {
+        config::checked_plugin_config(node, "latin1.yaml", "0_step", schema);
+        FAIL() << "expected an InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.diagnostics().front().to_string(),
+                  "latin1.yaml:2:8: error: 0_step/frame: not valid UTF-8 text (save the file as UTF-8)");
+    }
 }
 
 TEST(PluginConfig, ViolationsNameFileLineAndTheFullKey) {

@@ -13,6 +13,12 @@ namespace asio = boost::asio;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
+namespace {
+
+constexpr const char* cancel_by_tool = "by the tool's cancel";
+
+}  // namespace
+
 TeachingSession::TeachingSession(const DaemonConfig& config, Localiser& tool_pose, Localiser& object_pose,
                                  asio::io_context& io, asio::thread_pool& workers, ToolPort& tool, EventHub& events) :
     config_(config),
@@ -118,17 +124,33 @@ void TeachingSession::on_tool_event(const tool_link::ToolEvent& e) {
 void TeachingSession::answer(uint8_t type, uint8_t result, uint8_t reason) {
     last_answer_ = Answer{type, result, reason};
     tool_.answer(type, {result, reason});
+    // After the answer, not before: dying in between leaves the change unanswered, and the tool, still waiting
+    // after the restart, hears the answer that matches the journal.
+    if (result == handler_protocol::result::success) mark_answered();
+}
+
+void TeachingSession::mark_answered() {
+    try {
+        journal_->mark_answered();
+    } catch (const std::exception& e) {
+        note("journal_problem", std::string("could not record an answer in the journal: ") + e.what());
+    }
 }
 
 void TeachingSession::refuse(uint8_t type, uint8_t reason) { answer(type, handler_protocol::result::error, reason); }
 
 // A tool that (re)connects still Saving or Cancelling waits for an answer the old link lost (a pulled cable, a
 // restarted graspd): both buttons are dead until it comes. It gets the answer this session gave, when it gave one
-// for that request, so that it matches what is durable; otherwise a refusal, and the operator saves again.
+// for that request, or the success of a change an earlier graspd journaled and died before answering, so that it
+// matches what is durable; otherwise a refusal, and the operator saves again.
 void TeachingSession::resolve_pending_answer(uint8_t state) {
     const bool waits_for_save = state == handler_protocol::state::saving;
     const bool waits_for_cancel = state == handler_protocol::state::cancelling;
-    if ((!waits_for_save && !waits_for_cancel) || saving_) return;
+    if (saving_) return;
+    if (!waits_for_save && !waits_for_cancel) {
+        mark_answered();  // nobody waits for an unanswered change any more: a later wait is for something else
+        return;
+    }
     const uint8_t type = waits_for_save ? handler_protocol::type::save_result : handler_protocol::type::cancel_result;
     const std::string request = waits_for_save ? "save" : "cancel";
     if (last_answer_ && last_answer_->type == type) {
@@ -136,7 +158,16 @@ void TeachingSession::resolve_pending_answer(uint8_t state) {
         note("answer_resent", "the tool reconnected waiting for its " + request + "'s answer: sent again");
         return;
     }
+    const auto& unanswered = journal_->unanswered();
+    const auto change = waits_for_save ? teaching::Unanswered::Change::added : teaching::Unanswered::Change::removed;
+    if (!last_answer_ && unanswered && unanswered->change == change) {  // journaled by an earlier graspd
+        note("answer_recovered", "the tool reconnected waiting for the answer to a " + request + " of grasp " +
+                                     std::to_string(unanswered->sequence) + " the journal holds: success");
+        answer(type, handler_protocol::result::success, handler_protocol::reason::none);
+        return;
+    }
     refuse(type, handler_protocol::reason::internal);
+    mark_answered();
     note("answer_lost",
          "the tool reconnected waiting for the answer to a " + request + " this session never saw: refused");
 }
@@ -149,6 +180,7 @@ void TeachingSession::begin_save() {
         return;
     }
     saving_ = true;
+    mark_answered();  // a tool asking anew waits for no earlier answer
     const auto requested = Clock::now();
     note("save_requested", "acquiring the tool and object poses");
     asio::post(workers_, [this, requested] {
@@ -214,6 +246,7 @@ void TeachingSession::refresh_export(const std::string& after) {
 std::optional<teaching::TaughtGrasp> TeachingSession::remove_last_grasp(const std::string& by) {
     auto removed = journal_->remove_last();
     if (!removed) return removed;
+    if (by != cancel_by_tool) mark_answered();  // the API's caller is answered now; no tool waits for this one
     refresh_export("removing grasp " + std::to_string(removed->sequence));
     note("grasp_removed", "grasp " + std::to_string(removed->sequence) + " removed " + by);
     return removed;
@@ -221,7 +254,7 @@ std::optional<teaching::TaughtGrasp> TeachingSession::remove_last_grasp(const st
 
 void TeachingSession::cancel_last() {
     try {
-        if (!remove_last_grasp("by the tool's cancel")) {
+        if (!remove_last_grasp(cancel_by_tool)) {
             refuse(handler_protocol::type::cancel_result, handler_protocol::reason::nothing_to_cancel);
             note("cancel_refused", "nothing to cancel");
             return;

@@ -300,6 +300,36 @@ TEST_F(Teaching, AToolThatReconnectsStillSavingGetsTheAnswerItMissed) {
     EXPECT_EQ(tool.messages.size(), settled) << "only the first report after a connection is resolved";
 }
 
+// graspd journaled a grasp and was killed before the tool heard: the next graspd finds the change unanswered in
+// the journal and tells the waiting tool success, which is what the journal (and the export) hold.
+TEST_F(Teaching, AfterARestartAToolStillSavingHearsWhatTheJournalHolds) {
+    {
+        grasp::teaching::Journal journal(config.output_dir / "journal.jsonl");
+        grasp::teaching::TaughtGrasp taught;
+        taught.candidate.gripper_type = 2;
+        journal.add(taught);  // and no answer recorded: killed here
+    }
+    const auto session = open_session();
+    ASSERT_EQ(session->grasps().size(), 1u);
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::connected));
+    session->on_tool_event(state_report(hp::state::saving));
+    EXPECT_EQ(last().type, hp::type::save_result);
+    EXPECT_EQ(last().payload, (std::vector<uint8_t>{hp::result::success, hp::reason::none}));
+    EXPECT_EQ(events_of_kind("answer_recovered").size(), 1u);
+    EXPECT_FALSE(grasp::teaching::Journal(config.output_dir / "journal.jsonl").unanswered())
+        << "answered now: a third graspd would not answer it again";
+
+    // Answered, then killed while the next save was acquiring: that save was never stored, so it is refused.
+    auto restarted =
+        std::make_unique<TeachingSession>(config, *tool_localiser, *object_localiser, io, workers, tool, events);
+    restarted->open();
+    restarted->localisers_ready();
+    restarted->on_tool_event(ToolEvent(ToolEvent::Kind::connected));
+    restarted->on_tool_event(state_report(hp::state::saving));
+    EXPECT_EQ(last().payload, (std::vector<uint8_t>{hp::result::error, hp::reason::internal}));
+    EXPECT_EQ(restarted->grasps().size(), 1u);
+}
+
 TEST_F(Teaching, StoppingResetsTheToolAndStartingAsksItsStateAgain) {
     const auto session = open_session();
     EXPECT_EQ(session->stop_teaching(), SessionPhase::stopped);

@@ -57,7 +57,12 @@ YAML::Node Ref::to_yaml() const {
     const Node& n = node();
     std::string_view source = document_->text().substr(n.source_begin, n.source_end - n.source_begin);
     // A block map starts at its first key: indent the first line like the rest so yaml-cpp sees one block.
-    return YAML::Load(std::string(static_cast<std::size_t>(n.column), ' ') + std::string(source));
+    try {
+        return YAML::Load(std::string(static_cast<std::size_t>(n.column), ' ') + std::string(source));
+    } catch (const YAML::Exception&) {
+        // Found by fuzz_dataset: text this reader took that yaml-cpp does not; yaml-cpp reads (and words) the file.
+        throw Unsupported{};
+    }
 }
 
 // ---------------------------------------------------------------------------------------------------------------

@@ -148,6 +148,7 @@ void Journal::apply(const json& record) {
                                         std::to_string(last_sequence_) + " (sequence numbers only grow)");
         }
         last_sequence_ = g.sequence;
+        unanswered_ = Unanswered{Unanswered::Change::added, g.sequence};
         grasps_.push_back(std::move(g));
     } else if (op == "remove") {
         const uint64_t sequence = record.at("sequence").get<uint64_t>();
@@ -155,6 +156,13 @@ void Journal::apply(const json& record) {
             throw std::invalid_argument("removes grasp " + std::to_string(sequence) + ", not the last one");
         }
         grasps_.pop_back();
+        unanswered_ = Unanswered{Unanswered::Change::removed, sequence};
+    } else if (op == "answered") {
+        const uint64_t sequence = record.at("sequence").get<uint64_t>();
+        if (!unanswered_ || unanswered_->sequence != sequence) {
+            throw std::invalid_argument("answers grasp " + std::to_string(sequence) + ", not the last change");
+        }
+        unanswered_.reset();
     } else {
         throw std::invalid_argument("unknown op '" + op + "'");
     }
@@ -200,6 +208,7 @@ const TaughtGrasp& Journal::add(TaughtGrasp grasp) {
     grasp.sequence = ++last_sequence_;
     if (grasp.taught_at.empty()) grasp.taught_at = utc_now();
     append({{"op", "add"}, {"grasp", to_json(grasp)}});
+    unanswered_ = Unanswered{Unanswered::Change::added, grasp.sequence};
     grasps_.push_back(std::move(grasp));
     return grasps_.back();
 }
@@ -209,7 +218,14 @@ std::optional<TaughtGrasp> Journal::remove_last() {
     append({{"op", "remove"}, {"sequence", grasps_.back().sequence}});
     TaughtGrasp removed = std::move(grasps_.back());
     grasps_.pop_back();
+    unanswered_ = Unanswered{Unanswered::Change::removed, removed.sequence};
     return removed;
+}
+
+void Journal::mark_answered() {
+    if (!unanswered_) return;
+    append({{"op", "answered"}, {"sequence", unanswered_->sequence}});
+    unanswered_.reset();
 }
 
 dataset::Dataset Journal::dataset() const {

@@ -131,6 +131,35 @@ TEST(Journal, ACorruptRecordInTheMiddleIsRefusedWithItsLine) {
     }
 }
 
+// A change journaled but never answered (graspd killed in between) is known after the restart; an answered one is
+// not, so that a tool waiting for an answer gets the one that matches what is stored.
+TEST(Journal, TheLastUnansweredChangeSurvivesAReopenAndAnAnswerClearsIt) {
+    harness::TemporaryFolder folder;
+    const auto file = folder.path() / "journal.jsonl";
+    {
+        Journal journal(file);
+        journal.add(grasp_at(0.1));
+        journal.mark_answered();
+        journal.add(grasp_at(0.2));
+    }
+    {
+        Journal journal(file);
+        ASSERT_TRUE(journal.unanswered());
+        EXPECT_EQ(journal.unanswered()->change, teaching::Unanswered::Change::added);
+        EXPECT_EQ(journal.unanswered()->sequence, 2u);
+        journal.mark_answered();
+        journal.remove_last();
+    }
+    {
+        Journal journal(file);
+        ASSERT_TRUE(journal.unanswered());
+        EXPECT_EQ(journal.unanswered()->change, teaching::Unanswered::Change::removed);
+        journal.mark_answered();
+    }
+    EXPECT_FALSE(Journal(file).unanswered());
+    EXPECT_EQ(Journal(file).grasps().size(), 1u);
+}
+
 // Records that a journal of ours never holds: a sequence number used twice, a zero quaternion.
 TEST(Journal, ARepeatedSequenceOrAZeroQuaternionIsRefusedWithItsLine) {
     harness::TemporaryFolder folder;

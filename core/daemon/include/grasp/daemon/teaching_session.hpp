@@ -75,6 +75,7 @@ private:
                      const Localiser::Outcome& object_pose);
     void cancel_last();
     void refresh_export(const std::string& after);
+    void mark_answered();
     void answer(uint8_t type, uint8_t result, uint8_t reason);
     void refuse(uint8_t type, uint8_t reason);
     void resolve_pending_answer(uint8_t state);

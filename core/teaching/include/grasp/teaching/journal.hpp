@@ -26,6 +26,13 @@ struct TaughtGrasp {
     std::string taught_at;  // UTC, ISO 8601
 };
 
+// The last change the tool has not been told of: journaled, then graspd died (or the link dropped) before the
+// answer went out. The tool waits in Saving or Cancelling for it across a restart.
+struct Unanswered {
+    enum class Change { added, removed } change;
+    uint64_t sequence;
+};
+
 class Journal {
 public:
     // Opens (creating if needed) and replays `file`. Throws InputError naming the line it cannot read.
@@ -39,6 +46,10 @@ public:
     const TaughtGrasp& add(TaughtGrasp grasp);
     // Removes the most recent grasp still present (the tool's cancel); nothing when there is none.
     std::optional<TaughtGrasp> remove_last();
+    // Records (and syncs) that the last change's answer was given, so that a restart does not answer it again.
+    void mark_answered();
+    // The last add or remove when no answer was recorded after it.
+    const std::optional<Unanswered>& unanswered() const { return unanswered_; }
 
     const std::vector<TaughtGrasp>& grasps() const { return grasps_; }
     const std::filesystem::path& file() const { return file_; }
@@ -55,6 +66,7 @@ private:
     int fd_ = -1;
     uint64_t last_sequence_ = 0;
     std::vector<TaughtGrasp> grasps_;
+    std::optional<Unanswered> unanswered_;
 };
 
 // The grasp in the object frame from the localisers' poses (docs/domain.md §4): T_object←tcp = (T_world←object)⁻¹ ·
