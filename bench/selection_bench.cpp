@@ -90,7 +90,7 @@ fs::path write_cascade(const fs::path& folder) {
     std::ofstream(file)
         << "0_depth: {weight: 1, distance_threshold: 2}\n"
            "1_roll: {weight: 150, min_angle_threshold: -35, max_angle_threshold: 35}\n"
-           "2_joints: {chain_start: base_link, chain_end: gripper_urdf, timeout: 0.005, insist: 10,\n"
+           "2_joints: {chain_start: base_link, chain_end: gripper_urdf, insist: 10,\n"
            "           urdf_param: robots/ur5_with_gripper.urdf}\n"
            "3_workspace: {ws_base_frame: picking_box_center, min_polar_threshold: -70, max_polar_threshold: 70,\n"
            "              max_radius_threshold: 0.55}\n"

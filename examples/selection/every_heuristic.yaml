@@ -38,7 +38,7 @@
   urdf_file: 'robots/ur5_with_gripper.urdf'
   chain_start: 'base_link'
   chain_end: 'gripper_urdf'
-  timeout: 0.005
+  timeout: 1.0  # a safety cap only: insist bounds the work, so the answer does not depend on the load
   insist: 10
 9_collision:
   collision_threshold: 5

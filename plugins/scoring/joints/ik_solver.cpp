@@ -99,7 +99,10 @@ IkResult IkSolver::solve(const Eigen::Isometry3d& target, const Eigen::VectorXd&
     Eigen::VectorXd q = seed;
     for (int attempt = 0; attempt <= options_.restarts; ++attempt) {
         if (attempt > 0) {
-            if (Clock::now() >= deadline) break;
+            if (Clock::now() >= deadline) {
+                result.cut_short = true;
+                break;
+            }
             q = random_configuration(chain_.limits(), random);
         }
         project(q, chain_.limits());

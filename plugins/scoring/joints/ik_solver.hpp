@@ -17,14 +17,17 @@ struct IkOptions {
     double position_tolerance = 1e-5;     // metres
     double orientation_tolerance = 1e-5;  // radians
     int iterations_per_attempt = 80;
-    int restarts = 10;                             // random restarts after the first attempt ("insist")
-    std::chrono::duration<double> timeout{0.005};  // for the whole solve, restarts included
+    int restarts = 10;  // random restarts after the first attempt ("insist")
+    // A safety cap for the whole solve, not its budget: the work is bounded by the iterations and restarts, so the
+    // answer does not depend on the machine's load unless this cuts a solve short (IkResult::cut_short).
+    std::chrono::duration<double> timeout{1.0};
 };
 
 struct IkResult {
     std::optional<Eigen::VectorXd> solution;  // within the limits and verified with KDL's forward kinematics
     int attempts = 0;
     int iterations = 0;
+    bool cut_short = false;  // the timeout ended the solve before its restarts did
 };
 
 class IkSolver {
@@ -32,7 +35,8 @@ public:
     IkSolver(const KinematicChain& chain, IkOptions options);
 
     // Solves for `target` (the chain end in the start frame) from `seed`; random restarts are drawn from a generator
-    // seeded with `random_seed`, so the same call always gives the same answer (unless the timeout cuts it short).
+    // seeded with `random_seed`, so the same call always gives the same answer (unless the safety cap cuts it short,
+    // which the result says).
     IkResult solve(const Eigen::Isometry3d& target, const Eigen::VectorXd& seed, uint64_t random_seed) const;
 
     // Where a solve starts when nothing better is known: the middle of each joint's range (0 when unbounded).

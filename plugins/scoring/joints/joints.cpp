@@ -1,7 +1,7 @@
 // joints (thesis §4.2.8, docs/domain.md §7): a candidate is kept when the robot reaches it and its approach pose within
 // its joint limits. The robot is a URDF chain from chain_start (at the request's frame of that name, or the world
-// origin) to chain_end (the TCP, unless tcp_offset gives the TCP in the chain end's frame). Each solve has
-// `timeout` seconds and `insist` random restarts; every solution is checked with KDL's forward kinematics. The
+// origin) to chain_end (the TCP, unless tcp_offset gives the TCP in the chain end's frame). Each solve has `insist`
+// random restarts (and `timeout` seconds as a safety cap); every solution is checked with KDL's forward kinematics. The
 // solutions go into the answer as the details "joints" and "approach_joints". A filter: it adds no cost.
 #include "ik_solver.hpp"
 
@@ -16,7 +16,7 @@ namespace {
 
 using grasp::sdk::Error;
 
-enum Verdict : int32_t { unreachable = 16, approach_unreachable = 17 };
+enum Verdict : int32_t { unreachable = 16, approach_unreachable = 17, cut_short = 18 };
 
 Eigen::Isometry3d pose_from_config(const nlohmann::json& pose) {
     try {
@@ -66,7 +66,7 @@ public:
                    "properties": {"position": {"type": "object", "properties": {"x": {"type": "number"}, "y": {"type": "number"}, "z": {"type": "number"}}, "additionalProperties": false},
                                   "orientation": {"type": "object", "properties": {"x": {"type": "number"}, "y": {"type": "number"}, "z": {"type": "number"}, "w": {"type": "number"}}, "additionalProperties": false}},
                    "additionalProperties": false},
-    "timeout": {"type": "number", "exclusiveMinimum": 0, "default": 0.005, "description": "seconds per solve"},
+    "timeout": {"type": "number", "exclusiveMinimum": 0, "default": 1.0, "description": "seconds per solve: a safety cap; insist and 80 iterations per attempt bound the work"},
     "insist": {"type": "integer", "minimum": 0, "maximum": 10000, "default": 10, "description": "random restarts per solve"},
     "approach_offset": {"type": "number", "minimum": 0, "default": 0.1,
                         "description": "metres back along the approach axis to the approach pose; 0 solves the candidate only"},
@@ -98,13 +98,13 @@ public:
             context, candidates, output, [&](std::size_t i, const Eigen::Isometry3d& pose) -> int32_t {
                 const Eigen::Isometry3d target = world_to_base * pose * end_from_tcp;
                 const grasp::joints::IkResult grasp = solver_.solve(target, solver_.middle(), seed_of(target));
-                if (!grasp.solution) return unreachable;
+                if (!grasp.solution) return grasp.cut_short ? cut_short : unreachable;
                 emit(output, i, "joints", *grasp.solution);
                 if (approach_offset_ == 0.0) return GRASP_VERDICT_KEEP;
                 const Eigen::Isometry3d approach =
                     world_to_base * grasp::sdk::approach_of(pose, approach_offset_) * end_from_tcp;
                 const grasp::joints::IkResult before = solver_.solve(approach, *grasp.solution, seed_of(approach));
-                if (!before.solution) return approach_unreachable;
+                if (!before.solution) return before.cut_short ? cut_short : approach_unreachable;
                 emit(output, i, "approach_joints", *before.solution);
                 return GRASP_VERDICT_KEEP;
             });
@@ -116,6 +116,9 @@ public:
             return "no IK solution within the joint limits";
         case approach_unreachable:
             return "no IK solution within the joint limits for the approach pose";
+        case cut_short:
+            return "the IK solve hit its timeout (a safety cap) before its restarts ended: raise timeout, or this "
+                   "answer depends on the machine's load";
         default:
             return grasp::sdk::describe_common_verdict(verdict);
         }
@@ -149,7 +152,7 @@ private:
 
     static grasp::joints::IkOptions options(const grasp::sdk::Config& config) {
         grasp::joints::IkOptions o;
-        o.timeout = std::chrono::duration<double>(config.get<double>("timeout", 0.005));
+        o.timeout = std::chrono::duration<double>(config.get<double>("timeout", 1.0));
         o.restarts = static_cast<int>(config.get<int64_t>("insist", 10));
         o.position_tolerance = config.get<double>("position_tolerance", 1e-5);
         o.orientation_tolerance = config.get<double>("orientation_tolerance", 1e-5);
