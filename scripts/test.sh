@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test command: installs what is missing, builds warning-free (-Werror) and runs every test, then does the
-# same under AddressSanitizer + UndefinedBehaviorSanitizer, then fuzzes the tool protocol. Build trees: build/ and
-# build-asan/. Each phase's wall time is printed at the end (and when a phase fails), so a slow CI run says where
+# same under AddressSanitizer + UndefinedBehaviorSanitizer, then fuzzes every reader of outside input (libFuzzer,
+# FUZZ_SECONDS each; docs/fuzzing.md). Build trees: build/, build-asan/ and build-fuzz/. Each phase's wall time is
+# printed at the end (and when a phase fails), so a slow CI run says where
 # its time went.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -48,5 +49,5 @@ begin_phase "build under AddressSanitizer + UndefinedBehaviorSanitizer"
 scripts/build.sh build-asan -DGRASP_SANITIZE=ON
 begin_phase "test under AddressSanitizer + UndefinedBehaviorSanitizer"
 ctest --test-dir build-asan --parallel "$(nproc)" --timeout 900
-begin_phase "fuzz the handler-tool protocol decoder (libFuzzer) from its corpus"
+begin_phase "fuzz every reader of outside input (libFuzzer) from its corpus"
 scripts/fuzz.sh

@@ -211,6 +211,10 @@ int main(int argc, char** argv) {
             case stand_in::Command::Kind::time:
                 stand_in::report_time(sim_us(avr));
                 break;
+            case stand_in::Command::Kind::cable:
+                pty.replug();
+                stand_in::report_ready(pty.path());
+                break;
             case stand_in::Command::Kind::quit:
                 quit = true;
                 break;

@@ -106,6 +106,21 @@ void StandIn::read_lines() {
     changed_.notify_all();
 }
 
+std::string StandIn::pty() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return pty_;
+}
+
+std::string StandIn::replug(std::chrono::milliseconds timeout) {
+    const std::string old = pty();
+    send("CABLE");
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (!changed_.wait_for(lock, timeout, [&] { return pty_ != old || ended_; }) || pty_ == old) {
+        throw std::runtime_error("the stand-in offered no new pty after CABLE");
+    }
+    return pty_;
+}
+
 void StandIn::send(const std::string& command) {
     const std::string line = command + "\n";
     if (to_child_ < 0 || ::write(to_child_, line.data(), line.size()) != static_cast<ssize_t>(line.size())) {

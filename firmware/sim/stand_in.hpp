@@ -37,7 +37,9 @@ public:
     StandIn(const StandIn&) = delete;
     StandIn& operator=(const StandIn&) = delete;
 
-    const std::string& pty() const { return pty_; }
+    std::string pty() const;
+    // Pulls the cable and plugs it back (CABLE): returns the new pty once the stand-in offers it.
+    std::string replug(std::chrono::milliseconds timeout = std::chrono::seconds(5));
     void send(const std::string& command);
     void go() { send("GO"); }
     // Holds a button down for `ms` of the tool's time, then lets go.

@@ -36,6 +36,8 @@ std::optional<Command> parse_command(const std::string& line, std::string& error
         c.kind = Command::Kind::time;
     } else if (word == "QUIT") {
         c.kind = Command::Kind::quit;
+    } else if (word == "CABLE") {
+        c.kind = Command::Kind::cable;
     } else if (word == "IN" || word == "PULSE") {
         c.kind = word == "IN" ? Command::Kind::set_input : Command::Kind::pulse;
         std::string pin;
@@ -60,7 +62,7 @@ std::optional<Command> parse_command(const std::string& line, std::string& error
             return std::nullopt;
         }
     } else {
-        error = "unknown command '" + line + "' (GO, IN, PULSE, TIME, QUIT)";
+        error = "unknown command '" + line + "' (GO, IN, PULSE, TIME, CABLE, QUIT)";
         return std::nullopt;
     }
     return c;
@@ -92,7 +94,16 @@ std::vector<Command> CommandReader::take() {
     return out;
 }
 
-PtyPort::PtyPort() {
+PtyPort::PtyPort() { open(); }
+
+PtyPort::~PtyPort() { close(); }
+
+void PtyPort::replug() {
+    close();
+    open();
+}
+
+void PtyPort::open() {
     master_ = ::posix_openpt(O_RDWR | O_NOCTTY);
     if (master_ < 0 || ::grantpt(master_) != 0 || ::unlockpt(master_) != 0) {
         throw std::runtime_error(std::string("cannot create a pty: ") + std::strerror(errno));
@@ -107,9 +118,10 @@ PtyPort::PtyPort() {
     ::fcntl(master_, F_SETFL, ::fcntl(master_, F_GETFL) | O_NONBLOCK);
 }
 
-PtyPort::~PtyPort() {
+void PtyPort::close() {
     if (kept_slave_ >= 0) ::close(kept_slave_);
     if (master_ >= 0) ::close(master_);
+    kept_slave_ = master_ = -1;
 }
 
 void PtyPort::read_from_host(std::deque<uint8_t>& into) {

@@ -24,14 +24,15 @@ constexpr pins::Pin outputs[] = {pins::two_finger_relay, pins::suction_relay, pi
                                  pins::led_blue};
 
 struct Command {
-    enum class Kind { go, set_input, pulse, time, quit };
+    enum class Kind { go, set_input, pulse, time, cable, quit };
     Kind kind = Kind::quit;
     pins::Pin pin{pins::Port::d, 0};
     bool level = true;
     uint32_t ms = 0;  // pulse: how long the pin is held at `level` before it returns, in the tool's time
 };
 
-// Parses one line: GO, IN <pin> <0|1>, PULSE <pin> <0|1> <ms>, TIME, QUIT. Only the tool's input pins are accepted.
+// Parses one line: GO, IN <pin> <0|1>, PULSE <pin> <0|1> <ms>, TIME, CABLE, QUIT. Only the tool's input pins are
+// accepted.
 std::optional<Command> parse_command(const std::string& line, std::string& error);
 
 // Reads stdin on a thread of its own and queues commands; the simulation thread takes them when it is ready, so
@@ -59,6 +60,8 @@ public:
     PtyPort& operator=(const PtyPort&) = delete;
 
     const std::string& path() const { return path_; }
+    // A pulled cable: closes this pty (the host's end hangs up) and opens another, at a new path.
+    void replug();
     int master() const { return master_; }
     // Appends what the host wrote (nonblocking).
     void read_from_host(std::deque<uint8_t>& into);
@@ -66,6 +69,8 @@ public:
     void write_to_host(std::deque<uint8_t>& from);
 
 private:
+    void open();
+    void close();
     int master_ = -1, kept_slave_ = -1;
     std::string path_;
 };

@@ -96,6 +96,10 @@ int main(int argc, char** argv) {
             case stand_in::Command::Kind::time:
                 stand_in::report_time(TwinBoard::now_us());
                 break;
+            case stand_in::Command::Kind::cable:
+                pty.replug();
+                stand_in::report_ready(pty.path());
+                break;
             case stand_in::Command::Kind::quit:
                 quit = true;
                 break;

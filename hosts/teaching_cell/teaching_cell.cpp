@@ -49,6 +49,12 @@ std::string TeachingCell::plug_tool(bool firmware_in_simavr) {
     return what + ", on " + tool_->pty();
 }
 
+void TeachingCell::pull_cable() {
+    const std::string replugged = tool().replug();
+    fs::remove(tool_device());
+    fs::create_symlink(replugged, tool_device());
+}
+
 void TeachingCell::unplug_tool() {
     tool_.reset();
     fs::remove(tool_device());

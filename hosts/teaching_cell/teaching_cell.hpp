@@ -61,6 +61,8 @@ public:
     // Returns what it plugged in, for the operator's log.
     std::string plug_tool(bool firmware_in_simavr = false);
     void unplug_tool();
+    // The cable pulled and plugged back: the link drops (graspd sees it hang up) and the tool keeps its state.
+    void pull_cable();
     handler_tool::stand_in::StandIn& tool();
     std::filesystem::path tool_device() const { return folder_ / "tool-tty"; }
 

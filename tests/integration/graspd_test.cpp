@@ -336,10 +336,11 @@ TEST_F(Cell, SavesAreAnsweredWhileSelectionsQueueAndTheQueueIsBounded) {
         << "the save waited for the selection workers: " << save_ms << " ms, a selection " << fastest_selection_ms;
 }
 
-// Fault injection: graspd is killed at a random moment of a save (seeded, so a failure can be replayed), from
-// before the acquisition window to after the answer, and started again. Whatever the moment, the tool's answer,
-// the journal and the exported dataset agree: green if and only if the grasp is stored, red if and only if not.
-TEST_F(Cell, AKillAtAnyMomentOfASaveLeavesToolJournalAndDatasetAgreeing) {
+// Fault injection: at a random moment of a save (seeded, so a failure can be replayed), from before the
+// acquisition window to after the answer, graspd is killed and started again, or the tool's cable is pulled and
+// plugged back. Whatever the moment, the tool's answer, the journal and the exported dataset agree: green if and
+// only if the grasp is stored, red if and only if not.
+TEST_F(Cell, AKillOrACablePullAtAnyMomentOfASaveLeavesToolJournalAndDatasetAgreeing) {
     ASSERT_NO_FATAL_FAILURE(start_daemon());
     ASSERT_NO_FATAL_FAILURE(wait_teaching());
     std::mt19937 random(20261216);
@@ -348,17 +349,22 @@ TEST_F(Cell, AKillAtAnyMomentOfASaveLeavesToolJournalAndDatasetAgreeing) {
     std::size_t stored = 0, refused = 0;
     for (int trial = 0; trial < 8; ++trial) {
         const int moment = moment_ms(random);
-        SCOPED_TRACE("trial " + std::to_string(trial) + ": graspd killed " + std::to_string(moment) +
-                     " ms after the save press");
+        const bool kill = trial % 2 == 0;
+        SCOPED_TRACE("trial " + std::to_string(trial) + ": " + (kill ? "graspd killed " : "the cable pulled ") +
+                     std::to_string(moment) + " ms after the save press");
         const std::size_t before = grasps();
         press(pins::grasp_button);
         ASSERT_TRUE(led(handler_tool::colour::cyan)) << status().dump(2);
         press(pins::save_button);
         std::this_thread::sleep_for(std::chrono::milliseconds(moment));
-        ::kill(daemon().pid(), SIGKILL);
-        daemon().stop();
-        ASSERT_NO_FATAL_FAILURE(start_daemon());
-        // The tool waits (Saving, or Host lost over it) until the new graspd resolves its answer.
+        if (kill) {
+            ::kill(daemon().pid(), SIGKILL);
+            daemon().stop();
+            ASSERT_NO_FATAL_FAILURE(start_daemon());
+        } else {
+            cell_.pull_cable();
+        }
+        // The tool waits (Saving, or Host lost over it) until graspd, new or reconnected, resolves its answer.
         bool green = false, red = false;
         ASSERT_TRUE(cell::eventually(
             [&] {

@@ -59,17 +59,19 @@ constexpr std::size_t max_values = 1'000'000;
 std::size_t expanded_size(const YAML::Node& node, std::map<std::size_t, std::size_t>& sizes) {
     if (!(node.IsMap() || node.IsSequence())) return 1;
     const bool shareable = !node.Mark().is_null();
+    const auto position = static_cast<std::size_t>(node.Mark().pos);
     if (shareable) {
-        if (const auto known = sizes.find(static_cast<std::size_t>(node.Mark().pos)); known != sizes.end()) {
-            return known->second;
-        }
+        if (const auto known = sizes.find(position); known != sizes.end()) return known->second;
+        // Counted as too large while it is being counted: a node that contains itself (found by fuzz_plugin_config)
+        // would expand forever.
+        sizes[position] = max_values + 1;
     }
     std::size_t size = 1;
     for (const auto& item : node) {
         size += expanded_size(node.IsMap() ? item.second : YAML::Node(item), sizes);
         if (size > max_values) break;
     }
-    if (shareable) sizes[static_cast<std::size_t>(node.Mark().pos)] = size;
+    if (shareable) sizes[position] = size;
     return size;
 }
 

@@ -94,6 +94,11 @@ void TeachingSession::on_tool_event(const tool_link::ToolEvent& e) {
     case Kind::state_report: {
         const bool first_on_this_connection = !tool_state_.has_value();
         tool_state_ = e.state;
+        // A tool that has moved on (it reports every change) heard its answer: a later wait is for a new request,
+        // which the last answer must not settle.
+        if (e.state != handler_protocol::state::saving && e.state != handler_protocol::state::cancelling) {
+            last_answer_.reset();
+        }
         note("tool_state", tool_link::state_name(e.state), {{"state", tool_link::state_name(e.state)}});
         if (first_on_this_connection) resolve_pending_answer(e.state);
         const bool waiting = e.state == handler_protocol::state::waiting_server;

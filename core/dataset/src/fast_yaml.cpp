@@ -58,7 +58,12 @@ YAML::Node Ref::to_yaml() const {
     std::string_view source = document_->text().substr(n.source_begin, n.source_end - n.source_begin);
     // A block map starts at its first key: indent the first line like the rest so yaml-cpp sees one block.
     try {
-        return YAML::Load(std::string(static_cast<std::size_t>(n.column), ' ') + std::string(source));
+        const YAML::Node loaded =
+            YAML::Load(std::string(static_cast<std::size_t>(n.column), ' ') + std::string(source));
+        // An empty value ("key:" and nothing) loads as a node that writes as nothing, not as null: found by
+        // fuzz_dataset, whose formatted text then lost the key's colon.
+        if (!loaded.IsDefined() || loaded.IsNull()) return YAML::Node(YAML::NodeType::Null);
+        return loaded;
     } catch (const YAML::Exception&) {
         // Found by fuzz_dataset: text this reader took that yaml-cpp does not; yaml-cpp reads (and words) the file.
         throw Unsupported{};

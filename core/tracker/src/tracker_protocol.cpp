@@ -99,7 +99,7 @@ std::string type_of(const json& m) { return text(m, "type", "message"); }
 Hello decode_hello(const json& m) {
     Hello h;
     h.protocol = static_cast<int>(number(m, "protocol", "hello"));
-    h.server = m.value("server", "");
+    h.server = m.contains("server") ? text(m, "server", "hello") : "";
     h.heartbeat_s = number(m, "heartbeat_s", "hello");
     h.rate_hz = m.contains("rate_hz") ? number(m, "rate_hz", "hello") : 0.0;
     if (m.contains("markers") && m["markers"].is_array()) {
@@ -140,7 +140,8 @@ PoseReply decode_pose_reply(const json& m) {
 }
 
 ErrorReply decode_error(const json& m) {
-    return {m.contains("id") ? id_of(m, "error") : 0, text(m, "code", "error"), m.value("message", "")};
+    return {m.contains("id") ? id_of(m, "error") : 0, text(m, "code", "error"),
+            m.contains("message") ? text(m, "message", "error") : ""};
 }
 
 }  // namespace grasp::tracker
