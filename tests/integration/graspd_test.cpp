@@ -348,39 +348,43 @@ TEST_F(Cell, AKillOrACablePullAtAnyMomentOfASaveLeavesToolJournalAndDatasetAgree
     const auto exported = dir() / "session" / "dataset.yaml";
     std::size_t stored = 0, refused = 0;
     for (int trial = 0; trial < 8; ++trial) {
-        const int moment = moment_ms(random);
-        const bool kill = trial % 2 == 0;
-        SCOPED_TRACE("trial " + std::to_string(trial) + ": " + (kill ? "graspd killed " : "the cable pulled ") +
-                     std::to_string(moment) + " ms after the save press");
-        const std::size_t before = grasps();
-        press(pins::grasp_button);
-        ASSERT_TRUE(led(handler_tool::colour::cyan)) << status().dump(2);
-        press(pins::save_button);
-        std::this_thread::sleep_for(std::chrono::milliseconds(moment));
-        if (kill) {
-            ::kill(daemon().pid(), SIGKILL);
-            daemon().stop();
-            ASSERT_NO_FATAL_FAILURE(start_daemon());
-        } else {
-            cell_.pull_cable();
+        try {  // a throw (a stand-in or a request giving up) names its trial
+            const int moment = moment_ms(random);
+            const bool kill = trial % 2 == 0;
+            SCOPED_TRACE("trial " + std::to_string(trial) + ": " + (kill ? "graspd killed " : "the cable pulled ") +
+                         std::to_string(moment) + " ms after the save press");
+            const std::size_t before = grasps();
+            press(pins::grasp_button);
+            ASSERT_TRUE(led(handler_tool::colour::cyan)) << status().dump(2);
+            press(pins::save_button);
+            std::this_thread::sleep_for(std::chrono::milliseconds(moment));
+            if (kill) {
+                ::kill(daemon().pid(), SIGKILL);
+                daemon().stop();
+                ASSERT_NO_FATAL_FAILURE(start_daemon());
+            } else {
+                cell_.pull_cable();
+            }
+            // The tool waits (Saving, or Host lost over it) until graspd, new or reconnected, resolves its answer.
+            bool green = false, red = false;
+            ASSERT_TRUE(cell::eventually(
+                [&] {
+                    green = tool().levels().led == handler_tool::colour::green;
+                    red = tool().levels().led == handler_tool::colour::red;
+                    return green || red;
+                },
+                20s))
+                << "the tool never heard an answer: " << status().dump(2);
+            const std::size_t after = grasps();
+            EXPECT_EQ(after, before + (green ? 1 : 0)) << (green ? "told stored" : "told refused") << status().dump(2);
+            EXPECT_EQ(dataset::load_dataset(exported).candidates.size(), after) << "the export follows the journal";
+            (green ? stored : refused) += 1;
+            press(pins::grasp_button);  // Success or Error → Running
+            ASSERT_TRUE(led(handler_tool::colour::white)) << status().dump(2);
+            ASSERT_NO_FATAL_FAILURE(wait_teaching());
+        } catch (const std::exception& e) {
+            FAIL() << "trial " << trial << " threw: " << e.what();
         }
-        // The tool waits (Saving, or Host lost over it) until graspd, new or reconnected, resolves its answer.
-        bool green = false, red = false;
-        ASSERT_TRUE(cell::eventually(
-            [&] {
-                green = tool().levels().led == handler_tool::colour::green;
-                red = tool().levels().led == handler_tool::colour::red;
-                return green || red;
-            },
-            20s))
-            << "the tool never heard an answer: " << status().dump(2);
-        const std::size_t after = grasps();
-        EXPECT_EQ(after, before + (green ? 1 : 0)) << (green ? "told stored" : "told refused") << status().dump(2);
-        EXPECT_EQ(dataset::load_dataset(exported).candidates.size(), after) << "the export follows the journal";
-        (green ? stored : refused) += 1;
-        press(pins::grasp_button);  // Success or Error → Running
-        ASSERT_TRUE(led(handler_tool::colour::white)) << status().dump(2);
-        ASSERT_NO_FATAL_FAILURE(wait_teaching());
     }
     EXPECT_EQ(stored + refused, 8u);
     std::printf("fault injection: %zu saves stored, %zu refused\n", stored, refused);
