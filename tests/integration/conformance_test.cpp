@@ -63,6 +63,7 @@ TEST_P(BrokenPlugin, IsClassifiedByTheRightCheck) {
     }
     if (!e.skipped_after.empty()) {
         EXPECT_EQ(outcome(report, e.skipped_after), "skip");
+        EXPECT_TRUE(check(report, e.skipped_after).at("passed").is_null()) << "skipped is neither passed nor failed";
         EXPECT_NE(detail(report, e.skipped_after).find("depends on"), std::string::npos);
     }
 }

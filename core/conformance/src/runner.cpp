@@ -84,8 +84,11 @@ PluginReport run_suite(const std::filesystem::path& named, const RunOptions& opt
 nlohmann::json to_json(const PluginReport& report) {
     nlohmann::json checks = nlohmann::json::array();
     for (const CheckResult& c : report.checks) {
+        // A skipped check neither passed nor failed: null, so that a script reading "passed" does not count it.
+        const nlohmann::json passed =
+            c.outcome == Outcome::skip ? nlohmann::json() : nlohmann::json(c.outcome == Outcome::pass);
         checks.push_back({{"name", c.name},
-                          {"passed", c.outcome == Outcome::pass},
+                          {"passed", passed},
                           {"outcome", outcome_name(c.outcome)},
                           {"detail", c.detail},
                           {"seconds", c.seconds}});
