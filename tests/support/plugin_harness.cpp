@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <limits>
 #include <random>
 
 namespace grasp::harness {
@@ -84,7 +85,8 @@ ScoreResult score(const plugins::PluginInstance& scorer, const grasp_scoring_con
     const plugins::CandidateViews views(candidates);
     const grasp_candidate_array array = views.array();
     ScoreResult result;
-    result.costs.assign(candidates.size(), 0.0);
+    // NaN, not 0: a test of "cost == 0" must not pass on a cost the plugin never wrote.
+    result.costs.assign(candidates.size(), std::numeric_limits<double>::quiet_NaN());
     result.verdicts.assign(candidates.size(), -1);
     grasp_scoring_output output{result.costs.data(), result.verdicts.data(), candidates.size(), nullptr, nullptr};
     std::array<char, 1024> text{};

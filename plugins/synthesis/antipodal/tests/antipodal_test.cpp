@@ -165,6 +165,7 @@ TEST(AntipodalPlugin, CandidatesCarryTheRegistrysParametersAndTheirQuality) {
     const harness::SynthesisRun pneumatic =
         synthesize(box, {{"gripper_type", 2}, {"stroke_m", {0.02, 0.06}}}, 3, 10, 0.0);
     ASSERT_EQ(pneumatic.status, GRASP_OK) << pneumatic.message;
+    ASSERT_EQ(pneumatic.candidates.size(), 10u) << "an empty answer would pass the loop below";
     for (const auto& c : pneumatic.candidates) {
         EXPECT_EQ(c.gripper_type, 2);
         EXPECT_EQ(c.gripper_parameters.size(), 3u);
@@ -176,6 +177,7 @@ TEST(AntipodalPlugin, TheQualityFloorTheSeedAndTheCountAreHonoured) {
     const Box box({0.04, 0.03, 0.05});
     const harness::SynthesisRun all = synthesize(box, {}, 9, 60, 0.0);
     ASSERT_EQ(all.status, GRASP_OK) << all.message;
+    ASSERT_EQ(all.candidates.size(), 60u) << "the median and the comparisons below need candidates";
     std::vector<double> qualities;
     for (const auto& c : all.candidates) qualities.push_back(harness::extra_number(c, "quality"));
     std::sort(qualities.begin(), qualities.end());
@@ -197,6 +199,7 @@ TEST(AntipodalPlugin, AFingerJointGivesTheDofFromTheWidth) {
     const harness::SynthesisRun run =
         synthesize(box, {{"stroke_m", {0.0, 0.08}}, {"finger_joint", {{"open", 0.0}, {"closed", 0.8}}}}, 1, 5, 0.0);
     ASSERT_EQ(run.status, GRASP_OK) << run.message;
+    ASSERT_EQ(run.candidates.size(), 5u) << "an empty answer would pass the loop below";
     for (const auto& c : run.candidates) {
         ASSERT_EQ(c.dofs.size(), 1u);
         EXPECT_NEAR(c.dofs[0], 0.4, 1e-6) << "half the stroke closed";

@@ -65,7 +65,10 @@ TEST(SurfaceSampler, PointsLieOnTheSurfaceAndApproachAlongTheInwardNormal) {
 }
 
 TEST(SurfaceSampler, TheStandoffMovesTheTcpOut) {
-    for (const auto& c : synthesize({{"standoff", 0.05}}, 2, 50).candidates) {
+    const SynthesisRun run = synthesize({{"standoff", 0.05}}, 2, 50);
+    ASSERT_EQ(run.status, GRASP_OK);
+    ASSERT_EQ(run.candidates.size(), 50u) << "an empty answer would pass the loop below";
+    for (const auto& c : run.candidates) {
         EXPECT_NEAR(c.pose.position.cwiseAbs().maxCoeff(), 0.06, 1e-7);
     }
 }
