@@ -34,11 +34,8 @@ bool world_writable(const fs::path& path) {
     return !error && (perms & fs::perms::others_write) != fs::perms::none;
 }
 
-// Why `location` may not be searched, if it may not.
+// Why `location` (absolute) may not be searched, if it may not.
 std::optional<std::string> unsafe(const fs::path& location, bool is_folder) {
-    if (location.is_relative()) {
-        return "a relative location would load code from wherever the command runs; give an absolute path";
-    }
     if (world_writable(location)) {
         return std::string(is_folder ? "the folder" : "the file") +
                " is world-writable: anyone could have put code there (chmod o-w " + location.string() + ")";
@@ -63,7 +60,7 @@ PluginFiles find_plugin_files(const std::vector<fs::path>& locations) {
     for (const fs::path& location : locations) {
         std::error_code error;
         if (location.is_relative()) {
-            skip(location, *unsafe(location, false));
+            skip(location, "a relative location would load code from wherever the command runs; give an absolute path");
             continue;
         }
         if (fs::is_symlink(location, error)) {
