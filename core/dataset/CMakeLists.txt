@@ -1,7 +1,7 @@
 # The candidate dataset standard: the model, the fast reader and the canonical writer, and the registry of method
 # and gripper types.
 grasp_add_component(dataset
-  SOURCES src/candidate.cpp src/fast_yaml.cpp src/io.cpp src/registry.cpp
+  SOURCES src/candidate.cpp src/extra_writer.cpp src/fast_yaml.cpp src/io.cpp src/registry.cpp
   PUBLIC grasp_geometry grasp_util yaml-cpp
   PRIVATE grasp_config)
 if(GRASP_BUILD_TESTS)

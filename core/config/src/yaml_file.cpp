@@ -3,6 +3,7 @@
 #include <grasp/util/file_text.hpp>
 
 #include <cctype>
+#include <cstring>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -136,6 +137,31 @@ std::optional<int> second_document(std::string_view text) {
     return std::nullopt;
 }
 
+// yaml-cpp reads a document starting with ',' (", z: 1\nb: 2") as empty, without a word: found by fuzz_dataset. A
+// document read as null must hold nothing but a null's spelling, besides blanks, comments, directives and markers.
+std::optional<std::pair<SourceLocation, char>> content_read_as_nothing(std::string_view text,
+                                                                       const std::filesystem::path& file) {
+    int line = 0;
+    for (std::size_t start = 0; start <= text.size();) {
+        ++line;
+        const std::size_t end = std::min(text.find('\n', start), text.size());
+        const std::string_view row = text.substr(start, end - start);
+        start = end + 1;
+        if (row.substr(0, 1) == "%") continue;
+        const bool marker = (row.substr(0, 3) == "---" || row.substr(0, 3) == "...") &&
+                            (row.size() == 3 || std::strchr(" \t\r", row[3]) != nullptr);
+        const std::size_t column = row.find_first_not_of(" \t\r", marker ? 3 : 0);
+        if (column == std::string_view::npos || row[column] == '#') continue;
+        std::string_view value = row.substr(column, row.find(" #", column) - column);
+        value = value.substr(0, value.find_last_not_of(" \t\r") + 1);
+        if (value == "~" || value == "null" || value == "Null" || value == "NULL" || value.substr(0, 6) == "!!null") {
+            continue;
+        }
+        return std::pair{SourceLocation{file, line, static_cast<int>(column) + 1}, row[column]};
+    }
+    return std::nullopt;
+}
+
 }  // namespace
 
 YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file, DuplicateKeys duplicate_keys) {
@@ -154,6 +180,13 @@ YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file
         document = YAML::Load(text);  // not LoadAll: it loops forever on some malformed input (", 0]}")
     } catch (const YAML::Exception& e) {
         throw InputError({error_at(file, e.mark.line + 1, e.mark.column + 1, "YAML syntax error: " + e.msg)});
+    }
+    if (document.IsNull()) {
+        if (const auto content = content_read_as_nothing(text, file)) {
+            throw InputError({Diagnostic{Severity::error, content->first, "",
+                                         std::string("YAML syntax error: '") + content->second +
+                                             "' cannot start a document (yaml-cpp would read the file as empty)"}});
+        }
     }
     if (duplicate_keys == DuplicateKeys::caller_reports) return document;
     std::vector<Diagnostic> duplicates;

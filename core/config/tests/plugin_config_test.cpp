@@ -91,6 +91,19 @@ TEST(PluginConfig, ARepeatedKeyOrASecondDocumentIsRefusedNotDropped) {
     EXPECT_EQ(refusal_of("---\na: 1\n...\n"), "accepted");
 }
 
+// Found by fuzz_dataset: yaml-cpp reads a document that starts with ',' as empty, without a word, so a file whose
+// first line had a stray comma lost every line after it.
+TEST(PluginConfig, ADocumentYamlCppWouldReadAsNothingIsRefusedWhereItStarts) {
+    EXPECT_EQ(refusal_of("# header\n, z: 1\nb: 2\n"),
+              "f.yaml:2:1: error: YAML syntax error: ',' cannot start a document (yaml-cpp would read the file as "
+              "empty)");
+    EXPECT_EQ(refusal_of("---   , a\n").substr(0, 10), "f.yaml:1:7");
+    for (const char* empty :
+         {"", "\n\n", "# only a comment\n", "~\n", "null # nothing yet\n", "%YAML 1.2\n---\nNULL\n"}) {
+        EXPECT_EQ(refusal_of(empty), "accepted") << empty;
+    }
+}
+
 // Found by fuzz_plugin_config: a Latin-1 string reached the plugin's JSON text, whose writer threw a raw
 // type_error. It is refused where it is written.
 TEST(PluginConfig, TextThatIsNotUtf8IsRefusedWithItsLine) {

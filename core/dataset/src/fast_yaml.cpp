@@ -8,8 +8,9 @@ namespace {
 bool is_space(char c) { return c == ' '; }
 bool is_line_end(char c) { return c == '\n' || c == '\r' || c == '\0'; }
 bool is_flow_indicator(char c) { return c == ',' || c == '[' || c == ']' || c == '{' || c == '}'; }
-// Characters that start something this parser leaves to yaml-cpp.
-bool starts_unsupported(char c) { return std::strchr("&*!|>%@`?", c) != nullptr && c != '\0'; }
+// YAML's indicators. A plain scalar cannot start with one ("-", "?" and ":" can, before a non-space: "-1"); what
+// starts with one is yaml-cpp's to read or refuse. Found by fuzz_dataset: keys starting with ',' were once taken.
+bool is_indicator(char c) { return c != '\0' && std::strchr("-?:,[]{}#&*!|>'\"%@`", c) != nullptr; }
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -154,7 +155,10 @@ void Document::expect_line_end() {
     if (peek() == '#') {
         while (!is_line_end(peek())) advance();
     }
-    if (peek() == '\r') advance();
+    if (peek() == '\r') {
+        advance();
+        if (peek() != '\n') unsupported();  // a lone CR: yaml-cpp keeps it in the scalar, so it decides
+    }
     if (peek() == '\n') {
         advance();
     } else if (peek() != '\0') {
@@ -236,7 +240,7 @@ uint32_t Document::parse_key() {
     if (c == '"' || c == '\'') {
         key = parse_quoted();
     } else {
-        if (c == '-' || c == '[' || c == '{' || starts_unsupported(c)) unsupported();
+        if (is_indicator(c)) unsupported();
         key = parse_plain(false, true);
     }
     skip_spaces(false);
@@ -251,9 +255,8 @@ uint32_t Document::parse_inline_value(bool in_flow) {
     if (c == '{') return parse_flow_map();
     if (c == '[') return parse_flow_sequence();
     if (c == '"' || c == '\'') return parse_quoted();
-    if (starts_unsupported(c) || (c == '-' && (is_space(text_[position_ + 1]) || is_line_end(text_[position_ + 1])))) {
-        unsupported();
-    }
+    const bool dash_in_scalar = c == '-' && !is_space(peek(1)) && !is_line_end(peek(1));  // "-1"
+    if (is_indicator(c) && !dash_in_scalar) unsupported();
     return parse_plain(in_flow, false);
 }
 
@@ -268,7 +271,7 @@ uint32_t Document::parse_flow_map() {
         if (peek() == '"' || peek() == '\'') {
             key = parse_quoted();
         } else {
-            if (is_flow_indicator(peek()) || starts_unsupported(peek()) || peek() == '\0') unsupported();
+            if (is_indicator(peek()) || peek() == '\0') unsupported();
             key = parse_plain(true, true);
         }
         skip_spaces(true);

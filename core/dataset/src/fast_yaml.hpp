@@ -96,7 +96,9 @@ private:
     uint32_t parse_plain(bool in_flow, bool is_key);
     void skip_spaces(bool newlines_too);
     void expect_line_end();
-    char peek() const { return position_ < text_.size() ? text_[position_] : '\0'; }
+    char peek(std::size_t ahead = 0) const {
+        return position_ + ahead < text_.size() ? text_[position_ + ahead] : '\0';
+    }
     void advance();
     [[noreturn]] static void unsupported() { throw Unsupported{}; }
     // Counts one level of nesting while it lives; deeper than any dataset is yaml-cpp's to judge (the recursion here

@@ -4,6 +4,7 @@
 #include <grasp/util/atomic_file.hpp>
 #include <grasp/util/file_text.hpp>
 
+#include "extra_writer.hpp"
 #include "fast_yaml.hpp"
 
 #include <algorithm>
@@ -390,7 +391,7 @@ void append_extras(std::string& out, const Candidate& candidate, const std::stri
     for (const ExtraKey& extra : candidate.extras) {
         if (extra.section != section) continue;
         YAML::Emitter emitter;
-        emitter << YAML::BeginMap << YAML::Key << extra.key << YAML::Value << extra.value << YAML::EndMap;
+        emit_extra(emitter, extra.key, extra.value);
         std::string text = emitter.c_str();
         for (std::size_t start = 0; start < text.size();) {
             const std::size_t end = text.find('\n', start);
@@ -516,7 +517,7 @@ std::string format_dataset(const Dataset& dataset) {
     }
     for (const auto& [key, value] : dataset.extras) {
         YAML::Emitter emitter;
-        emitter << YAML::BeginMap << YAML::Key << key << YAML::Value << value << YAML::EndMap;
+        emit_extra(emitter, key, value);
         out += std::string(emitter.c_str()) + "\n";
     }
     return out;

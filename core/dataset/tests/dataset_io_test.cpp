@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <random>
@@ -318,12 +319,40 @@ TEST(DatasetFastPath, AgreesWithYamlCpp) {
         "  meta:\n    operator: ana\n    shift:\n      day: 2\n",
         "",
         "# only a comment\n",
+        // Found by fuzz_dataset: YAML's indicators cannot start a plain key or value, which the fast reader once took.
+        "a: 1\n, z: 1\n",
+        "] z: 1\n",
+        "candidate_0:\n  ,x: 1\n",
+        "a: ,b\n",
+        "a: {k: ,b}\n",
+        "a: [1, @b]\n",
+        "a: -1\nb: x,y\n",
+        "a: b\r",
     };
     for (const std::string& text : documents) {
         EXPECT_EQ(describe(read_dataset_text(text, "f.yaml")),
                   describe(read_dataset_text_with_yaml_cpp(text, "f.yaml")))
             << text;
     }
+}
+
+// Found by fuzz_dataset: yaml-cpp's emitter wrote a carriage return raw in a plain scalar, and read back it ended the
+// line. What `format` writes reads back as the same dataset, shared nodes staying shared.
+TEST(DatasetFormat, ACarriageReturnInAnExtraSurvivesARoundTrip) {
+    const ReadResult read = read_dataset_text(
+        "note: \"x\\ry\"\nshared: {a: &s [\"1\\r\", 2], b: *s, c: *s}\n\"k\\r\": 1\nlone: b\r", "f.yaml");
+    ASSERT_FALSE(has_errors(read.diagnostics)) << describe(read);
+    ASSERT_EQ(read.dataset.extras.size(), 4u);
+    const std::string written = format_dataset(read.dataset);
+    EXPECT_EQ(written.find("\r"), std::string::npos) << "no raw carriage return in: " << written;
+    EXPECT_NE(written.find("note: \"x\\ry\""), std::string::npos) << written;
+    EXPECT_EQ(std::count(written.begin(), written.end(), '*'), 2) << "two aliases, not three copies: " << written;
+    const ReadResult again = read_dataset_text(written, "written.yaml");
+    ASSERT_FALSE(has_errors(again.diagnostics)) << describe(again);
+    EXPECT_EQ(format_dataset(again.dataset), written);
+    EXPECT_EQ(again.dataset.extras[3].second.Scalar(), "b\r");
+    EXPECT_EQ(again.dataset.extras[1].second["c"][0].Scalar(), "1\r");
+    EXPECT_EQ(again.dataset.extras[2].first, "k\r");
 }
 
 // What the fast parser does not take, yaml-cpp reads, with its meaning.

@@ -1,0 +1,114 @@
+#include "extra_writer.hpp"
+
+#include <map>
+#include <optional>
+#include <utility>
+
+namespace grasp::dataset {
+
+namespace {
+
+bool has_carriage_return(const std::string& text) { return text.find('\r') != std::string::npos; }
+
+class CarriageReturnWriter {
+public:
+    explicit CarriageReturnWriter(YAML::Emitter& out) : out_(out) {}
+
+    // Counts the references to each collection, walking a shared one once; true when a scalar holds a '\r'.
+    bool survey(const YAML::Node& node) {
+        if (node.IsScalar()) return has_carriage_return(node.Scalar());
+        const auto id = identity(node);
+        if (id) {
+            auto [shared, fresh] = shared_.try_emplace(*id);
+            ++shared->second.references;
+            if (!fresh) return shared->second.holds_carriage_return;  // a node inside itself stops here too
+        }
+        bool holds = false;
+        if (node.IsMap()) {
+            for (const auto& entry : node) holds = survey(entry.first) | survey(entry.second) | holds;
+        } else if (node.IsSequence()) {
+            for (const auto& item : node) holds = survey(item) | holds;
+        }
+        if (id) shared_[*id].holds_carriage_return = holds;
+        return holds;
+    }
+
+    void text(const std::string& text) {
+        if (has_carriage_return(text)) out_ << YAML::DoubleQuoted;
+        out_ << text;
+    }
+
+    void write(const YAML::Node& node) {
+        if (node.IsScalar()) {
+            if (has_carriage_return(node.Scalar())) {
+                text(node.Scalar());
+            } else {
+                out_ << node;
+            }
+            return;
+        }
+        if (!(node.IsMap() || node.IsSequence())) {
+            out_ << node;
+            return;
+        }
+        if (const auto id = identity(node); id && shared_[*id].references > 1) {
+            Shared& shared = shared_[*id];
+            if (!shared.anchor.empty()) {
+                out_ << YAML::Alias(shared.anchor);
+                return;
+            }
+            shared.anchor = "shared" + std::to_string(++anchors_);
+            out_ << YAML::Anchor(shared.anchor);
+        }
+        if (node.Style() == YAML::EmitterStyle::Flow) out_ << YAML::Flow;
+        if (node.IsMap()) {
+            out_ << YAML::BeginMap;
+            for (const auto& entry : node) {
+                out_ << YAML::Key;
+                write(entry.first);
+                out_ << YAML::Value;
+                write(entry.second);
+            }
+            out_ << YAML::EndMap;
+        } else {
+            out_ << YAML::BeginSeq;
+            for (const auto& item : node) write(item);
+            out_ << YAML::EndSeq;
+        }
+    }
+
+private:
+    // yaml-cpp gives a node no identity, but a parsed node keeps its mark wherever it is referenced.
+    using Identity = std::pair<int, int>;
+    static std::optional<Identity> identity(const YAML::Node& node) {
+        if (node.Mark().is_null()) return std::nullopt;
+        return Identity{node.Mark().pos, static_cast<int>(node.Type())};
+    }
+
+    struct Shared {
+        int references = 0;
+        bool holds_carriage_return = false;
+        std::string anchor;
+    };
+
+    YAML::Emitter& out_;
+    std::map<Identity, Shared> shared_;
+    int anchors_ = 0;
+};
+
+}  // namespace
+
+void emit_extra(YAML::Emitter& out, const std::string& key, const YAML::Node& value) {
+    CarriageReturnWriter writer(out);
+    out << YAML::BeginMap << YAML::Key;
+    writer.text(key);
+    out << YAML::Value;
+    if (writer.survey(value)) {
+        writer.write(value);
+    } else {
+        out << value;
+    }
+    out << YAML::EndMap;
+}
+
+}  // namespace grasp::dataset

@@ -1,0 +1,16 @@
+// Writes a key that is not part of the dataset standard, with its value, as the reader kept it.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+namespace grasp::dataset {
+
+// `key: value` as one map entry on `out`. yaml-cpp's own emitter writes a carriage return raw inside a plain scalar,
+// where every reader (this one too) takes it for the end of the line: found by fuzz_dataset. A value holding one is
+// written by hand, those scalars double-quoted ("\r") and shared nodes kept shared (an anchor and aliases), so an
+// alias-heavy extra costs its size, not its expansion. Every other value is written as yaml-cpp writes it.
+void emit_extra(YAML::Emitter& out, const std::string& key, const YAML::Node& value);
+
+}  // namespace grasp::dataset
