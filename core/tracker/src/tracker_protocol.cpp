@@ -24,6 +24,16 @@ double number(const json& m, const char* key, const std::string& where) {
     return v.get<double>();
 }
 
+// Found by fuzz_tracker_protocol: a protocol of 1e70 was cast to int (undefined behaviour).
+int version_number(const json& m, const char* key, const std::string& where) {
+    const json& v = field(m, key, where);
+    const bool fits = v.is_number_unsigned()
+                          ? v.get<uint64_t>() <= 1000000
+                          : v.is_number_integer() && v.get<int64_t>() >= 0 && v.get<int64_t>() <= 1000000;
+    if (!fits) throw ProtocolError(where + ": '" + key + "' must be a whole number from 0 to 1000000");
+    return static_cast<int>(v.get<int64_t>());
+}
+
 uint64_t id_of(const json& m, const std::string& where) {
     const json& v = field(m, "id", where);
     if (!v.is_number_unsigned()) throw ProtocolError(where + ": 'id' must be an unsigned integer");
@@ -98,7 +108,7 @@ std::string type_of(const json& m) { return text(m, "type", "message"); }
 
 Hello decode_hello(const json& m) {
     Hello h;
-    h.protocol = static_cast<int>(number(m, "protocol", "hello"));
+    h.protocol = version_number(m, "protocol", "hello");
     h.server = m.contains("server") ? text(m, "server", "hello") : "";
     h.heartbeat_s = number(m, "heartbeat_s", "hello");
     h.rate_hz = m.contains("rate_hz") ? number(m, "rate_hz", "hello") : 0.0;

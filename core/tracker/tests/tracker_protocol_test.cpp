@@ -73,6 +73,14 @@ TEST(TrackerProtocol, ABadMessageIsRefusedNamingTheMessageAndTheField) {
                   decode_pose_request(parse_line(R"({"type":"pose_request","id":1,"marker":"tool","window_s":61})"));
               }),
               "pose_request: 'window_s' must be in [0, 60]");
+    for (const char* protocol : {"1e70", "-1", "1.5", "\"1\"", "18446744073709551615"}) {
+        EXPECT_EQ(refusal([&] {
+                      decode_hello(parse_line(std::string(R"({"type":"hello","protocol":)") + protocol +
+                                              R"(,"heartbeat_s":0.2})"));
+                  }),
+                  "hello: 'protocol' must be a whole number from 0 to 1000000")
+            << protocol;  // found by fuzz_tracker_protocol: 1e70 was cast to int
+    }
     EXPECT_NE(refusal([] { parse_line("{not json"); }), "accepted");
     EXPECT_NE(
         refusal([] { decode_pose(nlohmann::json::parse(R"({"position":[0,0,0],"orientation":[0,0,0,0]})"), "s"); }),
