@@ -6,6 +6,7 @@
 #include <grasp/util/logging.hpp>
 #include <grasp/util/json_text.hpp>
 
+#include <cstdlib>
 #include <iostream>
 #include <string>
 
@@ -22,7 +23,9 @@ int main(int argc, char** argv) {
         const nlohmann::json answer{{"outcome", grasp::conformance::outcome_name(result.outcome)},
                                     {"detail", result.detail}};
         std::cout << grasp::json_text(answer) << std::endl;
-        return 0;
+        // Without exit handlers: LeakSanitizer's report at exit would pin a leaking plugin on whichever check
+        // created an instance first; lifecycle.no_leak asks it itself.
+        std::_Exit(0);
     }
     std::cerr << "usage: grasp-plugin-probe probe PATH | check NAME PATH\n";
     return 2;

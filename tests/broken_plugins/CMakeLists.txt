@@ -2,7 +2,9 @@
 # must report every one with the right reason and carry on.
 set(GRASP_PLUGIN_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 foreach(kind crash_in_entry abort_at_load hang_at_load hang_in_create null_entry future_abi throws_through_boundary
-             writes_past_output leaks_per_instance)
+             writes_past_output leaks_per_instance no_entry factory_for_any_id version_not_semver duplicate_ids
+             default_outside_schema creates_any_id accepts_wrong_type fails_valid_config position_dependent
+             not_reentrant)
   grasp_add_plugin(broken_${kind} SOURCES ${kind}.cpp NO_INSTALL)
 endforeach()
 # Two faults grasp_add_plugin prevents (an unresolved symbol, an extra export), so these are linked by hand.

@@ -11,7 +11,7 @@ struct AbortOnLoad {
 class Scorer final : public broken::MinimalScorer {
 public:
     using MinimalScorer::MinimalScorer;
-    BROKEN_METADATA("abort-at-load");
+    static constexpr auto metadata = BROKEN_METADATA("abort-at-load");
 };
 }  // namespace
 

@@ -5,7 +5,7 @@ namespace {
 class Scorer final : public broken::MinimalScorer {
 public:
     using MinimalScorer::MinimalScorer;
-    BROKEN_METADATA("extra-export");
+    static constexpr auto metadata = BROKEN_METADATA("extra-export");
 };
 }  // namespace
 

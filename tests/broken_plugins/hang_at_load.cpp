@@ -14,7 +14,7 @@ struct HangOnLoad {
 class Scorer final : public broken::MinimalScorer {
 public:
     using MinimalScorer::MinimalScorer;
-    BROKEN_METADATA("hang-at-load");
+    static constexpr auto metadata = BROKEN_METADATA("hang-at-load");
 };
 }  // namespace
 

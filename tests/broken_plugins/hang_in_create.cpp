@@ -7,7 +7,7 @@
 namespace {
 class Scorer final : public broken::MinimalScorer {
 public:
-    BROKEN_METADATA("hang-in-create");
+    static constexpr auto metadata = BROKEN_METADATA("hang-in-create");
     Scorer(const grasp::sdk::Host& host, const nlohmann::json& config) : MinimalScorer(host, config) {
         for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
     }

@@ -7,7 +7,7 @@
 namespace {
 class Scorer final : public broken::MinimalScorer {
 public:
-    BROKEN_METADATA("leaks-per-instance");
+    static constexpr auto metadata = BROKEN_METADATA("leaks-per-instance");
     Scorer(const grasp::sdk::Host& host, const nlohmann::json& config) : MinimalScorer(host, config) {
         void* lost = std::malloc(64 * 1024);
         std::memset(lost, 1, 64 * 1024);

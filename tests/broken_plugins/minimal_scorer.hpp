@@ -19,14 +19,16 @@ public:
     }
 };
 
-#define BROKEN_METADATA(name_)                                                        \
-    static constexpr auto metadata = grasp::sdk::Metadata()                           \
-                                         .id("org.adaptive-grasp.test.broken-" name_) \
-                                         .name("broken_" name_)                       \
-                                         .vendor("Adaptive Grasp Planner tests")      \
-                                         .version("0.0.1")                            \
-                                         .description("A plugin broken on purpose.")  \
-                                         .license("Apache-2.0")                       \
-                                         .config_schema(broken::schema)
+// The metadata of a well-behaved broken plugin: `static constexpr auto metadata = BROKEN_METADATA("name");`, with
+// a field changed after it where the fault is in the metadata.
+#define BROKEN_METADATA(name_)                       \
+    grasp::sdk::Metadata()                           \
+        .id("org.adaptive-grasp.test.broken-" name_) \
+        .name("broken_" name_)                       \
+        .vendor("Adaptive Grasp Planner tests")      \
+        .version("0.0.1")                            \
+        .description("A plugin broken on purpose.")  \
+        .license("Apache-2.0")                       \
+        .config_schema(broken::schema)
 
 }  // namespace broken

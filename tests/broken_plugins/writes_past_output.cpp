@@ -5,7 +5,7 @@ namespace {
 class Scorer final : public broken::MinimalScorer {
 public:
     using MinimalScorer::MinimalScorer;
-    BROKEN_METADATA("writes-past-output");
+    static constexpr auto metadata = BROKEN_METADATA("writes-past-output");
     void score(const grasp_scoring_context& context, const grasp::sdk::Candidates& candidates,
                grasp_scoring_output& output) override {
         MinimalScorer::score(context, candidates, output);

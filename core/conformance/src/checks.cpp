@@ -28,7 +28,7 @@ const std::vector<CheckSpec>& all_checks() {
          library_loads},
         {"library.exports_only_entry",
          {"library.loads"},
-         "exports grasp_plugin_entry and nothing else",
+         "exports nothing besides grasp_plugin_entry",
          library_exports_only_entry},
         {"entry.symbol", {"library.loads"}, "grasp_plugin_entry is present", entry_symbol},
         {"entry.version", {"entry.symbol"}, "the entry is not NULL and its ABI version is compatible", entry_version},

@@ -57,15 +57,11 @@ std::vector<std::string> exported_symbols(const fs::path& path) {
 
 std::string library_exports_only_entry(const fs::path& path) {
     static const std::set<std::string> linker_symbols{"_init", "_fini", "_edata", "_end", "__bss_start"};
+    // Whether the entry is there is entry.symbol's to say: one fault, one failed check.
     std::vector<std::string> extra;
-    bool has_entry = false;
     for (const std::string& name : exported_symbols(path)) {
-        if (name == GRASP_PLUGIN_ENTRY_SYMBOL)
-            has_entry = true;
-        else if (!linker_symbols.count(name))
-            extra.push_back(name);
+        if (name != GRASP_PLUGIN_ENTRY_SYMBOL && !linker_symbols.count(name)) extra.push_back(name);
     }
-    expect(has_entry, "does not export " GRASP_PLUGIN_ENTRY_SYMBOL);
     if (!extra.empty()) {
         std::string list;
         for (std::size_t i = 0; i < extra.size() && i < 5; ++i) list += (i ? ", " : "") + extra[i];
@@ -73,7 +69,7 @@ std::string library_exports_only_entry(const fs::path& path) {
                       list + (extra.size() > 5 ? ", ..." : "") +
                       "): build with hidden visibility and the version script (grasp_add_plugin does both)"};
     }
-    return "exports " GRASP_PLUGIN_ENTRY_SYMBOL " only";
+    return "exports nothing besides " GRASP_PLUGIN_ENTRY_SYMBOL;
 }
 
 namespace {

@@ -4,6 +4,12 @@
 
 #include <malloc.h>
 
+// Under AddressSanitizer the heap is ASan's and mallinfo2 knows nothing of it; LeakSanitizer is asked instead.
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#define GRASP_LEAK_SANITIZER 1
+#endif
+
 namespace grasp::conformance::detail {
 
 namespace {
@@ -72,12 +78,20 @@ std::string lifecycle_no_leak(const fs::path& path) {
         }
     };
     cycle(20);  // warm up lazily initialised statics
+#if defined(GRASP_LEAK_SANITIZER)
+    cycle(200);
+    // It prints what leaked, and from where, on stderr; the runner quotes the start of it.
+    expect(__lsan_do_recoverable_leak_check() == 0,
+           "LeakSanitizer found memory leaked over 220 create/destroy rounds (its report is on stderr)");
+    return "LeakSanitizer found no leak over 220 create/destroy rounds";
+#else
     const std::size_t before = ::mallinfo2().uordblks;
     cycle(200);
     const std::size_t after = ::mallinfo2().uordblks;
     const std::size_t growth = after > before ? after - before : 0;
     expect(growth < 64 * 1024, "the heap grew by " + std::to_string(growth) + " bytes over 200 create/destroy rounds");
     return "heap growth over 200 rounds: " + std::to_string(growth) + " bytes";
+#endif
 }
 
 }  // namespace grasp::conformance::detail
