@@ -1,13 +1,22 @@
 #!/usr/bin/env bash
 # scripts/fuzz.sh [SECONDS]: fuzzes every reader of outside input with libFuzzer (clang, ASan, UBSan), each for
 # SECONDS (default: FUZZ_SECONDS or 15) from its checked-in corpus in tests/fuzz/corpus/<fuzzer>/ (the handler-tool
-# decoder's is firmware/protocol/corpus). New inputs go to a scratch folder, so the repository is not changed; a
-# finding fails the script and leaves the input under build-fuzz/findings/. A developer's longer run:
-#   FUZZ_SECONDS=600 scripts/fuzz.sh        (and copy what it finds into the corpus, with the fix)
+# decoder's is firmware/protocol/corpus), from a random seed: exploration. New inputs go to a scratch folder, so the
+# repository is not changed; a finding fails the script and leaves the input under build-fuzz/findings/.
+#   FUZZ_SECONDS=600 scripts/fuzz.sh        a developer's longer run (copy what it finds into the corpus, with the fix)
+#   FUZZ_RUNS=20000 scripts/fuzz.sh         the test command's: that many inputs each, from seed 1, the same inputs on
+#                                           every machine, so a failure is the code's and not the run's luck
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
-seconds="${1:-${FUZZ_SECONDS:-15}}"
+if [[ -n "${FUZZ_RUNS:-}" && -z "${1:-}" ]]; then
+  budget=(-seed=1 -runs="$FUZZ_RUNS")
+  what="$FUZZ_RUNS inputs from seed 1"
+else
+  seconds="${1:-${FUZZ_SECONDS:-15}}"
+  budget=(-max_total_time="$seconds")
+  what="$seconds s from a random seed"
+fi
 clang="$(command -v clang++-14 || command -v clang++)"
 clang_c="$(command -v clang-14 || command -v clang)"
 findings="$root/build-fuzz/findings"
@@ -25,8 +34,8 @@ run() {
   local fuzzer="$1" corpus="$2" max_len="$3"
   local scratch
   scratch="$(mktemp -d)"
-  echo "== $fuzzer: ${seconds} s from $corpus ($(ls "$corpus" | wc -l) inputs)"
-  if ! "$fuzzer" -max_total_time="$seconds" -max_len="$max_len" -timeout=10 -rss_limit_mb=2560 \
+  echo "== $fuzzer: $what from $corpus ($(ls "$corpus" | wc -l) inputs)"
+  if ! "$fuzzer" "${budget[@]}" -max_len="$max_len" -timeout=10 -rss_limit_mb=2560 \
       -print_final_stats=1 -artifact_prefix="$findings/$(basename "$fuzzer")-" "$scratch" "$corpus" \
       >"$scratch.log" 2>&1; then
     tail -n 40 "$scratch.log"

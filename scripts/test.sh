@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The test command: installs what is missing, builds warning-free (-Werror) and runs every test, then does the
 # same under AddressSanitizer + UndefinedBehaviorSanitizer, then fuzzes every reader of outside input (libFuzzer,
-# FUZZ_SECONDS each; docs/fuzzing.md). Build trees: build/, build-asan/ and build-fuzz/. Each phase's wall time is
+# FUZZ_RUNS inputs each from a fixed seed, so the same on every run; docs/fuzzing.md). Build trees: build/, build-asan/ and build-fuzz/. Each phase's wall time is
 # printed at the end (and when a phase fails), so a slow CI run says where
 # its time went.
 set -euo pipefail
@@ -50,4 +50,4 @@ scripts/build.sh build-asan -DGRASP_SANITIZE=ON
 begin_phase "test under AddressSanitizer + UndefinedBehaviorSanitizer"
 ctest --test-dir build-asan --parallel "$(nproc)" --timeout 900
 begin_phase "fuzz every reader of outside input (libFuzzer) from its corpus"
-scripts/fuzz.sh
+FUZZ_RUNS="${FUZZ_RUNS:-20000}" scripts/fuzz.sh
