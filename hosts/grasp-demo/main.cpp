@@ -188,11 +188,18 @@ private:
             1000.0 * std::hypot(o[0].get<double>() - 0.5, o[1].get<double>(), o[2].get<double>() - 0.02),
             first["object_quality"].get<double>());
         const json latency = s["save_to_ack_latency"];
+        // graspd leaves the figures out until it has measured an answer: "not measured", never a made-up 0.0 ms.
+        char timing[160] = "the time from the save request to the answer was not measured";
+        if (latency.value("count", 0) > 0 && latency.contains("mean_ms") && latency.contains("max_ms")) {
+            std::snprintf(timing, sizeof timing,
+                          "%.1f ms on average from the save request to the answer, without the 0.5 s acquisition "
+                          "window (worst %.1f ms)",
+                          latency["mean_ms"].get<double>(), latency["max_ms"].get<double>());
+        }
         std::printf(
             "\n%zu grasps taught and kept, each made durable (journal, fsync, atomic export) before the tool "
-            "heard \"success\": %.1f ms on average from the save request to the answer, without the 0.5 s "
-            "acquisition window (worst %.1f ms)\n",
-            taught_, latency.value("mean_ms", 0.0), latency.value("max_ms", 0.0));
+            "heard \"success\": %s\n",
+            taught_, timing);
         const auto exported = cell_.call("POST", "/export", "{}");
         if (exported.status != 200) throw DemoError("export failed: " + exported.body.dump());
     }

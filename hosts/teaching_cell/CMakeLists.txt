@@ -3,4 +3,4 @@
 add_library(grasp_teaching_cell STATIC teaching_cell.cpp)
 target_include_directories(grasp_teaching_cell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grasp_teaching_cell PUBLIC grasp_daemon grasp_util grasp_handler_tool_stand_in
-                      grasp_handler_tool_logic nlohmann_json::nlohmann_json PRIVATE Boost::headers)
+                      grasp_handler_tool_logic nlohmann_json::nlohmann_json PRIVATE grasp_tracker_sim_control Boost::headers)

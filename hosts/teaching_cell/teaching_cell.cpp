@@ -1,6 +1,14 @@
 #include "teaching_cell.hpp"
 
+#include "sim_control.hpp"
+
 #include <boost/asio.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <fstream>
 
 namespace grasp::cell {
 
@@ -8,10 +16,22 @@ namespace asio = boost::asio;
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-unsigned short free_port() {
+unsigned short unassigned_port() {
+    int ephemeral_low = 32768;
+    std::ifstream("/proc/sys/net/ipv4/ip_local_port_range") >> ephemeral_low;
+    const int span = std::min(ephemeral_low - 1024, 16384);
+    static std::atomic<int> picked{0};
+    const int start = static_cast<int>((static_cast<long>(::getpid()) * 7919 + 101 * picked++) % span);
     asio::io_context io;
-    asio::ip::tcp::acceptor acceptor(io, {asio::ip::address_v4::loopback(), 0});
-    return acceptor.local_endpoint().port();
+    for (int i = 0; i < span; ++i) {
+        const auto port = static_cast<unsigned short>(ephemeral_low - span + (start + i) % span);
+        boost::system::error_code error;
+        asio::ip::tcp::acceptor acceptor(io);
+        acceptor.open(asio::ip::tcp::v4(), error);
+        if (!error) acceptor.bind({asio::ip::address_v4::loopback(), port}, error);
+        if (!error) return port;
+    }
+    throw CellError("no free port below the ephemeral range");
 }
 
 bool port_open(unsigned short port) {
@@ -23,7 +43,7 @@ bool port_open(unsigned short port) {
 }
 
 TeachingCell::TeachingCell(fs::path folder, Programs programs) :
-    folder_(std::move(folder)), programs_(std::move(programs)), tracker_port_(free_port()) {
+    folder_(std::move(folder)), programs_(std::move(programs)), tracker_port_(unassigned_port()) {
     fs::create_directories(folder_);
 }
 
@@ -70,11 +90,7 @@ std::string TeachingCell::tracker_command(const std::string& options) const {
 }
 
 void TeachingCell::tell_tracker(const nlohmann::json& message) const {
-    asio::io_context io;
-    asio::ip::tcp::socket socket(io);
-    socket.connect({asio::ip::address_v4::loopback(), tracker_port_});
-    asio::write(socket, asio::buffer(message.dump() + "\n"));
-    std::this_thread::sleep_for(50ms);  // tracker-sim applies it before the next sample it sends
+    tracker_sim::send_control(tracker_port_, message);
 }
 
 void TeachingCell::start_graspd(const fs::path& config, const fs::path& log) {

@@ -27,8 +27,12 @@ struct CellError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// A loopback port that was free a moment ago.
-unsigned short free_port();
+// A loopback port, free now, that stays free until a program binds it by number: it lies below the kernel's
+// ephemeral range, from which alone the kernel hands out ports (to bind(0) and to outgoing connections), and
+// processes start their search at different places. For the tracker graspd starts from a fixed command line, whose
+// port graspd must know before the tracker runs, so port 0 cannot serve; a port picked by binding 0 and released
+// could be taken by any outgoing connection before the tracker binds it.
+unsigned short unassigned_port();
 // Whether something accepts connections on a loopback port.
 bool port_open(unsigned short port);
 
@@ -70,7 +74,8 @@ public:
     unsigned short tracker_port() const { return tracker_port_; }
     // The executor command that starts tracker-sim on the cell's port, with `options` ("--heartbeat 0.1 ...").
     std::string tracker_command(const std::string& options) const;
-    // One line of tracker-sim's control protocol ({"type": "sim_set", ...}).
+    // One line of tracker-sim's control protocol ({"type": "sim_set", ...}), applied when it returns (a sim_mute:
+    // sent); tracker_sim::ControlError when tracker-sim refuses it or does not answer.
     void tell_tracker(const nlohmann::json& message) const;
 
     // graspd ---------------------------------------------------------------------------------------------------------

@@ -101,15 +101,15 @@ INSTANTIATE_TEST_SUITE_P(
                     ""}),
     [](const auto& info) { return info.param.plugin; });
 
+// Counted, not timed: the checks that depend on the hanging one are skipped without running.
 TEST(Conformance, AHangCostsOneTimeoutNotOnePerCheck) {
-    const auto start = std::chrono::steady_clock::now();
     const json report = run_conformance(harness::broken_plugin("hang_in_create"), {"--timeout", "2"});
-    const auto took = std::chrono::steady_clock::now() - start;
-    EXPECT_LT(took, std::chrono::seconds(2 * 3 + 8)) << "create is reached by at most three checks";
     std::size_t timeouts = 0;
     for (const json& c : report.at("checks"))
         timeouts += c.at("detail").get<std::string>().find("timed out") != std::string::npos;
     EXPECT_EQ(timeouts, 1u) << report.dump(2);
+    EXPECT_EQ(outcome(report, "kind.contract"), "skip");
+    EXPECT_EQ(outcome(report, "lifecycle.no_leak"), "skip");
 }
 
 TEST(Conformance, EveryBuiltinPluginPasses) {

@@ -104,14 +104,19 @@ TEST(ObjectRegistration, IsNotReadyWhileRegisteringAndTimesOutPolitely) {
     EXPECT_NE(hurried.message.find("registering"), std::string::npos) << hurried.message;
 }
 
+// With a million RANSAC iterations per view the registration takes minutes, so a destroy that returns within 20 s
+// stopped it (between stages, or between chunks of 1,000 iterations) on any machine; one that waited for the
+// registration to finish would not. Still registering just before the destroy: it cannot have finished on its own.
 TEST(ObjectRegistration, DestroyedMidwayItStopsItsRegistration) {
-    auto instance = harness::make_instance(GRASP_PLUGIN_FILE, demo_config());
-    ASSERT_EQ(readiness(*instance).status, GRASP_ERROR_NOT_READY);  // started
-    std::this_thread::sleep_for(std::chrono::milliseconds(400));    // into the views' RANSAC (about 1.7 s in all)
+    json config = demo_config();
+    config["ransac_iterations"] = 1000000;
+    auto instance = harness::make_instance(GRASP_PLUGIN_FILE, config);
+    const Answer before = readiness(*instance);
+    ASSERT_EQ(before.status, GRASP_ERROR_NOT_READY);
+    ASSERT_NE(before.message.find("registering"), std::string::npos) << before.message;
     const auto start = std::chrono::steady_clock::now();
     instance.reset();
-    // Between chunks of 1,000 RANSAC iterations: far less than the rest of the registration.
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
 }
 
 TEST(ObjectRegistration, ASceneWithoutTheObjectIsNotFound) {

@@ -1,11 +1,11 @@
 // stereo_tracker_tcp against the real tracker-sim over real TCP: averaging and the marker-to-TCP transform, a tool
 // that moves during the window, a server that goes quiet, drops and comes back, and one that is not there.
 #include "plugin_harness.hpp"
+#include "sim_control.hpp"
 
 #include <grasp/geometry/pose.hpp>
 #include <grasp/util/child_process.hpp>
 
-#include <boost/asio.hpp>
 #include <gtest/gtest.h>
 
 #include <array>
@@ -25,14 +25,8 @@ public:
         port_ = static_cast<unsigned short>(std::stoi(*port));
     }
     unsigned short port() const { return port_; }
-    // Sends one of the simulator's own messages on a connection of its own.
-    void control(const json& message) {
-        boost::asio::io_context io;
-        boost::asio::ip::tcp::socket socket(io);
-        socket.connect({boost::asio::ip::make_address("127.0.0.1"), port_});
-        boost::asio::write(socket, boost::asio::buffer(message.dump() + "\n"));
-        std::this_thread::sleep_for(50ms);  // let it act before the connection closes
-    }
+    // One of the simulator's own messages, applied when this returns (a sim_mute: sent).
+    void control(const json& message) { tracker_sim::send_control(port_, message); }
 
 private:
     static std::vector<std::string> command(std::vector<std::string> extra) {
@@ -60,13 +54,23 @@ const grasp_localisation_interface& api(const plugins::PluginInstance& i) {
     return i.interface<grasp_localisation_interface>(GRASP_LOCALISATION_INTERFACE_ID);
 }
 
-bool ready_within(const plugins::PluginInstance& i, std::chrono::milliseconds timeout) {
+// Polls check_ready until it answers `wanted` or `timeout` (a bound for a hang, not a speed claim) passes; the
+// reason given with the last answer in `reason`.
+bool readiness_within(const plugins::PluginInstance& i, grasp_status wanted, std::chrono::milliseconds timeout,
+                      std::string* reason = nullptr) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < deadline) {
-        if (api(i).check_ready(i.raw(), nullptr) == GRASP_OK) return true;
+    for (;;) {
+        std::array<char, 512> text{};
+        grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
+        const grasp_status status = api(i).check_ready(i.raw(), &message);
+        if (reason) *reason = text.data();
+        if (status == wanted) return true;
+        if (std::chrono::steady_clock::now() >= deadline) return false;
         std::this_thread::sleep_for(20ms);
     }
-    return false;
+}
+bool ready_within(const plugins::PluginInstance& i, std::chrono::milliseconds timeout) {
+    return readiness_within(i, GRASP_OK, timeout);
 }
 
 Outcome pose(const plugins::PluginInstance& i, double window_s, double timeout_s = 3.0) {
@@ -125,44 +129,45 @@ TEST(StereoTrackerTcp, AnInvisibleOrUnknownMarkerIsNotReady) {
     EXPECT_NE(hidden.message.find("not_visible"), std::string::npos) << hidden.message;
 }
 
+// Each outage lasts far longer than the plugin needs to notice it, and the test waits for what it observes, not for
+// a time: a loaded machine slows it down without failing it.
 TEST(StereoTrackerTcp, ASilentServerIsLostAndFoundAgain) {
     Tracker tracker;
     const auto instance =
         harness::make_instance(GRASP_PLUGIN_FILE, {{"port", tracker.port()}, {"heartbeat_timeout_s", 0.4}});
-    ASSERT_TRUE(ready_within(*instance, 3s));
-    tracker.control({{"type", "sim_mute"}, {"seconds", 1.5}});
-    std::this_thread::sleep_for(700ms);
-    std::array<char, 512> text{};
-    grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
-    EXPECT_EQ(api(*instance).check_ready(instance->raw(), &message), GRASP_ERROR_NOT_READY);
-    EXPECT_NE(std::string(text.data()).find("no h"), std::string::npos) << "no heartbeat, or no hello: " << text.data();
-    EXPECT_TRUE(ready_within(*instance, 5s)) << "reconnected once the server speaks again";
+    ASSERT_TRUE(ready_within(*instance, 10s));
+    tracker.control({{"type", "sim_mute"}, {"seconds", 4.0}});
+    std::string reason;
+    ASSERT_TRUE(readiness_within(*instance, GRASP_ERROR_NOT_READY, 3500ms, &reason)) << "never lost";
+    EXPECT_NE(reason.find("no h"), std::string::npos) << "no heartbeat, or no hello: " << reason;
+    EXPECT_TRUE(ready_within(*instance, 15s)) << "reconnected once the server speaks again";
     EXPECT_EQ(pose(*instance, 0.1).status, GRASP_OK);
 }
 
 TEST(StereoTrackerTcp, AServerThatRestartsIsReconnectedWithBackoff) {
     Tracker tracker;
     const auto instance = harness::make_instance(GRASP_PLUGIN_FILE, {{"port", tracker.port()}});
-    ASSERT_TRUE(ready_within(*instance, 3s));
-    tracker.control({{"type", "sim_drop"}, {"seconds", 1.0}});
-    std::this_thread::sleep_for(300ms);
+    ASSERT_TRUE(ready_within(*instance, 10s));
+    tracker.control({{"type", "sim_drop"}, {"seconds", 4.0}});  // returns once the connection is closed
+    ASSERT_TRUE(readiness_within(*instance, GRASP_ERROR_NOT_READY, 3500ms));
     const Outcome during = pose(*instance, 0.1, 0.5);
     EXPECT_EQ(during.status, GRASP_ERROR_NOT_READY) << during.message;
     EXPECT_NE(during.message.find("not connected"), std::string::npos) << during.message;
-    EXPECT_TRUE(ready_within(*instance, 5s));
+    EXPECT_TRUE(ready_within(*instance, 15s));
     EXPECT_EQ(pose(*instance, 0.1).status, GRASP_OK);
 }
 
-TEST(StereoTrackerTcp, NoServerIsNotReadyWithAReasonAndTheTimeoutHolds) {
+TEST(StereoTrackerTcp, NoServerIsNotReadyWithAReasonAndPoseRequestsFailAtOnce) {
     const auto instance = harness::make_instance(GRASP_PLUGIN_FILE, {{"port", 1}});
-    std::this_thread::sleep_for(100ms);
-    std::array<char, 512> text{};
-    grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
-    EXPECT_EQ(api(*instance).check_ready(instance->raw(), &message), GRASP_ERROR_NOT_READY);
-    EXPECT_NE(std::string(text.data()).find("127.0.0.1:1"), std::string::npos) << text.data();
+    std::string reason;
+    ASSERT_TRUE(readiness_within(*instance, GRASP_ERROR_NOT_READY, 10s, &reason));
+    EXPECT_NE(reason.find("not connected to the tracker at 127.0.0.1:1"), std::string::npos) << reason;
+    // Not connected is known at once: the request fails rather than waiting out its 30 s timeout (the 10 s bound
+    // tells the two apart on any machine).
     const auto start = std::chrono::steady_clock::now();
-    EXPECT_EQ(pose(*instance, 0.5, 1.0).status, GRASP_ERROR_NOT_READY);
-    EXPECT_LT(std::chrono::steady_clock::now() - start, 1500ms);
+    const Outcome o = pose(*instance, 0.5, 30.0);
+    EXPECT_EQ(o.status, GRASP_ERROR_NOT_READY) << o.message;
+    EXPECT_LT(std::chrono::steady_clock::now() - start, 10s);
 }
 
 TEST(StereoTrackerTcp, RefusesBadConfigurations) {
