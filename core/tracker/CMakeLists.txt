@@ -4,5 +4,5 @@ grasp_add_component(tracker
   SOURCES src/tracker_protocol.cpp
   PUBLIC grasp_geometry nlohmann_json::nlohmann_json)
 if(GRASP_BUILD_TESTS)
-  grasp_add_component_test(tracker SOURCES tests/tracker_protocol_test.cpp)
+  grasp_add_component_test(tracker SOURCES tests/tracker_protocol_test.cpp LINK grasp_test_support)
 endif()

@@ -1,8 +1,11 @@
 #include <grasp/tracker/tracker_protocol.hpp>
 
+#include "plugin_harness.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <functional>
 
 namespace {
@@ -16,6 +19,64 @@ std::string refusal(const std::function<void()>& decode) {
         return e.what();
     }
     return "accepted";
+}
+
+// The document is the oracle, not this codec: the example lines of docs/protocol/stereo-tracker.md, read from the
+// page itself, decode to the values written there, and what the codec writes of each is the same JSON. A codec that
+// drifted from the page on both ends (tracker-sim and the plugin share it) fails here.
+TEST(TrackerProtocol, TheDocumentsExampleLinesDecodeAndEncodeAsWritten) {
+    std::ifstream page(grasp::harness::source_dir() / "docs" / "protocol" / "stereo-tracker.md");
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(page, line);) {
+        if (line.rfind("S: {", 0) == 0 || line.rfind("C: {", 0) == 0) lines.push_back(line.substr(3));
+    }
+    ASSERT_EQ(lines.size(), 7u) << "the example section changed: update this test with it";
+    std::vector<std::string> types;
+    for (const std::string& line : lines) {
+        const nlohmann::json m = parse_line(line);
+        const std::string type = type_of(m);
+        types.push_back(type);
+        std::string encoded;
+        if (type == "hello") {
+            encoded = encode(decode_hello(m));
+        } else if (type == "heartbeat") {
+            encoded = encode(decode_heartbeat(m));
+        } else if (type == "pose_request") {
+            encoded = encode(decode_pose_request(m));
+        } else if (type == "pose_reply") {
+            encoded = encode(decode_pose_reply(m));
+        } else {
+            encoded = encode(decode_error(m));
+        }
+        EXPECT_EQ(nlohmann::json::parse(encoded), m) << line << "\nwritten back as\n" << encoded;
+    }
+    EXPECT_EQ(types, (std::vector<std::string>{"hello", "pose_request", "heartbeat", "pose_reply", "pose_request",
+                                               "error", "heartbeat"}));
+    // The values, as the page writes them.
+    const Hello hello = decode_hello(parse_line(lines[0]));
+    EXPECT_EQ(hello.protocol, 1);
+    EXPECT_EQ(hello.server, "tracker-sim 1.0");
+    EXPECT_EQ(hello.heartbeat_s, 0.2);
+    EXPECT_EQ(hello.rate_hz, 60.0);
+    EXPECT_EQ(hello.markers, std::vector<std::string>{"tool"});
+    const PoseRequest request = decode_pose_request(parse_line(lines[1]));
+    EXPECT_EQ(request.id, 1u);
+    EXPECT_EQ(request.marker, "tool");
+    EXPECT_EQ(request.window_s, 3.0);
+    EXPECT_EQ(decode_heartbeat(parse_line(lines[2])).time_s, 5021.2);
+    const PoseReply reply = decode_pose_reply(parse_line(lines[3]));
+    EXPECT_EQ(reply.id, 1u);
+    ASSERT_EQ(reply.samples.size(), 2u);
+    EXPECT_EQ(reply.samples[0].time_s, 5018.21);
+    EXPECT_EQ(reply.samples[1].time_s, 5018.23);
+    EXPECT_EQ(reply.samples[0].pose.position, Eigen::Vector3d(0.4, 0.1, 0.3));
+    EXPECT_EQ(reply.samples[0].pose.orientation.z(), 0.7071067811865476) << "[x, y, z, w] order";
+    EXPECT_EQ(reply.samples[0].pose.orientation.w(), 0.7071067811865476);
+    EXPECT_EQ(reply.samples[0].quality, 0.97);
+    const ErrorReply error = decode_error(parse_line(lines[5]));
+    EXPECT_EQ(error.id, 2u);
+    EXPECT_EQ(error.code, "unknown_marker");
+    EXPECT_EQ(error.message, "no marker named 'elbow'");
 }
 
 TEST(TrackerProtocol, EveryMessageRoundTripsThroughItsOneLine) {

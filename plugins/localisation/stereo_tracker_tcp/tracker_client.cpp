@@ -55,6 +55,9 @@ void TrackerClient::on_connected(boost::system::error_code error) {
 void TrackerClient::read() {
     asio::async_read_until(socket_, input_, '\n', [this](boost::system::error_code error, std::size_t n) {
         if (error == asio::error::operation_aborted) return;  // we closed it, and said why
+        if (error == asio::error::not_found) {                // the buffer's limit reached without a newline
+            return drop("protocol error: a line longer than " + std::to_string(tracker::max_line_bytes) + " bytes");
+        }
         if (error) return drop(error == asio::error::eof ? "the tracker closed the connection" : error.message());
         std::string line(asio::buffers_begin(input_.data()), asio::buffers_begin(input_.data()) + n - 1);
         input_.consume(n);

@@ -8,7 +8,13 @@
 
 #include <gtest/gtest.h>
 
+#include <boost/asio.hpp>
+
 #include <array>
+#include <atomic>
+#include <functional>
+#include <istream>
+#include <memory>
 #include <thread>
 
 namespace {
@@ -16,6 +22,7 @@ namespace {
 using namespace grasp;
 using namespace std::chrono_literals;
 using nlohmann::json;
+namespace asio = boost::asio;
 
 class Tracker {
 public:
@@ -168,6 +175,143 @@ TEST(StereoTrackerTcp, NoServerIsNotReadyWithAReasonAndPoseRequestsFailAtOnce) {
     const Outcome o = pose(*instance, 0.5, 30.0);
     EXPECT_EQ(o.status, GRASP_ERROR_NOT_READY) << o.message;
     EXPECT_LT(std::chrono::steady_clock::now() - start, 10s);
+}
+
+// A tracking server that misbehaves on purpose, written here from the protocol page rather than from the codec: it
+// sends `greeting` to each client that connects, then answers each line it reads with `answer(line)`.
+class ScriptedServer {
+public:
+    using Answer = std::function<std::vector<std::string>(const json& line)>;
+    explicit ScriptedServer(std::vector<std::string> greeting, Answer answer = {}) :
+        greeting_(std::move(greeting)), answer_(std::move(answer)) {
+        accept();
+        thread_ = std::thread([this] { io_.run(); });
+    }
+    ~ScriptedServer() {
+        io_.stop();
+        thread_.join();
+    }
+    unsigned short port() const { return acceptor_.local_endpoint().port(); }
+    int connections() const { return connections_; }
+
+private:
+    struct Session {
+        explicit Session(asio::io_context& io) : socket(io) {}
+        asio::ip::tcp::socket socket;
+        asio::streambuf input;
+    };
+    void accept() {
+        auto session = std::make_shared<Session>(io_);
+        acceptor_.async_accept(session->socket, [this, session](boost::system::error_code error) {
+            if (error) return;
+            ++connections_;
+            send(*session, greeting_);
+            read(session);
+            accept();
+        });
+    }
+    void read(const std::shared_ptr<Session>& session) {
+        asio::async_read_until(session->socket, session->input, '\n',
+                               [this, session](boost::system::error_code error, std::size_t) {
+                                   if (error) return;
+                                   std::istream stream(&session->input);
+                                   std::string line;
+                                   std::getline(stream, line);
+                                   const json m = json::parse(line, nullptr, false);
+                                   if (answer_ && m.is_object() && m.value("type", "") != "heartbeat") {
+                                       send(*session, answer_(m));
+                                   }
+                                   read(session);
+                               });
+    }
+    static void send(Session& session, const std::vector<std::string>& lines) {
+        boost::system::error_code ignored;
+        for (const std::string& line : lines) asio::write(session.socket, asio::buffer(line), ignored);
+    }
+
+    std::vector<std::string> greeting_;
+    Answer answer_;
+    asio::io_context io_;
+    asio::ip::tcp::acceptor acceptor_{io_, {asio::ip::address_v4::loopback(), 0}};
+    std::atomic<int> connections_{0};
+    std::thread thread_;
+};
+
+const std::string hello_line =
+    R"({"type":"hello","protocol":1,"server":"scripted","heartbeat_s":0.2,"rate_hz":60.0,"markers":["tool"]})"
+    "\n";
+
+// Waits until check_ready's reason holds `words` (it says "connecting" or the like before the first answer).
+std::string reason_within(const plugins::PluginInstance& i, const std::string& words, std::chrono::seconds timeout) {
+    std::string reason;
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+        if (readiness_within(i, GRASP_ERROR_NOT_READY, 0ms, &reason) && reason.find(words) != std::string::npos) break;
+        std::this_thread::sleep_for(20ms);
+    }
+    return reason;
+}
+
+TEST(StereoTrackerTcp, AServerSpeakingAnotherVersionIsNotReadyAndSaysWhich) {
+    ScriptedServer server({R"({"type":"hello","protocol":2,"heartbeat_s":0.2})"
+                           "\n"});
+    const auto instance = harness::make_instance(GRASP_PLUGIN_FILE, {{"port", server.port()}});
+    const std::string reason = reason_within(*instance, "protocol 2", 10s);
+    EXPECT_NE(reason.find("protocol error: the server speaks protocol 2, this client 1"), std::string::npos) << reason;
+}
+
+TEST(StereoTrackerTcp, GarbageOrAnOverlongLineDropsTheLinkWithTheReason) {
+    ScriptedServer garbage({"HTTP/1.1 200 OK\r\n"});  // something else listens on the port
+    const auto first = harness::make_instance(GRASP_PLUGIN_FILE, {{"port", garbage.port()}});
+    std::string reason = reason_within(*first, "not a JSON object", 10s);
+    EXPECT_NE(reason.find("protocol error: not a JSON object: HTTP/1.1"), std::string::npos) << reason;
+    // Over the page's 1 MiB per line, without a newline: refused, not buffered without end.
+    ScriptedServer flood({hello_line, std::string(2 << 20, 'x')});
+    const auto second = harness::make_instance(GRASP_PLUGIN_FILE, {{"port", flood.port()}});
+    reason = reason_within(*second, "longer than", 10s);
+    EXPECT_NE(reason.find("protocol error: a line longer than 1048576 bytes"), std::string::npos) << reason;
+}
+
+TEST(StereoTrackerTcp, NoHelloWithinTheTimeoutIsALostLink) {
+    ScriptedServer mute({});
+    const auto instance =
+        harness::make_instance(GRASP_PLUGIN_FILE, {{"port", mute.port()}, {"heartbeat_timeout_s", 0.3}});
+    const std::string reason = reason_within(*instance, "no hello", 10s);
+    EXPECT_NE(reason.find("no hello from the server within 0.30 s"), std::string::npos) << reason;
+    const auto deadline = std::chrono::steady_clock::now() + 10s;
+    while (mute.connections() < 2 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(20ms);
+    EXPECT_GE(mute.connections(), 2) << "it tries again";
+}
+
+TEST(StereoTrackerTcp, ABadSampleFailsTheRequestAndAnAnswerToAnotherIsIgnored) {
+    // A zero quaternion is no rotation: the reply is a protocol error, and the request fails with it.
+    ScriptedServer zero({hello_line}, [](const json& request) -> std::vector<std::string> {
+        return {json{{"type", "pose_reply"},
+                     {"id", request["id"]},
+                     {"marker", "tool"},
+                     {"samples",
+                      {{{"time_s", 1.0}, {"position", {0, 0, 0}}, {"orientation", {0, 0, 0, 0}}, {"quality", 1.0}}}}}
+                    .dump() +
+                "\n"};
+    });
+    const auto instance =
+        harness::make_instance(GRASP_PLUGIN_FILE, {{"port", zero.port()}, {"heartbeat_timeout_s", 30}});
+    ASSERT_TRUE(ready_within(*instance, 10s));
+    const Outcome bad = pose(*instance, 0.0, 10.0);
+    EXPECT_EQ(bad.status, GRASP_ERROR_NOT_READY) << bad.message;
+    EXPECT_NE(bad.message.find("'orientation' is a zero quaternion"), std::string::npos) << bad.message;
+    // Replies that answer no request of ours are not taken for an answer: the request times out.
+    ScriptedServer astray({hello_line}, [](const json& request) -> std::vector<std::string> {
+        return {json{{"type", "error"}, {"id", request["id"].get<uint64_t>() + 1000}, {"code", "x"}, {"message", "y"}}
+                    .dump() +
+                "\n"};
+    });
+    const auto other =
+        harness::make_instance(GRASP_PLUGIN_FILE, {{"port", astray.port()}, {"heartbeat_timeout_s", 30}});
+    ASSERT_TRUE(ready_within(*other, 10s));
+    const Outcome unanswered = pose(*other, 0.0, 0.5);
+    EXPECT_EQ(unanswered.status, GRASP_ERROR_TIMEOUT) << unanswered.message;
+    EXPECT_NE(unanswered.message.find("no answer from the tracker"), std::string::npos) << unanswered.message;
 }
 
 TEST(StereoTrackerTcp, RefusesBadConfigurations) {
