@@ -1,10 +1,13 @@
 // `grasp select` end to end: the real binary, the shipped cascade and sample dataset, the built plugins.
 #include "plugin_harness.hpp"
 
+#include <grasp/util/child_process.hpp>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <memory>
 
 using namespace grasp;
 using nlohmann::json;
@@ -58,13 +61,18 @@ TEST(Select, TheShippedCascadeChoosesAndExplainsItself) {
         << human.standard_output;
 }
 
-TEST(Select, EveryHeuristicWithModelAndCloudAgreesWithTheExhaustiveRun) {
+std::vector<std::string> every_heuristic_request() {
     const auto selection = harness::source_dir() / "examples/selection";
     auto arguments = request(selection / "every_heuristic.yaml");
     const std::vector<std::string> scene{
         "--model", (selection / "support_bracket.stl").string(), "--model-scale", "0.1",
         "--cloud", (selection / "table_scene.pcd").string(),     "--json"};
     arguments.insert(arguments.end(), scene.begin(), scene.end());
+    return arguments;
+}
+
+TEST(Select, EveryHeuristicWithModelAndCloudAgreesWithTheExhaustiveRun) {
+    auto arguments = every_heuristic_request();
     const ProcessResult lazy = harness::run_grasp(arguments);
     ASSERT_EQ(lazy.exit_code, 0) << lazy.standard_error;
     arguments.push_back("--all");
@@ -77,6 +85,33 @@ TEST(Select, EveryHeuristicWithModelAndCloudAgreesWithTheExhaustiveRun) {
     EXPECT_GT(b.at("discarded").at("9_collision").get<int>(), 0) << "side grasps at the base touch the table";
     EXPECT_EQ(a.at("stages").size(), 10u);
     for (const json& stage : a.at("stages")) EXPECT_GT(stage.at("evaluated").get<int>(), 0) << stage.dump();
+}
+
+// The README promises that the same request always gives the same answer. IK's budget is counted in iterations, not
+// milliseconds (its wall-clock limit is a safety cap that discards with its own reason), so two processes spinning
+// on the machine's cores change nothing: lazy and exhaustive, loaded and not, the ranking is the same.
+TEST(Select, TheAnswerIsTheSameOnAMachineLoadedWithTwoBusyProcesses) {
+    auto arguments = every_heuristic_request();
+    const ProcessResult quiet = harness::run_grasp(arguments);
+    ASSERT_EQ(quiet.exit_code, 0) << quiet.standard_error;
+    const json reference = json::parse(quiet.standard_output).at("ranking");
+    ASSERT_FALSE(reference.empty());
+    std::vector<std::unique_ptr<ChildProcess>> load;
+    for (int i = 0; i < 2; ++i) {
+        load.push_back(std::make_unique<ChildProcess>(std::vector<std::string>{"while :; do :; done"},
+                                                      ChildProcess::Options{.through_shell = true}));
+    }
+    for (int round = 0; round < 2; ++round) {
+        for (const bool exhaustive : {false, true}) {
+            auto loaded_arguments = arguments;
+            if (exhaustive) loaded_arguments.push_back("--all");
+            const ProcessResult loaded = harness::run_grasp(loaded_arguments);
+            ASSERT_EQ(loaded.exit_code, 0) << loaded.standard_error;
+            EXPECT_EQ(json::parse(loaded.standard_output).at("ranking"), reference)
+                << (exhaustive ? "--all" : "lazy") << ", round " << round << ", under load";
+        }
+    }
+    for (auto& busy : load) EXPECT_TRUE(busy->running()) << "the load lasted the whole test";
 }
 
 TEST(Select, NoneFeasibleExitsOneAndBadInputExitsTwo) {
