@@ -8,6 +8,5 @@ target_compile_definitions(grasp_plugins PRIVATE GRASP_PLANNER_VERSION="${PROJEC
 if(GRASP_BUILD_TESTS)
   grasp_add_component_test(plugins SOURCES tests/candidate_views_test.cpp tests/plugin_loading_test.cpp
     LINK grasp_test_support
-    DEPENDS grasp-plugin-probe grasp_scoring_euclidean broken_future_abi broken_missing_symbol broken_null_entry
-            broken_crash_in_entry broken_hang_in_create)
+    DEPENDS grasp-plugin-probe grasp_scoring_euclidean broken_plugins)
 endif()

@@ -2,10 +2,8 @@
 add_executable(integration_tests cli_test.cpp conformance_test.cpp install_test.cpp postprocess_test.cpp select_test.cpp
                synth_test.cpp)
 target_link_libraries(integration_tests PRIVATE grasp_test_support GTest::gtest_main)
-add_dependencies(integration_tests grasp grasp-plugin-probe
-  broken_crash_in_entry broken_abort_at_load broken_hang_at_load broken_hang_in_create broken_null_entry broken_future_abi
-  broken_throws_through_boundary broken_writes_past_output broken_leaks_per_instance broken_missing_symbol
-  broken_extra_export grasp_scoring_euclidean grasp_postprocessing_tcp_angle_twin grasp_localisation_static_pose
+target_compile_definitions(integration_tests PRIVATE GRASP_CMAKE_COMMAND="${CMAKE_COMMAND}")
+add_dependencies(integration_tests grasp grasp-plugin-probe broken_plugins grasp_scoring_euclidean grasp_postprocessing_tcp_angle_twin grasp_localisation_static_pose
   grasp_synthesis_surface_sampler grasp_postprocessing_load_candidates
   grasp_postprocessing_distance_filter grasp_postprocessing_obj_angle_twin)
 gtest_discover_tests(integration_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 600)

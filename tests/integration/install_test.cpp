@@ -11,6 +11,7 @@ using nlohmann::json;
 
 namespace {
 
+// GRASP_CMAKE_COMMAND: the cmake that configured this build, wherever it is installed.
 ProcessResult run(const std::vector<std::string>& argv, std::vector<std::pair<std::string, std::string>> env = {}) {
     return run_process(argv, {std::chrono::seconds(300), std::move(env)});
 }
@@ -19,7 +20,7 @@ TEST(Install, APluginBuiltOutOfTreeAgainstTheInstalledSdkWorks) {
     harness::TemporaryFolder folder;
     const auto prefix = folder.path() / "prefix with space";
     const ProcessResult install =
-        run({"/usr/bin/cmake", "--install", harness::build_dir().string(), "--prefix", prefix.string()});
+        run({GRASP_CMAKE_COMMAND, "--install", harness::build_dir().string(), "--prefix", prefix.string()});
     ASSERT_TRUE(install.succeeded()) << install.standard_output << install.standard_error;
     const auto grasp = (prefix / "bin" / "grasp").string();
     for (const char* file : {"include/grasp/plugin_api.h", "include/grasp/sdk/plugin.hpp",
@@ -45,11 +46,11 @@ TEST(Install, APluginBuiltOutOfTreeAgainstTheInstalledSdkWorks) {
 
     const auto example_build = folder.path() / "example-build";
     const ProcessResult configure =
-        run({"/usr/bin/cmake", "-S", (harness::source_dir() / "examples" / "third_party_scorer").string(), "-B",
+        run({GRASP_CMAKE_COMMAND, "-S", (harness::source_dir() / "examples" / "third_party_scorer").string(), "-B",
              example_build.string(), "-DCMAKE_PREFIX_PATH=" + prefix.string(),
              "-DCMAKE_CXX_FLAGS=-Wall -Wextra -Wpedantic -Werror"});
     ASSERT_TRUE(configure.succeeded()) << configure.standard_output << configure.standard_error;
-    const ProcessResult build = run({"/usr/bin/cmake", "--build", example_build.string()});
+    const ProcessResult build = run({GRASP_CMAKE_COMMAND, "--build", example_build.string()});
     ASSERT_TRUE(build.succeeded()) << build.standard_output << build.standard_error;
 
     const ProcessResult with_example =

@@ -84,7 +84,7 @@ TEST(PluginLibrary, AFutureAbiIsRefusedNamingTheFileAndBothVersions) {
 TEST(PluginLibrary, LoadFailuresSayWhy) {
     EXPECT_NE(open_error(harness::broken_plugin("missing_symbol")).find("undefined symbol"), std::string::npos);
     EXPECT_NE(open_error(harness::broken_plugin("null_entry")).find("returned NULL"), std::string::npos);
-    EXPECT_NE(open_error("/lib/x86_64-linux-gnu/libm.so.6").find("does not export grasp_plugin_entry"),
+    EXPECT_NE(open_error(harness::broken_plugin("no_entry")).find("does not export grasp_plugin_entry"),
               std::string::npos);
     harness::TemporaryFolder folder;
     std::ofstream(folder.path() / "garbage.so") << "not an ELF file";

@@ -8,8 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <fstream>
 
+#include <grp.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace {
@@ -58,14 +61,44 @@ TEST(FileText, EachReasonAFileCannotBeReadIsNamed) {
     }
 }
 
+// Root reads any file, so under root (as CI runs) the reading is done by a child that has become nobody.
 TEST(FileText, AFileWithoutReadPermissionIsNamedSo) {
     grasp::harness::TemporaryFolder folder;
-    if (::geteuid() == 0) GTEST_SKIP() << "root reads files without permission; the permission case needs a user";
+    fs::permissions(folder.path(), fs::perms::owner_all | fs::perms::group_exec | fs::perms::others_exec);
     const fs::path locked = folder.path() / "locked.yaml";
     std::ofstream(locked) << "a: 1\n";
     fs::permissions(locked, fs::perms::none);
-    for (const FileAccess access : {FileAccess::map, FileAccess::copy}) {
-        EXPECT_EQ(why_not(locked, access).rfind("cannot read the file: ", 0), 0u) << why_not(locked, access);
+    auto reasons = [&] { return why_not(locked, FileAccess::map) + "\n" + why_not(locked, FileAccess::copy); };
+    std::string answer;
+    if (::geteuid() != 0) {
+        answer = reasons();
+    } else {
+        int pipe_ends[2];
+        ASSERT_EQ(::pipe(pipe_ends), 0);
+        const pid_t child = ::fork();
+        ASSERT_GE(child, 0);
+        if (child == 0) {
+            ::close(pipe_ends[0]);
+            const uid_t nobody = 65534;
+            const std::string text =
+                ::setgroups(0, nullptr) == 0 && ::setgid(nobody) == 0 && ::setuid(nobody) == 0 ? reasons() : "setuid";
+            const bool written = ::write(pipe_ends[1], text.data(), text.size()) == static_cast<ssize_t>(text.size());
+            ::_exit(written ? 0 : 1);
+        }
+        ::close(pipe_ends[1]);
+        std::array<char, 512> buffer{};
+        for (ssize_t n; (n = ::read(pipe_ends[0], buffer.data(), buffer.size())) > 0;) answer.append(buffer.data(), n);
+        ::close(pipe_ends[0]);
+        int status = 0;
+        ::waitpid(child, &status, 0);
+        ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << answer;
+        ASSERT_NE(answer, "setuid") << "root could not become nobody to read the file";
+    }
+    const std::size_t split = answer.find('\n');
+    ASSERT_NE(split, std::string::npos) << answer;
+    for (const std::string& reason : {answer.substr(0, split), answer.substr(split + 1)}) {
+        EXPECT_EQ(reason.rfind("cannot read the file: ", 0), 0u) << reason;
+        EXPECT_NE(reason.find("ermission denied"), std::string::npos) << reason;
     }
 }
 

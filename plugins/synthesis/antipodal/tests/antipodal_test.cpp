@@ -213,7 +213,7 @@ TEST(AntipodalPlugin, ABadGripperIsRefusedWithTheKey) {
     EXPECT_EQ(run.message, "gripper: finger/width_m: expected a positive number");
 }
 
-TEST(AntipodalPlugin, AnObjectTheGripperCannotHoldEndsWithAWarningNotAHang) {
+TEST(AntipodalPlugin, AnObjectTheGripperCannotHoldGivesNoCandidateAndNoHang) {
     const Box huge({0.5, 0.5, 0.5});
     const harness::SynthesisRun run = synthesize(huge, {}, 1, 10, 0.0, {{"max_samples_per_candidate", 50}});
     EXPECT_EQ(run.status, GRASP_OK);
