@@ -12,8 +12,8 @@ packages=(
   liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libpcl-dev libassimp-dev libqhull-dev
   # the handler tool: firmware toolchain, simulator for its end-to-end tests, the host's serial library
   gcc-avr binutils-avr avr-libc simavr libsimavr-dev libelf-dev libserial-dev
-  # tests and benchmarks; clang's libFuzzer for the protocol decoder
-  libgtest-dev libgmock-dev libbenchmark-dev clang-14 libclang-rt-14-dev
+  # tests and benchmarks; clang's libFuzzer for the readers; strace for the journal's power-loss test
+  libgtest-dev libgmock-dev libbenchmark-dev clang-14 libclang-rt-14-dev strace
 )
 
 missing=()

@@ -2,6 +2,8 @@
 // unreadable is refused with its line, and the grasp arithmetic of docs/domain.md §4.
 #include <grasp/teaching/journal.hpp>
 
+#include <grasp/util/process.hpp>
+
 #include "plugin_harness.hpp"
 
 #include <gtest/gtest.h>
@@ -194,7 +196,9 @@ TEST(Journal, ARepeatedSequenceOrAZeroQuaternionIsRefusedWithItsLine) {
     EXPECT_NE(zeroed.find("non-zero quaternion"), std::string::npos) << zeroed;
 }
 
-TEST(Journal, EveryAcknowledgedGraspSurvivesKillNine) {
+// SIGKILL leaves the page cache alone, so this proves the order (written before acknowledged), not durability: the
+// power-loss test below proves the sync.
+TEST(Journal, EveryAcknowledgedGraspIsWrittenBeforeItsAcknowledgementSoAKillNineKeepsIt) {
     harness::TemporaryFolder folder;
     const auto file = folder.path() / "journal.jsonl";
     int acks[2];
@@ -223,6 +227,48 @@ TEST(Journal, EveryAcknowledgedGraspSurvivesKillNine) {
     const Journal journal(file, &warnings);
     EXPECT_GE(journal.grasps().size(), acknowledged) << "at most the one being written when it died is extra";
     EXPECT_LE(journal.grasps().size(), acknowledged + 1);
+}
+
+// Power loss keeps only what was synced. Every system call of a process writing the journal is traced (strace): no
+// acknowledgement may be written while a journal write is not yet followed by fdatasync/fsync of the journal, and
+// each acknowledgement must follow a synced write. With the kernel's promise for fdatasync, that is what survives.
+TEST(Journal, NoAcknowledgementPrecedesTheSyncOfWhatItAcknowledges) {
+    const char* strace = "/usr/bin/strace";
+    if (!std::filesystem::exists(strace)) GTEST_SKIP() << "strace is not installed (scripts/install-deps.sh adds it)";
+    harness::TemporaryFolder folder;
+    const auto file = folder.path() / "journal.jsonl";
+    const auto trace = folder.path() / "trace.txt";
+    const ProcessResult run = run_process({strace, "-f", "-qq", "-e", "trace=openat,write,fdatasync,fsync", "-o",
+                                           trace.string(), GRASP_JOURNAL_WRITER, file.string(), "20"},
+                                          {std::chrono::seconds(120), {}});
+    if (run.exit_code != 0 && run.standard_error.find("ptrace") != std::string::npos) {
+        GTEST_SKIP() << "this machine does not allow tracing: " << run.standard_error;
+    }
+    ASSERT_EQ(run.exit_code, 0) << run.standard_error;
+    std::ifstream lines(trace);
+    std::string journal_fd, line;
+    int acknowledgements = 0;
+    bool unsynced = false, synced_since_ack = false;
+    for (int number = 1; std::getline(lines, line); ++number) {
+        const std::size_t call = line.find(' ') + 1;  // after the pid
+        const auto is = [&](const std::string& prefix) { return line.compare(call, prefix.size(), prefix) == 0; };
+        if (is("openat(") && line.find("\"" + file.string() + "\"") != std::string::npos) {
+            journal_fd = line.substr(line.rfind("= ") + 2);
+        } else if (!journal_fd.empty() && is("write(" + journal_fd + ",")) {
+            unsynced = true;
+        } else if (!journal_fd.empty() && (is("fdatasync(" + journal_fd + ")") || is("fsync(" + journal_fd + ")"))) {
+            synced_since_ack = synced_since_ack || unsynced;
+            unsynced = false;
+        } else if (is("write(1, \"ACK ")) {
+            ++acknowledgements;
+            EXPECT_FALSE(unsynced) << "trace line " << number << ": acknowledged before the sync: " << line;
+            EXPECT_TRUE(synced_since_ack) << "trace line " << number << ": acknowledged nothing synced: " << line;
+            synced_since_ack = false;
+        }
+    }
+    EXPECT_FALSE(journal_fd.empty()) << "the journal was never opened in the trace";
+    EXPECT_EQ(acknowledgements, 20);
+    EXPECT_EQ(Journal(file).grasps().size(), 20u - 20u / 7);
 }
 
 TEST(Journal, TheGraspIsTheToolInTheObjectFrame) {
