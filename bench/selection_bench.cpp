@@ -132,9 +132,9 @@ struct Reference {
             for (int c = 0; c < 3; ++c) goal.M(r, c) = target.linear()(r, c);
             goal.p(r) = target.translation()(r);
         }
-        const auto deadline = Clock::now() + std::chrono::milliseconds(5);
+        // A budget of restarts, not of time: a loaded machine must not change the reference's answer either.
         KDL::JntArray seed(static_cast<unsigned>(chain.dof())), out(static_cast<unsigned>(chain.dof()));
-        for (int attempt = 0; attempt <= 10 && Clock::now() < deadline; ++attempt) {
+        for (int attempt = 0; attempt <= 10; ++attempt) {
             for (unsigned j = 0; j < chain.dof(); ++j)
                 seed(j) = attempt == 0 ? 0.0 : std::uniform_real_distribution<double>(-M_PI, M_PI)(random);
             if (lma.CartToJnt(seed, goal, out) < 0) continue;
@@ -265,7 +265,7 @@ void ik_alone(const joints::KinematicChain& chain, int targets) {
     const double kdl = seconds_since(start) / targets;
     std::printf(
         "IK alone, UR5, %d reachable targets: ours %.1f %% solved, mean %.1f us; "
-        "KDL LMA (same restarts, 5 ms) %.1f %%, mean %.1f us; ratio %.1fx\n",
+        "KDL LMA (11 restarts) %.1f %%, mean %.1f us; ratio %.1fx\n",
         targets, 100.0 * solved / targets, ours * 1e6, 100.0 * kdl_solved / targets, kdl * 1e6, kdl / ours);
 }
 
@@ -301,6 +301,7 @@ int main(int argc, char** argv) {
     for (const auto& [name, scene] : scenes) voxel_filters(name, scene);
     Reference reference(chain);
     const int repeats = quick ? 3 : 7;
+    int disagreements = 0;
     for (const auto& [name, scene] : scenes) {
         const grasp_point_cloud_view view{scene.data(), scene.size() / 3, 3 * sizeof(float), nullptr, 0, ""};
         for (const std::size_t count : {std::size_t{1000}, std::size_t{10000}}) {
@@ -318,16 +319,26 @@ int main(int argc, char** argv) {
             double voxel_s = 0.0, loop_s = 0.0;
             const std::vector<dataset::Candidate> head(candidates.begin(),
                                                        candidates.begin() + static_cast<std::ptrdiff_t>(sample));
-            reference.select(head, scene, voxel_s, loop_s);
+            const std::string reference_best = reference.select(head, scene, voxel_s, loop_s);
+            // Both on the sample: the same best, or the figures compare different work.
+            selection::Request on_sample = request;
+            on_sample.dataset = std::make_shared<const selection::PreparedDataset>(dataset::Dataset{head, {}});
+            const std::string engine_best = run_gpt(selector, on_sample, 1, 1).best;
+            const bool same = engine_best == reference_best;
+            disagreements += !same;
             const double extrapolated_ms =
                 (voxel_s + loop_s * static_cast<double>(count) / static_cast<double>(sample)) * 1e3;
             std::printf(
                 "%s, N = %5zu: Run-GPT median %.2f ms (1 thread), %.2f ms (2 threads), best %s; naive reference: "
-                "voxelising %.1f ms + %zu candidates %.1f ms, extrapolated to %zu: %.0f ms; ratio %.0fx (1 thread)\n",
+                "voxelising %.1f ms + %zu candidates %.1f ms, extrapolated to %zu: %.0f ms; ratio %.0fx (1 thread); "
+                "on the %zu-candidate sample %s\n",
                 name.c_str(), count, one.median_ms, two.median_ms, one.best.c_str(), voxel_s * 1e3, sample,
-                loop_s * 1e3, count, extrapolated_ms, extrapolated_ms / one.median_ms);
+                loop_s * 1e3, count, extrapolated_ms, extrapolated_ms / one.median_ms, sample,
+                same ? ("both choose " + engine_best).c_str()
+                     : ("THEY DIFFER: Run-GPT " + engine_best + ", the reference " + reference_best).c_str());
         }
     }
     fs::remove_all(folder);
-    return 0;
+    if (disagreements > 0) std::printf("%d run(s) where Run-GPT and the reference chose differently\n", disagreements);
+    return disagreements > 0 ? 1 : 0;
 }
