@@ -15,3 +15,7 @@ target_link_libraries(registration_bench PRIVATE grasp_synthetic_scene grasp_sce
 
 add_executable(synthesis_bench synthesis_bench.cpp)
 target_link_libraries(synthesis_bench PRIVATE grasp_antipodal_sampler grasp_scene)
+
+add_executable(dataset_bench dataset_bench.cpp)
+target_link_libraries(dataset_bench PRIVATE grasp_dataset grasp_util)
+add_dependencies(dataset_bench grasp)
