@@ -10,6 +10,11 @@
 #include <pcl/point_types.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <set>
+#include <sstream>
 
 namespace grasp::scene {
 
@@ -23,6 +28,37 @@ std::string lower_extension(const std::filesystem::path& file) {
     std::string extension = file.extension().string();
     for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return extension;
+}
+
+// PCL 1.13's PCD reader dereferences garbage when the header is not a PCD header ("not a point cloud" segfaults
+// loadPCDFile: found by core/scene/tests). The header is checked here first: its keys before DATA, with x, y and z
+// among the FIELDS and at least one point. Returns why the header is not one, or "".
+std::string pcd_header_problem(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::map<std::string, std::string> keys;
+    std::string line;
+    for (int lines = 0; lines < 64 && std::getline(in, line); ++lines) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream words(line);
+        std::string key, rest;
+        words >> key;
+        std::getline(words >> std::ws, rest);
+        keys[key] = rest;
+        if (key == "DATA") break;
+    }
+    if (!keys.count("DATA")) return "not a PCD file (its header has no DATA line)";
+    for (const char* required : {"FIELDS", "SIZE", "TYPE", "WIDTH", "HEIGHT"}) {
+        if (!keys.count(required)) return std::string("not a PCD file (its header has no ") + required + " line)";
+    }
+    std::istringstream fields(keys["FIELDS"]);
+    std::set<std::string> names{std::istream_iterator<std::string>(fields), std::istream_iterator<std::string>()};
+    if (!names.count("x") || !names.count("y") || !names.count("z")) return "the PCD file has no x, y and z fields";
+    long long width = 0, height = 0;
+    std::istringstream(keys["WIDTH"]) >> width;
+    std::istringstream(keys["HEIGHT"]) >> height;
+    if (width <= 0 || height <= 0) return "the point cloud has no point";
+    return "";
 }
 
 // Every mesh of the scene graph, with its node transforms, into one triangle list.
@@ -54,6 +90,7 @@ PointCloud read_point_cloud(const std::filesystem::path& file, std::string frame
     const std::string extension = lower_extension(file);
     int status = -1;
     if (extension == ".pcd") {
+        if (const std::string problem = pcd_header_problem(file); !problem.empty()) throw file_error(file, problem);
         status = pcl::io::loadPCDFile(file.string(), cloud);
     } else if (extension == ".ply") {
         status = pcl::io::loadPLYFile(file.string(), cloud);
