@@ -88,7 +88,12 @@ ScoreResult score(const plugins::PluginInstance& scorer, const grasp_scoring_con
     // NaN, not 0: a test of "cost == 0" must not pass on a cost the plugin never wrote.
     result.costs.assign(candidates.size(), std::numeric_limits<double>::quiet_NaN());
     result.verdicts.assign(candidates.size(), -1);
-    grasp_scoring_output output{result.costs.data(), result.verdicts.data(), candidates.size(), nullptr, nullptr};
+    grasp_scoring_output output{
+        result.costs.data(), result.verdicts.data(), candidates.size(), &result.details,
+        [](void* details, uint64_t index, const char* key, const double* values, uint64_t count) -> grasp_status {
+            (*static_cast<decltype(ScoreResult::details)*>(details))[{index, key}].assign(values, values + count);
+            return GRASP_OK;
+        }};
     std::array<char, 1024> text{};
     grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
     result.status = interface.prepare(scorer.raw(), &context, &message);

@@ -6,6 +6,7 @@
 #include <grasp/util/process.hpp>
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -69,6 +70,7 @@ struct ScoreResult {
     std::string message;
     std::vector<double> costs;
     std::vector<int32_t> verdicts;
+    std::map<std::pair<uint64_t, std::string>, std::vector<double>> details;  // (candidate, key) → values
 };
 ScoreResult score(const plugins::PluginInstance& scorer, const grasp_scoring_context& context,
                   const std::vector<dataset::Candidate>& candidates);

@@ -7,6 +7,7 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainiksolverpos_lma.hpp>
 
+#include <fstream>
 #include <random>
 
 using namespace grasp;
@@ -178,6 +179,105 @@ TEST(JointsPlugin, KeepsReachableCandidatesWithTheirSolutionsAndDiscardsTheRest)
     EXPECT_EQ(result.costs[0], 0.0);
     EXPECT_EQ(result.verdicts[1], 16);
     EXPECT_STREQ(interface.describe_verdict(plugin->raw(), 16), "no IK solution within the joint limits");
+}
+
+nlohmann::json ur5(nlohmann::json extra = nlohmann::json::object()) {
+    nlohmann::json config{
+        {"urdf_file", robot("ur5_robot.urdf").string()}, {"chain_start", "base_link"}, {"chain_end", "ee_link"}};
+    config.update(extra);
+    return config;
+}
+
+dataset::Candidate candidate_at(const Eigen::Isometry3d& pose) {
+    return harness::make_candidate(pose.translation(), Eigen::Quaterniond(pose.linear()));
+}
+
+// The TCP 12 cm along the chain end's z: the candidate is the TCP, and the joints the plugin reports put the chain
+// end 12 cm behind it.
+TEST(JointsPlugin, TheTcpOffsetPlacesTheChainEndBehindTheTcp) {
+    const KinematicChain chain = KinematicChain::from_urdf(robot("ur5_robot.urdf"), "base_link", "ee_link");
+    Eigen::VectorXd q(6);
+    q << 0.3, -1.2, 1.4, -1.8, -1.57, 0.4;
+    const Eigen::Isometry3d offset(Eigen::Translation3d(0, 0, 0.12));
+    const Eigen::Isometry3d tcp = chain.forward(q) * offset;
+    const auto plugin = harness::make_instance(
+        GRASP_PLUGIN_FILE, ur5({{"approach_offset", 0}, {"tcp_offset", {{"position", {{"z", 0.12}}}}}}));
+    const auto result = harness::score(*plugin, harness::make_context({}, {}), {candidate_at(tcp)});
+    ASSERT_EQ(result.status, GRASP_OK) << result.message;
+    ASSERT_EQ(result.verdicts[0], GRASP_VERDICT_KEEP);
+    const std::vector<double>& joints = result.details.at({0, "joints"});
+    ASSERT_EQ(joints.size(), 6u);
+    const Eigen::Isometry3d reached = chain.forward(Eigen::Map<const Eigen::VectorXd>(joints.data(), 6)) * offset;
+    EXPECT_LT((reached.translation() - tcp.translation()).norm(), 1e-4);
+    EXPECT_LT(Eigen::AngleAxisd(reached.linear().transpose() * tcp.linear()).angle(), 1e-4);
+}
+
+// A grasp the arm reaches whose approach, 50 cm back along the gripper's z, lies beyond its reach (found among random
+// joint configurations): discarded with the approach's own reason, not the grasp's.
+TEST(JointsPlugin, ACandidateReachableOnlyWithoutItsApproachIsDiscardedForTheApproach) {
+    const KinematicChain chain = KinematicChain::from_urdf(robot("ur5_robot.urdf"), "base_link", "ee_link");
+    std::mt19937_64 random(3);
+    Eigen::Isometry3d grasp = Eigen::Isometry3d::Identity();
+    for (int tries = 0; tries < 10000; ++tries) {
+        grasp = chain.forward(random_within_limits(chain, random));
+        if ((grasp.translation() - 0.5 * grasp.linear().col(2)).norm() > 1.4) break;  // the UR5 reaches ~0.85 m
+    }
+    ASSERT_GT((grasp.translation() - 0.5 * grasp.linear().col(2)).norm(), 1.4) << "no such grasp found";
+    const auto without = harness::make_instance(GRASP_PLUGIN_FILE, ur5({{"approach_offset", 0}}));
+    EXPECT_EQ(harness::score(*without, harness::make_context({}, {}), {candidate_at(grasp)}).verdicts[0],
+              GRASP_VERDICT_KEEP);
+    const auto with = harness::make_instance(GRASP_PLUGIN_FILE, ur5({{"approach_offset", 0.5}}));
+    const auto result = harness::score(*with, harness::make_context({}, {}), {candidate_at(grasp)});
+    EXPECT_EQ(result.verdicts[0], 17);
+    EXPECT_STREQ(with->interface<grasp_scoring_interface>(GRASP_SCORING_INTERFACE_ID).describe_verdict(with->raw(), 17),
+                 "no IK solution within the joint limits for the approach pose");
+    EXPECT_EQ(result.details.count({0, "approach_joints"}), 0u);
+}
+
+// The time cap: a target out of reach is "unreachable" once every restart has failed, but "cut short" when the cap
+// ended the restarts first (a timeout far below one iteration) — never mistaken for a proof that it is out of reach.
+// insist = 0 (no restart) still solves what the first attempt, from the middle of the joint ranges, reaches.
+TEST(JointsPlugin, ATimeoutHitIsItsOwnReasonAndInsistZeroStillSolvesFromTheMiddle) {
+    const KinematicChain chain = KinematicChain::from_urdf(robot("ur5_robot.urdf"), "base_link", "ee_link");
+    const Eigen::Isometry3d far(Eigen::Translation3d(3.0, 0, 0));
+    const auto patient = harness::make_instance(GRASP_PLUGIN_FILE, ur5());
+    EXPECT_EQ(harness::score(*patient, harness::make_context({}, {}), {candidate_at(far)}).verdicts[0], 16);
+    const auto capped = harness::make_instance(GRASP_PLUGIN_FILE, ur5({{"timeout", 1e-12}}));
+    EXPECT_EQ(harness::score(*capped, harness::make_context({}, {}), {candidate_at(far)}).verdicts[0], 18);
+    EXPECT_NE(
+        std::string(
+            capped->interface<grasp_scoring_interface>(GRASP_SCORING_INTERFACE_ID).describe_verdict(capped->raw(), 18))
+            .find("safety cap"),
+        std::string::npos);
+    const auto once = harness::make_instance(GRASP_PLUGIN_FILE, ur5({{"insist", 0}, {"approach_offset", 0}}));
+    EXPECT_EQ(harness::score(*once, harness::make_context({}, {}),
+                             {candidate_at(chain.forward(IkSolver(chain, IkOptions{}).middle()))})
+                  .verdicts[0],
+              GRASP_VERDICT_KEEP)
+        << "the middle of the ranges is reached from the middle";
+}
+
+TEST(JointsPlugin, BadRobotDescriptionsAndSettingsAreRefusedWithTheirKey) {
+    harness::TemporaryFolder folder;
+    const auto broken = folder.path() / "broken.urdf";
+    std::ofstream(broken) << "<robot name='r'><link name='a'/><joint name='j' type='revolute'><parent link='a'/>";
+    const auto refusal = [](const nlohmann::json& config) {
+        try {
+            harness::make_instance(GRASP_PLUGIN_FILE, config);
+        } catch (const plugins::PluginError& e) {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    EXPECT_NE(refusal(ur5({{"urdf_file", broken.string()}})).find(broken.string()), std::string::npos)
+        << refusal(ur5({{"urdf_file", broken.string()}}));
+    EXPECT_NE(refusal(ur5({{"urdf_file", (folder.path() / "absent.urdf").string()}})).find("does not exist"),
+              std::string::npos);
+    EXPECT_NE(refusal(ur5({{"urdf_param", "x"}})).find("urdf_param: give urdf_file or urdf_param, not both"),
+              std::string::npos);
+    EXPECT_NE(
+        refusal(ur5({{"tcp_offset", {{"orientation", {{"x", 0}, {"y", 0}, {"z", 0}, {"w", 0}}}}}})).find("tcp_offset"),
+        std::string::npos);
 }
 
 TEST(JointsPlugin, TheThesisUrdfParamIsAcceptedWhenItNamesAFileAndExplainedWhenNot) {
