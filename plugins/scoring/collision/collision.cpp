@@ -8,9 +8,8 @@
 
 #include <grasp/sdk/scoring.hpp>
 
-#include <pcl/io/pcd_io.h>
-#include <pcl/io/ply_io.h>
-#include <pcl/point_types.h>
+#include <grasp/scene/scene_files.hpp>
+#include <grasp/util/diagnostic.hpp>
 
 #include <algorithm>
 #include <filesystem>
@@ -54,23 +53,14 @@ Box box_from_config(const std::string& name, const nlohmann::json& config) {
     return box;
 }
 
-// xyz floats from a PCD or PLY file, in the file's frame.
+// xyz floats from a PCD or PLY file, in the file's frame, through the scene reader (which checks a PCD header before
+// PCL sees it: PCL crashes on some that are not).
 std::vector<float> read_cloud(const std::string& path) {
-    pcl::PointCloud<pcl::PointXYZ> cloud;
-    const std::string extension = std::filesystem::path(path).extension().string();
-    int status = -1;
-    if (extension == ".pcd" || extension == ".PCD") {
-        status = pcl::io::loadPCDFile(path, cloud);
-    } else if (extension == ".ply" || extension == ".PLY") {
-        status = pcl::io::loadPLYFile(path, cloud);
-    } else {
-        throw Error(GRASP_ERROR_INVALID_CONFIG, "cloud_file: " + path + ": expected a .pcd or .ply file");
+    try {
+        return grasp::scene::read_point_cloud(path).xyz;
+    } catch (const grasp::InputError& e) {
+        throw Error(GRASP_ERROR_INVALID_CONFIG, "cloud_file: " + e.diagnostics().front().to_string());
     }
-    if (status < 0) throw Error(GRASP_ERROR_INVALID_CONFIG, "cloud_file: " + path + ": PCL could not read it");
-    std::vector<float> xyz;
-    xyz.reserve(cloud.size() * 3);
-    for (const auto& p : cloud) xyz.insert(xyz.end(), {p.x, p.y, p.z});
-    return xyz;
 }
 
 class Collision final : public grasp::sdk::ScoringPlugin {

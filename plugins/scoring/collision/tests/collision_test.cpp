@@ -183,4 +183,44 @@ TEST(CollisionPlugin, ReadsAPcdFileInItsFrameAndNeedsSomeCloud) {
                  plugins::PluginError);
 }
 
+std::string refusal(const nlohmann::json& config) {
+    try {
+        harness::make_instance(GRASP_PLUGIN_FILE, config);
+    } catch (const plugins::PluginError& e) {
+        return e.what();
+    }
+    return "accepted";
+}
+
+// Each configuration error names its key; a cloud file that is not one (PCL crashed on this one) is refused too.
+TEST(CollisionPlugin, BadConfigurationsAreRefusedNamingTheKey) {
+    harness::TemporaryFolder folder;
+    const auto garbage = folder.path() / "garbage.pcd";
+    std::ofstream(garbage) << "not a point cloud\n";
+    const auto with = [&](nlohmann::json extra) {
+        nlohmann::json config{{"collisions", thesis_collisions}};
+        config.update(extra);
+        return config;
+    };
+    const std::vector<std::pair<nlohmann::json, std::string>> cases{
+        {with({{"cloud_file", garbage.string()}}), "cloud_file: " + garbage.string() + ": error: not a PCD file"},
+        {with({{"cloud_file", (folder.path() / "scene.xyz").string()}}), "cloud_file: "},
+        {with({{"voxel_grid_filter", {{"activate", true}, {"leaf_sizes", {0.01, 0, 0.01}}}}}),
+         "voxel_grid_filter/leaf_sizes: three positive sizes"},
+        {{{"collisions", {{"gripper_tcp_frame", "gripper"}, {"shapes", nlohmann::json::object()}}}},
+         "collisions/shapes: at least one box"},
+        {{{"collisions",
+           {{"gripper_tcp_frame", "gripper"},
+            {"shapes",
+             {{"0_box",
+               {{"position", {{"x", 0}, {"y", 0}, {"z", 0}}},
+                {"orientation", {{"x", 0}, {"y", 0}, {"z", 0}, {"w", 0}}},
+                {"dimension", {{"x", 0.01}, {"y", 0.01}, {"z", 0.01}}}}}}}}}},
+         "collisions/shapes/0_box/orientation: the quaternion is zero"},
+    };
+    for (const auto& [config, expected] : cases) {
+        EXPECT_NE(refusal(config).find(expected), std::string::npos) << refusal(config) << "\nexpected " << expected;
+    }
+}
+
 }  // namespace

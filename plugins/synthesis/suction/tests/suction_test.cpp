@@ -186,3 +186,28 @@ TEST(SuctionPlugin, CandidatesCarryTheCupAndTheirQualityAndRepeatForASeed) {
     EXPECT_EQ(refused.status, GRASP_ERROR_INVALID_ARGUMENT);
     EXPECT_EQ(refused.message, "gripper: lip: expected {length_m, width_m} or {diameter_m}");
 }
+
+// The plugin's own settings, each refused naming its key (harness::make_instance creates it directly, as the
+// conformance suite does, so the plugin's checks are reached whatever the schema says).
+TEST(SuctionPlugin, BadSettingsAreRefusedNamingTheKey) {
+    const auto refusal = [](const nlohmann::json& config) {
+        try {
+            harness::make_instance(GRASP_PLUGIN_FILE, config);
+        } catch (const plugins::PluginError& e) {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    const std::vector<std::pair<nlohmann::json, std::string>> cases{
+        {{{"gravity", {0, 0, 0}}}, "gravity: expected a non-zero [x, y, z]"},
+        {{{"gravity", {0, 9.81}}}, "gravity: expected a non-zero [x, y, z]"},
+        {{{"object_mass_kg", 0}}, "object_mass_kg: must be above 0"},
+        {{{"safety_factor", 0.5}}, "safety_factor: must be at least 1"},
+        {{{"lip_points", 5}}, "lip_points: must be at least 6"},
+        {{{"turns", 0}}, "turns: must be at least 1"},
+    };
+    for (const auto& [config, expected] : cases) {
+        EXPECT_NE(refusal(config).find(expected), std::string::npos) << config.dump() << ": " << refusal(config);
+    }
+    EXPECT_EQ(refusal({{"object_mass_kg", 1.5}, {"turns", 2}}), "accepted");
+}
