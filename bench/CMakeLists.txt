@@ -19,3 +19,7 @@ target_link_libraries(synthesis_bench PRIVATE grasp_antipodal_sampler grasp_scen
 add_executable(dataset_bench dataset_bench.cpp)
 target_link_libraries(dataset_bench PRIVATE grasp_dataset grasp_util)
 add_dependencies(dataset_bench grasp)
+
+add_executable(suction_bench suction_bench.cpp)
+target_link_libraries(suction_bench PRIVATE grasp_suction_sampler grasp_scene)
+target_include_directories(suction_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -5,6 +5,7 @@ grasp_add_component(geometry
           src/mesh_surface.cpp
   PUBLIC GraspPlanner::sdk Eigen3::Eigen nlohmann_json::nlohmann_json)
 if(GRASP_BUILD_TESTS)
-  grasp_add_component_test(geometry SOURCES tests/frame_tree_test.cpp tests/mesh_bvh_test.cpp tests/pose_test.cpp
+  grasp_add_component_test(geometry SOURCES tests/frame_tree_test.cpp tests/mesh_bvh_test.cpp tests/mesh_surface_test.cpp
+                           tests/pose_test.cpp
                            LINK grasp_scene grasp_test_support)
 endif()

@@ -1,6 +1,7 @@
 // Ray casting through the mesh BVH: exact answers on a unit cube (outside, inside, past a first hit, a miss), and
 // agreement with a brute-force test of every triangle on a real part's mesh.
 #include "plugin_harness.hpp"
+#include "reference_geometry.hpp"
 
 #include <grasp/geometry/mesh_bvh.hpp>
 #include <grasp/scene/scene_files.hpp>
@@ -20,26 +21,6 @@ MeshBvh unit_cube() {
     std::vector<uint32_t> t{0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
                             2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
     return MeshBvh(std::move(v), std::move(t));
-}
-
-// The nearest hit by testing every triangle: the ray meets each triangle's plane, and the point is inside when it
-// is on the inner side of all three edges.
-std::optional<double> brute_force(const std::vector<float>& v, const std::vector<uint32_t>& t, const Eigen::Vector3d& o,
-                                  const Eigen::Vector3d& d) {
-    std::optional<double> best;
-    auto at = [&](uint32_t i) { return Eigen::Vector3d(v[3 * i], v[3 * i + 1], v[3 * i + 2]); };
-    for (std::size_t f = 0; f + 2 < t.size(); f += 3) {
-        const Eigen::Vector3d a = at(t[f]), b = at(t[f + 1]), c = at(t[f + 2]);
-        const Eigen::Vector3d n = (b - a).cross(c - a);
-        if (std::abs(n.dot(d)) < 1e-15) continue;
-        const double s = n.dot(a - o) / n.dot(d);
-        if (s <= 0) continue;
-        const Eigen::Vector3d x = o + s * d;
-        if (n.dot((b - a).cross(x - a)) < 0 || n.dot((c - b).cross(x - b)) < 0 || n.dot((a - c).cross(x - c)) < 0)
-            continue;
-        if (!best || s < *best) best = s;
-    }
-    return best;
 }
 
 }  // namespace
@@ -79,7 +60,7 @@ TEST(MeshBvh, AgreesWithTestingEveryTriangleOnARealPart) {
             box.min() + box.sizes().cwiseProduct(Eigen::Vector3d(unit(random), unit(random), unit(random)));
         const Eigen::Vector3d direction = (target - origin).normalized();
         const auto fast = bvh.first_hit(origin, direction);
-        const auto slow = brute_force(mesh.vertices, mesh.triangles, origin, direction);
+        const auto slow = grasp::reference::nearest_hit(mesh.vertices, mesh.triangles, origin, direction);
         ASSERT_EQ(fast.has_value(), slow.has_value()) << "ray " << i;
         if (fast) {
             EXPECT_NEAR(fast->distance, *slow, 1e-9) << "ray " << i;
