@@ -111,7 +111,15 @@ protected:
     const std::filesystem::path& dir() const { return folder_.path(); }
     void write(const std::string& name, const std::string& text) { std::ofstream(dir() / name) << text; }
 
-    void plug_tool() { cell_.plug_tool(); }
+    // The twin unless a test runs on the firmware in simavr (ToolCell); the firmware must then be there, not the twin
+    // in its place.
+    virtual bool firmware() const { return false; }
+    void plug_tool() {
+        const std::string plugged = cell_.plug_tool(firmware());
+        if (firmware() && plugged.find("the real firmware") == std::string::npos) {
+            throw std::runtime_error("the firmware in simavr was asked for, and plugged: " + plugged);
+        }
+    }
     void unplug_tool() { cell_.unplug_tool(); }
 
     void start_daemon() {
@@ -145,7 +153,17 @@ protected:
     std::string config_;
 };
 
-TEST_F(Cell, TeachRefuseCancelExportAndSelect) {
+// The cell tests whose outcome is the tool's: each runs on the tool's software twin and on the real firmware in
+// simavr, which must behave the same.
+class ToolCell : public Cell, public ::testing::WithParamInterface<bool> {
+protected:
+    bool firmware() const override { return GetParam(); }
+};
+
+INSTANTIATE_TEST_SUITE_P(Tool, ToolCell, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "FirmwareInSimavr" : "Twin"; });
+
+TEST_P(ToolCell, TeachRefuseCancelExportAndSelect) {
     ASSERT_NO_FATAL_FAILURE(start_daemon());
     ASSERT_NO_FATAL_FAILURE(wait_teaching());
     EXPECT_EQ(status()["tool"]["firmware"], "1.0.0");
@@ -266,7 +284,7 @@ TEST_F(Cell, BadRequestsGetFourHundredsNamingTheField) {
     EXPECT_EQ(get(port_, "/status").status, 200u) << "still serving";
 }
 
-TEST_F(Cell, KillNineKeepsEveryAcknowledgedGraspAndTakesItsChildrenAlong) {
+TEST_P(ToolCell, KillNineKeepsEveryAcknowledgedGraspAndTakesItsChildrenAlong) {
     ASSERT_NO_FATAL_FAILURE(start_daemon());
     ASSERT_NO_FATAL_FAILURE(wait_teaching());
     ASSERT_NO_FATAL_FAILURE(teach_one());
@@ -284,7 +302,7 @@ TEST_F(Cell, KillNineKeepsEveryAcknowledgedGraspAndTakesItsChildrenAlong) {
 
 // Selections on a large dataset_file queue on the selection workers; a save has a thread of its own, so its answer
 // does not wait for them, and the queue is bounded: beyond selection/max_pending_requests a request gets 503.
-TEST_F(Cell, SavesAreAnsweredWhileSelectionsQueueAndTheQueueIsBounded) {
+TEST_P(ToolCell, SavesAreAnsweredWhileSelectionsQueueAndTheQueueIsBounded) {
     dataset::Dataset large;
     for (std::size_t i = 0; i < 100000; ++i) {
         dataset::Candidate c;
@@ -340,7 +358,7 @@ TEST_F(Cell, SavesAreAnsweredWhileSelectionsQueueAndTheQueueIsBounded) {
 // acquisition window to after the answer, graspd is killed and started again, or the tool's cable is pulled and
 // plugged back. Whatever the moment, the tool's answer, the journal and the exported dataset agree: green if and
 // only if the grasp is stored, red if and only if not.
-TEST_F(Cell, AKillOrACablePullAtAnyMomentOfASaveLeavesToolJournalAndDatasetAgreeing) {
+TEST_P(ToolCell, AKillOrACablePullAtAnyMomentOfASaveLeavesToolJournalAndDatasetAgreeing) {
     ASSERT_NO_FATAL_FAILURE(start_daemon());
     ASSERT_NO_FATAL_FAILURE(wait_teaching());
     std::mt19937 random(20261216);
@@ -390,7 +408,7 @@ TEST_F(Cell, AKillOrACablePullAtAnyMomentOfASaveLeavesToolJournalAndDatasetAgree
     std::printf("fault injection: %zu saves stored, %zu refused\n", stored, refused);
 }
 
-TEST_F(Cell, TheTrackerDropsAndComesBack) {
+TEST_P(ToolCell, TheTrackerDropsAndComesBack) {
     ASSERT_NO_FATAL_FAILURE(start_daemon());
     ASSERT_NO_FATAL_FAILURE(wait_teaching());
     tracker({{"type", "sim_drop"}, {"seconds", 2.0}});
@@ -423,7 +441,7 @@ TEST_F(Cell, TheTrackerDropsAndComesBack) {
     EXPECT_EQ(grasps(), 1u);
 }
 
-TEST_F(Cell, TheSerialCableIsPulledAndPluggedBackIn) {
+TEST_P(ToolCell, TheSerialCableIsPulledAndPluggedBackIn) {
     ASSERT_NO_FATAL_FAILURE(start_daemon());
     ASSERT_NO_FATAL_FAILURE(wait_teaching());
     unplug_tool();
