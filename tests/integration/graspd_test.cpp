@@ -464,6 +464,43 @@ TEST_F(Cell, SigtermRunsTheTerminatorsAndEndsTheExecutors) {
         << "the executor ended with graspd";
 }
 
+// The object localised by the tracker too (a second marker): hidden when the operator saves, the save is refused
+// for the object, nothing is stored, and the next save once it is seen again is stored.
+TEST_F(Cell, AnObjectNotFoundAtSaveIsRefusedForTheObjectAndStoresNothing) {
+    write("object_tracker.yaml", "port: " + std::to_string(tracker_port_) + "\nmarker: object\n");
+    std::string config = config_;
+    const auto replace = [&config](const std::string& from, const std::string& to) {
+        ASSERT_NE(config.find(from), std::string::npos) << from;
+        config.replace(config.find(from), from.size(), to);
+    };
+    replace("--pose '0.5 0.1 0.3 0 0 0 1'", "--marker tool --marker object --pose '0.5 0.1 0.3 0 0 0 1'");
+    replace("plugin_name: static_pose\n    plugin_config_file: object.yaml",
+            "plugin_name: stereo_tracker_tcp\n    plugin_config_file: object_tracker.yaml");
+    write("graspd.yaml", config);
+    ASSERT_NO_FATAL_FAILURE(start_daemon());
+    ASSERT_NO_FATAL_FAILURE(wait_teaching());
+    tracker({{"type", "sim_set"}, {"marker", "object"}, {"visible", false}});
+    press(pins::grasp_button);
+    ASSERT_TRUE(led(handler_tool::colour::cyan));
+    press(pins::save_button);
+    ASSERT_TRUE(led(handler_tool::colour::red)) << status().dump(2);
+    EXPECT_EQ(grasps(), 0u);
+    bool for_the_object = false;
+    const json events = get(port_, "/events").body["events"];
+    for (const json& e : events) {
+        for_the_object =
+            for_the_object || (e["event"] == "save_refused" && e.value("reason", "") == "object not found");
+    }
+    EXPECT_TRUE(for_the_object) << events.dump(2);
+    EXPECT_FALSE(std::filesystem::exists(dir() / "session" / "dataset.yaml") &&
+                 !dataset::load_dataset(dir() / "session" / "dataset.yaml").candidates.empty());
+    press(pins::grasp_button);  // Error → Running
+    ASSERT_TRUE(led(handler_tool::colour::white));
+    tracker({{"type", "sim_set"}, {"marker", "object"}, {"visible", true}});
+    ASSERT_NO_FATAL_FAILURE(teach_one());
+    EXPECT_EQ(grasps(), 1u);
+}
+
 TEST_F(Cell, ALocaliserThatNeverGetsReadyIsFatalAndNamed) {
     write("tracker.yaml", "port: " + std::to_string(cell::unassigned_port()) + "\n");  // nothing listens there
     std::string config = config_;
