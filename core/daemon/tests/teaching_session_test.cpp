@@ -13,7 +13,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <csignal>
 #include <fstream>
+
+#include <sys/resource.h>
 
 namespace {
 
@@ -271,6 +274,36 @@ TEST_F(Teaching, AFailingExportNeitherRefusesAStoredSaveNorKeepsACancelledOne) {
     EXPECT_EQ(session->status()["export_problem"], "");
     EXPECT_EQ(events_of_kind("export_recovered").size(), 1u);
     EXPECT_TRUE(grasp::dataset::load_dataset(config.dataset_file).candidates.empty());
+}
+
+// The journal cannot take the grasp (the disk full; here a file size limit cuts the write short): the tool hears
+// "storage failed", nothing is stored, and once the disk has room again the next save is stored and the journal
+// reads back whole.
+TEST_F(Teaching, AJournalThatCannotBeWrittenRefusesTheSaveAndKeepsWhatItHad) {
+    const auto session = open_session();
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::save_request));
+    run_until_sent(1);
+    ASSERT_EQ(last().payload[0], hp::result::success);
+    const auto journal = config.output_dir / "journal.jsonl";
+    const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit old_limit{};
+    ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old_limit), 0);
+    rlimit limit = old_limit;
+    limit.rlim_cur = fs::file_size(journal) + 40;
+    ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &limit), 0);
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::save_request));
+    run_until_sent(2);
+    ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &old_limit), 0);
+    std::signal(SIGXFSZ, old_handler);
+    EXPECT_EQ(last().payload, (std::vector<uint8_t>{hp::result::error, hp::reason::storage_failed}));
+    EXPECT_EQ(session->grasps().size(), 1u);
+    ASSERT_FALSE(events_of_kind("save_refused").empty());
+    EXPECT_NE(events_of_kind("save_refused").back().find("storage failed: cannot write the journal"), std::string::npos)
+        << events_of_kind("save_refused").back();
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::save_request));
+    run_until_sent(3);
+    EXPECT_EQ(last().payload[0], hp::result::success);
+    EXPECT_TRUE(teaching_journal_holds(2)) << "the journal reads back with both stored grasps";
 }
 
 // The cable is pulled (or graspd restarted) between the save request and its answer: the tool reconnects still

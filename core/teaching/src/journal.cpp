@@ -11,6 +11,7 @@
 #include <cstring>
 #include <ctime>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -169,15 +170,26 @@ void Journal::apply(const json& record) {
 }
 
 void Journal::append(const json& record) {
+    if (damaged_) fail(file_, "a failed write could not be undone: the journal takes nothing more until restarted");
     const std::string line = record.dump() + "\n";
+    struct stat before {};
+    if (::fstat(fd_, &before) != 0) fail(file_, "cannot read the journal's size");
+    // A record written in part would join the next one into a line no replay can read (found by
+    // Journal.AWriteCutShortLeavesTheJournalAsItWas): a failed append is cut back off.
+    const auto undo = [&](const std::string& what) {
+        const int error = errno;
+        if (::ftruncate(fd_, before.st_size) != 0) damaged_ = true;
+        errno = error;
+        fail(file_, what);
+    };
     std::size_t written = 0;
     while (written < line.size()) {
         const ssize_t n = ::write(fd_, line.data() + written, line.size() - written);
         if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) fail(file_, "cannot write the journal");
+        if (n <= 0) undo("cannot write the journal");
         written += static_cast<std::size_t>(n);
     }
-    if (::fdatasync(fd_) != 0) fail(file_, "cannot sync the journal");
+    if (::fdatasync(fd_) != 0) undo("cannot sync the journal");
 }
 
 namespace {

@@ -11,6 +11,7 @@
 #include <csignal>
 #include <fstream>
 #include <limits>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -250,7 +251,7 @@ TEST(Journal, NoAcknowledgementPrecedesTheSyncOfWhatItAcknowledges) {
     int acknowledgements = 0;
     bool unsynced = false, synced_since_ack = false;
     for (int number = 1; std::getline(lines, line); ++number) {
-        const std::size_t call = line.find(' ') + 1;  // after the pid
+        const std::size_t call = line.find_first_not_of(' ', line.find(' '));  // after the pid, padded with spaces
         const auto is = [&](const std::string& prefix) { return line.compare(call, prefix.size(), prefix) == 0; };
         if (is("openat(") && line.find("\"" + file.string() + "\"") != std::string::npos) {
             journal_fd = line.substr(line.rfind("= ") + 2);
@@ -269,6 +270,35 @@ TEST(Journal, NoAcknowledgementPrecedesTheSyncOfWhatItAcknowledges) {
     EXPECT_FALSE(journal_fd.empty()) << "the journal was never opened in the trace";
     EXPECT_EQ(acknowledgements, 20);
     EXPECT_EQ(Journal(file).grasps().size(), 20u - 20u / 7);
+}
+
+// A write cut short (the disk full, a file size limit) left half a record at the end, and the next record was
+// appended after it: the journal then refused itself at the next start, and every grasp in it with it. A failed
+// append must leave the journal as it was.
+TEST(Journal, AWriteCutShortLeavesTheJournalAsItWas) {
+    harness::TemporaryFolder folder;
+    const auto file = folder.path() / "journal.jsonl";
+    Journal journal(file);
+    journal.add(grasp_at(0.1));
+    const auto size = std::filesystem::file_size(file);
+    // Room for a third of the next record: the kernel writes that much, then refuses the rest.
+    const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit old_limit{};
+    ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old_limit), 0);
+    rlimit limit = old_limit;
+    limit.rlim_cur = size + size / 3;
+    ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &limit), 0);
+    EXPECT_THROW(journal.add(grasp_at(0.2)), std::exception);
+    ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &old_limit), 0);
+    std::signal(SIGXFSZ, old_handler);
+    EXPECT_EQ(std::filesystem::file_size(file), size) << "the half record is gone";
+    EXPECT_EQ(journal.grasps().size(), 1u);
+    journal.add(grasp_at(0.3));
+    std::vector<Diagnostic> warnings;
+    const Journal reopened(file, &warnings);
+    ASSERT_EQ(reopened.grasps().size(), 2u);
+    EXPECT_EQ(reopened.grasps()[1].candidate.pose.position.x(), 0.3);
+    EXPECT_TRUE(warnings.empty()) << warnings.front().to_string();
 }
 
 TEST(Journal, TheGraspIsTheToolInTheObjectFrame) {

@@ -64,6 +64,7 @@ private:
 
     std::filesystem::path file_;
     int fd_ = -1;
+    bool damaged_ = false;  // a failed append could not be cut back off
     uint64_t last_sequence_ = 0;
     std::vector<TaughtGrasp> grasps_;
     std::optional<Unanswered> unanswered_;
