@@ -4,6 +4,7 @@
 
 #include <grasp/util/spawn.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
@@ -11,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
 
 namespace handler_tool::stand_in {
@@ -93,6 +95,9 @@ void StandIn::read_lines() {
                 words >> uart_baud_ >> uart_data_bits_;
             } else if (kind == "PULSED") {
                 ++pulses_ended_;
+            } else if (kind == "T") {
+                words >> tool_time_us_;
+                ++time_reports_;
             } else if (kind == "EXIT") {
                 exit_line_ = line;
             } else if (chatter_.size() < 2000) {  // simavr's own lines, ERR: kept for error messages
@@ -119,6 +124,28 @@ std::string StandIn::replug(std::chrono::milliseconds timeout) {
         throw std::runtime_error("the stand-in offered no new pty after CABLE");
     }
     return pty_;
+}
+
+uint64_t StandIn::tool_time_us(std::chrono::milliseconds timeout) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    const std::size_t before = time_reports_;
+    lock.unlock();
+    send("TIME");
+    lock.lock();
+    if (!changed_.wait_for(lock, timeout, [&] { return time_reports_ > before || ended_; }) ||
+        time_reports_ == before) {
+        throw std::runtime_error("the stand-in did not tell its time");
+    }
+    return tool_time_us_;
+}
+
+void StandIn::pause(uint32_t ms, std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    const uint64_t until = tool_time_us() + 1000ull * ms;
+    while (tool_time_us() < until) {
+        if (std::chrono::steady_clock::now() > deadline) throw std::runtime_error("the tool's clock stood still");
+        std::this_thread::sleep_for(std::chrono::milliseconds(std::min<uint32_t>(ms, 5)));
+    }
 }
 
 void StandIn::send(const std::string& command) {

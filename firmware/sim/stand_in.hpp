@@ -58,6 +58,11 @@ public:
     unsigned uart_data_bits() const;
     // How many PULSEs have ended (the button let go).
     std::size_t pulses_ended() const;
+    // The tool's clock (TIME), in microseconds: simulated for the firmware in simavr, which runs slower than the wall
+    // clock on a loaded machine. Throws std::runtime_error when the stand-in does not answer within `timeout`.
+    uint64_t tool_time_us(std::chrono::milliseconds timeout = std::chrono::seconds(5));
+    // Returns once `ms` of the tool's time have passed (an operator's pause, as the firmware sees it).
+    void pause(uint32_t ms, std::chrono::milliseconds timeout = std::chrono::seconds(30));
     bool running() const;
     struct End {
         std::string exit_line;  // "EXIT quit tool_s=… wall_s=…", empty if it printed none
@@ -78,7 +83,8 @@ private:
     std::string exit_line_, chatter_;
     End end_;
     bool ended_ = false;
-    std::size_t pulses_ended_ = 0;
+    std::size_t pulses_ended_ = 0, time_reports_ = 0;
+    uint64_t tool_time_us_ = 0;
     unsigned uart_baud_ = 0, uart_data_bits_ = 0;
     std::thread reader_;
 };

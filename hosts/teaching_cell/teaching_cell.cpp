@@ -130,7 +130,7 @@ void TeachingCell::press(handler_tool::pins::Pin button, uint32_t ms) {
     if (!eventually([&] { return tool().pulses_ended() > ended; }, std::chrono::milliseconds(ms) + 10s)) {
         throw CellError("the button never came up");
     }
-    std::this_thread::sleep_for(60ms);
+    tool().pause(60);  // longer than the debounce, in the tool's time: simavr runs slow on a loaded machine
 }
 
 bool TeachingCell::led_shows(uint8_t colour, std::chrono::milliseconds timeout) {
