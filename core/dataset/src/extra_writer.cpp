@@ -23,11 +23,18 @@ public:
             ++shared->second.references;
             if (!fresh) return shared->second.holds_carriage_return;  // a node inside itself stops here too
         }
-        bool holds = false;
+        bool holds = false;  // every child is surveyed, so that every reference is counted
         if (node.IsMap()) {
-            for (const auto& entry : node) holds = survey(entry.first) | survey(entry.second) | holds;
+            for (const auto& entry : node) {
+                const bool in_key = survey(entry.first);
+                const bool in_value = survey(entry.second);
+                holds = holds || in_key || in_value;
+            }
         } else if (node.IsSequence()) {
-            for (const auto& item : node) holds = survey(item) | holds;
+            for (const auto& item : node) {
+                const bool in_item = survey(item);
+                holds = holds || in_item;
+            }
         }
         if (id) shared_[*id].holds_carriage_return = holds;
         return holds;
