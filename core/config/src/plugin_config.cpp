@@ -3,6 +3,7 @@
 #include <grasp/config/json_schema.hpp>
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/util/diagnostic.hpp>
+#include <grasp/util/utf8.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -12,24 +13,6 @@
 namespace grasp::config {
 
 namespace {
-
-// Whether `text` is UTF-8, as JSON text must be (RFC 8259): nlohmann's dump() throws on anything else.
-bool is_utf8(std::string_view text) {
-    for (std::size_t i = 0; i < text.size();) {
-        const auto byte = static_cast<unsigned char>(text[i]);
-        const std::size_t length = byte < 0x80           ? 1
-                                   : (byte >> 5) == 0x6  ? 2
-                                   : (byte >> 4) == 0xE  ? 3
-                                   : (byte >> 3) == 0x1E ? 4
-                                                         : 0;
-        if (length == 0 || i + length > text.size()) return false;
-        for (std::size_t k = 1; k < length; ++k) {
-            if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return false;
-        }
-        i += length;
-    }
-    return true;
-}
 
 nlohmann::json scalar_to_json(const YAML::Node& node) {
     const std::string& text = node.Scalar();

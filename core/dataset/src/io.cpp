@@ -3,6 +3,7 @@
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/util/atomic_file.hpp>
 #include <grasp/util/file_text.hpp>
+#include <grasp/util/utf8.hpp>
 
 #include "extra_writer.hpp"
 #include "fast_yaml.hpp"
@@ -419,8 +420,31 @@ std::string format_number(double value) {
     return std::string(buffer.data(), result.ptr);
 }
 
+namespace {
+
+// Found by fuzz_dataset: a key holding bytes that are not UTF-8 was written back with U+FFFD in their place, three
+// bytes each, and the longer key then written in YAML's other key form: what `format` wrote was not what it read.
+// YAML text is Unicode, so such a file is refused where its first bad byte is.
+std::optional<Diagnostic> not_utf8(std::string_view text, const std::filesystem::path& file) {
+    const auto at = first_invalid_utf8(text);
+    if (!at) return std::nullopt;
+    const std::string_view before = text.substr(0, *at);
+    const std::size_t line_start = before.rfind('\n') == std::string_view::npos ? 0 : before.rfind('\n') + 1;
+    return Diagnostic{Severity::error,
+                      {file, static_cast<int>(std::count(before.begin(), before.end(), '\n')) + 1,
+                       static_cast<int>(*at - line_start) + 1},
+                      "",
+                      "not valid UTF-8 text (save the file as UTF-8)"};
+}
+
+}  // namespace
+
 ReadResult read_dataset_text(std::string_view text, const std::filesystem::path& file) {
     ReadResult result;
+    if (auto problem = not_utf8(text, file)) {
+        result.diagnostics.push_back(std::move(*problem));
+        return result;
+    }
     try {
         fast_yaml::Document document(text);
         Reader<fast_yaml::Ref> reader(file, result.diagnostics);
@@ -437,6 +461,10 @@ ReadResult read_dataset_text(std::string_view text, const std::filesystem::path&
 
 ReadResult read_dataset_text_with_yaml_cpp(std::string_view text, const std::filesystem::path& file) {
     ReadResult result;
+    if (auto problem = not_utf8(text, file)) {
+        result.diagnostics.push_back(std::move(*problem));
+        return result;
+    }
     try {
         Reader<YAML::Node>(file, result.diagnostics)
             .read(config::parse_yaml(std::string(text), file, config::DuplicateKeys::caller_reports), result.dataset);

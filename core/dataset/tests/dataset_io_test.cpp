@@ -355,6 +355,23 @@ TEST(DatasetFormat, ACarriageReturnInAnExtraSurvivesARoundTrip) {
     EXPECT_EQ(again.dataset.extras[2].first, "k\r");
 }
 
+// Found by fuzz_dataset: bytes that are not UTF-8 were written back as U+FFFD, so `format` did not reproduce what it
+// read. YAML is Unicode: such a file is refused at its first bad byte, by both readers; UTF-8 is kept as written.
+TEST(DatasetRead, TextThatIsNotUtf8IsRefusedWhereItStarts) {
+    const std::string latin1 = "note: ok\nop\xe9rateur: ana\n";
+    for (const ReadResult& read :
+         {read_dataset_text(latin1, "f.yaml"), read_dataset_text_with_yaml_cpp(latin1, "f.yaml")}) {
+        ASSERT_TRUE(has_errors(read.diagnostics));
+        EXPECT_EQ(read.diagnostics.front().to_string(),
+                  "f.yaml:2:3: error: not valid UTF-8 text (save the file as UTF-8)");
+    }
+    const ReadResult utf8 = read_dataset_text("op\xc3\xa9rateur: \xe2\x82\xac\n", "f.yaml");
+    ASSERT_FALSE(has_errors(utf8.diagnostics)) << describe(utf8);
+    const std::string written = format_dataset(utf8.dataset);
+    EXPECT_EQ(written, "op\xc3\xa9rateur: \xe2\x82\xac\n");
+    EXPECT_EQ(format_dataset(read_dataset_text(written, "w.yaml").dataset), written);
+}
+
 // What the fast parser does not take, yaml-cpp reads, with its meaning.
 TEST(DatasetFastPath, HandsTheRestOfYamlToYamlCpp) {
     const ReadResult anchors = read_dataset_text(
