@@ -173,23 +173,26 @@ TEST(DatasetValidate, ManyFindingsAreSummarisedAfterALimit) {
     EXPECT_EQ(std::count(all.standard_error.begin(), all.standard_error.end(), '\n'), 2000);
 }
 
-// A frame name from a file need not be UTF-8; JSON output writes U+FFFD rather than stopping on an exception.
-TEST(DatasetInfo, TextThatIsNotUtf8IsReplacedNotFatal) {
+// A frame name that is not UTF-8 (a file saved as Latin-1) would be written back with U+FFFD in its place, and no
+// longer name its frame: refused where it is, with what to do.
+TEST(DatasetInfo, TextThatIsNotUtf8IsRefusedWhereItIs) {
     harness::TemporaryFolder folder;
     const auto file = folder.path() / "latin1.yaml";
     std::string text = slurp(data("thesis_snippet_4_1.yaml"));
-    text.replace(text.find("picking_box_center"), 18,
+    const std::size_t at = text.find("picking_box_center");
+    text.replace(at, 18,
                  "caja_peque\xf1"
                  "a");
     std::ofstream(file) << text;
+    const std::string before = text.substr(0, at + 10);
+    const std::string where = ":" + std::to_string(std::count(before.begin(), before.end(), '\n') + 1) + ":" +
+                              std::to_string(before.size() - before.rfind('\n')) + ": ";
     const ProcessResult result = harness::run_grasp({"dataset", "info", "--json", file.string()});
-    ASSERT_EQ(result.exit_code, 0) << result.standard_error;
-    const json info = json::parse(result.standard_output);
-    EXPECT_EQ(info.at("parent_frames")
-                  .at("caja_peque\xef\xbf\xbd"
-                      "a"),
-              1)
-        << info.dump(2);
+    EXPECT_EQ(result.exit_code, 1) << result.standard_output;
+    EXPECT_NE(
+        result.standard_error.find(file.string() + where + "error: not valid UTF-8 text (save the file as UTF-8)"),
+        std::string::npos)
+        << result.standard_error << "\nexpected at " << where;
 }
 
 TEST(Cli, UnknownWordsAreNamedAndRangeErrorsAreShort) {

@@ -222,6 +222,8 @@ TEST(Journal, EveryAcknowledgedGraspIsWrittenBeforeItsAcknowledgementSoAKillNine
     ::kill(child, SIGKILL);
     int status = 0;
     ::waitpid(child, &status, 0);
+    // What the child acknowledged before it died and this side had not read yet is acknowledged too.
+    while (::read(acks[0], &value, sizeof value) == sizeof value) acknowledged = value;
     ::close(acks[0]);
     ASSERT_GT(acknowledged, 20u);
     std::vector<Diagnostic> warnings;
