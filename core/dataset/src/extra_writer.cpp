@@ -10,11 +10,21 @@ namespace {
 
 bool has_carriage_return(const std::string& text) { return text.find('\r') != std::string::npos; }
 
-class CarriageReturnWriter {
-public:
-    explicit CarriageReturnWriter(YAML::Emitter& out) : out_(out) {}
+// YAML allows an implicit key of at most 1024 characters, and yaml-cpp's emitter judges a key by its bytes before
+// escaping, which can make four characters of one ("\x1c"): found by fuzz_dataset, a key of 350 control bytes was
+// written as an implicit key of 1400 characters that no reader takes back. Keys that could grow past the limit are
+// written in the explicit form ("? key").
+constexpr std::size_t longest_implicit_key_bytes = 1024 / 4;
+bool needs_explicit_form(const YAML::Node& key) {
+    return key.IsScalar() && key.Scalar().size() > longest_implicit_key_bytes;
+}
 
-    // Counts the references to each collection, walking a shared one once; true when a scalar holds a '\r'.
+class HazardWriter {
+public:
+    explicit HazardWriter(YAML::Emitter& out) : out_(out) {}
+
+    // Counts the references to each collection, walking a shared one once; true when a scalar holds a '\r' or a key
+    // needs the explicit form: what yaml-cpp's emitter would get wrong.
     bool survey(const YAML::Node& node) {
         if (node.IsScalar()) return has_carriage_return(node.Scalar());
         const auto id = identity(node);
@@ -26,7 +36,7 @@ public:
         bool holds = false;  // every child is surveyed, so that every reference is counted
         if (node.IsMap()) {
             for (const auto& entry : node) {
-                const bool in_key = survey(entry.first);
+                const bool in_key = survey(entry.first) || needs_explicit_form(entry.first);
                 const bool in_value = survey(entry.second);
                 holds = holds || in_key || in_value;
             }
@@ -71,6 +81,7 @@ public:
         if (node.IsMap()) {
             out_ << YAML::BeginMap;
             for (const auto& entry : node) {
+                if (needs_explicit_form(entry.first)) out_ << YAML::LongKey;
                 out_ << YAML::Key;
                 write(entry.first);
                 out_ << YAML::Value;
@@ -106,8 +117,10 @@ private:
 }  // namespace
 
 void emit_extra(YAML::Emitter& out, const std::string& key, const YAML::Node& value) {
-    CarriageReturnWriter writer(out);
-    out << YAML::BeginMap << YAML::Key;
+    HazardWriter writer(out);
+    out << YAML::BeginMap;
+    if (key.size() > longest_implicit_key_bytes) out << YAML::LongKey;
+    out << YAML::Key;
     writer.text(key);
     out << YAML::Value;
     if (writer.survey(value)) {

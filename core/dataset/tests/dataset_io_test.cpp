@@ -372,6 +372,25 @@ TEST(DatasetRead, TextThatIsNotUtf8IsRefusedWhereItStarts) {
     EXPECT_EQ(format_dataset(read_dataset_text(written, "w.yaml").dataset), written);
 }
 
+// Found by fuzz_dataset: a key of 350 control bytes was written as an implicit key of 1400 characters ("\x1c" each),
+// past YAML's 1024, and the written file could not be read. Such keys are written in the explicit form, top level and
+// nested, and read back as they were.
+TEST(DatasetFormat, AKeyLongOnceEscapedIsWrittenSoItReadsBack) {
+    const std::string control(350, '\x1c');
+    dataset::Dataset data;
+    data.extras.emplace_back(control, YAML::Node(0));
+    YAML::Node nested(YAML::NodeType::Map);
+    nested[control] = 1;
+    data.extras.emplace_back("nested", nested);
+    const std::string written = format_dataset(data);
+    const ReadResult again = read_dataset_text(written, "written.yaml");
+    ASSERT_FALSE(has_errors(again.diagnostics)) << describe(again);
+    ASSERT_EQ(again.dataset.extras.size(), 2u);
+    EXPECT_EQ(again.dataset.extras[0].first, control);
+    EXPECT_EQ(again.dataset.extras[1].second[control].as<int>(), 1);
+    EXPECT_EQ(format_dataset(again.dataset), written);
+}
+
 // What the fast parser does not take, yaml-cpp reads, with its meaning.
 TEST(DatasetFastPath, HandsTheRestOfYamlToYamlCpp) {
     const ReadResult anchors = read_dataset_text(
