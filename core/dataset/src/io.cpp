@@ -422,11 +422,25 @@ std::string format_number(double value) {
 
 namespace {
 
-// Found by fuzz_dataset: a key holding bytes that are not UTF-8 was written back with U+FFFD in their place, three
-// bytes each, and the longer key then written in YAML's other key form: what `format` wrote was not what it read.
-// YAML text is Unicode, so such a file is refused where its first bad byte is.
-std::optional<Diagnostic> not_utf8(std::string_view text, const std::filesystem::path& file) {
-    const auto at = first_invalid_utf8(text);
+// Bytes YAML does not allow, which the two readers (and yaml-cpp's emitter) would each treat their own way, so that
+// what `format` writes is not what it read. Found by fuzz_dataset: bytes that are not UTF-8 came back as U+FFFD; a
+// NUL is no text; a carriage return without a line feed ends a line for YAML (and the fast reader) but not for
+// yaml-cpp. Refused where the first one is.
+std::optional<Diagnostic> not_yaml_text(std::string_view text, const std::filesystem::path& file) {
+    std::optional<std::size_t> at = first_invalid_utf8(text);
+    std::string why = "not valid UTF-8 text (save the file as UTF-8)";
+    const std::string_view head = text.substr(0, at.value_or(text.size()));
+    if (const std::size_t nul = head.find('\0'); nul != std::string_view::npos) {
+        at = nul;
+        why = "a NUL byte: this is not a text file";
+    }
+    for (std::size_t cr = head.find('\r'); cr != std::string_view::npos && (!at || cr < *at);
+         cr = head.find('\r', cr + 1)) {
+        if (cr + 1 < text.size() && text[cr + 1] == '\n') continue;
+        at = cr;
+        why = "a carriage return without a line feed (save the file with LF or CRLF line ends)";
+        break;
+    }
     if (!at) return std::nullopt;
     const std::string_view before = text.substr(0, *at);
     const std::size_t line_start = before.rfind('\n') == std::string_view::npos ? 0 : before.rfind('\n') + 1;
@@ -434,14 +448,14 @@ std::optional<Diagnostic> not_utf8(std::string_view text, const std::filesystem:
                       {file, static_cast<int>(std::count(before.begin(), before.end(), '\n')) + 1,
                        static_cast<int>(*at - line_start) + 1},
                       "",
-                      "not valid UTF-8 text (save the file as UTF-8)"};
+                      why};
 }
 
 }  // namespace
 
 ReadResult read_dataset_text(std::string_view text, const std::filesystem::path& file) {
     ReadResult result;
-    if (auto problem = not_utf8(text, file)) {
+    if (auto problem = not_yaml_text(text, file)) {
         result.diagnostics.push_back(std::move(*problem));
         return result;
     }
@@ -461,7 +475,7 @@ ReadResult read_dataset_text(std::string_view text, const std::filesystem::path&
 
 ReadResult read_dataset_text_with_yaml_cpp(std::string_view text, const std::filesystem::path& file) {
     ReadResult result;
-    if (auto problem = not_utf8(text, file)) {
+    if (auto problem = not_yaml_text(text, file)) {
         result.diagnostics.push_back(std::move(*problem));
         return result;
     }

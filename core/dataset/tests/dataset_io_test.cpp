@@ -339,10 +339,10 @@ TEST(DatasetFastPath, AgreesWithYamlCpp) {
 // Found by fuzz_dataset: yaml-cpp's emitter wrote a carriage return raw in a plain scalar, and read back it ended the
 // line. What `format` writes reads back as the same dataset, shared nodes staying shared.
 TEST(DatasetFormat, ACarriageReturnInAnExtraSurvivesARoundTrip) {
-    const ReadResult read = read_dataset_text(
-        "note: \"x\\ry\"\nshared: {a: &s [\"1\\r\", 2], b: *s, c: *s}\n\"k\\r\": 1\nlone: b\r", "f.yaml");
+    const ReadResult read =
+        read_dataset_text("note: \"x\\ry\"\nshared: {a: &s [\"1\\r\", 2], b: *s, c: *s}\n\"k\\r\": 1\n", "f.yaml");
     ASSERT_FALSE(has_errors(read.diagnostics)) << describe(read);
-    ASSERT_EQ(read.dataset.extras.size(), 4u);
+    ASSERT_EQ(read.dataset.extras.size(), 3u);
     const std::string written = format_dataset(read.dataset);
     EXPECT_EQ(written.find("\r"), std::string::npos) << "no raw carriage return in: " << written;
     EXPECT_NE(written.find("note: \"x\\ry\""), std::string::npos) << written;
@@ -350,13 +350,31 @@ TEST(DatasetFormat, ACarriageReturnInAnExtraSurvivesARoundTrip) {
     const ReadResult again = read_dataset_text(written, "written.yaml");
     ASSERT_FALSE(has_errors(again.diagnostics)) << describe(again);
     EXPECT_EQ(format_dataset(again.dataset), written);
-    EXPECT_EQ(again.dataset.extras[3].second.Scalar(), "b\r");
     EXPECT_EQ(again.dataset.extras[1].second["c"][0].Scalar(), "1\r");
     EXPECT_EQ(again.dataset.extras[2].first, "k\r");
 }
 
 // Found by fuzz_dataset: bytes that are not UTF-8 were written back as U+FFFD, so `format` did not reproduce what it
 // read. YAML is Unicode: such a file is refused at its first bad byte, by both readers; UTF-8 is kept as written.
+// Also found by fuzz_dataset: a NUL, and a carriage return without a line feed (a line end for YAML and the fast
+// reader, not for yaml-cpp), made the readers disagree. Both refuse them where they are.
+TEST(DatasetRead, ANulOrALoneCarriageReturnIsRefusedWhereItIs) {
+    for (const auto& [text, expected] : std::vector<std::pair<std::string, std::string>>{
+             {std::string("a: 1\nb\0: 2\n", 12), "f.yaml:2:2: error: a NUL byte: this is not a text file"},
+             {" \r#.x: 1\n",
+              "f.yaml:1:2: error: a carriage return without a line feed (save the file with LF or CRLF line ends)"},
+             {"a: 1\r\nb: 2\r",
+              "f.yaml:2:5: error: a carriage return without a line feed (save the file with LF "
+              "or CRLF line ends)"}}) {
+        for (const ReadResult& read :
+             {read_dataset_text(text, "f.yaml"), read_dataset_text_with_yaml_cpp(text, "f.yaml")}) {
+            ASSERT_TRUE(has_errors(read.diagnostics)) << text;
+            EXPECT_EQ(read.diagnostics.front().to_string(), expected);
+        }
+    }
+    EXPECT_FALSE(has_errors(read_dataset_text("a: 1\r\nb: 2\r\n", "f.yaml").diagnostics)) << "CRLF is fine";
+}
+
 TEST(DatasetRead, TextThatIsNotUtf8IsRefusedWhereItStarts) {
     const std::string latin1 = "note: ok\nop\xe9rateur: ana\n";
     for (const ReadResult& read :
