@@ -9,8 +9,12 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
+seeded=0
 if [[ -n "${FUZZ_RUNS:-}" && -z "${1:-}" ]]; then
-  budget=(-seed=1 -runs="$FUZZ_RUNS")
+  seeded=1
+  # libFuzzer shuffles the corpus it read and sorts it by size; it reads folders in the file system's order, which
+  # differs between clones. Seeded runs take it unshuffled, in the order given: one folder per input, by name.
+  budget=(-seed=1 -runs="$FUZZ_RUNS" -shuffle=0 -prefer_small=0)
   what="$FUZZ_RUNS inputs from seed 1"
 else
   seconds="${1:-${FUZZ_SECONDS:-15}}"
@@ -32,20 +36,32 @@ scripts/build.sh build-fuzz --target fuzzers -DCMAKE_C_COMPILER="$clang_c" -DCMA
 
 run() {
   local fuzzer="$1" corpus="$2" max_len="$3"
-  local scratch
+  local scratch seeds
   scratch="$(mktemp -d)"
+  seeds="$(mktemp -d)"
+  local inputs=("$corpus")
+  if [ "$seeded" = 1 ]; then
+    inputs=()
+    local name index=0
+    while IFS= read -r name; do
+      mkdir "$seeds/$index"
+      cp "$corpus/$name" "$seeds/$index/"
+      inputs+=("$seeds/$index")
+      index=$((index + 1))
+    done < <(LC_ALL=C ls "$corpus" | LC_ALL=C sort)
+  fi
   echo "== $fuzzer: $what from $corpus ($(ls "$corpus" | wc -l) inputs)"
   if ! "$fuzzer" "${budget[@]}" -max_len="$max_len" -timeout=10 -rss_limit_mb=2560 \
-      -print_final_stats=1 -artifact_prefix="$findings/$(basename "$fuzzer")-" "$scratch" "$corpus" \
+      -print_final_stats=1 -artifact_prefix="$findings/$(basename "$fuzzer")-" "$scratch" "${inputs[@]}" \
       >"$scratch.log" 2>&1; then
     tail -n 40 "$scratch.log"
-    rm -rf "$scratch"
+    rm -rf "$scratch" "$seeds"
     echo "fuzz: $(basename "$fuzzer") found a failure; the input is in $findings/" >&2
     return 1
   fi
   grep -E "stat::number_of_executed_units|stat::new_units_added" "$scratch.log" | tr '\n' ' '
   echo
-  rm -rf "$scratch" "$scratch.log"
+  rm -rf "$scratch" "$scratch.log" "$seeds"
 }
 
 status=0
