@@ -4,8 +4,8 @@
 # decoder's is firmware/protocol/corpus), from a random seed: exploration. New inputs go to a scratch folder, so the
 # repository is not changed; a finding fails the script and leaves the input under build-fuzz/findings/.
 #   FUZZ_SECONDS=600 scripts/fuzz.sh        a developer's longer run (copy what it finds into the corpus, with the fix)
-#   FUZZ_RUNS=20000 scripts/fuzz.sh         the test command's: that many inputs each, from seed 1, the same inputs on
-#                                           every machine, so a failure is the code's and not the run's luck
+#   FUZZ_RUNS=20000 scripts/fuzz.sh         the test command's: that many inputs each, from seed 1, nearly the same on
+#                                           every machine (decision 0018), so a failure is the code's, not luck
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
