@@ -77,14 +77,16 @@ std::string lifecycle_no_leak(const fs::path& path) {
             for (const grasp_plugin_descriptor* d : loaded.descriptors) create_default(loaded, *d);
         }
     };
-    cycle(20);  // warm up lazily initialised statics
 #if defined(GRASP_LEAK_SANITIZER)
-    cycle(200);
+    // LeakSanitizer sees a block lost once as surely as one lost 200 times, and statics stay reachable: 20 rounds,
+    // no warm-up (under ASan a plugin that starts work per instance, object_registration, took 10 s for 220).
+    cycle(20);
     // It prints what leaked, and from where, on stderr; the runner quotes the start of it.
     expect(__lsan_do_recoverable_leak_check() == 0,
-           "LeakSanitizer found memory leaked over 220 create/destroy rounds (its report is on stderr)");
-    return "LeakSanitizer found no leak over 220 create/destroy rounds";
+           "LeakSanitizer found memory leaked over 20 create/destroy rounds (its report is on stderr)");
+    return "LeakSanitizer found no leak over 20 create/destroy rounds";
 #else
+    cycle(20);  // warm up lazily initialised statics
     const std::size_t before = ::mallinfo2().uordblks;
     cycle(200);
     const std::size_t after = ::mallinfo2().uordblks;
