@@ -38,8 +38,9 @@ public:
     StandIn& operator=(const StandIn&) = delete;
 
     std::string pty() const;
-    // Pulls the cable and plugs it back (CABLE): returns the new pty once the stand-in offers it.
-    std::string replug(std::chrono::milliseconds timeout = std::chrono::seconds(5));
+    // Pulls the cable and plugs it back (CABLE): returns the new pty once the stand-in offers it. The timeout bounds a
+    // hang only: under the sanitizers on a loaded machine the twin once took more than 5 s.
+    std::string replug(std::chrono::milliseconds timeout = std::chrono::seconds(30));
     void send(const std::string& command);
     void go() { send("GO"); }
     // Holds a button down for `ms` of the tool's time, then lets go.
