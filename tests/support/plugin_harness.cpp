@@ -49,6 +49,15 @@ std::unique_ptr<plugins::PluginInstance> make_instance(const fs::path& library, 
     return std::make_unique<plugins::PluginInstance>(loaded, id, config, std::move(options));
 }
 
+std::string creation_refusal(const fs::path& library, const nlohmann::json& config) {
+    try {
+        make_instance(library, config);
+    } catch (const plugins::PluginError& e) {
+        return e.what();
+    }
+    return "accepted";
+}
+
 std::unique_ptr<plugins::PluginInstance> make_named_instance(const fs::path& library, const std::string& name,
                                                              const nlohmann::json& config) {
     auto loaded = plugins::PluginLibrary::open(library);

@@ -41,6 +41,8 @@ ProcessResult run_grasp(const std::vector<std::string>& arguments,
 std::unique_ptr<plugins::PluginInstance> make_instance(const std::filesystem::path& library,
                                                        const nlohmann::json& config = nlohmann::json::object(),
                                                        plugins::HostOptions options = {});
+// Why creating the library's first plugin with `config` fails (the PluginError's text), or "accepted".
+std::string creation_refusal(const std::filesystem::path& library, const nlohmann::json& config);
 // The plugin called `name` in a library that holds several.
 std::unique_ptr<plugins::PluginInstance> make_named_instance(const std::filesystem::path& library,
                                                              const std::string& name,

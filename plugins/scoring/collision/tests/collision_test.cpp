@@ -183,14 +183,7 @@ TEST(CollisionPlugin, ReadsAPcdFileInItsFrameAndNeedsSomeCloud) {
                  plugins::PluginError);
 }
 
-std::string refusal(const nlohmann::json& config) {
-    try {
-        harness::make_instance(GRASP_PLUGIN_FILE, config);
-    } catch (const plugins::PluginError& e) {
-        return e.what();
-    }
-    return "accepted";
-}
+std::string refusal(const nlohmann::json& config) { return harness::creation_refusal(GRASP_PLUGIN_FILE, config); }
 
 // Each configuration error names its key; a cloud file that is not one (PCL crashed on this one) is refused too.
 TEST(CollisionPlugin, BadConfigurationsAreRefusedNamingTheKey) {

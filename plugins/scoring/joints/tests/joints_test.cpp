@@ -262,12 +262,7 @@ TEST(JointsPlugin, BadRobotDescriptionsAndSettingsAreRefusedWithTheirKey) {
     const auto broken = folder.path() / "broken.urdf";
     std::ofstream(broken) << "<robot name='r'><link name='a'/><joint name='j' type='revolute'><parent link='a'/>";
     const auto refusal = [](const nlohmann::json& config) {
-        try {
-            harness::make_instance(GRASP_PLUGIN_FILE, config);
-        } catch (const plugins::PluginError& e) {
-            return std::string(e.what());
-        }
-        return std::string("accepted");
+        return harness::creation_refusal(GRASP_PLUGIN_FILE, config);
     };
     EXPECT_NE(refusal(ur5({{"urdf_file", broken.string()}})).find(broken.string()), std::string::npos)
         << refusal(ur5({{"urdf_file", broken.string()}}));

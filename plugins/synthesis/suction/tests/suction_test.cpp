@@ -191,12 +191,7 @@ TEST(SuctionPlugin, CandidatesCarryTheCupAndTheirQualityAndRepeatForASeed) {
 // conformance suite does, so the plugin's checks are reached whatever the schema says).
 TEST(SuctionPlugin, BadSettingsAreRefusedNamingTheKey) {
     const auto refusal = [](const nlohmann::json& config) {
-        try {
-            harness::make_instance(GRASP_PLUGIN_FILE, config);
-        } catch (const plugins::PluginError& e) {
-            return std::string(e.what());
-        }
-        return std::string("accepted");
+        return harness::creation_refusal(GRASP_PLUGIN_FILE, config);
     };
     const std::vector<std::pair<nlohmann::json, std::string>> cases{
         {{{"gravity", {0, 0, 0}}}, "gravity: expected a non-zero [x, y, z]"},
