@@ -1,3 +1,4 @@
+add_subdirectory(cli_checks)
 add_subdirectory(grasp-plugin-probe)
 add_subdirectory(grasp)
 add_subdirectory(tracker-sim)

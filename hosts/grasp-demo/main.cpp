@@ -9,7 +9,7 @@
 #include <grasp/util/installation.hpp>
 #include <grasp/util/process.hpp>
 
-#include <CLI/CLI.hpp>
+#include <grasp/cli/checks.hpp>
 #include <Eigen/Geometry>
 #include <unistd.h>
 
@@ -291,7 +291,7 @@ int main(int argc, char** argv) {
     bool twin = false;
     app.add_option("--keep", keep, "leave every file the demo makes in this folder");
     app.add_flag("--twin", twin, "use the tool's software twin even when the firmware and simavr are there");
-    CLI11_PARSE(app, argc, argv);
+    if (const auto stop = grasp::cli::parse_command_line(app, argc, argv)) return *stop;
     const bool temporary = keep.empty();
     const fs::path dir =
         temporary ? fs::temp_directory_path() / ("grasp-demo-" + std::to_string(::getpid())) : fs::path(keep);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <grasp/cli/checks.hpp>
 
 #include <filesystem>
 #include <vector>
@@ -15,28 +16,6 @@ struct Globals {
     bool log_level_given = false;                    // --log-level on the command line overrides a config's level
     int exit_code = 0;
 };
-
-// Option checks whose messages are short: CLI11's NonNegativeNumber prints its upper bound, DBL_MAX, in 309 digits,
-// and an unsigned option silently wraps "-1" to 2^64 - 1.
-inline CLI::Validator non_negative_number() {
-    return CLI::Validator(
-        [](std::string& text) {
-            double value = 0.0;
-            return CLI::detail::lexical_cast(text, value) && value >= 0.0 && value <= 1e300
-                       ? std::string()
-                       : "'" + text + "' is not a non-negative number";
-        },
-        "NONNEGATIVE");
-}
-inline CLI::Validator non_negative_integer() {
-    return CLI::Validator(
-        [](std::string& text) {
-            return !text.empty() && text.size() <= 20 && text.find_first_not_of("0123456789") == std::string::npos
-                       ? std::string()
-                       : "'" + text + "' is not a non-negative integer";
-        },
-        "UINT");
-}
 
 void add_dataset_commands(CLI::App& app, Globals& globals);
 void add_plugin_commands(CLI::App& app, Globals& globals);

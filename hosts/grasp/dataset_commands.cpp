@@ -42,7 +42,8 @@ void add_validate(CLI::App& parent, Globals& globals) {
     command->add_flag("--json", *json, "print the findings as JSON");
     auto max_findings = std::make_shared<std::size_t>(100);
     command->add_option("--max-findings", *max_findings, "findings printed per file before a summary (0: all)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(whole_number<std::size_t>(0));
     command->callback([files, json, max_findings, &globals] {
         const dataset::Registry registry = load_registry(globals);
         nlohmann::json report = nlohmann::json::array();

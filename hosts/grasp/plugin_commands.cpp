@@ -40,7 +40,7 @@ void add_list(CLI::App& parent, Globals& globals) {
     command->add_flag("--json", *json, "print the list as JSON");
     command->add_option("--timeout", *timeout, "seconds a library may take to answer its probe")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number());
     command->callback([json, timeout, &globals] {
         const plugins::Catalog catalog = scan(globals, *timeout);
         if (*json) {
@@ -128,7 +128,7 @@ void add_conformance(CLI::App& app, Globals& globals) {
     command->add_flag("--in-process", *in_process, "run the checks in this process (for a debugger; no protection)");
     command->add_option("--timeout", *timeout, "seconds each check may take")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number());
     command->callback([=, &globals] {
         conformance::RunOptions options{*in_process, std::chrono::duration<double>(*timeout),
                                         installation::probe_helper()};

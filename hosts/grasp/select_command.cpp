@@ -101,10 +101,10 @@ void add_select_command(CLI::App& app, Globals& globals) {
     command
         ->add_option("--model-scale", options->model_scale, "model units to metres (0.001 for mm, 0.0254 for inches)")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number());
     command->add_option("--top", options->top, "how many candidates to rank")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(whole_number<std::size_t>(1));
     command
         ->add_option("--approach-distance", options->approach,
                      "metres back along the approach axis for the approach pose")
@@ -112,7 +112,7 @@ void add_select_command(CLI::App& app, Globals& globals) {
         ->check(non_negative_number());
     command->add_option("--threads", options->threads, "threads for stages flagged thread-safe")
         ->capture_default_str()
-        ->check(CLI::Range(1, 64));
+        ->check(whole_number<std::size_t>(1, 64));
     command->add_flag("--all", options->all, "evaluate every stage on every candidate (no lazy evaluation)");
     command->add_flag("--json", options->json, "print the answer as JSON");
     // Exit codes: 0 chosen, 1 none feasible, 2 bad input (options, cascade, dataset, request), 3 a plugin failed.

@@ -12,6 +12,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <optional>
 
 #include <unistd.h>
@@ -46,8 +47,8 @@ void add_synth_command(CLI::App& app, Globals& globals) {
     auto options = std::make_shared<Options>();
     command->add_option("CONFIG", options->config, "synthesis job file")->required()->check(CLI::ExistingFile);
     command->add_option("-o,--output", options->output, "write the dataset here instead of the job's output");
-    command->add_option("--seed", options->seed, "override the job's seed (0 .. 2^64 - 1)")
-        ->check(non_negative_integer());
+    command->add_option("--seed", options->seed, "override the job's seed (as a job's seed: 0 .. 2^63 - 1)")
+        ->check(whole_number<std::uint64_t>(0, std::numeric_limits<std::int64_t>::max()));
     command->add_flag("--json", options->json, "print the summary as JSON");
     command->callback([options, &globals] {
         const auto files = plugins::find_plugin_files(plugins::plugin_search_dirs(globals.plugin_dirs));

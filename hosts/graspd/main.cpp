@@ -5,7 +5,7 @@
 #include <grasp/util/installation.hpp>
 #include <grasp/util/logging.hpp>
 
-#include <CLI/CLI.hpp>
+#include <grasp/cli/checks.hpp>
 #include <spdlog/spdlog.h>
 
 int main(int argc, char** argv) {
@@ -15,12 +15,7 @@ int main(int argc, char** argv) {
     app.add_option("--config", config_file, "the daemon's YAML configuration")->required()->check(CLI::ExistingFile);
     app.add_option("--plugin-dir", plugin_dirs, "more folders to find plugins in");
     app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->capture_default_str();
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        const int help = app.exit(e);  // prints the help, or the error and a pointer to --help
-        return e.get_exit_code() == 0 ? help : 2;
-    }
+    if (const auto stop = grasp::cli::parse_command_line(app, argc, argv)) return *stop;
     try {
         grasp::configure_logging(grasp::parse_log_level(log_level));
         std::vector<std::filesystem::path> dirs(plugin_dirs.begin(), plugin_dirs.end());

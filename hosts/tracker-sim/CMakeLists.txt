@@ -1,5 +1,5 @@
 add_executable(tracker-sim main.cpp)
-target_link_libraries(tracker-sim PRIVATE grasp_tracker CLI11::CLI11 Threads::Threads)
+target_link_libraries(tracker-sim PRIVATE grasp_tracker grasp_cli_checks Threads::Threads)
 install(TARGETS tracker-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Its control messages' client, for the tests and the demo.

@@ -6,6 +6,7 @@
 #include "grasp/tracker/tracker_protocol.hpp"
 
 #include <CLI/CLI.hpp>
+#include <grasp/cli/checks.hpp>
 #include <boost/asio.hpp>
 
 #include <chrono>
@@ -324,6 +325,7 @@ int main(int argc, char** argv) {
     CLI::App app{"tracker-sim: a stereo tracking server (docs/protocol/stereo-tracker.md) with simulated markers"};
     app.add_option("--address", options.address, "address to listen on")->capture_default_str();
     app.add_option("--port", options.port, "TCP port; 0 picks a free one (printed as LISTENING <port>)")
+        ->check(grasp::cli::whole_number<unsigned short>(0))
         ->capture_default_str();
     app.add_option("--rate", options.rate_hz, "samples per second")
         ->check(CLI::Range(1.0, 1000.0))
@@ -334,16 +336,18 @@ int main(int argc, char** argv) {
     app.add_option("--marker", options.markers, "marker names")->capture_default_str();
     app.add_option("--pose", options.pose, "initial pose of every marker: x y z qx qy qz qw")->capture_default_str();
     app.add_option("--noise-mm", options.noise_mm, "position noise, standard deviation")
-        ->check(CLI::NonNegativeNumber)
+        ->check(grasp::cli::non_negative_number())
         ->capture_default_str();
     app.add_option("--noise-deg", options.noise_deg, "rotation noise, standard deviation")
-        ->check(CLI::NonNegativeNumber)
+        ->check(grasp::cli::non_negative_number())
         ->capture_default_str();
     app.add_option("--random-walk", options.random_walk_mm_s, "random walk of every marker, mm per √s")
-        ->check(CLI::NonNegativeNumber)
+        ->check(grasp::cli::non_negative_number())
         ->capture_default_str();
-    app.add_option("--seed", options.seed, "random seed")->capture_default_str();
-    CLI11_PARSE(app, argc, argv);
+    app.add_option("--seed", options.seed, "random seed")
+        ->check(grasp::cli::whole_number<unsigned>(0))
+        ->capture_default_str();
+    if (const auto stop = grasp::cli::parse_command_line(app, argc, argv)) return *stop;
     try {
         asio::io_context io;
         Server server(io, options);

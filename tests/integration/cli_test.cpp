@@ -209,6 +209,62 @@ TEST(Cli, UnknownWordsAreNamedAndRangeErrorsAreShort) {
     EXPECT_LT(negative.standard_error.size(), 300u) << "no 309-digit DBL_MAX: " << negative.standard_error;
 }
 
+// Every numeric option, each with values CLI11 itself would let through or explain in 309 digits: a NaN, an
+// infinity, a negative count wrapped to 2^64 - 1, a count past its type saturated to the largest.
+TEST(Cli, EveryNumericOptionRefusesWhatItCannotMeanInAShortMessage) {
+    const std::string file = data("thesis_snippet_4_1.yaml").string();
+    const std::vector<std::string> select{"select",        "--cascade",     file,         "--dataset",    file,
+                                          "--object-pose", "0 0 0 0 0 0 1", "--tcp-pose", "0 0 0 0 0 0 1"};
+    const std::vector<std::string> synth{"synth", file};
+    const std::vector<std::string> list{"plugins", "list"};
+    const std::vector<std::string> conformance{"conformance", file};
+    const std::vector<std::string> validate{"dataset", "validate", file};
+    struct Case {
+        std::vector<std::string> command;
+        std::string option;
+        std::vector<std::string> values;
+    };
+    const std::vector<Case> cases{
+        {select, "--model-scale", {"nan", "inf", "0", "-1", "1e400"}},
+        {select, "--top", {"0", "-1", "1.5", "99999999999999999999999"}},
+        {select, "--approach-distance", {"nan", "-inf", "-1"}},
+        {select, "--threads", {"0", "65", "-1"}},
+        {list, "--timeout", {"nan", "0", "-2", "inf"}},
+        {conformance, "--timeout", {"nan", "0"}},
+        {validate, "--max-findings", {"-1", "1e99", "99999999999999999999"}},
+        {synth, "--seed", {"-1", "9223372036854775808", "18446744073709551616", "99999999999999999999", "0x10", "1e3"}},
+    };
+    for (const Case& c : cases) {
+        for (const std::string& value : c.values) {
+            std::vector<std::string> arguments = c.command;
+            arguments.insert(arguments.end(), {c.option, value});
+            const ProcessResult result = harness::run_grasp(arguments);
+            const std::string said = c.option + " " + value + ": " + result.standard_error;
+            EXPECT_EQ(result.exit_code, 2) << said;
+            EXPECT_NE(result.standard_error.find(c.option), std::string::npos) << said;
+            EXPECT_NE(result.standard_error.find("'" + value + "'"), std::string::npos) << said;
+            EXPECT_LT(result.standard_error.size(), 200u) << said;
+        }
+    }
+    const ProcessResult largest_seed = harness::run_grasp({"synth", file, "--seed", "9223372036854775807"});
+    EXPECT_EQ(largest_seed.standard_error.find("--seed"), std::string::npos) << largest_seed.standard_error;
+}
+
+TEST(Cli, TheOtherProgramsUsageErrorsExitWithTwoToo) {
+    for (const std::vector<std::string>& usage :
+         std::vector<std::vector<std::string>>{{"tracker-sim", "--seed", "-1"},
+                                               {"tracker-sim", "--port", "70000"},
+                                               {"tracker-sim", "--noise-mm", "nan"},
+                                               {"tracker-sim", "--frobnicate"},
+                                               {"grasp-demo", "--frobnicate"}}) {
+        std::vector<std::string> argv = usage;
+        argv[0] = harness::program(usage[0]).string();
+        const ProcessResult result = run_process(argv);
+        EXPECT_EQ(result.exit_code, 2) << usage[0] << " " << usage[1] << ": " << result.standard_error;
+        EXPECT_LT(result.standard_error.size(), 200u) << result.standard_error;
+    }
+}
+
 TEST(Cli, UsageErrorsExitWithTwoAndHelpWithZero) {
     EXPECT_EQ(harness::run_grasp({}).exit_code, 2);
     EXPECT_EQ(harness::run_grasp({"frobnicate"}).exit_code, 2);
