@@ -90,7 +90,7 @@ TEST(Synth, NonFiniteHugeAndNegativeNumbersAreRefusedForWhatTheyAre) {
           "min_quality: .nan\nseed: 1e23\n");
     const ProcessResult r = harness::run_grasp({"synth", job.string()});
     EXPECT_NE(r.exit_code, 0);
-    EXPECT_NE(r.standard_error.find(":3:13: error: mesh_scale: must be positive and at most 1000"), std::string::npos)
+    EXPECT_NE(r.standard_error.find(":3:13: error: mesh_scale: must be from 0.000001 to 1000"), std::string::npos)
         << r.standard_error;
     EXPECT_NE(r.standard_error.find(":4:14: error: min_quality: expected a finite number, not .nan"), std::string::npos)
         << r.standard_error;
@@ -100,8 +100,27 @@ TEST(Synth, NonFiniteHugeAndNegativeNumbersAreRefusedForWhatTheyAre) {
     write(job, "plugin: surface_sampler\nmesh: scenes/support_bracket_table/support_bracket.stl\n");
     const ProcessResult negative = harness::run_grasp({"synth", job.string(), "--seed", "-1"});
     EXPECT_EQ(negative.exit_code, 2) << "not wrapped to 2^64 - 1";
-    EXPECT_NE(negative.standard_error.find("'-1' is not a non-negative integer"), std::string::npos)
+    EXPECT_NE(negative.standard_error.find("'-1' is not a whole number from 0 to 9223372036854775807"),
+              std::string::npos)
         << negative.standard_error;
+    // A scale so small the part's area underflows is the job's error, not the plugin's "no surface area".
+    write(job, "plugin: surface_sampler\nmesh: scenes/support_bracket_table/support_bracket.stl\nmesh_scale: 1e-300\n");
+    const ProcessResult tiny = harness::run_grasp({"synth", job.string()});
+    EXPECT_EQ(tiny.exit_code, 1) << tiny.standard_error;
+    EXPECT_NE(tiny.standard_error.find(":3:13: error: mesh_scale: must be from 0.000001 to 1000"), std::string::npos)
+        << tiny.standard_error;
+}
+
+// A file the job names but that is not there is said once, at the job's line.
+TEST(Synth, AMissingGripperFileIsNamedOnceAtItsLine) {
+    harness::TemporaryFolder folder;
+    const auto job = folder.path() / "job.yaml";
+    write(job,
+          "plugin: antipodal\nmesh: scenes/support_bracket_table/support_bracket.stl\ngripper: no_such_gripper.yaml\n");
+    const ProcessResult r = harness::run_grasp({"synth", job.string()});
+    EXPECT_EQ(r.exit_code, 1) << r.standard_error;
+    EXPECT_NE(r.standard_error.find(":3:10: error: gripper: no such file: "), std::string::npos) << r.standard_error;
+    EXPECT_EQ(r.standard_error.find("no such file"), r.standard_error.rfind("no such file")) << r.standard_error;
 }
 
 TEST(Synth, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {

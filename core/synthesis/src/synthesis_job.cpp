@@ -23,6 +23,7 @@ namespace fs = std::filesystem;
 // Ten million candidates: about 5 GB of YAML and several of memory, far beyond any cell's use.
 constexpr long long max_candidates_limit = 10'000'000;
 constexpr double max_mesh_scale = 1000.0;  // a model unit of a kilometre: beyond that a part is no part
+constexpr double min_mesh_scale = 1e-6;    // a micrometre: below it a part's area is lost in rounding
 
 std::optional<std::string> input_named_by(const Job& job, const fs::path& output) {
     if (is_same_file(output, job.file)) return "job file";
@@ -57,9 +58,9 @@ public:
         read_plugin(root, job);
         job.mesh = path(root, "mesh", true);
         job.mesh_scale = number(root, "mesh_scale", 1.0);
-        if (!(job.mesh_scale > 0.0 && job.mesh_scale <= max_mesh_scale)) {
+        if (!(job.mesh_scale >= min_mesh_scale && job.mesh_scale <= max_mesh_scale)) {
             error(root["mesh_scale"], "mesh_scale",
-                  "must be positive and at most 1000 (model units to metres: 0.001 for millimetres)");
+                  "must be from 0.000001 to 1000 (model units to metres: 0.001 for millimetres)");
         }
         if (const fs::path gripper = path(root, "gripper", false); !gripper.empty()) {
             try {
@@ -129,7 +130,10 @@ private:
         }
         const fs::path found = beside(node.Scalar());
         std::error_code e;
-        if (!fs::is_regular_file(found, e)) error(node, key, "no such file: " + found.string());
+        if (!fs::is_regular_file(found, e)) {
+            error(node, key, "no such file: " + found.string());
+            return {};
+        }
         return found;
     }
 
