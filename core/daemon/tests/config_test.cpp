@@ -71,6 +71,27 @@ TEST_F(DaemonConfig, ReadsTheToolTheLocalisersAndResolvesPathsBesideTheFile) {
     EXPECT_EQ(loaded.listen_address, "127.0.0.1");
 }
 
+// The example users copy from docs/api.md is itself a configuration graspd takes, gripper layout included.
+TEST_F(DaemonConfig, TheExampleInTheApiPageIsAccepted) {
+    std::ifstream page(grasp::harness::source_dir() / "docs" / "api.md");
+    std::string line, example;
+    bool in_section = false, in_block = false;
+    while (std::getline(page, line)) {
+        if (line.rfind("## ", 0) == 0) in_section = line == "## The configuration";
+        if (!in_section) continue;
+        if (line.rfind("```", 0) == 0) {
+            if (in_block) break;
+            in_block = line == "```yaml";
+            continue;
+        }
+        if (in_block) example += line + "\n";
+    }
+    ASSERT_NE(example.find("gripper_parameters"), std::string::npos) << "docs/api.md has no configuration example";
+    write(folder.path() / "cascade.yaml", "");  // the files it names; their content is read when graspd starts
+    write(folder.path() / "bracket.yaml", "");
+    EXPECT_EQ(refusal(config(example)), "accepted");
+}
+
 TEST_F(DaemonConfig, AnErrorNamesTheFileTheLineAndTheKey) {
     std::string wrong_gripper = valid;
     wrong_gripper.replace(wrong_gripper.find("gripper_type: 1"), 15, "gripper_type: 7");
