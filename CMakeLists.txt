@@ -80,6 +80,8 @@ find_package(PCL 1.12 REQUIRED COMPONENTS common io filters features kdtree regi
 find_package(Qhull REQUIRED)
 # Object models (PLY, STL, OBJ, COLLADA) for the heuristics that use the object's shape.
 find_package(assimp REQUIRED)
+# Rigid-body physics for grasp trials (docs/evaluation.md): MuJoCo 2.2.2 from Debian.
+find_package(mujoco 2.2 REQUIRED)
 # The handler tool's serial port (LibSerial) and, for its end-to-end tests, the AVR simulator (simavr, libelf).
 pkg_check_modules(libserial REQUIRED IMPORTED_TARGET libserial)
 pkg_check_modules(simavr REQUIRED IMPORTED_TARGET simavr)

@@ -9,7 +9,7 @@ packages=(
   # libraries (the README says why each is there)
   libboost-dev libboost-filesystem-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   libcli11-dev
-  liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libpcl-dev libassimp-dev libqhull-dev
+  liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libpcl-dev libassimp-dev libqhull-dev libmujoco-dev
   # the handler tool: firmware toolchain, simulator for its end-to-end tests, the host's serial library
   gcc-avr binutils-avr avr-libc simavr libsimavr-dev libelf-dev libserial-dev
   # tests and benchmarks; clang's libFuzzer for the readers; strace for the journal's power-loss test

@@ -1,0 +1,105 @@
+// The physics behind grasp trials, independent of the engine: a scene of one rigid object, a parallel-jaw gripper
+// and an optional support plane; a simulation a trial drives by moving the hand, gripping and stepping. The trial
+// protocol (docs/evaluation.md) is written against these classes only, so a second engine can be put beside
+// MuJoCo to cross-check its verdicts.
+#pragma once
+
+#include <grasp/geometry/pose.hpp>
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace grasp::physics {
+
+// One convex piece of an object, as points in the object's frame (metres); the engine collides their hull.
+struct ConvexPart {
+    std::vector<Eigen::Vector3d> vertices;
+};
+
+// A rigid object: a box, or convex parts (a convex decomposition of its mesh). The mass is spread by volume.
+struct ObjectModel {
+    std::optional<Eigen::Vector3d> box_half_extents;
+    std::vector<ConvexPart> parts;
+    double mass_kg = 0.1;
+};
+
+// A parallel-jaw gripper in its TCP frame (docs/domain.md): the origin is the centre between the pads, x the closing
+// axis, z the approach (out of the fingers, towards the object). The pads' centres lie on the x axis; each finger
+// runs back from the pad's front edge to the palm, which lies behind it.
+struct ParallelJaw {
+    double max_opening_m = 0.085;
+    double pad_thickness_m = 0.010;  // along x
+    double pad_width_m = 0.022;      // along y
+    double pad_length_m = 0.0375;    // along z
+    double finger_length_m = 0.060;  // from the pad's front edge back to the palm's face
+    Eigen::Vector3d palm_size_m{0.085, 0.075, 0.02};
+    double force_n = 125.0;
+    double closing_speed_mps = 0.1;  // each finger's speed when closing on nothing: sets its damping
+    double finger_mass_kg = 0.05;
+};
+
+// The engine's settings that decide whether a pinch holds (docs/evaluation.md, "The physics recipe"). The defaults are
+// the pinned recipe; core/physics/tests holds the tests that chose them.
+struct Recipe {
+    double timestep_s = 0.001;
+    bool elliptic_cone = true;
+    double impratio = 10.0;
+    int noslip_iterations = 10;
+    int condim = 4;  // 1 frictionless, 3 sliding, 4 also torsional, 6 also rolling
+    bool multiccd = true;
+    double torsional_friction_m = 0.005;     // MuJoCo's torsional coefficient: a length, the contact patch's radius
+    double contact_time_constant_s = 0.002;  // contact stiffness (solref); at least two timesteps to stay stable
+};
+
+struct Scene {
+    ObjectModel object;
+    geometry::Pose object_in_world;
+    ParallelJaw gripper;
+    geometry::Pose hand_in_world;            // the TCP
+    double friction = 0.8;                   // one coefficient for every surface (pads, object, support)
+    std::optional<double> support_height_m;  // a horizontal plane under the object, or none: it floats
+    Recipe recipe;
+};
+
+// What touches what, as of the last step.
+struct Contacts {
+    bool left_pad = false;   // a finger on the -x side touches the object
+    bool right_pad = false;  // the +x side
+    bool palm_on_object = false;
+    bool gripper_on_support = false;
+    bool object_on_support = false;
+};
+
+class Simulation {
+public:
+    virtual ~Simulation() = default;
+    // The hand is kinematic, as on a robot arm: it is where it is put, and pushes whatever is in the way.
+    virtual void move_hand(const geometry::Pose& tcp_in_world) = 0;
+    // Each finger pushes towards the other with this force (newtons); negative opens.
+    virtual void grip(double force_n) = 0;
+    virtual void set_gravity(bool on) = 0;
+    // A force on the object's centre of mass, in the world frame (a tug), held until changed.
+    virtual void push_object(const Eigen::Vector3d& force_n) = 0;
+    virtual void step(double seconds) = 0;
+
+    virtual double time() const = 0;
+    virtual geometry::Pose object_pose() const = 0;
+    virtual double opening_m() const = 0;  // between the pads' inner faces
+    virtual Contacts contacts() const = 0;
+};
+
+class Engine {
+public:
+    virtual ~Engine() = default;
+    virtual std::string name() const = 0;  // with its version, for reports
+    // Throws std::invalid_argument for a scene the engine cannot build (with the engine's own words).
+    virtual std::unique_ptr<Simulation> create(const Scene& scene) const = 0;
+};
+
+std::unique_ptr<Engine> mujoco_engine();
+
+}  // namespace grasp::physics

@@ -1,0 +1,164 @@
+#include "mjcf.hpp"
+
+#include <Eigen/SVD>
+
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+namespace grasp::physics::mjcf {
+
+namespace {
+
+std::string number(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.9g", value);
+    return text;
+}
+
+std::string triple(const Eigen::Vector3d& v) { return number(v.x()) + " " + number(v.y()) + " " + number(v.z()); }
+
+std::string pose_attributes(const geometry::Pose& pose) {
+    const Eigen::Quaterniond& q = pose.orientation;
+    return "pos=\"" + triple(pose.position) + "\" quat=\"" + number(q.w()) + " " + number(q.x()) + " " + number(q.y()) +
+           " " + number(q.z()) + "\"";
+}
+
+void object_assets(std::ostringstream& xml, const ObjectModel& object) {
+    if (object.box_half_extents) return;
+    xml << "<asset>";
+    for (std::size_t i = 0; i < object.parts.size(); ++i) {
+        xml << "<mesh name=\"part" << i << "\" vertex=\"";
+        for (const Eigen::Vector3d& v : object.parts[i].vertices) xml << triple(v) << ' ';
+        xml << "\"/>";
+    }
+    xml << "</asset>\n";
+}
+
+// `mass` is the box's mass, or else each part's density.
+void object_geoms(std::ostringstream& xml, const ObjectModel& object, const std::string& mass_or_density) {
+    if (object.box_half_extents) {
+        xml << "<geom name=\"object_box\" type=\"box\" size=\"" << triple(*object.box_half_extents) << "\" "
+            << mass_or_density << "/>";
+        return;
+    }
+    for (std::size_t i = 0; i < object.parts.size(); ++i) {
+        xml << "<geom name=\"object_part" << i << "\" type=\"mesh\" mesh=\"part" << i << "\" " << mass_or_density
+            << "/>";
+    }
+}
+
+void check(const ObjectModel& object) {
+    if (!object.box_half_extents && object.parts.empty()) throw std::invalid_argument("the object has no shape");
+    if (object.box_half_extents && !(object.box_half_extents->minCoeff() > 0.0)) {
+        throw std::invalid_argument("the object's box has a side that is not positive");
+    }
+    for (const ConvexPart& part : object.parts) {
+        if (part.vertices.size() < 4) throw std::invalid_argument("a convex part has fewer than 4 vertices");
+        // MuJoCo hands a flat part to qhull, which prints a page to stderr before failing: said here in a line.
+        Eigen::MatrixXd points(3, static_cast<Eigen::Index>(part.vertices.size()));
+        for (std::size_t i = 0; i < part.vertices.size(); ++i)
+            points.col(static_cast<Eigen::Index>(i)) = part.vertices[i];
+        points.colwise() -= points.rowwise().mean();
+        const Eigen::Vector3d spread = Eigen::JacobiSVD<Eigen::MatrixXd>(points).singularValues();
+        if (!(spread.allFinite() && spread[2] > 1e-9 * spread[0])) {
+            throw std::invalid_argument("a convex part is flat or not finite: its points span no volume");
+        }
+    }
+    if (!(object.mass_kg > 0.0)) throw std::invalid_argument("the object's mass is not positive");
+}
+
+void finger(std::ostringstream& xml, const ParallelJaw& jaw, bool left, double damping) {
+    const double side = left ? -1.0 : 1.0;
+    const double x = side * (jaw.max_opening_m + jaw.pad_thickness_m) / 2.0;
+    const std::string name = left ? left_finger_body : right_finger_body;
+    xml << "<body name=\"" << name << "\" pos=\"" << number(x) << " 0 0\">"
+        << "<joint name=\"" << (left ? left_joint : right_joint) << "\" type=\"slide\" axis=\"" << number(-side)
+        << " 0 0\" limited=\"true\" range=\"0 " << number(jaw.max_opening_m / 2.0) << "\" damping=\"" << number(damping)
+        << "\"/>"
+        << "<geom name=\"" << name << "_pad\" type=\"box\" size=\"" << number(jaw.pad_thickness_m / 2.0) << " "
+        << number(jaw.pad_width_m / 2.0) << " " << number(jaw.pad_length_m / 2.0) << "\" mass=\""
+        << number(jaw.finger_mass_kg) << "\"/>";
+    // The link from the pad's back edge to the palm's face is half the pad's thickness, on its outer side: the pad
+    // stands proud of it, as on real fingers, so an object is held by the pads alone, about the TCP.
+    const double link = jaw.finger_length_m - jaw.pad_length_m;
+    if (link > 0.0) {
+        xml << "<geom name=\"" << name << "_link\" type=\"box\" pos=\"" << number(side * jaw.pad_thickness_m / 4.0)
+            << " 0 " << number(-(jaw.pad_length_m + link) / 2.0) << "\" size=\"" << number(jaw.pad_thickness_m / 4.0)
+            << " " << number(jaw.pad_width_m / 2.0) << " " << number(link / 2.0) << "\" mass=\""
+            << number(jaw.finger_mass_kg / 10.0) << "\"/>";
+    }
+    xml << "</body>";
+}
+
+void check(const ParallelJaw& jaw) {
+    if (!(jaw.max_opening_m > 0.0 && jaw.pad_thickness_m > 0.0 && jaw.pad_width_m > 0.0 && jaw.pad_length_m > 0.0 &&
+          jaw.finger_length_m >= jaw.pad_length_m && jaw.palm_size_m.minCoeff() > 0.0)) {
+        throw std::invalid_argument("the gripper has a size that is not positive, or fingers shorter than their pads");
+    }
+    if (!(jaw.force_n > 0.0 && jaw.closing_speed_mps > 0.0 && jaw.finger_mass_kg > 0.0)) {
+        throw std::invalid_argument("the gripper's force, closing speed and finger mass must be positive");
+    }
+}
+
+}  // namespace
+
+std::string scene(const Scene& scene, double object_density) {
+    check(scene.object);
+    check(scene.gripper);
+    const Recipe& recipe = scene.recipe;
+    if (!(recipe.timestep_s > 0.0 && recipe.contact_time_constant_s >= 2.0 * recipe.timestep_s)) {
+        throw std::invalid_argument("the recipe's contact time constant must be at least two timesteps");
+    }
+    if (!(scene.friction > 0.0)) throw std::invalid_argument("the friction coefficient is not positive");
+    const ParallelJaw& jaw = scene.gripper;
+    std::ostringstream xml;
+    xml << "<mujoco model=\"grasp_trial\">\n<compiler angle=\"radian\"/>\n"
+        << "<option timestep=\"" << number(recipe.timestep_s) << "\" cone=\""
+        << (recipe.elliptic_cone ? "elliptic" : "pyramidal") << "\" impratio=\"" << number(recipe.impratio)
+        << "\" noslip_iterations=\"" << recipe.noslip_iterations << "\" gravity=\"0 0 -9.81\">"
+        << "<flag multiccd=\"" << (recipe.multiccd ? "enable" : "disable") << "\"/></option>\n"
+        << "<default><geom condim=\"" << recipe.condim << "\" friction=\"" << number(scene.friction) << " "
+        << number(recipe.torsional_friction_m) << " 0.0001\" solref=\"" << number(recipe.contact_time_constant_s)
+        << " 1\"/></default>\n";
+    object_assets(xml, scene.object);
+    xml << "<worldbody>\n";
+    if (scene.support_height_m) {
+        xml << "<geom name=\"support\" type=\"plane\" pos=\"0 0 " << number(*scene.support_height_m)
+            << "\" size=\"2 2 0.01\"/>\n";
+    }
+    const double palm_z = jaw.pad_length_m / 2.0 - jaw.finger_length_m - jaw.palm_size_m.z() / 2.0;
+    xml << "<body name=\"" << hand_body << "\" mocap=\"true\" " << pose_attributes(scene.hand_in_world) << ">"
+        << "<geom name=\"palm\" type=\"box\" pos=\"0 0 " << number(palm_z) << "\" size=\""
+        << triple(jaw.palm_size_m / 2.0) << "\"/>";
+    const double damping = jaw.force_n / jaw.closing_speed_mps;
+    finger(xml, jaw, true, damping);
+    finger(xml, jaw, false, damping);
+    xml << "</body>\n<body name=\"" << object_body << "\" " << pose_attributes(scene.object_in_world)
+        << "><freejoint/>";
+    object_geoms(xml, scene.object,
+                 scene.object.box_half_extents ? "mass=\"" + number(scene.object.mass_kg) + "\""
+                                               : "density=\"" + number(object_density) + "\"");
+    // The fingers slide along the palm's face: MuJoCo does not filter a mocap body's contacts with its children.
+    xml << "</body>\n</worldbody>\n<contact><exclude body1=\"" << hand_body << "\" body2=\"" << left_finger_body
+        << "\"/><exclude body1=\"" << hand_body << "\" body2=\"" << right_finger_body << "\"/></contact>\n<actuator>";
+    for (const char* joint : {left_joint, right_joint}) {
+        xml << "<motor joint=\"" << joint << "\" ctrllimited=\"true\" ctrlrange=\"" << number(-jaw.force_n) << " "
+            << number(jaw.force_n) << "\"/>";
+    }
+    xml << "</actuator>\n</mujoco>\n";
+    return xml.str();
+}
+
+std::string object_alone(const ObjectModel& object) {
+    check(object);
+    std::ostringstream xml;
+    xml << "<mujoco>";
+    object_assets(xml, object);
+    xml << "<worldbody><body name=\"" << object_body << "\"><freejoint/>";
+    object_geoms(xml, object, "density=\"1\"");
+    xml << "</body></worldbody></mujoco>";
+    return xml.str();
+}
+
+}  // namespace grasp::physics::mjcf

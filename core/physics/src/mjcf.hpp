@@ -1,0 +1,24 @@
+// The MJCF text for a grasp scene: MuJoCo's model of docs/evaluation.md's gripper, object and support.
+#pragma once
+
+#include <grasp/physics/simulation.hpp>
+
+#include <string>
+
+namespace grasp::physics::mjcf {
+
+// Names the engine finds its parts by.
+inline constexpr const char* object_body = "object";
+inline constexpr const char* hand_body = "hand";
+inline constexpr const char* left_finger_body = "left_finger";
+inline constexpr const char* right_finger_body = "right_finger";
+inline constexpr const char* left_joint = "left";
+inline constexpr const char* right_joint = "right";
+
+// The whole scene. `object_density` is the object's mass over its volume (kg/m³); a box carries its mass instead.
+std::string scene(const Scene& scene, double object_density);
+
+// The object alone at density 1, so that the compiled body's mass is its volume.
+std::string object_alone(const ObjectModel& object);
+
+}  // namespace grasp::physics::mjcf
