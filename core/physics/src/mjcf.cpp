@@ -128,9 +128,12 @@ std::string scene(const Scene& scene, double object_density) {
             << "\" size=\"2 2 0.01\"/>\n";
     }
     const double palm_z = jaw.pad_length_m / 2.0 - jaw.finger_length_m - jaw.palm_size_m.z() / 2.0;
-    xml << "<body name=\"" << hand_body << "\" mocap=\"true\" " << pose_attributes(scene.hand_in_world) << ">"
+    // The hand is a free body welded to a mocap target: a mocap body has no velocity, so pads moved with it would
+    // slide over what they hold instead of carrying it by friction.
+    xml << "<body name=\"" << hand_target_body << "\" mocap=\"true\" " << pose_attributes(scene.hand_in_world)
+        << "/>\n<body name=\"" << hand_body << "\" " << pose_attributes(scene.hand_in_world) << "><freejoint/>"
         << "<geom name=\"palm\" type=\"box\" pos=\"0 0 " << number(palm_z) << "\" size=\""
-        << triple(jaw.palm_size_m / 2.0) << "\"/>";
+        << triple(jaw.palm_size_m / 2.0) << "\" mass=\"" << number(hand_mass_kg) << "\"/>";
     const double damping = jaw.force_n / jaw.closing_speed_mps;
     finger(xml, jaw, true, damping);
     finger(xml, jaw, false, damping);
@@ -139,9 +142,16 @@ std::string scene(const Scene& scene, double object_density) {
     object_geoms(xml, scene.object,
                  scene.object.box_half_extents ? "mass=\"" + number(scene.object.mass_kg) + "\""
                                                : "density=\"" + number(object_density) + "\"");
-    // The fingers slide along the palm's face: MuJoCo does not filter a mocap body's contacts with its children.
+    // The fingers slide along the palm's face.
     xml << "</body>\n</worldbody>\n<contact><exclude body1=\"" << hand_body << "\" body2=\"" << left_finger_body
-        << "\"/><exclude body1=\"" << hand_body << "\" body2=\"" << right_finger_body << "\"/></contact>\n<actuator>";
+        << "\"/><exclude body1=\"" << hand_body << "\" body2=\"" << right_finger_body << "\"/></contact>\n"
+        << "<equality><weld body1=\"" << hand_target_body << "\" body2=\"" << hand_body << "\" solref=\""
+        << number(recipe.contact_time_constant_s)
+        << " 1\" solimp=\"0.99 0.999 0.001\"/>"
+        // The fingers are coupled, as a parallel gripper's linkage couples them: free fingers let a held part and
+        // both fingers slide together along the jaw axis whenever gravity has a component along it.
+        << "<joint joint1=\"" << left_joint << "\" joint2=\"" << right_joint << "\" solref=\""
+        << number(recipe.contact_time_constant_s) << " 1\"/></equality>\n<actuator>";
     for (const char* joint : {left_joint, right_joint}) {
         xml << "<motor joint=\"" << joint << "\" ctrllimited=\"true\" ctrlrange=\"" << number(-jaw.force_n) << " "
             << number(jaw.force_n) << "\"/>";

@@ -10,6 +10,10 @@ namespace grasp::physics::mjcf {
 // Names the engine finds its parts by.
 inline constexpr const char* object_body = "object";
 inline constexpr const char* hand_body = "hand";
+inline constexpr const char* hand_target_body = "hand_target";  // the mocap body the hand is welded to
+// The hand stands for an arm, whose inertia dwarfs a part's: with a light hand (0.2 to 20 kg) the weld gave under the
+// fingers' reaction and pinches at 1.1 mu* slipped; from 50 kg on the friction-limit tests hold.
+inline constexpr double hand_mass_kg = 100.0;
 inline constexpr const char* left_finger_body = "left_finger";
 inline constexpr const char* right_finger_body = "right_finger";
 inline constexpr const char* left_joint = "left";

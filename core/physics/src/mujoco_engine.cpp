@@ -1,5 +1,6 @@
 // The MuJoCo engine (libmujoco 2.2.2 from Debian). Models are compiled from MJCF text through MuJoCo's virtual file
-// system, so nothing is written to disk; the hand is a mocap body, so it moves exactly where a trial puts it.
+// system, so nothing is written to disk. The hand follows a mocap target through a stiff weld, so it goes where a
+// trial puts it and carries what it holds.
 #include "mjcf.hpp"
 
 #include <grasp/physics/simulation.hpp>
@@ -60,7 +61,7 @@ public:
         right_ = id_of(model_.get(), mjOBJ_BODY, mjcf::right_finger_body);
         left_q_ = model_->jnt_qposadr[id_of(model_.get(), mjOBJ_JOINT, mjcf::left_joint)];
         right_q_ = model_->jnt_qposadr[id_of(model_.get(), mjOBJ_JOINT, mjcf::right_joint)];
-        mocap_ = model_->body_mocapid[hand_];
+        mocap_ = model_->body_mocapid[id_of(model_.get(), mjOBJ_BODY, mjcf::hand_target_body)];
         mj_forward(model_.get(), data_.get());
     }
 
@@ -94,13 +95,8 @@ public:
 
     double time() const override { return data_->time; }
 
-    geometry::Pose object_pose() const override {
-        geometry::Pose pose;
-        for (int i = 0; i < 3; ++i) pose.position[i] = data_->xpos[3 * object_ + i];
-        const mjtNum* q = data_->xquat + 4 * object_;
-        pose.orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
-        return pose;
-    }
+    geometry::Pose object_pose() const override { return pose_of(object_); }
+    geometry::Pose hand_pose() const override { return pose_of(hand_); }
 
     double opening_m() const override { return max_opening_ - data_->qpos[left_q_] - data_->qpos[right_q_]; }
 
@@ -123,6 +119,14 @@ public:
     }
 
 private:
+    geometry::Pose pose_of(int body) const {
+        geometry::Pose pose;
+        for (int i = 0; i < 3; ++i) pose.position[i] = data_->xpos[3 * body + i];
+        const mjtNum* q = data_->xquat + 4 * body;
+        pose.orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+        return pose;
+    }
+
     ModelPointer model_;
     DataPointer data_;
     double max_opening_;

@@ -28,7 +28,7 @@ Scene pinch(double friction, double force_n, double mass_kg) {
 }
 
 struct Hold {
-    double slip_mm = 0.0;  // how far the object sank relative to the hand while held under gravity
+    double slip_mm = 0.0;  // how far the object sank in the hand's frame while held under gravity
     bool both_pads = false;
 };
 
@@ -38,11 +38,13 @@ Hold hold(const Scene& scene, double seconds = 3.0) {
     simulation->set_gravity(false);
     simulation->grip(scene.gripper.force_n);
     simulation->step(0.5);
-    const double start = simulation->object_pose().position.z();
+    const auto in_hand = [&] { return simulation->hand_pose().inverse() * simulation->object_pose(); };
+    const Eigen::Vector3d start = in_hand().position;
     simulation->set_gravity(true);
     simulation->step(seconds);
     const auto contacts = simulation->contacts();
-    return {(start - simulation->object_pose().position.z()) * 1e3, contacts.left_pad && contacts.right_pad};
+    // The hand's y axis points down (see pinch()): sinking is +y in the hand's frame.
+    return {(start.y() - in_hand().position.y()) * -1e3, contacts.left_pad && contacts.right_pad};
 }
 
 TEST(Physics, APinchedBoxUnderGravityForThreeSecondsSlipsLessThanHalfAMillimetre) {

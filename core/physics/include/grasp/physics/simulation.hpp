@@ -77,7 +77,7 @@ struct Contacts {
 class Simulation {
 public:
     virtual ~Simulation() = default;
-    // The hand is kinematic, as on a robot arm: it is where it is put, and pushes whatever is in the way.
+    // The hand follows where it is put, as on a stiff robot arm, and pushes whatever is in the way.
     virtual void move_hand(const geometry::Pose& tcp_in_world) = 0;
     // Each finger pushes towards the other with this force (newtons); negative opens.
     virtual void grip(double force_n) = 0;
@@ -88,7 +88,8 @@ public:
 
     virtual double time() const = 0;
     virtual geometry::Pose object_pose() const = 0;
-    virtual double opening_m() const = 0;  // between the pads' inner faces
+    virtual geometry::Pose hand_pose() const = 0;  // the TCP, where the hand really is
+    virtual double opening_m() const = 0;          // between the pads' inner faces
     virtual Contacts contacts() const = 0;
 };
 
