@@ -139,14 +139,15 @@ public:
     std::string name() const override { return std::string("MuJoCo ") + mj_versionString(); }
 
     std::unique_ptr<Simulation> create(const Scene& scene) const override {
-        double density = 0.0;
-        if (!scene.object.box_half_extents) {
-            const ModelPointer alone = compile(mjcf::object_alone(scene.object));
-            const double volume = alone->body_mass[id_of(alone.get(), mjOBJ_BODY, mjcf::object_body)];
-            if (!(volume > 0.0)) throw std::invalid_argument("the object's convex parts enclose no volume");
-            density = scene.object.mass_kg / volume;
-        }
+        const double density = scene.object.box_half_extents ? 0.0 : scene.object.mass_kg / volume(scene.object);
         return std::make_unique<MujocoSimulation>(compile(mjcf::scene(scene, density)), scene);
+    }
+
+    double volume(const ObjectModel& object) const override {
+        const ModelPointer alone = compile(mjcf::object_alone(object));  // at density 1, its mass is its volume
+        const double volume = alone->body_mass[id_of(alone.get(), mjOBJ_BODY, mjcf::object_body)];
+        if (!(volume > 0.0)) throw std::invalid_argument("the object's convex parts enclose no volume");
+        return volume;
     }
 };
 

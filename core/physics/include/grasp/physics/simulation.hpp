@@ -99,6 +99,8 @@ public:
     virtual std::string name() const = 0;  // with its version, for reports
     // Throws std::invalid_argument for a scene the engine cannot build (with the engine's own words).
     virtual std::unique_ptr<Simulation> create(const Scene& scene) const = 0;
+    // The volume the engine collides and weighs (m³): the sum of the parts' hulls, or the box's.
+    virtual double volume(const ObjectModel& object) const = 0;
 };
 
 std::unique_ptr<Engine> mujoco_engine();
