@@ -22,56 +22,6 @@ std::vector<double> grid(double size, int count) {
 
 }  // namespace
 
-ParallelJaw parallel_jaw_from_json(const nlohmann::json& json) {
-    namespace registry = grasp::sdk::registry;
-    const grasp::sdk::GripperDescription d(json, "a parallel-jaw gripper",
-                                           {"name", "description", "gripper_type", "stroke_m", "finger", "pad", "palm",
-                                            "force_n", "velocity_mps", "grasping_model", "approach_width_multiplier",
-                                            "release_width_multiplier", "min_width_threshold", "finger_joint"});
-    ParallelJaw g;
-    g.name = d.text("name", g.name);
-    g.gripper_type = d.registry_number("gripper_type", g.gripper_type,
-                                       {{registry::gripper::parallel_two_finger, "parallel_two_finger"},
-                                        {registry::gripper::pneumatic_two_finger, "pneumatic_two_finger"}});
-    if (d.contains("stroke_m")) {
-        const auto& stroke = json.at("stroke_m");
-        if (!stroke.is_array() || stroke.size() != 2 || !stroke[0].is_number() || !stroke[1].is_number() ||
-            !(stroke[0].get<double>() >= 0.0) || !(stroke[1].get<double>() > stroke[0].get<double>())) {
-            d.refuse("stroke_m", "expected [min, max] openings with 0 <= min < max");
-        }
-        g.stroke_min_m = stroke[0].get<double>();
-        g.stroke_max_m = stroke[1].get<double>();
-    }
-    const grasp::sdk::GripperDescription finger = d.section("finger", {"length_m", "width_m", "thickness_m"});
-    g.finger_length_m = finger.positive("length_m", g.finger_length_m);
-    g.finger_width_m = finger.positive("width_m", g.finger_width_m);
-    g.finger_thickness_m = finger.positive("thickness_m", g.finger_thickness_m);
-    const grasp::sdk::GripperDescription pad = d.section("pad", {"length_m"});
-    g.pad_length_m = pad.positive("length_m", g.pad_length_m);
-    const grasp::sdk::GripperDescription palm = d.section("palm", {"width_m", "depth_m"});
-    g.palm_width_m = palm.positive("width_m", g.palm_width_m);
-    g.palm_depth_m = palm.positive("depth_m", g.palm_depth_m);
-    if (g.pad_length_m > g.finger_length_m) pad.refuse("length_m", "longer than finger/length_m");
-    g.force_n = d.positive("force_n", g.force_n);
-    g.velocity_mps = d.positive("velocity_mps", g.velocity_mps);
-    g.grasping_model = d.non_negative("grasping_model", g.grasping_model);
-    g.approach_width_multiplier = d.positive("approach_width_multiplier", g.approach_width_multiplier);
-    g.release_width_multiplier = d.positive("release_width_multiplier", g.release_width_multiplier);
-    if (g.approach_width_multiplier < 1.0 || g.release_width_multiplier < 1.0) {
-        d.refuse("approach_width_multiplier", "the multipliers open the gripper, they must be >= 1");
-    }
-    g.min_width_threshold_m = d.non_negative("min_width_threshold", g.min_width_threshold_m);
-    if (d.contains("finger_joint")) {
-        const grasp::sdk::GripperDescription joint = d.section("finger_joint", {"open", "closed"});
-        const nlohmann::json& j = joint.json();
-        if (!j.contains("open") || !j.contains("closed") || !j.at("open").is_number() || !j.at("closed").is_number()) {
-            d.refuse("finger_joint", "expected {open: radians, closed: radians}");
-        }
-        g.finger_joint = std::make_pair(j.at("open").get<double>(), j.at("closed").get<double>());
-    }
-    return g;
-}
-
 Sampler::Sampler(std::vector<float> vertices, std::vector<uint32_t> triangles, ParallelJaw gripper, Settings settings) :
     surface_(vertices, triangles),
     bvh_(std::move(vertices), std::move(triangles)),

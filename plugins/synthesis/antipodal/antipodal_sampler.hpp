@@ -8,6 +8,7 @@
 #include <grasp/geometry/mesh_bvh.hpp>
 #include <grasp/geometry/mesh_surface.hpp>
 #include <grasp/quality/grasp_quality.hpp>
+#include <grasp/sdk/parallel_jaw.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -20,34 +21,10 @@
 
 namespace antipodal {
 
-// The gripper in its TCP frame: x the closing axis, z the approach (towards the object), y = z × x. The TCP is the
-// centre of the pads, midway between the fingers; each finger is a box reaching `finger_length_m` back from the
-// pad's front edge to the palm's face, and the palm a box behind that face.
-struct ParallelJaw {
-    std::string name = "parallel jaw";
-    int gripper_type = 1;  // the registry's parallel_two_finger (1) or pneumatic_two_finger (2)
-    double stroke_min_m = 0.0;
-    double stroke_max_m = 0.085;
-    double finger_length_m = 0.06;
-    double finger_width_m = 0.022;      // along y
-    double finger_thickness_m = 0.008;  // along x
-    double pad_length_m = 0.0375;       // along z, centred on the TCP
-    double palm_width_m = 0.13;         // along x
-    double palm_depth_m = 0.06;         // along y
-    double force_n = 125.0;
-    double velocity_mps = 0.1;
-    double grasping_model = 3.0;
-    // Thesis Snippet 4.2: the pre-grasp and release openings are these multiples of the object's width (within the
-    // stroke); narrower grasps than min_width_threshold are refused (flexible fingers cannot hold them).
-    double approach_width_multiplier = 1.2;
-    double release_width_multiplier = 1.2;
-    double min_width_threshold_m = 0.0;
-    std::optional<std::pair<double, double>> finger_joint;  // (open, closed): DOF from the width, linearly
-};
-
-// From a gripper description (configs/grippers/*.yaml as JSON); every key has a default. Throws
-// std::invalid_argument naming the key.
-ParallelJaw parallel_jaw_from_json(const nlohmann::json& json);
+// The gripper: the SDK's reading of a parallel-jaw description (grasp/sdk/parallel_jaw.hpp), shared with the
+// evaluation's physics trials.
+using grasp::sdk::parallel_jaw_from_json;
+using grasp::sdk::ParallelJaw;
 
 struct Settings {
     grasp::quality::ContactModel contact;  // μ, cone edges, soft-finger torsion

@@ -1,0 +1,92 @@
+// A parallel-jaw gripper's description (configs/grippers/*.yaml, gripper types 1 and 2), read once for every user:
+// the antipodal synthesis plugin and the evaluation's physics trials. Header-only, like the rest of the SDK.
+#pragma once
+
+#include <grasp/sdk/registry.hpp>
+#include <grasp/sdk/synthesis.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <utility>
+
+namespace grasp::sdk {
+
+// The gripper in its TCP frame: x the closing axis, z the approach (towards the object), y = z × x. The TCP is the
+// centre of the pads, midway between the fingers; each finger is a box reaching `finger_length_m` back from the
+// pad's front edge to the palm's face, and the palm a box behind that face.
+struct ParallelJaw {
+    std::string name = "parallel jaw";
+    int gripper_type = 1;  // the registry's parallel_two_finger (1) or pneumatic_two_finger (2)
+    double stroke_min_m = 0.0;
+    double stroke_max_m = 0.085;
+    double finger_length_m = 0.06;
+    double finger_width_m = 0.022;      // along y
+    double finger_thickness_m = 0.008;  // along x
+    double pad_length_m = 0.0375;       // along z, centred on the TCP
+    double palm_width_m = 0.13;         // along x
+    double palm_depth_m = 0.06;         // along y
+    double force_n = 125.0;
+    double velocity_mps = 0.1;
+    double grasping_model = 3.0;
+    // Thesis Snippet 4.2: the pre-grasp and release openings are these multiples of the object's width (within the
+    // stroke); narrower grasps than min_width_threshold are refused (flexible fingers cannot hold them).
+    double approach_width_multiplier = 1.2;
+    double release_width_multiplier = 1.2;
+    double min_width_threshold_m = 0.0;
+    std::optional<std::pair<double, double>> finger_joint;  // (open, closed): DOF from the width, linearly
+};
+
+// From a gripper description (configs/grippers/*.yaml as JSON); every key has a default. Throws
+// std::invalid_argument naming the key.
+inline ParallelJaw parallel_jaw_from_json(const nlohmann::json& json) {
+    const GripperDescription d(json, "a parallel-jaw gripper",
+                               {"name", "description", "gripper_type", "stroke_m", "finger", "pad", "palm", "force_n",
+                                "velocity_mps", "grasping_model", "approach_width_multiplier",
+                                "release_width_multiplier", "min_width_threshold", "finger_joint"});
+    ParallelJaw g;
+    g.name = d.text("name", g.name);
+    g.gripper_type = d.registry_number("gripper_type", g.gripper_type,
+                                       {{registry::gripper::parallel_two_finger, "parallel_two_finger"},
+                                        {registry::gripper::pneumatic_two_finger, "pneumatic_two_finger"}});
+    if (d.contains("stroke_m")) {
+        const auto& stroke = json.at("stroke_m");
+        if (!stroke.is_array() || stroke.size() != 2 || !stroke[0].is_number() || !stroke[1].is_number() ||
+            !(stroke[0].get<double>() >= 0.0) || !(stroke[1].get<double>() > stroke[0].get<double>())) {
+            d.refuse("stroke_m", "expected [min, max] openings with 0 <= min < max");
+        }
+        g.stroke_min_m = stroke[0].get<double>();
+        g.stroke_max_m = stroke[1].get<double>();
+    }
+    const GripperDescription finger = d.section("finger", {"length_m", "width_m", "thickness_m"});
+    g.finger_length_m = finger.positive("length_m", g.finger_length_m);
+    g.finger_width_m = finger.positive("width_m", g.finger_width_m);
+    g.finger_thickness_m = finger.positive("thickness_m", g.finger_thickness_m);
+    const GripperDescription pad = d.section("pad", {"length_m"});
+    g.pad_length_m = pad.positive("length_m", g.pad_length_m);
+    const GripperDescription palm = d.section("palm", {"width_m", "depth_m"});
+    g.palm_width_m = palm.positive("width_m", g.palm_width_m);
+    g.palm_depth_m = palm.positive("depth_m", g.palm_depth_m);
+    if (g.pad_length_m > g.finger_length_m) pad.refuse("length_m", "longer than finger/length_m");
+    g.force_n = d.positive("force_n", g.force_n);
+    g.velocity_mps = d.positive("velocity_mps", g.velocity_mps);
+    g.grasping_model = d.non_negative("grasping_model", g.grasping_model);
+    g.approach_width_multiplier = d.positive("approach_width_multiplier", g.approach_width_multiplier);
+    g.release_width_multiplier = d.positive("release_width_multiplier", g.release_width_multiplier);
+    if (g.approach_width_multiplier < 1.0 || g.release_width_multiplier < 1.0) {
+        d.refuse("approach_width_multiplier", "the multipliers open the gripper, they must be >= 1");
+    }
+    g.min_width_threshold_m = d.non_negative("min_width_threshold", g.min_width_threshold_m);
+    if (d.contains("finger_joint")) {
+        const GripperDescription joint = d.section("finger_joint", {"open", "closed"});
+        const nlohmann::json& j = joint.json();
+        if (!j.contains("open") || !j.contains("closed") || !j.at("open").is_number() || !j.at("closed").is_number()) {
+            d.refuse("finger_joint", "expected {open: radians, closed: radians}");
+        }
+        g.finger_joint = std::make_pair(j.at("open").get<double>(), j.at("closed").get<double>());
+    }
+    return g;
+}
+
+}  // namespace grasp::sdk
