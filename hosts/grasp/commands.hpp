@@ -18,6 +18,7 @@ struct Globals {
 };
 
 void add_dataset_commands(CLI::App& app, Globals& globals);
+void add_evaluate_command(CLI::App& app, Globals& globals);
 void add_plugin_commands(CLI::App& app, Globals& globals);
 void add_postprocess_command(CLI::App& app, Globals& globals);
 void add_select_command(CLI::App& app, Globals& globals);

@@ -1,6 +1,7 @@
 // grasp synth CONFIG.yaml: fills a dataset for a (gripper, object) pair with a synthesis plugin, with a progress
 // bar on a terminal; Ctrl-C cancels and writes nothing.
 #include "commands.hpp"
+#include "terminal.hpp"
 
 #include <grasp/dataset/io.hpp>
 #include <grasp/synthesis/synthesis_job.hpp>
@@ -8,24 +9,14 @@
 #include <grasp/util/json_text.hpp>
 
 #include <algorithm>
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <limits>
 #include <optional>
 
-#include <unistd.h>
-
 namespace grasp::cli {
 
 namespace {
-
-std::atomic<bool>* interrupted = nullptr;
-
-void on_interrupt(int) {
-    if (interrupted) interrupted->store(true);
-}
 
 double quantile(std::vector<double> sorted, double f) {
     if (sorted.empty()) return 0.0;
@@ -63,22 +54,14 @@ void add_synth_command(CLI::App& app, Globals& globals) {
         }
         if (options->seed) job.seed = *options->seed;
 
-        auto cancelled = std::make_shared<std::atomic<bool>>(false);
-        interrupted = cancelled.get();
-        std::signal(SIGINT, on_interrupt);
-        const bool terminal = isatty(STDERR_FILENO) == 1 && !options->json;
-        auto progress = [terminal](double fraction, std::string_view stage) {
-            if (!terminal) return;
-            const int filled = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 30.0);
-            std::fprintf(stderr, "\r[%s%s] %3.0f%% %.*s\033[K",
-                         std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                         std::string(static_cast<std::size_t>(30 - filled), '.').c_str(), 100.0 * fraction,
-                         static_cast<int>(stage.size()), stage.data());
-        };
-        const synthesis::Run run = synthesis::run_job(job, progress, cancelled);
-        std::signal(SIGINT, SIG_DFL);
-        interrupted = nullptr;
-        if (terminal) std::fprintf(stderr, "\r\033[K");
+        const ProgressBar bar(!options->json);
+        synthesis::Run run;
+        {
+            const InterruptGuard interrupt;
+            run = synthesis::run_job(
+                job, [&bar](double fraction, std::string_view stage) { bar.draw(fraction, stage); }, interrupt.flag());
+        }
+        bar.clear();
         if (run.cancelled) {
             std::fprintf(stderr, "grasp synth: cancelled after %.1f s with %zu candidates; nothing was written\n",
                          run.seconds, run.dataset.candidates.size());

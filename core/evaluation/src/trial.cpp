@@ -90,7 +90,7 @@ public:
 
     TrialResult run() {
         TrialResult result;
-        if (!reach(result) || !hold(result)) return finish(result);
+        if (!reach(result) || !setup_.protocol.holding || !hold(result)) return finish(result);
         if (setup_.protocol.handling) handle(result);
         return finish(result);
     }

@@ -42,7 +42,8 @@ struct Protocol {
     double lift_speed_mps = 0.10;
     double hold_s = 3.0;
     double max_slip_mm = 5.0;
-    bool handling = true;
+    bool holding = true;   // false: the trial ends once the gripper has closed (the reaching stage alone)
+    bool handling = true;  // false: it ends after the hold
     double rotation_deg = 30.0;
     double rotation_speed_dps = 90.0;
     double tug_g = 1.0;  // the tug's force in multiples of the object's weight

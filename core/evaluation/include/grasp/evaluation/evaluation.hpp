@@ -1,0 +1,64 @@
+// Running an evaluation file: every candidate of every dataset through the prediction stage and its randomised
+// physics trials, tallied into the four rates with their Wilson intervals, the outcome codes, the continuous figures
+// and the prediction times (docs/evaluation.md).
+#pragma once
+
+#include <grasp/evaluation/evaluation_file.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace grasp::evaluation {
+
+struct CandidateReport {
+    std::string id;
+    std::optional<double> epsilon;  // the dataset's analytic figure, when it has one
+    bool predicted = false;         // passed the prediction stage
+    int trials = 0;
+    int successes = 0;  // trials that passed every evaluated stage
+    std::map<std::string, int> outcomes;
+};
+
+struct RateReport {
+    std::string name;  // GPSR, GRSR, GHSR, HGSR
+    std::uint64_t passed = 0;
+    std::uint64_t trials = 0;
+    Interval interval;
+};
+
+struct DatasetReport {
+    std::filesystem::path dataset;
+    std::vector<RateReport> rates;        // one per evaluated stage, each including the ones before
+    std::map<std::string, int> outcomes;  // over every trial
+    std::vector<CandidateReport> candidates;
+    std::vector<double> hold_slip_mm;                // of every trial that held
+    std::vector<double> largest_tug_g;               // of every trial that reached handling
+    std::optional<double> epsilon_rank_correlation;  // Spearman's, ε against the simulated success rate
+    double run_seconds = 0.0;  // CPU time of the trials (Run-GPT is selection's; this is the evaluation's)
+    double seconds_per_trial = 0.0;
+};
+
+struct Report {
+    std::string engine;
+    std::vector<DatasetReport> datasets;
+};
+
+struct Cancelled : std::runtime_error {
+    Cancelled() : std::runtime_error("cancelled") {}
+};
+
+// `progress(done, total)` is called once everything is read (done = 0) and after each trial; returning false
+// cancels (throws Cancelled). Throws
+// InputError for a dataset, mesh or gripper that cannot be read, naming the file (and the key).
+Report evaluate(const EvaluationFile& evaluation, const physics::Engine& engine,
+                const std::function<bool(std::size_t, std::size_t)>& progress = {});
+
+nlohmann::json to_json(const Report& report);
+
+}  // namespace grasp::evaluation

@@ -1,0 +1,36 @@
+// An evaluation file (docs/evaluation.md, "The evaluation file"): which datasets, object, gripper and stages, how many
+// randomised trials of each candidate, and the protocol's settings. Read strictly: an unknown or repeated key, a
+// number out of its range and a missing file are errors naming the file, the line and the key.
+#pragma once
+
+#include <grasp/evaluation/statistics.hpp>
+#include <grasp/evaluation/trial.hpp>
+#include <grasp/physics/convex_parts.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace grasp::evaluation {
+
+struct EvaluationFile {
+    std::filesystem::path file;
+    std::vector<std::filesystem::path> datasets;
+    std::filesystem::path mesh;  // the object's, in the datasets' object frame
+    double mesh_scale = 1.0;
+    std::filesystem::path gripper;  // a parallel-jaw description (configs/grippers/)
+    bool support = true;            // support: table (default) or none
+    Phase last_stage = Phase::handling;
+    int trials = 10;
+    std::uint64_t seed = 1;
+    double epsilon_floor = 0.0;      // a candidate's `epsilon` below it fails the prediction
+    std::size_t max_candidates = 0;  // the first N of each dataset; 0: all
+    Randomisation randomisation;
+    Protocol protocol;
+    physics::Decomposition decomposition;
+};
+
+// Relative paths resolve beside the file, or else among the shipped configs (as synthesis jobs do).
+EvaluationFile read_evaluation_file(const std::filesystem::path& file);
+
+}  // namespace grasp::evaluation

@@ -1,0 +1,223 @@
+#include <grasp/evaluation/evaluation.hpp>
+
+#include <grasp/config/plugin_config.hpp>
+#include <grasp/config/yaml_file.hpp>
+#include <grasp/dataset/io.hpp>
+#include <grasp/scene/scene_files.hpp>
+#include <grasp/sdk/parallel_jaw.hpp>
+#include <grasp/util/diagnostic.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+namespace grasp::evaluation {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::array<const char*, 4> rate_names{"GPSR", "GRSR", "GHSR", "HGSR"};
+
+[[noreturn]] void refuse(const fs::path& file, const std::string& key, const std::string& message) {
+    throw InputError({{Severity::error, {file, 0, 0}, key, message}});
+}
+
+physics::ParallelJaw gripper_of(const fs::path& file) {
+    const nlohmann::json json = config::yaml_to_json(config::load_yaml_file(file), file).json;
+    if (json.is_object() && json.contains("gripper_type") && json["gripper_type"] == 3) {
+        refuse(file, "gripper_type", "suction cups are not evaluated in physics yet (docs/evaluation.md)");
+    }
+    sdk::ParallelJaw jaw;
+    try {
+        jaw = sdk::parallel_jaw_from_json(json);
+    } catch (const std::invalid_argument& e) {
+        const std::string text = e.what();
+        const auto colon = text.find(": ");
+        refuse(file, colon == std::string::npos ? "" : text.substr(0, colon),
+               colon == std::string::npos ? text : text.substr(colon + 2));
+    }
+    physics::ParallelJaw out;
+    out.max_opening_m = jaw.stroke_max_m;
+    out.pad_thickness_m = jaw.finger_thickness_m;
+    out.pad_width_m = jaw.finger_width_m;
+    out.pad_length_m = jaw.pad_length_m;
+    out.finger_length_m = jaw.finger_length_m;
+    out.palm_size_m = Eigen::Vector3d(jaw.palm_width_m, jaw.palm_depth_m, 0.02);
+    out.force_n = jaw.force_n;
+    out.closing_speed_mps = jaw.velocity_mps;
+    return out;
+}
+
+std::optional<double> extra_number(const dataset::Candidate& candidate, const char* key) {
+    for (const dataset::ExtraKey& extra : candidate.extras) {
+        if (extra.section.empty() && extra.key == key && extra.value.IsScalar()) {
+            double value = 0.0;
+            if (config::parse_double(extra.value, value) && std::isfinite(value)) return value;
+        }
+    }
+    return std::nullopt;
+}
+
+// The grasp's opening: the dataset's `width`, else the gripper parameters' (registry layout: force, max opening,
+// approach width, width, ...).
+std::optional<double> width_of(const dataset::Candidate& candidate) {
+    if (const auto width = extra_number(candidate, "width")) return width;
+    if (candidate.gripper_parameters.size() >= 4) return candidate.gripper_parameters[3];
+    return std::nullopt;
+}
+
+std::vector<double> ranks(const std::vector<double>& values) {
+    std::vector<std::size_t> order(values.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
+    std::vector<double> rank(values.size());
+    for (std::size_t i = 0; i < order.size();) {
+        std::size_t j = i;
+        while (j + 1 < order.size() && values[order[j + 1]] == values[order[i]]) ++j;
+        for (std::size_t k = i; k <= j; ++k) rank[order[k]] = (static_cast<double>(i + j) / 2.0) + 1.0;  // ties share
+        i = j + 1;
+    }
+    return rank;
+}
+
+std::optional<double> spearman(const std::vector<double>& a, const std::vector<double>& b) {
+    if (a.size() < 3) return std::nullopt;
+    const std::vector<double> ra = ranks(a), rb = ranks(b);
+    const double n = static_cast<double>(a.size()), mean = (n + 1.0) / 2.0;
+    double covariance = 0.0, va = 0.0, vb = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        covariance += (ra[i] - mean) * (rb[i] - mean);
+        va += (ra[i] - mean) * (ra[i] - mean);
+        vb += (rb[i] - mean) * (rb[i] - mean);
+    }
+    if (va == 0.0 || vb == 0.0) return std::nullopt;
+    return covariance / std::sqrt(va * vb);
+}
+
+bool passed(Outcome outcome, Phase stage) { return outcome == Outcome::success || phase_of(outcome) > stage; }
+
+}  // namespace
+
+Report evaluate(const EvaluationFile& e, const physics::Engine& engine,
+                const std::function<bool(std::size_t, std::size_t)>& progress) {
+    const scene::Mesh mesh = scene::read_mesh(e.mesh, e.mesh_scale);
+    TrialSetup setup;
+    try {
+        setup.object.parts = physics::convex_parts(mesh.vertices, mesh.triangles, e.decomposition);
+    } catch (const std::invalid_argument& error) {
+        refuse(e.mesh, "", error.what());
+    }
+    setup.gripper = gripper_of(e.gripper);
+    setup.support = e.support;
+    setup.protocol = e.protocol;
+
+    std::vector<dataset::Dataset> datasets;
+    std::size_t total = 0;
+    for (const fs::path& file : e.datasets) {
+        datasets.push_back(dataset::load_dataset(file));
+        const std::size_t count = datasets.back().candidates.size();
+        total += (e.max_candidates ? std::min(e.max_candidates, count) : count) * static_cast<std::size_t>(e.trials);
+    }
+    Report report;
+    report.engine = engine.name();
+    std::size_t done = 0;
+    if (progress && !progress(0, total)) throw Cancelled();
+    for (std::size_t d = 0; d < datasets.size(); ++d) {
+        DatasetReport out;
+        out.dataset = e.datasets[d];
+        const auto stages = static_cast<std::size_t>(e.last_stage) + 1;
+        std::vector<std::uint64_t> passes(stages, 0);
+        std::uint64_t trials = 0;
+        std::vector<double> epsilons, success_rates;
+        const auto start = std::chrono::steady_clock::now();
+        const std::vector<dataset::Candidate>& candidates = datasets[d].candidates;
+        const std::size_t count = e.max_candidates ? std::min(e.max_candidates, candidates.size()) : candidates.size();
+        for (std::size_t i = 0; i < count; ++i) {
+            const dataset::Candidate& candidate = candidates[i];
+            if (!candidate.parent_frame_id.empty()) {
+                throw InputError({{Severity::error, candidate.source.location(), candidate.id + "/parent_frame_id",
+                                   "an evaluation takes grasps in the object's frame (parent_frame_id: \"\")"}});
+            }
+            CandidateReport c;
+            c.id = candidate.id;
+            c.epsilon = extra_number(candidate, "epsilon");
+            c.trials = e.trials;
+            const std::optional<double> width = width_of(candidate);
+            std::optional<Outcome> refused;
+            if (width && *width > setup.gripper.max_opening_m + 1e-9) refused = Outcome::outside_stroke;
+            if (!refused && e.epsilon_floor > 0.0 && (!c.epsilon || *c.epsilon < e.epsilon_floor)) {
+                refused = Outcome::below_epsilon_floor;
+            }
+            c.predicted = !refused;
+            setup.candidate_in_object = candidate.pose;
+            for (int t = 0; t < e.trials; ++t) {
+                Outcome outcome = refused.value_or(Outcome::success);
+                if (!refused && e.last_stage > Phase::prediction) {
+                    const TrialResult result = run_trial(
+                        engine, setup, draw_conditions(e.randomisation, e.seed, i, static_cast<std::uint64_t>(t)));
+                    outcome = result.outcome;
+                    if (result.hold_slip_mm) out.hold_slip_mm.push_back(*result.hold_slip_mm);
+                    if (result.reached == Phase::handling) out.largest_tug_g.push_back(result.largest_tug_g);
+                }
+                ++trials;
+                if (progress && !progress(++done, total)) throw Cancelled();
+                ++c.outcomes[name_of(outcome)];
+                ++out.outcomes[name_of(outcome)];
+                c.successes += outcome == Outcome::success;
+                for (std::size_t s = 0; s < stages; ++s) passes[s] += passed(outcome, static_cast<Phase>(s));
+            }
+            if (c.epsilon) {
+                epsilons.push_back(*c.epsilon);
+                success_rates.push_back(static_cast<double>(c.successes) / c.trials);
+            }
+            out.candidates.push_back(std::move(c));
+        }
+        out.run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        out.seconds_per_trial = trials ? out.run_seconds / static_cast<double>(trials) : 0.0;
+        for (std::size_t s = 0; s < stages; ++s) {
+            out.rates.push_back({rate_names[s], passes[s], trials, wilson_interval(passes[s], trials)});
+        }
+        out.epsilon_rank_correlation = spearman(epsilons, success_rates);
+        report.datasets.push_back(std::move(out));
+    }
+    return report;
+}
+
+nlohmann::json to_json(const Report& report) {
+    nlohmann::json out{{"engine", report.engine}, {"datasets", nlohmann::json::array()}};
+    for (const DatasetReport& d : report.datasets) {
+        nlohmann::json rates = nlohmann::json::array();
+        for (const RateReport& r : d.rates) {
+            rates.push_back({{"name", r.name},
+                             {"passed", r.passed},
+                             {"trials", r.trials},
+                             {"rate", r.trials ? static_cast<double>(r.passed) / static_cast<double>(r.trials) : 0.0},
+                             {"wilson95", {r.interval.low, r.interval.high}}});
+        }
+        nlohmann::json candidates = nlohmann::json::array();
+        for (const CandidateReport& c : d.candidates) {
+            candidates.push_back({{"id", c.id},
+                                  {"epsilon", c.epsilon ? nlohmann::json(*c.epsilon) : nlohmann::json()},
+                                  {"predicted", c.predicted},
+                                  {"trials", c.trials},
+                                  {"successes", c.successes},
+                                  {"outcomes", c.outcomes}});
+        }
+        out["datasets"].push_back(
+            {{"dataset", d.dataset.string()},
+             {"rates", rates},
+             {"outcomes", d.outcomes},
+             {"hold_slip_mm", d.hold_slip_mm},
+             {"largest_tug_g", d.largest_tug_g},
+             {"epsilon_rank_correlation",
+              d.epsilon_rank_correlation ? nlohmann::json(*d.epsilon_rank_correlation) : nlohmann::json()},
+             {"seconds", d.run_seconds},
+             {"seconds_per_trial", d.seconds_per_trial},
+             {"candidates", candidates}});
+    }
+    return out;
+}
+
+}  // namespace grasp::evaluation

@@ -1,0 +1,114 @@
+#include <grasp/evaluation/evaluation_file.hpp>
+
+#include <grasp/util/diagnostic.hpp>
+
+#include "plugin_harness.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using grasp::evaluation::read_evaluation_file;
+
+class EvaluationFileTest : public ::testing::Test {
+protected:
+    void SetUp() override { std::ofstream(folder.path() / "data.yaml") << "{}\n"; }
+
+    fs::path write(const std::string& text) {
+        const fs::path file = folder.path() / "eval.yaml";
+        std::ofstream(file) << text;
+        return file;
+    }
+
+    // Every diagnostic's text, one a line, or "accepted".
+    std::string refusal(const std::string& text) {
+        try {
+            read_evaluation_file(write(text));
+        } catch (const grasp::InputError& e) {
+            std::string all;
+            for (const auto& d : e.diagnostics()) all += d.to_string() + "\n";
+            return all;
+        }
+        return "accepted";
+    }
+
+    grasp::harness::TemporaryFolder folder;
+    const std::string valid =
+        "datasets: [data.yaml]\n"
+        "object: {mesh: scenes/support_bracket_table/support_bracket.stl, mesh_scale: 0.1}\n"
+        "gripper: grippers/robotiq_2f_85.yaml\n";
+};
+
+TEST_F(EvaluationFileTest, AShortFileTakesTheDocumentedDefaults) {
+    const auto e = read_evaluation_file(write(valid));
+    ASSERT_EQ(e.datasets.size(), 1u);
+    EXPECT_EQ(e.datasets[0], folder.path() / "data.yaml");
+    EXPECT_EQ(e.mesh.filename(), "support_bracket.stl") << "found among the shipped configs";
+    EXPECT_EQ(e.gripper.filename(), "robotiq_2f_85.yaml");
+    EXPECT_EQ(e.trials, 10);
+    EXPECT_EQ(e.seed, 1u);
+    EXPECT_TRUE(e.support);
+    EXPECT_EQ(e.last_stage, grasp::evaluation::Phase::handling);
+    EXPECT_DOUBLE_EQ(e.randomisation.friction_low, 0.2);
+    EXPECT_DOUBLE_EQ(e.randomisation.friction_high, 1.2);
+    EXPECT_DOUBLE_EQ(e.protocol.hold_s, 3.0);
+}
+
+TEST_F(EvaluationFileTest, EveryKeyIsRead) {
+    const auto e =
+        read_evaluation_file(write(valid + "support: none\nstages: [prediction, reaching, holding]\ntrials: 3\n"
+                                           "seed: 7\nepsilon_floor: 0.001\nmax_candidates: 5\nfriction: 0.5\n"
+                                           "pose_noise: {position_mm: 1, rotation_deg: 2}\n"
+                                           "holding: {lift_m: 0.05, hold_s: 1, max_slip_mm: 3}\n"
+                                           "handling: {rotation_deg: 10, tug_g: 2, tug_s: 0.2}\n"
+                                           "approach: {distance_m: 0.05}\n"));
+    EXPECT_FALSE(e.support);
+    EXPECT_EQ(e.last_stage, grasp::evaluation::Phase::holding);
+    EXPECT_FALSE(e.protocol.handling);
+    EXPECT_TRUE(e.protocol.holding);
+    EXPECT_EQ(e.trials, 3);
+    EXPECT_EQ(e.seed, 7u);
+    EXPECT_EQ(e.max_candidates, 5u);
+    EXPECT_DOUBLE_EQ(e.randomisation.friction_low, 0.5);
+    EXPECT_DOUBLE_EQ(e.randomisation.friction_high, 0.5);
+    EXPECT_DOUBLE_EQ(e.randomisation.rotation_sigma_deg, 2.0);
+    EXPECT_DOUBLE_EQ(e.protocol.lift_m, 0.05);
+    EXPECT_DOUBLE_EQ(e.protocol.tug_g, 2.0);
+    EXPECT_DOUBLE_EQ(e.protocol.approach_distance_m, 0.05);
+}
+
+TEST_F(EvaluationFileTest, MistakesAreNamedWithTheirLineAndKey) {
+    const std::string file = (folder.path() / "eval.yaml").string();
+    const std::string text = refusal(valid +
+                                     "trials: 0\n"                         // 4
+                                     "friction: [1.2, 0.2]\n"              // 5
+                                     "stages: [holding]\n"                 // 6
+                                     "holding: {hold_s: .nan, slip: 3}\n"  // 7
+                                     "support: floor\n"                    // 8
+                                     "seeds: 3\n");                        // 9
+    for (const std::string& expected :
+         {file + ":4:9: error: trials: must be from 1 to 100000",
+          file + ":5:11: error: friction: expected a friction coefficient from 0.001 to 10, or [low, high]",
+          file + ":6:9: error: stages: expected the first stages of [prediction, reaching, holding, handling]",
+          file + ":7:19: error: holding/hold_s: expected a finite number, not .nan",
+          file + ":7:25: error: holding/slip: is not an evaluation key here (lift_m, hold_s, max_slip_mm)",
+          file + ":8:10: error: support: expected table or none",
+          file + ":9:1: error: seeds: is not an evaluation key here"}) {
+        EXPECT_NE(text.find(expected), std::string::npos) << "expected: " << expected << "\nin:\n" << text;
+    }
+    EXPECT_LT(text.find(":4:9:"), text.find(":9:1:")) << "in the file's order";
+}
+
+TEST_F(EvaluationFileTest, MissingFilesAndSectionsAreNamed) {
+    const std::string text = refusal("datasets: [nowhere.yaml]\nobject: {mesh: none.stl}\n");
+    EXPECT_NE(text.find(":1:12: error: datasets/0: no such file: "), std::string::npos) << text;
+    EXPECT_NE(text.find(":2:16: error: object/mesh: no such file: "), std::string::npos) << text;
+    EXPECT_NE(text.find("error: gripper: is required"), std::string::npos) << text;
+    EXPECT_NE(refusal("datasets: []\n").find("datasets: expected a list of dataset files"), std::string::npos);
+    EXPECT_NE(refusal("[1, 2]\n").find("expected a map"), std::string::npos);
+}
+
+}  // namespace

@@ -1,0 +1,98 @@
+// grasp evaluate EVAL.yaml: the evaluation standard (docs/evaluation.md) on datasets, in physics: the four rates
+// with their intervals, the outcome codes and how ε's ranking compares with the trials'. A progress bar on a terminal;
+// Ctrl-C stops between trials and writes nothing.
+#include "commands.hpp"
+#include "terminal.hpp"
+
+#include <grasp/evaluation/evaluation.hpp>
+#include <grasp/util/atomic_file.hpp>
+#include <grasp/util/json_text.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <optional>
+
+namespace grasp::cli {
+
+namespace {
+
+void print_text(const evaluation::Report& report) {
+    for (const evaluation::DatasetReport& d : report.datasets) {
+        std::printf("%s: %zu candidates, %.2f s a trial\n", d.dataset.filename().string().c_str(), d.candidates.size(),
+                    d.seconds_per_trial);
+        for (const evaluation::RateReport& r : d.rates) {
+            const double rate = r.trials ? static_cast<double>(r.passed) / static_cast<double>(r.trials) : 0.0;
+            std::printf("  %s %5.1f %%  [%5.1f, %5.1f] (Wilson 95 %%)  %llu of %llu trials\n", r.name.c_str(),
+                        100.0 * rate, 100.0 * r.interval.low, 100.0 * r.interval.high,
+                        static_cast<unsigned long long>(r.passed), static_cast<unsigned long long>(r.trials));
+        }
+        std::printf("  outcomes:");
+        for (const auto& [code, count] : d.outcomes) std::printf(" %s %d", code.c_str(), count);
+        std::printf("\n");
+        if (d.epsilon_rank_correlation) {
+            std::printf("  epsilon against simulated success: Spearman %.2f\n", *d.epsilon_rank_correlation);
+        }
+    }
+}
+
+}  // namespace
+
+void add_evaluate_command(CLI::App& app, Globals& globals) {
+    auto* command = app.add_subcommand(
+        "evaluate",
+        "judge datasets by the evaluation standard in physics: GPSR, GRSR, GHSR, HGSR (docs/evaluation.md)");
+    struct Options {
+        std::filesystem::path config;
+        std::filesystem::path report;
+        std::optional<std::uint64_t> seed;
+        std::optional<int> trials;
+        bool json = false;
+    };
+    auto options = std::make_shared<Options>();
+    command->add_option("EVAL", options->config, "evaluation file")->required()->check(CLI::ExistingFile);
+    command->add_option("--report", options->report, "also write the report as JSON here (atomically)");
+    command->add_option("--seed", options->seed, "override the file's seed")
+        ->check(whole_number<std::uint64_t>(0, std::numeric_limits<std::int64_t>::max()));
+    command->add_option("--trials", options->trials, "override the file's trials per candidate")
+        ->check(whole_number<int>(1, 100000));
+    command->add_flag("--json", options->json, "print the report as JSON");
+    command->callback([options, &globals] {
+        evaluation::EvaluationFile file = evaluation::read_evaluation_file(options->config);
+        if (options->seed) file.seed = *options->seed;
+        if (options->trials) file.trials = *options->trials;
+        if (!options->report.empty() && is_same_file(options->report, options->config)) {
+            throw CLI::ValidationError(
+                "--report", "'" + options->report.string() + "' is the evaluation file: writing it would overwrite it");
+        }
+        const auto engine = physics::mujoco_engine();
+        const ProgressBar bar(!options->json);
+        std::optional<evaluation::Report> report;
+        try {
+            const InterruptGuard interrupt;
+            report = evaluation::evaluate(file, *engine, [&](std::size_t done, std::size_t total) {
+                if (done == 0 && !options->json) {
+                    std::printf("evaluating %zu trials in %s\n", total, engine->name().c_str());
+                    std::fflush(stdout);
+                }
+                bar.draw(total ? static_cast<double>(done) / static_cast<double>(total) : 1.0, "trials");
+                return !interrupt.requested();
+            });
+        } catch (const evaluation::Cancelled&) {
+            bar.clear();
+            std::fprintf(stderr, "grasp evaluate: cancelled; nothing was written\n");
+            globals.exit_code = 130;
+            return;
+        }
+        bar.clear();
+        const nlohmann::json json = evaluation::to_json(*report);
+        if (!options->report.empty()) write_file_atomically(options->report, json_text(json, 2) + "\n");
+        if (options->json) {
+            std::cout << json_text(json, 2) << "\n";
+        } else {
+            print_text(*report);
+        }
+        globals.exit_code = 0;
+    });
+}
+
+}  // namespace grasp::cli

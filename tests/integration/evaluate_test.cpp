@@ -1,0 +1,145 @@
+// `grasp evaluate` end to end on a box whose outcomes are known without a simulator: a grasp from above that holds,
+// one wider than the stroke (refused at prediction), one above the part (closes on nothing); the rates, the codes,
+// the report file, Ctrl-C, and bad files named with their line and key.
+#include "plugin_harness.hpp"
+
+#include <grasp/util/child_process.hpp>
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+using namespace grasp;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+void write(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
+
+// A 40 x 60 x 60 mm box centred on the origin, as an ASCII STL, wound outward.
+std::string box_stl() {
+    const double x = 0.02, y = 0.03, z = 0.03;
+    const double v[8][3] = {{-x, -y, -z}, {x, -y, -z}, {x, y, -z}, {-x, y, -z},
+                            {-x, -y, z},  {x, -y, z},  {x, y, z},  {-x, y, z}};
+    const int faces[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                              {2, 3, 7}, {2, 7, 6}, {1, 2, 6}, {1, 6, 5}, {0, 4, 7}, {0, 7, 3}};
+    std::ostringstream stl;
+    stl << "solid box\n";
+    for (const auto& f : faces) {
+        stl << " facet normal 0 0 0\n  outer loop\n";
+        for (const int k : f) stl << "   vertex " << v[k][0] << " " << v[k][1] << " " << v[k][2] << "\n";
+        stl << "  endloop\n endfacet\n";
+    }
+    return stl.str() + "endsolid box\n";
+}
+
+// Top-down grasps (approach z pointing down: the TCP turned half a turn about x), closing across the 40 mm.
+std::string candidate(int id, double z, double width, double epsilon) {
+    std::ostringstream text;
+    text << "candidate_" << id << ":\n  method: {type: 3}\n  gripper:\n    type: 1\n    parameters: [125, 0.085, "
+         << width * 1.3 << ", " << width << ", " << width * 1.3 << ", 3]\n    DOFs: []\n  parent_frame_id: \"\"\n"
+         << "  position: {x: 0, y: 0, z: " << z << "}\n  orientation: {x: 1, y: 0, z: 0, w: 0}\n"
+         << "  epsilon: " << epsilon << "\n  width: " << width << "\n";
+    return text.str();
+}
+
+class Evaluate : public ::testing::Test {
+protected:
+    void SetUp() override {
+        write(folder.path() / "box.stl", box_stl());
+        write(folder.path() / "box.dataset.yaml",
+              candidate(0, 0.01, 0.04, 0.02) + candidate(1, 0.01, 0.1, 0.03) + candidate(2, 0.13, 0.04, 0.01));
+    }
+    fs::path evaluation(const std::string& extra = "") {
+        const fs::path file = folder.path() / "eval.yaml";
+        write(file,
+              "datasets: [box.dataset.yaml]\nobject: {mesh: box.stl, mass_kg: 0.2, parts: 1}\n"
+              "gripper: grippers/robotiq_2f_85.yaml\ntrials: 2\nfriction: [0.6, 1.0]\n"
+              "stages: [prediction, reaching, holding]\n" +
+                  extra);
+        return file;
+    }
+    harness::TemporaryFolder folder;
+};
+
+TEST_F(Evaluate, TheRatesAndCodesAreWhatTheBoxsGraspsDo) {
+    const fs::path report = folder.path() / "report.json";
+    const ProcessResult r =
+        harness::run_grasp({"evaluate", evaluation().string(), "--json", "--report", report.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.standard_error;
+    const json out = json::parse(r.standard_output);
+    EXPECT_EQ(json::parse(std::ifstream(report)), out) << "the report file is what was printed";
+    EXPECT_NE(out.at("engine").get<std::string>().find("MuJoCo"), std::string::npos);
+    const json& d = out.at("datasets").at(0);
+    ASSERT_EQ(d.at("rates").size(), 3u) << "prediction, reaching, holding: no HGSR";
+    const auto rate = [&](int i, const char* name, int passed) {
+        EXPECT_EQ(d["rates"][i]["name"], name);
+        EXPECT_EQ(d["rates"][i]["passed"], passed) << name;
+        EXPECT_EQ(d["rates"][i]["trials"], 6) << name;
+        EXPECT_LE(d["rates"][i]["wilson95"][0].get<double>(), passed / 6.0);
+        EXPECT_GE(d["rates"][i]["wilson95"][1].get<double>(), passed / 6.0);
+    };
+    rate(0, "GPSR", 4);  // candidate_1 is wider than the 85 mm stroke
+    rate(1, "GRSR", 2);  // candidate_2 closes on nothing
+    rate(2, "GHSR", 2);
+    EXPECT_EQ(d["outcomes"]["SUCCESS"], 2);
+    EXPECT_EQ(d["outcomes"]["OUTSIDE_STROKE"], 2);
+    EXPECT_EQ(d["outcomes"]["NO_CONTACT"], 2);
+    EXPECT_EQ(d["candidates"][0]["successes"], 2);
+    EXPECT_EQ(d["candidates"][1]["predicted"], false);
+    EXPECT_EQ(d["hold_slip_mm"].size(), 2u);
+    // ε ranks candidate_1 first and candidate_2 last; the trials rank candidate_0 first.
+    ASSERT_TRUE(d["epsilon_rank_correlation"].is_number());
+    EXPECT_LT(d["epsilon_rank_correlation"].get<double>(), 1.0);
+
+    const ProcessResult text = harness::run_grasp({"evaluate", evaluation().string(), "--trials", "1"});
+    ASSERT_EQ(text.exit_code, 0) << text.standard_error;
+    EXPECT_NE(text.standard_output.find("GPSR  66.7 %"), std::string::npos) << text.standard_output;
+    EXPECT_NE(text.standard_output.find("NO_CONTACT 1"), std::string::npos) << text.standard_output;
+}
+
+TEST_F(Evaluate, TheSameSeedGivesTheSameReportAndAnEpsilonFloorIsAPrediction) {
+    const ProcessResult a = harness::run_grasp({"evaluate", evaluation().string(), "--json"});
+    const ProcessResult b = harness::run_grasp({"evaluate", evaluation().string(), "--json"});
+    ASSERT_EQ(a.exit_code, 0) << a.standard_error;
+    json first = json::parse(a.standard_output), second = json::parse(b.standard_output);
+    for (json* report : {&first, &second}) {
+        (*report)["datasets"][0].erase("seconds");
+        (*report)["datasets"][0].erase("seconds_per_trial");
+    }
+    EXPECT_EQ(first, second);
+    const ProcessResult floor =
+        harness::run_grasp({"evaluate", evaluation("epsilon_floor: 0.015\n").string(), "--json"});
+    ASSERT_EQ(floor.exit_code, 0) << floor.standard_error;
+    EXPECT_EQ(json::parse(floor.standard_output)["datasets"][0]["outcomes"]["BELOW_EPSILON_FLOOR"], 2);
+}
+
+TEST_F(Evaluate, ABadFileIsNamedWithItsLineAndKeyAndNothingRuns) {
+    const ProcessResult r = harness::run_grasp({"evaluate", evaluation("seed: many\n").string()});
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.standard_error.find("eval.yaml:7:7: error: seed: expected a whole number"), std::string::npos)
+        << r.standard_error;
+    const ProcessResult itself =
+        harness::run_grasp({"evaluate", evaluation().string(), "--report", (folder.path() / "eval.yaml").string()});
+    EXPECT_EQ(itself.exit_code, 2) << itself.standard_error;
+}
+
+TEST_F(Evaluate, CtrlCStopsBetweenTrialsAndWritesNothing) {
+    const fs::path report = folder.path() / "report.json";
+    ChildProcess child({harness::grasp_binary().string(), "evaluate", evaluation().string(), "--trials", "200",
+                        "--report", report.string()},
+                       ChildProcess::Options{});
+    ASSERT_TRUE(child.wait_for_line("evaluating 600 trials", std::chrono::seconds(60)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // into the first candidate's 200 trials
+    ::kill(child.pid(), SIGINT);
+    for (int i = 0; i < 300 && child.running(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ASSERT_FALSE(child.running()) << "grasp evaluate did not stop within 3 s of Ctrl-C (a trial takes 0.1 s)";
+    EXPECT_EQ(child.exit_status(), 130);
+    EXPECT_FALSE(fs::exists(report));
+}
+
+}  // namespace
