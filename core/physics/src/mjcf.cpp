@@ -103,7 +103,7 @@ void check(const ParallelJaw& jaw) {
 
 }  // namespace
 
-std::string scene(const Scene& scene, double object_density) {
+void check(const Scene& scene) {
     check(scene.object);
     check(scene.gripper);
     const Recipe& recipe = scene.recipe;
@@ -111,6 +111,11 @@ std::string scene(const Scene& scene, double object_density) {
         throw std::invalid_argument("the recipe's contact time constant must be at least two timesteps");
     }
     if (!(scene.friction > 0.0)) throw std::invalid_argument("the friction coefficient is not positive");
+}
+
+std::string scene(const Scene& scene, double object_density) {
+    check(scene);
+    const Recipe& recipe = scene.recipe;
     const ParallelJaw& jaw = scene.gripper;
     std::ostringstream xml;
     xml << "<mujoco model=\"grasp_trial\">\n<compiler angle=\"radian\"/>\n"
@@ -124,8 +129,10 @@ std::string scene(const Scene& scene, double object_density) {
     object_assets(xml, scene.object);
     xml << "<worldbody>\n";
     if (scene.support_height_m) {
-        xml << "<geom name=\"support\" type=\"plane\" pos=\"0 0 " << number(*scene.support_height_m)
-            << "\" size=\"2 2 0.01\"/>\n";
+        // In a body of its own: MuJoCo places the world body's geoms once, a fixed body's at every step, so a trial
+        // can move it on a copy of the compiled model.
+        xml << "<body name=\"" << support_body << "\" pos=\"0 0 " << number(*scene.support_height_m)
+            << "\"><geom name=\"support\" type=\"plane\" size=\"2 2 0.01\"/></body>\n";
     }
     const double palm_z = jaw.pad_length_m / 2.0 - jaw.finger_length_m - jaw.palm_size_m.z() / 2.0;
     // The hand is a free body welded to a mocap target: a mocap body has no velocity, so pads moved with it would

@@ -19,6 +19,11 @@ inline constexpr const char* right_finger_body = "right_finger";
 inline constexpr const char* left_joint = "left";
 inline constexpr const char* right_joint = "right";
 
+inline constexpr const char* support_body = "support";
+
+// Throws std::invalid_argument for what MuJoCo could not build or would build wrong, in our words.
+void check(const Scene& scene);
+
 // The whole scene. `object_density` is the object's mass over its volume (kg/m³); a box carries its mass instead.
 std::string scene(const Scene& scene, double object_density);
 

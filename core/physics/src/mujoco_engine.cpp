@@ -7,11 +7,14 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace grasp::physics {
 
@@ -45,16 +48,67 @@ ModelPointer compile(const std::string& text) {
     return model;
 }
 
+// Compiling a scene takes most of a short trial (MuJoCo computes the hull of every convex part), while trials of one
+// evaluation differ only in friction, mass and poses. So a scene is compiled once with those at canonical values, kept
+// here, and each trial gets a copy with its own values set (apply() below).
+class ModelCache {
+public:
+    ModelPointer copy_of(const std::string& text) {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        auto found =
+            std::find_if(models_.begin(), models_.end(), [&](const auto& entry) { return entry.first == text; });
+        if (found == models_.end()) {
+            if (models_.size() == capacity) models_.erase(models_.begin());
+            models_.emplace_back(text, compile(text));
+            found = models_.end() - 1;
+        }
+        return ModelPointer(mj_copyModel(nullptr, found->second.get()));
+    }
+
+private:
+    static constexpr std::size_t capacity = 4;  // the scenes of one evaluation: an object with and without support
+    std::mutex mutex_;
+    std::vector<std::pair<std::string, ModelPointer>> models_;
+};
+
 int id_of(const mjModel* model, int type, const char* name) {
     const int id = mj_name2id(model, type, name);
     if (id < 0) throw std::logic_error(std::string("MuJoCo model without ") + name);
     return id;
 }
 
+void set_free_body(mjModel* model, int body, const geometry::Pose& pose) {
+    const int qpos = model->jnt_qposadr[model->body_jntadr[body]];
+    const Eigen::Quaterniond q = pose.orientation.normalized();
+    const double values[7] = {pose.position.x(), pose.position.y(), pose.position.z(), q.w(), q.x(), q.y(), q.z()};
+    std::copy(values, values + 7, model->qpos0 + qpos);
+}
+
+// A trial's own values on a copy of the canonical model: compiled at friction 1, mass 1, poses at the origin and the
+// support at height 0, each of which scales or moves exactly.
+void apply(mjModel* model, const Scene& scene) {
+    for (int g = 0; g < model->ngeom; ++g) model->geom_friction[3 * g] = scene.friction;
+    const int object = id_of(model, mjOBJ_BODY, mjcf::object_body);
+    model->body_mass[object] *= scene.object.mass_kg;
+    for (int k = 0; k < 3; ++k) model->body_inertia[3 * object + k] *= scene.object.mass_kg;
+    set_free_body(model, object, scene.object_in_world);
+    set_free_body(model, id_of(model, mjOBJ_BODY, mjcf::hand_body), scene.hand_in_world);
+    const int target = id_of(model, mjOBJ_BODY, mjcf::hand_target_body);
+    const Eigen::Quaterniond q = scene.hand_in_world.orientation.normalized();
+    for (int k = 0; k < 3; ++k) model->body_pos[3 * target + k] = scene.hand_in_world.position[k];
+    const double quaternion[4] = {q.w(), q.x(), q.y(), q.z()};
+    std::copy(quaternion, quaternion + 4, model->body_quat + 4 * target);
+    if (scene.support_height_m) {
+        model->body_pos[3 * id_of(model, mjOBJ_BODY, mjcf::support_body) + 2] = *scene.support_height_m;
+    }
+}
+
 class MujocoSimulation final : public Simulation {
 public:
     MujocoSimulation(ModelPointer model, const Scene& scene) :
         model_(std::move(model)), data_(mj_makeData(model_.get())), max_opening_(scene.gripper.max_opening_m) {
+        mj_setConst(model_.get(), data_.get());  // the constants that follow from the masses and poses just set
+        mj_resetData(model_.get(), data_.get());
         object_ = id_of(model_.get(), mjOBJ_BODY, mjcf::object_body);
         hand_ = id_of(model_.get(), mjOBJ_BODY, mjcf::hand_body);
         left_ = id_of(model_.get(), mjOBJ_BODY, mjcf::left_finger_body);
@@ -62,6 +116,7 @@ public:
         left_q_ = model_->jnt_qposadr[id_of(model_.get(), mjOBJ_JOINT, mjcf::left_joint)];
         right_q_ = model_->jnt_qposadr[id_of(model_.get(), mjOBJ_JOINT, mjcf::right_joint)];
         mocap_ = model_->body_mocapid[id_of(model_.get(), mjOBJ_BODY, mjcf::hand_target_body)];
+        support_ = mj_name2id(model_.get(), mjOBJ_BODY, mjcf::support_body);  // -1 when there is none
         mj_forward(model_.get(), data_.get());
     }
 
@@ -112,8 +167,9 @@ public:
             contacts.left_pad |= touches(left_, object_);
             contacts.right_pad |= touches(right_, object_);
             contacts.palm_on_object |= touches(hand_, object_);
-            contacts.object_on_support |= touches(0, object_);
-            contacts.gripper_on_support |= touches(0, hand_) || touches(0, left_) || touches(0, right_);
+            contacts.object_on_support |= touches(support_, object_);
+            contacts.gripper_on_support |=
+                touches(support_, hand_) || touches(support_, left_) || touches(support_, right_);
         }
         return contacts;
     }
@@ -130,7 +186,7 @@ private:
     ModelPointer model_;
     DataPointer data_;
     double max_opening_;
-    int object_ = 0, hand_ = 0, left_ = 0, right_ = 0, mocap_ = 0;
+    int object_ = 0, hand_ = 0, left_ = 0, right_ = 0, mocap_ = 0, support_ = -1;
     int left_q_ = 0, right_q_ = 0;
 };
 
@@ -139,16 +195,28 @@ public:
     std::string name() const override { return std::string("MuJoCo ") + mj_versionString(); }
 
     std::unique_ptr<Simulation> create(const Scene& scene) const override {
-        const double density = scene.object.box_half_extents ? 0.0 : scene.object.mass_kg / volume(scene.object);
-        return std::make_unique<MujocoSimulation>(compile(mjcf::scene(scene, density)), scene);
+        Scene canonical = scene;
+        canonical.friction = 1.0;
+        canonical.object.mass_kg = 1.0;
+        canonical.object_in_world = geometry::Pose{};
+        canonical.hand_in_world = geometry::Pose{};
+        if (canonical.support_height_m) canonical.support_height_m = 0.0;
+        mjcf::check(scene);
+        const double density = scene.object.box_half_extents ? 0.0 : 1.0 / volume(scene.object);
+        ModelPointer model = cache_.copy_of(mjcf::scene(canonical, density));
+        apply(model.get(), scene);
+        return std::make_unique<MujocoSimulation>(std::move(model), scene);
     }
 
     double volume(const ObjectModel& object) const override {
-        const ModelPointer alone = compile(mjcf::object_alone(object));  // at density 1, its mass is its volume
+        const ModelPointer alone = cache_.copy_of(mjcf::object_alone(object));  // at density 1, its mass is its volume
         const double volume = alone->body_mass[id_of(alone.get(), mjOBJ_BODY, mjcf::object_body)];
         if (!(volume > 0.0)) throw std::invalid_argument("the object's convex parts enclose no volume");
         return volume;
     }
+
+private:
+    mutable ModelCache cache_;
 };
 
 }  // namespace
