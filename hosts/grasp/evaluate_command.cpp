@@ -46,6 +46,7 @@ void add_evaluate_command(CLI::App& app, Globals& globals) {
         std::filesystem::path report;
         std::optional<std::uint64_t> seed;
         std::optional<int> trials;
+        std::vector<std::filesystem::path> datasets;
         bool json = false;
     };
     auto options = std::make_shared<Options>();
@@ -55,9 +56,11 @@ void add_evaluate_command(CLI::App& app, Globals& globals) {
         ->check(whole_number<std::uint64_t>(0, std::numeric_limits<std::int64_t>::max()));
     command->add_option("--trials", options->trials, "override the file's trials per candidate")
         ->check(whole_number<int>(1, 100000));
+    command->add_option("--dataset", options->datasets, "judge this dataset instead of the file's (repeatable)")
+        ->check(CLI::ExistingFile);
     command->add_flag("--json", options->json, "print the report as JSON");
     command->callback([options, &globals] {
-        evaluation::EvaluationFile file = evaluation::read_evaluation_file(options->config);
+        evaluation::EvaluationFile file = evaluation::read_evaluation_file(options->config, options->datasets);
         if (options->seed) file.seed = *options->seed;
         if (options->trials) file.trials = *options->trials;
         if (!options->report.empty() && is_same_file(options->report, options->config)) {

@@ -118,6 +118,32 @@ TEST_F(Evaluate, TheSameSeedGivesTheSameReportAndAnEpsilonFloorIsAPrediction) {
     EXPECT_EQ(json::parse(floor.standard_output)["datasets"][0]["outcomes"]["BELOW_EPSILON_FLOOR"], 2);
 }
 
+// A shipped evaluation names the dataset its synthesis job writes; --dataset judges another, and a part without a
+// mass weighs as water.
+TEST_F(Evaluate, DatasetsGivenOnTheCommandLineReplaceTheFilesAndAPartWeighsAsWater) {
+    const fs::path file = folder.path() / "shipped.yaml";
+    write(file,
+          "datasets: [not_made_yet.dataset.yaml]\nobject: {mesh: box.stl, parts: 1}\n"
+          "gripper: grippers/robotiq_2f_85.yaml\ntrials: 1\nstages: [prediction, reaching]\n");
+    const ProcessResult missing = harness::run_grasp({"evaluate", file.string()});
+    EXPECT_EQ(missing.exit_code, 1);
+    EXPECT_NE(missing.standard_error.find(":1:12: error: datasets/0: no such file: "), std::string::npos)
+        << missing.standard_error;
+    const ProcessResult r = harness::run_grasp(
+        {"evaluate", file.string(), "--dataset", (folder.path() / "box.dataset.yaml").string(), "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.standard_error;
+    const json d = json::parse(r.standard_output)["datasets"][0];
+    EXPECT_EQ(d["rates"][1]["name"], "GRSR");
+    EXPECT_EQ(d["rates"][1]["passed"], 1) << "the 72 g box (water's density) is closed on from above";
+    write(folder.path() / "open.stl",
+          "solid open\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n"
+          "   vertex 0.1 0 0\n   vertex 0 0.1 0\n  endloop\n endfacet\nendsolid open\n");
+    write(file, "datasets: [box.dataset.yaml]\nobject: {mesh: open.stl}\ngripper: grippers/robotiq_2f_85.yaml\n");
+    const ProcessResult open = harness::run_grasp({"evaluate", file.string()});
+    EXPECT_EQ(open.exit_code, 1);
+    EXPECT_NE(open.standard_error.find("object/mass_kg: is needed"), std::string::npos) << open.standard_error;
+}
+
 TEST_F(Evaluate, ABadFileIsNamedWithItsLineAndKeyAndNothingRuns) {
     const ProcessResult r = harness::run_grasp({"evaluate", evaluation("seed: many\n").string()});
     EXPECT_EQ(r.exit_code, 1);

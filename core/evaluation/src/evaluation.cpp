@@ -3,6 +3,7 @@
 #include <grasp/config/plugin_config.hpp>
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/dataset/io.hpp>
+#include <grasp/geometry/mesh_surface.hpp>
 #include <grasp/scene/scene_files.hpp>
 #include <grasp/sdk/parallel_jaw.hpp>
 #include <grasp/util/diagnostic.hpp>
@@ -103,6 +104,14 @@ bool passed(Outcome outcome, Phase stage) { return outcome == Outcome::success |
 Report evaluate(const EvaluationFile& e, const physics::Engine& engine,
                 const std::function<bool(std::size_t, std::size_t)>& progress) {
     const scene::Mesh mesh = scene::read_mesh(e.mesh, e.mesh_scale);
+    Randomisation randomisation = e.randomisation;
+    if (!e.mass_given) {
+        const double volume = geometry::MeshSurface(mesh.vertices, mesh.triangles).volume();
+        if (!(volume > 0.0)) {
+            refuse(e.file, "object/mass_kg", "is needed: the mesh is not closed, so it has no volume to weigh");
+        }
+        randomisation.mass_low_kg = randomisation.mass_high_kg = 1000.0 * volume;  // water's density
+    }
     TrialSetup setup;
     try {
         setup.object.parts = physics::convex_parts(mesh.vertices, mesh.triangles, e.decomposition);
@@ -156,7 +165,7 @@ Report evaluate(const EvaluationFile& e, const physics::Engine& engine,
                 Outcome outcome = refused.value_or(Outcome::success);
                 if (!refused && e.last_stage > Phase::prediction) {
                     const TrialResult result = run_trial(
-                        engine, setup, draw_conditions(e.randomisation, e.seed, i, static_cast<std::uint64_t>(t)));
+                        engine, setup, draw_conditions(randomisation, e.seed, i, static_cast<std::uint64_t>(t)));
                     outcome = result.outcome;
                     if (result.hold_slip_mm) out.hold_slip_mm.push_back(*result.hold_slip_mm);
                     if (result.reached == Phase::handling) out.largest_tug_g.push_back(result.largest_tug_g);

@@ -139,7 +139,7 @@ Section section(Section& parent, const std::string& key, const std::string& pref
 
 }  // namespace
 
-EvaluationFile read_evaluation_file(const fs::path& file) {
+EvaluationFile read_evaluation_file(const fs::path& file, const std::vector<fs::path>& datasets_instead) {
     const YAML::Node root = config::load_yaml_file(file);
     std::vector<Diagnostic> diagnostics;
     EvaluationFile e;
@@ -151,7 +151,9 @@ EvaluationFile read_evaluation_file(const fs::path& file) {
     Section top(root, "", file, diagnostics);
 
     const YAML::Node datasets = top.take("datasets");
-    if (!datasets || !datasets.IsSequence() || datasets.size() == 0) {
+    if (!datasets_instead.empty()) {
+        e.datasets = datasets_instead;
+    } else if (!datasets || !datasets.IsSequence() || datasets.size() == 0) {
         top.error(datasets, "datasets", "expected a list of dataset files");
     } else {
         for (std::size_t i = 0; i < datasets.size(); ++i) {
@@ -168,6 +170,7 @@ EvaluationFile read_evaluation_file(const fs::path& file) {
     if (!object.valid()) top.error(root, "object", "is required: {mesh, mesh_scale, mass_kg}");
     e.mesh = object.valid() ? object.path("mesh", true) : fs::path();
     e.mesh_scale = object.number("mesh_scale", 1.0, 1e-6, 1000.0, "from 0.000001 to 1000 (model units to metres)");
+    e.mass_given = object.valid() && object.node()["mass_kg"] && !object.node()["mass_kg"].IsNull();
     const auto mass = object.range("mass_kg", {0.1, 0.1}, 1e-4, 1000.0, "a mass from 0.0001 to 1000 kg");
     e.randomisation.mass_low_kg = mass.first;
     e.randomisation.mass_high_kg = mass.second;

@@ -18,6 +18,7 @@ struct EvaluationFile {
     std::vector<std::filesystem::path> datasets;
     std::filesystem::path mesh;  // the object's, in the datasets' object frame
     double mesh_scale = 1.0;
+    bool mass_given = false;        // else the mass is water's density × the mesh's volume
     std::filesystem::path gripper;  // a parallel-jaw description (configs/grippers/)
     bool support = true;            // support: table (default) or none
     Phase last_stage = Phase::handling;
@@ -30,7 +31,9 @@ struct EvaluationFile {
     physics::Decomposition decomposition;
 };
 
-// Relative paths resolve beside the file, or else among the shipped configs (as synthesis jobs do).
-EvaluationFile read_evaluation_file(const std::filesystem::path& file);
+// Relative paths resolve beside the file, or else among the shipped configs (as synthesis jobs do). Datasets given
+// here replace the file's, which then need not exist.
+EvaluationFile read_evaluation_file(const std::filesystem::path& file,
+                                    const std::vector<std::filesystem::path>& datasets_instead = {});
 
 }  // namespace grasp::evaluation

@@ -1,0 +1,17 @@
+# grasp evaluate configs/evaluation/rod_hgpc_antipodal.yaml (docs/evaluation.md)
+# The dataset of configs/synthesis/rod_hgpc_antipodal.yaml (run grasp synth on it first, or pass --dataset FILE):
+# trimesh's unitless cylinder (2 x 2 x 8) scaled to a 24 mm rod, 96 mm long, with the HGPC-16-A-like pneumatic gripper (20-30 mm jaws).
+# The part floats (support: none), as in GraspDataGen's protocol: synthesis knows nothing of a table, so this judges
+# the grasps themselves; support: table adds the table a cell would have. The mass is water's density × the volume.
+datasets: [../synthesis/rod_hgpc_antipodal.dataset.yaml]
+object: {mesh: meshes/cylinder.stl, mesh_scale: 0.012}
+gripper: grippers/hgpc_16_a_like.yaml
+support: none
+stages: [prediction, reaching, holding, handling]
+max_candidates: 20        # the first 20 (synthesis writes them in sampling order, not by quality)
+trials: 5
+seed: 1
+friction: [0.2, 1.2]      # graspnetAPI's range
+pose_noise: {position_mm: 1.0, rotation_deg: 1.0}
+holding: {lift_m: 0.10, hold_s: 3.0, max_slip_mm: 5.0}
+handling: {rotation_deg: 30, tug_g: 1.0, tug_s: 0.5}
