@@ -61,8 +61,8 @@ std::optional<double> extra_number(const dataset::Candidate& candidate, const ch
     return std::nullopt;
 }
 
-// The grasp's opening: the dataset's `width`, else the gripper parameters' (registry layout: force, max opening,
-// approach width, width, ...).
+// The grasp's opening: the dataset's `width`, else the gripper parameters' (registry layout: force, velocity,
+// pre-grasp width, grasp width, ...).
 std::optional<double> width_of(const dataset::Candidate& candidate) {
     if (const auto width = extra_number(candidate, "width")) return width;
     if (candidate.gripper_parameters.size() >= 4) return candidate.gripper_parameters[3];
@@ -161,6 +161,11 @@ Report evaluate(const EvaluationFile& e, const physics::Engine& engine,
             }
             c.predicted = !refused;
             setup.candidate_in_object = candidate.pose;
+            // The registry's parallel-jaw layout: force, velocity, pre-grasp width, grasp width, ...
+            setup.pre_grasp_opening_m.reset();
+            if (candidate.gripper_parameters.size() >= 3 && candidate.gripper_parameters[2] > 0.0) {
+                setup.pre_grasp_opening_m = std::min(candidate.gripper_parameters[2], setup.gripper.max_opening_m);
+            }
             for (int t = 0; t < e.trials; ++t) {
                 Outcome outcome = refused.value_or(Outcome::success);
                 if (!refused && e.last_stage > Phase::prediction) {

@@ -81,6 +81,7 @@ public:
         grasp_ = setup.object_in_world * setup.candidate_in_object;  // where it is thought to be
         scene.hand_in_world = translated(grasp_, {0, 0, -setup.protocol.approach_distance_m});
         scene.friction = conditions.friction;
+        scene.opening_m = setup.pre_grasp_opening_m;
         if (setup.support) support_ = lowest_z(setup.object, scene.object_in_world);
         scene.support_height_m = support_;
         scene.recipe = setup.recipe;

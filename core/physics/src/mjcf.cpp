@@ -68,14 +68,15 @@ void check(const ObjectModel& object) {
     if (!(object.mass_kg > 0.0)) throw std::invalid_argument("the object's mass is not positive");
 }
 
-void finger(std::ostringstream& xml, const ParallelJaw& jaw, bool left, double damping) {
+// The fingers' stops are as stiff as contacts: MuJoCo's default lets a 20 N opening force push 7 mm past one.
+void finger(std::ostringstream& xml, const ParallelJaw& jaw, bool left, double damping, double limit_time_constant_s) {
     const double side = left ? -1.0 : 1.0;
     const double x = side * (jaw.max_opening_m + jaw.pad_thickness_m) / 2.0;
     const std::string name = left ? left_finger_body : right_finger_body;
     xml << "<body name=\"" << name << "\" pos=\"" << number(x) << " 0 0\">"
         << "<joint name=\"" << (left ? left_joint : right_joint) << "\" type=\"slide\" axis=\"" << number(-side)
         << " 0 0\" limited=\"true\" range=\"0 " << number(jaw.max_opening_m / 2.0) << "\" damping=\"" << number(damping)
-        << "\"/>"
+        << "\" solreflimit=\"" << number(limit_time_constant_s) << " 1\"/>"
         << "<geom name=\"" << name << "_pad\" type=\"box\" size=\"" << number(jaw.pad_thickness_m / 2.0) << " "
         << number(jaw.pad_width_m / 2.0) << " " << number(jaw.pad_length_m / 2.0) << "\" mass=\""
         << number(jaw.finger_mass_kg) << "\"/>";
@@ -142,8 +143,8 @@ std::string scene(const Scene& scene, double object_density) {
         << "<geom name=\"palm\" type=\"box\" pos=\"0 0 " << number(palm_z) << "\" size=\""
         << triple(jaw.palm_size_m / 2.0) << "\" mass=\"" << number(hand_mass_kg) << "\"/>";
     const double damping = jaw.force_n / jaw.closing_speed_mps;
-    finger(xml, jaw, true, damping);
-    finger(xml, jaw, false, damping);
+    finger(xml, jaw, true, damping, recipe.contact_time_constant_s);
+    finger(xml, jaw, false, damping, recipe.contact_time_constant_s);
     xml << "</body>\n<body name=\"" << object_body << "\" " << pose_attributes(scene.object_in_world)
         << "><freejoint/>";
     object_geoms(xml, scene.object,

@@ -98,6 +98,16 @@ void apply(mjModel* model, const Scene& scene) {
     for (int k = 0; k < 3; ++k) model->body_pos[3 * target + k] = scene.hand_in_world.position[k];
     const double quaternion[4] = {q.w(), q.x(), q.y(), q.z()};
     std::copy(quaternion, quaternion + 4, model->body_quat + 4 * target);
+    if (scene.opening_m) {
+        // The fingers start at the opening and cannot open past it: each joint's lower limit is its start.
+        const double travel =
+            std::clamp((scene.gripper.max_opening_m - *scene.opening_m) / 2.0, 0.0, scene.gripper.max_opening_m / 2.0);
+        for (const char* name : {mjcf::left_joint, mjcf::right_joint}) {
+            const int joint = id_of(model, mjOBJ_JOINT, name);
+            model->jnt_range[2 * joint] = travel;
+            model->qpos0[model->jnt_qposadr[joint]] = travel;
+        }
+    }
     if (scene.support_height_m) {
         model->body_pos[3 * id_of(model, mjOBJ_BODY, mjcf::support_body) + 2] = *scene.support_height_m;
     }

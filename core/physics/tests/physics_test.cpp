@@ -115,6 +115,21 @@ TEST(Physics, ContactsSayWhatTouchesWhat) {
     EXPECT_TRUE(simulation->contacts().gripper_on_support) << "the pads pushed into the table";
 }
 
+// A gripper pre-shaped to a candidate's pre-grasp width starts there, does not open past it, and still closes.
+TEST(Physics, FingersStartAtTheirOpeningAndCloseFromIt) {
+    Scene scene = pinch(0.8, 20.0, 0.2);
+    scene.hand_in_world.position.z() = 0.2;
+    scene.opening_m = 0.05;
+    auto simulation = grasp::physics::mujoco_engine()->create(scene);
+    EXPECT_NEAR(simulation->opening_m(), 0.05, 1e-9);
+    simulation->grip(-20.0);
+    simulation->step(0.3);
+    EXPECT_NEAR(simulation->opening_m(), 0.05, 5e-4) << "opened past its pre-grasp width (a stop gives 0.3 mm at 20 N)";
+    simulation->grip(20.0);
+    simulation->step(0.5);
+    EXPECT_LT(simulation->opening_m(), 0.01) << "closed on nothing";
+}
+
 TEST(Physics, AScenesThatCannotBeBuiltAreRefusedWithTheReason) {
     const auto engine = grasp::physics::mujoco_engine();
     EXPECT_NE(engine->name().find("MuJoCo 2."), std::string::npos) << engine->name();

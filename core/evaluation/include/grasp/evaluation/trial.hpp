@@ -59,9 +59,10 @@ struct Conditions {
 };
 
 struct TrialSetup {
-    physics::ObjectModel object;         // its mass is replaced by the conditions'
-    geometry::Pose object_in_world;      // where the object is thought to be; it rests on the support there
-    geometry::Pose candidate_in_object;  // the grasp: the TCP in the object's frame
+    physics::ObjectModel object;                // its mass is replaced by the conditions'
+    geometry::Pose object_in_world;             // where the object is thought to be; it rests on the support there
+    geometry::Pose candidate_in_object;         // the grasp: the TCP in the object's frame
+    std::optional<double> pre_grasp_opening_m;  // the candidate's pre-grasp width; else the gripper opens fully
     physics::ParallelJaw gripper;
     bool support = true;  // a table under the object; without one it floats, gravity off until the grasp is closed
     physics::Recipe recipe;

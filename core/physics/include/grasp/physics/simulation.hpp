@@ -59,8 +59,9 @@ struct Scene {
     ObjectModel object;
     geometry::Pose object_in_world;
     ParallelJaw gripper;
-    geometry::Pose hand_in_world;            // the TCP
-    double friction = 0.8;                   // one coefficient for every surface (pads, object, support)
+    geometry::Pose hand_in_world;     // the TCP
+    std::optional<double> opening_m;  // the fingers' opening before they close (a pre-grasp width), else fully open
+    double friction = 0.8;            // one coefficient for every surface (pads, object, support)
     std::optional<double> support_height_m;  // a horizontal plane under the object, or none: it floats
     Recipe recipe;
 };
