@@ -1,7 +1,9 @@
-// The configuration files users write: a post-processing pipeline, a selection cascade, a synthesis job and
-// graspd.yaml (the first byte picks which, the rest is the file). Each reader must end in a value or an
-// InputError naming the file; any other exception is a finding (a raw yaml-cpp or json error reaching the user).
+// The configuration files users write: a post-processing pipeline, a selection cascade, a synthesis job,
+// graspd.yaml and an evaluation file (the first byte picks which, the rest is the file). Each reader must end in a
+// value or an InputError naming the file; any other exception is a finding (a raw yaml-cpp or json error reaching the
+// user).
 #include <grasp/daemon/config.hpp>
+#include <grasp/evaluation/evaluation_file.hpp>
 #include <grasp/postprocess/pipeline.hpp>
 #include <grasp/selection/selector.hpp>
 #include <grasp/synthesis/synthesis_job.hpp>
@@ -33,7 +35,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         .write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
     static const grasp::plugins::Catalog no_plugins;
     try {
-        switch (data[0] % 4) {
+        switch (data[0] %
+                5) {  // 5, not 4, when the evaluation file came: the corpus' first bytes (0-3) kept their reader
         case 0:
             grasp::postprocess::load_pipeline(file, no_plugins);
             break;
@@ -42,6 +45,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
             break;
         case 2:
             grasp::synthesis::load_job(file, no_plugins);
+            break;
+        case 4:
+            grasp::evaluation::read_evaluation_file(file);
             break;
         default:
             grasp::daemon::load_daemon_config(file, no_plugins);
