@@ -99,13 +99,12 @@ void apply(mjModel* model, const Scene& scene) {
     const double quaternion[4] = {q.w(), q.x(), q.y(), q.z()};
     std::copy(quaternion, quaternion + 4, model->body_quat + 4 * target);
     if (scene.opening_m) {
-        // The fingers start at the opening and cannot open past it: each joint's lower limit is its start.
+        // The fingers cannot open past the opening: each joint's lower limit is where it starts (MujocoSimulation).
+        // A slide joint's qpos0 is its reference, not its start: moving it would move the finger's zero instead.
         const double travel =
             std::clamp((scene.gripper.max_opening_m - *scene.opening_m) / 2.0, 0.0, scene.gripper.max_opening_m / 2.0);
         for (const char* name : {mjcf::left_joint, mjcf::right_joint}) {
-            const int joint = id_of(model, mjOBJ_JOINT, name);
-            model->jnt_range[2 * joint] = travel;
-            model->qpos0[model->jnt_qposadr[joint]] = travel;
+            model->jnt_range[2 * id_of(model, mjOBJ_JOINT, name)] = travel;
         }
     }
     if (scene.support_height_m) {
@@ -119,6 +118,10 @@ public:
         model_(std::move(model)), data_(mj_makeData(model_.get())), max_opening_(scene.gripper.max_opening_m) {
         mj_setConst(model_.get(), data_.get());  // the constants that follow from the masses and poses just set
         mj_resetData(model_.get(), data_.get());
+        for (const char* name : {mjcf::left_joint, mjcf::right_joint}) {  // at their lower limits: the opening
+            const int joint = id_of(model_.get(), mjOBJ_JOINT, name);
+            data_->qpos[model_->jnt_qposadr[joint]] = model_->jnt_range[2 * joint];
+        }
         object_ = id_of(model_.get(), mjOBJ_BODY, mjcf::object_body);
         hand_ = id_of(model_.get(), mjOBJ_BODY, mjcf::hand_body);
         left_ = id_of(model_.get(), mjOBJ_BODY, mjcf::left_finger_body);

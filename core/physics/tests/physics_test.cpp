@@ -128,6 +128,18 @@ TEST(Physics, FingersStartAtTheirOpeningAndCloseFromIt) {
     simulation->grip(20.0);
     simulation->step(0.5);
     EXPECT_LT(simulation->opening_m(), 0.01) << "closed on nothing";
+
+    // Around the 40 mm box, 1.5 mm clear of each side: the pads stop on it. (A start set through the joints'
+    // reference, qpos0, read as the opening but left the fingers fully open, and they stopped on their limits.)
+    scene.hand_in_world.position.z() = 0.0;
+    scene.opening_m = 0.043;
+    simulation = grasp::physics::mujoco_engine()->create(scene);
+    simulation->set_gravity(false);
+    simulation->grip(20.0);
+    simulation->step(0.3);
+    const auto contacts = simulation->contacts();
+    EXPECT_TRUE(contacts.left_pad && contacts.right_pad);
+    EXPECT_NEAR(simulation->opening_m(), 0.04, 1e-3);
 }
 
 TEST(Physics, AScenesThatCannotBeBuiltAreRefusedWithTheReason) {
