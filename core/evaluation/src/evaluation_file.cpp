@@ -102,12 +102,8 @@ public:
     }
 
     fs::path existing(const YAML::Node& at, const std::string& key, const std::string& text) {
-        const fs::path given(text);
-        fs::path found = given.is_absolute() ? given : (file_.parent_path() / given).lexically_normal();
+        const fs::path found = installation::beside_or_shipped(file_, text);
         std::error_code e;
-        if (!given.is_absolute() && !fs::exists(found, e) && fs::exists(installation::configs_dir() / given, e)) {
-            found = (installation::configs_dir() / given).lexically_normal();
-        }
         if (!fs::is_regular_file(found, e)) {
             error(at, key, "no such file: " + found.string());
             return {};

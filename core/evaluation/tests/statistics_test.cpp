@@ -31,12 +31,18 @@ TEST(Statistics, TheWilsonIntervalMatchesItsClosedFormAndStaysInsideZeroToOne) {
     EXPECT_THROW(wilson_interval(3, 2), std::invalid_argument);
 }
 
-TEST(Statistics, ATrialsDrawsDependOnlyOnTheSeedTheCandidateAndTheTrial) {
+// Friction 0.2-1.2 (the default), σ 2 mm and 3°, mass 0.2-0.4 kg.
+Randomisation spread() {
     Randomisation r;
     r.position_sigma_mm = 2.0;
     r.rotation_sigma_deg = 3.0;
     r.mass_low_kg = 0.2;
     r.mass_high_kg = 0.4;
+    return r;
+}
+
+TEST(Statistics, ATrialsDrawsDependOnlyOnTheSeedTheCandidateAndTheTrial) {
+    const Randomisation r = spread();
     const auto a = draw_conditions(r, 1, 7, 3);
     const auto again = draw_conditions(r, 1, 7, 3);
     EXPECT_EQ(a.friction, again.friction);
@@ -50,11 +56,7 @@ TEST(Statistics, ATrialsDrawsDependOnlyOnTheSeedTheCandidateAndTheTrial) {
 
 // Over many draws each quantity has the distribution docs/evaluation.md gives it.
 TEST(Statistics, TheDrawsHaveTheirDistributions) {
-    Randomisation r;
-    r.position_sigma_mm = 2.0;
-    r.rotation_sigma_deg = 3.0;
-    r.mass_low_kg = 0.2;
-    r.mass_high_kg = 0.4;
+    const Randomisation r = spread();
     const int n = 20000;
     double friction_sum = 0.0, friction_min = 10.0, friction_max = -1.0, mass_sum = 0.0;
     double x_sum = 0.0, x_squares = 0.0, angle_squares = 0.0;

@@ -106,17 +106,7 @@ private:
         }
     }
 
-    // Beside this file, or else among the shipped configs (scenes/..., grippers/...).
-    fs::path beside(const std::string& text) const {
-        const fs::path given(text);
-        if (given.is_absolute()) return given;
-        const fs::path local = (file_.parent_path() / given).lexically_normal();
-        std::error_code e;
-        if (!fs::exists(local, e) && fs::exists(installation::configs_dir() / given, e)) {
-            return (installation::configs_dir() / given).lexically_normal();
-        }
-        return local;
-    }
+    fs::path beside(const std::string& text) const { return installation::beside_or_shipped(file_, text); }
 
     fs::path path(const YAML::Node& root, const std::string& key, bool required) {
         const YAML::Node node = root[key];

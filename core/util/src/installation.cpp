@@ -18,6 +18,17 @@ std::filesystem::path probe_helper() { return prefix() / "libexec" / "grasp" / "
 
 std::filesystem::path configs_dir() { return prefix() / "share" / "grasp" / "configs"; }
 
+std::filesystem::path beside_or_shipped(const std::filesystem::path& file, const std::string& text) {
+    const std::filesystem::path given(text);
+    if (given.is_absolute()) return given;
+    const std::filesystem::path local = (file.parent_path() / given).lexically_normal();
+    std::error_code e;
+    if (!std::filesystem::exists(local, e) && std::filesystem::exists(configs_dir() / given, e)) {
+        return (configs_dir() / given).lexically_normal();
+    }
+    return local;
+}
+
 std::filesystem::path helper_program(const std::string& name) {
     const auto libexec = prefix() / "libexec" / "grasp" / name;
     return std::filesystem::exists(libexec) ? libexec : prefix() / "bin" / name;

@@ -13,6 +13,9 @@ std::filesystem::path prefix();
 std::filesystem::path builtin_plugin_dir();
 std::filesystem::path probe_helper();
 std::filesystem::path configs_dir();
+// A path a configuration file names: as written when absolute, else beside `file`, or else among the shipped
+// configs when only they have it (meshes/..., grippers/...).
+std::filesystem::path beside_or_shipped(const std::filesystem::path& file, const std::string& text);
 // A program shipped with grasp (tracker-sim, graspd, handler-tool-twin ...): <prefix>/libexec/grasp or <prefix>/bin.
 std::filesystem::path helper_program(const std::string& name);
 // The handler tool's firmware ELF: <prefix>/share/grasp/firmware, or <prefix>/firmware in the build tree.
