@@ -124,8 +124,17 @@ private:
         }
         const Eigen::Vector3d before = simulation_->object_pose().position;
         simulation_->grip(setup_.gripper.force_n);
-        simulation_->step(p.close_s);
-        const physics::Contacts c = simulation_->contacts();
+        // A convex mesh's contact with a pad comes and goes from one step to the next while it holds: the pads
+        // count as touching when they touched in the closing's last 50 ms.
+        const double settle = std::min(p.close_s, 0.05);
+        simulation_->step(p.close_s - settle);
+        physics::Contacts c;
+        for (long i = 0, steps = std::max(1L, std::lround(settle / dt())); i < steps; ++i) {
+            simulation_->step(dt());
+            const physics::Contacts now = simulation_->contacts();
+            c.left_pad |= now.left_pad;
+            c.right_pad |= now.right_pad;
+        }
         result.close_shift_mm = (simulation_->object_pose().position - before).norm() * 1e3;
         if (!c.left_pad && !c.right_pad) return fail(result, Outcome::no_contact);
         if (!c.left_pad || !c.right_pad) return fail(result, Outcome::one_pad);
@@ -218,10 +227,11 @@ private:
         return true;
     }
 
-    // False once the object has slipped past the limit or left both pads; then the time to drop is noted.
+    // False once the object has slipped past the limit in the hand; then the time to drop is noted. Judged by the
+    // slip alone: a dropped part is past the limit within tens of milliseconds, while a mesh's pad contacts flicker
+    // from step to step as it is held.
     bool still_held(TrialResult& result) {
-        const physics::Contacts c = simulation_->contacts();
-        if ((c.left_pad || c.right_pad) && slip_mm() <= setup_.protocol.max_slip_mm) return true;
+        if (slip_mm() <= setup_.protocol.max_slip_mm) return true;
         result.time_to_drop_s = simulation_->time() - lift_start_;
         return false;
     }

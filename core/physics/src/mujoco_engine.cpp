@@ -172,7 +172,11 @@ public:
         Contacts contacts;
         for (int i = 0; i < data_->ncon; ++i) {
             const mjContact& contact = data_->contact[i];
-            if (contact.dist > 0.0) continue;  // within the margin, not touching
+            // Touching: overlapping, or carrying a force. A convex mesh held by a pad sits a hair apart (dist > 0)
+            // while its contact carries the grip, which dist alone read as "dropped".
+            mjtNum force[6];
+            mj_contactForce(model_.get(), data_.get(), i, force);
+            if (contact.dist > 0.0 && !(force[0] > 0.0)) continue;
             const int a = model_->geom_bodyid[contact.geom1], b = model_->geom_bodyid[contact.geom2];
             const auto touches = [&](int first, int second) {
                 return (a == first && b == second) || (a == second && b == first);
