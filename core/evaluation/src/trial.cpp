@@ -21,13 +21,22 @@ Pose translated(const Pose& pose, const Eigen::Vector3d& in_pose_frame) {
     return pose * Pose{in_pose_frame, Eigen::Quaterniond::Identity()};
 }
 
+// The eight corners of a box of these half extents about `centre`.
+std::array<Eigen::Vector3d, 8> box_corners(const Eigen::Vector3d& centre, const Eigen::Vector3d& half) {
+    std::array<Eigen::Vector3d, 8> corners;
+    for (int corner = 0; corner < 8; ++corner) {
+        const Eigen::Vector3d sign((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1, (corner & 4) ? 1 : -1);
+        corners[static_cast<std::size_t>(corner)] = centre + sign.cwiseProduct(half);
+    }
+    return corners;
+}
+
 double lowest_z(const physics::ObjectModel& object, const Pose& pose) {
     double lowest = std::numeric_limits<double>::infinity();
     const Eigen::Isometry3d transform = pose.isometry();
     if (object.box_half_extents) {
-        for (int corner = 0; corner < 8; ++corner) {
-            const Eigen::Vector3d sign((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1, (corner & 4) ? 1 : -1);
-            lowest = std::min(lowest, (transform * sign.cwiseProduct(*object.box_half_extents)).z());
+        for (const Eigen::Vector3d& corner : box_corners(Eigen::Vector3d::Zero(), *object.box_half_extents)) {
+            lowest = std::min(lowest, (transform * corner).z());
         }
     }
     for (const physics::ConvexPart& part : object.parts) {
@@ -36,14 +45,14 @@ double lowest_z(const physics::ObjectModel& object, const Pose& pose) {
     return lowest;
 }
 
-// MuJoCo makes no contacts between the kinematic hand's palm and the fixed support, so the palm is checked here.
+// Whether the palm reaches below the support's plane at this TCP. Written when the hand was a mocap body, whose palm
+// MuJoCo never collides with the fixed support; the welded hand's palm is in the contact list now, so this is a
+// second, exact check beside it, kept until dropping it is measured not to change any outcome.
 bool palm_below(const physics::ParallelJaw& jaw, const Pose& tcp, double height) {
     const double palm_z = jaw.pad_length_m / 2.0 - jaw.finger_length_m - jaw.palm_size_m.z() / 2.0;
     const Eigen::Isometry3d transform = tcp.isometry();
-    for (int corner = 0; corner < 8; ++corner) {
-        const Eigen::Vector3d sign((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1, (corner & 4) ? 1 : -1);
-        const Eigen::Vector3d local = Eigen::Vector3d(0, 0, palm_z) + sign.cwiseProduct(jaw.palm_size_m / 2.0);
-        if ((transform * local).z() < height) return true;
+    for (const Eigen::Vector3d& corner : box_corners(Eigen::Vector3d(0, 0, palm_z), jaw.palm_size_m / 2.0)) {
+        if ((transform * corner).z() < height) return true;
     }
     return false;
 }
