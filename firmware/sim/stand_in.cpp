@@ -82,6 +82,7 @@ void StandIn::read_lines() {
             std::lock_guard<std::mutex> lock(mutex_);
             if (kind == "PTY") {
                 words >> pty_;
+                ++pty_offers_;
             } else if (kind == "OUT") {
                 std::string name;
                 int level = 0;
@@ -117,10 +118,12 @@ std::string StandIn::pty() const {
 }
 
 std::string StandIn::replug(std::chrono::milliseconds timeout) {
-    const std::string old = pty();
-    send("CABLE");
     std::unique_lock<std::mutex> lock(mutex_);
-    if (!changed_.wait_for(lock, timeout, [&] { return pty_ != old || ended_; }) || pty_ == old) {
+    const std::size_t offers = pty_offers_;
+    lock.unlock();
+    send("CABLE");
+    lock.lock();
+    if (!changed_.wait_for(lock, timeout, [&] { return pty_offers_ > offers || ended_; }) || pty_offers_ == offers) {
         throw std::runtime_error("the stand-in offered no new pty after CABLE");
     }
     return pty_;

@@ -38,8 +38,9 @@ public:
     StandIn& operator=(const StandIn&) = delete;
 
     std::string pty() const;
-    // Pulls the cable and plugs it back (CABLE): returns the new pty once the stand-in offers it. The timeout bounds a
-    // hang only: under the sanitizers on a loaded machine the twin once took more than 5 s.
+    // Pulls the cable and plugs it back (CABLE): returns the new pty once the stand-in offers it, which may have the
+    // old one's name (the kernel reuses a pty's number once nobody holds it, as a replugged USB adaptor gets its old
+    // name). The timeout bounds a hang only: under the sanitizers on a loaded machine the twin once took over 5 s.
     std::string replug(std::chrono::milliseconds timeout = std::chrono::seconds(30));
     void send(const std::string& command);
     void go() { send("GO"); }
@@ -77,6 +78,7 @@ private:
 
     int pid_ = -1, to_child_ = -1, from_child_ = -1;
     std::string pty_;
+    std::size_t pty_offers_ = 0;
     mutable std::mutex mutex_;
     std::condition_variable changed_;
     OutputLevels levels_;

@@ -133,6 +133,16 @@ public:
         tool_ = std::make_unique<SerialTool>(stand_in_.pty());
         tool_->open();
     }
+    // The cable pulled with the host's port closed, so that nobody holds the old pty: the kernel may hand its number
+    // to the new one. Returns the old and the new name.
+    std::pair<std::string, std::string> replug_while_closed() {
+        const std::string old = stand_in_.pty();
+        tool_->close();
+        const std::string replugged = stand_in_.replug(std::chrono::seconds(5));
+        tool_ = std::make_unique<SerialTool>(replugged);
+        tool_->open();
+        return {old, replugged};
+    }
 
     static std::string describe(const ToolEvent& e) {
         switch (e.kind) {
@@ -368,6 +378,18 @@ TEST_P(Scenario, ThePortClosedAndReopenedFindsTheToolWhereItWas) {
     ASSERT_TRUE(s().until(ToolEvent::Kind::connected));
     s().press(pins::save_button);
     ASSERT_TRUE(s().until(ToolEvent::Kind::save_request));
+}
+
+// A pty's number, like a USB adaptor's name, comes back when nobody holds it: the replug is the new offer, whatever
+// its name.
+TEST_P(Scenario, ACableReplugHandsOverTheNewPortEvenUnderTheOldName) {
+    ASSERT_NO_FATAL_FAILURE(to_running());
+    for (int replug = 0; replug < 3; ++replug) {
+        const auto [old, replugged] = s().replug_while_closed();
+        ASSERT_TRUE(s().until(ToolEvent::Kind::connected)) << old << " -> " << replugged;
+        s().tool().link().send(type::get_state, {});
+        ASSERT_TRUE(s().until(ToolEvent::Kind::state_report, st::running));
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(HandlerTool, Scenario, ::testing::Values(firmware_in_simavr(), software_twin()),
