@@ -101,12 +101,15 @@ void on_uart_output(avr_irq_t*, uint32_t value, void* param) {
 void on_xon(avr_irq_t*, uint32_t, void* param) { static_cast<Bridge*>(param)->avr_can_take = true; }
 void on_xoff(avr_irq_t*, uint32_t, void* param) { static_cast<Bridge*>(param)->avr_can_take = false; }
 
+// The pins one instruction changed (a port write sets several at once), reported together after it.
+std::vector<stand_in::PinLevel> changed_pins;
+
 void on_pin(avr_irq_t*, uint32_t value, void* param) {
     auto* w = static_cast<Watched*>(param);
     const bool level = value != 0;
     if (level == w->level) return;  // the firmware rewrites its outputs on every pass; only changes are news
     w->level = level;
-    stand_in::report_output(w->pin, level, sim_us(watched_avr));
+    changed_pins.push_back({w->pin, level});
 }
 
 // A button drives its pin from outside, as the real switch to ground does. Raising the pin's IRQ alone is not enough:
@@ -229,6 +232,10 @@ int main(int argc, char** argv) {
     std::string reason = quit ? "quit" : "";
     for (uint64_t iteration = 0; !quit; ++iteration) {
         const int state = avr_run(avr);
+        if (!changed_pins.empty()) {
+            stand_in::report_outputs(changed_pins, sim_us(avr));
+            changed_pins.clear();
+        }
         if (state == cpu_Done || state == cpu_Crashed) {
             reason = state == cpu_Done ? "done" : "crashed";
             break;

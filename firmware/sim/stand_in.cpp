@@ -83,15 +83,18 @@ void StandIn::read_lines() {
             if (kind == "PTY") {
                 words >> pty_;
                 ++pty_offers_;
-            } else if (kind == "OUT") {
+            } else if (kind == "OUT") {  // all the pins of one instant, applied at once
+                uint64_t time_us = 0;
+                words >> time_us;
                 std::string name;
                 int level = 0;
-                uint64_t time_us = 0;
-                words >> name >> level >> time_us;
-                if (const auto pin = parse_pin(name)) {
-                    apply_change(levels_, *pin, level != 0);
-                    changes_.push_back({*pin, level != 0, time_us});
+                while (words >> name >> level) {
+                    if (const auto pin = parse_pin(name)) {
+                        apply_change(levels_, *pin, level != 0);
+                        changes_.push_back({*pin, level != 0, time_us});
+                    }
                 }
+                levels_seen_.push_back(levels_);
             } else if (kind == "UART") {
                 words >> uart_baud_ >> uart_data_bits_;
             } else if (kind == "PULSED") {
@@ -170,6 +173,11 @@ OutputLevels StandIn::levels() const {
 std::vector<OutputChange> StandIn::changes() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return changes_;
+}
+
+std::vector<OutputLevels> StandIn::levels_seen() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return levels_seen_;
 }
 
 unsigned StandIn::uart_baud() const {

@@ -51,6 +51,8 @@ public:
 
     OutputLevels levels() const;
     std::vector<OutputChange> changes() const;
+    // Every state of the outputs a reader could have seen, in order: one per instant the tool changed them.
+    std::vector<OutputLevels> levels_seen() const;
     // Waits until `condition` holds for the outputs (checked at each change); false after `timeout`.
     bool wait_for(const std::function<bool(const OutputLevels&)>& condition, std::chrono::milliseconds timeout);
     // Waits until some output has changed `count` times since the call (a blinking LED), false after `timeout`.
@@ -83,6 +85,7 @@ private:
     std::condition_variable changed_;
     OutputLevels levels_;
     std::vector<OutputChange> changes_;
+    std::vector<OutputLevels> levels_seen_;
     std::string exit_line_, chatter_;
     End end_;
     bool ended_ = false;

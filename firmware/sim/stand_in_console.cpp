@@ -154,8 +154,10 @@ void line(const std::string& text) {
 
 void report_ready(const std::string& pty_path) { line("PTY " + pty_path); }
 
-void report_output(pins::Pin pin, bool level, uint64_t time_us) {
-    line("OUT " + pin_name(pin) + " " + (level ? "1" : "0") + " " + std::to_string(time_us));
+void report_outputs(const std::vector<PinLevel>& changed, uint64_t time_us) {
+    std::string text = "OUT " + std::to_string(time_us);
+    for (const PinLevel& c : changed) text += " " + pin_name(c.pin) + (c.level ? " 1" : " 0");
+    line(text);
 }
 
 void report_uart(unsigned baud, unsigned data_bits) {

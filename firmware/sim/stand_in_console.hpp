@@ -76,12 +76,18 @@ private:
 };
 
 // Reports lines on stdout, line-buffered so a test sees them at once.
-void report_ready(const std::string& pty_path);                             // PTY <path>
-void report_output(pins::Pin pin, bool level, uint64_t time_us);            // OUT <pin> <0|1> <us>
-void report_uart(unsigned baud, unsigned data_bits);                        // UART <baud> <bits>
-void report_pulse_end(pins::Pin pin, uint64_t time_us);                     // PULSED <pin> <us>
-void report_time(uint64_t time_us);                                         // T <us>
-void report_error(const std::string& message);                              // ERR <message>
-void report_exit(const std::string& reason, double tool_s, double wall_s);  // EXIT <reason> tool_s=.. wall_s=..
+void report_ready(const std::string& pty_path);  // PTY <path>
+struct PinLevel {
+    pins::Pin pin;
+    bool level;
+};
+// The outputs that changed at one instant of the tool's time, in one line, so that a reader never sees half of a
+// colour change (an LED going from off to magenta is never red).
+void report_outputs(const std::vector<PinLevel>& changed, uint64_t time_us);  // OUT <us> <pin> <0|1> [<pin> <0|1>]…
+void report_uart(unsigned baud, unsigned data_bits);                          // UART <baud> <bits>
+void report_pulse_end(pins::Pin pin, uint64_t time_us);                       // PULSED <pin> <us>
+void report_time(uint64_t time_us);                                           // T <us>
+void report_error(const std::string& message);                                // ERR <message>
+void report_exit(const std::string& reason, double tool_s, double wall_s);    // EXIT <reason> tool_s=.. wall_s=..
 
 }  // namespace handler_tool::stand_in

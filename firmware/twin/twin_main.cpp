@@ -40,11 +40,13 @@ struct TwinBoard {
     static void apply(const Outputs& o) {
         const bool wanted[5] = {o.two_finger_relay, o.suction_relay, (o.led & 1) != 0, (o.led & 2) != 0,
                                 (o.led & 4) != 0};
+        std::vector<stand_in::PinLevel> changed;
         for (int i = 0; i < 5; ++i) {
             if (wanted[i] == levels[i]) continue;
             levels[i] = wanted[i];
-            stand_in::report_output(stand_in::outputs[i], wanted[i], now_us());
+            changed.push_back({stand_in::outputs[i], wanted[i]});
         }
+        if (!changed.empty()) stand_in::report_outputs(changed, now_us());
     }
     static bool& level_of(pins::Pin pin) {
         return pin.port == pins::grasp_button.port && pin.bit == pins::grasp_button.bit ? grasp_level : save_level;

@@ -64,9 +64,17 @@ struct Nano {
 
     static void apply(const handler_tool::Outputs& o) {
         namespace pins = handler_tool::pins;
-        write(pins::led_red, (o.led & 1) != 0);
-        write(pins::led_green, (o.led & 2) != 0);
-        write(pins::led_blue, (o.led & 4) != 0);
+        // One port write for the three colours: pin by pin, an LED going from off to magenta would be red between
+        // the two writes, and a camera (or a test) could catch it.
+        static_assert(
+            pins::led_red.port == Port::b && pins::led_green.port == Port::b && pins::led_blue.port == Port::b,
+            "the LED's three pins share a port");
+        constexpr uint8_t led_pins =
+            (1u << pins::led_red.bit) | (1u << pins::led_green.bit) | (1u << pins::led_blue.bit);
+        const uint8_t lit = static_cast<uint8_t>(((o.led & 1) != 0 ? 1u << pins::led_red.bit : 0u) |
+                                                 ((o.led & 2) != 0 ? 1u << pins::led_green.bit : 0u) |
+                                                 ((o.led & 4) != 0 ? 1u << pins::led_blue.bit : 0u));
+        PORTB = static_cast<uint8_t>((PORTB & ~led_pins) | lit);  // no interrupt writes PORTB
         write(pins::two_finger_relay, o.two_finger_relay);
         write(pins::suction_relay, o.suction_relay);
     }

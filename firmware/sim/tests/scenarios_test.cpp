@@ -328,14 +328,26 @@ TEST_P(Scenario, TheOutputTestDrivesTheOutputs) {
 
 TEST_P(Scenario, ASilentHostIsShownAndTheSessionCarriesOnWhenItSpeaksAgain) {
     ASSERT_NO_FATAL_FAILURE(to_active());
+    ASSERT_TRUE(s().led(colour::cyan, "cyan"));
+    const std::size_t seen_before = s().stand_in().levels_seen().size();
     // The host stops (a hung daemon): nothing is read or written for 1.5 s.
     ASSERT_TRUE(
         s().stand_in().wait_for([](const OutputLevels& l) { return l.led == colour::magenta; }, milliseconds(3000)))
         << "the fast magenta blink of Host lost";
+    ASSERT_TRUE(s().stand_in().wait_for_changes(6, milliseconds(3000))) << "it blinks";
     EXPECT_TRUE(s().stand_in().levels().two_finger_relay) << "a held part is not dropped";
     s().pump(milliseconds(50));
     ASSERT_TRUE(s().until(ToolEvent::Kind::state_report, st::active_gripper)) << "the tool says where it was";
     ASSERT_TRUE(s().led(colour::cyan, "cyan again"));
+    // Cyan, the blink and cyan again, and no colour between them: a colour changes at once, not pin by pin (off to
+    // magenta through red, cyan to magenta through white), so whoever watches the LED never reads a state's colour
+    // the tool is not in.
+    const auto seen = s().stand_in().levels_seen();
+    for (std::size_t i = seen_before; i < seen.size(); ++i) {
+        const uint8_t led = seen[i].led;
+        EXPECT_TRUE(led == colour::cyan || led == colour::magenta || led == colour::off)
+            << "colour " << int(led) << " at change " << i - seen_before;
+    }
 }
 
 TEST_P(Scenario, NoiseOnTheLineCostsNothing) {
