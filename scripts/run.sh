@@ -44,4 +44,4 @@ echo
 echo "== the evaluation standard in physics: the rod's antipodal grasps for a 2F-85, synthesised, then judged"
 "$grasp" synth configs/synthesis/rod_2f85_antipodal.yaml --output build/examples/rod_2f85.dataset.yaml
 "$grasp" evaluate configs/evaluation/rod_2f85_antipodal.yaml --dataset build/examples/rod_2f85.dataset.yaml \
-  --trials 2 --report build/examples/rod_2f85.evaluation.json
+  --trials 2 --report build/examples/rod_2f85.evaluation

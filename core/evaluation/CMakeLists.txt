@@ -1,7 +1,7 @@
 # The evaluation standard (docs/evaluation.md): trial phases and outcome codes, randomised conditions, rates with
 # Wilson intervals, evaluation files and their runs over datasets.
 grasp_add_component(evaluation
-  SOURCES src/trial.cpp src/statistics.cpp src/evaluation_file.cpp src/evaluation.cpp
+  SOURCES src/trial.cpp src/statistics.cpp src/evaluation_file.cpp src/evaluation.cpp src/html_report.cpp
   PUBLIC grasp_physics grasp_geometry nlohmann_json::nlohmann_json
   PRIVATE grasp_config grasp_dataset grasp_scene grasp_util grasp_sdk)
 if(GRASP_BUILD_TESTS)

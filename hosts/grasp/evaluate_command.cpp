@@ -5,6 +5,7 @@
 #include "terminal.hpp"
 
 #include <grasp/evaluation/evaluation.hpp>
+#include <grasp/evaluation/html_report.hpp>
 #include <grasp/util/atomic_file.hpp>
 #include <grasp/util/json_text.hpp>
 
@@ -51,7 +52,8 @@ void add_evaluate_command(CLI::App& app, Globals& globals) {
     };
     auto options = std::make_shared<Options>();
     command->add_option("EVAL", options->config, "evaluation file")->required()->check(CLI::ExistingFile);
-    command->add_option("--report", options->report, "also write the report as JSON here (atomically)");
+    command->add_option("--report", options->report,
+                        "also write the report into this folder: report.html (self-contained) and report.json");
     command->add_option("--seed", options->seed, "override the file's seed")
         ->check(whole_number<std::uint64_t>(0, std::numeric_limits<std::int64_t>::max()));
     command->add_option("--trials", options->trials, "override the file's trials per candidate")
@@ -63,9 +65,11 @@ void add_evaluate_command(CLI::App& app, Globals& globals) {
         evaluation::EvaluationFile file = evaluation::read_evaluation_file(options->config, options->datasets);
         if (options->seed) file.seed = *options->seed;
         if (options->trials) file.trials = *options->trials;
-        if (!options->report.empty() && is_same_file(options->report, options->config)) {
+        if (!options->report.empty() && std::filesystem::exists(options->report) &&
+            !std::filesystem::is_directory(options->report)) {
             throw CLI::ValidationError(
-                "--report", "'" + options->report.string() + "' is the evaluation file: writing it would overwrite it");
+                "--report",
+                "'" + options->report.string() + "' is a file; the report is a folder (report.html, report.json)");
         }
         const auto engine = physics::mujoco_engine();
         const ProgressBar bar(!options->json);
@@ -88,11 +92,18 @@ void add_evaluate_command(CLI::App& app, Globals& globals) {
         }
         bar.clear();
         const nlohmann::json json = evaluation::to_json(*report);
-        if (!options->report.empty()) write_file_atomically(options->report, json_text(json, 2) + "\n");
+        if (!options->report.empty()) {
+            std::filesystem::create_directories(options->report);
+            write_file_atomically(options->report / "report.json", json_text(json, 2) + "\n");
+            write_file_atomically(options->report / "report.html", evaluation::html_report(*report, file));
+        }
         if (options->json) {
             std::cout << json_text(json, 2) << "\n";
         } else {
             print_text(*report);
+            if (!options->report.empty()) {
+                std::printf("report: %s\n", (options->report / "report.html").string().c_str());
+            }
         }
         globals.exit_code = 0;
     });

@@ -1,10 +1,12 @@
 // `grasp evaluate` end to end on a box whose outcomes are known without a simulator: a grasp from above that holds,
 // one wider than the stroke (refused at prediction), one above the part (closes on nothing); the rates, the codes,
-// the report file, Ctrl-C, and bad files named with their line and key.
+// the report (JSON, and a page whose funnel draws those rates), Ctrl-C, and bad files named with their line and key.
 #include "plugin_harness.hpp"
 
 #include <grasp/util/child_process.hpp>
 
+#include <boost/property_tree/ptree.hpp>
+#include <boost/property_tree/xml_parser.hpp>
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -66,13 +68,53 @@ protected:
     harness::TemporaryFolder folder;
 };
 
+// Every element under `node` named `name`, depth first.
+void collect(const boost::property_tree::ptree& node, const std::string& name,
+             std::vector<const boost::property_tree::ptree*>& into) {
+    for (const auto& [key, child] : node) {
+        if (key == name) into.push_back(&child);
+        collect(child, name, into);
+    }
+}
+
 TEST_F(Evaluate, TheRatesAndCodesAreWhatTheBoxsGraspsDo) {
-    const fs::path report = folder.path() / "report.json";
+    const fs::path report = folder.path() / "report";
     const ProcessResult r =
         harness::run_grasp({"evaluate", evaluation().string(), "--json", "--report", report.string()});
     ASSERT_EQ(r.exit_code, 0) << r.standard_error;
     const json out = json::parse(r.standard_output);
-    EXPECT_EQ(json::parse(std::ifstream(report)), out) << "the report file is what was printed";
+    EXPECT_EQ(json::parse(std::ifstream(report / "report.json")), out) << "the report file is what was printed";
+
+    // The page: well-formed, nothing fetched or run, and its funnel's bars are the rates (GPSR 4/6, GRSR and
+    // GHSR 2/6), to scale.
+    std::ifstream page_file(report / "report.html");
+    const std::string page((std::istreambuf_iterator<char>(page_file)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(page.find("<script"), std::string::npos);
+    EXPECT_EQ(page.find("src="), std::string::npos);
+    EXPECT_EQ(page.find("href="), std::string::npos);
+    boost::property_tree::ptree tree;
+    std::istringstream page_stream(page);
+    ASSERT_NO_THROW(boost::property_tree::read_xml(page_stream, tree)) << page.substr(0, 400);
+    std::vector<const boost::property_tree::ptree*> svgs;
+    collect(tree, "svg", svgs);
+    ASSERT_EQ(svgs.size(), 3u) << "the funnel, the hold slips and ε against success; nothing reached handling "
+                                  "or dropped, so those have no plot";
+    std::vector<const boost::property_tree::ptree*> bars;
+    double full = 0.0;  // the axis under the bars spans 0 to 100 %
+    for (const auto& [key, child] : *svgs[0]) {
+        if (key == "rect") bars.push_back(&child);
+        if (key == "line" && child.get<std::string>("<xmlattr>.class") == "axis") {
+            full = child.get<double>("<xmlattr>.x2") - child.get<double>("<xmlattr>.x1");
+        }
+    }
+    ASSERT_EQ(bars.size(), 3u) << "GPSR, GRSR, GHSR";
+    ASSERT_GT(full, 0.0);
+    EXPECT_NEAR(bars[0]->get<double>("<xmlattr>.width"), full * 4 / 6, 0.01);
+    EXPECT_NEAR(bars[1]->get<double>("<xmlattr>.width"), full * 2 / 6, 0.01);
+    EXPECT_NEAR(bars[2]->get<double>("<xmlattr>.width"), full * 2 / 6, 0.01);
+    for (const char* shown : {"OUTSIDE_STROKE", "NO_CONTACT", "candidate_2", "object-wise", "robotiq_2f_85"}) {
+        EXPECT_NE(page.find(shown), std::string::npos) << shown;
+    }
     EXPECT_NE(out.at("engine").get<std::string>().find("MuJoCo"), std::string::npos);
     const json& d = out.at("datasets").at(0);
     ASSERT_EQ(d.at("rates").size(), 3u) << "prediction, reaching, holding: no HGSR";
@@ -155,7 +197,7 @@ TEST_F(Evaluate, ABadFileIsNamedWithItsLineAndKeyAndNothingRuns) {
 }
 
 TEST_F(Evaluate, CtrlCStopsBetweenTrialsAndWritesNothing) {
-    const fs::path report = folder.path() / "report.json";
+    const fs::path report = folder.path() / "report";
     ChildProcess child({harness::grasp_binary().string(), "evaluate", evaluation().string(), "--trials", "200",
                         "--report", report.string()},
                        ChildProcess::Options{});

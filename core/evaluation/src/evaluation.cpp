@@ -174,6 +174,7 @@ Report evaluate(const EvaluationFile& e, const physics::Engine& engine,
                     outcome = result.outcome;
                     if (result.hold_slip_mm) out.hold_slip_mm.push_back(*result.hold_slip_mm);
                     if (result.reached == Phase::handling) out.largest_tug_g.push_back(result.largest_tug_g);
+                    if (result.time_to_drop_s) out.time_to_drop_s.push_back(*result.time_to_drop_s);
                 }
                 ++trials;
                 if (progress && !progress(++done, total)) throw Cancelled();
@@ -225,6 +226,7 @@ nlohmann::json to_json(const Report& report) {
              {"outcomes", d.outcomes},
              {"hold_slip_mm", d.hold_slip_mm},
              {"largest_tug_g", d.largest_tug_g},
+             {"time_to_drop_s", d.time_to_drop_s},
              {"epsilon_rank_correlation",
               d.epsilon_rank_correlation ? nlohmann::json(*d.epsilon_rank_correlation) : nlohmann::json()},
              {"seconds", d.run_seconds},

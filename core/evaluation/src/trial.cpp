@@ -307,6 +307,13 @@ const char* name_of(Phase phase) {
     return "unknown";
 }
 
+std::optional<Outcome> outcome_named(std::string_view name) {
+    for (int o = 0; o <= static_cast<int>(Outcome::success); ++o) {
+        if (name == name_of(static_cast<Outcome>(o))) return static_cast<Outcome>(o);
+    }
+    return std::nullopt;
+}
+
 Phase phase_of(Outcome outcome) {
     switch (outcome) {
     case Outcome::not_force_closure:

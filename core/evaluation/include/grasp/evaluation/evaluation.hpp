@@ -39,6 +39,7 @@ struct DatasetReport {
     std::vector<CandidateReport> candidates;
     std::vector<double> hold_slip_mm;                // of every trial that held
     std::vector<double> largest_tug_g;               // of every trial that reached handling
+    std::vector<double> time_to_drop_s;              // of every trial that dropped the object
     std::optional<double> epsilon_rank_correlation;  // Spearman's, ε against the simulated success rate
     double run_seconds = 0.0;  // CPU time of the trials (Run-GPT is selection's; this is the evaluation's)
     double seconds_per_trial = 0.0;

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace grasp::evaluation {
 
@@ -30,7 +31,8 @@ enum class Outcome {
 
 const char* name_of(Outcome outcome);  // as docs/evaluation.md writes it: COLLISION_ON_APPROACH, ...
 const char* name_of(Phase phase);      // prediction, reaching, holding, handling
-Phase phase_of(Outcome outcome);       // the phase whose failure it is (success: handling)
+std::optional<Outcome> outcome_named(std::string_view name);  // the inverse of name_of; none for an unknown name
+Phase phase_of(Outcome outcome);                              // the phase whose failure it is (success: handling)
 
 // The protocol's settings (docs/evaluation.md, "The four rates").
 struct Protocol {
