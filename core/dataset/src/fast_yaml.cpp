@@ -374,6 +374,7 @@ uint32_t Document::parse_plain(bool in_flow, bool is_key) {
         }
         if (c == '#' && position_ > 0 && is_space(text_[position_ - 1])) break;
         if (in_flow && is_flow_indicator(c)) break;
+        if (c == '\t') unsupported();  // trailing, it is stripped, and "\t#" starts a comment: yaml-cpp decides
         advance();
         if (!is_space(c)) end = position_;
     }

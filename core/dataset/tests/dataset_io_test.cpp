@@ -328,6 +328,9 @@ TEST(DatasetFastPath, AgreesWithYamlCpp) {
         "a: [1, @b]\n",
         "a: -1\nb: x,y\n",
         "a: b\r",
+        // Found by fuzz_dataset in CI: a tab before the colon, which YAML strips from a plain key as it strips a space.
+        "0\b?\b?\b\t:",
+        "a\t: 1\nb: 2 \t# c\nc: x\ty\n",
     };
     for (const std::string& text : documents) {
         EXPECT_EQ(describe(read_dataset_text(text, "f.yaml")),
