@@ -2,6 +2,8 @@
 
 #include <Eigen/SVD>
 
+#include <cmath>
+
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -102,11 +104,68 @@ void check(const ParallelJaw& jaw) {
     }
 }
 
+void check(const SuctionCup& cup) {
+    if (!(cup.lip_radius_m > 0.0 && cup.cup_height_m > 0.0 && cup.body_radius_m > 0.0 && cup.compliance_m >= 0.0)) {
+        throw std::invalid_argument("the suction cup has a size that is not positive");
+    }
+    if (!(cup.vacuum_pa > 0.0 && std::isfinite(cup.vacuum_pa))) {
+        throw std::invalid_argument("the suction cup's vacuum must be positive");
+    }
+    if (cup.lip_segments < 3) throw std::invalid_argument("a cup's lip needs at least 3 segments");
+}
+
+// The palm and the two fingers, inside the hand's body; returns the actuators.
+std::string jaw_hand(std::ostringstream& xml, const ParallelJaw& jaw, const Recipe& recipe) {
+    const double palm_z = jaw.pad_length_m / 2.0 - jaw.finger_length_m - jaw.palm_size_m.z() / 2.0;
+    xml << "<geom name=\"palm\" type=\"box\" pos=\"0 0 " << number(palm_z) << "\" size=\""
+        << triple(jaw.palm_size_m / 2.0) << "\" mass=\"" << number(hand_mass_kg) << "\"/>";
+    const double damping = jaw.force_n / jaw.closing_speed_mps;
+    finger(xml, jaw, true, damping, recipe.contact_time_constant_s);
+    finger(xml, jaw, false, damping, recipe.contact_time_constant_s);
+    std::ostringstream actuators;
+    for (const char* joint : {left_joint, right_joint}) {
+        actuators << "<motor joint=\"" << joint << "\" ctrllimited=\"true\" ctrlrange=\"" << number(-jaw.force_n) << " "
+                  << number(jaw.force_n) << "\"/>";
+    }
+    return actuators.str();
+}
+
+// The mount and the bellows in the hand's body, the lip's segments in a body of their own (the adhesion acts on a
+// body's geoms). The bellows and the mount are square boxes inside their circles: as cylinders, MuJoCo 2.2.2's general
+// convex collider found contacts between the bellows and a box 1 mm away and shot a held box off at metres a second.
+// The lip is a ring of small spheres, not a disc: a disc meets a face in one point, which lets a held part pivot about
+// it, where a real lip's ring resists the moment; thin boxes as segments were thrown off a face as the cylinders were.
+// The spheres reach out by the compliance through their margin; the gap keeps them from pushing until they touch.
+std::string cup_hand(std::ostringstream& xml, const SuctionCup& cup) {
+    constexpr double lip_thickness = 0.001, mount_length = 0.03;
+    const double bellows_half_side = 0.8 * cup.lip_radius_m / std::sqrt(2.0);
+    const double mount_half_side = cup.body_radius_m / std::sqrt(2.0);
+    const double bellows_length = cup.cup_height_m - lip_thickness;
+    xml << "<geom name=\"mount\" type=\"box\" pos=\"0 0 " << number(-cup.cup_height_m - mount_length / 2.0)
+        << "\" size=\"" << number(mount_half_side) << " " << number(mount_half_side) << " "
+        << number(mount_length / 2.0) << "\" mass=\"" << number(hand_mass_kg)
+        << "\"/><geom name=\"bellows\" type=\"box\" pos=\"0 0 " << number(-lip_thickness - bellows_length / 2.0)
+        << "\" size=\"" << number(bellows_half_side) << " " << number(bellows_half_side) << " "
+        << number(bellows_length / 2.0) << "\" mass=\"0.01\"/><body name=\"" << lip_body << "\">";
+    const double pi = std::acos(-1.0);
+    for (int i = 0; i < cup.lip_segments; ++i) {
+        const double angle = 2.0 * pi * i / cup.lip_segments;
+        const Eigen::Vector3d centre(std::cos(angle) * cup.lip_radius_m, std::sin(angle) * cup.lip_radius_m,
+                                     -lip_thickness / 2.0);
+        xml << "<geom name=\"lip" << i << "\" type=\"sphere\" pos=\"" << triple(centre) << "\" size=\""
+            << number(lip_thickness / 2.0) << "\" margin=\"" << number(cup.compliance_m) << "\" gap=\""
+            << number(cup.compliance_m) << "\" mass=\"0.001\"/>";
+    }
+    xml << "</body>";
+    return "<adhesion body=\"" + std::string(lip_body) + "\" ctrlrange=\"0 " + number(cup.holding_force_n()) +
+           "\" gain=\"1\"/>";
+}
+
 }  // namespace
 
 void check(const Scene& scene) {
     check(scene.object);
-    check(scene.gripper);
+    std::visit([](const auto& gripper) { check(gripper); }, scene.gripper);
     const Recipe& recipe = scene.recipe;
     if (!(recipe.timestep_s > 0.0 && recipe.contact_time_constant_s >= 2.0 * recipe.timestep_s)) {
         throw std::invalid_argument("the recipe's contact time constant must be at least two timesteps");
@@ -117,7 +176,6 @@ void check(const Scene& scene) {
 std::string scene(const Scene& scene, double object_density) {
     check(scene);
     const Recipe& recipe = scene.recipe;
-    const ParallelJaw& jaw = scene.gripper;
     std::ostringstream xml;
     xml << "<mujoco model=\"grasp_trial\">\n<compiler angle=\"radian\"/>\n"
         << "<option timestep=\"" << number(recipe.timestep_s) << "\" cone=\""
@@ -135,36 +193,32 @@ std::string scene(const Scene& scene, double object_density) {
         xml << "<body name=\"" << support_body << "\" pos=\"0 0 " << number(*scene.support_height_m)
             << "\"><geom name=\"support\" type=\"plane\" size=\"2 2 0.01\"/></body>\n";
     }
-    const double palm_z = jaw.pad_length_m / 2.0 - jaw.finger_length_m - jaw.palm_size_m.z() / 2.0;
     // The hand is a free body welded to a mocap target: a mocap body has no velocity, so pads moved with it would
     // slide over what they hold instead of carrying it by friction.
     xml << "<body name=\"" << hand_target_body << "\" mocap=\"true\" " << pose_attributes(scene.hand_in_world)
-        << "/>\n<body name=\"" << hand_body << "\" " << pose_attributes(scene.hand_in_world) << "><freejoint/>"
-        << "<geom name=\"palm\" type=\"box\" pos=\"0 0 " << number(palm_z) << "\" size=\""
-        << triple(jaw.palm_size_m / 2.0) << "\" mass=\"" << number(hand_mass_kg) << "\"/>";
-    const double damping = jaw.force_n / jaw.closing_speed_mps;
-    finger(xml, jaw, true, damping, recipe.contact_time_constant_s);
-    finger(xml, jaw, false, damping, recipe.contact_time_constant_s);
+        << "/>\n<body name=\"" << hand_body << "\" " << pose_attributes(scene.hand_in_world) << "><freejoint/>";
+    const auto* jaw = std::get_if<ParallelJaw>(&scene.gripper);
+    const std::string actuators =
+        jaw ? jaw_hand(xml, *jaw, recipe) : cup_hand(xml, std::get<SuctionCup>(scene.gripper));
     xml << "</body>\n<body name=\"" << object_body << "\" " << pose_attributes(scene.object_in_world)
         << "><freejoint/>";
     object_geoms(xml, scene.object,
                  scene.object.box_half_extents ? "mass=\"" + number(scene.object.mass_kg) + "\""
                                                : "density=\"" + number(object_density) + "\"");
-    // The fingers slide along the palm's face.
-    xml << "</body>\n</worldbody>\n<contact><exclude body1=\"" << hand_body << "\" body2=\"" << left_finger_body
-        << "\"/><exclude body1=\"" << hand_body << "\" body2=\"" << right_finger_body << "\"/></contact>\n"
-        << "<equality><weld body1=\"" << hand_target_body << "\" body2=\"" << hand_body << "\" solref=\""
-        << number(recipe.contact_time_constant_s)
-        << " 1\" solimp=\"0.99 0.999 0.001\"/>"
+    xml << "</body>\n</worldbody>\n";
+    if (jaw) {  // the fingers slide along the palm's face
+        xml << "<contact><exclude body1=\"" << hand_body << "\" body2=\"" << left_finger_body << "\"/><exclude body1=\""
+            << hand_body << "\" body2=\"" << right_finger_body << "\"/></contact>\n";
+    }
+    xml << "<equality><weld body1=\"" << hand_target_body << "\" body2=\"" << hand_body << "\" solref=\""
+        << number(recipe.contact_time_constant_s) << " 1\" solimp=\"0.99 0.999 0.001\"/>";
+    if (jaw) {
         // The fingers are coupled, as a parallel gripper's linkage couples them: free fingers let a held part and
         // both fingers slide together along the jaw axis whenever gravity has a component along it.
-        << "<joint joint1=\"" << left_joint << "\" joint2=\"" << right_joint << "\" solref=\""
-        << number(recipe.contact_time_constant_s) << " 1\"/></equality>\n<actuator>";
-    for (const char* joint : {left_joint, right_joint}) {
-        xml << "<motor joint=\"" << joint << "\" ctrllimited=\"true\" ctrlrange=\"" << number(-jaw.force_n) << " "
-            << number(jaw.force_n) << "\"/>";
+        xml << "<joint joint1=\"" << left_joint << "\" joint2=\"" << right_joint << "\" solref=\""
+            << number(recipe.contact_time_constant_s) << " 1\"/>";
     }
-    xml << "</actuator>\n</mujoco>\n";
+    xml << "</equality>\n<actuator>" << actuators << "</actuator>\n</mujoco>\n";
     return xml.str();
 }
 

@@ -19,6 +19,8 @@ inline constexpr const char* right_finger_body = "right_finger";
 inline constexpr const char* left_joint = "left";
 inline constexpr const char* right_joint = "right";
 
+inline constexpr const char* lip_body = "lip";  // a suction cup's lip segments
+
 inline constexpr const char* support_body = "support";
 
 // Throws std::invalid_argument for what MuJoCo could not build or would build wrong, in our words.

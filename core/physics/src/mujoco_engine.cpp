@@ -98,11 +98,11 @@ void apply(mjModel* model, const Scene& scene) {
     for (int k = 0; k < 3; ++k) model->body_pos[3 * target + k] = scene.hand_in_world.position[k];
     const double quaternion[4] = {q.w(), q.x(), q.y(), q.z()};
     std::copy(quaternion, quaternion + 4, model->body_quat + 4 * target);
-    if (scene.opening_m) {
+    const auto* jaw = std::get_if<ParallelJaw>(&scene.gripper);
+    if (jaw && scene.opening_m) {
         // The fingers cannot open past the opening: each joint's lower limit is where it starts (MujocoSimulation).
         // A slide joint's qpos0 is its reference, not its start: moving it would move the finger's zero instead.
-        const double travel =
-            std::clamp((scene.gripper.max_opening_m - *scene.opening_m) / 2.0, 0.0, scene.gripper.max_opening_m / 2.0);
+        const double travel = std::clamp((jaw->max_opening_m - *scene.opening_m) / 2.0, 0.0, jaw->max_opening_m / 2.0);
         for (const char* name : {mjcf::left_joint, mjcf::right_joint}) {
             model->jnt_range[2 * id_of(model, mjOBJ_JOINT, name)] = travel;
         }
@@ -115,19 +115,25 @@ void apply(mjModel* model, const Scene& scene) {
 class MujocoSimulation final : public Simulation {
 public:
     MujocoSimulation(ModelPointer model, const Scene& scene) :
-        model_(std::move(model)), data_(mj_makeData(model_.get())), max_opening_(scene.gripper.max_opening_m) {
+        model_(std::move(model)), data_(mj_makeData(model_.get())) {
         mj_setConst(model_.get(), data_.get());  // the constants that follow from the masses and poses just set
         mj_resetData(model_.get(), data_.get());
-        for (const char* name : {mjcf::left_joint, mjcf::right_joint}) {  // at their lower limits: the opening
-            const int joint = id_of(model_.get(), mjOBJ_JOINT, name);
-            data_->qpos[model_->jnt_qposadr[joint]] = model_->jnt_range[2 * joint];
-        }
         object_ = id_of(model_.get(), mjOBJ_BODY, mjcf::object_body);
         hand_ = id_of(model_.get(), mjOBJ_BODY, mjcf::hand_body);
-        left_ = id_of(model_.get(), mjOBJ_BODY, mjcf::left_finger_body);
-        right_ = id_of(model_.get(), mjOBJ_BODY, mjcf::right_finger_body);
-        left_q_ = model_->jnt_qposadr[id_of(model_.get(), mjOBJ_JOINT, mjcf::left_joint)];
-        right_q_ = model_->jnt_qposadr[id_of(model_.get(), mjOBJ_JOINT, mjcf::right_joint)];
+        if (const auto* jaw = std::get_if<ParallelJaw>(&scene.gripper)) {
+            max_opening_ = jaw->max_opening_m;
+            for (const char* name : {mjcf::left_joint, mjcf::right_joint}) {  // at their lower limits: the opening
+                const int joint = id_of(model_.get(), mjOBJ_JOINT, name);
+                data_->qpos[model_->jnt_qposadr[joint]] = model_->jnt_range[2 * joint];
+            }
+            left_ = id_of(model_.get(), mjOBJ_BODY, mjcf::left_finger_body);
+            right_ = id_of(model_.get(), mjOBJ_BODY, mjcf::right_finger_body);
+            left_q_ = model_->jnt_qposadr[id_of(model_.get(), mjOBJ_JOINT, mjcf::left_joint)];
+            right_q_ = model_->jnt_qposadr[id_of(model_.get(), mjOBJ_JOINT, mjcf::right_joint)];
+        } else {
+            lip_ = id_of(model_.get(), mjOBJ_BODY, mjcf::lip_body);
+            holding_force_ = std::get<SuctionCup>(scene.gripper).holding_force_n();
+        }
         mocap_ = model_->body_mocapid[id_of(model_.get(), mjOBJ_BODY, mjcf::hand_target_body)];
         support_ = mj_name2id(model_.get(), mjOBJ_BODY, mjcf::support_body);  // -1 when there is none
         mj_forward(model_.get(), data_.get());
@@ -141,8 +147,12 @@ public:
     }
 
     void grip(double force_n) override {
-        data_->ctrl[0] = force_n;
-        data_->ctrl[1] = force_n;
+        if (lip_ >= 0) {
+            data_->ctrl[0] = std::clamp(force_n, 0.0, holding_force_);
+        } else {
+            data_->ctrl[0] = force_n;
+            data_->ctrl[1] = force_n;
+        }
     }
 
     void set_gravity(bool on) override { model_->opt.gravity[2] = on ? -9.81 : 0.0; }
@@ -166,28 +176,36 @@ public:
     geometry::Pose object_pose() const override { return pose_of(object_); }
     geometry::Pose hand_pose() const override { return pose_of(hand_); }
 
-    double opening_m() const override { return max_opening_ - data_->qpos[left_q_] - data_->qpos[right_q_]; }
+    double opening_m() const override {
+        return lip_ >= 0 ? 0.0 : max_opening_ - data_->qpos[left_q_] - data_->qpos[right_q_];
+    }
 
     Contacts contacts() const override {
         Contacts contacts;
+        std::vector<bool> lip_segment(static_cast<std::size_t>(model_->ngeom), false);
         for (int i = 0; i < data_->ncon; ++i) {
             const mjContact& contact = data_->contact[i];
+            const int a = model_->geom_bodyid[contact.geom1], b = model_->geom_bodyid[contact.geom2];
+            const auto touches = [&](int first, int second) {
+                return (a == first && b == second) || (a == second && b == first);
+            };
+            if (lip_ >= 0 && touches(lip_, object_)) {  // within the margin: the compliance the bellows reach across
+                lip_segment[static_cast<std::size_t>(a == lip_ ? contact.geom1 : contact.geom2)] = true;
+                continue;
+            }
             // Touching: overlapping, or carrying a force. A convex mesh held by a pad sits a hair apart (dist > 0)
             // while its contact carries the grip, which dist alone read as "dropped".
             mjtNum force[6];
             mj_contactForce(model_.get(), data_.get(), i, force);
             if (contact.dist > 0.0 && !(force[0] > 0.0)) continue;
-            const int a = model_->geom_bodyid[contact.geom1], b = model_->geom_bodyid[contact.geom2];
-            const auto touches = [&](int first, int second) {
-                return (a == first && b == second) || (a == second && b == first);
-            };
             contacts.left_pad |= touches(left_, object_);
             contacts.right_pad |= touches(right_, object_);
             contacts.palm_on_object |= touches(hand_, object_);
             contacts.object_on_support |= touches(support_, object_);
-            contacts.gripper_on_support |=
-                touches(support_, hand_) || touches(support_, left_) || touches(support_, right_);
+            contacts.gripper_on_support |= touches(support_, hand_) || touches(support_, left_) ||
+                                           touches(support_, right_) || touches(support_, lip_);
         }
+        contacts.lip_segments_on_object = static_cast<int>(std::count(lip_segment.begin(), lip_segment.end(), true));
         return contacts;
     }
 
@@ -202,8 +220,9 @@ private:
 
     ModelPointer model_;
     DataPointer data_;
-    double max_opening_;
-    int object_ = 0, hand_ = 0, left_ = 0, right_ = 0, mocap_ = 0, support_ = -1;
+    double max_opening_ = 0.0;
+    double holding_force_ = 0.0;
+    int object_ = 0, hand_ = 0, left_ = -1, right_ = -1, lip_ = -1, mocap_ = 0, support_ = -1;
     int left_q_ = 0, right_q_ = 0;
 };
 

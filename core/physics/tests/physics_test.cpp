@@ -1,16 +1,20 @@
 // The physics recipe against the analytic answer (docs/evaluation.md, "The physics recipe"): a pinch holds when
-// friction can carry the weight, drops when it cannot, and does not creep in between.
+// friction can carry the weight, drops when it cannot, and does not creep in between; a suction cup holds a load up
+// to its vacuum × area.
 #include <grasp/physics/simulation.hpp>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
+#include <variant>
 
 namespace {
 
 using grasp::physics::ConvexPart;
+using grasp::physics::ParallelJaw;
 using grasp::physics::Scene;
+using grasp::physics::SuctionCup;
 
 constexpr double gravity = 9.81;
 
@@ -22,29 +26,52 @@ Scene pinch(double friction, double force_n, double mass_kg) {
     scene.hand_in_world.orientation = Eigen::AngleAxisd(-M_PI / 2.0, Eigen::Vector3d::UnitX());
     scene.object.box_half_extents = Eigen::Vector3d(0.02, 0.03, 0.03);
     scene.object.mass_kg = mass_kg;
-    scene.gripper.force_n = force_n;
+    ParallelJaw jaw;
+    jaw.force_n = force_n;
+    scene.gripper = jaw;
     scene.friction = friction;
     return scene;
 }
 
+// A cup facing down (its z towards the object) with its lip on the top face of a 60 mm cube, no support.
+Scene cup_on_box(double vacuum_pa, double lip_radius_m, double mass_kg) {
+    Scene scene;
+    SuctionCup cup;
+    cup.vacuum_pa = vacuum_pa;
+    cup.lip_radius_m = lip_radius_m;
+    cup.body_radius_m = 0.8 * lip_radius_m;
+    scene.gripper = cup;
+    scene.hand_in_world.orientation = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
+    scene.hand_in_world.position = Eigen::Vector3d(0, 0, 0.03);
+    scene.object.box_half_extents = Eigen::Vector3d(0.03, 0.03, 0.03);
+    scene.object.mass_kg = mass_kg;
+    return scene;
+}
+
+double full_grip(const Scene& scene) {
+    if (const auto* cup = std::get_if<SuctionCup>(&scene.gripper)) return cup->holding_force_n();
+    return std::get<ParallelJaw>(scene.gripper).force_n;
+}
+
 struct Hold {
-    double slip_mm = 0.0;  // how far the object sank in the hand's frame while held under gravity
+    double slip_mm = 0.0;  // how far the object moved in the hand's frame while held under gravity
     bool both_pads = false;
+    int lip_segments = 0;
 };
 
 // Closes on the object without gravity, then turns gravity on and waits `seconds`.
 Hold hold(const Scene& scene, double seconds = 3.0) {
     auto simulation = grasp::physics::mujoco_engine()->create(scene);
     simulation->set_gravity(false);
-    simulation->grip(scene.gripper.force_n);
+    simulation->grip(full_grip(scene));
     simulation->step(0.5);
     const auto in_hand = [&] { return simulation->hand_pose().inverse() * simulation->object_pose(); };
     const Eigen::Vector3d start = in_hand().position;
     simulation->set_gravity(true);
     simulation->step(seconds);
     const auto contacts = simulation->contacts();
-    // The hand's y axis points down (see pinch()): sinking is +y in the hand's frame.
-    return {(start.y() - in_hand().position.y()) * -1e3, contacts.left_pad && contacts.right_pad};
+    return {(in_hand().position - start).norm() * 1e3, contacts.left_pad && contacts.right_pad,
+            contacts.lip_segments_on_object};
 }
 
 TEST(Physics, APinchedBoxUnderGravityForThreeSecondsSlipsLessThanHalfAMillimetre) {
@@ -76,6 +103,33 @@ TEST(Physics, APinchHoldsJustAboveTheCoulombLimitAndDropsJustBelowIt) {
 }
 
 // An object given as convex parts (a mesh's decomposition) weighs what it is given, whatever its volume.
+// A cup's lip pulls with at most vacuum × π r²: the same cup holds a part 10 % lighter than that load and drops one
+// 10 % heavier, over vacuums and lip sizes.
+TEST(Physics, ACupHoldsALoadBelowVacuumTimesAreaAndDropsOneAbove) {
+    struct Case {
+        double vacuum_pa, lip_radius_m;
+    };
+    for (const Case c : {Case{60000, 0.010}, Case{20000, 0.010}, Case{60000, 0.020}, Case{80000, 0.005}}) {
+        const double limit_kg = c.vacuum_pa * M_PI * c.lip_radius_m * c.lip_radius_m / gravity;
+        const Hold lighter = hold(cup_on_box(c.vacuum_pa, c.lip_radius_m, 0.9 * limit_kg));
+        const Hold heavier = hold(cup_on_box(c.vacuum_pa, c.lip_radius_m, 1.1 * limit_kg));
+        EXPECT_LT(lighter.slip_mm, 0.5) << c.vacuum_pa << " Pa, r " << c.lip_radius_m << " m, " << limit_kg << " kg";
+        EXPECT_EQ(lighter.lip_segments, SuctionCup{}.lip_segments) << "the whole lip on the face";
+        EXPECT_GT(heavier.slip_mm, 100.0) << c.vacuum_pa << " Pa, r " << c.lip_radius_m << " m, " << limit_kg << " kg";
+        EXPECT_EQ(heavier.lip_segments, 0);
+    }
+}
+
+// The lip's ring resists a moment as a real lip does: a part held off its centre (the cup 20 mm from the face's
+// centre) under its weight stays put, where a disc's single contact point would let it swing.
+TEST(Physics, ACupHoldsAPartOffItsCentreWithoutSwinging) {
+    Scene scene = cup_on_box(60000, 0.010, 0.5);
+    scene.hand_in_world.position.x() = 0.02;
+    const Hold held = hold(scene);
+    EXPECT_LT(held.slip_mm, 1.0);
+    EXPECT_EQ(held.lip_segments, SuctionCup{}.lip_segments);
+}
+
 TEST(Physics, AConvexPartWeighsTheObjectsMassAndIsHeldAsTheBoxItSpans) {
     Scene scene = pinch(1.0, 10.0, 0.5);
     scene.object.box_half_extents.reset();
@@ -100,7 +154,8 @@ TEST(Physics, ContactsSayWhatTouchesWhat) {
     auto contacts = simulation->contacts();
     EXPECT_TRUE(contacts.object_on_support);
     EXPECT_FALSE(contacts.left_pad || contacts.right_pad || contacts.palm_on_object || contacts.gripper_on_support);
-    EXPECT_NEAR(simulation->opening_m(), scene.gripper.max_opening_m, 1e-6) << "an idle gripper stays open";
+    EXPECT_NEAR(simulation->opening_m(), std::get<ParallelJaw>(scene.gripper).max_opening_m, 1e-6)
+        << "an idle gripper stays open";
 
     simulation->move_hand(grasp::geometry::Pose{Eigen::Vector3d::Zero(), scene.hand_in_world.orientation});
     simulation->grip(20.0);

@@ -104,7 +104,7 @@ private:
 
     std::unique_ptr<RequestSampler> start(const grasp_synthesis_request& request) override {
         grasp::sdk::MeshCopy mesh = grasp::sdk::copy_mesh(request.object_model);
-        suction::Cup cup = read_gripper(request, suction::cup_from_json);
+        suction::Cup cup = read_gripper(request, grasp::sdk::suction_cup_from_json);
         return std::make_unique<Request>(
             suction::Sampler(std::move(mesh.vertices), std::move(mesh.triangles), std::move(cup), settings_),
             method_type());

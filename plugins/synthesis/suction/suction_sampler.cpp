@@ -28,37 +28,6 @@ std::vector<Eigen::Vector3d> sphere_directions(int count) {
 
 }  // namespace
 
-Cup cup_from_json(const nlohmann::json& json) {
-    namespace registry = grasp::sdk::registry;
-    const grasp::sdk::GripperDescription d(
-        json, "a suction cup",
-        {"name", "description", "gripper_type", "lip", "compliance_m", "cup_height_m", "body_radius_m", "vacuum_kpa",
-         "approach_distance_m", "friction"});
-    Cup cup;
-    cup.name = d.text("name", cup.name);
-    d.registry_number("gripper_type", registry::gripper::suction_cup,
-                      {{registry::gripper::suction_cup, "suction_cup"}});
-    if (d.contains("lip")) {
-        if (!json.at("lip").is_object()) d.refuse("lip", "expected {length_m, width_m} or {diameter_m}");
-        const grasp::sdk::GripperDescription lip = d.section("lip", {"diameter_m", "length_m", "width_m"});
-        if (lip.contains("diameter_m")) {
-            cup.lip_length_m = cup.lip_width_m = lip.positive("diameter_m", cup.lip_length_m);
-        } else {
-            cup.lip_length_m = lip.positive("length_m", cup.lip_length_m);
-            cup.lip_width_m = lip.positive("width_m", cup.lip_width_m);
-        }
-        if (cup.lip_width_m > cup.lip_length_m) lip.refuse("width_m", "wider than lip/length_m");
-    }
-    cup.compliance_m = d.positive("compliance_m", cup.compliance_m);
-    cup.cup_height_m = d.positive("cup_height_m", cup.cup_height_m);
-    cup.body_radius_m = d.positive("body_radius_m", cup.body_radius_m);
-    cup.vacuum_kpa = d.positive("vacuum_kpa", cup.vacuum_kpa);
-    if (cup.vacuum_kpa > 101.325) d.refuse("vacuum_kpa", "more than the atmosphere (101.3 kPa)");
-    cup.approach_distance_m = d.positive("approach_distance_m", cup.approach_distance_m);
-    cup.friction = d.positive("friction", cup.friction);
-    return cup;
-}
-
 Sampler::Sampler(std::vector<float> vertices, std::vector<uint32_t> triangles, Cup cup, Settings settings) :
     surface_(vertices, triangles),
     bvh_(std::move(vertices), std::move(triangles)),

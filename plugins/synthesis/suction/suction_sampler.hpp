@@ -7,6 +7,7 @@
 
 #include <grasp/geometry/mesh_bvh.hpp>
 #include <grasp/geometry/mesh_surface.hpp>
+#include <grasp/sdk/suction_cup.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -19,23 +20,7 @@
 
 namespace suction {
 
-// The cup in its TCP frame: z the approach (into the surface), the TCP at the lip's centre, the lip an ellipse with
-// its long axis along x.
-struct Cup {
-    std::string name = "suction cup";
-    double lip_length_m = 0.02;   // along x
-    double lip_width_m = 0.02;    // along y
-    double compliance_m = 0.003;  // how far the lip can stretch or compress to follow the surface
-    double cup_height_m = 0.01;   // from the lip back to the body
-    double body_radius_m = 0.015;
-    double vacuum_kpa = 60.0;  // below ambient
-    double approach_distance_m = 0.05;
-    double friction = 0.5;  // lip on the part
-};
-
-// From a gripper description (configs/grippers/*.yaml as JSON); every key has a default. Throws
-// std::invalid_argument naming the key.
-Cup cup_from_json(const nlohmann::json& json);
+using Cup = grasp::sdk::SuctionCup;
 
 struct Settings {
     int lip_points = 24;  // rays round the lip

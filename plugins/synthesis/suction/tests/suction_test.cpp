@@ -135,7 +135,7 @@ TEST(SuctionSampler, APartTooHeavyForTheVacuumIsRefused) {
 TEST(SuctionSampler, ACupDescriptionNamesTheKeyItRefuses) {
     auto error_of = [](const nlohmann::json& json) {
         try {
-            suction::cup_from_json(json);
+            grasp::sdk::suction_cup_from_json(json);
         } catch (const std::invalid_argument& e) {
             return std::string(e.what());
         }
