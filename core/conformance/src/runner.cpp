@@ -1,6 +1,7 @@
 #include <grasp/conformance/runner.hpp>
 
 #include <grasp/util/process.hpp>
+#include <grasp/util/xml_text.hpp>
 
 #include <map>
 
@@ -96,31 +97,6 @@ nlohmann::json to_json(const PluginReport& report) {
     return {{"plugin", report.path.string()}, {"passed", report.passed()}, {"checks", checks}};
 }
 
-namespace {
-std::string xml_escape(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-        case '&':
-            out += "&amp;";
-            break;
-        case '<':
-            out += "&lt;";
-            break;
-        case '>':
-            out += "&gt;";
-            break;
-        case '"':
-            out += "&quot;";
-            break;
-        default:
-            if (static_cast<unsigned char>(c) >= 0x20 || c == '\n' || c == '\t') out += c;
-        }
-    }
-    return out;
-}
-}  // namespace
-
 std::string to_junit(const std::vector<PluginReport>& reports) {
     std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"grasp conformance\">\n";
     for (const PluginReport& report : reports) {
@@ -130,18 +106,18 @@ std::string to_junit(const std::vector<PluginReport>& reports) {
             failures += c.outcome == Outcome::fail;
             skipped += c.outcome == Outcome::skip;
         }
-        xml += "  <testsuite name=\"" + xml_escape(report.path.string()) + "\" tests=\"" +
+        xml += "  <testsuite name=\"" + xml_escaped(report.path.string()) + "\" tests=\"" +
                std::to_string(report.checks.size()) + "\" failures=\"" + std::to_string(failures) + "\" skipped=\"" +
                std::to_string(skipped) + "\">\n";
         for (const CheckResult& c : report.checks) {
-            xml += "    <testcase classname=\"" + xml_escape(report.path.filename().string()) + "\" name=\"" +
-                   xml_escape(c.name) + "\" time=\"" + std::to_string(c.seconds) + "\"";
+            xml += "    <testcase classname=\"" + xml_escaped(report.path.filename().string()) + "\" name=\"" +
+                   xml_escaped(c.name) + "\" time=\"" + std::to_string(c.seconds) + "\"";
             if (c.outcome == Outcome::pass) {
                 xml += "/>\n";
             } else {
                 const char* tag = c.outcome == Outcome::fail ? "failure" : "skipped";
                 xml +=
-                    ">\n      <" + std::string(tag) + " message=\"" + xml_escape(c.detail) + "\"/>\n    </testcase>\n";
+                    ">\n      <" + std::string(tag) + " message=\"" + xml_escaped(c.detail) + "\"/>\n    </testcase>\n";
             }
         }
         xml += "  </testsuite>\n";

@@ -1,5 +1,7 @@
 #include <grasp/evaluation/html_report.hpp>
 
+#include <grasp/util/xml_text.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,32 +10,6 @@
 namespace grasp::evaluation {
 
 namespace {
-
-std::string escaped(const std::string& text) {
-    std::string out;
-    for (const char c : text) {
-        switch (c) {
-        case '&':
-            out += "&amp;";
-            break;
-        case '<':
-            out += "&lt;";
-            break;
-        case '>':
-            out += "&gt;";
-            break;
-        case '"':
-            out += "&quot;";
-            break;
-        case '\'':
-            out += "&#39;";
-            break;
-        default:
-            out += c;
-        }
-    }
-    return out;
-}
 
 std::string number(double value, int decimals) {
     char text[64];
@@ -61,7 +37,7 @@ std::string funnel_svg(const std::vector<RateReport>& rates) {
         const double y = row * static_cast<double>(i) + 4;
         const double width = bar_span * rate_of(r);
         const double low = label_width + bar_span * r.interval.low, high = label_width + bar_span * r.interval.high;
-        svg << "<text x=\"0\" y=\"" << y + 16 << "\" class=\"label\">" << escaped(r.name) << "</text>"
+        svg << "<text x=\"0\" y=\"" << y + 16 << "\" class=\"label\">" << xml_escaped(r.name) << "</text>"
             << "<rect x=\"" << label_width << "\" y=\"" << y << "\" width=\"" << number(width, 2)
             << "\" height=\"22\" class=\"bar\"/>"
             << "<line x1=\"" << number(low, 2) << "\" x2=\"" << number(high, 2) << "\" y1=\"" << y + 11 << "\" y2=\""
@@ -91,7 +67,7 @@ std::string histogram_svg(const std::vector<double>& values, const std::string& 
     const double most = static_cast<double>(*std::max_element(counts.begin(), counts.end()));
     std::ostringstream svg;
     svg << "<svg class=\"plot\" viewBox=\"0 0 " << plot_width << " " << height << "\" role=\"img\"><title>"
-        << escaped(title) << "</title>";
+        << xml_escaped(title) << "</title>";
     const double bar = span / static_cast<double>(bins);
     for (std::size_t b = 0; b < bins; ++b) {
         const double h = 100.0 * static_cast<double>(counts[b]) / most;
@@ -101,7 +77,7 @@ std::string histogram_svg(const std::vector<double>& values, const std::string& 
     }
     svg << "<line x1=\"" << left << "\" x2=\"" << left + span << "\" y1=\"" << base << "\" y2=\"" << base
         << "\" class=\"axis\"/><text x=\"" << left << "\" y=\"" << base + 16 << "\">0</text><text x=\""
-        << left + span - 60 << "\" y=\"" << base + 16 << "\">" << number(top, 2) << " " << escaped(unit)
+        << left + span - 60 << "\" y=\"" << base + 16 << "\">" << number(top, 2) << " " << xml_escaped(unit)
         << "</text><text x=\"0\" y=\"14\">" << most << " trials</text></svg>";
     return svg.str();
 }
@@ -145,8 +121,9 @@ std::string outcome_table(const DatasetReport& d) {
         for (const auto& [code, count] : d.outcomes) {
             const auto outcome = outcome_named(code);
             if (!outcome || phase_of(*outcome) != phase || *outcome == Outcome::success) continue;
-            html << "<tr><td>" << name_of(phase) << "</td><td>" << escaped(code) << "</td><td>" << count << "</td><td>"
-                 << percent(total ? static_cast<double>(count) / static_cast<double>(total) : 0.0) << "</td></tr>";
+            html << "<tr><td>" << name_of(phase) << "</td><td>" << xml_escaped(code) << "</td><td>" << count
+                 << "</td><td>" << percent(total ? static_cast<double>(count) / static_cast<double>(total) : 0.0)
+                 << "</td></tr>";
         }
     }
     const auto success = d.outcomes.find(name_of(Outcome::success));
@@ -162,9 +139,9 @@ std::string setting_table(const EvaluationFile& e, const std::string& engine) {
     const Randomisation& r = e.randomisation;
     std::ostringstream html;
     html << "<table><tr><th>split</th><th>clutter</th><th>gripper</th><th>sensing</th></tr><tr><td>object-wise ("
-         << escaped(e.mesh.filename().string()) << ")</td><td>isolated object, "
+         << xml_escaped(e.mesh.filename().string()) << ")</td><td>isolated object, "
          << (e.support ? "resting on a table" : "floating, no support") << "</td><td>"
-         << escaped(e.gripper.stem().string()) << "</td><td>simulated (" << escaped(engine)
+         << xml_escaped(e.gripper.stem().string()) << "</td><td>simulated (" << xml_escaped(engine)
          << "): the object's mesh and pose, with a localisation error of σ " << number(r.position_sigma_mm, 1)
          << " mm and " << number(r.rotation_sigma_deg, 1) << "°</td></tr></table>"
          << "<p>Friction μ " << number(r.friction_low, 2) << "–" << number(r.friction_high, 2) << ", mass "
@@ -185,9 +162,9 @@ std::string candidate_table(const DatasetReport& d) {
         for (const auto& [code, count] : c.outcomes) {
             outcomes += (outcomes.empty() ? "" : ", ") + code + " " + std::to_string(count);
         }
-        html << "<tr><td>" << escaped(c.id) << "</td><td>" << (c.epsilon ? number(*c.epsilon, 5) : "—") << "</td><td>"
-             << (c.predicted ? "yes" : "no") << "</td><td>" << c.successes << "/" << c.trials << "</td><td>"
-             << escaped(outcomes) << "</td></tr>";
+        html << "<tr><td>" << xml_escaped(c.id) << "</td><td>" << (c.epsilon ? number(*c.epsilon, 5) : "—")
+             << "</td><td>" << (c.predicted ? "yes" : "no") << "</td><td>" << c.successes << "/" << c.trials
+             << "</td><td>" << xml_escaped(outcomes) << "</td></tr>";
     }
     html << "</table>";
     return html.str();
@@ -205,12 +182,12 @@ std::string html_report(const Report& report, const EvaluationFile& evaluation) 
     std::ostringstream html;
     html << "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\"><head><meta charset=\"utf-8\"/>"
          << "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; style-src 'unsafe-inline'\"/>"
-         << "<title>Evaluation: " << escaped(evaluation.file.filename().string()) << "</title><style>" << style
-         << "</style></head><body><h1>Evaluation of " << escaped(evaluation.file.filename().string()) << "</h1>"
+         << "<title>Evaluation: " << xml_escaped(evaluation.file.filename().string()) << "</title><style>" << style
+         << "</style></head><body><h1>Evaluation of " << xml_escaped(evaluation.file.filename().string()) << "</h1>"
          << "<p>By the evaluation standard: each rate counts the trials that passed its phase and every phase before "
             "it. Intervals are Wilson's at 95 %.</p>";
     for (const DatasetReport& d : report.datasets) {
-        html << "<section><h2>" << escaped(d.dataset.filename().string()) << "</h2>"
+        html << "<section><h2>" << xml_escaped(d.dataset.filename().string()) << "</h2>"
              << "<h3>Setting (the columns of Table 3.1)</h3>" << setting_table(evaluation, report.engine)
              << "<h3>The funnel</h3>" << funnel_svg(d.rates) << "<h3>Outcome codes by phase</h3>" << outcome_table(d)
              << "<h3>Slip in the hand at the end of the hold</h3>"
