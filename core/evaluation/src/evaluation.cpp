@@ -6,6 +6,7 @@
 #include <grasp/geometry/mesh_surface.hpp>
 #include <grasp/scene/scene_files.hpp>
 #include <grasp/sdk/parallel_jaw.hpp>
+#include <grasp/sdk/suction_cup.hpp>
 #include <grasp/util/diagnostic.hpp>
 
 #include <algorithm>
@@ -25,20 +26,38 @@ constexpr std::array<const char*, 4> rate_names{"GPSR", "GRSR", "GHSR", "HGSR"};
     throw InputError({{Severity::error, {file, 0, 0}, key, message}});
 }
 
-physics::ParallelJaw gripper_of(const fs::path& file) {
-    const nlohmann::json json = config::yaml_to_json(config::load_yaml_file(file), file).json;
-    if (json.is_object() && json.contains("gripper_type") && json["gripper_type"] == 3) {
-        refuse(file, "gripper_type", "suction cups are not evaluated in physics yet (docs/evaluation.md)");
-    }
-    sdk::ParallelJaw jaw;
+// The SDK's readers throw "key: message".
+template <typename Read>
+auto described(const fs::path& file, const nlohmann::json& json, const Read& read) {
     try {
-        jaw = sdk::parallel_jaw_from_json(json);
+        return read(json);
     } catch (const std::invalid_argument& e) {
         const std::string text = e.what();
         const auto colon = text.find(": ");
         refuse(file, colon == std::string::npos ? "" : text.substr(0, colon),
                colon == std::string::npos ? text : text.substr(colon + 2));
     }
+}
+
+physics::SuctionCup cup_of(const fs::path& file, const nlohmann::json& json) {
+    const sdk::SuctionCup cup = described(file, json, sdk::suction_cup_from_json);
+    physics::SuctionCup out;
+    out.lip_radius_m = cup.lip_length_m / 2.0;
+    if (cup.lip_width_m != cup.lip_length_m) out.lip_radius_y_m = cup.lip_width_m / 2.0;
+    out.cup_height_m = cup.cup_height_m;
+    out.body_radius_m = cup.body_radius_m;
+    out.compliance_m = cup.compliance_m;
+    out.vacuum_pa = 1000.0 * cup.vacuum_kpa;
+    return out;
+}
+
+physics::Gripper gripper_of(const fs::path& file) {
+    const nlohmann::json json = config::yaml_to_json(config::load_yaml_file(file), file).json;
+    if (json.is_object() && json.contains("gripper_type") &&
+        json["gripper_type"] == sdk::registry::gripper::suction_cup) {
+        return cup_of(file, json);
+    }
+    const sdk::ParallelJaw jaw = described(file, json, sdk::parallel_jaw_from_json);
     physics::ParallelJaw out;
     out.max_opening_m = jaw.stroke_max_m;
     out.pad_thickness_m = jaw.finger_thickness_m;
@@ -97,6 +116,32 @@ std::optional<double> spearman(const std::vector<double>& a, const std::vector<d
     return covariance / std::sqrt(va * vb);
 }
 
+// The prediction stage: a jaw's grasp within its stroke and at or above the ε floor; a cup whose vacuum × area
+// carries the heaviest weight drawn (its seal is what the trials test).
+std::optional<Outcome> predicted_failure(const dataset::Candidate& candidate, std::optional<double> epsilon,
+                                         const physics::Gripper& gripper, const EvaluationFile& e, double heaviest_kg) {
+    if (const auto* cup = std::get_if<physics::SuctionCup>(&gripper)) {
+        constexpr double gravity = 9.81;
+        if (cup->holding_force_n() < heaviest_kg * gravity) return Outcome::vacuum_below_load;
+        return std::nullopt;
+    }
+    const auto& jaw = std::get<physics::ParallelJaw>(gripper);
+    const std::optional<double> width = width_of(candidate);
+    if (width && *width > jaw.max_opening_m + 1e-9) return Outcome::outside_stroke;
+    if (e.epsilon_floor > 0.0 && (!epsilon || *epsilon < e.epsilon_floor)) return Outcome::below_epsilon_floor;
+    return std::nullopt;
+}
+
+// A jaw starts at the candidate's pre-grasp width (the registry's parallel-jaw layout: force, velocity, pre-grasp
+// width, grasp width, ...), as a robot pre-shapes it.
+std::optional<double> pre_grasp_opening(const dataset::Candidate& candidate, const physics::Gripper& gripper) {
+    const auto* jaw = std::get_if<physics::ParallelJaw>(&gripper);
+    if (!jaw || candidate.gripper_parameters.size() < 3 || !(candidate.gripper_parameters[2] > 0.0)) {
+        return std::nullopt;
+    }
+    return std::min(candidate.gripper_parameters[2], jaw->max_opening_m);
+}
+
 bool passed(Outcome outcome, Phase stage) { return outcome == Outcome::success || phase_of(outcome) > stage; }
 
 }  // namespace
@@ -153,19 +198,11 @@ Report evaluate(const EvaluationFile& e, const physics::Engine& engine,
             c.id = candidate.id;
             c.epsilon = extra_number(candidate, "epsilon");
             c.trials = e.trials;
-            const std::optional<double> width = width_of(candidate);
-            std::optional<Outcome> refused;
-            if (width && *width > setup.gripper.max_opening_m + 1e-9) refused = Outcome::outside_stroke;
-            if (!refused && e.epsilon_floor > 0.0 && (!c.epsilon || *c.epsilon < e.epsilon_floor)) {
-                refused = Outcome::below_epsilon_floor;
-            }
+            const std::optional<Outcome> refused =
+                predicted_failure(candidate, c.epsilon, setup.gripper, e, randomisation.mass_high_kg);
             c.predicted = !refused;
             setup.candidate_in_object = candidate.pose;
-            // The registry's parallel-jaw layout: force, velocity, pre-grasp width, grasp width, ...
-            setup.pre_grasp_opening_m.reset();
-            if (candidate.gripper_parameters.size() >= 3 && candidate.gripper_parameters[2] > 0.0) {
-                setup.pre_grasp_opening_m = std::min(candidate.gripper_parameters[2], setup.gripper.max_opening_m);
-            }
+            setup.pre_grasp_opening_m = pre_grasp_opening(candidate, setup.gripper);
             for (int t = 0; t < e.trials; ++t) {
                 Outcome outcome = refused.value_or(Outcome::success);
                 if (!refused && e.last_stage > Phase::prediction) {

@@ -171,7 +171,9 @@ EvaluationFile read_evaluation_file(const fs::path& file, const std::vector<fs::
     e.randomisation.mass_low_kg = mass.first;
     e.randomisation.mass_high_kg = mass.second;
     e.decomposition.parts = static_cast<int>(object.integer("parts", e.decomposition.parts, 1, 256));
-    object.finish("mesh, mesh_scale, mass_kg, parts");
+    e.decomposition.voxels_along_longest_side =
+        static_cast<int>(object.integer("voxels", e.decomposition.voxels_along_longest_side, 4, 200));
+    object.finish("mesh, mesh_scale, mass_kg, parts, voxels");
 
     e.gripper = top.path("gripper", true);
     if (const YAML::Node support = top.take("support"); support && !support.IsNull()) {

@@ -92,6 +92,8 @@ public:
         scene.friction = conditions.friction;
         scene.opening_m = setup.pre_grasp_opening_m;
         if (setup.support) support_ = lowest_z(setup.object, scene.object_in_world);
+        jaw_ = std::get_if<physics::ParallelJaw>(&setup.gripper);
+        cup_ = std::get_if<physics::SuctionCup>(&setup.gripper);
         scene.support_height_m = support_;
         scene.recipe = setup.recipe;
         simulation_ = engine.create(scene);
@@ -123,18 +125,23 @@ private:
         hand_ = start;
         simulation_->step(0.2);  // the object settles on its support
         const auto approach = [&](double s) { return translated(start, {0, 0, s * p.approach_distance_m}); };
+        // A cup's lip meets the surface as it arrives, and may: only the pads, the palm, the bellows or the mount
+        // touching is a collision.
         const auto clear = [&] {
             const physics::Contacts c = simulation_->contacts();
             return !(c.left_pad || c.right_pad || c.palm_on_object || c.gripper_on_support ||
-                     (support_ && palm_below(setup_.gripper, hand_, *support_)));
+                     (jaw_ && support_ && palm_below(*jaw_, hand_, *support_)));
         };
+        // A cup's vacuum is on as it comes down, as a cell runs it: the lip takes hold the moment it arrives, where a
+        // cup switched on after arriving has pushed a floating part away by then.
+        if (cup_) simulation_->grip(cup_->holding_force_n());
         if (!move(approach, p.approach_distance_m / p.approach_speed_mps, dt(), clear)) {
             return fail(result, Outcome::collision_on_approach);
         }
         const Eigen::Vector3d before = simulation_->object_pose().position;
-        simulation_->grip(setup_.gripper.force_n);
+        simulation_->grip(jaw_ ? jaw_->force_n : cup_->holding_force_n());
         // A convex mesh's contact with a pad comes and goes from one step to the next while it holds: the pads
-        // count as touching when they touched in the closing's last 50 ms.
+        // (or the lip's segments) count as touching when they touched in the closing's last 50 ms.
         const double settle = std::min(p.close_s, 0.05);
         simulation_->step(p.close_s - settle);
         physics::Contacts c;
@@ -143,10 +150,16 @@ private:
             const physics::Contacts now = simulation_->contacts();
             c.left_pad |= now.left_pad;
             c.right_pad |= now.right_pad;
+            c.lip_segments_on_object = std::max(c.lip_segments_on_object, now.lip_segments_on_object);
         }
         result.close_shift_mm = (simulation_->object_pose().position - before).norm() * 1e3;
-        if (!c.left_pad && !c.right_pad) return fail(result, Outcome::no_contact);
-        if (!c.left_pad || !c.right_pad) return fail(result, Outcome::one_pad);
+        if (jaw_) {
+            if (!c.left_pad && !c.right_pad) return fail(result, Outcome::no_contact);
+            if (!c.left_pad || !c.right_pad) return fail(result, Outcome::one_pad);
+        } else {  // a lip open anywhere leaks: the vacuum holds only when the whole ring is on the surface
+            if (c.lip_segments_on_object == 0) return fail(result, Outcome::no_contact);
+            if (c.lip_segments_on_object < cup_->lip_segments) return fail(result, Outcome::no_seal);
+        }
         if (result.close_shift_mm > p.max_close_shift_mm) return fail(result, Outcome::unstable_close);
         simulation_->set_gravity(true);
         held_at_ = in_hand();
@@ -236,11 +249,13 @@ private:
         return true;
     }
 
-    // False once the object has slipped past the limit in the hand; then the time to drop is noted. Judged by the
-    // slip alone: a dropped part is past the limit within tens of milliseconds, while a mesh's pad contacts flicker
-    // from step to step as it is held.
+    // False once the object has slipped past the limit in the hand, or a cup's lip has come off the surface somewhere
+    // (the vacuum leaks there); then the time to drop is noted. A jaw's grasp is judged by the slip alone: a dropped
+    // part is past the limit within tens of milliseconds, while a mesh's pad contacts flicker from step to step as it
+    // is held. A lip's segments count within the compliance, which does not flicker.
     bool still_held(TrialResult& result) {
-        if (slip_mm() <= setup_.protocol.max_slip_mm) return true;
+        const bool sealed = !cup_ || simulation_->contacts().lip_segments_on_object == cup_->lip_segments;
+        if (sealed && slip_mm() <= setup_.protocol.max_slip_mm) return true;
         result.time_to_drop_s = simulation_->time() - lift_start_;
         return false;
     }
@@ -250,6 +265,8 @@ private:
     double dt() const { return setup_.recipe.timestep_s; }
 
     const TrialSetup& setup_;
+    const physics::ParallelJaw* jaw_ = nullptr;  // one of the two
+    const physics::SuctionCup* cup_ = nullptr;
     double mass_;
     Pose grasp_;
     Pose hand_;  // where the hand is put
@@ -273,12 +290,16 @@ const char* name_of(Outcome outcome) {
         return "BELOW_EPSILON_FLOOR";
     case Outcome::outside_stroke:
         return "OUTSIDE_STROKE";
+    case Outcome::vacuum_below_load:
+        return "VACUUM_BELOW_LOAD";
     case Outcome::collision_on_approach:
         return "COLLISION_ON_APPROACH";
     case Outcome::no_contact:
         return "NO_CONTACT";
     case Outcome::one_pad:
         return "ONE_PAD";
+    case Outcome::no_seal:
+        return "NO_SEAL";
     case Outcome::unstable_close:
         return "UNSTABLE_CLOSE";
     case Outcome::slipped_on_lift:
@@ -319,10 +340,12 @@ Phase phase_of(Outcome outcome) {
     case Outcome::not_force_closure:
     case Outcome::below_epsilon_floor:
     case Outcome::outside_stroke:
+    case Outcome::vacuum_below_load:
         return Phase::prediction;
     case Outcome::collision_on_approach:
     case Outcome::no_contact:
     case Outcome::one_pad:
+    case Outcome::no_seal:
     case Outcome::unstable_close:
         return Phase::reaching;
     case Outcome::slipped_on_lift:

@@ -1,6 +1,7 @@
 #include <grasp/evaluation/evaluation_file.hpp>
 
 #include <grasp/util/diagnostic.hpp>
+#include <grasp/util/installation.hpp>
 
 #include "plugin_harness.hpp"
 
@@ -78,6 +79,37 @@ TEST_F(EvaluationFileTest, EveryKeyIsRead) {
     EXPECT_DOUBLE_EQ(e.protocol.lift_m, 0.05);
     EXPECT_DOUBLE_EQ(e.protocol.tug_g, 2.0);
     EXPECT_DOUBLE_EQ(e.protocol.approach_distance_m, 0.05);
+}
+
+// A cup feels a surface the voxels recess by up to half a voxel, so the decomposition's resolution is the file's.
+TEST_F(EvaluationFileTest, TheObjectsDecompositionIsSetInItsSection) {
+    std::string text = valid;
+    const std::string object = "mesh_scale: 0.1}";
+    text.replace(text.find(object), object.size(), "mesh_scale: 0.1, parts: 16, voxels: 80}");
+    const auto e = read_evaluation_file(write(text));
+    EXPECT_EQ(e.decomposition.parts, 16);
+    EXPECT_EQ(e.decomposition.voxels_along_longest_side, 80);
+    text.replace(text.find("voxels: 80"), 10, "voxels: 2 ");
+    const std::string refused = refusal(text);
+    EXPECT_NE(refused.find(":2:102: error: object/voxels: must be from 4 to 200"), std::string::npos) << refused;
+}
+
+// Every shipped evaluation reads (its datasets are made by grasp synth, so one stands in for them), and there is one
+// for each synthesis job but the surface sampler's, whose candidates have no gripper to try.
+TEST_F(EvaluationFileTest, EveryShippedEvaluationReadsAndEachSynthesisJobHasOne) {
+    const fs::path configs = grasp::installation::configs_dir();
+    std::size_t evaluations = 0;
+    for (const auto& entry : fs::directory_iterator(configs / "evaluation")) {
+        SCOPED_TRACE(entry.path().string());
+        EXPECT_NO_THROW(read_evaluation_file(entry.path(), {folder.path() / "data.yaml"}));
+        ++evaluations;
+    }
+    for (const auto& entry : fs::directory_iterator(configs / "synthesis")) {
+        const std::string job = entry.path().filename().string();
+        if (job.find("surface_sampler") != std::string::npos) continue;
+        EXPECT_TRUE(fs::exists(configs / "evaluation" / job)) << job << " has no evaluation";
+    }
+    EXPECT_EQ(evaluations, 13u);
 }
 
 TEST_F(EvaluationFileTest, MistakesAreNamedWithTheirLineAndKey) {

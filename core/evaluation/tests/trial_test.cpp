@@ -1,4 +1,5 @@
-// The trial's phases on scenes whose outcome is known without a simulator: a box on a table, grasped from above.
+// The trial's phases on scenes whose outcome is known without a simulator: a box on a table, grasped from above by a
+// parallel jaw or a suction cup.
 #include <grasp/evaluation/trial.hpp>
 
 #include <Eigen/Geometry>
@@ -79,9 +80,11 @@ TEST(Trial, TooLittleFrictionSlipsOnTheLift) {
 
 TEST(Trial, AGripThatCarriesTheWeightButNotATugDropsOnHandlingAndSaysHowMuchItTook) {
     TrialSetup setup = top_down(1.0);
-    setup.gripper.force_n = 20.0;
+    grasp::physics::ParallelJaw jaw;
+    jaw.force_n = 20.0;
+    setup.gripper = jaw;
     setup.protocol.tug_g = 3.0;
-    const double limit = 1.0 * gravity / (2.0 * setup.gripper.force_n);
+    const double limit = 1.0 * gravity / (2.0 * jaw.force_n);
     const TrialResult result = trial(setup, with(2.0 * limit, 1.0));  // twice what the weight needs, not 3 g
     EXPECT_STREQ(name_of(result.outcome), "DROPPED_ON_HANDLING");
     EXPECT_EQ(result.reached, Phase::handling);
@@ -104,6 +107,48 @@ TEST(Trial, ALocalisationErrorMovesThePartUnderTheFingers) {
     EXPECT_STREQ(name_of(trial(top_down(), conditions).outcome), "COLLISION_ON_APPROACH");
     conditions.pose_error.position.x() = 0.005;  // within the open jaw: still grasped
     EXPECT_STREQ(name_of(trial(top_down(), conditions).outcome), "SUCCESS");
+}
+
+// The same box, a 20 mm cup at 60 kPa (18.8 N) coming down on its top face, the lip's centre `x` from the face's.
+TrialSetup cup_from_above(double x = 0.0) {
+    TrialSetup setup = top_down();
+    setup.gripper = grasp::physics::SuctionCup{};
+    setup.candidate_in_object.position = Eigen::Vector3d(x, 0, 0.03);
+    return setup;
+}
+
+TEST(Trial, ACupOnAFaceSealsHoldsAndHandles) {
+    const TrialResult result = trial(cup_from_above(), with(0.8));
+    EXPECT_STREQ(name_of(result.outcome), "SUCCESS");
+    ASSERT_TRUE(result.hold_slip_mm);
+    EXPECT_LT(*result.hold_slip_mm, 1.0);
+    EXPECT_DOUBLE_EQ(result.largest_tug_g, 1.0);
+}
+
+TEST(Trial, ACupHalfOverTheEdgeDoesNotSeal) {
+    EXPECT_STREQ(name_of(trial(cup_from_above(0.02), with(0.8)).outcome), "NO_SEAL");
+}
+
+TEST(Trial, ACupAboveThePartTouchesNothing) {
+    TrialSetup setup = cup_from_above();
+    setup.candidate_in_object.position.z() = 0.05;  // 20 mm above the face, beyond the 3 mm compliance
+    EXPECT_STREQ(name_of(trial(setup, with(0.8)).outcome), "NO_CONTACT");
+}
+
+TEST(Trial, APartHeavierThanTheVacuumCarriesIsLostOnTheLift) {
+    // 18.8 N holds 1.92 kg: 2.5 kg comes off as the lift accelerates it.
+    const TrialResult result = trial(cup_from_above(), with(0.8, 2.5));
+    EXPECT_STREQ(name_of(result.outcome), "SLIPPED_ON_LIFT");
+    ASSERT_TRUE(result.time_to_drop_s);
+}
+
+TEST(Trial, EveryOutcomeIsFoundByItsNameAndNothingElseIs) {
+    for (int o = 0; o <= static_cast<int>(Outcome::success); ++o) {
+        const auto outcome = static_cast<Outcome>(o);
+        EXPECT_EQ(outcome_named(name_of(outcome)), outcome) << name_of(outcome);
+    }
+    EXPECT_FALSE(outcome_named("success"));
+    EXPECT_FALSE(outcome_named(""));
 }
 
 TEST(Trial, AProtocolThatCannotRunIsRefused) {

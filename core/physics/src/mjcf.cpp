@@ -105,7 +105,8 @@ void check(const ParallelJaw& jaw) {
 }
 
 void check(const SuctionCup& cup) {
-    if (!(cup.lip_radius_m > 0.0 && cup.cup_height_m > 0.0 && cup.body_radius_m > 0.0 && cup.compliance_m >= 0.0)) {
+    if (!(cup.lip_radius_m > 0.0 && cup.radius_y_m() > 0.0 && cup.cup_height_m > 0.0 && cup.body_radius_m > 0.0 &&
+          cup.compliance_m >= 0.0)) {
         throw std::invalid_argument("the suction cup has a size that is not positive");
     }
     if (!(cup.vacuum_pa > 0.0 && std::isfinite(cup.vacuum_pa))) {
@@ -138,19 +139,20 @@ std::string jaw_hand(std::ostringstream& xml, const ParallelJaw& jaw, const Reci
 // The spheres reach out by the compliance through their margin; the gap keeps them from pushing until they touch.
 std::string cup_hand(std::ostringstream& xml, const SuctionCup& cup) {
     constexpr double lip_thickness = 0.001, mount_length = 0.03;
-    const double bellows_half_side = 0.8 * cup.lip_radius_m / std::sqrt(2.0);
+    const double bellows_half_x = 0.8 * cup.lip_radius_m / std::sqrt(2.0);
+    const double bellows_half_y = 0.8 * cup.radius_y_m() / std::sqrt(2.0);
     const double mount_half_side = cup.body_radius_m / std::sqrt(2.0);
     const double bellows_length = cup.cup_height_m - lip_thickness;
     xml << "<geom name=\"mount\" type=\"box\" pos=\"0 0 " << number(-cup.cup_height_m - mount_length / 2.0)
         << "\" size=\"" << number(mount_half_side) << " " << number(mount_half_side) << " "
         << number(mount_length / 2.0) << "\" mass=\"" << number(hand_mass_kg)
         << "\"/><geom name=\"bellows\" type=\"box\" pos=\"0 0 " << number(-lip_thickness - bellows_length / 2.0)
-        << "\" size=\"" << number(bellows_half_side) << " " << number(bellows_half_side) << " "
+        << "\" size=\"" << number(bellows_half_x) << " " << number(bellows_half_y) << " "
         << number(bellows_length / 2.0) << "\" mass=\"0.01\"/><body name=\"" << lip_body << "\">";
     const double pi = std::acos(-1.0);
     for (int i = 0; i < cup.lip_segments; ++i) {
         const double angle = 2.0 * pi * i / cup.lip_segments;
-        const Eigen::Vector3d centre(std::cos(angle) * cup.lip_radius_m, std::sin(angle) * cup.lip_radius_m,
+        const Eigen::Vector3d centre(std::cos(angle) * cup.lip_radius_m, std::sin(angle) * cup.radius_y_m(),
                                      -lip_thickness / 2.0);
         xml << "<geom name=\"lip" << i << "\" type=\"sphere\" pos=\"" << triple(centre) << "\" size=\""
             << number(lip_thickness / 2.0) << "\" margin=\"" << number(cup.compliance_m) << "\" gap=\""

@@ -19,9 +19,11 @@ enum class Outcome {
     not_force_closure,
     below_epsilon_floor,
     outside_stroke,
+    vacuum_below_load,
     collision_on_approach,
     no_contact,
     one_pad,
+    no_seal,
     unstable_close,
     slipped_on_lift,
     dropped_on_hold,
@@ -64,8 +66,8 @@ struct TrialSetup {
     physics::ObjectModel object;                // its mass is replaced by the conditions'
     geometry::Pose object_in_world;             // where the object is thought to be; it rests on the support there
     geometry::Pose candidate_in_object;         // the grasp: the TCP in the object's frame
-    std::optional<double> pre_grasp_opening_m;  // the candidate's pre-grasp width; else the gripper opens fully
-    physics::ParallelJaw gripper;
+    std::optional<double> pre_grasp_opening_m;  // a jaw's pre-grasp width, from the candidate; else it opens fully
+    physics::Gripper gripper;
     bool support = true;  // a table under the object; without one it floats, gravity off until the grasp is closed
     physics::Recipe recipe;
     Protocol protocol;

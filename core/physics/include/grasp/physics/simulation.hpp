@@ -45,17 +45,19 @@ struct ParallelJaw {
 };
 
 // A suction cup in its TCP frame: the origin at the centre of the lip's face, z the approach (out of the cup, towards
-// the object). The lip is a ring of segments; behind it the bellows and the mount. Under vacuum the cup pulls what
-// its lip touches, or comes within `compliance_m` of (the bellows reach out), with at most vacuum × the lip's area:
-// the load a real cup holds before it lets go.
+// the object). The lip is an ellipse (its long axis along x) of segments; behind it the bellows and the mount. Under
+// vacuum the cup pulls what its lip touches, or comes within `compliance_m` of (the bellows reach out), with at most
+// vacuum × the lip's area: the load a real cup holds before it lets go.
 struct SuctionCup {
-    double lip_radius_m = 0.010;
-    double cup_height_m = 0.015;   // from the lip's face back to the mount
-    double body_radius_m = 0.008;  // the mount behind the bellows
+    double lip_radius_m = 0.010;           // along x
+    std::optional<double> lip_radius_y_m;  // along y, when the lip is an oval; else round
+    double cup_height_m = 0.015;           // from the lip's face back to the mount
+    double body_radius_m = 0.008;          // the mount behind the bellows
     double compliance_m = 0.003;
     double vacuum_pa = 60000.0;
-    int lip_segments = 8;
-    double holding_force_n() const { return vacuum_pa * std::acos(-1.0) * lip_radius_m * lip_radius_m; }
+    int lip_segments = 12;
+    double radius_y_m() const { return lip_radius_y_m.value_or(lip_radius_m); }
+    double holding_force_n() const { return vacuum_pa * std::acos(-1.0) * lip_radius_m * radius_y_m(); }
 };
 
 using Gripper = std::variant<ParallelJaw, SuctionCup>;

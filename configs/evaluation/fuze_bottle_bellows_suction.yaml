@@ -1,0 +1,18 @@
+# grasp evaluate configs/evaluation/fuze_bottle_bellows_suction.yaml (docs/evaluation.md)
+# The dataset of configs/synthesis/fuze_bottle_bellows_suction.yaml (run grasp synth on it first, or pass --dataset FILE):
+# trimesh's Fuze drink bottle (metres) with a 20 mm bellows cup: its cap and the flatter parts of its body.
+# The mass is the one the synthesis job held the part to (0.3 kg). The part floats (support: none) with gravity
+# along the mesh's -z, as the job assumed; the prediction checks the cup's vacuum x area against that weight, the
+# trials whether the whole lip seals and holds through the lift, the hold and the handling.
+datasets: [../synthesis/fuze_bottle_bellows_suction.dataset.yaml]
+object: {mesh: meshes/fuze.ply, mesh_scale: 1.0, mass_kg: 0.3, voxels: 80}   # a cup feels the surface: finer voxels than a jaw needs
+gripper: grippers/small_bellows.yaml
+support: none
+stages: [prediction, reaching, holding, handling]
+max_candidates: 20        # the first 20 (synthesis writes them in sampling order, not by quality)
+trials: 5
+seed: 1
+friction: [0.2, 1.2]      # graspnetAPI's range
+pose_noise: {position_mm: 1.0, rotation_deg: 1.0}
+holding: {lift_m: 0.10, hold_s: 3.0, max_slip_mm: 5.0}
+handling: {rotation_deg: 30, tug_g: 1.0, tug_s: 0.5}
