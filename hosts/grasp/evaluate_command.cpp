@@ -33,6 +33,18 @@ void print_text(const evaluation::Report& report) {
         if (d.epsilon_rank_correlation) {
             std::printf("  epsilon against simulated success: Spearman %.2f\n", *d.epsilon_rank_correlation);
         }
+        if (d.real) {
+            std::printf("  real trials: %zu from %zu log(s)\n", d.real->trials, d.real->logs.size());
+            for (const evaluation::Agreement& a : d.real->agreement) {
+                std::printf(
+                    "    %s: on %d candidates, the simulator agrees with the robot on %d, the analytic "
+                    "model on %d\n",
+                    a.rate.c_str(), a.candidates, a.simulated_agrees, a.analytic_agrees);
+            }
+            for (const std::string& id : d.real->unknown_candidates) {
+                std::printf("    %s is not in the dataset: not compared\n", id.c_str());
+            }
+        }
     }
 }
 

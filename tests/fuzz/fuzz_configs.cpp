@@ -1,7 +1,7 @@
 // The configuration files users write: a post-processing pipeline, a selection cascade, a synthesis job,
-// graspd.yaml and an evaluation file (the first byte picks which, the rest is the file). Each reader must end in a
-// value or an InputError naming the file; any other exception is a finding (a raw yaml-cpp or json error reaching the
-// user).
+// graspd.yaml, an evaluation file and a robot's trial log (the first byte picks which, the rest is the file). Each
+// reader must end in a value or an InputError naming the file; any other exception is a finding (a raw yaml-cpp or json
+// error reaching the user).
 #include <grasp/daemon/config.hpp>
 #include <grasp/evaluation/evaluation_file.hpp>
 #include <grasp/postprocess/pipeline.hpp>
@@ -35,8 +35,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         .write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
     static const grasp::plugins::Catalog no_plugins;
     try {
-        switch (data[0] %
-                5) {  // 5, not 4, when the evaluation file came: the corpus' first bytes (0-3) kept their reader
+        // Grown from 4 to 5 to 6 as readers came, so that the corpus' first bytes (0 to 4) keep their reader.
+        switch (data[0] % 6) {
         case 0:
             grasp::postprocess::load_pipeline(file, no_plugins);
             break;
@@ -48,6 +48,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
             break;
         case 4:
             grasp::evaluation::read_evaluation_file(file);
+            break;
+        case 5:
+            grasp::evaluation::read_trial_log(file);
             break;
         default:
             grasp::daemon::load_daemon_config(file, no_plugins);

@@ -186,6 +186,50 @@ TEST_F(Evaluate, DatasetsGivenOnTheCommandLineReplaceTheFilesAndAPartWeighsAsWat
     EXPECT_NE(open.standard_error.find("object/mass_kg: is needed"), std::string::npos) << open.standard_error;
 }
 
+// The robot agrees with the simulator on candidate_0 (held) and candidate_1 (refused by the stroke; on the robot one
+// pad touched), and not on candidate_2, which the simulator closes on nothing and the robot, tried up to reaching,
+// grasped: so at GRSR the simulator agrees on 2 of 3 and the analytic model (it predicted 0 and 2) on 3; at GHSR
+// candidate_2 is not judged. candidate_9 is not in the dataset.
+TEST_F(Evaluate, ARobotsTrialLogIsComparedWithTheSimulatorAndTheAnalyticModel) {
+    write(folder.path() / "robot.yaml",
+          "format: grasp-trial-log/1\ndataset: box.dataset.yaml\ntrials:\n"
+          "  - {candidate: candidate_0, outcome: SUCCESS, reached: holding}\n"
+          "  - {candidate: candidate_0, outcome: SUCCESS, reached: holding}\n"
+          "  - {candidate: candidate_1, outcome: ONE_PAD, reached: reaching}\n"
+          "  - {candidate: candidate_2, outcome: SUCCESS, reached: reaching}\n"
+          "  - {candidate: candidate_9, outcome: SUCCESS, reached: holding}\n");
+    const fs::path report = folder.path() / "report";
+    const ProcessResult r = harness::run_grasp(
+        {"evaluate", evaluation("trial_logs: [robot.yaml]\n").string(), "--json", "--report", report.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.standard_error;
+    const json real = json::parse(r.standard_output).at("datasets").at(0).at("real");
+    EXPECT_EQ(real.at("trials"), 5);
+    const json& grsr = real.at("agreement").at(0);
+    EXPECT_EQ(grsr.at("rate"), "GRSR");
+    EXPECT_EQ(grsr.at("candidates"), 3);
+    EXPECT_EQ(grsr.at("simulated_agrees"), 2);
+    EXPECT_EQ(grsr.at("analytic_agrees"), 3);
+    const json& ghsr = real.at("agreement").at(1);
+    EXPECT_EQ(ghsr.at("candidates"), 2) << "candidate_2 was not tried beyond reaching";
+    EXPECT_EQ(ghsr.at("simulated_agrees"), 2);
+    EXPECT_EQ(real.at("unknown_candidates"), json::array({"candidate_9"}));
+    // The robot's rates: GRSR 4 of 5 trials (candidate_1's failed), GHSR 3 of 4 judged.
+    EXPECT_EQ(real.at("rates").at(0).at("passed"), 4);
+    EXPECT_EQ(real.at("rates").at(0).at("trials"), 5);
+    EXPECT_EQ(real.at("rates").at(1).at("passed"), 3);
+    EXPECT_EQ(real.at("rates").at(1).at("trials"), 4);
+    std::ifstream page_file(report / "report.html");
+    const std::string page((std::istreambuf_iterator<char>(page_file)), std::istreambuf_iterator<char>());
+    EXPECT_NE(page.find("Real trials"), std::string::npos);
+    EXPECT_NE(page.find("2/3"), std::string::npos) << "the simulator's agreement at GRSR";
+
+    write(folder.path() / "robot.yaml", "format: grasp-trial-log/1\ntrials:\n  - {candidate: candidate_0}\n");
+    const ProcessResult bad = harness::run_grasp({"evaluate", evaluation("trial_logs: [robot.yaml]\n").string()});
+    EXPECT_EQ(bad.exit_code, 1);
+    EXPECT_NE(bad.standard_error.find("robot.yaml:3:5: error: trials/0/outcome"), std::string::npos)
+        << bad.standard_error;
+}
+
 TEST_F(Evaluate, ABadFileIsNamedWithItsLineAndKeyAndNothingRuns) {
     const ProcessResult r = harness::run_grasp({"evaluate", evaluation("seed: many\n").string()});
     EXPECT_EQ(r.exit_code, 1);

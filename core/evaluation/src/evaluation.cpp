@@ -144,6 +144,55 @@ std::optional<double> pre_grasp_opening(const dataset::Candidate& candidate, con
 
 bool passed(Outcome outcome, Phase stage) { return outcome == Outcome::success || phase_of(outcome) > stage; }
 
+// The logs that apply to `dataset` (theirs by file name, or any) against its simulated candidates.
+std::optional<RealTrials> real_trials(const std::vector<TrialLog>& logs, const DatasetReport& simulated,
+                                      Phase last_stage) {
+    RealTrials real;
+    std::map<std::string, std::vector<const LoggedTrial*>> by_candidate;
+    for (const TrialLog& log : logs) {
+        if (!log.dataset.empty() && log.dataset != simulated.dataset.filename().string()) continue;
+        real.logs.push_back(log.file);
+        for (const LoggedTrial& t : log.trials) by_candidate[t.candidate].push_back(&t);
+        real.trials += log.trials.size();
+    }
+    if (real.logs.empty()) return std::nullopt;
+    std::map<std::string, const CandidateReport*> candidates;
+    for (const CandidateReport& c : simulated.candidates) candidates[c.id] = &c;
+    for (const auto& [id, trials] : by_candidate) {
+        if (!candidates.count(id)) real.unknown_candidates.push_back(id);
+    }
+    for (int s = static_cast<int>(Phase::reaching); s <= static_cast<int>(last_stage); ++s) {
+        const auto stage = static_cast<Phase>(s);
+        RateReport rate{rate_names[static_cast<std::size_t>(s)], 0, 0, {}};
+        Agreement agreement{rate.name, 0, 0, 0};
+        for (const auto& [id, trials] : by_candidate) {
+            std::uint64_t judged = 0, passes = 0;
+            for (const LoggedTrial* t : trials) {
+                judged += t->judged(stage);
+                passes += t->passed(stage);
+            }
+            rate.trials += judged;
+            rate.passed += passes;
+            const auto found = candidates.find(id);
+            if (judged == 0 || found == candidates.end() || found->second->trials == 0) continue;
+            const CandidateReport& c = *found->second;
+            int simulated_passes = 0;
+            for (const auto& [code, count] : c.outcomes) {
+                if (const auto outcome = outcome_named(code); outcome && passed(*outcome, stage))
+                    simulated_passes += count;
+            }
+            const bool robot = 2 * passes >= judged;
+            ++agreement.candidates;
+            agreement.simulated_agrees += (2 * simulated_passes >= c.trials) == robot;
+            agreement.analytic_agrees += c.predicted == robot;
+        }
+        rate.interval = wilson_interval(rate.passed, rate.trials);
+        real.rates.push_back(rate);
+        real.agreement.push_back(agreement);
+    }
+    return real;
+}
+
 }  // namespace
 
 Report evaluate(const EvaluationFile& e, const physics::Engine& engine,
@@ -232,22 +281,49 @@ Report evaluate(const EvaluationFile& e, const physics::Engine& engine,
             out.rates.push_back({rate_names[s], passes[s], trials, wilson_interval(passes[s], trials)});
         }
         out.epsilon_rank_correlation = spearman(epsilons, success_rates);
+        out.real = real_trials(e.trial_logs, out, e.last_stage);
         report.datasets.push_back(std::move(out));
     }
     return report;
 }
 
+namespace {
+
+nlohmann::json rates_json(const std::vector<RateReport>& rates) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const RateReport& r : rates) {
+        out.push_back({{"name", r.name},
+                       {"passed", r.passed},
+                       {"trials", r.trials},
+                       {"rate", r.trials ? static_cast<double>(r.passed) / static_cast<double>(r.trials) : 0.0},
+                       {"wilson95", {r.interval.low, r.interval.high}}});
+    }
+    return out;
+}
+
+nlohmann::json real_json(const RealTrials& real) {
+    nlohmann::json agreement = nlohmann::json::array();
+    for (const Agreement& a : real.agreement) {
+        agreement.push_back({{"rate", a.rate},
+                             {"candidates", a.candidates},
+                             {"simulated_agrees", a.simulated_agrees},
+                             {"analytic_agrees", a.analytic_agrees}});
+    }
+    nlohmann::json logs = nlohmann::json::array();
+    for (const auto& log : real.logs) logs.push_back(log.string());
+    return {{"logs", logs},
+            {"trials", real.trials},
+            {"rates", rates_json(real.rates)},
+            {"agreement", agreement},
+            {"unknown_candidates", real.unknown_candidates}};
+}
+
+}  // namespace
+
 nlohmann::json to_json(const Report& report) {
     nlohmann::json out{{"engine", report.engine}, {"datasets", nlohmann::json::array()}};
     for (const DatasetReport& d : report.datasets) {
-        nlohmann::json rates = nlohmann::json::array();
-        for (const RateReport& r : d.rates) {
-            rates.push_back({{"name", r.name},
-                             {"passed", r.passed},
-                             {"trials", r.trials},
-                             {"rate", r.trials ? static_cast<double>(r.passed) / static_cast<double>(r.trials) : 0.0},
-                             {"wilson95", {r.interval.low, r.interval.high}}});
-        }
+        const nlohmann::json rates = rates_json(d.rates);
         nlohmann::json candidates = nlohmann::json::array();
         for (const CandidateReport& c : d.candidates) {
             candidates.push_back({{"id", c.id},
@@ -268,7 +344,8 @@ nlohmann::json to_json(const Report& report) {
               d.epsilon_rank_correlation ? nlohmann::json(*d.epsilon_rank_correlation) : nlohmann::json()},
              {"seconds", d.run_seconds},
              {"seconds_per_trial", d.seconds_per_trial},
-             {"candidates", candidates}});
+             {"candidates", candidates},
+             {"real", d.real ? real_json(*d.real) : nlohmann::json()}});
     }
     return out;
 }

@@ -170,6 +170,31 @@ std::string candidate_table(const DatasetReport& d) {
     return html.str();
 }
 
+std::string real_section(const RealTrials& real) {
+    std::ostringstream html;
+    html << "<h3>Real trials</h3><p>" << real.trials << " trials from " << real.logs.size() << " log"
+         << (real.logs.size() == 1 ? "" : "s") << ":";
+    for (const auto& log : real.logs) html << " <code>" << xml_escaped(log.filename().string()) << "</code>";
+    html << ".</p>" << funnel_svg(real.rates)
+         << "<table><tr><th>stage</th><th>candidates both judged</th><th>simulator agrees with the robot</th>"
+            "<th>analytic agrees with the robot</th></tr>";
+    for (const Agreement& a : real.agreement) {
+        const auto share = [&](int agrees) {
+            return std::to_string(agrees) + "/" + std::to_string(a.candidates) +
+                   (a.candidates ? " (" + percent(static_cast<double>(agrees) / a.candidates) + ")" : "");
+        };
+        html << "<tr><td>" << xml_escaped(a.rate) << "</td><td>" << a.candidates << "</td><td>"
+             << share(a.simulated_agrees) << "</td><td>" << share(a.analytic_agrees) << "</td></tr>";
+    }
+    html << "</table>";
+    if (!real.unknown_candidates.empty()) {
+        html << "<p>Not in the dataset, so not compared:";
+        for (const std::string& id : real.unknown_candidates) html << " " << xml_escaped(id);
+        html << ".</p>";
+    }
+    return html.str();
+}
+
 constexpr const char* style = R"(body{font:14px/1.45 system-ui,sans-serif;max-width:760px;margin:2em auto;color:#222}
 h1{font-size:1.5em}h2{font-size:1.2em;margin-top:2em;border-bottom:1px solid #ccc}h3{font-size:1em}
 table{border-collapse:collapse;margin:.5em 0}td,th{border:1px solid #ddd;padding:2px 8px;text-align:left}
@@ -205,7 +230,8 @@ std::string html_report(const Report& report, const EvaluationFile& evaluation) 
              << " s</td></tr></table>"
              << "<p>Offline-GPT is what <code>grasp synth</code> reports for the dataset, Run-GPT what "
                 "<code>grasp select</code> reports per request; this project's methods run on the CPU.</p>"
-             << "<h3>Candidates</h3>" << candidate_table(d) << "</section>";
+             << (d.real ? real_section(*d.real) : std::string()) << "<h3>Candidates</h3>" << candidate_table(d)
+             << "</section>";
     }
     html << "</body></html>\n";
     return html.str();

@@ -32,6 +32,24 @@ struct RateReport {
     Interval interval;
 };
 
+// At one stage, on the candidates both simulated and judged there by a robot's trial log: how often the simulator's
+// verdict, and the analytic one, are the robot's. A verdict is "passed" when at least half of the candidate's trials
+// passed the stage (the analytic verdict: the prediction stage passed).
+struct Agreement {
+    std::string rate;  // GRSR, GHSR or HGSR: the stage's
+    int candidates = 0;
+    int simulated_agrees = 0;
+    int analytic_agrees = 0;
+};
+
+struct RealTrials {
+    std::vector<std::filesystem::path> logs;
+    std::size_t trials = 0;
+    std::vector<RateReport> rates;  // from GRSR on: the logged trials that passed, over those that judged the stage
+    std::vector<Agreement> agreement;
+    std::vector<std::string> unknown_candidates;  // named by a log, absent from the dataset
+};
+
 struct DatasetReport {
     std::filesystem::path dataset;
     std::vector<RateReport> rates;        // one per evaluated stage, each including the ones before
@@ -43,6 +61,7 @@ struct DatasetReport {
     std::optional<double> epsilon_rank_correlation;  // Spearman's, ε against the simulated success rate
     double run_seconds = 0.0;  // CPU time of the trials (Run-GPT is selection's; this is the evaluation's)
     double seconds_per_trial = 0.0;
+    std::optional<RealTrials> real;  // when trial logs name this dataset (or no dataset)
 };
 
 struct Report {

@@ -5,6 +5,7 @@
 
 #include <grasp/evaluation/statistics.hpp>
 #include <grasp/evaluation/trial.hpp>
+#include <grasp/evaluation/trial_log.hpp>
 #include <grasp/physics/convex_parts.hpp>
 
 #include <cstdint>
@@ -29,6 +30,7 @@ struct EvaluationFile {
     Randomisation randomisation;
     Protocol protocol;
     physics::Decomposition decomposition;
+    std::vector<TrialLog> trial_logs;  // real trials, compared with the simulated ones
 };
 
 // Relative paths resolve beside the file, or else among the shipped configs (as synthesis jobs do). Datasets given
