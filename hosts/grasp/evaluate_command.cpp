@@ -6,7 +6,10 @@
 
 #include <grasp/evaluation/evaluation.hpp>
 #include <grasp/evaluation/html_report.hpp>
+#include <grasp/plugins/catalog.hpp>
+#include <grasp/selection/selector.hpp>
 #include <grasp/util/atomic_file.hpp>
+#include <grasp/util/installation.hpp>
 #include <grasp/util/json_text.hpp>
 
 #include <cstdio>
@@ -30,6 +33,10 @@ void print_text(const evaluation::Report& report) {
         std::printf("  outcomes:");
         for (const auto& [code, count] : d.outcomes) std::printf(" %s %d", code.c_str(), count);
         std::printf("\n");
+        if (d.selection) {
+            std::printf("  the top %zu of the selection, chosen in %.2f ms (Run-GPT)\n", d.selection->ranking.size(),
+                        d.selection->seconds * 1e3);
+        }
         if (d.epsilon_rank_correlation) {
             std::printf("  epsilon against simulated success: Spearman %.2f\n", *d.epsilon_rank_correlation);
         }
@@ -46,6 +53,28 @@ void print_text(const evaluation::Report& report) {
             }
         }
     }
+}
+
+// The evaluation's selection request on each dataset: what a robot would be given, and how long choosing it took.
+std::vector<evaluation::Selected> run_selection(const evaluation::EvaluationFile& file, const Globals& globals) {
+    const evaluation::SelectionRequest& wanted = *file.selection;
+    const auto plugin_files = plugins::find_plugin_files(plugins::plugin_search_dirs(globals.plugin_dirs));
+    const auto catalog = plugins::Catalog::scan(plugin_files, std::chrono::seconds(5), installation::probe_helper());
+    selection::Selector selector(selection::load_cascade(wanted.cascade, catalog));
+    std::vector<evaluation::Selected> chosen;
+    for (const auto& dataset : file.datasets) {
+        selection::Request request;
+        request.object_in_world = wanted.object_in_world;
+        request.tcp_in_world = wanted.tcp_in_world;
+        request.top_k = wanted.top;
+        request.dataset = selection::PreparedDataset::load(dataset);
+        const selection::Answer answer = selector.select(request);
+        evaluation::Selected selected;
+        for (const auto& ranked : answer.ranking) selected.ranking.push_back(ranked.id);
+        selected.seconds = answer.seconds;
+        chosen.push_back(std::move(selected));
+    }
+    return chosen;
 }
 
 }  // namespace
@@ -83,19 +112,24 @@ void add_evaluate_command(CLI::App& app, Globals& globals) {
                 "--report",
                 "'" + options->report.string() + "' is a file; the report is a folder (report.html, report.json)");
         }
+        std::optional<std::vector<evaluation::Selected>> selected;
+        if (file.selection) selected = run_selection(file, globals);
         const auto engine = physics::mujoco_engine();
         const ProgressBar bar(!options->json);
         std::optional<evaluation::Report> report;
         try {
             const InterruptGuard interrupt;
-            report = evaluation::evaluate(file, *engine, [&](std::size_t done, std::size_t total) {
-                if (done == 0 && !options->json) {
-                    std::printf("evaluating %zu trials in %s\n", total, engine->name().c_str());
-                    std::fflush(stdout);
-                }
-                bar.draw(total ? static_cast<double>(done) / static_cast<double>(total) : 1.0, "trials");
-                return !interrupt.requested();
-            });
+            report = evaluation::evaluate(
+                file, *engine,
+                [&](std::size_t done, std::size_t total) {
+                    if (done == 0 && !options->json) {
+                        std::printf("evaluating %zu trials in %s\n", total, engine->name().c_str());
+                        std::fflush(stdout);
+                    }
+                    bar.draw(total ? static_cast<double>(done) / static_cast<double>(total) : 1.0, "trials");
+                    return !interrupt.requested();
+                },
+                selected ? &*selected : nullptr);
         } catch (const evaluation::Cancelled&) {
             bar.clear();
             std::fprintf(stderr, "grasp evaluate: cancelled; nothing was written\n");

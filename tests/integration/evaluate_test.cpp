@@ -230,6 +230,37 @@ TEST_F(Evaluate, ARobotsTrialLogIsComparedWithTheSimulatorAndTheAnalyticModel) {
         << bad.standard_error;
 }
 
+// What the robot would be given: the euclidean cascade ranks candidate_2 (13 cm up, nearest a TCP at 20 cm) first,
+// so with top 1 it alone is tried, with the draws it has in the whole dataset, and the selection's time is reported.
+TEST_F(Evaluate, ASelectionRequestsTopCandidatesAreTheOnesEvaluated) {
+    write(folder.path() / "cascade.yaml", "1_euclidean:\n  weight: 1.0\n");
+    const ProcessResult r =
+        harness::run_grasp({"evaluate",
+                            evaluation("selection: {cascade: cascade.yaml, object_pose: [0, 0, 0, 0, 0, 0, 1],"
+                                       " tcp_pose: [0, 0, 0.2, 1, 0, 0, 0], top: 1}\n")
+                                .string(),
+                            "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.standard_error;
+    const json d = json::parse(r.standard_output).at("datasets").at(0);
+    ASSERT_EQ(d.at("candidates").size(), 1u);
+    EXPECT_EQ(d.at("candidates").at(0).at("id"), "candidate_2");
+    EXPECT_EQ(d.at("outcomes").at("NO_CONTACT"), 2);
+    EXPECT_EQ(d.at("selection").at("ranking"), json::array({"candidate_2"}));
+    EXPECT_GT(d.at("selection").at("seconds").get<double>(), 0.0);
+
+    const ProcessResult bad = harness::run_grasp(
+        {"evaluate", evaluation("selection: {cascade: cascade.yaml, object_pose: [0, 0, 0], tcp_pose: [0, 0, 0.2, 1, "
+                                "0, 0, 0], top: 0}\n")
+                         .string()});
+    EXPECT_EQ(bad.exit_code, 1);
+    EXPECT_NE(bad.standard_error.find("eval.yaml:7:49: error: selection/object_pose: expected [x, y, z, qx, qy, qz, "
+                                      "qw]"),
+              std::string::npos)
+        << bad.standard_error;
+    EXPECT_NE(bad.standard_error.find("selection/top: must be from 1 to 1000000"), std::string::npos)
+        << bad.standard_error;
+}
+
 TEST_F(Evaluate, ABadFileIsNamedWithItsLineAndKeyAndNothingRuns) {
     const ProcessResult r = harness::run_grasp({"evaluate", evaluation("seed: many\n").string()});
     EXPECT_EQ(r.exit_code, 1);

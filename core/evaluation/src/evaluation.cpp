@@ -195,8 +195,35 @@ std::optional<RealTrials> real_trials(const std::vector<TrialLog>& logs, const D
 
 }  // namespace
 
+namespace {
+
+// The candidates to evaluate, by their index in the dataset: the selection's, in its order, or the first
+// max_candidates.
+std::vector<std::size_t> chosen(const dataset::Dataset& dataset, const EvaluationFile& e, const Selected* selected) {
+    std::vector<std::size_t> order;
+    if (selected) {
+        std::map<std::string, std::size_t> index;
+        for (std::size_t i = 0; i < dataset.candidates.size(); ++i) index[dataset.candidates[i].id] = i;
+        for (const std::string& id : selected->ranking) {
+            const auto found = index.find(id);
+            if (found == index.end()) throw std::logic_error("the selection chose " + id + ", not in the dataset");
+            order.push_back(found->second);
+        }
+        return order;
+    }
+    const std::size_t count =
+        e.max_candidates ? std::min(e.max_candidates, dataset.candidates.size()) : dataset.candidates.size();
+    for (std::size_t i = 0; i < count; ++i) order.push_back(i);
+    return order;
+}
+
+}  // namespace
+
 Report evaluate(const EvaluationFile& e, const physics::Engine& engine,
-                const std::function<bool(std::size_t, std::size_t)>& progress) {
+                const std::function<bool(std::size_t, std::size_t)>& progress, const std::vector<Selected>* selected) {
+    if (selected && selected->size() != e.datasets.size()) {
+        throw std::logic_error("a selection for each dataset, or none");
+    }
     const scene::Mesh mesh = scene::read_mesh(e.mesh, e.mesh_scale);
     Randomisation randomisation = e.randomisation;
     if (!e.mass_given) {
@@ -217,11 +244,12 @@ Report evaluate(const EvaluationFile& e, const physics::Engine& engine,
     setup.protocol = e.protocol;
 
     std::vector<dataset::Dataset> datasets;
+    std::vector<std::vector<std::size_t>> orders;
     std::size_t total = 0;
-    for (const fs::path& file : e.datasets) {
-        datasets.push_back(dataset::load_dataset(file));
-        const std::size_t count = datasets.back().candidates.size();
-        total += (e.max_candidates ? std::min(e.max_candidates, count) : count) * static_cast<std::size_t>(e.trials);
+    for (std::size_t d = 0; d < e.datasets.size(); ++d) {
+        datasets.push_back(dataset::load_dataset(e.datasets[d]));
+        orders.push_back(chosen(datasets.back(), e, selected ? &(*selected)[d] : nullptr));
+        total += orders.back().size() * static_cast<std::size_t>(e.trials);
     }
     Report report;
     report.engine = engine.name();
@@ -235,9 +263,9 @@ Report evaluate(const EvaluationFile& e, const physics::Engine& engine,
         std::uint64_t trials = 0;
         std::vector<double> epsilons, success_rates;
         const auto start = std::chrono::steady_clock::now();
+        if (selected) out.selection = (*selected)[d];
         const std::vector<dataset::Candidate>& candidates = datasets[d].candidates;
-        const std::size_t count = e.max_candidates ? std::min(e.max_candidates, candidates.size()) : candidates.size();
-        for (std::size_t i = 0; i < count; ++i) {
+        for (const std::size_t i : orders[d]) {
             const dataset::Candidate& candidate = candidates[i];
             if (!candidate.parent_frame_id.empty()) {
                 throw InputError({{Severity::error, candidate.source.location(), candidate.id + "/parent_frame_id",
@@ -345,7 +373,10 @@ nlohmann::json to_json(const Report& report) {
              {"seconds", d.run_seconds},
              {"seconds_per_trial", d.seconds_per_trial},
              {"candidates", candidates},
-             {"real", d.real ? real_json(*d.real) : nlohmann::json()}});
+             {"real", d.real ? real_json(*d.real) : nlohmann::json()},
+             {"selection", d.selection
+                               ? nlohmann::json{{"ranking", d.selection->ranking}, {"seconds", d.selection->seconds}}
+                               : nlohmann::json()}});
     }
     return out;
 }

@@ -100,6 +100,16 @@ EvaluationFile read_evaluation_file(const fs::path& file, const std::vector<fs::
     p.handling = e.last_stage == Phase::handling;
     p.holding = e.last_stage >= Phase::holding;
 
+    if (Section chosen = section(top, "selection", "", file, diagnostics); chosen.valid()) {
+        SelectionRequest request;
+        request.cascade = chosen.path("cascade", true);
+        request.object_in_world = chosen.pose("object_pose");
+        request.tcp_in_world = chosen.pose("tcp_pose");
+        request.top = static_cast<std::size_t>(chosen.integer("top", 5, 1, 1000000));
+        chosen.finish("cascade, object_pose, tcp_pose, top");
+        e.selection = request;
+    }
+
     std::vector<fs::path> logs;
     if (const YAML::Node given = top.take("trial_logs"); given && !given.IsNull()) {
         if (!given.IsSequence()) top.error(given, "trial_logs", "expected a list of trial log files");
@@ -115,7 +125,7 @@ EvaluationFile read_evaluation_file(const fs::path& file, const std::vector<fs::
 
     top.finish(
         "datasets, object, gripper, support, stages, trials, seed, epsilon_floor, max_candidates, friction, "
-        "pose_noise, holding, handling, approach, trial_logs");
+        "pose_noise, holding, handling, approach, trial_logs, selection");
     throw_in_file_order(diagnostics);
     for (const fs::path& log : logs) e.trial_logs.push_back(read_trial_log(log));  // each refuses with its own lines
     return e;

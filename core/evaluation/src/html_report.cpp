@@ -226,8 +226,12 @@ std::string html_report(const Report& report, const EvaluationFile& evaluation) 
              << " over the candidates with ε.</p>"
              << "<h3>Prediction times</h3><table><tr><th>figure</th><th>value</th></tr>"
              << "<tr><td>evaluation, CPU, per trial</td><td>" << number(d.seconds_per_trial * 1000.0, 1)
-             << " ms</td></tr><tr><td>evaluation, all trials</td><td>" << number(d.run_seconds, 2)
-             << " s</td></tr></table>"
+             << " ms</td></tr><tr><td>evaluation, all trials</td><td>" << number(d.run_seconds, 2) << " s</td></tr>"
+             << (d.selection
+                     ? "<tr><td>Run-GPT: the selection of these " + std::to_string(d.selection->ranking.size()) +
+                           " candidates, CPU</td><td>" + number(d.selection->seconds * 1000.0, 2) + " ms</td></tr>"
+                     : std::string())
+             << "</table>"
              << "<p>Offline-GPT is what <code>grasp synth</code> reports for the dataset, Run-GPT what "
                 "<code>grasp select</code> reports per request; this project's methods run on the CPU.</p>"
              << (d.real ? real_section(*d.real) : std::string()) << "<h3>Candidates</h3>" << candidate_table(d)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <grasp/config/yaml_file.hpp>
+#include <grasp/geometry/pose.hpp>
 #include <grasp/util/diagnostic.hpp>
 #include <grasp/util/installation.hpp>
 
@@ -91,6 +92,20 @@ public:
         }
         error(value, key, "expected " + what + ", or [low, high] with low <= high");
         return fallback;
+    }
+
+    // [x, y, z, qx, qy, qz, qw], in metres; the quaternion is normalised. Required.
+    geometry::Pose pose(const std::string& key) {
+        const YAML::Node value = take(key);
+        double v[7] = {};
+        bool ok = value && value.IsSequence() && value.size() == 7;
+        for (std::size_t i = 0; ok && i < 7; ++i) ok = config::parse_double(value[i], v[i]) && std::isfinite(v[i]);
+        const Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
+        if (!ok || !(q.norm() > 1e-9)) {
+            error(value, key, "expected [x, y, z, qx, qy, qz, qw] with a quaternion that is not zero");
+            return {};
+        }
+        return geometry::Pose{Eigen::Vector3d(v[0], v[1], v[2]), q.normalized()};
     }
 
     fs::path path(const std::string& key, bool required) {

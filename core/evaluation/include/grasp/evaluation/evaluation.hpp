@@ -50,6 +50,13 @@ struct RealTrials {
     std::vector<std::string> unknown_candidates;  // named by a log, absent from the dataset
 };
 
+// A selection's answer for one dataset (the evaluation's `selection`, run by the host): its ranking and how long it
+// took (Run-GPT).
+struct Selected {
+    std::vector<std::string> ranking;  // candidate ids, best first
+    double seconds = 0.0;
+};
+
 struct DatasetReport {
     std::filesystem::path dataset;
     std::vector<RateReport> rates;        // one per evaluated stage, each including the ones before
@@ -61,7 +68,8 @@ struct DatasetReport {
     std::optional<double> epsilon_rank_correlation;  // Spearman's, ε against the simulated success rate
     double run_seconds = 0.0;  // CPU time of the trials (Run-GPT is selection's; this is the evaluation's)
     double seconds_per_trial = 0.0;
-    std::optional<RealTrials> real;  // when trial logs name this dataset (or no dataset)
+    std::optional<RealTrials> real;     // when trial logs name this dataset (or no dataset)
+    std::optional<Selected> selection;  // when a selection chose the candidates
 };
 
 struct Report {
@@ -74,10 +82,12 @@ struct Cancelled : std::runtime_error {
 };
 
 // `progress(done, total)` is called once everything is read (done = 0) and after each trial; returning false
-// cancels (throws Cancelled). Throws
-// InputError for a dataset, mesh or gripper that cannot be read, naming the file (and the key).
+// cancels (throws Cancelled). With `selected` (one per dataset), only its candidates are evaluated, in its order,
+// each with the draws it has in the whole dataset. Throws InputError for a dataset, mesh or gripper that cannot be
+// read, naming the file (and the key).
 Report evaluate(const EvaluationFile& evaluation, const physics::Engine& engine,
-                const std::function<bool(std::size_t, std::size_t)>& progress = {});
+                const std::function<bool(std::size_t, std::size_t)>& progress = {},
+                const std::vector<Selected>* selected = nullptr);
 
 nlohmann::json to_json(const Report& report);
 

@@ -10,9 +10,19 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 namespace grasp::evaluation {
+
+// What a robot would be given: a selection request whose top-k candidates are the ones evaluated (docs/evaluation.md,
+// "The evaluation file"). The cascade runs in the host, which has the plugins.
+struct SelectionRequest {
+    std::filesystem::path cascade;
+    geometry::Pose object_in_world;
+    geometry::Pose tcp_in_world;
+    std::size_t top = 5;
+};
 
 struct EvaluationFile {
     std::filesystem::path file;
@@ -31,6 +41,7 @@ struct EvaluationFile {
     Protocol protocol;
     physics::Decomposition decomposition;
     std::vector<TrialLog> trial_logs;  // real trials, compared with the simulated ones
+    std::optional<SelectionRequest> selection;
 };
 
 // Relative paths resolve beside the file, or else among the shipped configs (as synthesis jobs do). Datasets given
