@@ -3,7 +3,7 @@
 #include <grasp/util/diagnostic.hpp>
 #include <grasp/util/installation.hpp>
 
-#include "plugin_harness.hpp"
+#include "strict_file_test.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,29 +14,11 @@ namespace {
 namespace fs = std::filesystem;
 using grasp::evaluation::read_evaluation_file;
 
-class EvaluationFileTest : public ::testing::Test {
+class EvaluationFileTest : public StrictFileTest {
 protected:
+    EvaluationFileTest() : StrictFileTest("eval.yaml", [](const fs::path& file) { read_evaluation_file(file); }) {}
     void SetUp() override { std::ofstream(folder.path() / "data.yaml") << "{}\n"; }
 
-    fs::path write(const std::string& text) {
-        const fs::path file = folder.path() / "eval.yaml";
-        std::ofstream(file) << text;
-        return file;
-    }
-
-    // Every diagnostic's text, one a line, or "accepted".
-    std::string refusal(const std::string& text) {
-        try {
-            read_evaluation_file(write(text));
-        } catch (const grasp::InputError& e) {
-            std::string all;
-            for (const auto& d : e.diagnostics()) all += d.to_string() + "\n";
-            return all;
-        }
-        return "accepted";
-    }
-
-    grasp::harness::TemporaryFolder folder;
     const std::string valid =
         "datasets: [data.yaml]\n"
         "object: {mesh: scenes/support_bracket_table/support_bracket.stl, mesh_scale: 0.1}\n"

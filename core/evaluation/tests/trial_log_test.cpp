@@ -1,9 +1,7 @@
 // Trial logs from a real robot: what a trial judged, and every mistake named with its line and key.
 #include <grasp/evaluation/trial_log.hpp>
 
-#include <grasp/util/diagnostic.hpp>
-
-#include "plugin_harness.hpp"
+#include "strict_file_test.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,24 +12,9 @@ namespace {
 using namespace grasp::evaluation;
 namespace fs = std::filesystem;
 
-class TrialLogTest : public ::testing::Test {
+class TrialLogTest : public StrictFileTest {
 protected:
-    fs::path write(const std::string& text) {
-        const fs::path file = folder.path() / "log.yaml";
-        std::ofstream(file) << text;
-        return file;
-    }
-    std::string refusal(const std::string& text) {
-        try {
-            read_trial_log(write(text));
-        } catch (const grasp::InputError& e) {
-            std::string all;
-            for (const auto& d : e.diagnostics()) all += d.to_string() + "\n";
-            return all;
-        }
-        return "accepted";
-    }
-    grasp::harness::TemporaryFolder folder;
+    TrialLogTest() : StrictFileTest("log.yaml", [](const fs::path& file) { read_trial_log(file); }) {}
 };
 
 TEST_F(TrialLogTest, ALogReadsAsWritten) {
