@@ -40,7 +40,12 @@ public:
     void finish(const std::string& known) {
         if (!valid()) return;
         for (const auto& entry : node_) {
-            const std::string key = entry.first.as<std::string>();
+            if (!entry.first
+                     .IsScalar()) {  // "? [a, b]: c" (found by fuzz_configs): YAML allows it, no file of ours does
+                error(entry.first, "", "expected a key's name, not a list or mapping as a key");
+                continue;
+            }
+            const std::string key = entry.first.Scalar();
             if (std::find(taken_.begin(), taken_.end(), key) == taken_.end()) {
                 error(entry.first, key, "is not " + article(kind_) + " key here (" + known + ")");
             }

@@ -79,4 +79,12 @@ TEST_F(TrialLogTest, MistakesAreNamedWithTheirLineAndKey) {
     EXPECT_LT(text.find(":1:9:"), text.find(":7:1:")) << "in the file's order";
 }
 
+// Found by fuzz_configs: a list as a key reached yaml-cpp's conversion, whose error named no file.
+TEST_F(TrialLogTest, AListAsAKeyIsRefusedAtItsLine) {
+    const std::string file = (folder.path() / "log.yaml").string();
+    const std::string text = refusal("format: grasp-trial-log/1\ntrials: []\n? - a\n: 1\n");
+    EXPECT_NE(text.find(file + ":3:3: error: expected a key's name, not a list or mapping as a key"), std::string::npos)
+        << text;
+}
+
 }  // namespace
