@@ -41,7 +41,9 @@ echo "== all ten heuristics on the post-processed dataset, with the bracket's mo
   --object-pose "0.5 0 0.02 0 0 0 1" --tcp-pose "0.4 0.1 0.4 1 0 0 0" --frame picking_box_center="0.5 0 0 0 0 0 1" \
   --model examples/selection/support_bracket.stl --model-scale 0.1 --cloud examples/selection/table_scene.pcd
 echo
-echo "== the evaluation standard in physics: the rod's antipodal grasps for a 2F-85, synthesised, then judged"
-"$grasp" synth configs/synthesis/rod_2f85_antipodal.yaml --output build/examples/rod_2f85.dataset.yaml
-"$grasp" evaluate configs/evaluation/rod_2f85_antipodal.yaml --dataset build/examples/rod_2f85.dataset.yaml \
-  --trials 2 --report build/examples/rod_2f85.evaluation
+echo "== the evaluation standard in physics: the grasps the demo taught, judged in MuJoCo"
+"$grasp" evaluate configs/evaluation/demo_taught_2f140.yaml --dataset build/examples/demo/postprocessed.yaml \
+  --trials 2 --report build/examples/demo.evaluation
+echo
+echo "== the rod's antipodal grasps for a 2F-85, synthesised (timed: Offline-GPT), then judged"
+"$grasp" evaluate configs/evaluation/rod_2f85_antipodal.yaml --trials 2 --report build/examples/rod_2f85.evaluation

@@ -1,9 +1,10 @@
 # grasp evaluate configs/evaluation/featuretype_2f85_antipodal.yaml (docs/evaluation.md)
-# The dataset of configs/synthesis/featuretype_2f85_antipodal.yaml (run grasp synth on it first, or pass --dataset FILE):
+# Runs configs/synthesis/featuretype_2f85_antipodal.yaml and judges its dataset (the run is timed:
+# Offline-GPT); --dataset FILE judges a dataset made earlier instead.
 # trimesh's machined featuretype part, in inches (12.7 x 6.4 x 3.5 cm once scaled), with a Robotiq 2F-85.
 # The part floats (support: none), as in GraspDataGen's protocol: synthesis knows nothing of a table, so this judges
 # the grasps themselves; support: table adds the table a cell would have. The mass is water's density × the volume.
-datasets: [../synthesis/featuretype_2f85_antipodal.dataset.yaml]
+synthesis: ../synthesis/featuretype_2f85_antipodal.yaml
 object: {mesh: meshes/featuretype.ply, mesh_scale: 0.0254}
 gripper: grippers/robotiq_2f_85.yaml
 support: none

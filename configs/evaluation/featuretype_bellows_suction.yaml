@@ -1,10 +1,11 @@
 # grasp evaluate configs/evaluation/featuretype_bellows_suction.yaml (docs/evaluation.md)
-# The dataset of configs/synthesis/featuretype_bellows_suction.yaml (run grasp synth on it first, or pass --dataset FILE):
+# Runs configs/synthesis/featuretype_bellows_suction.yaml and judges its dataset (the run is timed:
+# Offline-GPT); --dataset FILE judges a dataset made earlier instead.
 # The machined featuretype part (inches, scaled to metres) with a 20 mm bellows cup.
 # The mass is the one the synthesis job held the part to (0.2 kg). The part floats (support: none) with gravity
 # along the mesh's -z, as the job assumed; the prediction checks the cup's vacuum x area against that weight, the
 # trials whether the whole lip seals and holds through the lift, the hold and the handling.
-datasets: [../synthesis/featuretype_bellows_suction.dataset.yaml]
+synthesis: ../synthesis/featuretype_bellows_suction.yaml
 object: {mesh: meshes/featuretype.ply, mesh_scale: 0.0254, mass_kg: 0.2, voxels: 80}   # a cup feels the surface: finer voxels than a jaw needs
 gripper: grippers/small_bellows.yaml
 support: none

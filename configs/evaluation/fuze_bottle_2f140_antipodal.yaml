@@ -1,9 +1,10 @@
 # grasp evaluate configs/evaluation/fuze_bottle_2f140_antipodal.yaml (docs/evaluation.md)
-# The dataset of configs/synthesis/fuze_bottle_2f140_antipodal.yaml (run grasp synth on it first, or pass --dataset FILE):
+# Runs configs/synthesis/fuze_bottle_2f140_antipodal.yaml and judges its dataset (the run is timed:
+# Offline-GPT); --dataset FILE judges a dataset made earlier instead.
 # trimesh's Fuze drink bottle (metres) with a Robotiq 2F-140.
 # The part floats (support: none), as in GraspDataGen's protocol: synthesis knows nothing of a table, so this judges
 # the grasps themselves; support: table adds the table a cell would have. The mass is water's density × the volume.
-datasets: [../synthesis/fuze_bottle_2f140_antipodal.dataset.yaml]
+synthesis: ../synthesis/fuze_bottle_2f140_antipodal.yaml
 object: {mesh: meshes/fuze.ply, mesh_scale: 1.0}
 gripper: grippers/robotiq_2f_140.yaml
 support: none

@@ -1,11 +1,12 @@
 # grasp evaluate configs/evaluation/plate_holes_foam_suction.yaml (docs/evaluation.md)
-# The dataset of configs/synthesis/plate_holes_foam_suction.yaml (run grasp synth on it first, or pass --dataset FILE):
+# Runs configs/synthesis/plate_holes_foam_suction.yaml and judges its dataset (the run is timed:
+# Offline-GPT); --dataset FILE judges a dataset made earlier instead.
 # trimesh's plate with holes (the STL in millimetres), 0.8 kg, with the FM-SW 76x22-like foam cup,
 # whose oval must miss the holes.
 # The mass is the one the synthesis job held the part to (0.8 kg). The part floats (support: none) with gravity
 # along the mesh's -z, as the job assumed; the prediction checks the cup's vacuum x area against that weight, the
 # trials whether the whole lip seals and holds through the lift, the hold and the handling.
-datasets: [../synthesis/plate_holes_foam_suction.dataset.yaml]
+synthesis: ../synthesis/plate_holes_foam_suction.yaml
 object: {mesh: meshes/plate_holes.STL, mesh_scale: 0.001, mass_kg: 0.8, voxels: 80}   # a cup feels the surface: finer voxels than a jaw needs
 gripper: grippers/fm_sw_76x22_like.yaml
 support: none

@@ -1,9 +1,10 @@
 # grasp evaluate configs/evaluation/rod_hgpc_antipodal.yaml (docs/evaluation.md)
-# The dataset of configs/synthesis/rod_hgpc_antipodal.yaml (run grasp synth on it first, or pass --dataset FILE):
+# Runs configs/synthesis/rod_hgpc_antipodal.yaml and judges its dataset (the run is timed: Offline-GPT); --dataset FILE
+# judges a dataset made earlier instead.
 # trimesh's unitless cylinder (2 x 2 x 8) scaled to a 24 mm rod, 96 mm long, with the HGPC-16-A-like pneumatic gripper (20-30 mm jaws).
 # The part floats (support: none), as in GraspDataGen's protocol: synthesis knows nothing of a table, so this judges
 # the grasps themselves; support: table adds the table a cell would have. The mass is water's density × the volume.
-datasets: [../synthesis/rod_hgpc_antipodal.dataset.yaml]
+synthesis: ../synthesis/rod_hgpc_antipodal.yaml
 object: {mesh: meshes/cylinder.stl, mesh_scale: 0.012}
 gripper: grippers/hgpc_16_a_like.yaml
 support: none

@@ -1,9 +1,10 @@
 # grasp evaluate configs/evaluation/support_bracket_2f85_antipodal.yaml (docs/evaluation.md)
-# The dataset of configs/synthesis/support_bracket_2f85_antipodal.yaml (run grasp synth on it first, or pass --dataset FILE):
+# Runs configs/synthesis/support_bracket_2f85_antipodal.yaml and judges its dataset (the run is timed:
+# Offline-GPT); --dataset FILE judges a dataset made earlier instead.
 # The support bracket (trimesh's angle_block, 13 cm: its STL is in tenths of a metre) with a Robotiq 2F-85: antipodal
 # The part floats (support: none), as in GraspDataGen's protocol: synthesis knows nothing of a table, so this judges
 # the grasps themselves; support: table adds the table a cell would have. The mass is water's density × the volume.
-datasets: [../synthesis/support_bracket_2f85_antipodal.dataset.yaml]
+synthesis: ../synthesis/support_bracket_2f85_antipodal.yaml
 object: {mesh: scenes/support_bracket_table/support_bracket.stl, mesh_scale: 0.1}
 gripper: grippers/robotiq_2f_85.yaml
 support: none

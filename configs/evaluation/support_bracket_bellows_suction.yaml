@@ -1,10 +1,11 @@
 # grasp evaluate configs/evaluation/support_bracket_bellows_suction.yaml (docs/evaluation.md)
-# The dataset of configs/synthesis/support_bracket_bellows_suction.yaml (run grasp synth on it first, or pass --dataset FILE):
+# Runs configs/synthesis/support_bracket_bellows_suction.yaml and judges its dataset (the run is timed:
+# Offline-GPT); --dataset FILE judges a dataset made earlier instead.
 # The support bracket (13 cm) with a 20 mm bellows cup on its flat faces.
 # The mass is the one the synthesis job held the part to (0.3 kg). The part floats (support: none) with gravity
 # along the mesh's -z, as the job assumed; the prediction checks the cup's vacuum x area against that weight, the
 # trials whether the whole lip seals and holds through the lift, the hold and the handling.
-datasets: [../synthesis/support_bracket_bellows_suction.dataset.yaml]
+synthesis: ../synthesis/support_bracket_bellows_suction.yaml
 object: {mesh: scenes/support_bracket_table/support_bracket.stl, mesh_scale: 0.1, mass_kg: 0.3, voxels: 80}   # a cup feels the surface: finer voxels than a jaw needs
 gripper: grippers/small_bellows.yaml
 support: none

@@ -148,8 +148,12 @@ private:
     }
 
     void teach() {
-        const std::vector<std::pair<Eigen::Vector3d, double>> poses{
-            {{0.50, 0.00, 0.05}, 0}, {{0.52, 0.01, 0.05}, 15}, {{0.48, -0.01, 0.06}, -20}, {{0.50, 0.02, 0.05}, 90}};
+        // Across the bracket's 100 mm plate, the pads just below its top face: grasps that hold (the demo's
+        // evaluation, configs/evaluation/demo_taught_2f140.yaml, judges them in physics).
+        const std::vector<std::pair<Eigen::Vector3d, double>> poses{{{0.50, 0.05, 0.014}, 90},
+                                                                    {{0.53, 0.05, 0.015}, 100},
+                                                                    {{0.47, 0.052, 0.014}, 80},
+                                                                    {{0.51, 0.048, 0.013}, 120}};
         int step = 1;
         for (const auto& [position, yaw] : poses) {
             grasp_at(position, yaw);
@@ -157,7 +161,7 @@ private:
             press(pins::save_button);
             expect_led(colour::green, "green (Success)");
             std::printf(
-                "%d. grasp taught at (%.2f, %.2f, %.2f), yaw %+.0f°: the LED blinked blue for %.1f s, then green\n",
+                "%d. grasp taught at (%.3f, %.3f, %.3f), yaw %+.0f°: the LED blinked blue for %.1f s, then green\n",
                 step++, position.x(), position.y(), position.z(), yaw, seconds_since(saved));
             release();
         }
@@ -242,7 +246,7 @@ private:
         const json request = {{"cascade", "snippet_4_11"},
                               {"dataset", "bracket"},
                               {"object_pose", object_pose},
-                              {"tcp_pose", {0.4, 0.1, 0.4, 1, 0, 0, 0}},
+                              {"tcp_pose", {0.4, 0.1, 0.4, 0.70710678, 0.70710678, 0, 0}},
                               {"top_k", 3}};
         std::vector<double> ms;
         daemon::HttpReply answer;

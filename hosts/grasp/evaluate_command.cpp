@@ -4,15 +4,20 @@
 #include "commands.hpp"
 #include "terminal.hpp"
 
+#include <grasp/dataset/io.hpp>
 #include <grasp/evaluation/evaluation.hpp>
 #include <grasp/evaluation/html_report.hpp>
 #include <grasp/plugins/catalog.hpp>
 #include <grasp/selection/selector.hpp>
+#include <grasp/synthesis/synthesis_job.hpp>
 #include <grasp/util/atomic_file.hpp>
 #include <grasp/util/installation.hpp>
 #include <grasp/util/json_text.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <iostream>
 #include <optional>
 
@@ -33,6 +38,12 @@ void print_text(const evaluation::Report& report) {
         std::printf("  outcomes:");
         for (const auto& [code, count] : d.outcomes) std::printf(" %s %d", code.c_str(), count);
         std::printf("\n");
+        if (d.synthesis) {
+            const double made = static_cast<double>(std::max<std::size_t>(d.synthesis->candidates, 1));
+            std::printf("  Offline-GPT: %s made %zu candidates in %.2f s (%.2f s CPU), %.2f ms a candidate\n",
+                        d.synthesis->plugin.c_str(), d.synthesis->candidates, d.synthesis->seconds,
+                        d.synthesis->cpu_seconds, d.synthesis->seconds / made * 1e3);
+        }
         if (d.selection) {
             std::printf("  the top %zu of the selection, chosen in %.2f ms (Run-GPT)\n", d.selection->ranking.size(),
                         d.selection->seconds * 1e3);
@@ -55,11 +66,79 @@ void print_text(const evaluation::Report& report) {
     }
 }
 
+double process_cpu_seconds() {
+    timespec now{};
+    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+    return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// A folder of its own for the dataset a synthesis job makes while it is evaluated, removed however the command ends:
+// what the command keeps is written only once the evaluation is done.
+class ScratchFolder {
+public:
+    ScratchFolder() {
+        std::string pattern = (std::filesystem::temp_directory_path() / "grasp-evaluate-XXXXXX").string();
+        if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("cannot make a folder in " + pattern);
+        path_ = pattern;
+    }
+    ~ScratchFolder() {
+        std::error_code ignored;
+        std::filesystem::remove_all(path_, ignored);
+    }
+    ScratchFolder(const ScratchFolder&) = delete;
+    ScratchFolder& operator=(const ScratchFolder&) = delete;
+    const std::filesystem::path& path() const { return path_; }
+
+private:
+    std::filesystem::path path_;
+};
+
+struct MadeDataset {
+    dataset::Dataset dataset;
+    std::filesystem::path file_name;  // the job's output's
+    evaluation::Synthesised timing;
+};
+
+// Runs the evaluation's synthesis job, timed (Offline-GPT). Refuses a job on another object than the evaluation's
+// (its trials would judge grasps on a part they were not made for), and a report folder where the dataset would
+// overwrite one of the job's inputs. Nothing when cancelled.
+std::optional<MadeDataset> synthesise(const evaluation::EvaluationFile& file, const plugins::Catalog& catalog,
+                                      const ProgressBar& bar, const std::filesystem::path& report) {
+    const evaluation::SynthesisSource& source = *file.synthesis;
+    const synthesis::Job job = synthesis::load_job(source.job, catalog);
+    std::error_code ignored;
+    if (!std::filesystem::equivalent(job.mesh, file.mesh, ignored) ||
+        std::abs(job.mesh_scale - file.mesh_scale) > 1e-12 * std::abs(job.mesh_scale)) {
+        char scales[96];
+        std::snprintf(scales, sizeof scales, " at scale %.9g; object/mesh is ", job.mesh_scale);
+        throw InputError(
+            {{Severity::error, source.named_at, "synthesis",
+              "the job synthesises on " + job.mesh.string() + scales + file.mesh.string() + " at scale " +
+                  std::to_string(file.mesh_scale) + ": the trials would judge the grasps on another object"}});
+    }
+    if (const auto kept = report / job.output.filename(); !report.empty()) {
+        if (const auto input = synthesis::input_named_by(job, kept)) {
+            throw CLI::ValidationError("--report", "'" + kept.string() + "' is the synthesis job's " + *input +
+                                                       ": writing the dataset there would overwrite it");
+        }
+    }
+    const InterruptGuard interrupt;
+    const double cpu_before = process_cpu_seconds();
+    synthesis::Run run = synthesis::run_job(
+        job, [&bar](double fraction, std::string_view stage) { bar.draw(fraction, stage); }, interrupt.flag());
+    const double cpu_seconds = process_cpu_seconds() - cpu_before;
+    if (run.cancelled) return std::nullopt;
+    MadeDataset made;
+    made.timing = {source.job, job.plugin.name, run.dataset.candidates.size(), run.seconds, cpu_seconds};
+    made.file_name = job.output.filename();
+    made.dataset = std::move(run.dataset);
+    return made;
+}
+
 // The evaluation's selection request on each dataset: what a robot would be given, and how long choosing it took.
-std::vector<evaluation::Selected> run_selection(const evaluation::EvaluationFile& file, const Globals& globals) {
+std::vector<evaluation::Selected> run_selection(const evaluation::EvaluationFile& file,
+                                                const plugins::Catalog& catalog) {
     const evaluation::SelectionRequest& wanted = *file.selection;
-    const auto plugin_files = plugins::find_plugin_files(plugins::plugin_search_dirs(globals.plugin_dirs));
-    const auto catalog = plugins::Catalog::scan(plugin_files, std::chrono::seconds(5), installation::probe_helper());
     selection::Selector selector(selection::load_cascade(wanted.cascade, catalog));
     std::vector<evaluation::Selected> chosen;
     for (const auto& dataset : file.datasets) {
@@ -112,10 +191,30 @@ void add_evaluate_command(CLI::App& app, Globals& globals) {
                 "--report",
                 "'" + options->report.string() + "' is a file; the report is a folder (report.html, report.json)");
         }
-        std::optional<std::vector<evaluation::Selected>> selected;
-        if (file.selection) selected = run_selection(file, globals);
-        const auto engine = physics::mujoco_engine();
         const ProgressBar bar(!options->json);
+        std::optional<plugins::Catalog> catalog;
+        if (file.synthesis || file.selection) {
+            catalog =
+                plugins::Catalog::scan(plugins::find_plugin_files(plugins::plugin_search_dirs(globals.plugin_dirs)),
+                                       std::chrono::seconds(5), installation::probe_helper());
+        }
+        std::optional<MadeDataset> made;
+        std::optional<ScratchFolder> scratch;
+        if (file.synthesis) {
+            made = synthesise(file, *catalog, bar, options->report);
+            bar.clear();
+            if (!made) {
+                std::fprintf(stderr, "grasp evaluate: cancelled during the synthesis; nothing was written\n");
+                globals.exit_code = 130;
+                return;
+            }
+            scratch.emplace();
+            file.datasets = {scratch->path() / made->file_name};
+            dataset::write_dataset(file.datasets.front(), made->dataset);
+        }
+        std::optional<std::vector<evaluation::Selected>> selected;
+        if (file.selection) selected = run_selection(file, *catalog);
+        const auto engine = physics::mujoco_engine();
         std::optional<evaluation::Report> report;
         try {
             const InterruptGuard interrupt;
@@ -137,9 +236,15 @@ void add_evaluate_command(CLI::App& app, Globals& globals) {
             return;
         }
         bar.clear();
+        if (made) {
+            evaluation::DatasetReport& d = report->datasets.front();
+            d.synthesis = made->timing;
+            d.dataset = options->report.empty() ? made->file_name : options->report / made->file_name;
+        }
         const nlohmann::json json = evaluation::to_json(*report);
         if (!options->report.empty()) {
             std::filesystem::create_directories(options->report);
+            if (made) dataset::write_dataset(options->report / made->file_name, made->dataset);
             write_file_atomically(options->report / "report.json", json_text(json, 2) + "\n");
             write_file_atomically(options->report / "report.html", evaluation::html_report(*report, file));
         }

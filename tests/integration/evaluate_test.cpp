@@ -160,8 +160,7 @@ TEST_F(Evaluate, TheSameSeedGivesTheSameReportAndAnEpsilonFloorIsAPrediction) {
     EXPECT_EQ(json::parse(floor.standard_output)["datasets"][0]["outcomes"]["BELOW_EPSILON_FLOOR"], 2);
 }
 
-// A shipped evaluation names the dataset its synthesis job writes; --dataset judges another, and a part without a
-// mass weighs as water.
+// --dataset judges another dataset than the file's, and a part without a mass weighs as water.
 TEST_F(Evaluate, DatasetsGivenOnTheCommandLineReplaceTheFilesAndAPartWeighsAsWater) {
     const fs::path file = folder.path() / "shipped.yaml";
     write(file,
@@ -184,6 +183,59 @@ TEST_F(Evaluate, DatasetsGivenOnTheCommandLineReplaceTheFilesAndAPartWeighsAsWat
     const ProcessResult open = harness::run_grasp({"evaluate", file.string()});
     EXPECT_EQ(open.exit_code, 1);
     EXPECT_NE(open.standard_error.find("object/mass_kg: is needed"), std::string::npos) << open.standard_error;
+}
+
+// An evaluation of a synthesis job runs the job, timed (Offline-GPT, in the same report), keeps the dataset it made
+// beside the report (as grasp synth would have written it, byte for byte, and nowhere else), and refuses a job on
+// another object than the one the trials would use.
+TEST_F(Evaluate, ASynthesisJobIsRunTimedAndItsDatasetKeptWithTheReport) {
+    write(folder.path() / "job.yaml",
+          "plugin: antipodal\nconfig: {friction: 0.5, approach_samples: 4}\nmesh: box.stl\n"
+          "gripper: grippers/robotiq_2f_85.yaml\nmax_candidates: 8\nseed: 3\noutput: box.synth.yaml\n");
+    const std::string rest =
+        "gripper: grippers/robotiq_2f_85.yaml\ntrials: 1\nmax_candidates: 2\n"
+        "stages: [prediction, reaching]\n";
+    write(folder.path() / "eval.yaml", "synthesis: job.yaml\nobject: {mesh: box.stl, mass_kg: 0.2, parts: 1}\n" + rest);
+    const fs::path report = folder.path() / "report";
+    const ProcessResult r =
+        harness::run_grasp({"evaluate", (folder.path() / "eval.yaml").string(), "--json", "--report", report.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.standard_error;
+    const json d = json::parse(r.standard_output)["datasets"][0];
+    EXPECT_EQ(d["dataset"], (report / "box.synth.yaml").string());
+    const json& made = d["synthesis"];
+    EXPECT_EQ(made["plugin"], "antipodal");
+    EXPECT_EQ(made["job"], (folder.path() / "job.yaml").string());
+    EXPECT_EQ(made["candidates"], 8);
+    EXPECT_GT(made["seconds"].get<double>(), 0.0);
+    EXPECT_GT(made["cpu_seconds"].get<double>(), 0.0);
+    EXPECT_NEAR(made["seconds_per_candidate"].get<double>(), made["seconds"].get<double>() / 8, 1e-12);
+    EXPECT_EQ(d["candidates"].size(), 2u) << "max_candidates of the 8 made";
+    EXPECT_FALSE(fs::exists(folder.path() / "box.synth.yaml")) << "the job's own output is not written";
+
+    const ProcessResult synth = harness::run_grasp(
+        {"synth", (folder.path() / "job.yaml").string(), "-o", (folder.path() / "by_synth.yaml").string()});
+    ASSERT_EQ(synth.exit_code, 0) << synth.standard_error;
+    const auto text = [](const fs::path& file) {
+        std::ifstream in(file);
+        return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    };
+    EXPECT_EQ(text(report / "box.synth.yaml"), text(folder.path() / "by_synth.yaml"));
+    const std::string page = text(report / "report.html");
+    EXPECT_NE(page.find("Offline-GPT: <code>antipodal</code> made 8 candidates"), std::string::npos);
+
+    const ProcessResult printed = harness::run_grasp({"evaluate", (folder.path() / "eval.yaml").string()});
+    ASSERT_EQ(printed.exit_code, 0) << printed.standard_error;
+    EXPECT_NE(printed.standard_output.find("Offline-GPT: antipodal made 8 candidates in "), std::string::npos)
+        << printed.standard_output;
+
+    fs::copy_file(folder.path() / "box.stl", folder.path() / "other.stl");
+    write(folder.path() / "eval.yaml",
+          "synthesis: job.yaml\nobject: {mesh: other.stl, mass_kg: 0.2, parts: 1}\n" + rest);
+    const ProcessResult other = harness::run_grasp({"evaluate", (folder.path() / "eval.yaml").string()});
+    EXPECT_EQ(other.exit_code, 1);
+    EXPECT_NE(other.standard_error.find("eval.yaml:1:12: error: synthesis: the job synthesises on "), std::string::npos)
+        << other.standard_error;
+    EXPECT_NE(other.standard_error.find("other.stl"), std::string::npos) << other.standard_error;
 }
 
 // The robot agrees with the simulator on candidate_0 (held) and candidate_1 (refused by the stroke; on the robot one

@@ -224,6 +224,7 @@ Report evaluate(const EvaluationFile& e, const physics::Engine& engine,
     if (selected && selected->size() != e.datasets.size()) {
         throw std::logic_error("a selection for each dataset, or none");
     }
+    if (e.datasets.empty()) throw std::logic_error("the evaluation's synthesis job has not made its dataset");
     const scene::Mesh mesh = scene::read_mesh(e.mesh, e.mesh_scale);
     Randomisation randomisation = e.randomisation;
     if (!e.mass_given) {
@@ -346,6 +347,18 @@ nlohmann::json real_json(const RealTrials& real) {
             {"unknown_candidates", real.unknown_candidates}};
 }
 
+nlohmann::json synthesis_json(const Synthesised& s) {
+    const double candidates = static_cast<double>(std::max<std::size_t>(s.candidates, 1));
+    return {
+        {"job", s.job.string()},
+        {"plugin", s.plugin},
+        {"candidates", s.candidates},
+        {"seconds", s.seconds},
+        {"cpu_seconds", s.cpu_seconds},
+        {"seconds_per_candidate", s.candidates ? nlohmann::json(s.seconds / candidates) : nlohmann::json()},
+        {"cpu_seconds_per_candidate", s.candidates ? nlohmann::json(s.cpu_seconds / candidates) : nlohmann::json()}};
+}
+
 }  // namespace
 
 nlohmann::json to_json(const Report& report) {
@@ -376,7 +389,8 @@ nlohmann::json to_json(const Report& report) {
              {"real", d.real ? real_json(*d.real) : nlohmann::json()},
              {"selection", d.selection
                                ? nlohmann::json{{"ranking", d.selection->ranking}, {"seconds", d.selection->seconds}}
-                               : nlohmann::json()}});
+                               : nlohmann::json()},
+             {"synthesis", d.synthesis ? synthesis_json(*d.synthesis) : nlohmann::json()}});
     }
     return out;
 }

@@ -20,10 +20,24 @@ EvaluationFile read_evaluation_file(const fs::path& file, const std::vector<fs::
     Section top(root, "", file, diagnostics, "evaluation");
 
     const YAML::Node datasets = top.take("datasets");
+    const YAML::Node job = top.take("synthesis");
+    const bool named_datasets = datasets && !datasets.IsNull(), named_job = job && !job.IsNull();
+    if (named_datasets && named_job) {
+        top.error(job, "synthesis", "give datasets or a synthesis job whose dataset is evaluated, not both");
+    } else if (named_job) {
+        if (!job.IsScalar()) {
+            top.error(job, "synthesis", "expected the path of a synthesis job");
+        } else if (fs::path found = top.existing(job, "synthesis", job.Scalar()); !found.empty()) {
+            e.synthesis = SynthesisSource{found, config::location_of(job, file)};
+        }
+    }
     if (!datasets_instead.empty()) {
         e.datasets = datasets_instead;
+        e.synthesis.reset();
+    } else if (named_job) {
+        // the host makes the dataset
     } else if (!datasets || !datasets.IsSequence() || datasets.size() == 0) {
-        top.error(datasets, "datasets", "expected a list of dataset files");
+        top.error(datasets, "datasets", "expected a list of dataset files (or synthesis: a job to run and evaluate)");
     } else {
         for (std::size_t i = 0; i < datasets.size(); ++i) {
             const std::string key = "datasets/" + std::to_string(i);
@@ -124,7 +138,7 @@ EvaluationFile read_evaluation_file(const fs::path& file, const std::vector<fs::
     }
 
     top.finish(
-        "datasets, object, gripper, support, stages, trials, seed, epsilon_floor, max_candidates, friction, "
+        "datasets, synthesis, object, gripper, support, stages, trials, seed, epsilon_floor, max_candidates, friction, "
         "pose_noise, holding, handling, approach, trial_logs, selection");
     throw_in_file_order(diagnostics);
     for (const fs::path& log : logs) e.trial_logs.push_back(read_trial_log(log));  // each refuses with its own lines

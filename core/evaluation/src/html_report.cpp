@@ -170,6 +170,35 @@ std::string candidate_table(const DatasetReport& d) {
     return html.str();
 }
 
+// GPT as measured by the commands that did the work: the synthesis when the evaluation ran it, the selection when
+// one chose the candidates, and the trials themselves.
+std::string times_table(const DatasetReport& d) {
+    std::ostringstream html;
+    html << "<table><tr><th>figure</th><th>value</th></tr>";
+    if (d.synthesis) {
+        const Synthesised& s = *d.synthesis;
+        const double made = static_cast<double>(std::max<std::size_t>(s.candidates, 1));
+        html << "<tr><td>Offline-GPT: <code>" << xml_escaped(s.plugin) << "</code> made " << s.candidates
+             << " candidates (<code>" << xml_escaped(s.job.filename().string()) << "</code>)</td><td>"
+             << number(s.seconds, 2) << " s wall, " << number(s.cpu_seconds, 2) << " s CPU</td></tr>"
+             << "<tr><td>Offline-GPT per candidate</td><td>" << number(s.seconds / made * 1000.0, 2) << " ms wall, "
+             << number(s.cpu_seconds / made * 1000.0, 2) << " ms CPU</td></tr>";
+    }
+    if (d.selection) {
+        html << "<tr><td>Run-GPT: the selection of these " << d.selection->ranking.size() << " candidates</td><td>"
+             << number(d.selection->seconds * 1000.0, 2) << " ms</td></tr>";
+    }
+    html << "<tr><td>evaluation, per trial (one core, wall clock)</td><td>" << number(d.seconds_per_trial * 1000.0, 1)
+         << " ms</td></tr><tr><td>evaluation, all trials</td><td>" << number(d.run_seconds, 2) << " s</td></tr></table>"
+         << "<p>"
+         << (d.synthesis ? ""
+                         : "Offline-GPT is measured when the evaluation runs the synthesis job "
+                           "(<code>synthesis:</code>); for a dataset made earlier it is what "
+                           "<code>grasp synth</code> reported. ")
+         << "Every method of this project runs on the CPU: CPU-GPT is the figure above, and there is no GPU-GPT.</p>";
+    return html.str();
+}
+
 std::string real_section(const RealTrials& real) {
     std::ostringstream html;
     html << "<h3>Real trials</h3><p>" << real.trials << " trials from " << real.logs.size() << " log"
@@ -224,18 +253,8 @@ std::string html_report(const Report& report, const EvaluationFile& evaluation) 
              << "<h3>ε against simulated success</h3>" << scatter_svg(d) << "<p>Spearman's ρ: "
              << (d.epsilon_rank_correlation ? number(*d.epsilon_rank_correlation, 2) : std::string("—"))
              << " over the candidates with ε.</p>"
-             << "<h3>Prediction times</h3><table><tr><th>figure</th><th>value</th></tr>"
-             << "<tr><td>evaluation, CPU, per trial</td><td>" << number(d.seconds_per_trial * 1000.0, 1)
-             << " ms</td></tr><tr><td>evaluation, all trials</td><td>" << number(d.run_seconds, 2) << " s</td></tr>"
-             << (d.selection
-                     ? "<tr><td>Run-GPT: the selection of these " + std::to_string(d.selection->ranking.size()) +
-                           " candidates, CPU</td><td>" + number(d.selection->seconds * 1000.0, 2) + " ms</td></tr>"
-                     : std::string())
-             << "</table>"
-             << "<p>Offline-GPT is what <code>grasp synth</code> reports for the dataset, Run-GPT what "
-                "<code>grasp select</code> reports per request; this project's methods run on the CPU.</p>"
-             << (d.real ? real_section(*d.real) : std::string()) << "<h3>Candidates</h3>" << candidate_table(d)
-             << "</section>";
+             << "<h3>Prediction times</h3>" << times_table(d) << (d.real ? real_section(*d.real) : std::string())
+             << "<h3>Candidates</h3>" << candidate_table(d) << "</section>";
     }
     html << "</body></html>\n";
     return html.str();

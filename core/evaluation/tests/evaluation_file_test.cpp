@@ -76,8 +76,8 @@ TEST_F(EvaluationFileTest, TheObjectsDecompositionIsSetInItsSection) {
     EXPECT_NE(refused.find(":2:102: error: object/voxels: must be from 4 to 200"), std::string::npos) << refused;
 }
 
-// Every shipped evaluation reads (its datasets are made by grasp synth, so one stands in for them), and there is one
-// for each synthesis job but the surface sampler's, whose candidates have no gripper to try.
+// Every shipped evaluation reads, with its job or with a dataset in its place, and there is one for each synthesis job
+// but the surface sampler's, whose candidates have no gripper to try, and one for the demo's taught grasps.
 TEST_F(EvaluationFileTest, EveryShippedEvaluationReadsAndEachSynthesisJobHasOne) {
     const fs::path configs = grasp::installation::configs_dir();
     std::size_t evaluations = 0;
@@ -85,13 +85,17 @@ TEST_F(EvaluationFileTest, EveryShippedEvaluationReadsAndEachSynthesisJobHasOne)
         SCOPED_TRACE(entry.path().string());
         EXPECT_NO_THROW(read_evaluation_file(entry.path(), {folder.path() / "data.yaml"}));
         ++evaluations;
+        if (entry.path().filename() == "demo_taught_2f140.yaml") continue;  // grasp demo's dataset: taught, not made
+        const auto e = read_evaluation_file(entry.path());
+        ASSERT_TRUE(e.synthesis) << "runs its job, so that Offline-GPT is measured";
+        EXPECT_EQ(e.synthesis->job.filename(), entry.path().filename());
     }
     for (const auto& entry : fs::directory_iterator(configs / "synthesis")) {
         const std::string job = entry.path().filename().string();
         if (job.find("surface_sampler") != std::string::npos) continue;
         EXPECT_TRUE(fs::exists(configs / "evaluation" / job)) << job << " has no evaluation";
     }
-    EXPECT_EQ(evaluations, 13u);
+    EXPECT_EQ(evaluations, 14u) << "13 synthesis jobs and the demo's taught grasps";
 }
 
 TEST_F(EvaluationFileTest, MistakesAreNamedWithTheirLineAndKey) {
@@ -114,6 +118,32 @@ TEST_F(EvaluationFileTest, MistakesAreNamedWithTheirLineAndKey) {
         EXPECT_NE(text.find(expected), std::string::npos) << "expected: " << expected << "\nin:\n" << text;
     }
     EXPECT_LT(text.find(":4:9:"), text.find(":9:1:")) << "in the file's order";
+}
+
+// The evaluation of a synthesis job names the job; the host runs it (its time is Offline-GPT) and sets the datasets.
+TEST_F(EvaluationFileTest, ASynthesisJobStandsForTheDatasets) {
+    const std::string rest = valid.substr(valid.find('\n') + 1);
+    const auto e = read_evaluation_file(write("synthesis: synthesis/rod_2f85_antipodal.yaml\n" + rest));
+    ASSERT_TRUE(e.synthesis);
+    EXPECT_EQ(e.synthesis->job.filename(), "rod_2f85_antipodal.yaml") << "found among the shipped configs";
+    EXPECT_EQ(e.synthesis->named_at.line, 1);
+    EXPECT_TRUE(e.datasets.empty()) << "the job makes them";
+
+    const auto instead =
+        read_evaluation_file(write("synthesis: synthesis/rod_2f85_antipodal.yaml\n" + rest), {"made.yaml"});
+    EXPECT_FALSE(instead.synthesis) << "a dataset given in its place is judged instead, without running the job";
+    EXPECT_EQ(instead.datasets, std::vector<fs::path>{"made.yaml"});
+
+    const std::string both = refusal(valid + "synthesis: synthesis/rod_2f85_antipodal.yaml\n");
+    EXPECT_NE(
+        both.find(":4:12: error: synthesis: give datasets or a synthesis job whose dataset is evaluated, not both"),
+        std::string::npos)
+        << both;
+    const std::string missing = refusal("synthesis: nowhere.yaml\n" + rest);
+    EXPECT_NE(missing.find(":1:12: error: synthesis: no such file: "), std::string::npos) << missing;
+    const std::string listed = refusal("synthesis: [a.yaml]\n" + rest);
+    EXPECT_NE(listed.find(":1:12: error: synthesis: expected the path of a synthesis job"), std::string::npos)
+        << listed;
 }
 
 TEST_F(EvaluationFileTest, MissingFilesAndSectionsAreNamed) {

@@ -57,6 +57,16 @@ struct Selected {
     double seconds = 0.0;
 };
 
+// The synthesis run that made a dataset (the evaluation's `synthesis`, run by the host): Offline-GPT, per dataset and
+// per candidate made, on the wall clock and in the CPU time of the process (the plugin's threads included).
+struct Synthesised {
+    std::filesystem::path job;
+    std::string plugin;
+    std::size_t candidates = 0;
+    double seconds = 0.0;
+    double cpu_seconds = 0.0;
+};
+
 struct DatasetReport {
     std::filesystem::path dataset;
     std::vector<RateReport> rates;        // one per evaluated stage, each including the ones before
@@ -66,10 +76,11 @@ struct DatasetReport {
     std::vector<double> largest_tug_g;               // of every trial that reached handling
     std::vector<double> time_to_drop_s;              // of every trial that dropped the object
     std::optional<double> epsilon_rank_correlation;  // Spearman's, ε against the simulated success rate
-    double run_seconds = 0.0;  // CPU time of the trials (Run-GPT is selection's; this is the evaluation's)
+    double run_seconds = 0.0;  // wall-clock time of the trials (Run-GPT is selection's; this is the evaluation's)
     double seconds_per_trial = 0.0;
-    std::optional<RealTrials> real;     // when trial logs name this dataset (or no dataset)
-    std::optional<Selected> selection;  // when a selection chose the candidates
+    std::optional<RealTrials> real;        // when trial logs name this dataset (or no dataset)
+    std::optional<Selected> selection;     // when a selection chose the candidates
+    std::optional<Synthesised> synthesis;  // when the evaluation ran the job that made the dataset
 };
 
 struct Report {
@@ -83,7 +94,8 @@ struct Cancelled : std::runtime_error {
 
 // `progress(done, total)` is called once everything is read (done = 0) and after each trial; returning false
 // cancels (throws Cancelled). With `selected` (one per dataset), only its candidates are evaluated, in its order,
-// each with the draws it has in the whole dataset. Throws InputError for a dataset, mesh or gripper that cannot be
+// each with the draws it has in the whole dataset. An evaluation of a synthesis job needs its dataset made first
+// (`datasets`, as the host sets it). Throws InputError for a dataset, mesh or gripper that cannot be
 // read, naming the file (and the key).
 Report evaluate(const EvaluationFile& evaluation, const physics::Engine& engine,
                 const std::function<bool(std::size_t, std::size_t)>& progress = {},

@@ -7,6 +7,7 @@
 #include <grasp/evaluation/trial.hpp>
 #include <grasp/evaluation/trial_log.hpp>
 #include <grasp/physics/convex_parts.hpp>
+#include <grasp/util/diagnostic.hpp>
 
 #include <cstdint>
 #include <filesystem>
@@ -24,9 +25,17 @@ struct SelectionRequest {
     std::size_t top = 5;
 };
 
+// The synthesis job whose dataset is evaluated (`synthesis`): the host runs it, so that its time is measured as
+// Offline-GPT by the command that makes the dataset (docs/evaluation.md, "GPT").
+struct SynthesisSource {
+    std::filesystem::path job;
+    SourceLocation named_at;  // for the host's refusals (a job on another object)
+};
+
 struct EvaluationFile {
     std::filesystem::path file;
-    std::vector<std::filesystem::path> datasets;
+    std::vector<std::filesystem::path> datasets;  // empty when the synthesis job is to make the dataset
+    std::optional<SynthesisSource> synthesis;
     std::filesystem::path mesh;  // the object's, in the datasets' object frame
     double mesh_scale = 1.0;
     bool mass_given = false;        // else the mass is water's density × the mesh's volume
@@ -45,7 +54,7 @@ struct EvaluationFile {
 };
 
 // Relative paths resolve beside the file, or else among the shipped configs (as synthesis jobs do). Datasets given
-// here replace the file's, which then need not exist.
+// here replace the file's (or its synthesis job's), which then need not exist.
 EvaluationFile read_evaluation_file(const std::filesystem::path& file,
                                     const std::vector<std::filesystem::path>& datasets_instead = {});
 
