@@ -25,4 +25,4 @@ target_link_libraries(suction_bench PRIVATE grasp_suction_sampler grasp_scene)
 target_include_directories(suction_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 
 add_executable(trial_bench trial_bench.cpp)
-target_link_libraries(trial_bench PRIVATE grasp_evaluation)
+target_link_libraries(trial_bench PRIVATE grasp_evaluation grasp_scene)
