@@ -24,7 +24,7 @@ EvaluationFile read_evaluation_file(const fs::path& file, const std::vector<fs::
     const bool named_datasets = datasets && !datasets.IsNull(), named_job = job && !job.IsNull();
     if (named_datasets && named_job) {
         top.error(job, "synthesis", "give datasets or a synthesis job whose dataset is evaluated, not both");
-    } else if (named_job) {
+    } else if (named_job && datasets_instead.empty()) {  // judging other datasets, the job is neither run nor read
         if (!job.IsScalar()) {
             top.error(job, "synthesis", "expected the path of a synthesis job");
         } else if (fs::path found = top.existing(job, "synthesis", job.Scalar()); !found.empty()) {
@@ -33,7 +33,6 @@ EvaluationFile read_evaluation_file(const fs::path& file, const std::vector<fs::
     }
     if (!datasets_instead.empty()) {
         e.datasets = datasets_instead;
-        e.synthesis.reset();
     } else if (named_job) {
         // the host makes the dataset
     } else if (!datasets || !datasets.IsSequence() || datasets.size() == 0) {

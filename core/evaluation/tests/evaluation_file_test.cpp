@@ -133,6 +133,8 @@ TEST_F(EvaluationFileTest, ASynthesisJobStandsForTheDatasets) {
         read_evaluation_file(write("synthesis: synthesis/rod_2f85_antipodal.yaml\n" + rest), {"made.yaml"});
     EXPECT_FALSE(instead.synthesis) << "a dataset given in its place is judged instead, without running the job";
     EXPECT_EQ(instead.datasets, std::vector<fs::path>{"made.yaml"});
+    EXPECT_NO_THROW(read_evaluation_file(write("synthesis: nowhere.yaml\n" + rest), {"made.yaml"}))
+        << "as the file's datasets need not exist when others are judged, nor need its job";
 
     const std::string both = refusal(valid + "synthesis: synthesis/rod_2f85_antipodal.yaml\n");
     EXPECT_NE(

@@ -1,6 +1,8 @@
 #include "grasp/geometry/mesh_bvh.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 
@@ -22,6 +24,42 @@ bool crosses(const Eigen::AlignedBox3f& box, const Eigen::Vector3d& origin, cons
         if (near > far) return false;
     }
     return true;
+}
+
+// The separating-axis test of a triangle (in the box's frame) against a box centred on the origin: the box's three
+// face normals, the triangle's normal and the nine edge-by-edge cross products (Akenine-Möller's test).
+bool triangle_meets_box(const std::array<Eigen::Vector3d, 3>& v, const Eigen::Vector3d& half) {
+    const auto separates = [&](const Eigen::Vector3d& axis) {
+        const double p0 = axis.dot(v[0]), p1 = axis.dot(v[1]), p2 = axis.dot(v[2]);
+        const double r = half.dot(axis.cwiseAbs());
+        return std::min({p0, p1, p2}) > r || std::max({p0, p1, p2}) < -r;
+    };
+    for (int axis = 0; axis < 3; ++axis) {
+        if (separates(Eigen::Vector3d::Unit(axis))) return false;
+    }
+    const std::array<Eigen::Vector3d, 3> edges{v[1] - v[0], v[2] - v[1], v[0] - v[2]};
+    const Eigen::Vector3d normal = edges[0].cross(edges[1]);
+    if (normal.squaredNorm() > 0.0 && separates(normal)) return false;
+    for (int axis = 0; axis < 3; ++axis) {
+        for (const Eigen::Vector3d& edge : edges) {
+            const Eigen::Vector3d across = Eigen::Vector3d::Unit(axis).cross(edge);
+            if (across.squaredNorm() > 1e-30 && separates(across)) return false;
+        }
+    }
+    return true;
+}
+
+// Whether one of the box's own axes separates it from a node's axis-aligned box. With the world's axes (the bounds'
+// test) these are six of the fifteen separating axes of two boxes: enough to cull the nodes beside a long, oblique
+// box (a finger's sweep), whose own bounds take in most of the mesh.
+bool apart_along_box_axes(const Eigen::AlignedBox3f& node, const OrientedBox& box) {
+    const Eigen::Vector3d centre = node.center().cast<double>() - box.centre;
+    const Eigen::Vector3d half = 0.5 * node.sizes().cast<double>();
+    for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d axis = box.axes.col(k);
+        if (std::abs(axis.dot(centre)) > half.dot(axis.cwiseAbs()) + box.half_extents[k]) return true;
+    }
+    return false;
 }
 
 }  // namespace
@@ -78,40 +116,42 @@ std::optional<RayHit> MeshBvh::first_hit(const Eigen::Vector3d& origin, const Ei
     const Eigen::Vector3d inverse = d.cwiseInverse();
     std::optional<RayHit> best;
     double limit = max_distance;
-    std::vector<uint32_t> stack{0};
-    stack.reserve(64);
-    while (!stack.empty()) {
-        const Node& node = nodes_[stack.back()];
-        const uint32_t current = stack.back();
-        stack.pop_back();
-        if (!crosses(node.box, origin, inverse, min_distance, limit)) continue;
-        if (node.count == 0) {
-            stack.push_back(node.first);
-            stack.push_back(current + 1);
-            continue;
-        }
-        for (uint32_t i = node.first; i < node.first + node.count; ++i) {
-            const uint32_t t = order_[i];
-            // Möller–Trumbore, in double: thin parts and grazing rays need it.
-            const Eigen::Vector3d a = vertex(triangles_[3 * t]).cast<double>();
-            const Eigen::Vector3d e1 = vertex(triangles_[3 * t + 1]).cast<double>() - a;
-            const Eigen::Vector3d e2 = vertex(triangles_[3 * t + 2]).cast<double>() - a;
-            const Eigen::Vector3d p = d.cross(e2);
-            const double determinant = e1.dot(p);
-            if (std::abs(determinant) < 1e-18) continue;
-            const Eigen::Vector3d s = origin - a;
-            const double u = s.dot(p) / determinant;
-            if (u < 0.0 || u > 1.0) continue;
-            const Eigen::Vector3d q = s.cross(e1);
-            const double v = d.dot(q) / determinant;
-            if (v < 0.0 || u + v > 1.0) continue;
-            const double distance = e2.dot(q) / determinant;
-            if (distance <= min_distance || distance > limit) continue;
-            limit = distance;
-            best = RayHit{distance, t, e1.cross(e2).normalized()};
-        }
-    }
+    visit([&](const Node& node) { return crosses(node.box, origin, inverse, min_distance, limit); },
+          [&](uint32_t t) {
+              // Möller–Trumbore, in double: thin parts and grazing rays need it.
+              const Eigen::Vector3d a = vertex(triangles_[3 * t]).cast<double>();
+              const Eigen::Vector3d e1 = vertex(triangles_[3 * t + 1]).cast<double>() - a;
+              const Eigen::Vector3d e2 = vertex(triangles_[3 * t + 2]).cast<double>() - a;
+              const Eigen::Vector3d p = d.cross(e2);
+              const double determinant = e1.dot(p);
+              if (std::abs(determinant) < 1e-18) return false;
+              const Eigen::Vector3d s = origin - a;
+              const double u = s.dot(p) / determinant;
+              if (u < 0.0 || u > 1.0) return false;
+              const Eigen::Vector3d q = s.cross(e1);
+              const double v = d.dot(q) / determinant;
+              if (v < 0.0 || u + v > 1.0) return false;
+              const double distance = e2.dot(q) / determinant;
+              if (distance <= min_distance || distance > limit) return false;
+              limit = distance;
+              best = RayHit{distance, t, e1.cross(e2).normalized()};
+              return false;  // a nearer hit may follow
+          });
     return best;
+}
+
+bool MeshBvh::overlaps(const OrientedBox& box) const {
+    const Eigen::Vector3d reach = box.axes.cwiseAbs() * box.half_extents;  // the box's own bounds, about its centre
+    const Eigen::AlignedBox3f bounds((box.centre - reach).cast<float>(), (box.centre + reach).cast<float>());
+    return visit([&](const Node& node) { return node.box.intersects(bounds) && !apart_along_box_axes(node.box, box); },
+                 [&](uint32_t t) {
+                     std::array<Eigen::Vector3d, 3> in_box;
+                     for (int k = 0; k < 3; ++k) {
+                         in_box[static_cast<std::size_t>(k)] =
+                             box.axes.transpose() * (vertex(triangles_[3 * t + k]).cast<double>() - box.centre);
+                     }
+                     return triangle_meets_box(in_box, box.half_extents);
+                 });
 }
 
 Eigen::AlignedBox3d MeshBvh::bounds() const {

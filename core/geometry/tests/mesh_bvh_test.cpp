@@ -1,5 +1,6 @@
-// Ray casting through the mesh BVH: exact answers on a unit cube (outside, inside, past a first hit, a miss), and
-// agreement with a brute-force test of every triangle on a real part's mesh.
+// Ray casting and box overlap through the mesh BVH: exact answers on a unit cube (outside, inside, past a first hit, a
+// miss; a box across a face, an edge, beside it, inside it), and agreement with a brute-force test of every triangle
+// on a real part's mesh.
 #include "plugin_harness.hpp"
 #include "reference_geometry.hpp"
 
@@ -8,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 using grasp::geometry::MeshBvh;
@@ -68,4 +70,48 @@ TEST(MeshBvh, AgreesWithTestingEveryTriangleOnARealPart) {
         }
     }
     EXPECT_GT(hits, 1000);
+}
+
+TEST(MeshBvh, ABoxMeetsAUnitCubeWhereItsSurfaceIs) {
+    const MeshBvh cube = unit_cube();
+    using grasp::geometry::OrientedBox;
+    const auto box = [](Eigen::Vector3d centre, Eigen::Vector3d half, double turn_about_z = 0.0) {
+        return OrientedBox{centre, Eigen::AngleAxisd(turn_about_z, Eigen::Vector3d::UnitZ()).toRotationMatrix(), half};
+    };
+    EXPECT_TRUE(cube.overlaps(box({0, 0, 0.55}, {0.1, 0.1, 0.1}))) << "across the top face";
+    EXPECT_FALSE(cube.overlaps(box({0, 0, 0.61}, {0.1, 0.1, 0.1}))) << "1 cm above it";
+    EXPECT_FALSE(cube.overlaps(box({0, 0, 0}, {0.2, 0.2, 0.2}))) << "inside: only the surface counts";
+    EXPECT_TRUE(cube.overlaps(box({0, 0, 0}, {2, 2, 2}))) << "around the whole cube";
+    EXPECT_TRUE(cube.overlaps(box({0, 0, 0.5}, {0.1, 0.1, 0}))) << "flat on the face: touching counts";
+    // A thin slab turned 45° across the cube's vertical edge at (0.5, 0.5): no corner of either lies inside the other,
+    // only the edge passes through the slab; 1 mm further out it does not.
+    const double s = std::sqrt(0.5);
+    EXPECT_TRUE(cube.overlaps(box({0.5 + 0.03 * s, 0.5 + 0.03 * s, 0}, {0.04, 0.5, 0.1}, M_PI / 4)));
+    EXPECT_FALSE(cube.overlaps(box({0.5 + 0.041 * s, 0.5 + 0.041 * s, 0}, {0.04, 0.5, 0.1}, M_PI / 4)));
+}
+
+TEST(MeshBvh, BoxOverlapAgreesWithTestingEveryTriangleOnARealPart) {
+    const grasp::scene::Mesh mesh = grasp::scene::read_mesh(
+        grasp::harness::source_dir() / "configs/scenes/support_bracket_table/support_bracket.stl", 0.1);
+    const MeshBvh bvh(mesh.vertices, mesh.triangles);
+    const Eigen::AlignedBox3d bounds = bvh.bounds();
+    std::mt19937 random(12);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int meets = 0, misses = 0;
+    for (int i = 0; i < 2000; ++i) {
+        grasp::geometry::OrientedBox box;
+        box.centre = bounds.min() - 0.01 * Eigen::Vector3d::Ones() +
+                     (bounds.sizes() + 0.02 * Eigen::Vector3d::Ones())
+                         .cwiseProduct(Eigen::Vector3d(unit(random), unit(random), unit(random)));
+        box.axes = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+        box.half_extents =
+            Eigen::Vector3d(0.001 + 0.02 * unit(random), 0.001 + 0.02 * unit(random), 0.03 * unit(random));
+        const bool fast = bvh.overlaps(box);
+        ASSERT_EQ(fast, grasp::reference::any_triangle_meets_box(mesh.vertices, mesh.triangles, box.centre, box.axes,
+                                                                 box.half_extents))
+            << "box " << i;
+        (fast ? meets : misses)++;
+    }
+    EXPECT_GT(meets, 300);
+    EXPECT_GT(misses, 300);
 }

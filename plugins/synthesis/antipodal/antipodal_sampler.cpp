@@ -33,8 +33,7 @@ Sampler::Sampler(std::vector<float> vertices, std::vector<uint32_t> triangles, P
     // Twice the diagonal: every approach ray starts outside the bounds whatever the grasp pose on the object.
     approach_length_ = 2.0 * surface_.bounds().sizes().norm() + gripper_.finger_length_m;
     const int n = std::max(settings_.collision_grid, 1);
-    grids_ = {grid(gripper_.finger_thickness_m, n), grid(gripper_.finger_width_m, n), grid(gripper_.pad_length_m, n),
-              grid(gripper_.palm_width_m, n), grid(gripper_.palm_depth_m, n)};
+    closing_rays_ = {grid(gripper_.finger_width_m, n), grid(gripper_.pad_length_m, n)};
 }
 
 Verdict Sampler::sample(std::mt19937_64& random, double min_quality, std::vector<Grasp>& grasps,
@@ -104,36 +103,38 @@ bool Sampler::path_hits(const Eigen::Vector3d& origin, const Eigen::Vector3d& di
 }
 
 // The fingers open at the pre-grasp width and the palm, each swept in a straight line from outside the object's
-// bounds to the grasp pose (the wrist behind the palm follows the same line); then each pad, closing from the
-// pre-grasp opening, must meet nothing before its contact.
+// bounds to the grasp pose (the wrist behind the palm follows the same line): each sweep is a box (every part moves
+// along one of its own axes), tested against the mesh's triangles exactly, so that a rib or a pin narrower than a
+// finger is not missed. Then each pad, closing from the pre-grasp opening, must meet nothing more than
+// `contact_tolerance_m` before its contact along the closing rays: a pad that first meets the part a little way from
+// the sampled contact still closes on it (the evaluation's trials hold such grasps), so the closing is not held to an
+// exact sweep.
 bool Sampler::collides(const Eigen::Isometry3d& tcp, double pre_grasp_width, double width) const {
     const ParallelJaw& g = gripper_;
     const Eigen::Vector3d x = tcp.linear().col(0);
-    const Eigen::Vector3d z = tcp.linear().col(2);
     const double tip = 0.5 * g.pad_length_m;
     const double palm_face = tip - g.finger_length_m;
-    const double from_outside = approach_length_;
-    auto swept = [&](double px, double py, double pz) {
-        return path_hits(tcp * Eigen::Vector3d(px, py, pz) - from_outside * z, z, from_outside);
+    // The volume a part sweeps: the box between two corners given in the TCP frame.
+    const auto sweep_meets = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+        return bvh_.overlaps({tcp * (0.5 * (a + b)), tcp.linear(), 0.5 * (b - a).cwiseAbs()});
     };
+    const double across = 0.5 * g.finger_width_m, inner = 0.5 * pre_grasp_width;
     for (const double side : {-1.0, 1.0}) {
-        for (const double across : grids_.finger_thickness) {
-            const double px = side * (0.5 * pre_grasp_width + 0.5 * g.finger_thickness_m + across);
-            for (const double py : grids_.finger_width) {
-                if (swept(px, py, tip)) return true;
-            }
-        }
-        const double closing = 0.5 * (pre_grasp_width - width) - settings_.contact_tolerance_m;
-        for (const double py : grids_.finger_width) {
-            for (const double pz : grids_.pad_length) {
-                if (path_hits(tcp * Eigen::Vector3d(side * 0.5 * pre_grasp_width, py, pz), -side * x, closing))
-                    return true;
-            }
+        if (sweep_meets({side * inner, -across, tip - approach_length_},
+                        {side * (inner + g.finger_thickness_m), across, tip})) {
+            return true;
         }
     }
-    for (const double px : grids_.palm_width) {
-        for (const double py : grids_.palm_depth) {
-            if (swept(px, py, palm_face)) return true;
+    if (sweep_meets({-0.5 * g.palm_width_m, -0.5 * g.palm_depth_m, palm_face - approach_length_},
+                    {0.5 * g.palm_width_m, 0.5 * g.palm_depth_m, palm_face})) {
+        return true;
+    }
+    const double closing = 0.5 * (pre_grasp_width - width) - settings_.contact_tolerance_m;
+    for (const double side : {-1.0, 1.0}) {
+        for (const double py : closing_rays_.across) {
+            for (const double pz : closing_rays_.along) {
+                if (path_hits(tcp * Eigen::Vector3d(side * inner, py, pz), -side * x, closing)) return true;
+            }
         }
     }
     return false;

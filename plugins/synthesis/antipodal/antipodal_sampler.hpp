@@ -31,7 +31,7 @@ struct Settings {
     int approach_samples = 8;              // approach directions about each grasp axis
     double clearance_m = 0.002;            // the pre-grasp opening exceeds the width by at least this on each side
     double contact_tolerance_m = 0.001;    // a pad may meet the object this much before the contact point
-    int collision_grid = 3;                // rays per side of each finger, pad and palm section
+    int collision_grid = 3;                // closing rays a side of each pad (the approach's sweeps are exact)
     double torque_scale_m = 0.0;           // ε's characteristic length; 0: the object's radius about its centroid
     int robust_samples = 0;                // > 0: quality is the probability of force closure under noise
     grasp::quality::Noise noise;
@@ -84,10 +84,10 @@ private:
     Settings settings_;
     grasp::quality::Frame frame_;
     double approach_length_ = 0.0;
-    // The collision rays' offsets across each finger, pad and palm section, fixed by the gripper.
-    struct Grids {
-        std::vector<double> finger_thickness, finger_width, pad_length, palm_width, palm_depth;
-    } grids_;
+    // The closing rays' offsets across each pad and along it, fixed by the gripper.
+    struct ClosingRays {
+        std::vector<double> across, along;
+    } closing_rays_;
 };
 
 }  // namespace antipodal

@@ -114,6 +114,35 @@ TEST(AntipodalSampler, ThePalmAndFingersMustClearTheObjectAlongTheApproach) {
     EXPECT_GE(grasps.size(), 2u);
 }
 
+// A 2 mm pin standing in a finger's path, narrower than the finger and off its centre line: the finger's sweep meets
+// it. (Found by the evaluation: rays spaced across each finger let such features through, and the physics trials then
+// collided on approach; docs/evaluation.md.)
+TEST(AntipodalSampler, APinNarrowerThanAFingerInItsPathIsNotMissed) {
+    const Box cube({0.03, 0.03, 0.03});
+    antipodal::Settings settings;
+    settings.approach_samples = 1;
+    std::vector<antipodal::Grasp> clear;
+    antipodal::Evaluation evaluation;
+    ASSERT_EQ(sampler_on(cube, {}, settings).grasps_at({0.015, 0, 0}, {1, 0, 0}, 0.0, 0.0, clear, evaluation),
+              antipodal::Verdict::grasp);
+    ASSERT_EQ(clear.size(), 1u);
+    // In the TCP frame: across the +x finger's thickness at its middle, 5.5 mm off its centre line (a quarter of its
+    // 22 mm width), 30 mm back along the approach.
+    const Eigen::Isometry3d tcp = Eigen::Translation3d(clear[0].position) * clear[0].orientation;
+    const double finger_middle = 0.5 * clear[0].pre_grasp_width + 0.5 * antipodal::ParallelJaw{}.finger_thickness_m;
+    const Eigen::Vector3d pin = tcp * Eigen::Vector3d(finger_middle, 0.0055, -0.03);
+    Box with_pin = cube;
+    const Box small({0.002, 0.002, 0.002});
+    for (std::size_t i = 0; i < small.vertices.size(); ++i) {
+        with_pin.vertices.push_back(small.vertices[i] + static_cast<float>(pin[static_cast<Eigen::Index>(i % 3)]));
+    }
+    for (const uint32_t index : small.triangles) with_pin.triangles.push_back(index + 8);
+    std::vector<antipodal::Grasp> grasps;
+    EXPECT_EQ(sampler_on(with_pin, {}, settings).grasps_at({0.015, 0, 0}, {1, 0, 0}, 0.0, 0.0, grasps, evaluation),
+              antipodal::Verdict::collides);
+    EXPECT_TRUE(grasps.empty());
+}
+
 TEST(AntipodalSampler, AGripperDescriptionNamesTheKeyItRefuses) {
     auto error_of = [](const nlohmann::json& json) {
         try {
