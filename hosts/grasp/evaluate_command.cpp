@@ -17,7 +17,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <iostream>
 #include <optional>
 
@@ -64,12 +63,6 @@ void print_text(const evaluation::Report& report) {
             }
         }
     }
-}
-
-double process_cpu_seconds() {
-    timespec now{};
-    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
-    return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
 // A folder of its own for the dataset a synthesis job makes while it is evaluated, removed however the command ends:
@@ -123,13 +116,11 @@ std::optional<MadeDataset> synthesise(const evaluation::EvaluationFile& file, co
         }
     }
     const InterruptGuard interrupt;
-    const double cpu_before = process_cpu_seconds();
     synthesis::Run run = synthesis::run_job(
         job, [&bar](double fraction, std::string_view stage) { bar.draw(fraction, stage); }, interrupt.flag());
-    const double cpu_seconds = process_cpu_seconds() - cpu_before;
     if (run.cancelled) return std::nullopt;
     MadeDataset made;
-    made.timing = {source.job, job.plugin.name, run.dataset.candidates.size(), run.seconds, cpu_seconds};
+    made.timing = {source.job, job.plugin.name, run.dataset.candidates.size(), run.seconds, run.cpu_seconds};
     made.file_name = job.output.filename();
     made.dataset = std::move(run.dataset);
     return made;

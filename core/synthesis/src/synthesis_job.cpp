@@ -1,7 +1,5 @@
 #include <grasp/synthesis/synthesis_job.hpp>
 
-#include <cmath>
-
 #include <grasp/config/plugin_config.hpp>
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/plugins/candidate_views.hpp>
@@ -11,9 +9,10 @@
 #include <grasp/util/installation.hpp>
 
 #include <algorithm>
-#include <cmath>
 #include <array>
 #include <chrono>
+#include <cmath>
+#include <ctime>
 #include <limits>
 
 namespace grasp::synthesis {
@@ -172,6 +171,13 @@ private:
     std::vector<Diagnostic> diagnostics_;
 };
 
+// The CPU time of every thread of the process: a plugin may synthesise on several.
+double process_cpu_seconds() {
+    timespec now{};
+    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+    return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
 }  // namespace
 
 Job load_job(const fs::path& file, const plugins::Catalog& catalog) {
@@ -195,9 +201,11 @@ Run run_job(const Job& job, std::function<void(double, std::string_view)> on_pro
     std::array<char, 2048> text{};
     grasp_message message{text.data(), static_cast<uint32_t>(text.size()), 0};
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = process_cpu_seconds();
     const grasp_status status = interface.synthesize(instance.raw(), &request, collector.sink(), &message);
     Run run;
     run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    run.cpu_seconds = process_cpu_seconds() - cpu_start;
     if ((status != GRASP_OK && status != GRASP_ERROR_CANCELLED) || !collector.first_error().empty()) {
         const std::string why = text[0] ? std::string(text.data()) : collector.first_error();
         throw plugins::PluginError(job.plugin.name + " (" + job.plugin.path.string() +

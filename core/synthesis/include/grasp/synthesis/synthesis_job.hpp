@@ -40,7 +40,8 @@ std::optional<std::string> input_named_by(const Job& job, const std::filesystem:
 struct Run {
     dataset::Dataset dataset;
     bool cancelled = false;
-    double seconds = 0.0;
+    double seconds = 0.0;  // the plugin's synthesis, on the wall clock (mesh reading and plugin loading not included)
+    double cpu_seconds = 0.0;       // ... in the process's CPU time, every thread's
     std::vector<double> qualities;  // of the candidates that carry one ("quality" among their extra keys)
 };
 
