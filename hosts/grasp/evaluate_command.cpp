@@ -38,10 +38,9 @@ void print_text(const evaluation::Report& report) {
         for (const auto& [code, count] : d.outcomes) std::printf(" %s %d", code.c_str(), count);
         std::printf("\n");
         if (d.synthesis) {
-            const double made = static_cast<double>(std::max<std::size_t>(d.synthesis->candidates, 1));
             std::printf("  Offline-GPT: %s made %zu candidates in %.2f s (%.2f s CPU), %.2f ms a candidate\n",
                         d.synthesis->plugin.c_str(), d.synthesis->candidates, d.synthesis->seconds,
-                        d.synthesis->cpu_seconds, d.synthesis->seconds / made * 1e3);
+                        d.synthesis->cpu_seconds, d.synthesis->seconds_per_candidate() * 1e3);
         }
         if (d.selection) {
             std::printf("  the top %zu of the selection, chosen in %.2f ms (Run-GPT)\n", d.selection->ranking.size(),
@@ -102,12 +101,15 @@ std::optional<MadeDataset> synthesise(const evaluation::EvaluationFile& file, co
     std::error_code ignored;
     if (!std::filesystem::equivalent(job.mesh, file.mesh, ignored) ||
         std::abs(job.mesh_scale - file.mesh_scale) > 1e-12 * std::abs(job.mesh_scale)) {
-        char scales[96];
-        std::snprintf(scales, sizeof scales, " at scale %.9g; object/mesh is ", job.mesh_scale);
+        const auto scaled = [](const std::filesystem::path& mesh, double scale) {
+            char text[32];
+            std::snprintf(text, sizeof text, "%.9g", scale);
+            return mesh.string() + " at scale " + text;
+        };
         throw InputError(
             {{Severity::error, source.named_at, "synthesis",
-              "the job synthesises on " + job.mesh.string() + scales + file.mesh.string() + " at scale " +
-                  std::to_string(file.mesh_scale) + ": the trials would judge the grasps on another object"}});
+              "the job synthesises on " + scaled(job.mesh, job.mesh_scale) + "; object/mesh is " +
+                  scaled(file.mesh, file.mesh_scale) + ": the trials would judge the grasps on another object"}});
     }
     if (const auto kept = report / job.output.filename(); !report.empty()) {
         if (const auto input = synthesis::input_named_by(job, kept)) {

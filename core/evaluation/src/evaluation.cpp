@@ -348,15 +348,14 @@ nlohmann::json real_json(const RealTrials& real) {
 }
 
 nlohmann::json synthesis_json(const Synthesised& s) {
-    const double candidates = static_cast<double>(std::max<std::size_t>(s.candidates, 1));
     return {
         {"job", s.job.string()},
         {"plugin", s.plugin},
         {"candidates", s.candidates},
         {"seconds", s.seconds},
         {"cpu_seconds", s.cpu_seconds},
-        {"seconds_per_candidate", s.candidates ? nlohmann::json(s.seconds / candidates) : nlohmann::json()},
-        {"cpu_seconds_per_candidate", s.candidates ? nlohmann::json(s.cpu_seconds / candidates) : nlohmann::json()}};
+        {"seconds_per_candidate", s.candidates ? nlohmann::json(s.seconds_per_candidate()) : nlohmann::json()},
+        {"cpu_seconds_per_candidate", s.candidates ? nlohmann::json(s.cpu_seconds_per_candidate()) : nlohmann::json()}};
 }
 
 }  // namespace

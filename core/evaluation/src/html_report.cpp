@@ -177,12 +177,11 @@ std::string times_table(const DatasetReport& d) {
     html << "<table><tr><th>figure</th><th>value</th></tr>";
     if (d.synthesis) {
         const Synthesised& s = *d.synthesis;
-        const double made = static_cast<double>(std::max<std::size_t>(s.candidates, 1));
         html << "<tr><td>Offline-GPT: <code>" << xml_escaped(s.plugin) << "</code> made " << s.candidates
              << " candidates (<code>" << xml_escaped(s.job.filename().string()) << "</code>)</td><td>"
              << number(s.seconds, 2) << " s wall, " << number(s.cpu_seconds, 2) << " s CPU</td></tr>"
-             << "<tr><td>Offline-GPT per candidate</td><td>" << number(s.seconds / made * 1000.0, 2) << " ms wall, "
-             << number(s.cpu_seconds / made * 1000.0, 2) << " ms CPU</td></tr>";
+             << "<tr><td>Offline-GPT per candidate</td><td>" << number(s.seconds_per_candidate() * 1000.0, 2)
+             << " ms wall, " << number(s.cpu_seconds_per_candidate() * 1000.0, 2) << " ms CPU</td></tr>";
     }
     if (d.selection) {
         html << "<tr><td>Run-GPT: the selection of these " << d.selection->ranking.size() << " candidates</td><td>"

@@ -182,7 +182,8 @@ public:
 
     Contacts contacts() const override {
         Contacts contacts;
-        std::vector<bool> lip_segment(static_cast<std::size_t>(model_->ngeom), false);
+        // Read at every step of an approach: a jaw's call allocates nothing.
+        std::vector<bool> lip_segment(lip_ >= 0 ? static_cast<std::size_t>(model_->ngeom) : 0, false);
         for (int i = 0; i < data_->ncon; ++i) {
             const mjContact& contact = data_->contact[i];
             const int a = model_->geom_bodyid[contact.geom1], b = model_->geom_bodyid[contact.geom2];

@@ -65,6 +65,11 @@ struct Synthesised {
     std::size_t candidates = 0;
     double seconds = 0.0;
     double cpu_seconds = 0.0;
+    // Per candidate made; 0 when it made none.
+    double seconds_per_candidate() const { return candidates ? seconds / static_cast<double>(candidates) : 0.0; }
+    double cpu_seconds_per_candidate() const {
+        return candidates ? cpu_seconds / static_cast<double>(candidates) : 0.0;
+    }
 };
 
 struct DatasetReport {
