@@ -110,9 +110,8 @@ ChildProcess& TeachingCell::graspd() {
     return *graspd_;
 }
 
-daemon::HttpReply TeachingCell::call(const std::string& method, const std::string& target,
-                                     const std::string& body) const {
-    return daemon::http_call(api_port_, method, target, body);
+web::HttpReply TeachingCell::call(const std::string& method, const std::string& target, const std::string& body) const {
+    return web::http_call(api_port_, method, target, body);
 }
 
 bool TeachingCell::wait_teaching(std::chrono::milliseconds timeout) {

@@ -5,7 +5,7 @@
 // graspd through it. Every wait has a timeout; what never happens is a CellError that says what was awaited.
 #pragma once
 
-#include <grasp/daemon/http_client.hpp>
+#include <grasp/web/http_client.hpp>
 #include <grasp/util/child_process.hpp>
 
 #include "stand_in.hpp"
@@ -83,7 +83,7 @@ public:
     void start_graspd(const std::filesystem::path& config, const std::filesystem::path& log = {});
     ChildProcess& graspd();
     unsigned short api_port() const { return api_port_; }
-    daemon::HttpReply call(const std::string& method, const std::string& target, const std::string& body = "") const;
+    web::HttpReply call(const std::string& method, const std::string& target, const std::string& body = "") const;
     nlohmann::json status() const { return call("GET", "/status").body; }
     // Waits until graspd is teaching and the tool reports Running.
     bool wait_teaching(std::chrono::milliseconds timeout);

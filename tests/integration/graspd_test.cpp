@@ -4,7 +4,7 @@
 #include "plugin_harness.hpp"
 #include "teaching_cell.hpp"
 
-#include <grasp/daemon/http_client.hpp>
+#include <grasp/web/http_client.hpp>
 #include <grasp/dataset/io.hpp>
 #include <grasp/util/child_process.hpp>
 #include <grasp/util/process.hpp>
@@ -29,11 +29,11 @@ using nlohmann::json;
 namespace asio = boost::asio;
 namespace pins = handler_tool::pins;
 
-using daemon::HttpReply;
+using web::HttpReply;
 
 HttpReply call(unsigned short port, const std::string& method, const std::string& target,
                const std::string& body = "") {
-    return daemon::http_call(port, method, target, body);
+    return web::http_call(port, method, target, body);
 }
 HttpReply get(unsigned short port, const std::string& target) { return call(port, "GET", target); }
 HttpReply post(unsigned short port, const std::string& target, const json& body = json::object()) {
@@ -548,9 +548,9 @@ TEST_F(Cell, UsageErrorsExitWithTwoAndSayWhy) {
 TEST_F(Cell, WithATokenEveryRequestMustCarryIt) {
     write("graspd.yaml", config_ + "  token: s3cret\n");
     ASSERT_NO_FATAL_FAILURE(start_daemon());
-    EXPECT_EQ(daemon::http_call(port_, "GET", "/status").status, 401u);
-    EXPECT_EQ(daemon::http_call(port_, "GET", "/status", "", "wrong").status, 401u);
-    EXPECT_EQ(daemon::http_call(port_, "GET", "/status", "", "s3cret").status, 200u);
+    EXPECT_EQ(web::http_call(port_, "GET", "/status").status, 401u);
+    EXPECT_EQ(web::http_call(port_, "GET", "/status", "", "wrong").status, 401u);
+    EXPECT_EQ(web::http_call(port_, "GET", "/status", "", "s3cret").status, 200u);
     EXPECT_THROW(EventClient{port_}, boost::system::system_error) << "the event stream needs the token too";
     EventClient events(port_, "s3cret");
     EXPECT_FALSE(events.next().is_null());

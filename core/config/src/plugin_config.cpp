@@ -141,4 +141,33 @@ nlohmann::json checked_plugin_config(const YAML::Node& node, const std::filesyst
     return located.json;
 }
 
+namespace {
+
+void emit(YAML::Emitter& out, const nlohmann::json& value) {
+    if (value.is_object()) {
+        out << YAML::BeginMap;
+        for (const auto& [key, member] : value.items()) {
+            out << YAML::Key << key << YAML::Value;
+            emit(out, member);
+        }
+        out << YAML::EndMap;
+    } else if (value.is_array()) {
+        out << YAML::Flow << YAML::BeginSeq;
+        for (const auto& member : value) emit(out, member);
+        out << YAML::EndSeq;
+    } else if (value.is_string()) {
+        out << YAML::DoubleQuoted << value.get<std::string>();
+    } else {
+        out << value.dump();  // null, true, false and numbers in JSON's spelling are YAML's too
+    }
+}
+
+}  // namespace
+
+std::string json_to_yaml(const nlohmann::json& value) {
+    YAML::Emitter out;
+    emit(out, value);
+    return std::string(out.c_str()) + "\n";
+}
+
 }  // namespace grasp::config

@@ -179,6 +179,7 @@ LocaliserConfig read_localiser(Reader& r, const YAML::Node& parent, const std::s
     std::filesystem::path plugin_file = r.file();
     if (!config_text.empty()) {
         plugin_file = r.path(config_text);
+        c.plugin_config_file = plugin_file;
         try {
             plugin_yaml = config::load_yaml_file(plugin_file);
         } catch (const InputError& e) {
@@ -238,7 +239,7 @@ DaemonConfig load_daemon_config(const std::filesystem::path& given, const plugin
         r.error(root, "", "a graspd configuration is a map (tool, localisation, teaching, selection, api)");
         throw InputError(r.diagnostics());
     }
-    r.only(root, "", {"tool", "localisation", "teaching", "selection", "api"});
+    r.only(root, "", {"tool", "localisation", "teaching", "selection", "api", "gui"});
     const YAML::Node tool = r.map(root, "tool", "tool", true);
     r.only(tool, "tool", {"device", "baud", "gripper_type", "gripper_parameters", "dofs", "hold_ms"});
     c.tool.device = r.text(tool, "device", "tool/device", true);
@@ -289,6 +290,22 @@ DaemonConfig load_daemon_config(const std::filesystem::path& given, const plugin
                 (std::string(section) == "cascades" ? c.cascades : c.datasets)[name] = path;
             }
         }
+    }
+
+    c.gui.object_model = c.object_model;
+    if (const YAML::Node gui = r.map(root, "gui", "gui", false)) {
+        r.only(gui, "gui", {"object_model", "object_scale", "gripper", "robot"});
+        const auto existing = [&](const char* name) {
+            const std::filesystem::path path = r.path(r.text(gui, name, std::string("gui/") + name, false));
+            if (!path.empty() && !std::filesystem::is_regular_file(path)) {
+                r.error(gui[name], std::string("gui/") + name, "no such file: " + path.string());
+            }
+            return path;
+        };
+        if (gui["object_model"]) c.gui.object_model = existing("object_model");
+        c.gui.object_scale = r.number(gui, "object_scale", "gui/object_scale", 1.0, 1e-6, 1e6);
+        c.gui.gripper = existing("gripper");
+        c.gui.robot = existing("robot");
     }
 
     const YAML::Node api = r.map(root, "api", "api", false);

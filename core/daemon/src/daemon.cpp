@@ -1,11 +1,15 @@
 #include <grasp/daemon/daemon.hpp>
 
 #include <grasp/daemon/data_folders.hpp>
-#include <grasp/daemon/event_hub.hpp>
-#include <grasp/daemon/http_api.hpp>
+#include <grasp/web/event_hub.hpp>
+#include <grasp/web/http_api.hpp>
+#include <grasp/daemon/localisation_editor.hpp>
 #include <grasp/daemon/localiser.hpp>
 #include <grasp/daemon/request_codec.hpp>
 #include <grasp/daemon/teaching_session.hpp>
+#include <grasp/web/viewer_endpoints.hpp>
+#include <grasp/web/web_assets.hpp>
+#include <grasp/geometry/pose_json.hpp>
 #include <grasp/selection/selector.hpp>
 #include <grasp/teaching/journal.hpp>
 #include <grasp/tool_link/serial_tool.hpp>
@@ -16,6 +20,8 @@
 #include <unistd.h>
 
 namespace grasp::daemon {
+
+using namespace grasp::web;  // the HTTP layer graspd answers through
 
 namespace asio = boost::asio;
 using nlohmann::json;
@@ -45,8 +51,11 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
     EventHub events;
     TeachingSession session;
     std::unique_ptr<HttpApi> api;
+    WebAssets web = WebAssets::load(web_dir());
+    ViewerEndpoints viewer{config.gui};
+    LocalisationEditor localisation_editor{config, catalog};
     std::map<std::string, std::unique_ptr<selection::Selector>> selectors;
-    std::map<std::string, std::shared_ptr<const selection::PreparedDataset>> datasets;
+    NamedDatasets datasets;
 
     std::string problem;  // the last thing that went wrong, for /status
     int exit_code = 0;
@@ -79,10 +88,15 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
             selectors[name] = std::make_unique<selection::Selector>(selection::load_cascade(file, catalog));
         }
         for (const auto& [name, file] : config.datasets) datasets[name] = selection::PreparedDataset::load(file);
-        api = std::make_unique<HttpApi>(io, config.listen_address, config.port, config.token, *this, events);
+        api = std::make_unique<HttpApi>(io, config.listen_address, config.port, config.token, *this, events, &web);
         std::printf("LISTENING %u\n", api->port());
         std::fflush(stdout);
         spdlog::info("graspd: API on http://{}:{}", config.listen_address, api->port());
+        if (web.empty()) {
+            spdlog::warn("graspd: no web GUI ({})", web.missing_reason());
+        } else {
+            spdlog::info("graspd: web GUI on http://{}:{}/gui/", config.listen_address, api->port());
+        }
         signals.async_wait([this](boost::system::error_code error, int signal) {
             if (!error) shutdown("signal " + std::to_string(signal), 0);
         });
@@ -212,6 +226,7 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
         body["problem"] = problem;
         body["cascades"] = std::move(names_of_cascades);
         body["datasets"] = std::move(names_of_datasets);
+        body["event_subscribers"] = events.subscribers();
         return body;
     }
 
@@ -222,6 +237,7 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
             return false;
         };
         try {
+            if (auto answered = viewer.answer(method, path, datasets)) return respond(std::move(*answered));
             if (path == "/status") {
                 if (only("GET")) respond({200, status()});
             } else if (path == "/events") {
@@ -236,6 +252,20 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
                 const auto removed = session.remove_last_grasp("through the API");
                 if (!removed) return respond(api_error(409, "there is no taught grasp to delete"));
                 respond({200, {{"removed", removed->sequence}, {"grasps", session.grasps().size()}}});
+            } else if (path == "/localisation") {
+                if (only("GET")) respond({200, localisation_editor.describe()});
+            } else if (path.rfind("/localisation/", 0) == 0) {
+                if (!only("PUT")) return;
+                ApiResponse saved = localisation_editor.save(path.substr(14), body);
+                if (saved.status == 200)
+                    spdlog::info("localisation: {} saved; it applies when graspd next starts", path.substr(14));
+                respond(std::move(saved));
+            } else if (path == "/tool/test") {
+                if (only("POST")) test_tool(body, respond);
+            } else if (path == "/tool/configure") {
+                if (only("POST")) configure_tool(body, respond);
+            } else if (path == "/grasps/manual") {
+                if (only("POST")) add_manual_grasp(body, respond);
             } else if (path == "/export") {
                 if (!only("POST")) return;
                 try {
@@ -261,6 +291,93 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
         } catch (const InputError& e) {
             const auto& d = e.diagnostics();
             respond(api_error(400, d.empty() ? e.what() : d.front().message, d.empty() ? "" : d.front().key));
+        }
+    }
+
+    // An unsigned integer member in [0, maximum], or a 400 naming it.
+    static std::optional<unsigned> small_number(const json& body, const char* key, unsigned maximum,
+                                                const Responder& respond) {
+        const json& value = body.contains(key) ? body[key] : json();
+        if (!value.is_number_integer() || value.get<long long>() < 0 || value.get<long long>() > maximum) {
+            respond(api_error(400, "expected an integer in 0.." + std::to_string(maximum), key));
+            return std::nullopt;
+        }
+        return value.get<unsigned>();
+    }
+
+    void test_tool(const json& body, const Responder& respond) {
+        const auto led = small_number(body, "led", 7, respond);
+        if (!led) return;
+        const auto relays = small_number(body, "relays", 3, respond);
+        if (!relays) return;
+        try {
+            session.test_tool_outputs(static_cast<uint8_t>(*led), static_cast<uint8_t>(*relays));
+            respond({200, {{"led", *led}, {"relays", *relays}}});
+        } catch (const ToolNotReady& e) {
+            respond(api_error(409, e.what()));
+        }
+    }
+
+    void configure_tool(const json& body, const Responder& respond) {
+        handler_protocol::Configuration timings;
+        const std::pair<const char*, uint16_t*> fields[] = {{"hold_ms", &timings.hold_ms},
+                                                            {"slow_blink_ms", &timings.slow_blink_ms},
+                                                            {"fast_blink_ms", &timings.fast_blink_ms},
+                                                            {"heartbeat_timeout_ms", &timings.heartbeat_timeout_ms},
+                                                            {"debounce_ms", &timings.debounce_ms}};
+        for (const auto& [key, value] : body.items()) {
+            if (std::none_of(std::begin(fields), std::end(fields), [&](const auto& f) { return key == f.first; })) {
+                return respond(api_error(400,
+                                         "unknown member (known: hold_ms, slow_blink_ms, fast_blink_ms, "
+                                         "heartbeat_timeout_ms, debounce_ms)",
+                                         key));
+            }
+        }
+        for (const auto& [key, target] : fields) {
+            if (!body.contains(key)) continue;
+            const auto value = small_number(body, key, 60000, respond);
+            if (!value) return;
+            *target = static_cast<uint16_t>(*value);
+        }
+        try {
+            session.configure_tool(timings);
+            respond({200, {{"sent", body}}});
+        } catch (const ToolNotReady& e) {
+            respond(api_error(409, e.what()));
+        }
+    }
+
+    void add_manual_grasp(const json& body, const Responder& respond) {
+        for (const auto& [key, value] : body.items()) {
+            if (key != "pose" && key != "dofs") {
+                return respond(api_error(400, "unknown member (known: pose, dofs)", key));
+            }
+        }
+        if (!body.contains("pose"))
+            return respond(api_error(400, "missing: the candidate's pose in the object", "pose"));
+        geometry::Pose pose;
+        try {
+            pose = geometry::pose_from_json(body["pose"], "pose");
+        } catch (const geometry::PoseError& e) {
+            return respond(api_error(400, e.what(), e.key()));
+        }
+        std::vector<double> dofs = config.tool.dofs;
+        if (body.contains("dofs")) {
+            const json& given = body["dofs"];
+            if (!given.is_array()) return respond(api_error(400, "expected a list of numbers", "dofs"));
+            dofs.clear();
+            for (const json& value : given) {
+                if (!value.is_number() || !std::isfinite(value.get<double>())) {
+                    return respond(api_error(400, "expected finite numbers", "dofs"));
+                }
+                dofs.push_back(value.get<double>());
+            }
+        }
+        try {
+            const teaching::TaughtGrasp& stored = session.add_manual_grasp(pose, std::move(dofs));
+            respond({200, {{"added", stored.sequence}, {"grasps", session.grasps().size()}}});
+        } catch (const std::exception& e) {
+            respond(api_error(500, std::string("the journal refused the grasp: ") + e.what()));
         }
     }
 

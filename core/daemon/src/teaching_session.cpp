@@ -1,6 +1,6 @@
 #include <grasp/daemon/teaching_session.hpp>
 
-#include <grasp/daemon/event_hub.hpp>
+#include <grasp/web/event_hub.hpp>
 #include <grasp/dataset/io.hpp>
 #include <grasp/geometry/pose.hpp>
 
@@ -9,6 +9,8 @@
 
 namespace grasp::daemon {
 
+using namespace grasp::web;  // the HTTP layer graspd answers through
+
 namespace asio = boost::asio;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
@@ -16,6 +18,17 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 constexpr const char* cancel_by_tool = "by the tool's cancel";
+constexpr int manual_method_type = 0;  // configs/registry.yaml: placed by hand in a viewer
+
+// The hello_reply's capability bits (docs/protocol/handler-tool.md §3).
+json capability_names(uint16_t capabilities) {
+    static const char* const names[] = {"two-finger relay", "suction relay", "configurable timings", "output test"};
+    json out = json::array();
+    for (unsigned bit = 0; bit < 4; ++bit) {
+        if (capabilities & (1u << bit)) out.push_back(names[bit]);
+    }
+    return out;
+}
 
 }  // namespace
 
@@ -248,6 +261,41 @@ void TeachingSession::refresh_export(const std::string& after) {
     }
 }
 
+const teaching::TaughtGrasp& TeachingSession::add_manual_grasp(const geometry::Pose& in_object,
+                                                               std::vector<double> dofs) {
+    teaching::TaughtGrasp g;
+    g.candidate.method_type = manual_method_type;
+    g.candidate.gripper_type = config_.tool.gripper_type;
+    g.candidate.gripper_parameters = config_.tool.gripper_parameters;
+    g.candidate.dofs = std::move(dofs);
+    g.candidate.pose = in_object;
+    g.tool_in_world = in_object;  // placed in the object's frame: no localiser took part
+    const teaching::TaughtGrasp& stored = journal_->add(std::move(g));
+    mark_answered();  // the API's caller is answered now; no tool waits for this one
+    refresh_export("grasp " + std::to_string(stored.sequence));
+    note("grasp_taught", "grasp " + std::to_string(stored.sequence) + " placed by hand", teaching::to_json(stored));
+    return stored;
+}
+
+void TeachingSession::test_tool_outputs(uint8_t led, uint8_t relays) {
+    if (!tool_connected_) throw ToolNotReady("no handler tool is connected");
+    if (tool_state_ != handler_protocol::state::running) {
+        throw ToolNotReady(
+            "the tool tests its outputs only in Running (LED white), so that no held part drops; it is " +
+            std::string(tool_state_ ? tool_link::state_name(*tool_state_) : "in an unknown state"));
+    }
+    tool_.answer(handler_protocol::type::test_outputs, {led, relays});
+    note("tool_test", "output test: LED colour " + std::to_string(led) + ", relays " + std::to_string(relays));
+}
+
+void TeachingSession::configure_tool(const handler_protocol::Configuration& timings) {
+    if (!tool_connected_) throw ToolNotReady("no handler tool is connected");
+    std::vector<uint8_t> payload(handler_protocol::configuration_size);
+    handler_protocol::encode_configuration(timings, payload.data());
+    tool_.answer(handler_protocol::type::configure, payload);
+    note("tool_configured", "timings sent to the tool (until it is powered off; 0 keeps a value)");
+}
+
 std::optional<teaching::TaughtGrasp> TeachingSession::remove_last_grasp(const std::string& by) {
     auto removed = journal_->remove_last();
     if (!removed) return removed;
@@ -299,7 +347,10 @@ json TeachingSession::status() const {
              {{"device", config_.tool.device},
               {"connected", tool_connected_},
               {"state", state},
-              {"firmware", tool_connected_ ? firmware_.version() : ""}}},
+              {"firmware", tool_connected_ ? firmware_.version() : ""},
+              {"capabilities", tool_connected_ ? capability_names(firmware_.capabilities) : json::array()},
+              {"gripper_type", config_.tool.gripper_type},
+              {"gripper_parameters", config_.tool.gripper_parameters}}},
             {"grasps", journal_ ? journal_->grasps().size() : 0},
             {"dataset_file", config_.dataset_file.string()},
             {"journal_file", journal_ ? journal_->file().string() : ""},

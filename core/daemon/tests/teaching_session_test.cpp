@@ -3,7 +3,7 @@
 // side is a record of what the session sent it.
 #include <grasp/daemon/teaching_session.hpp>
 
-#include <grasp/daemon/event_hub.hpp>
+#include <grasp/web/event_hub.hpp>
 #include <grasp/dataset/io.hpp>
 #include <grasp/teaching/journal.hpp>
 
@@ -136,7 +136,7 @@ protected:
     grasp::daemon::DaemonConfig config;
     asio::io_context io;
     asio::thread_pool workers{2};
-    grasp::daemon::EventHub events;
+    grasp::web::EventHub events;
     RecordedTool tool{folder.path() / "session" / "taught.yaml"};
     std::unique_ptr<grasp::daemon::Localiser> tool_localiser, object_localiser;
 };

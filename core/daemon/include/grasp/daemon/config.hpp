@@ -2,6 +2,7 @@
 // grasps go, the selection service and the listen address. Every error names the file, the line and the key.
 #pragma once
 
+#include <grasp/web/viewer_scene.hpp>
 #include <grasp/plugins/catalog.hpp>
 
 #include <nlohmann/json.hpp>
@@ -17,6 +18,7 @@ struct LocaliserConfig {
     std::string role;  // "tool" or "object"
     plugins::PluginDescription plugin;
     nlohmann::json plugin_config;
+    std::filesystem::path plugin_config_file;  // empty: the plugin runs on its schema's defaults
     std::filesystem::path config_dir;          // relative paths in the plugin's config resolve here
     std::string executor_cmd, terminator_cmd;  // shell commands; empty: none
     double ready_timeout_s = 10.0;
@@ -46,7 +48,8 @@ struct DaemonConfig {
     std::size_t max_pending_requests = 16;                  // selections and pre-loads queued or running
     std::string listen_address = "127.0.0.1";
     unsigned short port = 8080;
-    std::string token;  // required by the API when not listening on a loopback address
+    std::string token;     // required by the API when not listening on a loopback address
+    web::ViewerScene gui;  // what the web GUI draws; the object model defaults to teaching/object_model
 };
 
 // Reads `file`; plugins are found in `catalog` by the names the file gives. Throws InputError.

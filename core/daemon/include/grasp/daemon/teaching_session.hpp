@@ -16,14 +16,24 @@
 
 #include <chrono>
 #include <cstdint>
+#include <stdexcept>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+namespace grasp::daemon {}  // namespace grasp::daemon
+
+namespace grasp::web {
+class EventHub;
+}
+
 namespace grasp::daemon {
 
-class EventHub;
+// The tool cannot do what was asked now (not connected, or in a state that does not allow it).
+struct ToolNotReady : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
 
 // Where the session's messages to the tool go; the daemon's serial link, or a test's record of them.
 class ToolPort {
@@ -39,7 +49,8 @@ class TeachingSession {
 public:
     // The references must outlive the session; `workers` runs pose acquisitions, `io` the rest.
     TeachingSession(const DaemonConfig& config, Localiser& tool_pose, Localiser& object_pose,
-                    boost::asio::io_context& io, boost::asio::thread_pool& workers, ToolPort& tool, EventHub& events);
+                    boost::asio::io_context& io, boost::asio::thread_pool& workers, ToolPort& tool,
+                    web::EventHub& events);
     ~TeachingSession();
 
     // Opens (or resumes) the journal in the output folder and writes the export. Throws when either fails.
@@ -60,6 +71,13 @@ public:
     // The journal first, then the export: the removal is durable before anyone is told. Throws when the journal
     // fails; a failed export is only reported (status()'s export_problem), as the journal has the change.
     std::optional<teaching::TaughtGrasp> remove_last_grasp(const std::string& by);
+    // A candidate placed by hand (the GUI's manual feeder, POST /grasps/manual): method type manual, the tool's
+    // gripper type and parameters, journaled and exported like a taught grasp. Throws when the journal refuses it.
+    const teaching::TaughtGrasp& add_manual_grasp(const geometry::Pose& in_object, std::vector<double> dofs);
+    // The firmware window: an output test (LED colour, relay mask; only in Running) and the tool's timings. Throw
+    // ToolNotReady when the tool cannot take them now.
+    void test_tool_outputs(uint8_t led, uint8_t relays);
+    void configure_tool(const handler_protocol::Configuration& timings);
     // Rewrites dataset_file from the journal; throws when it cannot.
     void export_dataset();
 
@@ -87,7 +105,7 @@ private:
     boost::asio::io_context& io_;
     boost::asio::thread_pool& workers_;
     ToolPort& tool_;
-    EventHub& events_;
+    web::EventHub& events_;
     std::unique_ptr<teaching::Journal> journal_;
     SessionPhase phase_ = SessionPhase::waiting_for_localisers;
     bool saving_ = false;

@@ -1,4 +1,4 @@
-#include <grasp/daemon/event_hub.hpp>
+#include <grasp/web/event_hub.hpp>
 
 #include <boost/asio/io_context.hpp>
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 
 namespace {
 
-using grasp::daemon::EventHub;
+using grasp::web::EventHub;
 using nlohmann::json;
 
 TEST(EventHub, EventsAreNumberedFromOneStampedAndKeptInABoundedBacklog) {
@@ -48,7 +48,7 @@ TEST(EventHub, AnAnnouncementCarriesItsKindTextAndData) {
 TEST(EventHub, TheLogSinkPublishesInfoAndAboveOnTheEventLoopFromAnyThread) {
     boost::asio::io_context io;
     EventHub hub;
-    spdlog::logger logger("test", grasp::daemon::make_event_log_sink(io, hub));
+    spdlog::logger logger("test", grasp::web::make_event_log_sink(io, hub));
     logger.set_level(spdlog::level::debug);
     std::thread other([&] {
         logger.debug("too quiet");

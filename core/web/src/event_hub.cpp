@@ -1,4 +1,4 @@
-#include <grasp/daemon/event_hub.hpp>
+#include <grasp/web/event_hub.hpp>
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/post.hpp>
@@ -8,7 +8,7 @@
 #include <chrono>
 #include <mutex>
 
-namespace grasp::daemon {
+namespace grasp::web {
 
 void EventHub::publish(nlohmann::json event) {
     event["seq"] = next_seq_++;
@@ -63,4 +63,4 @@ std::shared_ptr<spdlog::sinks::sink> make_event_log_sink(boost::asio::io_context
     return std::make_shared<EventLogSink>(io, hub);
 }
 
-}  // namespace grasp::daemon
+}  // namespace grasp::web

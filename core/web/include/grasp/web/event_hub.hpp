@@ -17,7 +17,7 @@ namespace boost::asio {
 class io_context;
 }
 
-namespace grasp::daemon {
+namespace grasp::web {
 
 class EventHub {
 public:
@@ -33,6 +33,8 @@ public:
 
     std::size_t subscribe(Subscriber subscriber);
     void unsubscribe(std::size_t id);
+    // How many listen now (the GUI's windows, other clients of the event stream).
+    std::size_t subscribers() const { return subscribers_.size(); }
 
 private:
     std::size_t backlog_size_;
@@ -46,4 +48,4 @@ private:
 // come from any thread, so it posts to the event loop. The hub and the loop must outlive the sink's use.
 std::shared_ptr<spdlog::sinks::sink> make_event_log_sink(boost::asio::io_context& io, EventHub& hub);
 
-}  // namespace grasp::daemon
+}  // namespace grasp::web

@@ -1,8 +1,9 @@
 // The API layer over a real TCP socket on a loopback port: routing to the handler, refusals it makes itself
 // (authentication, bodies that are not JSON objects, oversized bodies, handler exceptions) and the WebSocket stream.
-#include <grasp/daemon/event_hub.hpp>
-#include <grasp/daemon/http_api.hpp>
-#include <grasp/daemon/http_client.hpp>
+#include <grasp/web/event_hub.hpp>
+#include <grasp/web/http_api.hpp>
+#include <grasp/web/http_client.hpp>
+#include <grasp/web/web_assets.hpp>
 
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
@@ -11,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <future>
 
 #include <arpa/inet.h>
@@ -25,13 +28,13 @@ namespace {
 namespace asio = boost::asio;
 namespace http = boost::beast::http;
 namespace websocket = boost::beast::websocket;
-using grasp::daemon::ApiResponse;
-using grasp::daemon::http_call;
-using grasp::daemon::Responder;
+using grasp::web::ApiResponse;
+using grasp::web::http_call;
+using grasp::web::Responder;
 using nlohmann::json;
 
 // Echoes what it was asked, or fails in the way the path names.
-class EchoHandler final : public grasp::daemon::ApiHandler {
+class EchoHandler final : public grasp::web::ApiHandler {
 public:
     explicit EchoHandler(asio::io_context& io) : io_(io) {}
     void handle(const std::string& method, const std::string& path, const json& body, Responder respond) override {
@@ -53,8 +56,8 @@ private:
 // An API on a free port, its loop on a thread of its own.
 class Api : public ::testing::Test {
 protected:
-    void start(const std::string& token = "") {
-        api = std::make_unique<grasp::daemon::HttpApi>(io, "127.0.0.1", 0, token, handler, events);
+    void start(const std::string& token = "", const grasp::web::WebAssets* web = nullptr) {
+        api = std::make_unique<grasp::web::HttpApi>(io, "127.0.0.1", 0, token, handler, events, web);
         loop = std::thread([this] { io.run(); });
     }
     void TearDown() override {
@@ -68,8 +71,8 @@ protected:
     asio::io_context io;
     std::optional<asio::executor_work_guard<asio::io_context::executor_type>> work{asio::make_work_guard(io)};
     EchoHandler handler{io};
-    grasp::daemon::EventHub events;
-    std::unique_ptr<grasp::daemon::HttpApi> api;
+    grasp::web::EventHub events;
+    std::unique_ptr<grasp::web::HttpApi> api;
     std::thread loop;
 };
 
@@ -223,6 +226,125 @@ TEST_F(Api, OnlyTheEventStreamIsAWebSocket) {
     boost::beast::error_code error;
     ws.handshake("127.0.0.1", "/status", error);
     EXPECT_EQ(error, websocket::error::upgrade_declined);
+}
+
+// A response as a browser sees it: status, the headers asked for and the body.
+struct Fetched {
+    unsigned status = 0;
+    std::map<std::string, std::string> headers;
+    std::string body;
+};
+
+Fetched fetch(unsigned short port, const std::string& target, const std::map<std::string, std::string>& headers = {}) {
+    asio::io_context client_io;
+    boost::beast::tcp_stream stream(client_io);
+    stream.connect({asio::ip::make_address("127.0.0.1"), port});
+    http::request<http::string_body> request(http::verb::get, target, 11);
+    request.set(http::field::host, "127.0.0.1:" + std::to_string(port));
+    for (const auto& [name, value] : headers) request.set(name, value);
+    http::write(stream, request);
+    boost::beast::flat_buffer buffer;
+    http::response<http::string_body> response;
+    http::read(stream, buffer, response);
+    Fetched out{response.result_int(), {}, response.body()};
+    for (const auto& field : response) out.headers[std::string(field.name_string())] = std::string(field.value());
+    return out;
+}
+
+class TemporaryFolder {
+public:
+    TemporaryFolder() :
+        path_(std::filesystem::temp_directory_path() /
+              ("grasp-web-" + std::to_string(::getpid()) + "-" + std::to_string(counter_++))) {
+        std::filesystem::create_directories(path_);
+    }
+    ~TemporaryFolder() { std::filesystem::remove_all(path_); }
+    const std::filesystem::path& path() const { return path_; }
+    void write(const std::string& name, const std::string& text) const { std::ofstream(path_ / name) << text; }
+
+private:
+    static inline int counter_ = 0;
+    std::filesystem::path path_;
+};
+
+TEST_F(Api, TheGuiIsServedWithoutTheTokenUnderAPolicyThatAllowsNoInlineScript) {
+    TemporaryFolder folder;
+    folder.write("index.html", "<!doctype html><script type=module src=app.js></script>");
+    folder.write("app.js", "console.log('gui')");
+    std::filesystem::create_directories(folder.path() / "sub");
+    std::ofstream(folder.path() / "sub" / "secret.js") << "not served";
+    const auto web = grasp::web::WebAssets::load(folder.path());
+    start("s3cret", &web);
+    Fetched root = fetch(port(), "/");
+    EXPECT_EQ(root.status, 303u);
+    EXPECT_EQ(root.headers["Location"], "/gui/");
+    Fetched index = fetch(port(), "/gui/");
+    ASSERT_EQ(index.status, 200u);
+    EXPECT_EQ(index.body.rfind("<!doctype html>", 0), 0u);
+    EXPECT_EQ(index.headers["Content-Type"], "text/html; charset=utf-8");
+    const std::string policy = index.headers["Content-Security-Policy"];
+    EXPECT_NE(policy.find("script-src 'self'"), std::string::npos) << policy;
+    EXPECT_EQ(policy.find("unsafe"), std::string::npos) << "no unsafe-inline, no unsafe-eval: " << policy;
+    EXPECT_EQ(index.headers["X-Content-Type-Options"], "nosniff");
+    Fetched script = fetch(port(), "/gui/app.js");
+    EXPECT_EQ(script.status, 200u);
+    EXPECT_EQ(script.headers["Content-Type"], "text/javascript; charset=utf-8");
+    for (const char* outside : {"/gui/sub/secret.js", "/gui/../CMakeLists.txt", "/gui/%2e%2e/app.js", "/gui/nope.js"}) {
+        EXPECT_EQ(fetch(port(), outside).status, 404u) << outside;
+    }
+    EXPECT_EQ(fetch(port(), "/status").status, 401u) << "the data still needs the token";
+    EXPECT_EQ(handler.calls, 0);
+}
+
+TEST_F(Api, AGuiTheBuildSkippedIsA404ThatSaysWhy) {
+    TemporaryFolder folder;
+    folder.write("SKIPPED", "npm ci failed (is the npm registry reachable?)");
+    const auto web = grasp::web::WebAssets::load(folder.path());
+    EXPECT_TRUE(web.empty());
+    start("", &web);
+    Fetched index = fetch(port(), "/gui/");
+    EXPECT_EQ(index.status, 404u);
+    EXPECT_EQ(json::parse(index.body)["error"],
+              "the web GUI was skipped at build time: npm ci failed (is the npm registry reachable?)");
+    EXPECT_EQ(fetch(port(), "/status").status, 200u);
+}
+
+// A page on any web site the operator visits could otherwise drive the cell through the browser (a simple POST needs
+// no CORS preflight), or reach it through a DNS name rebound to 127.0.0.1.
+TEST_F(Api, BrowsersRequestsFromOtherOriginsAndForeignHostNamesAreRefused) {
+    start();
+    const Fetched foreign = fetch(port(), "/status", {{"Origin", "http://evil.example"}});
+    EXPECT_EQ(foreign.status, 403u);
+    EXPECT_EQ(json::parse(foreign.body)["field"], "Origin");
+    const Fetched rebound = fetch(port(), "/status", {{"Host", "evil.example:" + std::to_string(port())}});
+    EXPECT_EQ(rebound.status, 403u);
+    EXPECT_EQ(json::parse(rebound.body)["field"], "Host");
+    const std::string self = "http://127.0.0.1:" + std::to_string(port());
+    EXPECT_EQ(fetch(port(), "/status", {{"Origin", self}}).status, 200u);
+    EXPECT_EQ(fetch(port(), "/status", {{"Host", "localhost:" + std::to_string(port())}}).status, 200u);
+    EXPECT_EQ(fetch(port(), "/status", {{"Host", "[::1]:" + std::to_string(port())}}).status, 200u);
+    EXPECT_EQ(handler.calls, 3);
+}
+
+TEST_F(Api, ABrowsersEventStreamCarriesTheTokenAsASubprotocol) {
+    start("s3 cret");
+    const auto handshake = [this](const std::string& protocol) {
+        asio::io_context client_io;
+        websocket::stream<boost::beast::tcp_stream> ws(client_io);
+        boost::beast::get_lowest_layer(ws).connect({asio::ip::make_address("127.0.0.1"), port()});
+        ws.set_option(websocket::stream_base::decorator([protocol](websocket::request_type& request) {
+            if (!protocol.empty()) request.set(http::field::sec_websocket_protocol, protocol);
+        }));
+        websocket::response_type response;
+        boost::beast::error_code error;
+        ws.handshake(response, "127.0.0.1", "/events/stream", error);
+        return std::make_pair(error, std::string(response[http::field::sec_websocket_protocol]));
+    };
+    const auto [accepted, chosen] = handshake("other, grasp-token.73332063726574");  // hex of "s3 cret"
+    EXPECT_FALSE(accepted) << accepted.message();
+    EXPECT_EQ(chosen, "grasp-token.73332063726574");
+    EXPECT_EQ(handshake("").first, websocket::error::upgrade_declined);
+    EXPECT_EQ(handshake("grasp-token.00").first, websocket::error::upgrade_declined);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-#include <grasp/daemon/event_hub.hpp>
-#include <grasp/daemon/http_api.hpp>
+#include <grasp/web/event_hub.hpp>
+#include <grasp/web/http_api.hpp>
+#include <grasp/web/web_assets.hpp>
 #include <grasp/util/json_text.hpp>
 
 #include <boost/asio.hpp>
@@ -11,7 +12,7 @@
 
 #include <spdlog/spdlog.h>
 
-namespace grasp::daemon {
+namespace grasp::web {
 
 namespace asio = boost::asio;
 namespace beast = boost::beast;
@@ -31,16 +32,67 @@ constexpr std::size_t max_body_bytes = 1 << 20;
 // A subscriber this far behind is not reading: it is dropped rather than let the daemon's memory grow.
 constexpr std::size_t max_queued_events = 2000;
 
+// The GUI's pages run only scripts and styles of their own origin: no inline script, no eval, nothing from a CDN.
+constexpr const char* content_security_policy =
+    "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data: blob:; connect-src 'self'; "
+    "base-uri 'none'; form-action 'none'; frame-ancestors 'none'";
+
+// Browsers cannot put a header on a WebSocket, so the GUI offers the token as a subprotocol, hex-encoded to stay a
+// valid HTTP token: "grasp-token.<hex>".
+std::string token_subprotocol(const std::string& token) {
+    static const char* digits = "0123456789abcdef";
+    std::string protocol = "grasp-token.";
+    for (const unsigned char c : token) {
+        protocol += digits[c >> 4];
+        protocol += digits[c & 15];
+    }
+    return protocol;
+}
+
+bool offers_subprotocol(const http::request<http::string_body>& request, const std::string& wanted) {
+    const auto field = request.find(http::field::sec_websocket_protocol);
+    if (field == request.end()) return false;
+    std::string_view offered(field->value().data(), field->value().size());
+    while (!offered.empty()) {
+        const auto comma = offered.find(',');
+        std::string_view one = offered.substr(0, comma);
+        while (!one.empty() && one.front() == ' ') one.remove_prefix(1);
+        while (!one.empty() && one.back() == ' ') one.remove_suffix(1);
+        if (one == wanted) return true;
+        if (comma == std::string_view::npos) break;
+        offered.remove_prefix(comma + 1);
+    }
+    return false;
+}
+
+// A Host header naming this machine by a loopback address or "localhost", with or without a port.
+bool is_loopback_host(std::string_view host) {
+    if (!host.empty() && host.front() == '[') {
+        const auto end = host.find(']');
+        if (end == std::string_view::npos) return false;
+        host = host.substr(1, end - 1);
+    } else if (const auto colon = host.rfind(':'); colon != std::string_view::npos) {
+        host = host.substr(0, colon);
+    }
+    if (host == "localhost") return true;
+    boost::system::error_code error;
+    const auto address = asio::ip::make_address(std::string(host), error);
+    return !error && address.is_loopback();
+}
+
 // One WebSocket subscriber: the backlog, then every event, one text frame of JSON each, written in order.
 class EventStream : public std::enable_shared_from_this<EventStream> {
 public:
     EventStream(beast::tcp_stream stream, EventHub& hub) : socket_(std::move(stream)), hub_(hub) {}
 
-    void start(http::request<http::string_body> request) {
+    // `subprotocol`: the one the client offered and the server takes (a browser drops a stream that gets none).
+    void start(http::request<http::string_body> request, std::string subprotocol) {
         beast::get_lowest_layer(socket_).expires_never();  // the WebSocket's own timeouts take over
         socket_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
-        socket_.set_option(websocket::stream_base::decorator(
-            [](websocket::response_type& response) { response.set(http::field::server, "graspd"); }));
+        socket_.set_option(websocket::stream_base::decorator([subprotocol](websocket::response_type& response) {
+            response.set(http::field::server, "graspd");
+            if (!subprotocol.empty()) response.set(http::field::sec_websocket_protocol, subprotocol);
+        }));
         socket_.async_accept(request, [self = shared_from_this()](beast::error_code error) {
             if (error) return;
             for (const nlohmann::json& event : self->hub_.backlog()) self->queue_.push_back(json_text(event));
@@ -111,8 +163,9 @@ bool is_malformed(const beast::error_code& error) {
 
 class Connection : public std::enable_shared_from_this<Connection> {
 public:
-    Connection(tcp::socket socket, const std::string& token, ApiHandler& handler, EventHub& events) :
-        stream_(std::move(socket)), token_(token), handler_(handler), events_(events) {}
+    Connection(tcp::socket socket, const std::string& token, ApiHandler& handler, EventHub& events,
+               const WebAssets* web) :
+        stream_(std::move(socket)), token_(token), handler_(handler), events_(events), web_(web) {}
 
     void start() { read(); }
 
@@ -136,21 +189,53 @@ private:
         });
     }
 
+    // A browser names the page's origin; only pages this server gave may call it.
+    std::optional<ApiResponse> refuse_foreign(const http::request<http::string_body>& request) const {
+        const auto host = request.find(http::field::host);
+        const std::string_view host_name =
+            host == request.end() ? std::string_view() : std::string_view(host->value().data(), host->value().size());
+        if (token_.empty() && !is_loopback_host(host_name)) {
+            return api_error(403,
+                             "without api/token this API answers only requests to a loopback address or "
+                             "localhost, not to '" +
+                                 std::string(host_name) + "'",
+                             "Host");
+        }
+        const auto origin = request.find(http::field::origin);
+        if (origin != request.end() && origin->value() != "http://" + std::string(host_name)) {
+            return api_error(
+                403,
+                "a page from " + std::string(origin->value()) + " may not call this API: only the GUI it serves may",
+                "Origin");
+        }
+        return std::nullopt;
+    }
+
     void dispatch(http::request<http::string_body> request) {
         const bool keep_alive = request.keep_alive();
+        if (auto refusal = refuse_foreign(request)) return reply(std::move(*refusal), keep_alive);
+        std::string path(request.target());
+        if (const auto query = path.find('?'); query != std::string::npos) path.erase(query);
+        const bool reads = request.method() == http::verb::get || request.method() == http::verb::head;
+        if (reads && !websocket::is_upgrade(request) && (path == "/" || path.rfind("/gui/", 0) == 0)) {
+            return serve_gui(path, request.method() == http::verb::head, keep_alive);
+        }
+        const bool upgrade = websocket::is_upgrade(request);
+        std::string subprotocol;
         if (!token_.empty()) {
             const auto auth = request.find(http::field::authorization);
-            if (auth == request.end() || auth->value() != "Bearer " + token_) {
+            if (upgrade && offers_subprotocol(request, token_subprotocol(token_))) {
+                subprotocol = token_subprotocol(token_);
+            } else if (auth == request.end() || auth->value() != "Bearer " + token_) {
                 return reply(api_error(401, "this API needs 'Authorization: Bearer <token>' (api/token)"), keep_alive);
             }
         }
-        std::string path(request.target());
-        if (const auto query = path.find('?'); query != std::string::npos) path.erase(query);
-        if (websocket::is_upgrade(request)) {
+        if (upgrade) {
             if (path != "/events/stream") {
                 return reply(api_error(404, "only /events/stream is a WebSocket", "path"), false);
             }
-            return std::make_shared<EventStream>(std::move(stream_), events_)->start(std::move(request));
+            return std::make_shared<EventStream>(std::move(stream_), events_)
+                ->start(std::move(request), std::move(subprotocol));
         }
         nlohmann::json body = nlohmann::json::object();
         if (!request.body().empty()) {
@@ -167,13 +252,37 @@ private:
         }
     }
 
-    void reply(ApiResponse response, bool keep_alive) {
+    void serve_gui(const std::string& path, bool head_only, bool keep_alive) {
+        if (path == "/") {
+            ApiResponse moved{303, {}, "", "text/plain; charset=utf-8"};
+            return reply(std::move(moved), keep_alive, "/gui/");
+        }
+        if (!web_ || web_->empty()) {
+            return reply(api_error(404, web_ ? web_->missing_reason() : "this server has no web GUI", "path"),
+                         keep_alive);
+        }
+        const WebAsset* asset = web_->find(path.substr(5));
+        if (!asset) return reply(api_error(404, "the web GUI has no " + path, "path"), keep_alive);
+        reply({200, {}, head_only ? std::string() : asset->body, asset->content_type}, keep_alive);
+    }
+
+    void reply(ApiResponse response, bool keep_alive, const std::string& location = "") {
         auto message =
             std::make_shared<http::response<http::string_body>>(static_cast<http::status>(response.status), 11);
         message->set(http::field::server, "graspd");
-        message->set(http::field::content_type, "application/json");
+        message->set("X-Content-Type-Options", "nosniff");
+        message->set(http::field::cache_control, "no-store");
+        if (!location.empty()) message->set(http::field::location, location);
         message->keep_alive(keep_alive);
-        message->body() = json_text(response.body, 2) + "\n";
+        if (response.content_type.empty()) {
+            message->set(http::field::content_type, "application/json");
+            message->body() = json_text(response.body, 2) + "\n";
+        } else {
+            message->set(http::field::content_type, response.content_type);
+            message->set("Content-Security-Policy", content_security_policy);
+            message->set("Referrer-Policy", "no-referrer");
+            message->body() = std::move(response.raw_body);
+        }
         message->prepare_payload();
         http::async_write(stream_, *message,
                           [self = shared_from_this(), message](beast::error_code error, std::size_t) {
@@ -192,14 +301,15 @@ private:
     std::string token_;
     ApiHandler& handler_;
     EventHub& events_;
+    const WebAssets* web_;
 };
 
 }  // namespace
 
 struct HttpApi::Impl {
     Impl(asio::io_context& io, const std::string& address, unsigned short port, std::string t, ApiHandler& h,
-         EventHub& e) :
-        acceptor(io), token(std::move(t)), handler(h), events(e) {
+         EventHub& e, const WebAssets* w) :
+        acceptor(io), token(std::move(t)), handler(h), events(e), web(w) {
         const tcp::endpoint endpoint(asio::ip::make_address(address), port);
         acceptor.open(endpoint.protocol());
         acceptor.set_option(tcp::acceptor::reuse_address(true));
@@ -226,7 +336,7 @@ struct HttpApi::Impl {
                              failed_accepts, first_accept_error.message());
                 failed_accepts = 0;
             }
-            std::make_shared<Connection>(std::move(socket), token, handler, events)->start();
+            std::make_shared<Connection>(std::move(socket), token, handler, events, web)->start();
             accept();
         });
     }
@@ -237,11 +347,12 @@ struct HttpApi::Impl {
     std::string token;
     ApiHandler& handler;
     EventHub& events;
+    const WebAssets* web;
 };
 
 HttpApi::HttpApi(asio::io_context& io, const std::string& address, unsigned short port, std::string token,
-                 ApiHandler& handler, EventHub& events) :
-    impl_(std::make_unique<Impl>(io, address, port, std::move(token), handler, events)) {}
+                 ApiHandler& handler, EventHub& events, const WebAssets* web) :
+    impl_(std::make_unique<Impl>(io, address, port, std::move(token), handler, events, web)) {}
 
 HttpApi::~HttpApi() = default;
 
@@ -253,4 +364,4 @@ void HttpApi::close() {
     impl_->acceptor.close(ignored);
 }
 
-}  // namespace grasp::daemon
+}  // namespace grasp::web

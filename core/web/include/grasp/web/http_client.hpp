@@ -5,7 +5,7 @@
 
 #include <string>
 
-namespace grasp::daemon {
+namespace grasp::web {
 
 struct HttpReply {
     unsigned status = 0;
@@ -16,4 +16,4 @@ struct HttpReply {
 HttpReply http_call(unsigned short port, const std::string& method, const std::string& target,
                     const std::string& body = "", const std::string& token = "", const std::string& host = "127.0.0.1");
 
-}  // namespace grasp::daemon
+}  // namespace grasp::web

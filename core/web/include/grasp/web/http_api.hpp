@@ -10,11 +10,14 @@
 #include <memory>
 #include <string>
 
-namespace grasp::daemon {
+namespace grasp::web {
 
 struct ApiResponse {
     unsigned status = 200;
     nlohmann::json body = nlohmann::json::object();
+    // A file rather than JSON (a model for the GUI): sent as is when the content type is set.
+    std::string raw_body = {};
+    std::string content_type = {};
 };
 
 // A JSON error naming the field: {"error": message, "field": field}.
@@ -31,13 +34,17 @@ public:
 };
 
 class EventHub;
+class WebAssets;
 
 class HttpApi {
 public:
     // Listens at once (port 0 picks a free one); throws std::system_error when it cannot. A WebSocket upgrade of
-    // GET /events/stream subscribes to `events`: the backlog first, then each event as it happens.
+    // GET /events/stream subscribes to `events`: the backlog first, then each event as it happens. `web` (may be
+    // null) is served under /gui/ without the token: it is the GUI's code, and every datum it shows comes through
+    // the API with the token. Browsers' requests from another origin are refused, and without a token so are host
+    // names other than loopback ones (DNS rebinding), so that no web page the operator visits can drive the cell.
     HttpApi(boost::asio::io_context& io, const std::string& address, unsigned short port, std::string token,
-            ApiHandler& handler, EventHub& events);
+            ApiHandler& handler, EventHub& events, const WebAssets* web = nullptr);
     ~HttpApi();
     unsigned short port() const;
     void close();
@@ -47,4 +54,4 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace grasp::daemon
+}  // namespace grasp::web

@@ -1,11 +1,11 @@
-#include <grasp/daemon/http_client.hpp>
+#include <grasp/web/http_client.hpp>
 
 #include <boost/asio/connect.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 
-namespace grasp::daemon {
+namespace grasp::web {
 
 namespace http = boost::beast::http;
 
@@ -28,4 +28,4 @@ HttpReply http_call(unsigned short port, const std::string& method, const std::s
     return {response.result_int(), nlohmann::json::parse(response.body(), nullptr, false)};
 }
 
-}  // namespace grasp::daemon
+}  // namespace grasp::web

@@ -1,0 +1,103 @@
+#include <grasp/config/json_schema.hpp>
+#include <grasp/config/plugin_config.hpp>
+#include <grasp/config/yaml_file.hpp>
+#include <grasp/daemon/localisation_editor.hpp>
+#include <grasp/util/atomic_file.hpp>
+
+#include <yaml-cpp/yaml.h>
+
+namespace grasp::daemon {
+
+using namespace grasp::web;  // the HTTP layer graspd answers through
+
+using nlohmann::json;
+
+LocalisationEditor::LocalisationEditor(const DaemonConfig& config, const plugins::Catalog& catalog) :
+    config_(config), catalog_(catalog) {
+    for (const LocaliserConfig* l : {&config.tool_localiser, &config.object_localiser}) {
+        Role& r = l == &config.tool_localiser ? tool_ : object_;
+        r = {l->plugin.name, l->executor_cmd, l->terminator_cmd, l->plugin_config, l->plugin_config_file};
+    }
+}
+
+LocalisationEditor::Role& LocalisationEditor::role(const std::string& name) { return name == "tool" ? tool_ : object_; }
+
+json LocalisationEditor::describe() const {
+    json plugins = json::array();
+    for (const plugins::PluginDescription& p : catalog_.plugins()) {
+        if (p.kind != "localisation") continue;
+        plugins.push_back({{"name", p.name},
+                           {"description", p.description},
+                           {"version", p.version},
+                           {"schema", json::parse(p.config_schema, nullptr, false)}});
+    }
+    json roles = json::object();
+    for (const auto& [name, r] : {std::pair<const char*, const Role&>{"tool", tool_}, {"object", object_}}) {
+        roles[name] = {{"plugin_name", r.plugin_name},
+                       {"config", r.config},
+                       {"config_file", r.config_file.string()},
+                       {"executor_cmd", r.executor_cmd},
+                       {"terminator_cmd", r.terminator_cmd}};
+    }
+    return {{"roles", std::move(roles)}, {"plugins", std::move(plugins)}, {"config_file", config_.file.string()}};
+}
+
+ApiResponse LocalisationEditor::save(const std::string& name, const json& body) {
+    if (name != "tool" && name != "object") return api_error(404, "the roles are tool and object", "role");
+    for (const auto& [key, value] : body.items()) {
+        if (key != "plugin_name" && key != "config" && key != "executor_cmd" && key != "terminator_cmd") {
+            return api_error(400, "unknown member (known: plugin_name, config, executor_cmd, terminator_cmd)", key);
+        }
+        if (key != "config" && !value.is_string()) return api_error(400, "expected a string", key);
+    }
+    const std::string plugin_name = body.value("plugin_name", "");
+    const plugins::PluginDescription* plugin = catalog_.find(plugin_name, "localisation");
+    if (plugin == nullptr) return api_error(400, "no localisation plugin named '" + plugin_name + "'", "plugin_name");
+    const json config = body.value("config", json::object());
+    if (!config.is_object()) return api_error(400, "expected the plugin's configuration as an object", "config");
+    const auto violations = config::validate(config, json::parse(plugin->config_schema));
+    if (!violations.empty()) {
+        ApiResponse refusal = api_error(400, violations.front().message, "config" + violations.front().pointer);
+        refusal.body["violations"] = json::array();
+        for (const auto& v : violations) {
+            refusal.body["violations"].push_back({{"field", "config" + v.pointer}, {"message", v.message}});
+        }
+        return refusal;
+    }
+    Role& r = role(name);
+    Role wanted{plugin_name, body.value("executor_cmd", r.executor_cmd), body.value("terminator_cmd", r.terminator_cmd),
+                config, r.config_file};
+    if (wanted.config_file.empty()) wanted.config_file = config_.file.parent_path() / (name + "_localiser.yaml");
+    json written = json::array();
+    try {
+        write_file_atomically(wanted.config_file, config::json_to_yaml(config));
+        written.push_back(wanted.config_file.string());
+        // graspd.yaml changes only when what it says changes (its comments do not survive a rewrite).
+        if (wanted.plugin_name != r.plugin_name || wanted.executor_cmd != r.executor_cmd ||
+            wanted.terminator_cmd != r.terminator_cmd || wanted.config_file != r.config_file) {
+            YAML::Node root = YAML::Load(config::read_text_file(config_.file));
+            YAML::Node entry = root["localisation"][name];
+            entry["plugin_name"] = wanted.plugin_name;
+            entry["plugin_config_file"] = wanted.config_file.string();
+            for (const auto& [key, value] :
+                 {std::pair<const char*, const std::string&>{"executor_cmd", wanted.executor_cmd},
+                  {"terminator_cmd", wanted.terminator_cmd}}) {
+                if (value.empty()) {
+                    entry.remove(key);
+                } else {
+                    entry[key] = value;
+                }
+            }
+            YAML::Emitter out;
+            out << root;
+            write_file_atomically(config_.file, std::string(out.c_str()) + "\n");
+            written.push_back(config_.file.string());
+        }
+    } catch (const std::exception& e) {
+        return api_error(500, std::string("could not save: ") + e.what());
+    }
+    r = std::move(wanted);
+    return {200, {{"saved", std::move(written)}, {"applies", "when graspd next starts"}}};
+}
+
+}  // namespace grasp::daemon

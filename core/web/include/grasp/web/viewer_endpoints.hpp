@@ -1,0 +1,48 @@
+// What the web GUI reads to draw (docs/gui.md): the scene (the object's model, the gripper's description, the
+// robot's URDF, each a file the configuration names and nothing else) and datasets as JSON. graspd and `grasp view`
+// both answer these.
+#pragma once
+
+#include <grasp/web/http_api.hpp>
+#include <grasp/web/viewer_scene.hpp>
+#include <grasp/dataset/candidate.hpp>
+#include <grasp/selection/selector.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace grasp::web {
+
+using NamedDatasets = std::map<std::string, std::shared_ptr<const selection::PreparedDataset>>;
+
+// Per candidate id, what an evaluation report (grasp evaluate --json) says of it: trials, successes, outcomes.
+using EvaluationByCandidate = std::map<std::string, nlohmann::json>;
+
+// The first dataset of an evaluation report, by candidate id. Throws InputError naming the file.
+EvaluationByCandidate load_evaluation_report(const std::filesystem::path& file);
+
+// A candidate as the GUI and GET /grasps show it: id, method, gripper, parameters, dofs, parent_frame_id, position,
+// orientation, and the keys outside the standard (a synthesis' quality, say) under `extras`.
+nlohmann::json candidate_json(const dataset::Candidate& candidate);
+
+class ViewerEndpoints {
+public:
+    // Reads the gripper description now, so that a bad one is an error at start; throws InputError.
+    explicit ViewerEndpoints(ViewerScene scene, EvaluationByCandidate evaluation = {});
+
+    // GET /scene, /scene/object_model, /scene/robot, /datasets and /datasets/<name>; nothing for other paths.
+    std::optional<ApiResponse> answer(const std::string& method, const std::string& path,
+                                      const NamedDatasets& datasets) const;
+
+private:
+    ViewerScene scene_;
+    nlohmann::json gripper_;
+    EvaluationByCandidate evaluation_;
+};
+
+}  // namespace grasp::web

@@ -1,0 +1,132 @@
+#include <grasp/config/plugin_config.hpp>
+#include <grasp/config/yaml_file.hpp>
+#include <grasp/web/viewer_endpoints.hpp>
+#include <grasp/geometry/pose_json.hpp>
+
+#include <algorithm>
+
+namespace grasp::web {
+
+using nlohmann::json;
+
+namespace {
+
+std::string lower_extension(const std::filesystem::path& file) {
+    std::string extension = file.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return extension.empty() ? extension : extension.substr(1);
+}
+
+ApiResponse file_response(const std::filesystem::path& file, const char* content_type) {
+    try {
+        return {200, {}, config::read_text_file(file), content_type};
+    } catch (const std::exception& e) {
+        return api_error(500, "cannot read " + file.string() + ": " + e.what());
+    }
+}
+
+}  // namespace
+
+json candidate_json(const dataset::Candidate& c) {
+    json out = geometry::pose_to_json(c.pose);
+    out["id"] = c.id;
+    out["method"] = c.method_type;
+    out["gripper"] = c.gripper_type;
+    out["parameters"] = c.gripper_parameters;
+    out["dofs"] = c.dofs;
+    out["parent_frame_id"] = c.parent_frame_id;
+    json extras = json::object();
+    const std::filesystem::path file = c.source.file ? *c.source.file : std::filesystem::path();
+    for (const dataset::ExtraKey& extra : c.extras) {
+        extras[extra.section.empty() ? extra.key : extra.section + "/" + extra.key] =
+            config::yaml_to_json(extra.value, file).json;
+    }
+    if (!extras.empty()) out["extras"] = std::move(extras);
+    return out;
+}
+
+EvaluationByCandidate load_evaluation_report(const std::filesystem::path& file) {
+    const json report = json::parse(config::read_text_file(file), nullptr, false);
+    const auto refuse = [&](const std::string& what) {
+        throw InputError({{Severity::error, {file, 1, 1}, "datasets", what}});
+    };
+    if (report.is_discarded()) refuse("not JSON: expected the report of grasp evaluate --json");
+    if (!report.is_object() || !report.contains("datasets") || !report["datasets"].is_array() ||
+        report["datasets"].empty()) {
+        refuse("expected an evaluation report (grasp evaluate --json) with at least one dataset");
+    }
+    EvaluationByCandidate by_id;
+    for (const json& candidate : report["datasets"][0].value("candidates", json::array())) {
+        if (!candidate.is_object() || !candidate.contains("id") || !candidate["id"].is_string()) {
+            refuse("a candidate of the report has no id");
+        }
+        json judged = candidate;
+        judged.erase("id");
+        by_id[candidate["id"].get<std::string>()] = std::move(judged);
+    }
+    return by_id;
+}
+
+ViewerEndpoints::ViewerEndpoints(ViewerScene scene, EvaluationByCandidate evaluation) :
+    scene_(std::move(scene)), evaluation_(std::move(evaluation)) {
+    if (!scene_.gripper.empty()) {
+        gripper_ = config::yaml_to_json(config::load_yaml_file(scene_.gripper), scene_.gripper).json;
+        if (!gripper_.is_object()) {
+            throw InputError({{Severity::error, {scene_.gripper, 1, 1}, "", "a gripper description is a map"}});
+        }
+    }
+    for (const auto* model : {&scene_.object_model, &scene_.robot}) {
+        if (!model->empty() && !std::filesystem::is_regular_file(*model)) {
+            throw InputError({{Severity::error, {*model, 0, 0}, "", "no such file"}});
+        }
+    }
+}
+
+std::optional<ApiResponse> ViewerEndpoints::answer(const std::string& method, const std::string& path,
+                                                   const NamedDatasets& datasets) const {
+    const bool scene_path = path == "/scene" || path.rfind("/scene/", 0) == 0;
+    const bool dataset_path = path.rfind("/datasets/", 0) == 0 || (path == "/datasets" && method == "GET");
+    if (!scene_path && !dataset_path) return std::nullopt;
+    if (method != "GET") return api_error(405, path + " takes GET, not " + method);
+    if (path == "/scene") {
+        json body{{"object_model", nullptr}, {"gripper", gripper_.is_null() ? json() : gripper_}, {"robot", nullptr}};
+        if (!scene_.object_model.empty()) {
+            body["object_model"] = {{"url", "/scene/object_model"},
+                                    {"format", lower_extension(scene_.object_model)},
+                                    {"scale", scene_.object_scale},
+                                    {"file", scene_.object_model.filename().string()}};
+        }
+        if (!scene_.robot.empty()) {
+            body["robot"] = {{"url", "/scene/robot"}, {"file", scene_.robot.filename().string()}};
+        }
+        return ApiResponse{200, std::move(body)};
+    }
+    if (path == "/scene/object_model" && !scene_.object_model.empty()) {
+        return file_response(scene_.object_model, "application/octet-stream");
+    }
+    if (path == "/scene/robot" && !scene_.robot.empty()) return file_response(scene_.robot, "application/xml");
+    if (scene_path) return api_error(404, "this scene has no " + path.substr(7), "path");
+    if (path == "/datasets") {
+        json list = json::array();
+        for (const auto& [name, dataset] : datasets) {
+            list.push_back({{"name", name}, {"candidates", dataset->candidates().size()}});
+        }
+        return ApiResponse{200, {{"datasets", std::move(list)}}};
+    }
+    const std::string name = path.substr(10);
+    const auto found = datasets.find(name);
+    if (found == datasets.end()) return api_error(404, "no dataset named '" + name + "'", "name");
+    json candidates = json::array();
+    for (const dataset::Candidate& c : found->second->candidates()) {
+        json entry = candidate_json(c);
+        if (const auto judged = evaluation_.find(c.id); judged != evaluation_.end())
+            entry["evaluation"] = judged->second;
+        candidates.push_back(std::move(entry));
+    }
+    return ApiResponse{
+        200,
+        {{"name", name}, {"file", found->second->source().filename().string()}, {"candidates", std::move(candidates)}}};
+}
+
+}  // namespace grasp::web

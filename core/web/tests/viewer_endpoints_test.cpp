@@ -1,0 +1,92 @@
+// What the GUI reads to draw: the scene's files (only those configured), datasets as JSON with their extras and an
+// evaluation's verdicts, and refusals that name what is missing.
+#include <grasp/web/viewer_endpoints.hpp>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <unistd.h>
+
+namespace {
+
+using grasp::web::ViewerEndpoints;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+class Viewer : public ::testing::Test {
+protected:
+    void SetUp() override {
+        fs::create_directories(dir);
+        write("part.stl", "solid part\nendsolid part\n");
+        write("gripper.yaml",
+              "name: jaws\ngripper_type: 1\nfinger: {length_m: 0.05, width_m: 0.02, thickness_m: 0.01}\n");
+        write(
+            "set.yaml",
+            "candidate_0:\n  method: {type: 3}\n  gripper: {type: 1, parameters: [1, 2, 3, 0.04, 5, 3], DOFs: [0.2]}\n"
+            "  parent_frame_id: \"\"\n  position: {x: 0.1, y: 0, z: 0.2}\n"
+            "  orientation: {x: 0, y: 1, z: 0, w: 0}\n  synthesis: {quality: 0.7, note: edge}\n"
+            "candidate_4:\n  method: {type: 0}\n  gripper: {type: 1, parameters: [1, 2, 3, 0.05, 5, 3]}\n"
+            "  position: {x: 0, y: 0, z: 0.1}\n  orientation: {x: 0, y: 0, z: 0, w: 1}\n");
+        write("report.json", R"({"datasets": [{"candidates": [{"id": "candidate_4", "trials": 4, "successes": 3,
+                                   "outcomes": {"SUCCESS": 3, "SLIP_DURING_HOLD": 1}}]}]})");
+        datasets["set"] = grasp::selection::PreparedDataset::load(dir / "set.yaml");
+    }
+    void TearDown() override { fs::remove_all(dir); }
+    void write(const std::string& name, const std::string& text) { std::ofstream(dir / name) << text; }
+
+    fs::path dir = fs::temp_directory_path() / ("grasp-viewer-" + std::to_string(::getpid()));
+    grasp::web::NamedDatasets datasets;
+};
+
+TEST_F(Viewer, TheSceneNamesTheConfiguredFilesAndServesOnlyThem) {
+    const ViewerEndpoints viewer({dir / "part.stl", 0.001, dir / "gripper.yaml", {}});
+    const auto scene = viewer.answer("GET", "/scene", datasets);
+    ASSERT_TRUE(scene);
+    EXPECT_EQ(scene->body["object_model"]["format"], "stl");
+    EXPECT_EQ(scene->body["object_model"]["scale"], 0.001);
+    EXPECT_EQ(scene->body["gripper"]["finger"]["length_m"], 0.05);
+    EXPECT_TRUE(scene->body["robot"].is_null());
+    const auto model = viewer.answer("GET", "/scene/object_model", datasets);
+    EXPECT_EQ(model->raw_body, "solid part\nendsolid part\n");
+    EXPECT_EQ(model->content_type, "application/octet-stream");
+    EXPECT_EQ(viewer.answer("GET", "/scene/robot", datasets)->status, 404u);
+    EXPECT_EQ(viewer.answer("GET", "/scene/../../etc/passwd", datasets)->status, 404u);
+    EXPECT_EQ(viewer.answer("POST", "/scene", datasets)->status, 405u);
+    EXPECT_FALSE(viewer.answer("GET", "/status", datasets)) << "not the viewer's to answer";
+    EXPECT_FALSE(viewer.answer("POST", "/datasets", datasets)) << "graspd's pre-load";
+}
+
+TEST_F(Viewer, ADatasetComesAsJsonWithItsExtrasAndItsEvaluation) {
+    const ViewerEndpoints viewer({}, grasp::web::load_evaluation_report(dir / "report.json"));
+    const auto list = viewer.answer("GET", "/datasets", datasets);
+    EXPECT_EQ(list->body["datasets"], json::parse(R"([{"name": "set", "candidates": 2}])"));
+    const auto set = viewer.answer("GET", "/datasets/set", datasets);
+    ASSERT_EQ(set->status, 200u);
+    const json& first = set->body["candidates"][0];
+    EXPECT_EQ(first["id"], "candidate_0");
+    EXPECT_EQ(first["method"], 3);
+    EXPECT_EQ(first["position"], json::parse("[0.1, 0, 0.2]"));
+    EXPECT_EQ(first["orientation"], json::parse("[0, 1, 0, 0]"));
+    EXPECT_EQ(first["dofs"], json::parse("[0.2]"));
+    EXPECT_EQ(first["extras"]["synthesis"], json::parse(R"({"quality": 0.7, "note": "edge"})"));
+    EXPECT_FALSE(first.contains("evaluation"));
+    const json& second = set->body["candidates"][1];
+    EXPECT_EQ(second["id"], "candidate_4");
+    EXPECT_EQ(second["evaluation"]["successes"], 3);
+    EXPECT_EQ(viewer.answer("GET", "/datasets/other", datasets)->status, 404u);
+}
+
+TEST_F(Viewer, BadInputIsRefusedNamingTheFile) {
+    write("broken.json", "{\"datasets\": 3}");
+    try {
+        grasp::web::load_evaluation_report(dir / "broken.json");
+        FAIL() << "accepted a report without datasets";
+    } catch (const grasp::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("broken.json"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(ViewerEndpoints({dir / "missing.stl", 1.0, {}, {}}), grasp::InputError);
+    write("list.yaml", "[1, 2]\n");
+    EXPECT_THROW(ViewerEndpoints({{}, 1.0, dir / "list.yaml", {}}), grasp::InputError);
+}
+
+}  // namespace
