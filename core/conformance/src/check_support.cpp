@@ -5,6 +5,8 @@
 #include <array>
 #include <random>
 
+#include <unistd.h>
+
 namespace grasp::conformance::detail {
 
 std::vector<dataset::Candidate> random_candidates(std::size_t count, uint32_t seed) {
@@ -86,5 +88,29 @@ RawCreate raw_create(const Loaded& loaded, const char* id, const char* config_js
 }
 
 std::string plugin_label(const grasp_plugin_descriptor& d) { return std::string("'") + (d.id ? d.id : "?") + "'"; }
+
+namespace {
+fs::path running_scratch;
+}
+
+ScratchFolder::ScratchFolder() :
+    path_(fs::temp_directory_path() / ("grasp-conformance-scratch-" + std::to_string(::getpid()))) {
+    fs::create_directories(path_);
+    running_scratch = path_;
+}
+
+ScratchFolder::~ScratchFolder() {
+    running_scratch.clear();
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+}
+
+fs::path ScratchFolder::current() { return running_scratch.empty() ? fs::temp_directory_path() : running_scratch; }
+
+plugins::HostOptions scratch_options() {
+    plugins::HostOptions options;
+    options.config_dir = ScratchFolder::current();
+    return options;
+}
 
 }  // namespace grasp::conformance::detail

@@ -71,9 +71,26 @@ struct Loaded {
 // Opens the library; a Failure when its factory lists no plugin.
 Loaded load(const fs::path& path);
 json default_config(const grasp_plugin_descriptor& d);
+// Where the plugins of the running check resolve relative paths: a folder of its own, removed after the check, so
+// that a step that writes a file (VIEWER's page) writes nothing into the caller's folder.
+class ScratchFolder {
+public:
+    ScratchFolder();
+    ~ScratchFolder();
+    ScratchFolder(const ScratchFolder&) = delete;
+    ScratchFolder& operator=(const ScratchFolder&) = delete;
+    // The running check's folder (the system's temporary folder outside a check).
+    static fs::path current();
+
+private:
+    fs::path path_;
+};
+
+plugins::HostOptions scratch_options();
+
 // An instance made with the schema's defaults; a Failure naming the plugin when it cannot be made.
 std::unique_ptr<PluginInstance> create_default(const Loaded& loaded, const grasp_plugin_descriptor& d,
-                                               plugins::HostOptions options = {});
+                                               plugins::HostOptions options = scratch_options());
 
 // The factory's create called directly, bypassing the host's checks.
 struct RawCreate {

@@ -87,6 +87,7 @@ CheckResult run_check(const std::string& name, const std::filesystem::path& path
         return result;
     }
     try {
+        const detail::ScratchFolder scratch;
         result.detail = check->function(path);
         result.outcome = Outcome::pass;
     } catch (const detail::Failure& failure) {

@@ -226,8 +226,7 @@ struct SynthesisRun {
 
 SynthesisRun synthesize(const Loaded& loaded, const grasp_plugin_descriptor& d, const grasp_mesh_view& mesh,
                         uint64_t max_candidates, bool cancel_before, double cancel_after_s = -1.0) {
-    plugins::HostOptions options;
-    auto instance = create_default(loaded, d, options);
+    auto instance = create_default(loaded, d);
     const auto& interface = instance->interface<grasp_synthesis_interface>(GRASP_SYNTHESIS_INTERFACE_ID);
     if (cancel_before) instance->host().cancel();
     std::thread canceller;

@@ -1,0 +1,233 @@
+// VIEWER (thesis §4.1.4.5, Snippets 4.9 and 4.10): writes a self-contained viewer page (the web GUI's dataset viewer
+// with the dataset at this point of the pipeline, the object's model and the gripper's description inlined) and opens
+// it when asked. Candidates pass through unchanged. GRASPIT_VIEWER and RVIZ_VIEWER take the thesis' keys and do the
+// same, so pipelines written for GraspIt! or RViz run here without either.
+#include <grasp/config/plugin_config.hpp>
+#include <grasp/config/yaml_file.hpp>
+#include <grasp/sdk/plugin.hpp>
+#include <grasp/util/atomic_file.hpp>
+
+#include <dlfcn.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr const char* schema = R"schema({
+  "type": "object",
+  "properties": {
+    "path": {
+      "type": "object",
+      "properties": {
+        "gripper_models_file_path": {"type": "string", "default": "", "description": "folder of gripper_file_name"},
+        "object_models_file_path": {"type": "string", "default": "", "description": "folder of object_file_name"}
+      },
+      "additionalProperties": false
+    },
+    "gripper_file_name": {"type": "string", "default": "",
+      "description": "a gripper description (configs/grippers) to draw; a GraspIt! XML or URDF is accepted and the grippers are then drawn from the candidates' parameters"},
+    "object_file_name": {"type": "string", "default": "", "description": "the object's model: STL, PLY or OBJ"},
+    "object_scale": {"type": "number", "default": 1, "exclusiveMinimum": 0, "description": "model units to metres"},
+    "output_file": {"type": "string", "default": "viewer.html", "description": "the page, relative to the pipeline file"},
+    "open": {"type": "boolean", "default": false, "description": "open the page with xdg-open once written"}
+  },
+  "additionalProperties": false
+})schema";
+
+std::string read_file(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw grasp::sdk::Error(GRASP_ERROR_IO, "cannot read " + file.string());
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+std::string base64(const std::string& bytes) {
+    static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    out.reserve((bytes.size() + 2) / 3 * 4);
+    for (std::size_t i = 0; i < bytes.size(); i += 3) {
+        const std::size_t left = std::min<std::size_t>(3, bytes.size() - i);
+        uint32_t chunk = 0;
+        for (std::size_t k = 0; k < 3; ++k)
+            chunk = (chunk << 8) | (k < left ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+        for (std::size_t k = 0; k < 4; ++k) out += k <= left ? digits[(chunk >> (18 - 6 * k)) & 63] : '=';
+    }
+    return out;
+}
+
+// Text placed inside <script> must not close it: "</" becomes "<\/", the same in JavaScript and in JSON strings.
+std::string inside_script(std::string text) {
+    for (std::size_t at = 0; (at = text.find("</", at)) != std::string::npos; at += 3) text.replace(at, 2, "<\\/");
+    return text;
+}
+
+void replace_once(std::string& text, const std::string& what, const std::string& with, const fs::path& file) {
+    const auto at = text.find(what);
+    if (at == std::string::npos) {
+        throw grasp::sdk::Error(GRASP_ERROR_INTERNAL, file.string() + " lacks '" + what + "': rebuild the web GUI");
+    }
+    text.replace(at, what.size(), with);
+}
+
+// The built GUI beside this plugin (<prefix>/lib/grasp/plugins → <prefix>/share/grasp/web), or GRASP_WEB_DIR.
+fs::path web_dir() {
+    if (const char* dir = std::getenv("GRASP_WEB_DIR"); dir && *dir) return dir;
+    Dl_info info{};
+    if (dladdr(reinterpret_cast<void*>(&web_dir), &info) == 0 || !info.dli_fname) return {};
+    return fs::path(info.dli_fname).parent_path().parent_path().parent_path().parent_path() / "share" / "grasp" / "web";
+}
+
+json candidate_json(const grasp_candidate& c, std::size_t index) {
+    const auto& p = c.pose.position;
+    const auto& q = c.pose.orientation;
+    json out{
+        {"id", c.id ? std::string(c.id) : "candidate_" + std::to_string(index)},
+        {"method", c.method_type},
+        {"gripper", c.gripper_type},
+        {"parameters", std::vector<double>(c.gripper_parameters, c.gripper_parameters + c.gripper_parameter_count)},
+        {"dofs", std::vector<double>(c.dofs, c.dofs + c.dof_count)},
+        {"parent_frame_id", c.parent_frame_id ? c.parent_frame_id : ""},
+        {"position", {p[0], p[1], p[2]}},
+        {"orientation", {q[0], q[1], q[2], q[3]}}};
+    if (c.extra_json && *c.extra_json) out["extras"] = json::parse(c.extra_json, nullptr, false);
+    return out;
+}
+
+class Viewer : public grasp::sdk::PostprocessingPlugin {
+public:
+    static constexpr auto metadata = grasp::sdk::Metadata()
+                                         .id("org.adaptive-grasp.postprocessing.viewer")
+                                         .name("VIEWER")
+                                         .vendor("Adaptive Grasp Planner")
+                                         .version("1.0.0")
+                                         .description(
+                                             "Writes a self-contained viewer page of the dataset at this point of the "
+                                             "pipeline, with the object's model and the gripper drawn at each "
+                                             "candidate; candidates pass through unchanged.")
+                                         .license("Apache-2.0")
+                                         .flags(GRASP_FLAG_DETERMINISTIC)
+                                         .config_schema(schema);
+
+    Viewer(const grasp::sdk::Host& host, const json& settings) : host_(host) {
+        const grasp::sdk::Config config(settings);
+        const json folders = settings.value("path", json::object());
+        if (!folders.is_object()) {
+            throw grasp::sdk::Error(GRASP_ERROR_INVALID_CONFIG, "path: expected a map of the two models' folders");
+        }
+        const auto in = [&](const char* folder, const std::string& name) -> fs::path {
+            if (name.empty()) return {};
+            const std::string dir = folders.value(folder, "");
+            return host_.resolve_path(dir.empty() ? name : (fs::path(dir) / name).string());
+        };
+        gripper_file_ = in("gripper_models_file_path", config.get<std::string>("gripper_file_name", ""));
+        object_file_ = in("object_models_file_path", config.get<std::string>("object_file_name", ""));
+        object_scale_ = config.get<double>("object_scale", 1.0);
+        output_ = host_.resolve_path(config.get<std::string>("output_file", "viewer.html"));
+        open_ = config.get<bool>("open", false);
+        for (const fs::path* file : {&gripper_file_, &object_file_}) {
+            if (!file->empty() && !fs::is_regular_file(*file)) {
+                throw grasp::sdk::Error(GRASP_ERROR_INVALID_CONFIG, "no such file: " + file->string());
+            }
+        }
+    }
+
+    void process(const grasp_dataset_view& input, const grasp::sdk::CandidateSink& output) override {
+        const grasp::sdk::Candidates candidates(input.candidates);
+        json list = json::array();
+        for (std::size_t i = 0; i < candidates.size(); ++i) {
+            list.push_back(candidate_json(candidates[i], i));
+            output.emit(candidates[i], static_cast<int64_t>(i));
+        }
+        grasp::write_file_atomically(output_, page(std::move(list)));
+        host_.info("viewer page of " + std::to_string(candidates.size()) + " candidates: " + output_.string());
+        if (open_) open_page();
+    }
+
+private:
+    std::string page(json candidates) const {
+        const fs::path web = web_dir();
+        const fs::path index = web / "index.html";
+        if (!fs::is_regular_file(index)) {
+            throw grasp::sdk::Error(GRASP_ERROR_INTERNAL, "the web GUI is not built (" + index.string() +
+                                                              " missing): the viewer page needs it");
+        }
+        json scene{{"object_model", nullptr}, {"gripper", nullptr}, {"robot", nullptr}};
+        json embedded{{"scene", nullptr}, {"datasets", {{output_.stem().string(), std::move(candidates)}}}};
+        if (!object_file_.empty()) {
+            std::string format = object_file_.extension().string().substr(1);
+            std::transform(format.begin(), format.end(), format.begin(),
+                           [](unsigned char c) { return std::tolower(c); });
+            scene["object_model"] = {{"url", "embedded:object_model"},
+                                     {"format", format},
+                                     {"scale", object_scale_},
+                                     {"file", object_file_.filename().string()}};
+            embedded["object_model_base64"] = base64(read_file(object_file_));
+        }
+        const std::string extension = gripper_file_.extension().string();
+        if (!gripper_file_.empty() && (extension == ".yaml" || extension == ".yml")) {
+            scene["gripper"] =
+                grasp::config::yaml_to_json(grasp::config::load_yaml_file(gripper_file_), gripper_file_).json;
+        }
+        embedded["scene"] = std::move(scene);
+        std::string html = read_file(index);
+        replace_once(html, "<link rel=\"stylesheet\" href=\"app.css\">",
+                     "<style>" + read_file(web / "app.css") + "</style>", index);
+        replace_once(html, "<script type=\"module\" src=\"app.js\"></script>",
+                     "<script type=\"application/json\" id=\"grasp-embedded\">" + inside_script(embedded.dump()) +
+                         "</script>\n  <script type=\"module\">" + inside_script(read_file(web / "app.js")) +
+                         "</script>",
+                     index);
+        return html;
+    }
+
+    void open_page() const {
+        const std::string file = output_.string();
+        char* argv[] = {const_cast<char*>("xdg-open"), const_cast<char*>(file.c_str()), nullptr};
+        pid_t child = 0;
+        if (posix_spawnp(&child, "xdg-open", nullptr, nullptr, argv, environ) != 0) {
+            host_.warn("could not run xdg-open; open " + file + " in a browser");
+        }
+    }
+
+    grasp::sdk::Host host_;
+    fs::path gripper_file_, object_file_, output_;
+    double object_scale_ = 1.0;
+    bool open_ = false;
+};
+
+// The thesis' names for the same step (Snippets 4.9 and 4.10).
+class GraspItViewer final : public Viewer {
+public:
+    using Viewer::Viewer;
+    static constexpr auto metadata = Viewer::metadata.id("org.adaptive-grasp.postprocessing.graspit-viewer")
+                                         .name("GRASPIT_VIEWER")
+                                         .description(
+                                             "Snippet 4.9's step: writes this project's viewer page (as VIEWER) "
+                                             "instead of opening GraspIt!.");
+};
+
+class RvizViewer final : public Viewer {
+public:
+    using Viewer::Viewer;
+    static constexpr auto metadata = Viewer::metadata.id("org.adaptive-grasp.postprocessing.rviz-viewer")
+                                         .name("RVIZ_VIEWER")
+                                         .description(
+                                             "Snippet 4.10's step: writes this project's viewer page (as VIEWER) "
+                                             "instead of opening RViz.");
+};
+
+}  // namespace
+
+GRASP_EXPORT_PLUGINS(Viewer, GraspItViewer, RvizViewer)
