@@ -112,7 +112,7 @@ add_subdirectory(firmware)
 # every plugin that is installed and the firmware; not the tests and benchmarks.
 get_property(installed_plugins GLOBAL PROPERTY GRASP_INSTALLED_PLUGINS)
 add_custom_target(grasp_runtime)
-add_dependencies(grasp_runtime grasp grasp-demo graspd tracker-sim grasp-plugin-probe handler-tool-twin handler-tool-sim
+add_dependencies(grasp_runtime grasp grasp-demo graspd tracker-sim grasp-plugin-probe handler-tool-twin handler-tool-sim web_gui
                  ${installed_plugins})
 if(GRASP_BUILD_FIRMWARE)
   add_dependencies(grasp_runtime handler_tool_firmware)

@@ -26,3 +26,15 @@ target_include_directories(suction_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/sup
 
 add_executable(trial_bench trial_bench.cpp)
 target_link_libraries(trial_bench PRIVATE grasp_evaluation grasp_scene)
+
+# The web GUI's dataset viewer in headless Chromium (bench/viewer_fps.mjs): not a program, a target that runs it.
+find_program(GRASP_NODE node)
+if(GRASP_NODE)
+  add_custom_target(viewer_fps
+    COMMAND ${CMAKE_COMMAND} -E env GRASP_BIN_DIR=${PROJECT_BINARY_DIR}/bin
+            GRASP_WEB_DIR=${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/grasp/web
+            GRASP_WEB_MODULES=${PROJECT_BINARY_DIR}/hosts/web-gui/npm/node_modules
+            ${GRASP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_fps.mjs
+    DEPENDS grasp web_gui
+    USES_TERMINAL)
+endif()

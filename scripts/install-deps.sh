@@ -12,9 +12,12 @@ packages=(
   liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libpcl-dev libassimp-dev libqhull-dev libmujoco-dev
   # the handler tool: firmware toolchain, simulator for its end-to-end tests, the host's serial library
   gcc-avr binutils-avr avr-libc simavr libsimavr-dev libelf-dev libserial-dev
-  # tests and benchmarks; clang's libFuzzer for the readers; strace for the journal's power-loss test
-  libgtest-dev libgmock-dev libbenchmark-dev clang-14 libclang-rt-14-dev strace
+  # tests and benchmarks; clang's libFuzzer for the readers; strace for the journal's power-loss test; Chromium for
+  # the web GUI's browser tests
+  libgtest-dev libgmock-dev libbenchmark-dev clang-14 libclang-rt-14-dev strace chromium
 )
+# The web GUI is built with npm: the machine's own Node.js when there is one, else Debian's.
+command -v npm >/dev/null || packages+=(nodejs npm)
 
 missing=()
 for package in "${packages[@]}"; do

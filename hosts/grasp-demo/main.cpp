@@ -11,6 +11,7 @@
 
 #include <grasp/cli/checks.hpp>
 #include <Eigen/Geometry>
+#include <csignal>
 #include <unistd.h>
 
 #include <chrono>
@@ -29,6 +30,8 @@ namespace fs = std::filesystem;
 namespace pins = handler_tool::pins;
 namespace colour = handler_tool::colour;
 
+volatile std::sig_atomic_t interrupted = 0;
+
 struct DemoError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
@@ -41,7 +44,8 @@ void write_file(const fs::path& file, const std::string& text) {
 
 class Demo {
 public:
-    Demo(fs::path dir, bool twin) : dir_(std::move(dir)), twin_(twin), cell_(dir_, installed_programs()) {}
+    Demo(fs::path dir, bool twin, bool serve) :
+        dir_(std::move(dir)), twin_(twin), serve_(serve), cell_(dir_, installed_programs()) {}
 
     void run() {
         const auto start = std::chrono::steady_clock::now();
@@ -53,6 +57,7 @@ public:
         teach();
         postprocess();
         select();
+        if (serve_) serve_until_interrupted();
         stop();
         std::printf("\nThe demo took %.1f s. Files (kept in %s):\n", seconds_since(start), dir_.string().c_str());
         for (const char* f : {"graspd.yaml", "graspd.log", "taught/file_0.yaml", "taught/journal.jsonl",
@@ -100,6 +105,11 @@ private:
                 "\n    ready_timeout_s: 120\n"
                 "teaching:\n  output_dir: taught\n  dataset_file: taught/file_0.yaml\n"
                 "selection:\n  cascades: {snippet_4_11: cascade.yaml}\n"
+                "gui:\n  object_model: " +
+                (scene_config().parent_path() / "support_bracket.stl").string() + "\n  object_scale: 0.1\n  gripper: " +
+                (installation::configs_dir() / "grippers" / "robotiq_2f_140.yaml").string() +
+                "\n  robot: " + (installation::configs_dir() / "robots" / "ur5_with_gripper.urdf").string() +
+                "\n"
                 "api:\n  port: 0\n");
     }
 
@@ -111,6 +121,8 @@ private:
         cell_.start_graspd(dir_ / "graspd.yaml", dir_ / "graspd.log");
         std::printf("graspd        API on http://127.0.0.1:%u, log in %s\n", cell_.api_port(),
                     (dir_ / "graspd.log").string().c_str());
+        std::printf("GUI           http://127.0.0.1:%u/gui/ (watch the teaching session live)\n", cell_.api_port());
+        std::fflush(stdout);
         std::printf("tracker       tracker-sim on 127.0.0.1:%u, started by graspd as the tool localiser's executor\n",
                     cell_.tracker_port());
         std::printf("object        object_registration: the bracket's mesh against a depth camera's scene (%s)\n\n",
@@ -118,6 +130,19 @@ private:
         if (!cell_.wait_teaching(150s)) throw DemoError("graspd never got to teaching: " + status().dump());
         std::printf("The tool is connected (firmware %s) and Running: its LED is white.\n\n",
                     status()["tool"].value("firmware", "?").c_str());
+        if (serve_) wait_for_a_watcher(60s);
+    }
+
+    // --serve: teaching starts once a browser shows the GUI (it subscribes to the event stream), so that the person
+    // who opens the printed address sees every grasp arrive; or after `patience` without one.
+    void wait_for_a_watcher(std::chrono::seconds patience) {
+        std::printf("Teaching starts when the GUI is open at http://127.0.0.1:%u/gui/ (or in %lld s).\n",
+                    cell_.api_port(), static_cast<long long>(patience.count()));
+        std::fflush(stdout);
+        const auto until = std::chrono::steady_clock::now() + patience;
+        while (status().value("event_subscribers", 0) == 0 && std::chrono::steady_clock::now() < until) {
+            std::this_thread::sleep_for(200ms);
+        }
     }
 
     json status() { return cell_.status(); }
@@ -249,7 +274,7 @@ private:
                               {"tcp_pose", {0.4, 0.1, 0.4, 0.70710678, 0.70710678, 0, 0}},
                               {"top_k", 3}};
         std::vector<double> ms;
-        daemon::HttpReply answer;
+        web::HttpReply answer;
         for (int i = 0; i < 20; ++i) {
             const auto t = std::chrono::steady_clock::now();
             answer = cell_.call("POST", "/select", request.dump());
@@ -271,6 +296,22 @@ private:
             best.value("cost", 0.0), ms.size(), ms[ms.size() / 2]);
     }
 
+    // --serve: graspd stays up with everything the demo made (taught grasps, the pre-loaded dataset) for a person to
+    // browse in the GUI, until Ctrl-C or SIGTERM.
+    void serve_until_interrupted() {
+        struct sigaction on_signal {};
+        on_signal.sa_handler = [](int) { interrupted = 1; };
+        sigaction(SIGINT, &on_signal, nullptr);
+        sigaction(SIGTERM, &on_signal, nullptr);
+        std::printf(
+            "\nThe GUI stays at http://127.0.0.1:%u/gui/ with the demo's grasps and datasets; Ctrl-C ends it.\n",
+            cell_.api_port());
+        std::fflush(stdout);
+        // Whichever thread the signal lands on sets the flag.
+        while (!interrupted) std::this_thread::sleep_for(100ms);
+        std::printf("\n");
+    }
+
     void stop() {
         cell_.graspd().stop(10s);
         cell_.unplug_tool();
@@ -280,6 +321,7 @@ private:
 
     fs::path dir_;
     bool twin_;
+    bool serve_;
     cell::TeachingCell cell_;
     std::size_t taught_ = 0;
     json object_pose_;
@@ -293,15 +335,17 @@ int main(int argc, char** argv) {
         "one over HTTP; no hardware needed");
     std::string keep;
     bool twin = false;
+    bool serve = false;
     app.add_option("--keep", keep, "leave every file the demo makes in this folder");
     app.add_flag("--twin", twin, "use the tool's software twin even when the firmware and simavr are there");
+    app.add_flag("--serve", serve, "keep graspd and its web GUI up after the demo, until Ctrl-C");
     if (const auto stop = grasp::cli::parse_command_line(app, argc, argv)) return *stop;
     const bool temporary = keep.empty();
     const fs::path dir =
         temporary ? fs::temp_directory_path() / ("grasp-demo-" + std::to_string(::getpid())) : fs::path(keep);
     int exit_code = 0;
     try {
-        Demo(fs::absolute(dir), twin).run();
+        Demo(fs::absolute(dir), twin, serve).run();
     } catch (const std::exception& e) {
         std::fprintf(stderr, "grasp demo: %s\n", e.what());
         exit_code = 1;

@@ -24,5 +24,6 @@ void add_postprocess_command(CLI::App& app, Globals& globals);
 void add_select_command(CLI::App& app, Globals& globals);
 void add_demo_command(CLI::App& app, Globals& globals);
 void add_synth_command(CLI::App& app, Globals& globals);
+void add_view_command(CLI::App& app, Globals& globals);
 
 }  // namespace grasp::cli

@@ -17,13 +17,16 @@ void add_demo_command(CLI::App& app, Globals& globals) {
                                        "them and select one over HTTP; no hardware needed");
     auto keep = std::make_shared<std::string>();
     auto twin = std::make_shared<bool>(false);
+    auto serve = std::make_shared<bool>(false);
     command->add_option("--keep", *keep, "leave every file the demo makes in this folder");
     command->add_flag("--twin", *twin, "use the tool's software twin even when the firmware and simavr are there");
-    command->callback([keep, twin, &globals] {
+    command->add_flag("--serve", *serve, "keep graspd and its web GUI up after the demo, until Ctrl-C");
+    command->callback([keep, twin, serve, &globals] {
         const std::string program = installation::helper_program("grasp-demo").string();
         std::vector<std::string> arguments{program};
         if (!keep->empty()) arguments.insert(arguments.end(), {"--keep", *keep});
         if (*twin) arguments.push_back("--twin");
+        if (*serve) arguments.push_back("--serve");
         std::vector<char*> argv;
         for (std::string& a : arguments) argv.push_back(a.data());
         argv.push_back(nullptr);

@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
     grasp::cli::add_select_command(app, globals);
     grasp::cli::add_synth_command(app, globals);
     grasp::cli::add_evaluate_command(app, globals);
+    grasp::cli::add_view_command(app, globals);
     grasp::cli::add_demo_command(app, globals);
     try {
         app.parse(argc, argv);
