@@ -11,8 +11,13 @@ scripts/build.sh build --target grasp_runtime >/dev/null
 grasp=build/bin/grasp
 sample=examples/postprocess/support_bracket
 
+# At a terminal the demo serves its web GUI: teaching starts once the printed address is open in a browser, and
+# graspd stays up afterwards until Ctrl-C, which ends the GUI and lets the run go on.
+serve=()
+if [ -t 0 ] && [ -t 1 ]; then serve=(--serve); fi
 echo "== the demo: teach grasps by demonstration, post-process them, and let a robot ask graspd for one"
-"$grasp" demo --keep build/examples/demo
+echo "   (open the GUI address it prints to watch the teaching session in a browser)"
+"$grasp" demo --keep build/examples/demo "${serve[@]}"
 echo
 echo "== plugins found beside grasp (each probed in a child process)"
 "$grasp" plugins list
@@ -47,3 +52,8 @@ echo "== the evaluation standard in physics: the grasps the demo taught, judged 
 echo
 echo "== the rod's antipodal grasps for a 2F-85, synthesised (timed: Offline-GPT), then judged"
 "$grasp" evaluate configs/evaluation/rod_2f85_antipodal.yaml --trials 2 --report build/examples/rod_2f85.evaluation
+echo
+echo "== browse a dataset in the web GUI (serves until Ctrl-C):"
+echo "   $grasp view build/examples/demo/postprocessed.yaml --mesh configs/scenes/support_bracket_table/support_bracket.stl \\"
+echo "     --mesh-scale 0.1 --gripper configs/grippers/robotiq_2f_140.yaml"
+echo "   or open build/examples/demo/postprocessed.html (the pipeline's VIEWER page: no server needed)"

@@ -242,6 +242,13 @@ private:
     }
 
     void postprocess() {
+        // With the web GUI built, the pipeline ends in a viewer page of its result (the VIEWER step).
+        const bool gui = fs::exists(installation::prefix() / "share" / "grasp" / "web" / "index.html");
+        const std::string viewer = "  3_VIEWER: {gripper_file_name: '" +
+                                   (installation::configs_dir() / "grippers" / "robotiq_2f_140.yaml").string() +
+                                   "', object_file_name: '" +
+                                   (scene_config().parent_path() / "support_bracket.stl").string() +
+                                   "', object_scale: 0.1, output_file: postprocessed.html}\n";
         write_file(
             dir_ / "pipeline.yaml",
             "# The thesis' pipeline (Snippet 4.5) on the taught grasps.\n"
@@ -250,7 +257,8 @@ private:
             "  0_LOAD_CANDIDATES: {model_file_name: taught, ns_filename_of_candidate: 'file_', number_of_files: 1}\n"
             "  1_DISTANCE_FILTER: {abs_euclidean_distance_threshold: 0.01, abs_roll_distance_threshold: 20,\n"
             "                      abs_pitch_distance_threshold: 20, abs_yaw_distance_threshold: 20}\n"
-            "  2_TCP_ANGLE_TWIN: {Rz: 180, Ry: 0, Rx: 0}\n");
+            "  2_TCP_ANGLE_TWIN: {Rz: 180, Ry: 0, Rx: 0}\n" +
+                (gui ? viewer : std::string()));
         const ProcessResult r = run_process({installation::helper_program("grasp").string(), "--log-level", "warn",
                                              "postprocess", (dir_ / "pipeline.yaml").string()},
                                             {std::chrono::seconds(60), {}});
@@ -258,8 +266,9 @@ private:
         const auto dataset = dataset::load_dataset(dir_ / "postprocessed.yaml");
         std::printf(
             "\nPost-processing (Snippet 4.5: load, distance filter, 180° TCP twins): %zu taught grasps became "
-            "%zu candidates\n",
-            taught_, dataset.candidates.size());
+            "%zu candidates%s\n",
+            taught_, dataset.candidates.size(),
+            gui ? (", and a viewer page of them: " + (dir_ / "postprocessed.html").string()).c_str() : "");
     }
 
     void select() {
