@@ -1,5 +1,6 @@
 # The registry of the dataset standard (docs/domain.md §2): what the numbers in `method/type` and `gripper/type` mean, and
-# how to read each gripper type's `gripper/parameters`. Extend it with your own file (grasp ... --registry FILE):
+# how to read each gripper type's `gripper/parameters`, and which URDF joint each of `gripper/DOFs` sets (`dof_joints`,
+# for drawing a gripper from its URDF). Extend it with your own file (grasp ... --registry FILE):
 # a later file adds types and overrides the ones it repeats.
 method_types:
   0:
@@ -41,6 +42,8 @@ gripper_types:
       - {name: grasping_model, unit: ""}
     # Snippet 4.1 carries three more vendor-specific values after the grasping model.
     extra_parameters: true
+    # DOF 0 is the finger joint of Robotiq's 2F URDFs (radians; the other finger joints mimic it).
+    dof_joints: [finger_joint]
   2:
     name: pneumatic_two_finger
     description: pneumatic parallel gripper driven by the handler tool's relay (e.g. a HGPC-16-A-like gripper)

@@ -109,8 +109,15 @@ private:
                 (scene_config().parent_path() / "support_bracket.stl").string() + "\n  object_scale: 0.1\n  gripper: " +
                 (installation::configs_dir() / "grippers" / "robotiq_2f_140.yaml").string() +
                 "\n  robot: " + (installation::configs_dir() / "robots" / "ur5_with_gripper.urdf").string() +
-                "\n"
+                "\n  gripper_urdf: " + robotiq_2f_140_urdf().string() +
+                "\n  gripper_urdf_tcp: [0, 0, 0.19, 0, 0, 0.70710678, 0.70710678]  # between the pads, x closing\n"
                 "api:\n  port: 0\n");
+    }
+
+    // Robotiq's 2F-140 URDF with its collision meshes (BSD-2-Clause, configs/grippers/urdf/robotiq_2f_140/LICENSE).
+    static fs::path robotiq_2f_140_urdf() {
+        return installation::configs_dir() / "grippers" / "urdf" / "robotiq_2f_140" / "urdf" /
+               "robotiq_arg2f_140_model.urdf";
     }
 
     static fs::path scene_config() {

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <grasp/cli/checks.hpp>
+#include <grasp/dataset/registry.hpp>
 
 #include <filesystem>
 #include <vector>
@@ -16,6 +17,9 @@ struct Globals {
     bool log_level_given = false;                    // --log-level on the command line overrides a config's level
     int exit_code = 0;
 };
+
+// The shipped registry with every --registry file merged over it; throws InputError.
+dataset::Registry load_registry(const Globals& globals);
 
 void add_dataset_commands(CLI::App& app, Globals& globals);
 void add_evaluate_command(CLI::App& app, Globals& globals);

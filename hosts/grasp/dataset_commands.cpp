@@ -15,8 +15,6 @@
 
 namespace grasp::cli {
 
-namespace {
-
 namespace fs = std::filesystem;
 
 dataset::Registry load_registry(const Globals& globals) {
@@ -24,6 +22,8 @@ dataset::Registry load_registry(const Globals& globals) {
     for (const fs::path& extra : globals.registries) registry.merge(dataset::Registry::load(extra));
     return registry;
 }
+
+namespace {
 
 nlohmann::json to_json(const Diagnostic& d) {
     return {{"severity", d.severity == Severity::error ? "error" : "warning"},

@@ -17,7 +17,8 @@ namespace grasp::cli {
 namespace {
 
 struct ViewOptions {
-    std::filesystem::path dataset, mesh, gripper, evaluation;
+    std::filesystem::path dataset, mesh, gripper, gripper_urdf, evaluation;
+    std::vector<double> gripper_urdf_tcp{0, 0, 0, 0, 0, 0, 1};
     double mesh_scale = 1.0;
     unsigned short port = 0;
     std::string address = "127.0.0.1";
@@ -26,10 +27,9 @@ struct ViewOptions {
 // Answers what the dataset viewer reads; everything else is a 404 (nothing here changes a file).
 class ViewHandler final : public web::ApiHandler {
 public:
-    ViewHandler(const ViewOptions& options, web::NamedDatasets datasets) :
-        endpoints_({options.mesh, options.mesh_scale, options.gripper, {}},
-                   options.evaluation.empty() ? web::EvaluationByCandidate{}
-                                              : web::load_evaluation_report(options.evaluation)),
+    ViewHandler(const ViewOptions& options, const web::ViewerScene& scene, web::NamedDatasets datasets) :
+        endpoints_(scene, options.evaluation.empty() ? web::EvaluationByCandidate{}
+                                                     : web::load_evaluation_report(options.evaluation)),
         datasets_(std::move(datasets)) {}
 
     void handle(const std::string& method, const std::string& path, const nlohmann::json&,
@@ -48,7 +48,17 @@ private:
     web::NamedDatasets datasets_;
 };
 
-int run_view(const ViewOptions& options) {
+web::ViewerScene scene_of(const ViewOptions& options, const Globals& globals) {
+    web::ViewerScene scene{options.mesh, options.mesh_scale, options.gripper, {}, options.gripper_urdf, {}, {}};
+    std::copy(options.gripper_urdf_tcp.begin(), options.gripper_urdf_tcp.end(), scene.gripper_urdf_tcp.begin());
+    const dataset::Registry registry = load_registry(globals);
+    for (const auto& [id, type] : registry.grippers()) {
+        if (!type.dof_joints.empty()) scene.dof_joints[id] = type.dof_joints;
+    }
+    return scene;
+}
+
+int run_view(const ViewOptions& options, const Globals& globals) {
     const web::WebAssets web = web::WebAssets::load(web::web_dir());
     if (web.empty()) {
         std::cerr << "grasp view: " << web.missing_reason() << "\n";
@@ -56,7 +66,7 @@ int run_view(const ViewOptions& options) {
     }
     web::NamedDatasets datasets{
         {options.dataset.stem().string(), selection::PreparedDataset::load(options.dataset, FileAccess::copy)}};
-    ViewHandler handler(options, std::move(datasets));
+    ViewHandler handler(options, scene_of(options, globals), std::move(datasets));
     boost::asio::io_context io;
     web::EventHub events;  // nothing happens here, but the GUI may subscribe
     web::HttpApi api(io, options.address, options.port, "", handler, events, &web);
@@ -87,13 +97,21 @@ void add_view_command(CLI::App& app, Globals& globals) {
     command->add_option("--gripper", options->gripper, "a gripper description (configs/grippers) to draw")
         ->check(CLI::ExistingFile);
     command
+        ->add_option("--gripper-urdf", options->gripper_urdf,
+                     "the gripper's URDF, drawn at the candidate you pick (its DOFs set the registry's dof_joints)")
+        ->check(CLI::ExistingFile);
+    command
+        ->add_option("--gripper-urdf-tcp", options->gripper_urdf_tcp,
+                     "the TCP in the URDF's root frame: x y z qx qy qz qw")
+        ->expected(7);
+    command
         ->add_option("--evaluation", options->evaluation,
                      "an evaluation report (grasp evaluate --json) to colour candidates by outcome")
         ->check(CLI::ExistingFile);
     command->add_option("--port", options->port, "the port (0 picks a free one)")->capture_default_str();
     command->callback([options, &globals] {
         try {
-            globals.exit_code = run_view(*options);
+            globals.exit_code = run_view(*options, globals);
         } catch (const InputError& e) {
             std::cerr << e.what() << "\n";
             globals.exit_code = 2;

@@ -199,6 +199,20 @@ LocaliserConfig read_localiser(Reader& r, const YAML::Node& parent, const std::s
     return c;
 }
 
+// Which URDF joints each gripper type's DOFs set, for the GUI; none when the registry cannot be read (the tool's
+// check reports that).
+std::map<int, std::vector<std::string>> dof_joints_of_the_registry() {
+    std::map<int, std::vector<std::string>> joints;
+    try {
+        const dataset::Registry registry = dataset::Registry::load(installation::configs_dir() / "registry.yaml");
+        for (const auto& [id, type] : registry.grippers()) {
+            if (!type.dof_joints.empty()) joints[id] = type.dof_joints;
+        }
+    } catch (const InputError&) {
+    }
+    return joints;
+}
+
 // Every taught candidate carries these: a layout the registry does not have makes datasets `validate` refuses.
 void check_against_registry(Reader& r, const YAML::Node& tool, const ToolConfig& c) {
     if (!tool) return;
@@ -294,7 +308,7 @@ DaemonConfig load_daemon_config(const std::filesystem::path& given, const plugin
 
     c.gui.object_model = c.object_model;
     if (const YAML::Node gui = r.map(root, "gui", "gui", false)) {
-        r.only(gui, "gui", {"object_model", "object_scale", "gripper", "robot"});
+        r.only(gui, "gui", {"object_model", "object_scale", "gripper", "robot", "gripper_urdf", "gripper_urdf_tcp"});
         const auto existing = [&](const char* name) {
             const std::filesystem::path path = r.path(r.text(gui, name, std::string("gui/") + name, false));
             if (!path.empty() && !std::filesystem::is_regular_file(path)) {
@@ -306,7 +320,17 @@ DaemonConfig load_daemon_config(const std::filesystem::path& given, const plugin
         c.gui.object_scale = r.number(gui, "object_scale", "gui/object_scale", 1.0, 1e-6, 1e6);
         c.gui.gripper = existing("gripper");
         c.gui.robot = existing("robot");
+        c.gui.gripper_urdf = existing("gripper_urdf");
+        if (gui["gripper_urdf_tcp"]) {
+            const std::vector<double> tcp = r.numbers(gui, "gripper_urdf_tcp", "gui/gripper_urdf_tcp");
+            if (tcp.size() != 7) {
+                r.error(gui["gripper_urdf_tcp"], "gui/gripper_urdf_tcp", "expected [x, y, z, qx, qy, qz, qw]");
+            } else {
+                std::copy(tcp.begin(), tcp.end(), c.gui.gripper_urdf_tcp.begin());
+            }
+        }
     }
+    c.gui.dof_joints = dof_joints_of_the_registry();
 
     const YAML::Node api = r.map(root, "api", "api", false);
     r.only(api, "api", {"address", "port", "token"});

@@ -44,7 +44,7 @@ private:
     }
 
     GripperType read_gripper(int id, const YAML::Node& node, const std::string& key) {
-        GripperType type{id, text(node, "name", key, true), text(node, "description", key, false), {}, false};
+        GripperType type{id, text(node, "name", key, true), text(node, "description", key, false), {}, false, {}};
         if (const YAML::Node parameters = node["parameters"]) {
             if (!parameters.IsSequence()) fail(parameters, key + "/parameters", "expected a list");
             for (std::size_t i = 0; i < parameters.size(); ++i) {
@@ -52,6 +52,15 @@ private:
                 if (!parameters[i].IsMap()) fail(parameters[i], item_key, "expected {name, unit}");
                 type.parameters.push_back(
                     {text(parameters[i], "name", item_key, true), text(parameters[i], "unit", item_key, false)});
+            }
+        }
+        if (const YAML::Node joints = node["dof_joints"]) {
+            if (!joints.IsSequence()) fail(joints, key + "/dof_joints", "expected a list of URDF joint names");
+            for (std::size_t i = 0; i < joints.size(); ++i) {
+                if (!joints[i].IsScalar() || joints[i].Scalar().empty()) {
+                    fail(joints[i], key + "/dof_joints/" + std::to_string(i), "expected a joint name");
+                }
+                type.dof_joints.push_back(joints[i].Scalar());
             }
         }
         if (const YAML::Node extra = node["extra_parameters"]) {

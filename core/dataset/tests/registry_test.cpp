@@ -26,6 +26,8 @@ TEST(Registry, TheShippedRegistryDescribesTheThesisGripper) {
     EXPECT_FALSE(registry.parameter_index(1, "nonsense"));
     ASSERT_NE(registry.method(2), nullptr);
     EXPECT_EQ(registry.method(2)->name, "mimic");
+    EXPECT_EQ(registry.gripper(1)->dof_joints, std::vector<std::string>{"finger_joint"});
+    EXPECT_TRUE(registry.gripper(3)->dof_joints.empty());
 }
 
 // The SDK's constants are what plugins write into candidates; they must say what the shipped file says.
@@ -103,6 +105,14 @@ TEST(Registry, ErrorsNameFileLineAndKey) {
     EXPECT_THROW(Registry::load(file), InputError);
     std::ofstream(file) << "grippers: {}\n";
     EXPECT_THROW(Registry::load(file), InputError);
+    std::ofstream(file) << "gripper_types:\n  1:\n    name: jaws\n    dof_joints: [finger_joint, {a: 1}]\n";
+    try {
+        Registry::load(file);
+        FAIL() << "accepted a joint that is not a name";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.diagnostics().at(0).key, "gripper_types/1/dof_joints/1");
+        EXPECT_EQ(e.diagnostics().at(0).location.line, 4);
+    }
 }
 
 }  // namespace

@@ -100,7 +100,8 @@ TEST(Pipeline, BadConfigsGetFileLineAndKey) {
         has(f + ":8:39: error: pipeline/1_DISTANCE_FILTER/abs_euclidean_distance_threshold: must be at least 0"));
     EXPECT_TRUE(
         has(f + ":9:3: error: pipeline/2_MAGIC_FILTER: no post-processing plugin named 'MAGIC_FILTER' (available: "));
-    EXPECT_TRUE(has("DISTANCE_FILTER, LOAD_CANDIDATES, OBJ_ANGLE_TWIN, TCP_ANGLE_TWIN)"));
+    EXPECT_TRUE(
+        has("DISTANCE_FILTER, LOAD_CANDIDATES, OBJ_ANGLE_TWIN, TCP_ANGLE_TWIN, VIEWER, GRASPIT_VIEWER, RVIZ_VIEWER)"));
     EXPECT_TRUE(has(f + ":10:") && has("pipeline/3_TCP_ANGLE_TWIN/Rq: unknown key"));
     EXPECT_TRUE(has(f + ":11:3: error: pipeline/x_OOPS: a step is named <order>_<METHOD>"));
     EXPECT_TRUE(has(f + ":12:3: error: pipeline/1_TCP_ANGLE_TWIN: order 1 is already used by 1_DISTANCE_FILTER"));

@@ -68,6 +68,21 @@ EvaluationByCandidate load_evaluation_report(const std::filesystem::path& file) 
     return by_id;
 }
 
+// A file of the gripper's URDF package, by its path inside it; anything that resolves outside the package (through
+// "..", an absolute path or a link) is a 404, as a file that is not there.
+ApiResponse ViewerEndpoints::package_file(const std::string& relative) const {
+    std::error_code error;
+    const std::filesystem::path root =
+        std::filesystem::canonical(scene_.gripper_urdf.parent_path().parent_path(), error);
+    const std::filesystem::path wanted = std::filesystem::weakly_canonical(root / relative, error);
+    const auto [end, where] = std::mismatch(root.begin(), root.end(), wanted.begin(), wanted.end());
+    if (error || relative.empty() || relative.front() == '/' || end != root.end() ||
+        !std::filesystem::is_regular_file(wanted)) {
+        return api_error(404, "the gripper's package has no " + relative, "path");
+    }
+    return file_response(wanted, "application/octet-stream");
+}
+
 ViewerEndpoints::ViewerEndpoints(ViewerScene scene, EvaluationByCandidate evaluation) :
     scene_(std::move(scene)), evaluation_(std::move(evaluation)) {
     if (!scene_.gripper.empty()) {
@@ -76,7 +91,7 @@ ViewerEndpoints::ViewerEndpoints(ViewerScene scene, EvaluationByCandidate evalua
             throw InputError({{Severity::error, {scene_.gripper, 1, 1}, "", "a gripper description is a map"}});
         }
     }
-    for (const auto* model : {&scene_.object_model, &scene_.robot}) {
+    for (const auto* model : {&scene_.object_model, &scene_.robot, &scene_.gripper_urdf}) {
         if (!model->empty() && !std::filesystem::is_regular_file(*model)) {
             throw InputError({{Severity::error, {*model, 0, 0}, "", "no such file"}});
         }
@@ -100,7 +115,25 @@ std::optional<ApiResponse> ViewerEndpoints::answer(const std::string& method, co
         if (!scene_.robot.empty()) {
             body["robot"] = {{"url", "/scene/robot"}, {"file", scene_.robot.filename().string()}};
         }
+        body["gripper_urdf"] = nullptr;
+        if (!scene_.gripper_urdf.empty()) {
+            const auto& t = scene_.gripper_urdf_tcp;
+            body["gripper_urdf"] = {
+                {"url", "/scene/gripper_urdf"},
+                {"package_url", "/scene/gripper_package/"},
+                {"file", scene_.gripper_urdf.filename().string()},
+                {"tcp", {{"position", {t[0], t[1], t[2]}}, {"orientation", {t[3], t[4], t[5], t[6]}}}}};
+        }
+        json joints = json::object();
+        for (const auto& [type, names] : scene_.dof_joints) joints[std::to_string(type)] = names;
+        body["dof_joints"] = std::move(joints);
         return ApiResponse{200, std::move(body)};
+    }
+    if (path == "/scene/gripper_urdf" && !scene_.gripper_urdf.empty()) {
+        return file_response(scene_.gripper_urdf, "application/xml");
+    }
+    if (path.rfind("/scene/gripper_package/", 0) == 0 && !scene_.gripper_urdf.empty()) {
+        return package_file(path.substr(23));
     }
     if (path == "/scene/object_model" && !scene_.object_model.empty()) {
         return file_response(scene_.object_model, "application/octet-stream");

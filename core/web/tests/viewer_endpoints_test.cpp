@@ -13,6 +13,14 @@ using grasp::web::ViewerEndpoints;
 using nlohmann::json;
 namespace fs = std::filesystem;
 
+grasp::web::ViewerScene scene(fs::path model, double scale, fs::path gripper) {
+    grasp::web::ViewerScene s;
+    s.object_model = std::move(model);
+    s.object_scale = scale;
+    s.gripper = std::move(gripper);
+    return s;
+}
+
 class Viewer : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -39,7 +47,7 @@ protected:
 };
 
 TEST_F(Viewer, TheSceneNamesTheConfiguredFilesAndServesOnlyThem) {
-    const ViewerEndpoints viewer({dir / "part.stl", 0.001, dir / "gripper.yaml", {}});
+    const ViewerEndpoints viewer(scene(dir / "part.stl", 0.001, dir / "gripper.yaml"));
     const auto scene = viewer.answer("GET", "/scene", datasets);
     ASSERT_TRUE(scene);
     EXPECT_EQ(scene->body["object_model"]["format"], "stl");
@@ -54,6 +62,32 @@ TEST_F(Viewer, TheSceneNamesTheConfiguredFilesAndServesOnlyThem) {
     EXPECT_EQ(viewer.answer("POST", "/scene", datasets)->status, 405u);
     EXPECT_FALSE(viewer.answer("GET", "/status", datasets)) << "not the viewer's to answer";
     EXPECT_FALSE(viewer.answer("POST", "/datasets", datasets)) << "graspd's pre-load";
+}
+
+// A URDF's meshes come from its package (the folder above the URDF's), and from nowhere else.
+TEST_F(Viewer, TheGrippersUrdfAndItsPackagesFilesAreServedAndNothingOutsideIt) {
+    fs::create_directories(dir / "pkg" / "urdf");
+    fs::create_directories(dir / "pkg" / "meshes");
+    write("pkg/urdf/jaws.urdf", "<robot name='jaws'/>");
+    write("pkg/meshes/finger.stl", "solid finger\n");
+    write("secret.txt", "not for the GUI");
+    fs::create_symlink(dir / "secret.txt", dir / "pkg" / "meshes" / "link.stl");
+    grasp::web::ViewerScene s;
+    s.gripper_urdf = dir / "pkg" / "urdf" / "jaws.urdf";
+    s.gripper_urdf_tcp = {0, 0, 0.2, 0, 0, 0.7071067811865476, 0.7071067811865476};
+    s.dof_joints = {{1, {"finger_joint"}}};
+    const ViewerEndpoints viewer(s);
+    const auto described = viewer.answer("GET", "/scene", datasets)->body;
+    EXPECT_EQ(described["gripper_urdf"]["package_url"], "/scene/gripper_package/");
+    EXPECT_EQ(described["gripper_urdf"]["tcp"]["position"], json::parse("[0, 0, 0.2]"));
+    EXPECT_EQ(described["dof_joints"], json::parse(R"({"1": ["finger_joint"]})"));
+    EXPECT_EQ(viewer.answer("GET", "/scene/gripper_urdf", datasets)->raw_body, "<robot name='jaws'/>");
+    EXPECT_EQ(viewer.answer("GET", "/scene/gripper_package/meshes/finger.stl", datasets)->raw_body, "solid finger\n");
+    for (const char* outside :
+         {"/scene/gripper_package/../secret.txt", "/scene/gripper_package/meshes/link.stl",
+          "/scene/gripper_package//etc/passwd", "/scene/gripper_package/meshes/none.stl", "/scene/gripper_package/"}) {
+        EXPECT_EQ(viewer.answer("GET", outside, datasets)->status, 404u) << outside;
+    }
 }
 
 TEST_F(Viewer, ADatasetComesAsJsonWithItsExtrasAndItsEvaluation) {
@@ -84,9 +118,9 @@ TEST_F(Viewer, BadInputIsRefusedNamingTheFile) {
     } catch (const grasp::InputError& e) {
         EXPECT_NE(std::string(e.what()).find("broken.json"), std::string::npos) << e.what();
     }
-    EXPECT_THROW(ViewerEndpoints({dir / "missing.stl", 1.0, {}, {}}), grasp::InputError);
+    EXPECT_THROW(ViewerEndpoints(scene(dir / "missing.stl", 1.0, {})), grasp::InputError);
     write("list.yaml", "[1, 2]\n");
-    EXPECT_THROW(ViewerEndpoints({{}, 1.0, dir / "list.yaml", {}}), grasp::InputError);
+    EXPECT_THROW(ViewerEndpoints(scene({}, 1.0, dir / "list.yaml")), grasp::InputError);
 }
 
 }  // namespace

@@ -118,11 +118,18 @@ await run([
   ['the dataset viewer shows a pre-loaded dataset, and a click shows a candidate\'s fields', async () => {
     await tab('dataset');
     await page.selectOption('#dataset-name', 'bracket');
-    await until('the bracket\'s candidates', async () => Number(await page.getAttribute('#dataset-count', 'data-shown')) > 0, 10000);
+    const preloaded = JSON.parse(await (await fetch(new URL('/datasets/bracket', url))).text()).candidates.length;
+    await until('the bracket\'s candidates', async () => Number(await page.getAttribute('#dataset-count', 'data-shown')) === preloaded, 10000);
+    await page.waitForTimeout(500);
+    assert.equal(Number(await page.getAttribute('#dataset-count', 'data-shown')), preloaded, 'a slower load overwrote it');
     const point = await page.evaluate(() => window.grasp.viewer.screenPointOfCandidate(0));
     await page.mouse.click(point.x, point.y);
     await page.waitForSelector('#candidate-details pre');
-    assert.match(await page.textContent('#candidate-details'), /"position"/);
+    const fields = JSON.parse(await page.textContent('#candidate-details pre'));
+    assert.ok('position' in fields);
+    // The gripper's URDF is drawn there too, its finger joint at the candidate's DOF (the registry's dof_joints).
+    assert.deepEqual(fields.urdf_joints, { finger_joint: fields.dofs[0] });
+    assert.ok(await page.evaluate(() => !!window.grasp.viewer.objectFrame.getObjectByName('gripper URDF')));
     assert.equal(page.errors.length, 0, page.errors.join('\n'));
     assert.deepEqual(page.failures, ['PUT /localisation/tool 400'], 'only the refusal the test asked for');
     await screenshot(page, 'dataset');

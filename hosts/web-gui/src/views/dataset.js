@@ -4,6 +4,7 @@ import { call } from '../api.js';
 import { colour, valueOf } from '../colours.js';
 import { el, fieldsTable } from '../dom.js';
 import { taughtCandidates } from './teach.js';
+import { UrdfGripper } from '../urdf_gripper.js';
 
 const TAUGHT = '(taught in this session)';
 // Beyond this many, candidates are drawn as frames (Viewer3D's level of detail) unless asked otherwise: fewer on a
@@ -69,8 +70,12 @@ export const datasetView = {
       count.textContent = `${shown.length} of ${all.length} candidates shown`;
       count.dataset.shown = String(shown.length);
     };
+    let latest = 0;
     const load = async () => {
-      all = await candidatesOf(app, choose.value);
+      const asked = ++latest;
+      const loaded = await candidatesOf(app, choose.value);
+      if (asked !== latest) return; // another dataset was chosen meanwhile
+      all = loaded;
       const types = [...new Set(all.map((c) => c.method))].sort((a, b) => a - b);
       methods.replaceChildren(...types.map((t) => el('label', {},
         el('input', { type: 'checkbox', value: String(t), checked: true, onchange: draw }), ` method type ${t}`)));
@@ -78,10 +83,18 @@ export const datasetView = {
       draw();
       app.viewer.frameAll();
     };
+    // The picked candidate also gets the gripper's own URDF, when the scene has one.
+    const urdf = app.scene.gripper_urdf ? await UrdfGripper.load(app.scene.gripper_urdf, app.scene.dof_joints) : null;
     app.viewer.onPick = (index) => {
-      details.replaceChildren(fieldsTable(shown[index]));
+      const fields = { ...shown[index] };
+      if (urdf) {
+        fields.urdf_joints = urdf.place(shown[index]);
+        app.viewer.objectFrame.add(urdf.robot);
+      }
+      details.replaceChildren(fieldsTable(fields));
       details.dataset.id = shown[index].id;
     };
+    this.urdf = urdf;
     for (const input of [colourBy, low, high, idFilter, allGrippers]) input.addEventListener('change', draw);
     choose.addEventListener('change', load);
     const names = await datasetsOf(app);
@@ -93,6 +106,7 @@ export const datasetView = {
   },
   leave(app) {
     this.legend.remove();
+    if (this.urdf) app.viewer.objectFrame.remove(this.urdf.robot);
     app.viewer.onPick = () => {};
   },
 };

@@ -7,6 +7,7 @@ import { call, text } from '../api.js';
 import { colour } from '../colours.js';
 import { el, say, parsePose, poseText } from '../dom.js';
 import { poseMatrix } from '../grippers.js';
+import { UrdfGripper } from '../urdf_gripper.js';
 
 function table(headings, rows) {
   return el('table', {}, el('tr', {}, ...headings.map((h) => el('th', { text: h }))), ...rows);
@@ -17,7 +18,7 @@ function table(headings, rows) {
 async function loadRobot(url) {
   const loader = new URDFLoader();
   loader.parseVisual = false;
-  loader.loadMeshCb = (path, manager, done) => done(new THREE.Object3D());
+  loader.loadMeshCb = (path, manager, material, done) => done(new THREE.Object3D());
   return loader.parse(await text(url));
 }
 
@@ -81,6 +82,7 @@ export const selectView = {
       app.viewer.setObjectPose(object);
       app.viewer.setCandidates(ranked, colour(ranked, 'cost', app.costs).colours, { description: app.scene.gripper });
       if (ranked.length) app.viewer.highlight(0);
+      await this.placeGripper(app, ranked[0]);
       this.placeTcp(app, tcp);
       await this.placeRobot(app, answer.best);
       app.viewer.frameAll();
@@ -110,6 +112,16 @@ export const selectView = {
     app.viewer.extras.add(this.tcpMarker);
   },
 
+  // The gripper's own URDF at the best candidate, when the scene has one.
+  async placeGripper(app, best) {
+    if (!app.scene.gripper_urdf) return;
+    if (!this.gripper) this.gripper = await UrdfGripper.load(app.scene.gripper_urdf, app.scene.dof_joints);
+    app.viewer.objectFrame.remove(this.gripper.robot);
+    if (!best) return;
+    this.gripper.place(best);
+    app.viewer.objectFrame.add(this.gripper.robot);
+  },
+
   async placeRobot(app, best) {
     if (this.robotDrawing) app.viewer.extras.remove(this.robotDrawing);
     this.robotDrawing = null;
@@ -124,6 +136,7 @@ export const selectView = {
 
   leave(app) {
     for (const drawn of [this.tcpMarker, this.robotDrawing]) if (drawn) app.viewer.extras.remove(drawn);
+    if (this.gripper) app.viewer.objectFrame.remove(this.gripper.robot);
     this.tcpMarker = this.robotDrawing = null;
   },
 };

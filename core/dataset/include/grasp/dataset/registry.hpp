@@ -29,6 +29,9 @@ struct GripperType {
     std::string description;
     std::vector<GripperParameter> parameters;  // the layout of gripper/parameters, in order
     bool extra_parameters = false;             // whether trailing vendor-specific values may follow
+    // The URDF joint each of a candidate's DOFs sets, in order, for drawing the gripper from its URDF (the thesis'
+    // viewer requirement); joints that mimic these follow them.
+    std::vector<std::string> dof_joints;
 };
 
 class Registry {

@@ -35,11 +35,14 @@ public:
     // Reads the gripper description now, so that a bad one is an error at start; throws InputError.
     explicit ViewerEndpoints(ViewerScene scene, EvaluationByCandidate evaluation = {});
 
-    // GET /scene, /scene/object_model, /scene/robot, /datasets and /datasets/<name>; nothing for other paths.
+    // GET /scene, /scene/object_model, /scene/robot, /scene/gripper_urdf, /scene/gripper_package/<path>, /datasets
+    // and /datasets/<name>; nothing for other paths.
     std::optional<ApiResponse> answer(const std::string& method, const std::string& path,
                                       const NamedDatasets& datasets) const;
 
 private:
+    ApiResponse package_file(const std::string& relative) const;
+
     ViewerScene scene_;
     nlohmann::json gripper_;
     EvaluationByCandidate evaluation_;

@@ -1,7 +1,11 @@
 // The files the web GUI draws a scene from (graspd.yaml's gui section, or `grasp view`'s options).
 #pragma once
 
+#include <array>
 #include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
 
 namespace grasp::web {
 
@@ -10,6 +14,12 @@ struct ViewerScene {
     double object_scale = 1.0;           // model units to metres
     std::filesystem::path gripper;       // a gripper description (configs/grippers); empty: drawn from the dataset
     std::filesystem::path robot;         // a robot's URDF, for the selection view; empty: none
+    // The gripper's own URDF, drawn at a chosen candidate; its meshes are served from the URDF's package (the folder
+    // above the URDF's, as ROS lays packages out). `gripper_urdf_tcp` is the TCP in the URDF's root frame
+    // ([x, y, z, qx, qy, qz, qw]), `dof_joints` the registry's joints per gripper type.
+    std::filesystem::path gripper_urdf;
+    std::array<double, 7> gripper_urdf_tcp{0, 0, 0, 0, 0, 0, 1};
+    std::map<int, std::vector<std::string>> dof_joints;
 };
 
 }  // namespace grasp::web
