@@ -87,9 +87,33 @@ TEST_F(DaemonConfig, TheExampleInTheApiPageIsAccepted) {
         if (in_block) example += line + "\n";
     }
     ASSERT_NE(example.find("gripper_parameters"), std::string::npos) << "docs/api.md has no configuration example";
-    write(folder.path() / "cascade.yaml", "");  // the files it names; their content is read when graspd starts
-    write(folder.path() / "bracket.yaml", "");
+    // The files it names; their content is read when graspd starts.
+    for (const char* name :
+         {"cascade.yaml", "bracket.yaml", "bracket.stl", "grippers/robotiq_2f_140.yaml", "robots/ur5_with_gripper.urdf",
+          "grippers/urdf/robotiq_2f_140/urdf/robotiq_arg2f_140_model.urdf"}) {
+        fs::create_directories((folder.path() / name).parent_path());
+        write(folder.path() / name, "");
+    }
     EXPECT_EQ(refusal(config(example)), "accepted");
+}
+
+TEST_F(DaemonConfig, TheGuiSectionNamesFilesThatExistAndATcpOfSevenNumbers) {
+    write(folder.path() / "part.stl", "solid part\n");
+    const auto loaded = load_daemon_config(
+        config(valid + "gui:\n  object_model: part.stl\n  object_scale: 0.001\n  gripper_urdf: part.stl\n"
+                       "  gripper_urdf_tcp: [0, 0, 0.19, 0, 0, 0.70710678, 0.70710678]\n"),
+        localisers());
+    EXPECT_EQ(loaded.gui.object_model, folder.path() / "part.stl");
+    EXPECT_EQ(loaded.gui.object_scale, 0.001);
+    EXPECT_EQ(loaded.gui.gripper_urdf_tcp[2], 0.19);
+    EXPECT_EQ(loaded.gui.dof_joints.at(1), std::vector<std::string>{"finger_joint"}) << "from the registry";
+    EXPECT_EQ(refusal(config(valid + "gui:\n  robot: nowhere.urdf\n")),
+              (folder.path() / "graspd.yaml").string() +
+                  ":18:10: error: gui/robot: no such file: " + (folder.path() / "nowhere.urdf").string());
+    EXPECT_NE(refusal(config(valid + "gui:\n  gripper_urdf_tcp: [0, 0, 1]\n"))
+                  .find(":18:21: error: gui/gripper_urdf_tcp: expected [x, y, z, qx, qy, qz, qw]"),
+              std::string::npos);
+    EXPECT_NE(refusal(config(valid + "gui:\n  camera: on\n")).find("gui/camera: unknown key"), std::string::npos);
 }
 
 TEST_F(DaemonConfig, AnErrorNamesTheFileTheLineAndTheKey) {
