@@ -35,7 +35,8 @@ export class Viewer3D {
     this.camera.position.set(0.35, -0.45, 0.35);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.addEventListener('start', () => { this.moving = true; });
-    this.controls.addEventListener('end', () => { this.moving = false; });
+    this.controls.addEventListener('end', () => { this.moving = false; this.wake(); });
+    this.controls.addEventListener('change', () => this.wake());
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8893a0, 2.2));
     const sun = new THREE.DirectionalLight(0xffffff, 1.6);
     sun.position.set(1, -1, 2);
@@ -61,6 +62,7 @@ export class Viewer3D {
   }
 
   resize() {
+    this.wake();
     const { clientWidth: w, clientHeight: h } = this.container;
     if (w === 0 || h === 0) return;
     this.renderer.setSize(w, h, false);
@@ -68,7 +70,17 @@ export class Viewer3D {
     this.camera.updateProjectionMatrix();
   }
 
+  // Something changed or the camera moves: draw at the full frame rate for a second.
+  wake() {
+    this.awakeUntil = performance.now() + 1000;
+  }
+
   render() {
+    // An idle view is redrawn twice a second, not at the display's rate: on a CPU rasteriser (a cell PC without a
+    // GPU) a still view would otherwise keep a core busy.
+    const now = performance.now();
+    if (!this.moving && !this.autoRotate && now > (this.awakeUntil || 0) && now - (this.lastRender || 0) < 500) return;
+    this.lastRender = now;
     const ratio = this.software && (this.moving || this.autoRotate) ? this.fullPixelRatio / 2 : this.fullPixelRatio;
     if (ratio !== this.renderer.getPixelRatio()) {
       this.renderer.setPixelRatio(ratio);
@@ -122,6 +134,7 @@ export class Viewer3D {
   // and 10^4 overlapping grippers are unreadable anyway. `naive` draws one mesh per part and candidate: the simple
   // reference the frame-rate benchmark compares against.
   setCandidates(candidates, colours, { description = null, naive = false, axisLength = 0.015, detail = 'grippers' } = {}) {
+    this.wake();
     this.clearCandidates();
     this.candidates = candidates;
     if (candidates.length === 0) return;
@@ -245,6 +258,7 @@ export class Viewer3D {
     gizmo.attach(object);
     gizmo.setSize(0.8);
     gizmo.addEventListener('dragging-changed', (e) => { this.controls.enabled = !e.value; });
+    gizmo.addEventListener('change', () => this.wake());
     this.scene.add(gizmo.getHelper ? gizmo.getHelper() : gizmo);
     return gizmo;
   }

@@ -35,8 +35,9 @@ export async function launch() {
   });
 }
 
-// A page that records every console error and uncaught exception (`errors`) and every HTTP answer of 400 or more
-// (`failures`, "METHOD path status": Chromium logs each as a console error too, and a test provokes some on purpose).
+// A page that records every console error and uncaught exception (`errors`), every HTTP answer of 400 or more
+// (`failures`, "METHOD path status": Chromium logs each as a console error too, and a test provokes some on purpose)
+// and every URL it requested (`requested`).
 export async function open(browser, url, viewport = { width: 1280, height: 800 }) {
   const page = await browser.newPage({ viewport });
   page.errors = [];
@@ -48,8 +49,12 @@ export async function open(browser, url, viewport = { width: 1280, height: 800 }
     if (r.status() >= 400) page.failures.push(`${r.request().method()} ${new URL(r.url()).pathname} ${r.status()}`);
   });
   page.on('pageerror', (e) => page.errors.push(`exception: ${e.message}`));
-  await page.goto(url);
-  await page.waitForSelector('body[data-ready]', { timeout: 30000 });
+  page.requested = []; // every URL the page asked for, from its first request on
+  page.on('request', (r) => page.requested.push(r.url()));
+  // A software rasteriser on a loaded 2-core machine (the sanitizer run beside the other tests) is slow: be patient.
+  page.setDefaultTimeout(120000);
+  await page.goto(url, { timeout: 120000 });
+  await page.waitForSelector('body[data-ready]', { timeout: 120000 });
   const ready = await page.getAttribute('body', 'data-ready');
   if (ready !== 'true') throw new Error(`the GUI did not start: ${await page.textContent('#problem')}`);
   return page;

@@ -84,11 +84,8 @@ await run([
     assert.ok(share > 0.01, `only ${(share * 100).toFixed(2)} % of the canvas is painted`);
     assert.equal(offline.errors.length, 0, offline.errors.join('\n'));
     assert.deepEqual(offline.failures, []);
-    const requested = [];
-    offline.on('request', (r) => requested.push(r.url()));
-    await offline.reload();
-    await offline.waitForSelector('#dataset-count[data-shown]');
-    assert.deepEqual(requested.filter((u) => !u.startsWith('file:') && !u.startsWith('data:')), [], 'fetched from elsewhere');
+    const elsewhere = offline.requested.filter((u) => !u.startsWith('file:') && !u.startsWith('data:'));
+    assert.deepEqual(elsewhere, [], 'fetched from elsewhere');
     await screenshot(offline, 'viewer-step');
   }],
 ], async (failed) => {
