@@ -12,6 +12,8 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -68,9 +70,14 @@ std::string base64(const std::string& bytes) {
 }
 
 // Text placed inside <script> must not close it: "</" becomes "<\/", the same in JavaScript and in JSON strings.
-std::string inside_script(std::string text) {
-    for (std::size_t at = 0; (at = text.find("</", at)) != std::string::npos; at += 3) text.replace(at, 2, "<\\/");
-    return text;
+std::string inside_script(const std::string& text) {
+    std::string out;
+    out.reserve(text.size() + 16);
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        out += text[i];
+        if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/') out += '\\';
+    }
+    return out;
 }
 
 void replace_once(std::string& text, const std::string& what, const std::string& with, const fs::path& file) {
@@ -89,20 +96,50 @@ fs::path web_dir() {
     return fs::path(info.dli_fname).parent_path().parent_path().parent_path().parent_path() / "share" / "grasp" / "web";
 }
 
-json candidate_json(const grasp_candidate& c, std::size_t index) {
-    const auto& p = c.pose.position;
-    const auto& q = c.pose.orientation;
-    json out{
-        {"id", c.id ? std::string(c.id) : "candidate_" + std::to_string(index)},
-        {"method", c.method_type},
-        {"gripper", c.gripper_type},
-        {"parameters", std::vector<double>(c.gripper_parameters, c.gripper_parameters + c.gripper_parameter_count)},
-        {"dofs", std::vector<double>(c.dofs, c.dofs + c.dof_count)},
-        {"parent_frame_id", c.parent_frame_id ? c.parent_frame_id : ""},
-        {"position", {p[0], p[1], p[2]}},
-        {"orientation", {q[0], q[1], q[2], q[3]}}};
-    if (c.extra_json && *c.extra_json) out["extras"] = json::parse(c.extra_json, nullptr, false);
-    return out;
+// The candidates are written as JSON text directly, numbers in their shortest round-trip form: an object per
+// candidate would cost more than the rest of the page at 10^5 candidates.
+void append_number(std::string& out, double value) {
+    if (!std::isfinite(value)) {
+        out += "null";
+        return;
+    }
+    char digits[32];
+    const auto written = std::to_chars(digits, digits + sizeof digits, value);
+    out.append(digits, written.ptr);
+}
+
+void append_numbers(std::string& out, const double* values, std::size_t count) {
+    out += '[';
+    for (std::size_t i = 0; i < count; ++i) {
+        if (i > 0) out += ',';
+        append_number(out, values[i]);
+    }
+    out += ']';
+}
+
+// [{id, method, gripper, parameters, dofs, parent_frame_id, position, orientation, extras}, ...], the shape the
+// GUI's /datasets/NAME has.
+std::string candidates_json(const grasp::sdk::Candidates& candidates) {
+    std::string out = "[";
+    out.reserve(candidates.size() * 320);
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+        const grasp_candidate& c = candidates[i];
+        if (i > 0) out += ',';
+        out += "{\"id\":" + json(c.id ? std::string(c.id) : "candidate_" + std::to_string(i)).dump();
+        out += ",\"method\":" + std::to_string(c.method_type) + ",\"gripper\":" + std::to_string(c.gripper_type);
+        out += ",\"parameters\":";
+        append_numbers(out, c.gripper_parameters, c.gripper_parameter_count);
+        out += ",\"dofs\":";
+        append_numbers(out, c.dofs, c.dof_count);
+        out += ",\"parent_frame_id\":" + json(c.parent_frame_id ? c.parent_frame_id : "").dump();
+        out += ",\"position\":";
+        append_numbers(out, c.pose.position, 3);
+        out += ",\"orientation\":";
+        append_numbers(out, c.pose.orientation, 4);
+        if (c.extra_json && *c.extra_json) out += std::string(",\"extras\":") + c.extra_json;  // the host's JSON
+        out += '}';
+    }
+    return out + "]";
 }
 
 class Viewer : public grasp::sdk::PostprocessingPlugin {
@@ -145,18 +182,14 @@ public:
 
     void process(const grasp_dataset_view& input, const grasp::sdk::CandidateSink& output) override {
         const grasp::sdk::Candidates candidates(input.candidates);
-        json list = json::array();
-        for (std::size_t i = 0; i < candidates.size(); ++i) {
-            list.push_back(candidate_json(candidates[i], i));
-            output.emit(candidates[i], static_cast<int64_t>(i));
-        }
-        grasp::write_file_atomically(output_, page(std::move(list)));
+        for (std::size_t i = 0; i < candidates.size(); ++i) output.emit(candidates[i], static_cast<int64_t>(i));
+        grasp::write_file_atomically(output_, page(candidates_json(candidates)));
         host_.info("viewer page of " + std::to_string(candidates.size()) + " candidates: " + output_.string());
         if (open_) open_page();
     }
 
 private:
-    std::string page(json candidates) const {
+    std::string page(const std::string& candidates) const {
         const fs::path web = web_dir();
         const fs::path index = web / "index.html";
         if (!fs::is_regular_file(index)) {
@@ -164,7 +197,7 @@ private:
                                                               " missing): the viewer page needs it");
         }
         json scene{{"object_model", nullptr}, {"gripper", nullptr}, {"robot", nullptr}};
-        json embedded{{"scene", nullptr}, {"datasets", {{output_.stem().string(), std::move(candidates)}}}};
+        json embedded{{"scene", nullptr}};
         if (!object_file_.empty()) {
             std::string format = object_file_.extension().string().substr(1);
             std::transform(format.begin(), format.end(), format.begin(),
@@ -181,11 +214,14 @@ private:
                 grasp::config::yaml_to_json(grasp::config::load_yaml_file(gripper_file_), gripper_file_).json;
         }
         embedded["scene"] = std::move(scene);
+        std::string data = embedded.dump();
+        data.pop_back();  // the closing brace: the datasets follow
+        data += ",\"datasets\":{" + json(output_.stem().string()).dump() + ":" + candidates + "}}";
         std::string html = read_file(index);
         replace_once(html, "<link rel=\"stylesheet\" href=\"app.css\">",
                      "<style>" + read_file(web / "app.css") + "</style>", index);
         replace_once(html, "<script type=\"module\" src=\"app.js\"></script>",
-                     "<script type=\"application/json\" id=\"grasp-embedded\">" + inside_script(embedded.dump()) +
+                     "<script type=\"application/json\" id=\"grasp-embedded\">" + inside_script(data) +
                          "</script>\n  <script type=\"module\">" + inside_script(read_file(web / "app.js")) +
                          "</script>",
                      index);
