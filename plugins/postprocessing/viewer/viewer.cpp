@@ -70,22 +70,11 @@ std::string base64(const std::string& bytes) {
 }
 
 // Text placed inside <script> must not close it: "</" becomes "<\/", the same in JavaScript and in JSON strings.
-std::string inside_script(const std::string& text) {
-    std::string out;
-    out.reserve(text.size() + 16);
+void append_inside_script(std::string& out, const std::string& text) {
     for (std::size_t i = 0; i < text.size(); ++i) {
         out += text[i];
         if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/') out += '\\';
     }
-    return out;
-}
-
-void replace_once(std::string& text, const std::string& what, const std::string& with, const fs::path& file) {
-    const auto at = text.find(what);
-    if (at == std::string::npos) {
-        throw grasp::sdk::Error(GRASP_ERROR_INTERNAL, file.string() + " lacks '" + what + "': rebuild the web GUI");
-    }
-    text.replace(at, what.size(), with);
 }
 
 // The built GUI beside this plugin (<prefix>/lib/grasp/plugins → <prefix>/share/grasp/web), or GRASP_WEB_DIR.
@@ -216,16 +205,31 @@ private:
         embedded["scene"] = std::move(scene);
         std::string data = embedded.dump();
         data.pop_back();  // the closing brace: the datasets follow
-        data += ",\"datasets\":{" + json(output_.stem().string()).dump() + ":" + candidates + "}}";
-        std::string html = read_file(index);
-        replace_once(html, "<link rel=\"stylesheet\" href=\"app.css\">",
-                     "<style>" + read_file(web / "app.css") + "</style>", index);
-        replace_once(html, "<script type=\"module\" src=\"app.js\"></script>",
-                     "<script type=\"application/json\" id=\"grasp-embedded\">" + inside_script(data) +
-                         "</script>\n  <script type=\"module\">" + inside_script(read_file(web / "app.js")) +
-                         "</script>",
-                     index);
-        return html;
+        data += ",\"datasets\":{" + json(output_.stem().string()).dump() + ":";
+        // One page string, each piece appended once: a page of 10^5 candidates is tens of megabytes.
+        const std::string html = read_file(index);
+        const std::string style = "<link rel=\"stylesheet\" href=\"app.css\">";
+        const std::string script = "<script type=\"module\" src=\"app.js\"></script>";
+        const auto style_at = html.find(style);
+        const auto script_at = html.find(script);
+        if (style_at == std::string::npos || script_at == std::string::npos || script_at < style_at) {
+            throw grasp::sdk::Error(GRASP_ERROR_INTERNAL,
+                                    index.string() + " lacks the GUI's style and script: rebuild it");
+        }
+        const std::string app = read_file(web / "app.js");
+        std::string page;
+        page.reserve(html.size() + data.size() + candidates.size() + app.size() + 4096);
+        page.append(html, 0, style_at);
+        page += "<style>" + read_file(web / "app.css") + "</style>";
+        page.append(html, style_at + style.size(), script_at - style_at - style.size());
+        page += "<script type=\"application/json\" id=\"grasp-embedded\">";
+        append_inside_script(page, data);
+        append_inside_script(page, candidates);
+        page += "}}</script>\n  <script type=\"module\">";
+        append_inside_script(page, app);
+        page += "</script>";
+        page.append(html, script_at + script.size());
+        return page;
     }
 
     void open_page() const {
