@@ -71,10 +71,12 @@ std::string base64(const std::string& bytes) {
 
 // Text placed inside <script> must not close it: "</" becomes "<\/", the same in JavaScript and in JSON strings.
 void append_inside_script(std::string& out, const std::string& text) {
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        out += text[i];
-        if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/') out += '\\';
+    std::size_t from = 0;
+    for (std::size_t at; (at = text.find("</", from)) != std::string::npos; from = at + 1) {
+        out.append(text, from, at + 1 - from);
+        out += '\\';
     }
+    out.append(text, from);
 }
 
 // The built GUI beside this plugin (<prefix>/lib/grasp/plugins → <prefix>/share/grasp/web), or GRASP_WEB_DIR.
