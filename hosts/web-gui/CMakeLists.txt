@@ -25,7 +25,9 @@ if(GRASP_BUILD_TESTS)
         GRASP_SCREENSHOT_DIR=${PROJECT_BINARY_DIR}/screenshots)
     foreach(test demo_gui view_gui)
       add_test(NAME web_gui.${test} COMMAND ${GRASP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/${test}_test.mjs)
-      set_tests_properties(web_gui.${test} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
+      # RUN_SERIAL: the software rasteriser takes every core, and timing-bound tests beside it (the conformance
+      # suite's per-check timeouts) failed under the sanitizers.
+      set_tests_properties(web_gui.${test} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE
                                                       ENVIRONMENT "${browser_environment}")
     endforeach()
   else()
