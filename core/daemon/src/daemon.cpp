@@ -325,7 +325,8 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
                                                             {"fast_blink_ms", &timings.fast_blink_ms},
                                                             {"heartbeat_timeout_ms", &timings.heartbeat_timeout_ms},
                                                             {"debounce_ms", &timings.debounce_ms}};
-        for (const auto& [key, value] : body.items()) {
+        for (const auto& member : body.items()) {
+            const std::string& key = member.key();  // a name, not a structured binding: clang 14 cannot capture one
             if (std::none_of(std::begin(fields), std::end(fields), [&](const auto& f) { return key == f.first; })) {
                 return respond(api_error(400,
                                          "unknown member (known: hold_ms, slow_blink_ms, fast_blink_ms, "
