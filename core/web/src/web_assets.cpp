@@ -1,9 +1,8 @@
+#include <grasp/config/yaml_file.hpp>
 #include <grasp/web/web_assets.hpp>
 #include <grasp/util/installation.hpp>
 
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace grasp::web {
@@ -22,14 +21,6 @@ std::string content_type_of(const std::filesystem::path& file) {
     return found == types.end() ? "application/octet-stream" : found->second;
 }
 
-std::string read_all(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (!in && !in.eof()) throw std::runtime_error("cannot read the web GUI's " + file.string());
-    return text.str();
-}
-
 }  // namespace
 
 WebAssets WebAssets::load(const std::filesystem::path& dir) {
@@ -43,10 +34,10 @@ WebAssets WebAssets::load(const std::filesystem::path& dir) {
         if (!entry.is_regular_file()) continue;
         const std::string name = entry.path().filename().string();
         if (name == "SKIPPED") {
-            assets.missing_reason_ = "the web GUI was skipped at build time: " + read_all(entry.path());
+            assets.missing_reason_ = "the web GUI was skipped at build time: " + config::read_text_file(entry.path());
             continue;
         }
-        assets.assets_[name] = {content_type_of(entry.path()), read_all(entry.path())};
+        assets.assets_[name] = {content_type_of(entry.path()), config::read_text_file(entry.path())};
     }
     if (!assets.assets_.count("index.html")) {
         assets.assets_.clear();

@@ -16,8 +16,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 extern char** environ;
 
@@ -46,14 +44,6 @@ constexpr const char* schema = R"schema({
   },
   "additionalProperties": false
 })schema";
-
-std::string read_file(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw grasp::sdk::Error(GRASP_ERROR_IO, "cannot read " + file.string());
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 std::string base64(const std::string& bytes) {
     static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -197,7 +187,7 @@ private:
                                      {"format", format},
                                      {"scale", object_scale_},
                                      {"file", object_file_.filename().string()}};
-            embedded["object_model_base64"] = base64(read_file(object_file_));
+            embedded["object_model_base64"] = base64(grasp::config::read_text_file(object_file_));
         }
         const std::string extension = gripper_file_.extension().string();
         if (!gripper_file_.empty() && (extension == ".yaml" || extension == ".yml")) {
@@ -209,7 +199,7 @@ private:
         data.pop_back();  // the closing brace: the datasets follow
         data += ",\"datasets\":{" + json(output_.stem().string()).dump() + ":";
         // One page string, each piece appended once: a page of 10^5 candidates is tens of megabytes.
-        const std::string html = read_file(index);
+        const std::string html = grasp::config::read_text_file(index);
         const std::string style = "<link rel=\"stylesheet\" href=\"app.css\">";
         const std::string script = "<script type=\"module\" src=\"app.js\"></script>";
         const auto style_at = html.find(style);
@@ -218,11 +208,11 @@ private:
             throw grasp::sdk::Error(GRASP_ERROR_INTERNAL,
                                     index.string() + " lacks the GUI's style and script: rebuild it");
         }
-        const std::string app = read_file(web / "app.js");
+        const std::string app = grasp::config::read_text_file(web / "app.js");
         std::string page;
         page.reserve(html.size() + data.size() + candidates.size() + app.size() + 4096);
         page.append(html, 0, style_at);
-        page += "<style>" + read_file(web / "app.css") + "</style>";
+        page += "<style>" + grasp::config::read_text_file(web / "app.css") + "</style>";
         page.append(html, style_at + style.size(), script_at - style_at - style.size());
         page += "<script type=\"application/json\" id=\"grasp-embedded\">";
         append_inside_script(page, data);
