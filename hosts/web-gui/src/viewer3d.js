@@ -54,6 +54,7 @@ export class Viewer3D {
     this.picking = [];
     this.onPick = () => {};
     this.frames = 0;
+    this.frameWaiters = []; // resolved once a frame is drawn after nextFrame() was called
     this.autoRotate = false;
     this.pickOnClick();
     new ResizeObserver(() => this.resize()).observe(container);
@@ -75,6 +76,13 @@ export class Viewer3D {
     this.awakeUntil = performance.now() + 1000;
   }
 
+  // Resolves with the frame's number once a frame has been drawn that shows the scene as it is now: the renderer's
+  // own word that the canvas holds what was set, for screenshots and for tests that read pixels (never a delay).
+  nextFrame() {
+    this.wake();
+    return new Promise((resolve) => this.frameWaiters.push(resolve));
+  }
+
   render() {
     // An idle view is redrawn twice a second, not at the display's rate: on a CPU rasteriser (a cell PC without a
     // GPU) a still view would otherwise keep a core busy.
@@ -94,6 +102,9 @@ export class Viewer3D {
     this.controls.update();
     this.renderer.render(this.scene, this.camera);
     this.frames += 1;
+    const waiters = this.frameWaiters;
+    this.frameWaiters = [];
+    for (const resolve of waiters) resolve(this.frames);
   }
 
   // model: {url, format, scale} from GET /scene, or null.

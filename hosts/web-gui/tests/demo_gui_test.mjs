@@ -37,7 +37,6 @@ await run([
   }],
   ['the main window loads without console errors and draws the object', async () => {
     page = await open(browser, url);
-    await page.waitForTimeout(500);
     const share = await paintedShare(page);
     assert.ok(share > 0.01, `only ${(share * 100).toFixed(2)} % of the canvas is painted`);
     // The demo teaches once the page subscribes to the event stream, so the page knew of none at first.

@@ -62,13 +62,16 @@ export async function open(browser, url, viewport = { width: 1280, height: 800 }
 
 export async function screenshot(page, name) {
   if (!config.screenshots) return;
+  await page.evaluate(() => window.grasp.viewer.nextFrame());
   mkdirSync(config.screenshots, { recursive: true });
   await page.screenshot({ path: path.join(config.screenshots, `${name}.png`) });
 }
 
-// How much of the 3-D canvas is neither the clear colour nor empty: read back from the drawing buffer.
+// How much of the 3-D canvas is neither the clear colour nor empty: read back from the drawing buffer once the
+// renderer says it has drawn a frame of the scene as it is when this is called (however slow the rasteriser).
 export async function paintedShare(page) {
-  return page.evaluate(() => {
+  return page.evaluate(async () => {
+    await window.grasp.viewer.nextFrame();
     const source = document.querySelector('#viewport canvas');
     const copy = document.createElement('canvas');
     copy.width = source.width;
