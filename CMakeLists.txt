@@ -5,6 +5,7 @@ option(GRASP_BUILD_TESTS "Build the tests, test plugins and conformance fixtures
 option(GRASP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GRASP_WERROR "Treat warnings as errors" OFF)
 option(GRASP_FUZZ "Instrument everything for libFuzzer (clang) and add the fuzzers target (tests/fuzz)" OFF)
+option(GRASP_BUILD_BENCHMARKS "Build the benchmarks (bench/); the sanitizer tree, which runs none, leaves them out" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -36,6 +37,11 @@ if(GRASP_FUZZ)
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)  # as under GRASP_SANITIZE, below
 endif()
 if(GRASP_SANITIZE)
+  # The sanitizer tree finds faults; it is not measured. -O1 keeps ASan's reports exact and compiles faster than -O2,
+  # and line tables (-g1) are all a report's stack needs: full debug information for PCL's, Eigen's and Beast's
+  # templates was most of what this tree compiled, wrote and linked (docs/performance.md, "Build time").
+  set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (<regex>, std::function) once sanitizers
@@ -123,6 +129,8 @@ if(GRASP_BUILD_FIRMWARE)
 endif()
 if(GRASP_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(GRASP_BUILD_TESTS AND GRASP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 if(GRASP_BUILD_TESTS OR GRASP_FUZZ)

@@ -46,7 +46,7 @@ scripts/build.sh build
 begin_phase "test"
 ctest --test-dir build --parallel "$(nproc)" --timeout 900
 begin_phase "build under AddressSanitizer + UndefinedBehaviorSanitizer"
-scripts/build.sh build-asan -DGRASP_SANITIZE=ON
+scripts/build.sh build-asan -DGRASP_SANITIZE=ON -DGRASP_BUILD_BENCHMARKS=OFF
 begin_phase "test under AddressSanitizer + UndefinedBehaviorSanitizer"
 ctest --test-dir build-asan --parallel "$(nproc)" --timeout 900
 begin_phase "fuzz every reader of outside input (libFuzzer) from its corpus"
