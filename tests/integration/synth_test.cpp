@@ -77,7 +77,8 @@ TEST(Synth, AnUnboundedCandidateCountIsRefusedBeforeAnythingRuns) {
           "max_candidates: 99999999999\n");
     const ProcessResult r = harness::run_grasp({"synth", job.string()});
     EXPECT_NE(r.exit_code, 0);
-    EXPECT_NE(r.standard_error.find(":3:17: error: max_candidates: at most 10000000"), std::string::npos)
+    EXPECT_NE(r.standard_error.find(":3:17: error: max_candidates: must be from 1 to 10000000 (every candidate"),
+              std::string::npos)
         << r.standard_error;
 }
 
@@ -94,8 +95,9 @@ TEST(Synth, NonFiniteHugeAndNegativeNumbersAreRefusedForWhatTheyAre) {
         << r.standard_error;
     EXPECT_NE(r.standard_error.find(":4:14: error: min_quality: expected a finite number, not .nan"), std::string::npos)
         << r.standard_error;
-    EXPECT_NE(r.standard_error.find(":5:7: error: seed: expected an integer, not 1e23 (beyond 9223372036854775807)"),
-              std::string::npos)
+    EXPECT_NE(
+        r.standard_error.find(":5:7: error: seed: expected a whole number, not 1e23 (beyond 9223372036854775807)"),
+        std::string::npos)
         << r.standard_error;
     write(job, "plugin: surface_sampler\nmesh: scenes/support_bracket_table/support_bracket.stl\n");
     const ProcessResult negative = harness::run_grasp({"synth", job.string(), "--seed", "-1"});

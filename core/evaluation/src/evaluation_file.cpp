@@ -1,12 +1,35 @@
 #include <grasp/evaluation/evaluation_file.hpp>
 
-#include "yaml_section.hpp"
+#include <grasp/config/section.hpp>
+#include <grasp/config/yaml_file.hpp>
 
 #include <array>
+#include <cmath>
 #include <limits>
 #include <string>
 
 namespace grasp::evaluation {
+
+namespace fs = std::filesystem;
+using config::Section;
+
+namespace {
+
+// [x, y, z, qx, qy, qz, qw], in metres; the quaternion is normalised. Required.
+geometry::Pose pose(Section& section, const std::string& key) {
+    const YAML::Node value = section.take(key);
+    double v[7] = {};
+    bool ok = value && value.IsSequence() && value.size() == 7;
+    for (std::size_t i = 0; ok && i < 7; ++i) ok = config::parse_double(value[i], v[i]) && std::isfinite(v[i]);
+    const Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
+    if (!ok || !(q.norm() > 1e-9)) {
+        section.error(value, key, "expected [x, y, z, qx, qy, qz, qw] with a quaternion that is not zero");
+        return {};
+    }
+    return geometry::Pose{Eigen::Vector3d(v[0], v[1], v[2]), q.normalized()};
+}
+
+}  // namespace
 
 EvaluationFile read_evaluation_file(const fs::path& file, const std::vector<fs::path>& datasets_instead) {
     const YAML::Node root = config::load_yaml_file(file);
@@ -48,7 +71,7 @@ EvaluationFile read_evaluation_file(const fs::path& file, const std::vector<fs::
         }
     }
 
-    Section object = section(top, "object", "", file, diagnostics);
+    Section object = top.section("object");
     if (!object.valid()) top.error(root, "object", "is required: {mesh, mesh_scale, mass_kg}");
     e.mesh = object.valid() ? object.path("mesh", true) : fs::path();
     e.mesh_scale = object.number("mesh_scale", 1.0, 1e-6, 1000.0, "from 0.000001 to 1000 (model units to metres)");
@@ -91,33 +114,33 @@ EvaluationFile read_evaluation_file(const fs::path& file, const std::vector<fs::
     e.randomisation.friction_low = friction.first;
     e.randomisation.friction_high = friction.second;
 
-    Section noise = section(top, "pose_noise", "", file, diagnostics);
+    Section noise = top.section("pose_noise");
     e.randomisation.position_sigma_mm = noise.number("position_mm", 0.0, 0.0, 1000.0, "from 0 to 1000");
     e.randomisation.rotation_sigma_deg = noise.number("rotation_deg", 0.0, 0.0, 180.0, "from 0 to 180");
     noise.finish("position_mm, rotation_deg");
 
     Protocol& p = e.protocol;
-    Section holding = section(top, "holding", "", file, diagnostics);
+    Section holding = top.section("holding");
     p.lift_m = holding.number("lift_m", p.lift_m, 0.0, 10.0, "from 0 to 10 m");
     p.hold_s = holding.number("hold_s", p.hold_s, 0.01, 600.0, "from 0.01 to 600 s");
     p.max_slip_mm = holding.number("max_slip_mm", p.max_slip_mm, 0.01, 1000.0, "from 0.01 to 1000 mm");
     holding.finish("lift_m, hold_s, max_slip_mm");
-    Section handling = section(top, "handling", "", file, diagnostics);
+    Section handling = top.section("handling");
     p.rotation_deg = handling.number("rotation_deg", p.rotation_deg, 0.0, 180.0, "from 0 to 180");
     p.tug_g = handling.number("tug_g", p.tug_g, 0.0, 100.0, "from 0 to 100");
     p.tug_s = handling.number("tug_s", p.tug_s, 0.01, 60.0, "from 0.01 to 60 s");
     handling.finish("rotation_deg, tug_g, tug_s");
-    Section approach = section(top, "approach", "", file, diagnostics);
+    Section approach = top.section("approach");
     p.approach_distance_m = approach.number("distance_m", p.approach_distance_m, 0.001, 1.0, "from 0.001 to 1 m");
     approach.finish("distance_m");
     p.handling = e.last_stage == Phase::handling;
     p.holding = e.last_stage >= Phase::holding;
 
-    if (Section chosen = section(top, "selection", "", file, diagnostics); chosen.valid()) {
+    if (Section chosen = top.section("selection"); chosen.valid()) {
         SelectionRequest request;
         request.cascade = chosen.path("cascade", true);
-        request.object_in_world = chosen.pose("object_pose");
-        request.tcp_in_world = chosen.pose("tcp_pose");
+        request.object_in_world = pose(chosen, "object_pose");
+        request.tcp_in_world = pose(chosen, "tcp_pose");
         request.top = static_cast<std::size_t>(chosen.integer("top", 5, 1, 1000000));
         chosen.finish("cascade, object_pose, tcp_pose, top");
         e.selection = request;
@@ -139,7 +162,7 @@ EvaluationFile read_evaluation_file(const fs::path& file, const std::vector<fs::
     top.finish(
         "datasets, synthesis, object, gripper, support, stages, trials, seed, epsilon_floor, max_candidates, friction, "
         "pose_noise, holding, handling, approach, trial_logs, selection");
-    throw_in_file_order(diagnostics);
+    config::throw_in_file_order(diagnostics);
     for (const fs::path& log : logs) e.trial_logs.push_back(read_trial_log(log));  // each refuses with its own lines
     return e;
 }

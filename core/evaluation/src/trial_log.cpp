@@ -1,8 +1,12 @@
 #include <grasp/evaluation/trial_log.hpp>
 
-#include "yaml_section.hpp"
+#include <grasp/config/section.hpp>
+#include <grasp/config/yaml_file.hpp>
 
 namespace grasp::evaluation {
+
+namespace fs = std::filesystem;
+using config::Section;
 
 bool LoggedTrial::judged(Phase stage) const {
     return reached >= stage || (outcome != Outcome::success && phase_of(outcome) <= stage);
@@ -97,7 +101,7 @@ TrialLog read_trial_log(const fs::path& file) {
         }
     }
     top.finish("format, dataset, trials");
-    throw_in_file_order(diagnostics);
+    config::throw_in_file_order(diagnostics);
     return log;
 }
 

@@ -1,6 +1,7 @@
 #include <grasp/synthesis/synthesis_job.hpp>
 
 #include <grasp/config/plugin_config.hpp>
+#include <grasp/config/section.hpp>
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/plugins/candidate_views.hpp>
 #include <grasp/plugins/instance.hpp>
@@ -44,24 +45,12 @@ public:
             throw InputError(
                 {{Severity::error, config::location_of(root, file_), "", "expected a map (plugin, mesh, ...)"}});
         }
-        for (const auto& entry : root) {
-            const std::string key = entry.first.as<std::string>();
-            static const std::array<const char*, 9> known{
-                "plugin", "config", "mesh", "mesh_scale", "gripper", "max_candidates", "min_quality", "seed", "output"};
-            if (std::find(known.begin(), known.end(), key) == known.end()) {
-                error(entry.first, key,
-                      "is not a synthesis key (plugin, config, mesh, mesh_scale, gripper, "
-                      "max_candidates, min_quality, seed, output)");
-            }
-        }
-        read_plugin(root, job);
-        job.mesh = path(root, "mesh", true);
-        job.mesh_scale = number(root, "mesh_scale", 1.0);
-        if (!(job.mesh_scale >= min_mesh_scale && job.mesh_scale <= max_mesh_scale)) {
-            error(root["mesh_scale"], "mesh_scale",
-                  "must be from 0.000001 to 1000 (model units to metres: 0.001 for millimetres)");
-        }
-        if (const fs::path gripper = path(root, "gripper", false); !gripper.empty()) {
+        config::Section top(root, "", file_, diagnostics_, "synthesis");
+        read_plugin(top, job);
+        job.mesh = top.path("mesh", true);
+        job.mesh_scale = top.number("mesh_scale", 1.0, min_mesh_scale, max_mesh_scale,
+                                    "from 0.000001 to 1000 (model units to metres: 0.001 for millimetres)");
+        if (const fs::path gripper = top.path("gripper", false); !gripper.empty()) {
             try {
                 job.gripper = config::yaml_to_json(config::load_yaml_file(gripper), gripper).json;
             } catch (const InputError& e) {
@@ -69,101 +58,43 @@ public:
             }
         }
         job.max_candidates = static_cast<uint64_t>(
-            integer(root, "max_candidates", 1000, 1, max_candidates_limit,
-                    " (every candidate is held in memory and written as YAML, about 0.5 KB each)"));
-        job.min_quality = number(root, "min_quality", 0.0);
-        job.seed = static_cast<uint64_t>(integer(root, "seed", 1, 0));
-        const YAML::Node output = root["output"];
-        job.output = output && output.IsScalar() ? beside(output.Scalar())
-                                                 : file_.parent_path() / (file_.stem().string() + ".dataset.yaml");
+            top.integer("max_candidates", 1000, 1, max_candidates_limit,
+                        " (every candidate is held in memory and written as YAML, about 0.5 KB each)"));
+        job.min_quality = top.number("min_quality", 0.0, -std::numeric_limits<double>::max(),
+                                     std::numeric_limits<double>::max(), "finite");
+        job.seed = static_cast<uint64_t>(top.integer("seed", 1, 0));
+        const YAML::Node output = top.node()["output"];
+        const std::string named = top.text("output");
+        job.output = named.empty() ? file_.parent_path() / (file_.stem().string() + ".dataset.yaml")
+                                   : installation::beside_or_shipped(file_, named);
         if (const auto input = input_named_by(job, job.output)) {
-            error(output ? output : root, "output", "is the " + *input + ": writing it would overwrite it");
+            top.error(output, "output", "is the " + *input + ": writing it would overwrite it");
         }
-        if (has_errors(diagnostics_)) throw InputError(diagnostics_);
+        top.finish("plugin, config, mesh, mesh_scale, gripper, max_candidates, min_quality, seed, output");
+        config::throw_in_file_order(diagnostics_);
         return job;
     }
 
 private:
-    void read_plugin(const YAML::Node& root, Job& job) {
-        const YAML::Node name = root["plugin"];
+    void read_plugin(config::Section& top, Job& job) {
+        const YAML::Node name = top.take("plugin");
+        const YAML::Node config = top.take("config");
         if (!name || !name.IsScalar()) {
-            error(name ? name : root, "plugin", "expected the name of a synthesis plugin (grasp plugins list)");
+            top.error(name, "plugin", "expected the name of a synthesis plugin (grasp plugins list)");
             return;
         }
         const plugins::PluginDescription* found = catalog_.find(name.Scalar(), "synthesis");
         if (!found) {
-            error(name, "plugin", "no synthesis plugin is called '" + name.Scalar() + "' (grasp plugins list)");
+            top.error(name, "plugin", "no synthesis plugin is called '" + name.Scalar() + "' (grasp plugins list)");
             return;
         }
         job.plugin = *found;
-        const YAML::Node config = root["config"] ? root["config"] : YAML::Node(YAML::NodeType::Map);
         try {
-            job.config =
-                config::checked_plugin_config(config, file_, "config", nlohmann::json::parse(found->config_schema));
+            job.config = config::checked_plugin_config(config ? config : YAML::Node(YAML::NodeType::Map), file_,
+                                                       "config", nlohmann::json::parse(found->config_schema));
         } catch (const InputError& e) {
             diagnostics_.insert(diagnostics_.end(), e.diagnostics().begin(), e.diagnostics().end());
         }
-    }
-
-    fs::path beside(const std::string& text) const { return installation::beside_or_shipped(file_, text); }
-
-    fs::path path(const YAML::Node& root, const std::string& key, bool required) {
-        const YAML::Node node = root[key];
-        if (!node || node.IsNull()) {
-            if (required) error(root, key, "is required");
-            return {};
-        }
-        if (!node.IsScalar()) {
-            error(node, key, "expected a path");
-            return {};
-        }
-        const fs::path found = beside(node.Scalar());
-        std::error_code e;
-        if (!fs::is_regular_file(found, e)) {
-            error(node, key, "no such file: " + found.string());
-            return {};
-        }
-        return found;
-    }
-
-    double number(const YAML::Node& root, const std::string& key, double fallback) {
-        const YAML::Node node = root[key];
-        if (!node || node.IsNull()) return fallback;
-        double value = 0.0;
-        if (!config::parse_double(node, value)) {
-            error(node, key, "expected a number");
-        } else if (!std::isfinite(value)) {
-            error(node, key, "expected a finite number, not " + node.Scalar());
-        }
-        return value;
-    }
-
-    long long integer(const YAML::Node& root, const std::string& key, long long fallback, long long minimum,
-                      long long maximum = std::numeric_limits<long long>::max(), const char* why = "") {
-        const YAML::Node node = root[key];
-        if (!node || node.IsNull()) return fallback;
-        long long value = 0;
-        if (!config::parse_integer(node, value)) {
-            double number = 0.0;
-            const bool too_large = config::parse_double(node, number) && std::abs(number) >= 9.2e18;
-            error(node, key,
-                  "expected an integer, not " + node.Scalar() +
-                      (too_large ? " (beyond " + std::to_string(std::numeric_limits<long long>::max()) + ")" : ""));
-            return fallback;
-        }
-        if (value < minimum) {
-            error(node, key, "must be at least " + std::to_string(minimum));
-            return fallback;
-        }
-        if (value > maximum) {
-            error(node, key, "at most " + std::to_string(maximum) + why);
-            return fallback;
-        }
-        return value;
-    }
-
-    void error(const YAML::Node& node, const std::string& key, const std::string& message) {
-        diagnostics_.push_back({Severity::error, config::location_of(node, file_), key, message});
     }
 
     fs::path file_;

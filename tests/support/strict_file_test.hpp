@@ -1,5 +1,5 @@
-// The fixture of the tests of a strict file reader (the evaluation file, the trial log): one file in a temporary
-// folder, written from text, and what the reader says of it.
+// The fixture of the tests of a strict file reader (config::Section's users: evaluations, trial logs, synthesis
+// jobs): one file in a temporary folder, written from text, and what the reader says of it.
 #pragma once
 
 #include <grasp/util/diagnostic.hpp>

@@ -1,0 +1,70 @@
+// The strict reader every configuration file kind shares (evaluations, trial logs, synthesis jobs, ...): a mapping
+// read key by key, every key read ticked off, what is left over refused, every refusal naming the file, the line and
+// the key's path, and one wording per kind of error. Relative paths resolve beside the file, then among the shipped
+// configs, for every file kind alike.
+#pragma once
+
+#include <grasp/util/diagnostic.hpp>
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace grasp::config {
+
+class Section {
+public:
+    // `prefix` is the key path above this mapping ("object/"); `kind` names the file's keys in a refusal ("is not an
+    // evaluation key here"). The file and the diagnostics outlive the section.
+    Section(const YAML::Node& node, std::string prefix, const std::filesystem::path& file,
+            std::vector<Diagnostic>& diagnostics, std::string kind);
+
+    bool valid() const { return node_ && node_.IsMap(); }
+
+    // The value of `key` (a null node when absent), ticked off as read.
+    YAML::Node take(const std::string& key);
+
+    // Refuses the keys nobody took, and keys that are no names (`? [a, b]: c`); `known` lists the keys for the
+    // message.
+    void finish(const std::string& known);
+
+    // `range` words the bounds with their unit for the message ("from 0.01 to 600 s"); `why` follows it.
+    double number(const std::string& key, double fallback, double low, double high, const std::string& range,
+                  const std::string& why = "");
+    long long integer(const std::string& key, long long fallback, long long low,
+                      long long high = std::numeric_limits<long long>::max(), const std::string& why = "");
+    // A number, or [low, high] with low <= high, each in [minimum, maximum].
+    std::pair<double, double> range(const std::string& key, std::pair<double, double> fallback, double minimum,
+                                    double maximum, const std::string& what);
+    // Text; a mapping or list is refused.
+    std::string text(const std::string& key, const std::string& fallback = "");
+    // An existing file, beside this file or among the shipped configs; empty (and an error) when it is not there.
+    std::filesystem::path path(const std::string& key, bool required);
+    std::filesystem::path existing(const YAML::Node& at, const std::string& key, const std::string& text);
+    // A nested mapping, or an error when the key holds something else; its keys are refused as this file's kind.
+    Section section(const std::string& key);
+
+    void error(const YAML::Node& at, const std::string& key, const std::string& message);
+
+    const YAML::Node& node() const { return node_; }
+    const std::string& kind() const { return kind_; }
+    const std::filesystem::path& file() const { return file_; }
+    std::vector<Diagnostic>& diagnostics() { return diagnostics_; }
+
+private:
+    YAML::Node node_;
+    std::string prefix_;
+    const std::filesystem::path& file_;
+    std::vector<Diagnostic>& diagnostics_;
+    std::vector<std::string> taken_;
+    std::string kind_;
+};
+
+// Throws the errors, if any, sorted into the file's order.
+void throw_in_file_order(std::vector<Diagnostic>& diagnostics);
+
+}  // namespace grasp::config

@@ -1,0 +1,147 @@
+#include <grasp/config/section.hpp>
+#include <grasp/config/yaml_file.hpp>
+#include <grasp/util/installation.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+namespace grasp::config {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string with_article(const std::string& word) {
+    return (std::string("aeiou").find(word.front()) != std::string::npos ? "an " : "a ") + word;
+}
+
+}  // namespace
+
+Section::Section(const YAML::Node& node, std::string prefix, const fs::path& file, std::vector<Diagnostic>& diagnostics,
+                 std::string kind) :
+    node_(node), prefix_(std::move(prefix)), file_(file), diagnostics_(diagnostics), kind_(std::move(kind)) {}
+
+YAML::Node Section::take(const std::string& key) {
+    taken_.push_back(key);
+    return valid() ? node_[key] : YAML::Node();
+}
+
+void Section::finish(const std::string& known) {
+    if (!valid()) return;
+    for (const auto& entry : node_) {
+        if (!entry.first.IsScalar()) {  // YAML allows "? [a, b]: c"; no file of ours has such a key
+            error(entry.first, "", "expected a key's name, not a list or mapping as a key");
+            continue;
+        }
+        const std::string key = entry.first.Scalar();
+        if (std::find(taken_.begin(), taken_.end(), key) == taken_.end()) {
+            error(entry.first, key, "is not " + with_article(kind_) + " key here (" + known + ")");
+        }
+    }
+}
+
+double Section::number(const std::string& key, double fallback, double low, double high, const std::string& range,
+                       const std::string& why) {
+    const YAML::Node value = take(key);
+    if (!value || value.IsNull()) return fallback;
+    double number = 0.0;
+    if (!parse_double(value, number)) {
+        error(value, key, "expected a number");
+    } else if (!std::isfinite(number)) {
+        error(value, key, "expected a finite number, not " + value.Scalar());
+    } else if (!(number >= low && number <= high)) {
+        error(value, key, "must be " + range + why);
+    } else {
+        return number;
+    }
+    return fallback;
+}
+
+long long Section::integer(const std::string& key, long long fallback, long long low, long long high,
+                           const std::string& why) {
+    const YAML::Node value = take(key);
+    if (!value || value.IsNull()) return fallback;
+    long long number = 0;
+    if (!parse_integer(value, number)) {
+        double approximate = 0.0;
+        const bool too_large = parse_double(value, approximate) && std::abs(approximate) >= 9.2e18;
+        error(value, key,
+              "expected a whole number" + (value.IsScalar() ? ", not " + value.Scalar() : std::string()) +
+                  (too_large ? " (beyond " + std::to_string(std::numeric_limits<long long>::max()) + ")" : ""));
+    } else if (number < low || number > high) {
+        error(value, key, "must be from " + std::to_string(low) + " to " + std::to_string(high) + why);
+    } else {
+        return number;
+    }
+    return fallback;
+}
+
+std::pair<double, double> Section::range(const std::string& key, std::pair<double, double> fallback, double minimum,
+                                         double maximum, const std::string& what) {
+    const YAML::Node value = take(key);
+    if (!value || value.IsNull()) return fallback;
+    const auto read = [&](const YAML::Node& item, double& out) {
+        return parse_double(item, out) && std::isfinite(out) && out >= minimum && out <= maximum;
+    };
+    double low = 0.0, high = 0.0;
+    if (value.IsScalar() && read(value, low)) return {low, low};
+    if (value.IsSequence() && value.size() == 2 && read(value[0], low) && read(value[1], high) && low <= high) {
+        return {low, high};
+    }
+    error(value, key, "expected " + what + ", or [low, high] with low <= high");
+    return fallback;
+}
+
+std::string Section::text(const std::string& key, const std::string& fallback) {
+    const YAML::Node value = take(key);
+    if (!value || value.IsNull()) return fallback;
+    if (!value.IsScalar()) {
+        error(value, key, "expected text, not a list or mapping");
+        return fallback;
+    }
+    return value.Scalar();
+}
+
+fs::path Section::path(const std::string& key, bool required) {
+    const YAML::Node value = take(key);
+    if (!value || value.IsNull()) {
+        if (required) error(node_, key, "is required");
+        return {};
+    }
+    if (!value.IsScalar()) {
+        error(value, key, "expected a path");
+        return {};
+    }
+    return existing(value, key, value.Scalar());
+}
+
+fs::path Section::existing(const YAML::Node& at, const std::string& key, const std::string& text) {
+    const fs::path found = installation::beside_or_shipped(file_, text);
+    std::error_code e;
+    if (!fs::is_regular_file(found, e)) {
+        error(at, key, "no such file: " + found.string());
+        return {};
+    }
+    return found;
+}
+
+Section Section::section(const std::string& key) {
+    const YAML::Node value = take(key);
+    if (value && !value.IsNull() && !value.IsMap()) error(value, key, "expected a mapping");
+    return Section(value && value.IsMap() ? value : YAML::Node(), prefix_ + key + "/", file_, diagnostics_, kind_);
+}
+
+void Section::error(const YAML::Node& at, const std::string& key, const std::string& message) {
+    diagnostics_.push_back({Severity::error, location_of(at ? at : node_, file_), prefix_ + key, message});
+}
+
+void throw_in_file_order(std::vector<Diagnostic>& diagnostics) {
+    if (!has_errors(diagnostics)) return;
+    std::stable_sort(diagnostics.begin(), diagnostics.end(), [](const Diagnostic& a, const Diagnostic& b) {
+        return std::tie(a.location.line, a.location.column) < std::tie(b.location.line, b.location.column);
+    });
+    throw InputError(diagnostics);
+}
+
+}  // namespace grasp::config
