@@ -217,6 +217,19 @@ std::optional<std::size_t> Registry::parameter_index(int gripper_type, const std
     return std::nullopt;
 }
 
+std::optional<double> parameter(const Candidate& candidate, const Registry& registry, const std::string& name) {
+    const auto index = registry.parameter_index(candidate.gripper_type, name);
+    if (!index || *index >= candidate.gripper_parameters.size()) return std::nullopt;
+    return candidate.gripper_parameters[*index];
+}
+
+void set_parameter(Candidate& candidate, const Registry& registry, const std::string& name, double value) {
+    const auto index = registry.parameter_index(candidate.gripper_type, name);
+    if (!index) return;
+    if (candidate.gripper_parameters.size() <= *index) candidate.gripper_parameters.resize(*index + 1, 0.0);
+    candidate.gripper_parameters[*index] = value;
+}
+
 std::vector<Diagnostic> validate_against_registry(const Dataset& dataset, const Registry& registry) {
     std::vector<Diagnostic> diagnostics;
     for (const Candidate& c : dataset.candidates) {

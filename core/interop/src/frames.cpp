@@ -2,7 +2,6 @@
 
 #include <grasp/config/plugin_config.hpp>
 #include <grasp/config/yaml_file.hpp>
-#include <grasp/util/yaml_number.hpp>
 
 #include <cmath>
 
@@ -81,44 +80,6 @@ const dataset::FormatConvention& convention_of(Format format, const dataset::Reg
                            "the registry has no convention for this format (configs/registry.yaml has them all)"}});
     }
     return *convention;
-}
-
-std::optional<double> extra_number(const dataset::Candidate& candidate, const std::string& key) {
-    for (const dataset::ExtraKey& extra : candidate.extras) {
-        if (!extra.section.empty() || extra.key != key) continue;
-        double value = 0.0;
-        if (extra.value.IsScalar() && config::parse_double(extra.value, value)) return value;
-    }
-    return std::nullopt;
-}
-
-void set_extra_number(dataset::Candidate& candidate, const std::string& key, double value) {
-    YAML::Node number(yaml_number(value));
-    number.SetTag("?");  // a plain scalar, as the reader gives one: a number, not text
-    for (dataset::ExtraKey& extra : candidate.extras) {
-        if (extra.section.empty() && extra.key == key) {
-            extra.value = number;
-            return;
-        }
-    }
-    candidate.extras.push_back({"", key, number});
-}
-
-std::optional<double> quality_of(const dataset::Candidate& candidate) { return extra_number(candidate, "quality"); }
-
-std::optional<double> parameter(const dataset::Candidate& candidate, const dataset::Registry& registry,
-                                const std::string& name) {
-    const auto index = registry.parameter_index(candidate.gripper_type, name);
-    if (!index || *index >= candidate.gripper_parameters.size()) return std::nullopt;
-    return candidate.gripper_parameters[*index];
-}
-
-void set_parameter(dataset::Candidate& candidate, const dataset::Registry& registry, const std::string& name,
-                   double value) {
-    const auto index = registry.parameter_index(candidate.gripper_type, name);
-    if (!index) return;
-    if (candidate.gripper_parameters.size() <= *index) candidate.gripper_parameters.resize(*index + 1, 0.0);
-    candidate.gripper_parameters[*index] = value;
 }
 
 dataset::Candidate imported_candidate(std::size_t index, const ImportedGrasp& grasp, const Conversion& conversion) {

@@ -33,14 +33,11 @@ private:
 // The registry's convention for a format; throws InputError when a user's registry dropped it.
 const dataset::FormatConvention& convention_of(Format format, const dataset::Registry& registry);
 
-// A candidate's values that other formats hold, read by the registry's parameter names.
-std::optional<double> quality_of(const dataset::Candidate& candidate);
-std::optional<double> parameter(const dataset::Candidate& candidate, const dataset::Registry& registry,
-                                const std::string& name);
-void set_parameter(dataset::Candidate& candidate, const dataset::Registry& registry, const std::string& name,
-                   double value);
-void set_extra_number(dataset::Candidate& candidate, const std::string& key, double value);
-std::optional<double> extra_number(const dataset::Candidate& candidate, const std::string& key);
+using dataset::extra_number;
+using dataset::parameter;
+using dataset::quality_of;
+using dataset::set_extra_number;
+using dataset::set_parameter;
 
 // A candidate read from another format: the gripper's type, the TCP pose, a quality, and the parameters a parallel
 // jaw's description gives for the grasp and pre-grasp openings (each optional).

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,14 @@ struct Dataset {
 };
 
 std::string candidate_id(std::size_t index);
+
+// A candidate's own extra key (`width: 0.04`) as a number: a plain scalar that is a finite number, else nothing.
+std::optional<double> extra_number(const Candidate& candidate, const std::string& key);
+// Sets (or adds) the candidate's own extra key to a number, written as the dataset writer writes numbers.
+void set_extra_number(Candidate& candidate, const std::string& key, double value);
+// What a candidate's quality is wherever it is read (a viewer's colours, a conversion, a report): its `quality`
+// extra, which synthesis plugins that grade their candidates write.
+std::optional<double> quality_of(const Candidate& candidate);
 
 // Parses "candidate_<n>" (n without leading zeros); false for anything else.
 bool parse_candidate_id(const std::string& key, std::size_t& index);

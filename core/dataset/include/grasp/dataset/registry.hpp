@@ -80,6 +80,12 @@ private:
     std::map<std::string, FormatConvention> formats_;
 };
 
+// A candidate's gripper parameter by the registry's name for it ("pre_grasp_width"), whatever the type's layout;
+// nothing when the type has no such parameter or the candidate too few values. Code never indexes the list by slot.
+std::optional<double> parameter(const Candidate& candidate, const Registry& registry, const std::string& name);
+// Sets it, growing the list to the layout's slot (zeros before it); a type without the parameter is left as it is.
+void set_parameter(Candidate& candidate, const Registry& registry, const std::string& name, double value);
+
 // Checks a dataset's registry numbers and gripper parameter layouts.
 std::vector<Diagnostic> validate_against_registry(const Dataset& dataset, const Registry& registry);
 
