@@ -208,11 +208,12 @@ void add_evaluate_command(CLI::App& app, Globals& globals) {
         std::optional<std::vector<evaluation::Selected>> selected;
         if (file.selection) selected = run_selection(file, *catalog);
         const auto engine = physics::mujoco_engine();
+        const dataset::Registry registry = load_registry(globals);
         std::optional<evaluation::Report> report;
         try {
             const InterruptGuard interrupt;
             report = evaluation::evaluate(
-                file, *engine,
+                file, *engine, registry,
                 [&](std::size_t done, std::size_t total) {
                     if (done == 0 && !options->json) {
                         std::printf("evaluating %zu trials in %s\n", total, engine->name().c_str());

@@ -1,12 +1,10 @@
 #include <grasp/evaluation/evaluation.hpp>
 
-#include <grasp/config/plugin_config.hpp>
+#include <grasp/config/gripper_description.hpp>
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/dataset/io.hpp>
 #include <grasp/geometry/mesh_surface.hpp>
 #include <grasp/scene/scene_files.hpp>
-#include <grasp/sdk/parallel_jaw.hpp>
-#include <grasp/sdk/suction_cup.hpp>
 #include <grasp/util/diagnostic.hpp>
 
 #include <algorithm>
@@ -26,66 +24,28 @@ constexpr std::array<const char*, 4> rate_names{"GPSR", "GRSR", "GHSR", "HGSR"};
     throw InputError({{Severity::error, {file, 0, 0}, key, message}});
 }
 
-// The SDK's readers throw "key: message".
-template <typename Read>
-auto described(const fs::path& file, const nlohmann::json& json, const Read& read) {
-    try {
-        return read(json);
-    } catch (const std::invalid_argument& e) {
-        const std::string text = e.what();
-        const auto colon = text.find(": ");
-        refuse(file, colon == std::string::npos ? "" : text.substr(0, colon),
-               colon == std::string::npos ? text : text.substr(colon + 2));
-    }
-}
-
-physics::SuctionCup cup_of(const fs::path& file, const nlohmann::json& json) {
-    const sdk::SuctionCup cup = described(file, json, sdk::suction_cup_from_json);
-    physics::SuctionCup out;
-    out.lip_radius_m = cup.lip_length_m / 2.0;
-    if (cup.lip_width_m != cup.lip_length_m) out.lip_radius_y_m = cup.lip_width_m / 2.0;
-    out.cup_height_m = cup.cup_height_m;
-    out.body_radius_m = cup.body_radius_m;
-    out.compliance_m = cup.compliance_m;
-    out.vacuum_pa = 1000.0 * cup.vacuum_kpa;
-    return out;
-}
-
+// Physics' gripper, from the description as the hosts read it (config::read_gripper_description).
 physics::Gripper gripper_of(const fs::path& file) {
-    const nlohmann::json json = config::yaml_to_json(config::load_yaml_file(file), file).json;
-    if (json.is_object() && json.contains("gripper_type") &&
-        json["gripper_type"] == sdk::registry::gripper::suction_cup) {
-        return cup_of(file, json);
+    const config::GripperModel model = config::read_gripper_description(file);
+    if (const auto* cup = std::get_if<sdk::SuctionCup>(&model)) {
+        physics::SuctionCup out;
+        out.lip_radius_m = cup->lip_length_m / 2.0;
+        if (cup->lip_width_m != cup->lip_length_m) out.lip_radius_y_m = cup->lip_width_m / 2.0;
+        out.cup_height_m = cup->cup_height_m;
+        out.body_radius_m = cup->body_radius_m;
+        out.compliance_m = cup->compliance_m;
+        out.vacuum_pa = 1000.0 * cup->vacuum_kpa;
+        return out;
     }
-    const sdk::ParallelJaw jaw = described(file, json, sdk::parallel_jaw_from_json);
-    physics::ParallelJaw out;
-    out.max_opening_m = jaw.stroke_max_m;
-    out.pad_thickness_m = jaw.finger_thickness_m;
-    out.pad_width_m = jaw.finger_width_m;
-    out.pad_length_m = jaw.pad_length_m;
-    out.finger_length_m = jaw.finger_length_m;
-    out.palm_size_m = Eigen::Vector3d(jaw.palm_width_m, jaw.palm_depth_m, 0.02);
-    out.force_n = jaw.force_n;
-    out.closing_speed_mps = jaw.velocity_mps;
-    return out;
+    physics::ParallelJaw jaw;
+    static_cast<sdk::ParallelJaw&>(jaw) = std::get<sdk::ParallelJaw>(model);
+    return jaw;
 }
 
-std::optional<double> extra_number(const dataset::Candidate& candidate, const char* key) {
-    for (const dataset::ExtraKey& extra : candidate.extras) {
-        if (extra.section.empty() && extra.key == key && extra.value.IsScalar()) {
-            double value = 0.0;
-            if (config::parse_double(extra.value, value) && std::isfinite(value)) return value;
-        }
-    }
-    return std::nullopt;
-}
-
-// The grasp's opening: the dataset's `width`, else the gripper parameters' (registry layout: force, velocity,
-// pre-grasp width, grasp width, ...).
-std::optional<double> width_of(const dataset::Candidate& candidate) {
-    if (const auto width = extra_number(candidate, "width")) return width;
-    if (candidate.gripper_parameters.size() >= 4) return candidate.gripper_parameters[3];
-    return std::nullopt;
+// The grasp's opening: the dataset's `width`, else the gripper parameter the registry calls grasp_width.
+std::optional<double> width_of(const dataset::Candidate& candidate, const dataset::Registry& registry) {
+    if (const auto width = dataset::extra_number(candidate, "width")) return width;
+    return dataset::parameter(candidate, registry, "grasp_width");
 }
 
 std::vector<double> ranks(const std::vector<double>& values) {
@@ -118,28 +78,28 @@ std::optional<double> spearman(const std::vector<double>& a, const std::vector<d
 
 // The prediction stage: a jaw's grasp within its stroke and at or above the ε floor; a cup whose vacuum × area
 // carries the heaviest weight drawn (its seal is what the trials test).
-std::optional<Outcome> predicted_failure(const dataset::Candidate& candidate, std::optional<double> epsilon,
-                                         const physics::Gripper& gripper, const EvaluationFile& e, double heaviest_kg) {
+std::optional<Outcome> predicted_failure(const dataset::Candidate& candidate, const dataset::Registry& registry,
+                                         std::optional<double> epsilon, const physics::Gripper& gripper,
+                                         const EvaluationFile& e, double heaviest_kg) {
     if (const auto* cup = std::get_if<physics::SuctionCup>(&gripper)) {
         constexpr double gravity = 9.81;
         if (cup->holding_force_n() < heaviest_kg * gravity) return Outcome::vacuum_below_load;
         return std::nullopt;
     }
     const auto& jaw = std::get<physics::ParallelJaw>(gripper);
-    const std::optional<double> width = width_of(candidate);
-    if (width && *width > jaw.max_opening_m + 1e-9) return Outcome::outside_stroke;
+    const std::optional<double> width = width_of(candidate, registry);
+    if (width && *width > jaw.stroke_max_m + 1e-9) return Outcome::outside_stroke;
     if (e.epsilon_floor > 0.0 && (!epsilon || *epsilon < e.epsilon_floor)) return Outcome::below_epsilon_floor;
     return std::nullopt;
 }
 
-// A jaw starts at the candidate's pre-grasp width (the registry's parallel-jaw layout: force, velocity, pre-grasp
-// width, grasp width, ...), as a robot pre-shapes it.
-std::optional<double> pre_grasp_opening(const dataset::Candidate& candidate, const physics::Gripper& gripper) {
+// A jaw starts at the candidate's pre-grasp width (by the registry's name for it), as a robot pre-shapes it.
+std::optional<double> pre_grasp_opening(const dataset::Candidate& candidate, const dataset::Registry& registry,
+                                        const physics::Gripper& gripper) {
     const auto* jaw = std::get_if<physics::ParallelJaw>(&gripper);
-    if (!jaw || candidate.gripper_parameters.size() < 3 || !(candidate.gripper_parameters[2] > 0.0)) {
-        return std::nullopt;
-    }
-    return std::min(candidate.gripper_parameters[2], jaw->max_opening_m);
+    const std::optional<double> width = dataset::parameter(candidate, registry, "pre_grasp_width");
+    if (!jaw || !width || !(*width > 0.0)) return std::nullopt;
+    return std::min(*width, jaw->stroke_max_m);
 }
 
 bool passed(Outcome outcome, Phase stage) { return outcome == Outcome::success || phase_of(outcome) > stage; }
@@ -219,7 +179,7 @@ std::vector<std::size_t> chosen(const dataset::Dataset& dataset, const Evaluatio
 
 }  // namespace
 
-Report evaluate(const EvaluationFile& e, const physics::Engine& engine,
+Report evaluate(const EvaluationFile& e, const physics::Engine& engine, const dataset::Registry& registry,
                 const std::function<bool(std::size_t, std::size_t)>& progress, const std::vector<Selected>* selected) {
     if (selected && selected->size() != e.datasets.size()) {
         throw std::logic_error("a selection for each dataset, or none");
@@ -274,13 +234,13 @@ Report evaluate(const EvaluationFile& e, const physics::Engine& engine,
             }
             CandidateReport c;
             c.id = candidate.id;
-            c.epsilon = extra_number(candidate, "epsilon");
+            c.epsilon = dataset::extra_number(candidate, "epsilon");
             c.trials = e.trials;
             const std::optional<Outcome> refused =
-                predicted_failure(candidate, c.epsilon, setup.gripper, e, randomisation.mass_high_kg);
+                predicted_failure(candidate, registry, c.epsilon, setup.gripper, e, randomisation.mass_high_kg);
             c.predicted = !refused;
             setup.candidate_in_object = candidate.pose;
-            setup.pre_grasp_opening_m = pre_grasp_opening(candidate, setup.gripper);
+            setup.pre_grasp_opening_m = pre_grasp_opening(candidate, registry, setup.gripper);
             for (int t = 0; t < e.trials; ++t) {
                 Outcome outcome = refused.value_or(Outcome::success);
                 if (!refused && e.last_stage > Phase::prediction) {

@@ -49,10 +49,14 @@ double lowest_z(const physics::ObjectModel& object, const Pose& pose) {
 // MuJoCo never collides with the fixed support; the welded hand's palm is in the contact list now, so this is a
 // second, exact check beside it, kept until dropping it is measured not to change any outcome.
 bool palm_below(const physics::ParallelJaw& jaw, const Pose& tcp, double height) {
-    const double palm_z = jaw.pad_length_m / 2.0 - jaw.finger_length_m - jaw.palm_size_m.z() / 2.0;
     const Eigen::Isometry3d transform = tcp.isometry();
-    for (const Eigen::Vector3d& corner : box_corners(Eigen::Vector3d(0, 0, palm_z), jaw.palm_size_m / 2.0)) {
-        if ((transform * corner).z() < height) return true;
+    for (const sdk::GripperBox& box : sdk::boxes_of(jaw)) {
+        if (box.opens != 0) continue;
+        const Eigen::Vector3d centre(box.centre[0], box.centre[1], box.centre[2]);
+        for (const Eigen::Vector3d& corner :
+             box_corners(centre, Eigen::Vector3d(box.size[0], box.size[1], box.size[2]) / 2.0)) {
+            if ((transform * corner).z() < height) return true;
+        }
     }
     return false;
 }

@@ -70,36 +70,39 @@ void check(const ObjectModel& object) {
     if (!(object.mass_kg > 0.0)) throw std::invalid_argument("the object's mass is not positive");
 }
 
-// The fingers' stops are as stiff as contacts: MuJoCo's default lets a 20 N opening force push 7 mm past one.
+Eigen::Vector3d vector(const std::array<double, 3>& v) { return {v[0], v[1], v[2]}; }
+
+// A box of the description's at its place in the hand, or in a finger's body (which is at the finger's place at full
+// opening less its place at zero: the box's centre is its place in either).
+void box_geom(std::ostringstream& xml, const sdk::GripperBox& box, double mass_kg) {
+    xml << "<geom name=\"" << box.part << "\" type=\"box\" pos=\"" << triple(vector(box.centre)) << "\" size=\""
+        << triple(vector(box.size) / 2.0) << "\" mass=\"" << number(mass_kg) << "\"/>";
+}
+
+// A finger: a body that slides along x from fully open, carrying the description's boxes on its side. The stops are
+// as stiff as contacts: MuJoCo's default lets a 20 N opening force push 7 mm past one.
 void finger(std::ostringstream& xml, const ParallelJaw& jaw, bool left, double damping, double limit_time_constant_s) {
-    const double side = left ? -1.0 : 1.0;
-    const double x = side * (jaw.max_opening_m + jaw.pad_thickness_m) / 2.0;
+    const int side = left ? -1 : 1;
     const std::string name = left ? left_finger_body : right_finger_body;
-    xml << "<body name=\"" << name << "\" pos=\"" << number(x) << " 0 0\">"
+    xml << "<body name=\"" << name << "\" pos=\"" << number(side * jaw.stroke_max_m / 2.0) << " 0 0\">"
         << "<joint name=\"" << (left ? left_joint : right_joint) << "\" type=\"slide\" axis=\"" << number(-side)
-        << " 0 0\" limited=\"true\" range=\"0 " << number(jaw.max_opening_m / 2.0) << "\" damping=\"" << number(damping)
-        << "\" solreflimit=\"" << number(limit_time_constant_s) << " 1\"/>"
-        << "<geom name=\"" << name << "_pad\" type=\"box\" size=\"" << number(jaw.pad_thickness_m / 2.0) << " "
-        << number(jaw.pad_width_m / 2.0) << " " << number(jaw.pad_length_m / 2.0) << "\" mass=\""
-        << number(jaw.finger_mass_kg) << "\"/>";
-    // The link from the pad's back edge to the palm's face is half the pad's thickness, on its outer side: the pad
-    // stands proud of it, as on real fingers, so an object is held by the pads alone, about the TCP.
-    const double link = jaw.finger_length_m - jaw.pad_length_m;
-    if (link > 0.0) {
-        xml << "<geom name=\"" << name << "_link\" type=\"box\" pos=\"" << number(side * jaw.pad_thickness_m / 4.0)
-            << " 0 " << number(-(jaw.pad_length_m + link) / 2.0) << "\" size=\"" << number(jaw.pad_thickness_m / 4.0)
-            << " " << number(jaw.pad_width_m / 2.0) << " " << number(link / 2.0) << "\" mass=\""
-            << number(jaw.finger_mass_kg / 10.0) << "\"/>";
+        << " 0 0\" limited=\"true\" range=\"0 " << number(jaw.stroke_max_m / 2.0) << "\" damping=\"" << number(damping)
+        << "\" solreflimit=\"" << number(limit_time_constant_s) << " 1\"/>";
+    for (const sdk::GripperBox& box : sdk::boxes_of(jaw)) {
+        if (box.opens != side) continue;
+        const bool pad = box.part.rfind("pad", 0) == 0;
+        box_geom(xml, box, pad ? jaw.finger_mass_kg : jaw.finger_mass_kg / 10.0);
     }
     xml << "</body>";
 }
 
 void check(const ParallelJaw& jaw) {
-    if (!(jaw.max_opening_m > 0.0 && jaw.pad_thickness_m > 0.0 && jaw.pad_width_m > 0.0 && jaw.pad_length_m > 0.0 &&
-          jaw.finger_length_m >= jaw.pad_length_m && jaw.palm_size_m.minCoeff() > 0.0)) {
+    bool positive = jaw.stroke_max_m > 0.0 && jaw.finger_length_m >= jaw.pad_length_m;
+    for (const sdk::GripperBox& box : sdk::boxes_of(jaw)) positive = positive && vector(box.size).minCoeff() > 0.0;
+    if (!positive) {
         throw std::invalid_argument("the gripper has a size that is not positive, or fingers shorter than their pads");
     }
-    if (!(jaw.force_n > 0.0 && jaw.closing_speed_mps > 0.0 && jaw.finger_mass_kg > 0.0)) {
+    if (!(jaw.force_n > 0.0 && jaw.velocity_mps > 0.0 && jaw.finger_mass_kg > 0.0)) {
         throw std::invalid_argument("the gripper's force, closing speed and finger mass must be positive");
     }
 }
@@ -117,10 +120,10 @@ void check(const SuctionCup& cup) {
 
 // The palm and the two fingers, inside the hand's body; returns the actuators.
 std::string jaw_hand(std::ostringstream& xml, const ParallelJaw& jaw, const Recipe& recipe) {
-    const double palm_z = jaw.pad_length_m / 2.0 - jaw.finger_length_m - jaw.palm_size_m.z() / 2.0;
-    xml << "<geom name=\"palm\" type=\"box\" pos=\"0 0 " << number(palm_z) << "\" size=\""
-        << triple(jaw.palm_size_m / 2.0) << "\" mass=\"" << number(hand_mass_kg) << "\"/>";
-    const double damping = jaw.force_n / jaw.closing_speed_mps;
+    for (const sdk::GripperBox& box : sdk::boxes_of(jaw)) {
+        if (box.opens == 0) box_geom(xml, box, hand_mass_kg);
+    }
+    const double damping = jaw.force_n / jaw.velocity_mps;
     finger(xml, jaw, true, damping, recipe.contact_time_constant_s);
     finger(xml, jaw, false, damping, recipe.contact_time_constant_s);
     std::ostringstream actuators;

@@ -102,7 +102,7 @@ void apply(mjModel* model, const Scene& scene) {
     if (jaw && scene.opening_m) {
         // The fingers cannot open past the opening: each joint's lower limit is where it starts (MujocoSimulation).
         // A slide joint's qpos0 is its reference, not its start: moving it would move the finger's zero instead.
-        const double travel = std::clamp((jaw->max_opening_m - *scene.opening_m) / 2.0, 0.0, jaw->max_opening_m / 2.0);
+        const double travel = std::clamp((jaw->stroke_max_m - *scene.opening_m) / 2.0, 0.0, jaw->stroke_max_m / 2.0);
         for (const char* name : {mjcf::left_joint, mjcf::right_joint}) {
             model->jnt_range[2 * id_of(model, mjOBJ_JOINT, name)] = travel;
         }
@@ -121,7 +121,7 @@ public:
         object_ = id_of(model_.get(), mjOBJ_BODY, mjcf::object_body);
         hand_ = id_of(model_.get(), mjOBJ_BODY, mjcf::hand_body);
         if (const auto* jaw = std::get_if<ParallelJaw>(&scene.gripper)) {
-            max_opening_ = jaw->max_opening_m;
+            max_opening_ = jaw->stroke_max_m;
             for (const char* name : {mjcf::left_joint, mjcf::right_joint}) {  // at their lower limits: the opening
                 const int joint = id_of(model_.get(), mjOBJ_JOINT, name);
                 data_->qpos[model_->jnt_qposadr[joint]] = model_->jnt_range[2 * joint];

@@ -154,7 +154,7 @@ TEST(Physics, ContactsSayWhatTouchesWhat) {
     auto contacts = simulation->contacts();
     EXPECT_TRUE(contacts.object_on_support);
     EXPECT_FALSE(contacts.left_pad || contacts.right_pad || contacts.palm_on_object || contacts.gripper_on_support);
-    EXPECT_NEAR(simulation->opening_m(), std::get<ParallelJaw>(scene.gripper).max_opening_m, 1e-6)
+    EXPECT_NEAR(simulation->opening_m(), std::get<ParallelJaw>(scene.gripper).stroke_max_m, 1e-6)
         << "an idle gripper stays open";
 
     simulation->move_hand(grasp::geometry::Pose{Eigen::Vector3d::Zero(), scene.hand_in_world.orientation});

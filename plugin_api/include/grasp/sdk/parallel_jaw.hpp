@@ -7,15 +7,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace grasp::sdk {
 
-// The gripper in its TCP frame: x the closing axis, z the approach (towards the object), y = z × x. The TCP is the
-// centre of the pads, midway between the fingers; each finger is a box reaching `finger_length_m` back from the
-// pad's front edge to the palm's face, and the palm a box behind that face.
+// The gripper in its TCP frame, the one statement of its axes for synthesis, physics and the viewer: x the closing
+// axis, z the approach (towards the object), y = z × x. The TCP is the centre of the pads, midway between the
+// fingers; each finger reaches `finger_length_m` back from the pad's front edge to the palm's face, and the palm is a
+// box behind that face. The defaults are a Robotiq 2F-85's (configs/grippers/robotiq_2f_85.yaml), written only here.
 struct ParallelJaw {
     std::string name = "parallel jaw";
     int gripper_type = 1;  // the registry's parallel_two_finger (1) or pneumatic_two_finger (2)
@@ -23,10 +26,11 @@ struct ParallelJaw {
     double stroke_max_m = 0.085;
     double finger_length_m = 0.06;
     double finger_width_m = 0.022;      // along y
-    double finger_thickness_m = 0.008;  // along x
+    double finger_thickness_m = 0.010;  // along x
     double pad_length_m = 0.0375;       // along z, centred on the TCP
-    double palm_width_m = 0.13;         // along x
-    double palm_depth_m = 0.06;         // along y
+    double palm_width_m = 0.085;        // along x
+    double palm_depth_m = 0.075;        // along y
+    double palm_height_m = 0.02;        // along z, behind the palm's face
     double force_n = 125.0;
     double velocity_mps = 0.1;
     double grasping_model = 3.0;
@@ -79,9 +83,10 @@ inline ParallelJaw parallel_jaw_from_json(const nlohmann::json& json) {
     g.finger_thickness_m = finger.positive("thickness_m", g.finger_thickness_m);
     const GripperDescription pad = d.section("pad", {"length_m"});
     g.pad_length_m = pad.positive("length_m", g.pad_length_m);
-    const GripperDescription palm = d.section("palm", {"width_m", "depth_m"});
+    const GripperDescription palm = d.section("palm", {"width_m", "depth_m", "height_m"});
     g.palm_width_m = palm.positive("width_m", g.palm_width_m);
     g.palm_depth_m = palm.positive("depth_m", g.palm_depth_m);
+    g.palm_height_m = palm.positive("height_m", g.palm_height_m);
     if (g.pad_length_m > g.finger_length_m) pad.refuse("length_m", "longer than finger/length_m");
     g.force_n = d.positive("force_n", g.force_n);
     g.velocity_mps = d.positive("velocity_mps", g.velocity_mps);
@@ -101,6 +106,57 @@ inline ParallelJaw parallel_jaw_from_json(const nlohmann::json& json) {
         g.finger_joint = std::make_pair(j.at("open").get<double>(), j.at("closed").get<double>());
     }
     return g;
+}
+
+// One box of the gripper as physics collides it and the viewer draws it: in the TCP frame at zero opening; a
+// finger's boxes move `opens` × opening / 2 along x (`opens` is -1 or +1), the palm's (0) stay.
+struct GripperBox {
+    std::string part;  // "pad-", "link-", "pad+", "link+", "palm"
+    std::array<double, 3> centre{};
+    std::array<double, 3> size{};  // full extents along x, y, z
+    int opens = 0;
+};
+
+// Each finger is its pad and, from the pad's back edge to the palm's face, a link half the pad's thickness on its
+// outer side: the pad stands proud of it, as on real fingers, so an object is held by the pads alone.
+inline std::vector<GripperBox> boxes_of(const ParallelJaw& g) {
+    const double t = g.finger_thickness_m, link = g.finger_length_m - g.pad_length_m;
+    std::vector<GripperBox> boxes;
+    for (const int side : {-1, 1}) {
+        const std::string sign = side < 0 ? "-" : "+";
+        boxes.push_back({"pad" + sign, {side * t / 2.0, 0.0, 0.0}, {t, g.finger_width_m, g.pad_length_m}, side});
+        if (link > 0.0) {
+            boxes.push_back({"link" + sign,
+                             {side * 0.75 * t, 0.0, -(g.pad_length_m + link) / 2.0},
+                             {t / 2.0, g.finger_width_m, link},
+                             side});
+        }
+    }
+    boxes.push_back({"palm",
+                     {0.0, 0.0, g.pad_length_m / 2.0 - g.finger_length_m - g.palm_height_m / 2.0},
+                     {g.palm_width_m, g.palm_depth_m, g.palm_height_m},
+                     0});
+    return boxes;
+}
+
+// The description as read, every default applied, and the boxes it makes: what a viewer draws, so that it never
+// applies defaults of its own.
+inline nlohmann::json to_json(const ParallelJaw& g) {
+    nlohmann::json boxes = nlohmann::json::array();
+    for (const GripperBox& b : boxes_of(g)) {
+        boxes.push_back({{"part", b.part}, {"centre", b.centre}, {"size", b.size}, {"opens", b.opens}});
+    }
+    return {{"kind", "parallel_jaw"},
+            {"name", g.name},
+            {"gripper_type", g.gripper_type},
+            {"stroke_m", {g.stroke_min_m, g.stroke_max_m}},
+            {"finger",
+             {{"length_m", g.finger_length_m}, {"width_m", g.finger_width_m}, {"thickness_m", g.finger_thickness_m}}},
+            {"pad", {{"length_m", g.pad_length_m}}},
+            {"palm", {{"width_m", g.palm_width_m}, {"depth_m", g.palm_depth_m}, {"height_m", g.palm_height_m}}},
+            {"force_n", g.force_n},
+            {"velocity_mps", g.velocity_mps},
+            {"boxes", std::move(boxes)}};
 }
 
 }  // namespace grasp::sdk

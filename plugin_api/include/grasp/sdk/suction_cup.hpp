@@ -56,4 +56,17 @@ inline SuctionCup suction_cup_from_json(const nlohmann::json& json) {
     return cup;
 }
 
+// The description as read, every default applied: what a viewer draws, so that it never applies defaults of its own.
+inline nlohmann::json to_json(const SuctionCup& cup) {
+    return {{"kind", "suction_cup"},
+            {"name", cup.name},
+            {"gripper_type", registry::gripper::suction_cup},
+            {"lip", {{"length_m", cup.lip_length_m}, {"width_m", cup.lip_width_m}}},
+            {"compliance_m", cup.compliance_m},
+            {"cup_height_m", cup.cup_height_m},
+            {"body_radius_m", cup.body_radius_m},
+            {"vacuum_kpa", cup.vacuum_kpa},
+            {"approach_distance_m", cup.approach_distance_m}};
+}
+
 }  // namespace grasp::sdk

@@ -3,6 +3,7 @@
 // and the prediction times (docs/evaluation.md).
 #pragma once
 
+#include <grasp/dataset/registry.hpp>
 #include <grasp/evaluation/evaluation_file.hpp>
 
 #include <nlohmann/json.hpp>
@@ -102,7 +103,8 @@ struct Cancelled : std::runtime_error {
 // each with the draws it has in the whole dataset. An evaluation of a synthesis job needs its dataset made first
 // (`datasets`, as the host sets it). Throws InputError for a dataset, mesh or gripper that cannot be
 // read, naming the file (and the key).
-Report evaluate(const EvaluationFile& evaluation, const physics::Engine& engine,
+// Gripper parameters are read by the registry's names for them (grasp_width, pre_grasp_width), whatever the layout.
+Report evaluate(const EvaluationFile& evaluation, const physics::Engine& engine, const dataset::Registry& registry,
                 const std::function<bool(std::size_t, std::size_t)>& progress = {},
                 const std::vector<Selected>* selected = nullptr);
 

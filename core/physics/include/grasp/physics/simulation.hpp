@@ -5,6 +5,7 @@
 #pragma once
 
 #include <grasp/geometry/pose.hpp>
+#include <grasp/sdk/parallel_jaw.hpp>
 
 #include <Eigen/Core>
 
@@ -29,18 +30,9 @@ struct ObjectModel {
     double mass_kg = 0.1;
 };
 
-// A parallel-jaw gripper in its TCP frame (docs/domain.md): the origin is the centre between the pads, x the closing
-// axis, z the approach (out of the fingers, towards the object). The pads' centres lie on the x axis; each finger
-// runs back from the pad's front edge to the palm, which lies behind it.
-struct ParallelJaw {
-    double max_opening_m = 0.085;
-    double pad_thickness_m = 0.010;  // along x
-    double pad_width_m = 0.022;      // along y
-    double pad_length_m = 0.0375;    // along z
-    double finger_length_m = 0.060;  // from the pad's front edge back to the palm's face
-    Eigen::Vector3d palm_size_m{0.085, 0.075, 0.02};
-    double force_n = 125.0;
-    double closing_speed_mps = 0.1;  // each finger's speed when closing on nothing: sets its damping
+// A parallel-jaw gripper as its description has it (sdk::ParallelJaw: the TCP frame, the sizes, the force, the
+// closing speed, and the boxes physics collides, sdk::boxes_of), with what physics alone needs.
+struct ParallelJaw : sdk::ParallelJaw {
     double finger_mass_kg = 0.05;
 };
 
