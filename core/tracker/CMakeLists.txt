@@ -2,7 +2,8 @@
 # tracker-sim.
 grasp_add_component(tracker
   SOURCES src/tracker_protocol.cpp
-  PUBLIC grasp_geometry nlohmann_json::nlohmann_json)
+  PUBLIC grasp_geometry nlohmann_json::nlohmann_json
+  PRIVATE grasp_util)
 if(GRASP_BUILD_TESTS)
   grasp_add_component_test(tracker SOURCES tests/tracker_protocol_test.cpp LINK grasp_test_support)
 endif()

@@ -1,7 +1,7 @@
 # What every component leans on: diagnostics with file:line:key, atomic writes, file texts, the logger set-up,
 # the process runners and where the installation lies.
 grasp_add_component(util
-  SOURCES src/atomic_file.cpp src/child_process.cpp src/diagnostic.cpp src/huge_pages.cpp src/installation.cpp
+  SOURCES src/atomic_file.cpp src/child_process.cpp src/diagnostic.cpp src/huge_pages.cpp src/installation.cpp src/json_text.cpp
           src/logging.cpp src/file_text.cpp src/process.cpp src/spawn.cpp src/utf8.cpp src/yaml_number.cpp
   PUBLIC spdlog::spdlog Boost::headers nlohmann_json::nlohmann_json
   PRIVATE Threads::Threads)

@@ -297,7 +297,9 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
     // An unsigned integer member in [0, maximum], or a 400 naming it.
     static std::optional<unsigned> small_number(const json& body, const char* key, unsigned maximum,
                                                 const Responder& respond) {
-        const json& value = body.contains(key) ? body[key] : json();
+        static const json absent;
+        const auto found = body.find(key);  // a reference, never a copy (a deep member cost the stack)
+        const json& value = found != body.end() ? *found : absent;
         if (!value.is_number_integer() || value.get<long long>() < 0 || value.get<long long>() > maximum) {
             respond(api_error(400, "expected an integer in 0.." + std::to_string(maximum), key));
             return std::nullopt;

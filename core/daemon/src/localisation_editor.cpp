@@ -53,7 +53,9 @@ ApiResponse LocalisationEditor::save(const std::string& name, const json& body) 
     const std::string plugin_name = body.value("plugin_name", "");
     const plugins::PluginDescription* plugin = catalog_.find(plugin_name, "localisation");
     if (plugin == nullptr) return api_error(400, "no localisation plugin named '" + plugin_name + "'", "plugin_name");
-    const json config = body.value("config", json::object());
+    static const json no_config = json::object();
+    const auto given = body.find("config");
+    const json& config = given != body.end() ? *given : no_config;
     if (!config.is_object()) return api_error(400, "expected the plugin's configuration as an object", "config");
     const auto violations = config::validate(config, json::parse(plugin->config_schema));
     if (!violations.empty()) {

@@ -8,6 +8,7 @@
 #include "json_fields.hpp"
 
 #include <grasp/config/yaml_file.hpp>
+#include <grasp/util/json_text.hpp>
 #include <grasp/util/atomic_file.hpp>
 
 namespace grasp::interop {
@@ -128,8 +129,10 @@ dataset::Dataset read_moveit_msgs(const std::filesystem::path& file, Format form
     config::LocatedJson located;
     if (format == Format::moveit_json) {
         const std::string text = config::read_text_file(file);
-        located.json = json::parse(text, nullptr, false);
-        if (located.json.is_discarded()) refuse(file, "", "not valid JSON");
+        std::string why;
+        std::optional<json> parsed = parse_json(text, &why);
+        if (!parsed) refuse(file, "", why);
+        located.json = std::move(*parsed);
     } else {
         located = config::yaml_to_json(config::load_yaml_file(file), file);
     }

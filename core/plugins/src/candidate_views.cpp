@@ -1,4 +1,5 @@
 #include <grasp/plugins/candidate_views.hpp>
+#include <grasp/util/json_text.hpp>
 
 #include <grasp/config/plugin_config.hpp>
 #include <grasp/util/yaml_number.hpp>
@@ -175,14 +176,15 @@ grasp_status CandidateCollector::add(const grasp_candidate& view, int64_t source
         candidate.extras = source.extras;
         candidate.source = source.source;
         if (view.extra_json != nullptr && !same_extras_as_source(view.extra_json, source_index)) {
-            const nlohmann::json extras = nlohmann::json::parse(view.extra_json, nullptr, false);
-            if (!extras.is_object()) return refuse("extra_json must be a JSON object");
-            candidate.extras = extras_from_json(extras);
+            const auto extras = parse_json(view.extra_json);
+            if (!extras || !extras->is_object())
+                return refuse("extra_json must be a JSON object, nested at most 64 deep");
+            candidate.extras = extras_from_json(*extras);
         }
     } else if (view.extra_json != nullptr && *view.extra_json != '\0' && std::strcmp(view.extra_json, "{}") != 0) {
-        const nlohmann::json extras = nlohmann::json::parse(view.extra_json, nullptr, false);
-        if (!extras.is_object()) return refuse("extra_json must be a JSON object");
-        candidate.extras = extras_from_json(extras);
+        const auto extras = parse_json(view.extra_json);
+        if (!extras || !extras->is_object()) return refuse("extra_json must be a JSON object, nested at most 64 deep");
+        candidate.extras = extras_from_json(*extras);
     }
     remember(index);
     candidates_.push_back(std::move(candidate));

@@ -1,4 +1,5 @@
 #include <grasp/plugins/catalog.hpp>
+#include <grasp/util/json_text.hpp>
 
 #include <grasp/util/installation.hpp>
 #include <grasp/util/process.hpp>
@@ -148,7 +149,10 @@ ProbeReport probe_in_child(const fs::path& path, std::chrono::duration<double> t
         return report;
     }
     try {
-        const nlohmann::json json = nlohmann::json::parse(result.standard_output);
+        std::string why;
+        const std::optional<nlohmann::json> parsed = parse_json(result.standard_output, &why);
+        if (!parsed) throw std::runtime_error(why);
+        const nlohmann::json& json = *parsed;
         if (json.contains("error")) report.error = json["error"].get<std::string>();
         for (const nlohmann::json& plugin : json.at("plugins")) report.plugins.push_back(description_from_json(plugin));
     } catch (const std::exception& e) {

@@ -1,4 +1,5 @@
 #include "grasp/tracker/tracker_protocol.hpp"
+#include <grasp/util/json_text.hpp>
 
 #include "grasp/geometry/pose_json.hpp"
 
@@ -99,9 +100,9 @@ std::string encode(const ErrorReply& m) {
 }
 
 json parse_line(const std::string& line) {
-    json m = json::parse(line, nullptr, false);
-    if (m.is_discarded() || !m.is_object()) throw ProtocolError("not a JSON object: " + line.substr(0, 80));
-    return m;
+    std::optional<json> m = parse_json(line);
+    if (!m || !m->is_object()) throw ProtocolError("not a JSON object: " + line.substr(0, 80));
+    return std::move(*m);
 }
 
 std::string type_of(const json& m) { return text(m, "type", "message"); }

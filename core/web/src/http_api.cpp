@@ -239,8 +239,10 @@ private:
         }
         nlohmann::json body = nlohmann::json::object();
         if (!request.body().empty()) {
-            body = nlohmann::json::parse(request.body(), nullptr, false);
-            if (body.is_discarded()) return reply(api_error(400, "the body is not valid JSON"), keep_alive);
+            std::string why;
+            std::optional<nlohmann::json> parsed = parse_json(request.body(), &why);
+            if (!parsed) return reply(api_error(400, "the body is " + why), keep_alive);
+            body = std::move(*parsed);
             if (!body.is_object()) return reply(api_error(400, "the body must be a JSON object"), keep_alive);
         }
         auto self = shared_from_this();

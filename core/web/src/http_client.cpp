@@ -1,3 +1,4 @@
+#include <grasp/util/json_text.hpp>
 #include <grasp/web/http_client.hpp>
 
 #include <boost/asio/connect.hpp>
@@ -25,7 +26,8 @@ HttpReply http_call(unsigned short port, const std::string& method, const std::s
     boost::beast::flat_buffer buffer;
     http::response<http::string_body> response;
     http::read(stream, buffer, response);
-    return {response.result_int(), nlohmann::json::parse(response.body(), nullptr, false)};
+    std::optional<nlohmann::json> answer = parse_json(response.body());
+    return {response.result_int(), answer ? std::move(*answer) : nlohmann::json(nlohmann::json::value_t::discarded)};
 }
 
 }  // namespace grasp::web

@@ -1,5 +1,6 @@
 #include <grasp/config/plugin_config.hpp>
 #include <grasp/config/yaml_file.hpp>
+#include <grasp/util/json_text.hpp>
 #include <grasp/web/viewer_endpoints.hpp>
 #include <grasp/geometry/pose_json.hpp>
 
@@ -47,11 +48,13 @@ json candidate_json(const dataset::Candidate& c) {
 }
 
 EvaluationByCandidate load_evaluation_report(const std::filesystem::path& file) {
-    const json report = json::parse(config::read_text_file(file), nullptr, false);
+    std::string why;
+    const std::optional<json> parsed = parse_json(config::read_text_file(file), &why);
     const auto refuse = [&](const std::string& what) {
         throw InputError({{Severity::error, {file, 1, 1}, "datasets", what}});
     };
-    if (report.is_discarded()) refuse("not JSON: expected the report of grasp evaluate --json");
+    if (!parsed) refuse(why + ": expected the report of grasp evaluate --json");
+    const json& report = *parsed;
     if (!report.is_object() || !report.contains("datasets") || !report["datasets"].is_array() ||
         report["datasets"].empty()) {
         refuse("expected an evaluation report (grasp evaluate --json) with at least one dataset");

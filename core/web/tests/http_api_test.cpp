@@ -99,6 +99,20 @@ TEST_F(Api, BodiesThatAreNotJsonObjectsAreRefusedBeforeTheHandler) {
     EXPECT_EQ(handler.calls, 0);
 }
 
+// 120,000 nested lists in 234 KB: nlohmann parses that, and a handler that copied a member (graspd's
+// /tool/configure did) recursed off the end of the stack. Refused at the parser, before any handler sees it.
+TEST_F(Api, ABodyNestedDeeperThanAnyRequestIsRefusedBeforeTheHandler) {
+    start();
+    const std::string deep = "{\"hold_ms\": " + std::string(120000, '[') + std::string(120000, ']') + "}";
+    const auto refused = http_call(port(), "POST", "/tool/configure", deep);
+    EXPECT_EQ(refused.status, 400u);
+    EXPECT_EQ(refused.body["error"], "the body is nested deeper than 64 levels");
+    EXPECT_EQ(handler.calls, 0);
+    const std::string fine = "{\"a\": " + std::string(63, '[') + std::string(63, ']') + "}";
+    EXPECT_EQ(http_call(port(), "POST", "/select", fine).status, 200u) << "64 levels are a request";
+    EXPECT_EQ(http_call(port(), "POST", "/select", R"({"text": "[[[[ in a string is no nesting"})").status, 200u);
+}
+
 TEST_F(Api, ABodyAnnouncedLargerThanOneMebibyteIsRefusedWithoutReadingIt) {
     start();
     asio::io_context client_io;

@@ -90,6 +90,18 @@ TEST_F(Viewer, TheGrippersUrdfAndItsPackagesFilesAreServedAndNothingOutsideIt) {
     }
 }
 
+// `grasp view --evaluation deep.json` ended in SIGSEGV: the report is refused at the parser, naming the file.
+TEST_F(Viewer, AReportNestedDeeperThanAnyReportIsRefusedByName) {
+    write("deep.json", "{\"datasets\": " + std::string(100000, '[') + std::string(100000, ']') + "}");
+    try {
+        grasp::web::load_evaluation_report(dir / "deep.json");
+        FAIL() << "accepted";
+    } catch (const grasp::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("nested deeper than 64 levels"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("deep.json"), std::string::npos) << e.what();
+    }
+}
+
 TEST_F(Viewer, ADatasetComesAsJsonWithItsExtrasAndItsEvaluation) {
     const ViewerEndpoints viewer({}, grasp::web::load_evaluation_report(dir / "report.json"));
     const auto list = viewer.answer("GET", "/datasets", datasets);
