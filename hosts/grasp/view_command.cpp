@@ -51,10 +51,7 @@ private:
 web::ViewerScene scene_of(const ViewOptions& options, const Globals& globals) {
     web::ViewerScene scene{options.mesh, options.mesh_scale, options.gripper, {}, options.gripper_urdf, {}, {}};
     std::copy(options.gripper_urdf_tcp.begin(), options.gripper_urdf_tcp.end(), scene.gripper_urdf_tcp.begin());
-    const dataset::Registry registry = load_registry(globals);
-    for (const auto& [id, type] : registry.grippers()) {
-        if (!type.dof_joints.empty()) scene.dof_joints[id] = type.dof_joints;
-    }
+    scene.registry = load_registry(globals);
     return scene;
 }
 

@@ -199,18 +199,14 @@ LocaliserConfig read_localiser(Reader& r, const YAML::Node& parent, const std::s
     return c;
 }
 
-// Which URDF joints each gripper type's DOFs set, for the GUI; none when the registry cannot be read (the tool's
-// check reports that).
-std::map<int, std::vector<std::string>> dof_joints_of_the_registry() {
-    std::map<int, std::vector<std::string>> joints;
+// The gripper types' layouts and DOF joints, for the GUI; none when the registry cannot be read (the tool's check
+// reports that).
+dataset::Registry registry_for_the_gui() {
     try {
-        const dataset::Registry registry = dataset::Registry::load(installation::configs_dir() / "registry.yaml");
-        for (const auto& [id, type] : registry.grippers()) {
-            if (!type.dof_joints.empty()) joints[id] = type.dof_joints;
-        }
+        return dataset::Registry::load(installation::configs_dir() / "registry.yaml");
     } catch (const InputError&) {
+        return {};
     }
-    return joints;
 }
 
 // Every taught candidate carries these: a layout the registry does not have makes datasets `validate` refuses.
@@ -330,7 +326,7 @@ DaemonConfig load_daemon_config(const std::filesystem::path& given, const plugin
             }
         }
     }
-    c.gui.dof_joints = dof_joints_of_the_registry();
+    c.gui.registry = registry_for_the_gui();
 
     const YAML::Node api = r.map(root, "api", "api", false);
     r.only(api, "api", {"address", "port", "token"});

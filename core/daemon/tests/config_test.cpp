@@ -106,7 +106,8 @@ TEST_F(DaemonConfig, TheGuiSectionNamesFilesThatExistAndATcpOfSevenNumbers) {
     EXPECT_EQ(loaded.gui.object_model, folder.path() / "part.stl");
     EXPECT_EQ(loaded.gui.object_scale, 0.001);
     EXPECT_EQ(loaded.gui.gripper_urdf_tcp[2], 0.19);
-    EXPECT_EQ(loaded.gui.dof_joints.at(1), std::vector<std::string>{"finger_joint"}) << "from the registry";
+    EXPECT_EQ(loaded.gui.registry.gripper(1)->dof_joints, std::vector<std::string>{"finger_joint"})
+        << "from the registry";
     EXPECT_EQ(refusal(config(valid + "gui:\n  robot: nowhere.urdf\n")),
               (folder.path() / "graspd.yaml").string() +
                   ":18:10: error: gui/robot: no such file: " + (folder.path() / "nowhere.urdf").string());

@@ -1,8 +1,9 @@
 #include <grasp/config/plugin_config.hpp>
 #include <grasp/config/yaml_file.hpp>
-#include <grasp/util/json_text.hpp>
-#include <grasp/web/viewer_endpoints.hpp>
 #include <grasp/geometry/pose_json.hpp>
+#include <grasp/util/json_text.hpp>
+#include <grasp/web/gripper_drawing.hpp>
+#include <grasp/web/viewer_endpoints.hpp>
 
 #include <algorithm>
 
@@ -88,12 +89,7 @@ ApiResponse ViewerEndpoints::package_file(const std::string& relative) const {
 
 ViewerEndpoints::ViewerEndpoints(ViewerScene scene, EvaluationByCandidate evaluation) :
     scene_(std::move(scene)), evaluation_(std::move(evaluation)) {
-    if (!scene_.gripper.empty()) {
-        gripper_ = config::yaml_to_json(config::load_yaml_file(scene_.gripper), scene_.gripper).json;
-        if (!gripper_.is_object()) {
-            throw InputError({{Severity::error, {scene_.gripper, 1, 1}, "", "a gripper description is a map"}});
-        }
-    }
+    drawings_ = gripper_drawings(scene_.gripper, scene_.registry);
     for (const auto* model : {&scene_.object_model, &scene_.robot, &scene_.gripper_urdf}) {
         if (!model->empty() && !std::filesystem::is_regular_file(*model)) {
             throw InputError({{Severity::error, {*model, 0, 0}, "", "no such file"}});
@@ -108,7 +104,9 @@ std::optional<ApiResponse> ViewerEndpoints::answer(const std::string& method, co
     if (!scene_path && !dataset_path) return std::nullopt;
     if (method != "GET") return api_error(405, path + " takes GET, not " + method);
     if (path == "/scene") {
-        json body{{"object_model", nullptr}, {"gripper", gripper_.is_null() ? json() : gripper_}, {"robot", nullptr}};
+        json body = drawings_;
+        body["object_model"] = nullptr;
+        body["robot"] = nullptr;
         if (!scene_.object_model.empty()) {
             body["object_model"] = {{"url", "/scene/object_model"},
                                     {"format", lower_extension(scene_.object_model)},
@@ -127,9 +125,6 @@ std::optional<ApiResponse> ViewerEndpoints::answer(const std::string& method, co
                 {"file", scene_.gripper_urdf.filename().string()},
                 {"tcp", {{"position", {t[0], t[1], t[2]}}, {"orientation", {t[3], t[4], t[5], t[6]}}}}};
         }
-        json joints = json::object();
-        for (const auto& [type, names] : scene_.dof_joints) joints[std::to_string(type)] = names;
-        body["dof_joints"] = std::move(joints);
         return ApiResponse{200, std::move(body)};
     }
     if (path == "/scene/gripper_urdf" && !scene_.gripper_urdf.empty()) {

@@ -1,9 +1,13 @@
 // What the GUI reads to draw: the scene's files (only those configured), datasets as JSON with their extras and an
 // evaluation's verdicts, and refusals that name what is missing.
+#include <grasp/config/gripper_description.hpp>
 #include <grasp/web/viewer_endpoints.hpp>
+
+#include "plugin_harness.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <unistd.h>
 
@@ -13,8 +17,13 @@ using grasp::web::ViewerEndpoints;
 using nlohmann::json;
 namespace fs = std::filesystem;
 
+grasp::dataset::Registry shipped_registry() {
+    return grasp::dataset::Registry::load(grasp::harness::source_dir() / "configs" / "registry.yaml");
+}
+
 grasp::web::ViewerScene scene(fs::path model, double scale, fs::path gripper) {
     grasp::web::ViewerScene s;
+    s.registry = shipped_registry();
     s.object_model = std::move(model);
     s.object_scale = scale;
     s.gripper = std::move(gripper);
@@ -36,7 +45,7 @@ protected:
             "candidate_4:\n  method: {type: 0}\n  gripper: {type: 1, parameters: [1, 2, 3, 0.05, 5, 3]}\n"
             "  position: {x: 0, y: 0, z: 0.1}\n  orientation: {x: 0, y: 0, z: 0, w: 1}\n");
         write("report.json", R"({"datasets": [{"candidates": [{"id": "candidate_4", "trials": 4, "successes": 3,
-                                   "outcomes": {"SUCCESS": 3, "SLIP_DURING_HOLD": 1}}]}]})");
+                                   "outcomes": {"SUCCESS": 3, "SLIPPED_ON_LIFT": 1}}]}]})");
         datasets["set"] = grasp::selection::PreparedDataset::load(dir / "set.yaml");
     }
     void TearDown() override { fs::remove_all(dir); }
@@ -75,7 +84,7 @@ TEST_F(Viewer, TheGrippersUrdfAndItsPackagesFilesAreServedAndNothingOutsideIt) {
     grasp::web::ViewerScene s;
     s.gripper_urdf = dir / "pkg" / "urdf" / "jaws.urdf";
     s.gripper_urdf_tcp = {0, 0, 0.2, 0, 0, 0.7071067811865476, 0.7071067811865476};
-    s.dof_joints = {{1, {"finger_joint"}}};
+    s.registry = shipped_registry();
     const ViewerEndpoints viewer(s);
     const auto described = viewer.answer("GET", "/scene", datasets)->body;
     EXPECT_EQ(described["gripper_urdf"]["package_url"], "/scene/gripper_package/");
@@ -88,6 +97,34 @@ TEST_F(Viewer, TheGrippersUrdfAndItsPackagesFilesAreServedAndNothingOutsideIt) {
           "/scene/gripper_package//etc/passwd", "/scene/gripper_package/meshes/none.stl", "/scene/gripper_package/"}) {
         EXPECT_EQ(viewer.answer("GET", outside, datasets)->status, 404u) << outside;
     }
+}
+
+// The GUI draws what physics simulates and reads parameters by name: GET /scene carries the description with its
+// defaults applied, the boxes of sdk::boxes_of (physics' geoms, core/physics/tests/jaw_model_test.cpp), a drawing for
+// each gripper type and each type's layout.
+TEST_F(Viewer, TheSceneCarriesTheBoxesPhysicsCollidesAndTheRegistrysLayouts) {
+    const fs::path description = grasp::harness::source_dir() / "configs" / "grippers" / "robotiq_2f_85.yaml";
+    const ViewerEndpoints viewer(scene({}, 1.0, description));
+    const json body = viewer.answer("GET", "/scene", datasets)->body;
+    const auto jaw = std::get<grasp::sdk::ParallelJaw>(grasp::config::read_gripper_description(description));
+    const json& drawn = body["grippers"]["1"];
+    ASSERT_EQ(drawn["boxes"].size(), grasp::sdk::boxes_of(jaw).size());
+    for (const grasp::sdk::GripperBox& box : grasp::sdk::boxes_of(jaw)) {
+        const auto same = std::find_if(drawn["boxes"].begin(), drawn["boxes"].end(),
+                                       [&](const json& b) { return b["part"] == box.part; });
+        ASSERT_NE(same, drawn["boxes"].end()) << box.part;
+        EXPECT_EQ((*same)["size"], json(box.size)) << box.part;
+        EXPECT_EQ((*same)["centre"], json(box.centre)) << box.part;
+        EXPECT_EQ((*same)["opens"], box.opens) << box.part;
+    }
+    const json& palm =
+        *std::find_if(drawn["boxes"].begin(), drawn["boxes"].end(), [](const json& b) { return b["part"] == "palm"; });
+    EXPECT_EQ(palm["size"], json::parse("[0.085, 0.075, 0.02]")) << "depth along y, the palm's height along z";
+    EXPECT_EQ(body["gripper"]["palm"]["height_m"], 0.02) << "the default, applied where the description is read";
+    EXPECT_EQ(body["grippers"]["2"]["gripper_type"], 2) << "the other jaw type drawn with the SDK's defaults";
+    EXPECT_EQ(body["grippers"]["3"]["kind"], "suction_cup");
+    EXPECT_EQ(body["layouts"]["2"], json::parse(R"(["pre_grasp_width", "grasp_width", "release_width"])"));
+    EXPECT_EQ(body["layouts"]["1"][3], "grasp_width");
 }
 
 // `grasp view --evaluation deep.json` ended in SIGSEGV: the report is refused at the parser, naming the file.

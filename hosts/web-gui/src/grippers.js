@@ -1,22 +1,33 @@
-// A gripper as the viewer draws it at a candidate: a few boxes and cylinders in the TCP frame (docs/domain.md: z
-// approaches the object, x closes the fingers), sized from the gripper description when there is one, else from the
-// candidate's own parameters. Each part is one instanced draw for every candidate.
+// A gripper as the viewer draws it at a candidate, in the TCP frame (docs/domain.md: z approaches the object, x
+// closes the fingers). Everything comes from GET /scene (or the viewer page's copy of it, core/web's
+// gripper_drawing.hpp): a jaw's boxes are the ones physics collides, a cup's sizes its description's with every default
+// applied, and a candidate's parameters are read by the registry's names for them. Nothing is defaulted here. Each
+// part is one instanced draw for every candidate.
 import * as THREE from 'three';
 
-const PARALLEL = new Set([1, 2]);
-const SUCTION = 3;
-
-// The opening the fingers are drawn at: the grasp width in the parameter layout of configs/registry.yaml.
-export function openingOf(candidate, description) {
-  const index = candidate.gripper === 1 ? 3 : 1;
-  const width = candidate.parameters ? candidate.parameters[index] : undefined;
-  if (Number.isFinite(width) && width > 0) return width;
-  const stroke = description && description.stroke_m;
-  return stroke ? stroke[1] : 0.05;
+// A candidate's gripper parameter by its name in the registry's layout for its type, or undefined.
+export function parameterOf(candidate, name, scene) {
+  const layout = scene.layouts && scene.layouts[String(candidate.gripper)];
+  const index = layout ? layout.indexOf(name) : -1;
+  const value = index >= 0 && candidate.parameters ? candidate.parameters[index] : undefined;
+  return Number.isFinite(value) ? value : undefined;
 }
 
-function box(sx, sy, sz) {
-  return new THREE.BoxGeometry(sx, sy, sz);
+// Parameters in the registry's layout for `type` with the named ones set (the rest 0): what the manual feeder saves.
+export function parametersFor(type, values, scene) {
+  const layout = (scene.layouts && scene.layouts[String(type)]) || [];
+  return layout.map((name) => (name in values ? values[name] : 0));
+}
+
+// The scene's drawing of gripper type `type`, or null when it has no shape.
+export function drawingOf(type, scene) {
+  return (scene.grippers && scene.grippers[String(type)]) || null;
+}
+
+// The opening the fingers are drawn at: the candidate's grasp width, else the stroke's widest.
+export function openingOf(candidate, drawing, scene) {
+  const width = parameterOf(candidate, 'grasp_width', scene);
+  return width > 0 ? width : drawing.stroke_m[1];
 }
 
 function cylinderAlongZ(radius, length) {
@@ -25,44 +36,33 @@ function cylinderAlongZ(radius, length) {
 
 const translate = (x, y, z) => new THREE.Matrix4().makeTranslation(x, y, z);
 
-// [{name, geometry, local(candidate) -> Matrix4}] for the candidates' gripper type.
-export function partsFor(gripperType, description = null) {
-  const d = description || {};
-  if (PARALLEL.has(gripperType)) {
-    const finger = { length_m: 0.06, width_m: 0.022, thickness_m: 0.008, ...(d.finger || {}) };
-    const pad = (d.pad && d.pad.length_m) || Math.min(0.03, finger.length_m);
-    const palm = { width_m: 0.085, depth_m: 0.05, ...(d.palm || {}) };
-    const tipZ = pad / 2;
-    const fingerZ = tipZ - finger.length_m / 2;
-    const palmZ = tipZ - finger.length_m - palm.depth_m / 2;
-    const side = (sign) => (c) => translate(sign * (openingOf(c, d) / 2 + finger.thickness_m / 2), 0, fingerZ);
-    return [
-      { name: 'finger+', geometry: box(finger.thickness_m, finger.width_m, finger.length_m), local: side(1) },
-      { name: 'finger-', geometry: box(finger.thickness_m, finger.width_m, finger.length_m), local: side(-1) },
-      {
-        name: 'palm',
-        geometry: box(palm.width_m, finger.width_m * 1.5, palm.depth_m),
-        local: () => translate(0, 0, palmZ),
-      },
-    ];
+// [{name, geometry, local(candidate) -> Matrix4}] for the candidates' gripper type, as `scene` describes it.
+export function partsFor(gripperType, scene) {
+  const drawing = drawingOf(gripperType, scene);
+  if (drawing && drawing.kind === 'parallel_jaw') {
+    return drawing.boxes.map((box) => ({
+      name: box.part,
+      geometry: new THREE.BoxGeometry(...box.size),
+      local: (c) => translate(box.centre[0] + (box.opens * openingOf(c, drawing, scene)) / 2, box.centre[1], box.centre[2]),
+    }));
   }
-  if (gripperType === SUCTION) {
-    const height = d.cup_height_m || 0.02;
+  if (drawing && drawing.kind === 'suction_cup') {
+    const height = drawing.cup_height_m;
     const radiusOf = (c) => {
-      const r = c.parameters ? c.parameters[0] : undefined;
-      if (Number.isFinite(r) && r > 0) return r;
-      return (d.lip && d.lip.width_m / 2) || d.cup_radius_m || 0.01;
+      const r = parameterOf(c, 'cup_radius', scene);
+      return r > 0 ? r : drawing.lip.length_m / 2;
     };
+    const squash = drawing.lip.width_m / drawing.lip.length_m; // an oval lip's short axis is y
     return [
       {
         name: 'cup',
         geometry: cylinderAlongZ(1, height),
-        local: (c) => translate(0, 0, -height / 2).multiply(new THREE.Matrix4().makeScale(radiusOf(c), radiusOf(c), 1)),
+        local: (c) => translate(0, 0, -height / 2).multiply(new THREE.Matrix4().makeScale(radiusOf(c), squash * radiusOf(c), 1)),
       },
       {
-        name: 'stem',
-        geometry: cylinderAlongZ(0.006, 0.06),
-        local: () => translate(0, 0, -height - 0.03),
+        name: 'body',
+        geometry: cylinderAlongZ(drawing.body_radius_m, drawing.approach_distance_m),
+        local: () => translate(0, 0, -height - drawing.approach_distance_m / 2),
       },
     ];
   }

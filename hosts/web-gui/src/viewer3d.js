@@ -144,7 +144,7 @@ export class Viewer3D {
   // approach in the candidate's colour and a tick along its closing axis: a software rasteriser fills every gripper's pixels,
   // and 10^4 overlapping grippers are unreadable anyway. `naive` draws one mesh per part and candidate: the simple
   // reference the frame-rate benchmark compares against.
-  setCandidates(candidates, colours, { description = null, naive = false, axisLength = 0.015, detail = 'grippers' } = {}) {
+  setCandidates(candidates, colours, { scene = {}, naive = false, axisLength = 0.015, detail = 'grippers' } = {}) {
     this.wake();
     this.clearCandidates();
     this.candidates = candidates;
@@ -163,7 +163,7 @@ export class Viewer3D {
     const material = new THREE.MeshStandardMaterial({ roughness: 0.6, metalness: 0.1 });
     const instance = new THREE.Matrix4();
     for (const [type, indices] of byType) {
-      for (const part of partsFor(type, description)) {
+      for (const part of partsFor(type, scene)) {
         if (naive) {
           for (const index of indices) {
             const mesh = new THREE.Mesh(part.geometry, new THREE.MeshStandardMaterial({ color: colours[index] }));

@@ -15,7 +15,7 @@ const dataset = path.join(folder, 'rod.yaml');
 execFileSync(grasp, ['synth', path.join(configs, 'synthesis', 'rod_2f85_antipodal.yaml'), '-o', dataset]);
 writeFileSync(path.join(folder, 'report.json'), JSON.stringify({
   datasets: [{ candidates: [{ id: 'candidate_0', trials: 4, successes: 4, outcomes: { SUCCESS: 4 } },
-    { id: 'candidate_1', trials: 4, successes: 2, outcomes: { SUCCESS: 2, SLIP_DURING_HOLD: 2 } }] }],
+    { id: 'candidate_1', trials: 4, successes: 2, outcomes: { SUCCESS: 2, SLIPPED_ON_LIFT: 2 } }] }],
 }));
 const view = start(grasp, ['view', dataset, '--mesh', path.join(configs, 'meshes', 'cylinder.stl'), '--mesh-scale',
   '0.012', '--gripper', path.join(configs, 'grippers', 'robotiq_2f_85.yaml'), '--evaluation',
@@ -36,6 +36,12 @@ await run([
     assert.ok(await page.isHidden('#tool-indicator'));
     const share = await paintedShare(page);
     assert.ok(share > 0.01, `only ${(share * 100).toFixed(2)} % of the canvas is painted`);
+    // The boxes drawn at each candidate are the ones GET /scene gives: physics' geoms (core/physics's jaw_model_test).
+    const scene = await (await fetch(new URL('/scene', url))).json();
+    const drawn = await page.evaluate(() => window.grasp.viewer.candidateGroup.children.filter((m) => m.isInstancedMesh)
+      .map((m) => [m.geometry.parameters.width, m.geometry.parameters.height, m.geometry.parameters.depth]));
+    assert.deepEqual(drawn, scene.grippers['1'].boxes.map((b) => b.size));
+    assert.deepEqual(scene.grippers['1'].boxes.find((b) => b.part === 'palm').size, [0.085, 0.075, 0.02]);
   }],
   ['colour by quality spans the synthesis\' qualities; a range filter keeps only those inside it', async () => {
     await page.selectOption('#colour-by', 'quality');

@@ -9,6 +9,7 @@
 #include <grasp/sdk/plugin.hpp>
 #include <grasp/util/atomic_file.hpp>
 #include <grasp/util/installation.hpp>
+#include <grasp/web/gripper_drawing.hpp>
 
 #include <dlfcn.h>
 #include <spawn.h>
@@ -201,7 +202,13 @@ private:
             throw grasp::sdk::Error(GRASP_ERROR_INTERNAL, "the web GUI is not built (" + index.string() +
                                                               " missing): the viewer page needs it");
         }
-        json scene{{"object_model", nullptr}, {"gripper", nullptr}, {"robot", nullptr}};
+        // The shipped registry: a plugin does not see the host's --registry files.
+        const std::string extension = gripper_file_.extension().string();
+        json scene = grasp::web::gripper_drawings(
+            extension == ".yaml" || extension == ".yml" ? gripper_file_ : fs::path(),
+            grasp::dataset::Registry::load(grasp::installation::configs_dir() / "registry.yaml"));
+        scene["object_model"] = nullptr;
+        scene["robot"] = nullptr;
         json embedded{{"scene", nullptr}};
         if (!object_file_.empty()) {
             std::string format = object_file_.extension().string().substr(1);
@@ -212,11 +219,6 @@ private:
                                      {"scale", object_scale_},
                                      {"file", object_file_.filename().string()}};
             embedded["object_model_base64"] = base64(grasp::config::read_text_file(object_file_));
-        }
-        const std::string extension = gripper_file_.extension().string();
-        if (!gripper_file_.empty() && (extension == ".yaml" || extension == ".yml")) {
-            scene["gripper"] =
-                grasp::config::yaml_to_json(grasp::config::load_yaml_file(gripper_file_), gripper_file_).json;
         }
         embedded["scene"] = std::move(scene);
         std::string data = embedded.dump();

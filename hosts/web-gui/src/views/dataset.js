@@ -65,7 +65,7 @@ export const datasetView = {
       // ?render=naive: a mesh per part and candidate, the reference of the frame-rate benchmark (bench/viewer_fps.mjs).
       const naive = new URLSearchParams(location.search).get('render') === 'naive';
       const detail = allGrippers.checked || naive || shown.length <= grippersUpTo(app.viewer) ? 'grippers' : 'frames';
-      app.viewer.setCandidates(shown, colours, { description: app.scene.gripper, naive, detail });
+      app.viewer.setCandidates(shown, colours, { scene: app.scene, naive, detail });
       legend.textContent = detail === 'frames' ? `${text}; drawn as approaches (more than ${grippersUpTo(app.viewer)})` : text;
       count.textContent = `${shown.length} of ${all.length} candidates shown`;
       count.dataset.shown = String(shown.length);

@@ -5,23 +5,24 @@ import * as THREE from 'three';
 import { call } from '../api.js';
 import { colour } from '../colours.js';
 import { el, say, poseText } from '../dom.js';
-import { partsFor } from '../grippers.js';
+import { drawingOf, parametersFor, partsFor } from '../grippers.js';
 import { taughtCandidates } from './teach.js';
 
+// The scene's gripper, else the registry's parallel_two_finger: the one the feeder places.
 function gripperType(app) {
-  return (app.scene.gripper && app.scene.gripper.gripper_type) || 1;
+  return app.scene.gripper ? app.scene.gripper.gripper_type : 1;
 }
 
-// The candidate the gizmo's gripper stands for, with `width` in its parameter layout.
-function asCandidate(type, width) {
-  const parameters = type === 1 ? [0, 0, width, width, width, 0] : [width, width, width];
-  return { gripper: type, parameters };
+// The candidate the gizmo's gripper stands for, opened at `width`, in its type's parameter layout.
+function asCandidate(type, width, scene) {
+  const widths = { pre_grasp_width: width, grasp_width: width, release_width: width };
+  return { gripper: type, parameters: parametersFor(type, widths, scene) };
 }
 
 export const feederView = {
   async enter(app) {
     const type = gripperType(app);
-    const stroke = (app.scene.gripper && app.scene.gripper.stroke_m) || [0, 0.14];
+    const { stroke_m: stroke } = drawingOf(type, app.scene);
     const tcp = new THREE.Group();
     tcp.name = 'manual gripper';
     const material = new THREE.MeshStandardMaterial({ color: 0xf58518, transparent: true, opacity: 0.85 });
@@ -32,8 +33,8 @@ export const feederView = {
     const message = el('div', { id: 'feeder-message' });
     const rebuild = () => {
       tcp.clear();
-      const candidate = asCandidate(type, Number(width.value));
-      for (const part of partsFor(type, app.scene.gripper)) {
+      const candidate = asCandidate(type, Number(width.value), app.scene);
+      for (const part of partsFor(type, app.scene)) {
         const mesh = new THREE.Mesh(part.geometry, material);
         part.local(candidate).decompose(mesh.position, mesh.quaternion, mesh.scale);
         tcp.add(mesh);
@@ -55,7 +56,7 @@ export const feederView = {
     showPose();
     const drawSaved = () => {
       const candidates = taughtCandidates(app.grasps);
-      app.viewer.setCandidates(candidates, colour(candidates, 'method').colours, { description: app.scene.gripper });
+      app.viewer.setCandidates(candidates, colour(candidates, 'method').colours, { scene: app.scene });
     };
     const act = (label, id, run) => el('button', { id, text: label, onclick: () => run().catch((e) => say(message, e.message, false)) });
     app.panel.append(

@@ -80,7 +80,7 @@ export const selectView = {
       app.costs = new Map(answer.ranking.map((r) => [r.id, r.cost]));
       const ranked = answer.ranking.map((r) => byId.get(r.id)).filter(Boolean);
       app.viewer.setObjectPose(object);
-      app.viewer.setCandidates(ranked, colour(ranked, 'cost', app.costs).colours, { description: app.scene.gripper });
+      app.viewer.setCandidates(ranked, colour(ranked, 'cost', app.costs).colours, { scene: app.scene });
       if (ranked.length) app.viewer.highlight(0);
       await this.placeGripper(app, ranked[0]);
       this.placeTcp(app, tcp);

@@ -33,7 +33,7 @@ export const teachView = {
     const draw = () => {
       const candidates = taughtCandidates(app.grasps);
       app.viewer.setCandidates(candidates, colour(candidates, 'method').colours,
-        { description: app.scene.gripper, axisLength: 0.03 });
+        { scene: app.scene, axisLength: 0.03 });
       summary.textContent = `${app.status.phase}: ${app.grasps.length} grasps taught; dataset ${app.status.dataset_file}`;
       summary.dataset.grasps = String(app.grasps.length);
     };

@@ -44,7 +44,7 @@ private:
     ApiResponse package_file(const std::string& relative) const;
 
     ViewerScene scene_;
-    nlohmann::json gripper_;
+    nlohmann::json drawings_;  // web/gripper_drawing.hpp
     EvaluationByCandidate evaluation_;
 };
 

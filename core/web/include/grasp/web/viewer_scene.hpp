@@ -1,11 +1,10 @@
 // The files the web GUI draws a scene from (graspd.yaml's gui section, or `grasp view`'s options).
 #pragma once
 
+#include <grasp/dataset/registry.hpp>
+
 #include <array>
 #include <filesystem>
-#include <map>
-#include <string>
-#include <vector>
 
 namespace grasp::web {
 
@@ -16,10 +15,11 @@ struct ViewerScene {
     std::filesystem::path robot;         // a robot's URDF, for the selection view; empty: none
     // The gripper's own URDF, drawn at a chosen candidate; its meshes are served from the URDF's package (the folder
     // above the URDF's, as ROS lays packages out). `gripper_urdf_tcp` is the TCP in the URDF's root frame
-    // ([x, y, z, qx, qy, qz, qw]), `dof_joints` the registry's joints per gripper type.
+    // ([x, y, z, qx, qy, qz, qw]).
     std::filesystem::path gripper_urdf;
     std::array<double, 7> gripper_urdf_tcp{0, 0, 0, 0, 0, 0, 1};
-    std::map<int, std::vector<std::string>> dof_joints;
+    // The gripper types' parameter layouts and DOF joints (web/gripper_drawing.hpp).
+    dataset::Registry registry;
 };
 
 }  // namespace grasp::web
