@@ -219,9 +219,16 @@ TEST_P(ToolCell, TeachRefuseCancelExportAndSelect) {
     EXPECT_TRUE(selected.body["feasible"].get<bool>());
     EXPECT_EQ(selected.body["best"]["id"], "candidate_0") << selected.body.dump(2);
 
+    // The GUI's Undo takes only what the GUI placed: the operator's taught grasp stays.
+    const HttpReply refused = post(port_, "/grasps/delete-last");
+    EXPECT_EQ(refused.status, 409u);
+    EXPECT_NE(refused.body.dump().find("taught with the handler tool"), std::string::npos) << refused.body.dump();
+    EXPECT_EQ(grasps(), 1u);
+    const json manual = {{"pose", {{"position", {0, 0, 0.1}}, {"orientation", {1, 0, 0, 0}}}}};
+    EXPECT_EQ(post(port_, "/grasps/manual", manual).status, 200u);
+    EXPECT_EQ(grasps(), 2u);
     EXPECT_EQ(post(port_, "/grasps/delete-last").status, 200u);
-    EXPECT_EQ(grasps(), 0u);
-    EXPECT_EQ(post(port_, "/grasps/delete-last").status, 409u);
+    EXPECT_EQ(grasps(), 1u);
 }
 
 TEST_F(Cell, TheEventStreamSendsTheBacklogThenEachEventAsItHappens) {

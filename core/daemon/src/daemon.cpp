@@ -249,9 +249,9 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
                 respond({200, {{"grasps", std::move(list)}}});
             } else if (path == "/grasps/delete-last") {
                 if (!only("POST")) return;
-                const auto removed = session.remove_last_grasp("through the API");
-                if (!removed) return respond(api_error(409, "there is no taught grasp to delete"));
-                respond({200, {{"removed", removed->sequence}, {"grasps", session.grasps().size()}}});
+                const GraspRemoval removal = session.remove_last_grasp(GraspRemover::gui_undo);
+                if (!removal.removed) return respond(api_error(409, removal.refusal));
+                respond({200, {{"removed", removal.removed->sequence}, {"grasps", session.grasps().size()}}});
             } else if (path == "/localisation") {
                 if (only("GET")) respond({200, localisation_editor.describe()});
             } else if (path.rfind("/localisation/", 0) == 0) {

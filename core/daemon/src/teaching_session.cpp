@@ -1,4 +1,5 @@
 #include <grasp/daemon/teaching_session.hpp>
+#include <grasp/sdk/registry.hpp>
 
 #include <grasp/web/event_hub.hpp>
 #include <grasp/dataset/io.hpp>
@@ -16,9 +17,6 @@ using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-constexpr const char* cancel_by_tool = "by the tool's cancel";
-constexpr int manual_method_type = 0;  // configs/registry.yaml: placed by hand in a viewer
 
 // The hello_reply's capability bits (docs/protocol/handler-tool.md §3).
 json capability_names(uint16_t capabilities) {
@@ -264,7 +262,7 @@ void TeachingSession::refresh_export(const std::string& after) {
 const teaching::TaughtGrasp& TeachingSession::add_manual_grasp(const geometry::Pose& in_object,
                                                                std::vector<double> dofs) {
     teaching::TaughtGrasp g;
-    g.candidate.method_type = manual_method_type;
+    g.candidate.method_type = sdk::registry::method::manual;
     g.candidate.gripper_type = config_.tool.gripper_type;
     g.candidate.gripper_parameters = config_.tool.gripper_parameters;
     g.candidate.dofs = std::move(dofs);
@@ -296,20 +294,41 @@ void TeachingSession::configure_tool(const handler_protocol::Configuration& timi
     note("tool_configured", "timings sent to the tool (until it is powered off; 0 keeps a value)");
 }
 
-std::optional<teaching::TaughtGrasp> TeachingSession::remove_last_grasp(const std::string& by) {
+const char* to_string(GraspRemover remover) {
+    switch (remover) {
+    case GraspRemover::tool_cancel:
+        return "the tool's cancel";
+    case GraspRemover::gui_undo:
+        return "the GUI's undo";
+    }
+    return "?";
+}
+
+GraspRemoval TeachingSession::remove_last_grasp(GraspRemover by) {
+    const auto& all = journal_->grasps();
+    if (all.empty()) return {std::nullopt, "there is no grasp to remove"};
+    const bool by_hand = all.back().candidate.method_type == sdk::registry::method::manual;
+    if (by == GraspRemover::gui_undo && !by_hand) {
+        return {std::nullopt, "the last grasp (" + std::to_string(all.back().sequence) +
+                                  ") was taught with the handler tool: the operator cancels it on the tool"};
+    }
+    if (by == GraspRemover::tool_cancel && by_hand) {
+        return {std::nullopt, "the last grasp (" + std::to_string(all.back().sequence) +
+                                  ") was placed by hand in the GUI, after the tool's last save"};
+    }
     auto removed = journal_->remove_last();
-    if (!removed) return removed;
-    if (by != cancel_by_tool) mark_answered();  // the API's caller is answered now; no tool waits for this one
+    if (by != GraspRemover::tool_cancel) mark_answered();  // the API's caller is answered now; no tool waits for it
     refresh_export("removing grasp " + std::to_string(removed->sequence));
-    note("grasp_removed", "grasp " + std::to_string(removed->sequence) + " removed " + by);
-    return removed;
+    note("grasp_removed", "grasp " + std::to_string(removed->sequence) + " removed by " + to_string(by));
+    return {std::move(removed), ""};
 }
 
 void TeachingSession::cancel_last() {
     try {
-        if (!remove_last_grasp(cancel_by_tool)) {
+        const GraspRemoval removal = remove_last_grasp(GraspRemover::tool_cancel);
+        if (!removal.removed) {
             refuse(handler_protocol::type::cancel_result, handler_protocol::reason::nothing_to_cancel);
-            note("cancel_refused", "nothing to cancel");
+            note("cancel_refused", "nothing of the tool's to cancel: " + removal.refusal);
             return;
         }
         answer(handler_protocol::type::cancel_result, handler_protocol::result::success,

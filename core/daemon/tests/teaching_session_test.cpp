@@ -246,6 +246,34 @@ TEST_F(Teaching, CancelRemovesTheLastGraspDurablyAndRefusesWhenThereIsNone) {
     EXPECT_EQ(events_of_kind("grasp_removed").back(), "grasp 1 removed by the tool's cancel");
 }
 
+// The tool's cancel removes the grasp its own save made, the GUI's Undo only a grasp placed by hand: neither
+// removes the other's work because it happens to be last (issue: an Undo meant for a manual grasp took the
+// operator's, and the operator's cancel then took the manual one, and nobody was told).
+TEST_F(Teaching, CancelAndUndoEachRemoveOnlyTheirOwnGrasp) {
+    using grasp::daemon::GraspRemover;
+    const auto session = open_session();
+    session->add_manual_grasp(grasp::geometry::Pose{}, {});
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::save_request));
+    run_until_sent(1);
+    ASSERT_EQ(session->grasps().size(), 2u);
+    const auto undo = session->remove_last_grasp(GraspRemover::gui_undo);
+    EXPECT_FALSE(undo.removed) << "the operator's grasp is not the GUI's to undo";
+    EXPECT_NE(undo.refusal.find("taught with the handler tool"), std::string::npos) << undo.refusal;
+    EXPECT_EQ(session->grasps().size(), 2u);
+
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::cancel_request));  // the operator's own: removed
+    EXPECT_EQ(last().payload, (std::vector<uint8_t>{hp::result::success, hp::reason::none}));
+    ASSERT_EQ(session->grasps().size(), 1u);
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::cancel_request));  // the manual one is not the tool's
+    EXPECT_EQ(last().payload, (std::vector<uint8_t>{hp::result::error, hp::reason::nothing_to_cancel}));
+    ASSERT_EQ(session->grasps().size(), 1u);
+    EXPECT_EQ(session->grasps()[0].candidate.method_type, 0) << "the manual grasp is kept";
+
+    EXPECT_TRUE(session->remove_last_grasp(GraspRemover::gui_undo).removed);
+    EXPECT_TRUE(session->grasps().empty());
+    EXPECT_EQ(events_of_kind("grasp_removed").back(), "grasp 1 removed by the GUI's undo");
+}
+
 // The export is a copy of the journal: when it cannot be written the tool still hears what the journal holds (a
 // save that is stored is a success, a cancel that is journaled too), and the failure shows in /status until an
 // export works again.

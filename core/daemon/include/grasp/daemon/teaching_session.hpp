@@ -45,6 +45,17 @@ public:
     virtual void answer(uint8_t type, const std::vector<uint8_t>& payload) = 0;
 };
 
+// Who removes a grasp decides which grasp that may be: the tool's cancel undoes the grasp its own save made, the GUI's
+// Undo a grasp placed by hand; neither takes the other's because it happens to be last.
+enum class GraspRemover { tool_cancel, gui_undo };
+const char* to_string(GraspRemover remover);  // "the tool's cancel"
+
+// What a removal did: the grasp it removed, or why it removed none.
+struct GraspRemoval {
+    std::optional<teaching::TaughtGrasp> removed;
+    std::string refusal;
+};
+
 class TeachingSession {
 public:
     // The references must outlive the session; `workers` runs pose acquisitions, `io` the rest.
@@ -68,9 +79,10 @@ public:
     // The daemon is ending: no save or reconnection starts after this.
     void end();
 
-    // The journal first, then the export: the removal is durable before anyone is told. Throws when the journal
-    // fails; a failed export is only reported (status()'s export_problem), as the journal has the change.
-    std::optional<teaching::TaughtGrasp> remove_last_grasp(const std::string& by);
+    // Removes the last grasp when it is `by`'s to remove (see GraspRemover). The journal first, then the export: the
+    // removal is durable before anyone is told. Throws when the journal fails; a failed export is only reported
+    // (status()'s export_problem), as the journal has the change.
+    GraspRemoval remove_last_grasp(GraspRemover by);
     // A candidate placed by hand (the GUI's manual feeder, POST /grasps/manual): method type manual, the tool's
     // gripper type and parameters, journaled and exported like a taught grasp. Throws when the journal refuses it.
     const teaching::TaughtGrasp& add_manual_grasp(const geometry::Pose& in_object, std::vector<double> dofs);
