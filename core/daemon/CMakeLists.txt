@@ -9,7 +9,7 @@ grasp_add_component(daemon
 if(GRASP_BUILD_TESTS)
   grasp_add_component_test(daemon SOURCES tests/config_test.cpp tests/data_folders_test.cpp
                                           tests/request_codec_test.cpp tests/session_phase_test.cpp
-                                          tests/teaching_session_test.cpp
-    LINK grasp_test_support
+                                          tests/localisation_editor_test.cpp tests/teaching_session_test.cpp
+    LINK grasp_test_support grasp_config
     DEPENDS grasp-plugin-probe grasp_localisation_static_pose grasp_localisation_stereo_tracker_tcp)
 endif()

@@ -6,11 +6,20 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <tuple>
+
 namespace grasp::daemon {
 
 using namespace grasp::web;  // the HTTP layer graspd answers through
 
 using nlohmann::json;
+
+namespace {
+
+// A command line beyond this is no localiser's start-up; far beyond it, exec fails with E2BIG at run time.
+constexpr std::size_t max_command_length = 4096;
+
+}  // namespace
 
 LocalisationEditor::LocalisationEditor(const DaemonConfig& config, const plugins::Catalog& catalog) :
     config_(config), catalog_(catalog) {
@@ -69,6 +78,20 @@ ApiResponse LocalisationEditor::save(const std::string& name, const json& body) 
     Role& r = role(name);
     Role wanted{plugin_name, body.value("executor_cmd", r.executor_cmd), body.value("terminator_cmd", r.terminator_cmd),
                 config, r.config_file};
+    // graspd runs these through /bin/sh at its next start or stop: only a caller holding api/token may change them,
+    // on loopback too, where any local process reaches the API without one.
+    for (const auto& [key, now, then] : {std::tuple{"executor_cmd", &wanted.executor_cmd, &r.executor_cmd},
+                                         std::tuple{"terminator_cmd", &wanted.terminator_cmd, &r.terminator_cmd}}) {
+        if (*now != *then && config_.token.empty()) {
+            return api_error(403,
+                             "graspd runs this command in a shell: it changes through the API only when graspd has "
+                             "api/token; edit graspd.yaml instead",
+                             key);
+        }
+        if (now->size() > max_command_length) {
+            return api_error(400, "longer than " + std::to_string(max_command_length) + " characters", key);
+        }
+    }
     if (wanted.config_file.empty()) wanted.config_file = config_.file.parent_path() / (name + "_localiser.yaml");
     json written = json::array();
     try {
