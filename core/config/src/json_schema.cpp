@@ -1,6 +1,7 @@
 #include <grasp/config/json_schema.hpp>
 
 #include <cmath>
+#include <map>
 #include <regex>
 #include <set>
 
@@ -119,6 +120,16 @@ void check_schema_at(const json& schema, const std::string& where, std::vector<s
     }
 }
 
+// A schema's pattern compiled once, not once per value it checks (a std::regex costs far more to build than to
+// run). Patterns come from plugins' schemas, a handful per process; the cache is per thread and bounded.
+const std::regex& compiled(const std::string& pattern) {
+    constexpr std::size_t most_patterns = 256;
+    thread_local std::map<std::string, std::regex> patterns;
+    if (const auto found = patterns.find(pattern); found != patterns.end()) return found->second;
+    if (patterns.size() >= most_patterns) patterns.clear();
+    return patterns.emplace(pattern, std::regex(pattern, std::regex::ECMAScript)).first->second;
+}
+
 void validate_at(const json& value, const json& schema, const std::string& pointer, std::vector<SchemaViolation>& out) {
     if (schema.is_boolean()) {
         if (!schema.get<bool>()) out.push_back({pointer, "no value is allowed here"});
@@ -165,7 +176,7 @@ void validate_at(const json& value, const json& schema, const std::string& point
             fail("must have at most " + it->dump() + " characters");
         if (auto it = schema.find("pattern");
             it != schema.end() && it->is_string() &&
-            !std::regex_search(value.get<std::string>(), std::regex(it->get<std::string>(), std::regex::ECMAScript)))
+            !std::regex_search(value.get<std::string>(), compiled(it->get<std::string>())))
             fail("must match the pattern " + it->dump());
     }
     if (value.is_array()) {

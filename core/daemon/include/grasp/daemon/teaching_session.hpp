@@ -22,8 +22,6 @@
 #include <string>
 #include <vector>
 
-namespace grasp::daemon {}  // namespace grasp::daemon
-
 namespace grasp::web {
 class EventHub;
 }
