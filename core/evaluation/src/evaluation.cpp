@@ -209,6 +209,9 @@ Report evaluate(const EvaluationFile& e, const physics::Engine& engine, const da
     std::size_t total = 0;
     for (std::size_t d = 0; d < e.datasets.size(); ++d) {
         datasets.push_back(dataset::load_dataset(e.datasets[d]));
+        if (datasets.back().candidates.empty()) {
+            refuse(e.datasets[d], "", "holds no candidate (candidate_<id>): there is nothing to judge");
+        }
         orders.push_back(chosen(datasets.back(), e, selected ? &(*selected)[d] : nullptr));
         total += orders.back().size() * static_cast<std::size_t>(e.trials);
     }

@@ -88,4 +88,18 @@ TEST_F(EvaluationTest, EachLayoutPreOpensAtItsPreGraspWidth) {
     EXPECT_DOUBLE_EQ(*engine.scenes.front().opening_m, 0.06);
 }
 
+// The evaluation file given as its own dataset holds no candidate: "0 of 0 trials" and exit 0 said nothing.
+TEST_F(EvaluationTest, ADatasetWithoutCandidatesIsRefusedByName) {
+    const fs::path file = folder.path() / "evaluation.yaml";
+    std::ofstream(file) << "datasets: [evaluation.yaml]\nobject: {mesh: meshes/cylinder.stl, mesh_scale: 0.012, "
+                           "mass_kg: 0.1}\ngripper: grippers/robotiq_2f_85.yaml\nstages: [prediction]\n";
+    try {
+        evaluation::evaluate(evaluation::read_evaluation_file(file), engine, registry);
+        FAIL() << "judged nothing and said it was done";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("evaluation.yaml"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("nothing to judge"), std::string::npos) << e.what();
+    }
+}
+
 }  // namespace
