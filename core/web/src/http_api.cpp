@@ -26,6 +26,30 @@ ApiResponse api_error(unsigned status, const std::string& message, const std::st
     return r;
 }
 
+std::optional<std::string> percent_decoded(std::string_view segment) {
+    const auto hex = [](char c) -> int {
+        if (c >= '0' && c <= '9') return c - '0';
+        if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+        if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+        return -1;
+    };
+    std::string out;
+    out.reserve(segment.size());
+    for (std::size_t i = 0; i < segment.size(); ++i) {
+        if (segment[i] != '%') {
+            out += segment[i];
+            continue;
+        }
+        if (i + 2 >= segment.size()) return std::nullopt;
+        const int high = hex(segment[i + 1]), low = hex(segment[i + 2]);
+        if (high < 0 || low < 0) return std::nullopt;
+        out += static_cast<char>(high * 16 + low);
+        i += 2;
+    }
+    if (out.find('\0') != std::string::npos) return std::nullopt;
+    return out;
+}
+
 namespace {
 
 constexpr std::size_t max_body_bytes = 1 << 20;

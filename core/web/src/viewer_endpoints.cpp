@@ -145,7 +145,9 @@ std::optional<ApiResponse> ViewerEndpoints::answer(const std::string& method, co
         }
         return ApiResponse{200, {{"datasets", std::move(list)}}};
     }
-    const std::string name = path.substr(10);
+    const std::optional<std::string> decoded = percent_decoded(std::string_view(path).substr(10));
+    if (!decoded) return api_error(400, "a dataset's name has no NUL and no malformed %-escape", "name");
+    const std::string& name = *decoded;
     const auto found = datasets.find(name);
     if (found == datasets.end()) return api_error(404, "no dataset named '" + name + "'", "name");
     json candidates = json::array();

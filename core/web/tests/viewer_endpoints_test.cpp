@@ -139,6 +139,23 @@ TEST_F(Viewer, AReportNestedDeeperThanAnyReportIsRefusedByName) {
     }
 }
 
+// The GUI encodes a dataset's name in the path; a name with a space, an umlaut, '#' or '%' was a 404.
+TEST_F(Viewer, ADatasetsNameIsPercentDecodedOnceAndANulIsRefused) {
+    for (const char* name : {"my grasps", "b\xC3\xBCgel", "a#b", "100%"}) datasets[name] = datasets["set"];
+    const ViewerEndpoints viewer({});
+    for (const auto& [path, name] : {std::pair{"/datasets/my%20grasps", "my grasps"},
+                                     {"/datasets/b%C3%BCgel", "b\xC3\xBCgel"},
+                                     {"/datasets/a%23b", "a#b"},
+                                     {"/datasets/100%25", "100%"}}) {
+        const auto answer = viewer.answer("GET", path, datasets);
+        ASSERT_EQ(answer->status, 200u) << path;
+        EXPECT_EQ(answer->body["name"], name);
+    }
+    EXPECT_EQ(viewer.answer("GET", "/datasets/100%2525", datasets)->status, 404u) << "decoded once, not twice";
+    EXPECT_EQ(viewer.answer("GET", "/datasets/set%00", datasets)->status, 400u);
+    EXPECT_EQ(viewer.answer("GET", "/datasets/set%4", datasets)->status, 400u);
+}
+
 TEST_F(Viewer, ADatasetComesAsJsonWithItsExtrasAndItsEvaluation) {
     const ViewerEndpoints viewer({}, grasp::web::load_evaluation_report(dir / "report.json"));
     const auto list = viewer.answer("GET", "/datasets", datasets);

@@ -8,7 +8,9 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace grasp::web {
 
@@ -22,6 +24,10 @@ struct ApiResponse {
 
 // A JSON error naming the field: {"error": message, "field": field}.
 ApiResponse api_error(unsigned status, const std::string& message, const std::string& field = "");
+
+// A path segment with its %XX escapes decoded (the GUI encodes a dataset's name: "my%20grasps", "b%C3%BCgel"), or
+// nothing for a malformed escape or a NUL, which no name holds.
+std::optional<std::string> percent_decoded(std::string_view segment);
 
 using Responder = std::function<void(ApiResponse)>;
 
