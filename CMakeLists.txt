@@ -29,6 +29,13 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(GRASP_WERROR)
   add_compile_options(-Werror)
 endif()
+if(GRASP_SANITIZE OR GRASP_FUZZ)
+  # The sanitizer and fuzzing trees find faults; they are not measured. -O1 keeps ASan's reports exact and, with line
+  # tables (-g1) for a report's stack, halves the compile time of -O2 -g under the sanitizers (registry.cpp: 35 s to
+  # 16 s): full debug information for PCL's, Eigen's and Beast's templates was most of what these trees compiled.
+  set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
+endif()
 if(GRASP_FUZZ)
   # Coverage for libFuzzer in every component a fuzzer links, with the sanitizers that turn bugs into crashes.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
@@ -37,11 +44,6 @@ if(GRASP_FUZZ)
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)  # as under GRASP_SANITIZE, below
 endif()
 if(GRASP_SANITIZE)
-  # The sanitizer tree finds faults; it is not measured. -O1 keeps ASan's reports exact and compiles faster than -O2,
-  # and line tables (-g1) are all a report's stack needs: full debug information for PCL's, Eigen's and Beast's
-  # templates was most of what this tree compiled, wrote and linked (docs/performance.md, "Build time").
-  set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
-  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (<regex>, std::function) once sanitizers
