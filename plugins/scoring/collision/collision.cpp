@@ -73,8 +73,7 @@ public:
             .version("1.0.0")
             .description(
                 "Discards candidates whose finger boxes, swept from the pre-grasp to the grasp width, hold more scene "
-                "points "
-                "than collision_threshold.")
+                "points than collision_threshold.")
             .license("Apache-2.0")
             .flags(GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_EXPENSIVE)
             .config_schema(R"schema({

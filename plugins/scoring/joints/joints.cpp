@@ -49,8 +49,7 @@ public:
             .version("1.0.0")
             .description(
                 "Discards candidates the robot (a URDF chain) cannot reach, or whose approach pose it cannot reach, "
-                "within "
-                "its joint limits.")
+                "within its joint limits.")
             .license("Apache-2.0")
             .flags(GRASP_FLAG_THREAD_SAFE | GRASP_FLAG_DETERMINISTIC | GRASP_FLAG_EXPENSIVE)
             .config_schema(R"schema({
