@@ -224,6 +224,11 @@ TEST_P(ToolCell, TeachRefuseCancelExportAndSelect) {
     EXPECT_EQ(refused.status, 409u);
     EXPECT_NE(refused.body.dump().find("taught with the handler tool"), std::string::npos) << refused.body.dump();
     EXPECT_EQ(grasps(), 1u);
+    const json far = {{"pose", {{"position", {1e308, 0, 0.1}}, {"orientation", {1, 0, 0, 0}}}}};
+    EXPECT_EQ(post(port_, "/grasps/manual", far).status, 400u) << "a grasp 1e308 m away";
+    const json many = {{"pose", {{"position", {0, 0, 0.1}}, {"orientation", {1, 0, 0, 0}}}},
+                       {"dofs", std::vector<double>(1000, 0.1)}};
+    EXPECT_EQ(post(port_, "/grasps/manual", many).status, 400u) << "more DOFs than the gripper has";
     const json manual = {{"pose", {{"position", {0, 0, 0.1}}, {"orientation", {1, 0, 0, 0}}}}};
     EXPECT_EQ(post(port_, "/grasps/manual", manual).status, 200u);
     EXPECT_EQ(grasps(), 2u);

@@ -29,6 +29,9 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
+// Far beyond any cell: a pose of 1e308 m was accepted and journaled.
+constexpr double max_manual_reach_m = 10.0;
+
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 }  // namespace
@@ -364,6 +367,12 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
         } catch (const geometry::PoseError& e) {
             return respond(api_error(400, e.what(), e.key()));
         }
+        if (!(pose.position.norm() <= max_manual_reach_m)) {
+            return respond(api_error(400,
+                                     "a grasp placed by hand lies within " + std::to_string(int(max_manual_reach_m)) +
+                                         " m of the object's frame",
+                                     "pose/position"));
+        }
         std::vector<double> dofs = config.tool.dofs;
         if (body.contains("dofs")) {
             const json& given = body["dofs"];
@@ -379,6 +388,8 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
         try {
             const teaching::TaughtGrasp& stored = session.add_manual_grasp(pose, std::move(dofs));
             respond({200, {{"added", stored.sequence}, {"grasps", session.grasps().size()}}});
+        } catch (const std::invalid_argument& e) {
+            respond(api_error(400, e.what(), "dofs"));
         } catch (const std::exception& e) {
             respond(api_error(500, std::string("the journal refused the grasp: ") + e.what()));
         }

@@ -18,6 +18,9 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
+// Where the registry does not name a type's DOF joints: more than any hand has (a Robotiq 3-finger has 11 joints).
+constexpr std::size_t max_dofs = 32;
+
 // The hello_reply's capability bits (docs/protocol/handler-tool.md §3).
 json capability_names(uint16_t capabilities) {
     static const char* const names[] = {"two-finger relay", "suction relay", "configurable timings", "output test"};
@@ -267,6 +270,12 @@ const teaching::TaughtGrasp& TeachingSession::add_manual_grasp(const geometry::P
     g.candidate.gripper_parameters = config_.tool.gripper_parameters;
     g.candidate.dofs = std::move(dofs);
     g.candidate.pose = in_object;
+    const dataset::GripperType* type = config_.gui.registry.gripper(g.candidate.gripper_type);
+    const std::size_t most = type && !type->dof_joints.empty() ? type->dof_joints.size() : max_dofs;
+    if (g.candidate.dofs.size() > most) {
+        throw std::invalid_argument("gripper type " + std::to_string(g.candidate.gripper_type) + " has at most " +
+                                    std::to_string(most) + " DOF(s), got " + std::to_string(g.candidate.dofs.size()));
+    }
     g.tool_in_world = in_object;  // placed in the object's frame: no localiser took part
     const teaching::TaughtGrasp& stored = journal_->add(std::move(g));
     mark_answered();  // the API's caller is answered now; no tool waits for this one

@@ -274,6 +274,21 @@ TEST_F(Teaching, CancelAndUndoEachRemoveOnlyTheirOwnGrasp) {
     EXPECT_EQ(events_of_kind("grasp_removed").back(), "grasp 1 removed by the GUI's undo");
 }
 
+// 150,000 DOFs for a one-DOF gripper were journaled and exported, and every add rewrote the whole dataset.
+TEST_F(Teaching, AManualGraspWithMoreDofsThanTheGripperHasIsRefused) {
+    config.gui.registry = grasp::dataset::Registry::load(grasp::harness::source_dir() / "configs" / "registry.yaml");
+    config.tool.gripper_type = 1;
+    config.tool.gripper_parameters = {125, 0.085, 0.05, 0.04, 0.05, 3};
+    const auto session = open_session();
+    EXPECT_THROW(session->add_manual_grasp(grasp::geometry::Pose{}, std::vector<double>(150000, 0.1)),
+                 std::invalid_argument);
+    EXPECT_THROW(session->add_manual_grasp(grasp::geometry::Pose{}, {0.1, 0.2}), std::invalid_argument)
+        << "the registry's parallel_two_finger has one DOF joint";
+    EXPECT_TRUE(session->grasps().empty());
+    session->add_manual_grasp(grasp::geometry::Pose{}, {0.1});
+    EXPECT_EQ(session->grasps().size(), 1u);
+}
+
 // The export is a copy of the journal: when it cannot be written the tool still hears what the journal holds (a
 // save that is stored is a success, a cancel that is journaled too), and the failure shows in /status until an
 // export works again.

@@ -253,6 +253,11 @@ std::vector<Diagnostic> validate_against_registry(const Dataset& dataset, const 
                                              ") takes " + std::to_string(expected) + " parameters [" + layout +
                                              "], got " + std::to_string(given));
         }
+        if (!gripper->dof_joints.empty() && c.dofs.size() > gripper->dof_joints.size()) {
+            report("gripper/DOFs", "gripper type " + std::to_string(c.gripper_type) + " (" + gripper->name + ") has " +
+                                       std::to_string(gripper->dof_joints.size()) + " DOF(s), got " +
+                                       std::to_string(c.dofs.size()));
+        }
     }
     return diagnostics;
 }

@@ -76,6 +76,20 @@ TEST(Registry, ValidationChecksTypesAndParameterLayouts) {
     EXPECT_EQ(problems[1].key, "candidate_0/gripper/type");
 }
 
+// graspd took 150,000 DOFs for a one-DOF gripper's manual grasp; validate said nothing of it either.
+TEST(Registry, ValidationRefusesMoreDofsThanTheTypesDofJoints) {
+    const Registry registry = shipped();
+    Dataset dataset;
+    dataset.candidates.push_back(harness::make_candidate({0, 0, 0}));
+    dataset.candidates[0].dofs = {0.4};
+    EXPECT_TRUE(validate_against_registry(dataset, registry).empty()) << "finger_joint";
+    dataset.candidates[0].dofs = {0.4, 0.1};
+    const auto problems = validate_against_registry(dataset, registry);
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_EQ(problems[0].key, "candidate_0/gripper/DOFs");
+    EXPECT_NE(problems[0].message.find("has 1 DOF(s), got 2"), std::string::npos) << problems[0].message;
+}
+
 TEST(Registry, AUsersFileAddsAndOverridesTypes) {
     harness::TemporaryFolder folder;
     const auto file = folder.path() / "mine.yaml";

@@ -82,7 +82,8 @@ public:
     // (status()'s export_problem), as the journal has the change.
     GraspRemoval remove_last_grasp(GraspRemover by);
     // A candidate placed by hand (the GUI's manual feeder, POST /grasps/manual): method type manual, the tool's
-    // gripper type and parameters, journaled and exported like a taught grasp. Throws when the journal refuses it.
+    // gripper type and parameters, journaled and exported like a taught grasp. Throws std::invalid_argument for what
+    // the registry refuses (more DOFs than the type has), anything else when the journal refuses it.
     const teaching::TaughtGrasp& add_manual_grasp(const geometry::Pose& in_object, std::vector<double> dofs);
     // The firmware window: an output test (LED colour, relay mask; only in Running) and the tool's timings. Throw
     // ToolNotReady when the tool cannot take them now.

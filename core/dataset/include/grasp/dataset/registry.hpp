@@ -86,7 +86,8 @@ std::optional<double> parameter(const Candidate& candidate, const Registry& regi
 // Sets it, growing the list to the layout's slot (zeros before it); a type without the parameter is left as it is.
 void set_parameter(Candidate& candidate, const Registry& registry, const std::string& name, double value);
 
-// Checks a dataset's registry numbers and gripper parameter layouts.
+// Checks a dataset's registry numbers, gripper parameter layouts and, where the registry names a type's DOF joints,
+// that no candidate has more DOFs than those.
 std::vector<Diagnostic> validate_against_registry(const Dataset& dataset, const Registry& registry);
 
 }  // namespace grasp::dataset
