@@ -200,6 +200,9 @@ void Tool::handle(const handler_protocol::Message& m) {
     case type::configure: {
         if (m.length != handler_protocol::configuration_size) return refuse(m, handler_protocol::refusal::bad_payload);
         const handler_protocol::Configuration wanted = handler_protocol::decode_configuration(m.payload);
+        if (!handler_protocol::configuration_in_limits(wanted)) {
+            return refuse(m, handler_protocol::refusal::bad_payload);
+        }
         const auto keep_or_take = [](uint16_t& field, uint16_t value) {
             if (value != 0) field = value;
         };

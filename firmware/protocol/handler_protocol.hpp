@@ -138,6 +138,40 @@ struct Configuration {
 };
 constexpr uint8_t configuration_size = 10;
 
+// What each field may be set to (0 keeps the current value), the same at both ends: the tool refuses the rest as a
+// bad payload, graspd before sending. The loss timeout is at least two of the host's heartbeat periods, or the tool
+// drops a link that is alive (100 ms made it drop and rejoin four times a second); a debounce longer than
+// max_debounce_ms makes a press that is held for a moment no press at all (60 s made the buttons dead).
+constexpr uint16_t max_timing_ms = 60000;
+constexpr uint16_t min_heartbeat_timeout_ms = 2 * timing::heartbeat_ms;
+constexpr uint16_t max_debounce_ms = 200;
+struct ConfigurationField {
+    uint16_t Configuration::*field;
+    uint16_t min_ms, max_ms;
+};
+constexpr ConfigurationField configuration_fields[] = {
+    {&Configuration::hold_ms, 1, max_timing_ms},
+    {&Configuration::slow_blink_ms, 1, max_timing_ms},
+    {&Configuration::fast_blink_ms, 1, max_timing_ms},
+    {&Configuration::heartbeat_timeout_ms, min_heartbeat_timeout_ms, max_timing_ms},
+    {&Configuration::debounce_ms, 1, max_debounce_ms}};
+#ifndef __AVR__  // the names are the host's (graspd's API); on the tool they would take RAM, where AVR keeps strings
+constexpr const char* configuration_field_names[] = {"hold_ms", "slow_blink_ms", "fast_blink_ms",
+                                                     "heartbeat_timeout_ms", "debounce_ms"};
+static_assert(sizeof configuration_field_names / sizeof *configuration_field_names ==
+                  sizeof configuration_fields / sizeof *configuration_fields,
+              "a name for each field");
+#endif
+
+// Whether every field of `c` is 0 (kept) or within its limits.
+inline bool configuration_in_limits(const Configuration& c) {
+    for (const ConfigurationField& f : configuration_fields) {
+        const uint16_t value = c.*(f.field);
+        if (value != 0 && (value < f.min_ms || value > f.max_ms)) return false;
+    }
+    return true;
+}
+
 inline void encode_configuration(const Configuration& configuration, uint8_t* payload) {
     put_u16(payload + 0, configuration.hold_ms);
     put_u16(payload + 2, configuration.slow_blink_ms);

@@ -264,6 +264,13 @@ TEST_F(Cell, BadRequestsGetFourHundredsNamingTheField) {
     EXPECT_EQ(call(port_, "POST", "/select", "[1, 2]").status, 400u);
     EXPECT_EQ(get(port_, "/nowhere").status, 404u);
     EXPECT_EQ(get(port_, "/select").status, 405u);
+    // Timings the protocol's limits refuse, before a tool is even asked (docs/protocol/handler-tool.md §6).
+    const HttpReply eager = post(port_, "/tool/configure", {{"heartbeat_timeout_ms", 100}});
+    EXPECT_EQ(eager.status, 400u);
+    EXPECT_EQ(eager.body["field"], "heartbeat_timeout_ms") << eager.body.dump();
+    const HttpReply dead = post(port_, "/tool/configure", {{"debounce_ms", 60000}});
+    EXPECT_EQ(dead.status, 400u);
+    EXPECT_EQ(dead.body["field"], "debounce_ms") << dead.body.dump();
     const HttpReply missing = post(port_, "/select", {{"cascade", "default"}, {"dataset_file", "x.yaml"}});
     EXPECT_EQ(missing.status, 400u);
     EXPECT_EQ(missing.body["field"], "object_pose") << missing.body.dump();

@@ -325,25 +325,28 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
 
     void configure_tool(const json& body, const Responder& respond) {
         handler_protocol::Configuration timings;
-        const std::pair<const char*, uint16_t*> fields[] = {{"hold_ms", &timings.hold_ms},
-                                                            {"slow_blink_ms", &timings.slow_blink_ms},
-                                                            {"fast_blink_ms", &timings.fast_blink_ms},
-                                                            {"heartbeat_timeout_ms", &timings.heartbeat_timeout_ms},
-                                                            {"debounce_ms", &timings.debounce_ms}};
+        const auto& names = handler_protocol::configuration_field_names;
         for (const auto& member : body.items()) {
             const std::string& key = member.key();  // a name, not a structured binding: clang 14 cannot capture one
-            if (std::none_of(std::begin(fields), std::end(fields), [&](const auto& f) { return key == f.first; })) {
+            if (std::none_of(std::begin(names), std::end(names), [&](const char* name) { return key == name; })) {
                 return respond(api_error(400,
                                          "unknown member (known: hold_ms, slow_blink_ms, fast_blink_ms, "
                                          "heartbeat_timeout_ms, debounce_ms)",
                                          key));
             }
         }
-        for (const auto& [key, target] : fields) {
-            if (!body.contains(key)) continue;
-            const auto value = small_number(body, key, 60000, respond);
+        for (std::size_t i = 0; i < std::size(names); ++i) {
+            const handler_protocol::ConfigurationField& f = handler_protocol::configuration_fields[i];
+            if (!body.contains(names[i])) continue;
+            const auto value = small_number(body, names[i], f.max_ms, respond);
             if (!value) return;
-            *target = static_cast<uint16_t>(*value);
+            if (*value != 0 && *value < f.min_ms) {
+                return respond(api_error(400,
+                                         "expected 0 (keep) or " + std::to_string(f.min_ms) + ".." +
+                                             std::to_string(f.max_ms) + " (docs/protocol/handler-tool.md §6)",
+                                         names[i]));
+            }
+            timings.*(f.field) = static_cast<uint16_t>(*value);
         }
         try {
             session.configure_tool(timings);

@@ -223,6 +223,25 @@ TEST(Tool, ButtonsAreDebouncedAndHoldIsTimed) {
     EXPECT_EQ(c.tool.timing().slow_blink_ms, 500);
 }
 
+// A loss timeout under two host heartbeats dropped a live link four times a second; a 60 s debounce made the buttons
+// dead. Both are refused whole, and the tool keeps its timings.
+TEST(Tool, TimingsOutsideTheProtocolsLimitsAreRefusedWhole) {
+    Rig c;
+    c.host(handler_protocol::type::configure, {0xF4, 0x01, 0, 0, 0, 0, 100, 0, 0, 0});  // hold 500, loss after 100
+    ASSERT_TRUE(c.last(handler_protocol::type::nak));
+    EXPECT_EQ(c.last(handler_protocol::type::nak)->payload[1], handler_protocol::refusal::bad_payload);
+    EXPECT_EQ(c.tool.timing().hold_ms, 1000) << "nothing of a refused configuration is taken";
+    Rig d;
+    d.host(handler_protocol::type::configure, {0, 0, 0, 0, 0, 0, 0, 0, 0x60, 0xEA});  // debounce 60000 ms
+    ASSERT_TRUE(d.last(handler_protocol::type::nak));
+    EXPECT_EQ(d.tool.timing().debounce_ms, 20);
+    Rig e;
+    e.host(handler_protocol::type::configure, {0, 0, 0, 0, 0, 0, 0xF4, 0x01, 200, 0});  // loss 500, debounce 200
+    EXPECT_FALSE(e.last(handler_protocol::type::nak));
+    EXPECT_EQ(e.tool.timing().heartbeat_timeout_ms, 500);
+    EXPECT_EQ(e.tool.timing().debounce_ms, 200);
+}
+
 TEST(Tool, ASaveHeldThroughTheSuccessIsNotACancel) {
     Rig b;
     b.host(handler_protocol::type::start, {1});
