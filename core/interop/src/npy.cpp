@@ -4,8 +4,10 @@
 #include <grasp/util/diagnostic.hpp>
 
 #include <bit>
+#include <charconv>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 namespace grasp::interop {
 
@@ -48,7 +50,15 @@ std::vector<std::size_t> shape_of(const std::string& text, const std::filesystem
         if (c >= '0' && c <= '9') {
             digits += c;
         } else if (c == ',' || c == ')') {
-            if (!digits.empty()) shape.push_back(std::stoull(digits));
+            if (!digits.empty()) {
+                std::size_t size = 0;
+                const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), size);
+                if (error != std::errc() || end != digits.data() + digits.size()) {
+                    refuse(file, "the .npy shape " + text + " has a dimension beyond " +
+                                     std::to_string(std::numeric_limits<std::size_t>::max()));
+                }
+                shape.push_back(size);
+            }
             digits.clear();
         } else if (c != ' ' && c != 'L') {
             refuse(file, "the .npy shape " + text + " is not a tuple of whole numbers");

@@ -110,6 +110,20 @@ TEST(Convert, GuessesFormatsRefusesItsOwnInputAndWritesNothingOnBadInput) {
     EXPECT_THROW(convert({folder.path() / "bad.npy", folder.path() / "out.yaml", {}, {}, {}, {}}, registry),
                  InputError);
     EXPECT_FALSE(std::filesystem::exists(folder.path() / "out.yaml"));
+    // A 23-digit dimension ended as "grasp: stoull", naming no file.
+    std::string huge("\x93NUMPY\x01\x00", 8);
+    const std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (12345678901234567890123, 17), }";
+    huge += static_cast<char>(header.size() + 1);
+    huge += '\0';
+    huge += header + "\n";
+    std::ofstream(folder.path() / "huge.npy", std::ios::binary) << huge;
+    try {
+        convert({folder.path() / "huge.npy", folder.path() / "out.yaml", {}, {}, {}, {}}, registry);
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("huge.npy"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("has a dimension beyond"), std::string::npos) << e.what();
+    }
     const ConvertResult other_gripper =
         convert({dataset_file, folder.path() / "cup.npy", {}, {}, gripper_file("small_bellows"), {}}, registry);
     EXPECT_TRUE(has_warning(other_gripper.warnings, "gripper type 1, but --gripper small_bellows.yaml is type 3"));

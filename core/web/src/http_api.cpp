@@ -337,10 +337,15 @@ struct HttpApi::Impl {
          EventHub& e, const WebAssets* w) :
         acceptor(io), token(std::move(t)), handler(h), events(e), web(w) {
         const tcp::endpoint endpoint(asio::ip::make_address(address), port);
-        acceptor.open(endpoint.protocol());
-        acceptor.set_option(tcp::acceptor::reuse_address(true));
-        acceptor.bind(endpoint);
-        acceptor.listen();
+        try {
+            acceptor.open(endpoint.protocol());
+            acceptor.set_option(tcp::acceptor::reuse_address(true));
+            acceptor.bind(endpoint);
+            acceptor.listen();
+        } catch (const boost::system::system_error& e) {  // "bind: Address already in use" said no port
+            throw std::runtime_error("cannot listen on " + address + ":" + std::to_string(port) + ": " +
+                                     e.code().message());
+        }
         accept();
     }
     void accept() {
