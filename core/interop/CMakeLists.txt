@@ -6,6 +6,7 @@ grasp_add_component(interop
   PUBLIC grasp_dataset grasp_geometry grasp_util grasp_sdk
   PRIVATE grasp_config PkgConfig::TINYXML2 HDF5::HDF5)
 if(GRASP_BUILD_TESTS)
-  grasp_add_component_test(interop SOURCES tests/hand_checked_test.cpp tests/round_trip_test.cpp tests/samples_test.cpp
-                           LINK grasp_test_support grasp_config)
+  grasp_add_component_test(interop SOURCES tests/hand_checked_test.cpp tests/hostile_files_test.cpp
+                                           tests/round_trip_test.cpp tests/samples_test.cpp
+                           LINK grasp_test_support grasp_config HDF5::HDF5)
 endif()

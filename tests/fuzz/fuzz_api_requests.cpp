@@ -1,8 +1,10 @@
 // graspd's request bodies (docs/api.md): the first byte picks POST /select or POST /datasets, the rest is the
-// body. A body is JSON or refused; a JSON body decodes or is refused with an InputError naming its field.
+// body, parsed as graspd parses it (nesting bounded). A body is JSON or refused; a JSON body decodes or is refused
+// with an InputError naming its field.
 #include <grasp/daemon/request_codec.hpp>
 
 #include <grasp/util/diagnostic.hpp>
+#include <grasp/util/json_text.hpp>
 
 #include <cmath>
 #include <cstdlib>
@@ -10,8 +12,10 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (size == 0) return 0;
-    const nlohmann::json body = nlohmann::json::parse(data + 1, data + size, nullptr, false);
-    if (body.is_discarded()) return 0;  // the API answers 400 before decoding
+    const std::optional<nlohmann::json> parsed =
+        grasp::parse_json(std::string_view(reinterpret_cast<const char*>(data) + 1, size - 1));
+    if (!parsed) return 0;  // the API answers 400 before decoding
+    const nlohmann::json& body = *parsed;
     try {
         if (data[0] % 2 == 0) {
             const grasp::daemon::SelectRequest request = grasp::daemon::decode_select_request(body, {"default", "b"});

@@ -9,6 +9,9 @@
 
 #include <hdf5.h>
 
+#include <cstring>
+#include <functional>
+#include <numeric>
 #include <memory>
 
 namespace grasp::interop {
@@ -17,14 +20,18 @@ namespace {
 
 constexpr const char* transforms_path = "grasps/transforms";
 constexpr const char* success_path = "grasps/qualities/flex/object_in_gripper";
-// HDF5 declares a dataset's shape apart from its bytes (chunks may be compressed or never written), so the file's
-// size bounds nothing: a shape is refused above the transforms of 10^7 grasps, the most a synthesis job makes.
-constexpr hsize_t max_values = 16 * 10'000'000ull;
-
+// HDF5 declares a dataset's shape apart from its bytes (chunks may be compressed or never written), so neither the
+// file's size nor the shape bounds what a read allocates. A shape is refused above the transforms of the most grasps a
+// file may hold, and above what its stored bytes can expand to: deflate, HDF5's strongest standard filter, packs at
+// most about 1032:1, so a dataset that declares more than that ratio over its storage holds chunks never written.
+constexpr hsize_t max_values = 16 * max_grasps_per_file;
+constexpr hsize_t max_expansion = 1100;
+constexpr hsize_t max_text_bytes = 4096;  // a mesh path or a gripper's name
 // An HDF5 identifier closed with its own close function when it goes out of scope.
 class Handle {
 public:
     Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+    Handle(Handle&& other) noexcept : id_(other.id_), close_(other.close_) { other.id_ = -1; }
     Handle(const Handle&) = delete;
     Handle& operator=(const Handle&) = delete;
     ~Handle() {
@@ -48,39 +55,32 @@ public:
         if (!h5_.valid()) refuse(file_, "", "not an HDF5 file HDF5 can open");
     }
 
+    // Whether the path names something, refusing every link on it that is not a hard link: an external link reads
+    // another file (any the user can read) into the output, and a soft link can lead through one.
     bool has(const char* path) const {
-        // Each link of the path must exist before the next is asked for.
-        std::string prefix;
-        for (std::size_t start = 0; start <= std::string(path).size();) {
-            const std::size_t slash = std::string(path).find('/', start);
-            prefix = std::string(path).substr(0, slash);
+        const std::string whole(path);
+        for (std::size_t slash = whole.find('/');; slash = whole.find('/', slash + 1)) {
+            const std::string prefix = whole.substr(0, slash);
             if (H5Lexists(h5_.get(), prefix.c_str(), H5P_DEFAULT) <= 0) return false;
-            if (slash == std::string::npos) break;
-            start = slash + 1;
+            H5L_info_t link{};
+            if (H5Lget_info(h5_.get(), prefix.c_str(), &link, H5P_DEFAULT) < 0 || link.type != H5L_TYPE_HARD) {
+                refuse(file_, prefix,
+                       link.type == H5L_TYPE_EXTERNAL ? "an external link to another file; grasp files are read "
+                                                        "from themselves only"
+                                                      : "a soft or user-defined link; grasp files are read through "
+                                                        "hard links only");
+            }
+            if (slash == std::string::npos) return true;
         }
-        return true;
     }
 
-    // A dataset of doubles with its dimensions (HDF5 converts float32 and integers).
-    std::vector<double> doubles(const char* path, std::vector<hsize_t>& dims) const {
-        const Handle data(H5Dopen2(h5_.get(), path, H5P_DEFAULT), H5Dclose);
-        if (!data.valid()) refuse(file_, path, "no such dataset");
-        const Handle space(H5Dget_space(data.get()), H5Sclose);
-        const int rank = H5Sget_simple_extent_ndims(space.get());
-        if (rank < 0) refuse(file_, path, "the dataset's shape cannot be read");
-        dims.assign(static_cast<std::size_t>(rank), 0);
-        H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
-        const Handle type(H5Dget_type(data.get()), H5Tclose);
-        const H5T_class_t kind = H5Tget_class(type.get());
-        if (kind != H5T_FLOAT && kind != H5T_INTEGER) refuse(file_, path, "expected numbers");
-        hsize_t count = 1;
-        for (hsize_t d : dims) {
-            if (d != 0 && count > max_values / d) {
-                refuse(file_, path,
-                       "declares more than " + std::to_string(max_values) + " numbers, more than any grasp file holds");
-            }
-            count *= d;
-        }
+    std::vector<hsize_t> shape(const char* path) const { return numbers_shape(open(path), path); }
+
+    // A dataset of doubles (HDF5 converts float32 and integers).
+    std::vector<double> doubles(const char* path) const {
+        const Handle data = open(path);
+        const std::vector<hsize_t> dims = numbers_shape(data, path);
+        const hsize_t count = std::accumulate(dims.begin(), dims.end(), hsize_t{1}, std::multiplies<>());
         std::vector<double> values(count);
         if (count > 0 && H5Dread(data.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {
             refuse(file_, path, "the values cannot be read");
@@ -89,10 +89,12 @@ public:
     }
 
     std::string text(const char* path) const {
-        const Handle data(H5Dopen2(h5_.get(), path, H5P_DEFAULT), H5Dclose);
-        if (!data.valid()) refuse(file_, path, "no such dataset");
+        const Handle data = open(path);
         const Handle type(H5Dget_type(data.get()), H5Tclose);
         if (H5Tget_class(type.get()) != H5T_STRING) refuse(file_, path, "expected text");
+        const Handle space(H5Dget_space(data.get()), H5Sclose);
+        if (H5Sget_simple_extent_npoints(space.get()) != 1) refuse(file_, path, "expected one text");
+        const std::string too_long = "a text longer than " + std::to_string(max_text_bytes) + " bytes";
         // Read in the file's own character set: HDF5 converts no text between ASCII and UTF-8 (h5py writes UTF-8).
         const Handle memory(H5Tcopy(type.get()), H5Tclose);
         std::string out;
@@ -101,9 +103,12 @@ public:
             if (H5Dread(data.get(), memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &value) < 0 || !value) {
                 refuse(file_, path, "the text cannot be read");
             }
-            out = value;
+            out.assign(value, strnlen(value, max_text_bytes + 1));
             H5free_memory(value);
+            if (out.size() > max_text_bytes) refuse(file_, path, too_long);
         } else {
+            if (H5Tget_size(type.get()) > max_text_bytes) refuse(file_, path, too_long);
+            require_stored(data, path, H5Tget_size(type.get()));
             out.assign(H5Tget_size(type.get()), '\0');
             if (H5Dread(data.get(), memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0) {
                 refuse(file_, path, "the text cannot be read");
@@ -114,6 +119,54 @@ public:
     }
 
 private:
+    // The shape of a dataset of numbers, refused when it declares more than a grasp file holds or its storage has.
+    std::vector<hsize_t> numbers_shape(const Handle& data, const char* path) const {
+        const Handle type(H5Dget_type(data.get()), H5Tclose);
+        const H5T_class_t kind = H5Tget_class(type.get());
+        if (kind != H5T_FLOAT && kind != H5T_INTEGER) refuse(file_, path, "expected numbers");
+        const Handle space(H5Dget_space(data.get()), H5Sclose);
+        const int rank = H5Sget_simple_extent_ndims(space.get());
+        if (rank < 0) refuse(file_, path, "the dataset's shape cannot be read");
+        std::vector<hsize_t> dims(static_cast<std::size_t>(rank), 0);
+        H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+        hsize_t count = 1;
+        for (hsize_t d : dims) {
+            if (d != 0 && count > max_values / d) {
+                refuse(file_, path,
+                       "declares more than " + std::to_string(max_values) + " numbers, more than any grasp file holds");
+            }
+            count *= d;
+        }
+        require_stored(data, path, count * H5Tget_size(type.get()));
+        return dims;
+    }
+
+    // A dataset whose bytes are in this file: external storage (raw data in other files, H5Pset_external) and
+    // virtual datasets (mapped from other files) would copy any file the user can read into the output.
+    Handle open(const char* path) const {
+        if (!has(path)) refuse(file_, path, "no such dataset");
+        Handle data(H5Dopen2(h5_.get(), path, H5P_DEFAULT), H5Dclose);
+        if (!data.valid()) refuse(file_, path, "no such dataset");
+        const Handle creation(H5Dget_create_plist(data.get()), H5Pclose);
+        if (!creation.valid()) refuse(file_, path, "the dataset's storage cannot be read");
+        if (H5Pget_external_count(creation.get()) != 0) {
+            refuse(file_, path, "its values are stored in other files (external storage); grasp files hold their own");
+        }
+        if (H5Pget_layout(creation.get()) == H5D_VIRTUAL) {
+            refuse(file_, path, "a virtual dataset mapped from other files; grasp files hold their own values");
+        }
+        return data;
+    }
+
+    void require_stored(const Handle& data, const char* path, hsize_t declared_bytes) const {
+        const hsize_t stored = H5Dget_storage_size(data.get());
+        if (declared_bytes > max_text_bytes && declared_bytes / max_expansion > stored) {
+            refuse(file_, path,
+                   "declares " + std::to_string(declared_bytes) + " bytes of values and stores " +
+                       std::to_string(stored) + ": no filter packs that tightly, so most were never written");
+        }
+    }
+
     const std::filesystem::path& file_;
     Handle h5_;
 };
@@ -179,21 +232,20 @@ dataset::Dataset read_acronym(const std::filesystem::path& file, Conversion& con
     quiet_hdf5();
     const AcronymReader h5(file);
     if (!h5.has(transforms_path)) refuse(file, transforms_path, "an ACRONYM grasp file has this dataset");
-    std::vector<hsize_t> dims;
-    const std::vector<double> transforms = h5.doubles(transforms_path, dims);
+    const std::vector<hsize_t> dims = h5.shape(transforms_path);
     if (dims.size() != 3 || dims[1] != 4 || dims[2] != 4)
         refuse(file, transforms_path, "expected N x 4 x 4 transforms");
+    require_memory_for(file, transforms_path, dims[0]);
+    const std::vector<double> transforms = h5.doubles(transforms_path);
     std::vector<double> success;
     if (h5.has(success_path)) {
-        std::vector<hsize_t> success_dims;
-        success = h5.doubles(success_path, success_dims);
+        success = h5.doubles(success_path);
         if (success.size() != dims[0]) refuse(file, success_path, "expected one label per transform");
     }
     if (h5.has("object/file") && !conversion.object) {
         conversion.object = ObjectModel{h5.text("object/file"), 1.0};
         if (h5.has("object/scale")) {
-            std::vector<hsize_t> scale_dims;
-            const std::vector<double> scale = h5.doubles("object/scale", scale_dims);
+            const std::vector<double> scale = h5.doubles("object/scale");
             if (scale.size() == 1) conversion.object->scale = scale[0];
         }
     }

@@ -11,9 +11,10 @@ namespace grasp::interop {
 
 namespace {
 
-Format format_of(const std::optional<Format>& given, const std::filesystem::path& file, const char* option) {
+Format format_of(const std::optional<Format>& given, const std::filesystem::path& file, FileRole role) {
     if (given) return *given;
-    if (const auto guessed = guess_format(file)) return *guessed;
+    if (const auto guessed = guess_format(file, role)) return *guessed;
+    const char* option = role == FileRole::input ? "--from" : "--to";
     std::string names;
     for (const FormatInfo& f : formats()) names += (names.empty() ? "" : ", ") + std::string(f.name);
     refuse(file, "", std::string("cannot tell the format from the file; name it with ") + option + " (" + names + ")");
@@ -34,12 +35,22 @@ Gripper gripper_of_dataset(const dataset::Dataset& dataset, const dataset::Regis
     return gripper_of_type(registry, type);
 }
 
+// The readers bound what a file declares before they read it; what still runs out (other processes took the memory
+// meanwhile) is reported against the file, not as a bare std::bad_alloc.
+dataset::Dataset read_within_memory(const std::filesystem::path& file, Format format, Conversion& conversion) {
+    try {
+        return read_grasps(file, format, conversion);
+    } catch (const std::bad_alloc&) {
+        refuse(file, "", "ran out of memory while reading it");
+    }
+}
+
 }  // namespace
 
 ConvertResult convert(const ConvertRequest& request, const dataset::Registry& registry) {
     ConvertResult result;
-    result.from = format_of(request.from, request.input, "--from");
-    result.to = format_of(request.to, request.output, "--to");
+    result.from = format_of(request.from, request.input, FileRole::input);
+    result.to = format_of(request.to, request.output, FileRole::output);
     if (is_same_file(request.input, request.output)) {
         refuse(request.output, "", "the output is the input: converting would overwrite what it reads");
     }
@@ -55,7 +66,7 @@ ConvertResult convert(const ConvertRequest& request, const dataset::Registry& re
                                            " files do not say which gripper: the grasps get gripper type 0 (generic) "
                                            "and no parameters; give --gripper with its description"});
     }
-    const dataset::Dataset grasps = read_grasps(request.input, result.from, conversion);
+    const dataset::Dataset grasps = read_within_memory(request.input, result.from, conversion);
     if (!request.gripper && result.from == Format::dataset) {
         conversion.gripper = gripper_of_dataset(grasps, registry, conversion.warnings);
     }

@@ -21,6 +21,14 @@ void write_graspnet(const std::filesystem::path& file, const dataset::Dataset& d
 dataset::Dataset read_isaac_grasp(const std::filesystem::path& file, Conversion& conversion);
 void write_isaac_grasp(const std::filesystem::path& file, const dataset::Dataset& dataset, Conversion& conversion);
 
+// The most grasps one file may hold: 10^7, the most a synthesis job makes.
+constexpr std::size_t max_grasps_per_file = 10'000'000;
+
+// Refuses, naming the file, a file of `grasps` grasps that this machine has not the free memory to convert (its
+// MemAvailable, and the address-space limit when one is set): a file declares its size before it holds it, and a
+// conversion that dies of std::bad_alloc names nothing.
+void require_memory_for(const std::filesystem::path& file, const std::string& key, std::size_t grasps);
+
 // An error in `file` at `key` (and the line where there is one).
 [[noreturn]] void refuse(const std::filesystem::path& file, const std::string& key, const std::string& message,
                          int line = 0);

@@ -10,7 +10,10 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
+
+#include <sys/resource.h>
 
 namespace grasp::interop {
 
@@ -77,7 +80,7 @@ std::optional<Format> yaml_by_content(const std::filesystem::path& file) {
 
 }  // namespace
 
-std::optional<Format> guess_format(const std::filesystem::path& file) {
+std::optional<Format> guess_format(const std::filesystem::path& file, FileRole role) {
     std::error_code error;
     if (std::filesystem::is_directory(file, error)) return Format::graspit;
     const std::string extension = lower(file.extension().string());
@@ -87,7 +90,7 @@ std::optional<Format> guess_format(const std::filesystem::path& file) {
     if (extension == ".xml") return Format::graspit;
     if (extension == ".json") return Format::moveit_json;
     if (extension != ".yaml" && extension != ".yml") return std::nullopt;
-    if (std::filesystem::is_regular_file(file, error)) return yaml_by_content(file);
+    if (role == FileRole::input && std::filesystem::is_regular_file(file, error)) return yaml_by_content(file);
     if (name.find("isaac") != std::string::npos) return Format::isaac_grasp;
     if (name.find("moveit") != std::string::npos) return Format::moveit_yaml;
     return Format::dataset;
@@ -144,6 +147,44 @@ Gripper gripper_described_by(const dataset::Registry& registry, const std::files
         throw InputError({{Severity::error, {description, 0, 0}, "", e.what()}});
     }
     return gripper;
+}
+
+namespace {
+
+// What converting one grasp holds at its peak: the candidate with its extras, the values it was read from and the
+// output's text (measured on 10^6 grasps: docs/formats.md, "Bounds").
+constexpr std::uint64_t bytes_per_grasp = 4400;
+
+std::uint64_t memory_free_for_this_process() {
+    std::uint64_t free = std::numeric_limits<std::uint64_t>::max();
+    std::ifstream meminfo("/proc/meminfo");
+    std::string key, unit;
+    std::uint64_t kib = 0;
+    while (meminfo >> key >> kib >> unit) {
+        if (key == "MemAvailable:") free = kib * 1024;
+    }
+    rlimit limit{};
+    if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+        free = std::min<std::uint64_t>(free, limit.rlim_cur);
+    }
+    return free;
+}
+
+}  // namespace
+
+void require_memory_for(const std::filesystem::path& file, const std::string& key, std::size_t grasps) {
+    if (grasps > max_grasps_per_file) {
+        refuse(file, key,
+               "declares " + std::to_string(grasps) + " grasps, more than the " + std::to_string(max_grasps_per_file) +
+                   " one file may hold");
+    }
+    const std::uint64_t needed = grasps * bytes_per_grasp;
+    const std::uint64_t free = memory_free_for_this_process();
+    if (needed > free) {
+        refuse(file, key,
+               "converting its " + std::to_string(grasps) + " grasps needs about " + std::to_string(needed >> 20) +
+                   " MiB and this machine has " + std::to_string(free >> 20) + " MiB free");
+    }
 }
 
 void refuse(const std::filesystem::path& file, const std::string& key, const std::string& message, int line) {

@@ -127,7 +127,16 @@ private:
 std::vector<std::filesystem::path> worlds_in(const std::filesystem::path& folder) {
     std::vector<std::filesystem::path> worlds;
     for (const auto& entry : std::filesystem::directory_iterator(folder)) {
-        if (entry.is_regular_file() && entry.path().extension() == ".xml") worlds.push_back(entry.path());
+        if (entry.path().extension() != ".xml") continue;
+        // Through links: a world that is a FIFO, a device or a folder is refused by name, not left out unseen.
+        std::error_code error;
+        const auto type = std::filesystem::status(entry.path(), error).type();
+        if (type != std::filesystem::file_type::regular) {
+            refuse(entry.path(), "",
+                   type == std::filesystem::file_type::not_found ? "a link to nothing, among the worlds"
+                                                                 : "not a regular file, among the worlds");
+        }
+        worlds.push_back(entry.path());
     }
     const auto number = [](const std::filesystem::path& p) {
         std::size_t index = 0;
@@ -162,15 +171,14 @@ dataset::Dataset read_graspit(const std::filesystem::path& file, Conversion& con
     return out;
 }
 
-void write_graspit(const std::filesystem::path& folder, const dataset::Dataset& dataset, Conversion& conversion) {
-    std::error_code error;
-    if (std::filesystem::exists(folder, error) && !std::filesystem::is_directory(folder, error)) {
-        refuse(folder, "", "GraspIt! worlds are written one per candidate into a folder, and this is a file");
-    }
-    std::filesystem::create_directories(folder);
+namespace {
+
+// The worlds into `staged`; warnings name `target`, where they will be.
+void write_worlds(const std::filesystem::path& staged, const std::filesystem::path& target,
+                  const dataset::Dataset& dataset, Conversion& conversion) {
     const FormatFrame frame(convention_of(Format::graspit, conversion.registry), conversion);
     if (!conversion.object) {
-        warn_dropped(conversion, folder, Format::graspit,
+        warn_dropped(conversion, target, Format::graspit,
                      "a grasp without its object: no --object given, so no <graspableBody>");
     }
     for (const dataset::Candidate& c : dataset.candidates) {
@@ -188,11 +196,38 @@ void write_graspit(const std::filesystem::path& folder, const dataset::Dataset& 
                  "</dofValues>\n        <transform>\n            <fullTransform>" +
                  full_transform_text(frame.from_tcp(c.pose)) +
                  "</fullTransform>\n        </transform>\n    </robot>\n</world>\n";
-        write_file_atomically(folder / (c.id + ".xml"), world);
+        write_file_atomically(staged / (c.id + ".xml"), world);
         if (!c.parent_frame_id.empty())
-            warn_dropped(conversion, folder, Format::graspit, "parent frames (poses are written relative to them)");
+            warn_dropped(conversion, target, Format::graspit, "parent frames (poses are written relative to them)");
     }
-    warn_dropped(conversion, folder, Format::graspit, "method types, gripper parameters or qualities");
+    warn_dropped(conversion, target, Format::graspit, "method types, gripper parameters or qualities");
+}
+
+}  // namespace
+
+// The worlds go into a new folder beside the target that then takes the target's place in one rename, so a reader
+// finds the old worlds or the new ones, never a mix (an earlier run's 10 worlds beside this run's 3). What is
+// replaced must be an earlier run's output, a folder of worlds only: anything else there is the user's.
+void write_graspit(const std::filesystem::path& requested, const dataset::Dataset& dataset, Conversion& conversion) {
+    std::error_code error;
+    // A link to a folder is followed: the folder it names is replaced and the link stays.
+    const std::filesystem::path folder =
+        std::filesystem::is_symlink(requested, error) ? std::filesystem::weakly_canonical(requested, error) : requested;
+    const auto existing = std::filesystem::symlink_status(folder, error).type();
+    if (existing != std::filesystem::file_type::not_found && existing != std::filesystem::file_type::directory) {
+        refuse(folder, "", "GraspIt! worlds are written one per candidate into a folder, and this is not one");
+    }
+    if (existing == std::filesystem::file_type::directory) {
+        for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+            if (!entry.is_regular_file(error) || entry.is_symlink(error) || entry.path().extension() != ".xml") {
+                refuse(folder, "",
+                       "holds " + entry.path().filename().string() +
+                           ", which is not a world an earlier conversion wrote; give an empty or new folder");
+            }
+        }
+    }
+    write_folder_atomically(
+        folder, [&](const std::filesystem::path& staged) { write_worlds(staged, requested, dataset, conversion); });
 }
 
 }  // namespace grasp::interop

@@ -22,10 +22,12 @@ enum Column : std::size_t { score, width, height, depth, rotation, translation =
 }  // namespace
 
 dataset::Dataset read_graspnet(const std::filesystem::path& file, Conversion& conversion) {
-    const Matrix grasps = read_npy(file);
-    if (grasps.columns != columns) {
-        refuse(file, "", "a graspnetAPI grasp array has 17 columns, this one " + std::to_string(grasps.columns));
+    const NpyHeader header = read_npy_header(file);
+    if (header.columns != columns) {
+        refuse(file, "", "a graspnetAPI grasp array has 17 columns, this one " + std::to_string(header.columns));
     }
+    require_memory_for(file, "", header.rows);
+    const Matrix grasps = read_npy_values(file, header);
     if (grasps.from_float32) {
         conversion.warnings.push_back(
             {Severity::warning, {file, 0, 0}, "", "the array holds float32: values carry 7 significant digits"});

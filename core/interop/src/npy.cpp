@@ -3,10 +3,12 @@
 #include <grasp/util/file_text.hpp>
 #include <grasp/util/diagnostic.hpp>
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
 #include <limits>
 
 namespace grasp::interop {
@@ -69,8 +71,13 @@ std::vector<std::size_t> shape_of(const std::string& text, const std::filesystem
 
 }  // namespace
 
-Matrix read_npy(const std::filesystem::path& file) {
-    const std::string bytes = read_whole_file(file);
+NpyHeader read_npy_header(const std::filesystem::path& file) {
+    const std::uintmax_t size = regular_file_size(file);
+    std::ifstream in(file, std::ios::binary);
+    // The largest header a writer makes is well under this; NumPy itself refuses headers beyond 10^4 bytes to read.
+    std::string bytes(std::min<std::uintmax_t>(size, 1 << 16), '\0');
+    in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!in) refuse(file, "cannot read the file's header");
     if (bytes.size() < magic_size + 4 || bytes.compare(0, magic_size, magic, magic_size) != 0) {
         refuse(file, "not a NumPy .npy file (it does not start with \\x93NUMPY)");
     }
@@ -89,46 +96,64 @@ Matrix read_npy(const std::filesystem::path& file) {
     } else {
         refuse(file, ".npy format version " + std::to_string(major) + " is not one this reader knows (1, 2 or 3)");
     }
-    if (header_start + header_size > bytes.size()) refuse(file, "the .npy header is cut short");
+    if (header_start + header_size > bytes.size()) refuse(file, "the .npy header is cut short or too long");
     const std::string header = bytes.substr(header_start, header_size);
     const std::string descr = header_value(header, "descr", file);
-    const bool float32 = descr == "'<f4'";
-    if (!float32 && descr != "'<f8'") {
+    NpyHeader out;
+    out.float32 = descr == "'<f4'";
+    if (!out.float32 && descr != "'<f8'") {
         refuse(file, "the array holds " + descr + "; grasp arrays are little-endian floats ('<f4' or '<f8')");
     }
     const std::string order = header_value(header, "fortran_order", file);
     if (order != "False" && order != "True") refuse(file, "the .npy fortran_order is " + order);
+    out.fortran_order = order == "True";
     const std::vector<std::size_t> shape = shape_of(header_value(header, "shape", file), file);
     if (shape.size() != 2) refuse(file, "the array has " + std::to_string(shape.size()) + " dimensions, not 2");
+    out.rows = shape[0];
+    out.columns = shape[1];
+    out.data_start = header_start + header_size;
+    const std::size_t width = out.float32 ? 4 : 8;
+    const std::uintmax_t data_size = size - out.data_start;
+    const std::string array = std::to_string(out.rows) + " x " + std::to_string(out.columns) + " array";
+    if (out.columns != 0 && out.rows > data_size / width / out.columns) {
+        refuse(file, "the file is shorter than its " + array);
+    }
+    if (data_size != out.rows * out.columns * width) refuse(file, "the file is longer than its " + array);
+    return out;
+}
+
+Matrix read_npy_values(const std::filesystem::path& file, const NpyHeader& header) {
     Matrix matrix;
-    matrix.rows = shape[0];
-    matrix.columns = shape[1];
-    matrix.from_float32 = float32;
-    const std::size_t width = float32 ? 4 : 8;
-    const std::size_t data_start = header_start + header_size;
-    if (matrix.columns != 0 && matrix.rows > (bytes.size() - data_start) / width / matrix.columns) {
-        refuse(file, "the file is shorter than its " + std::to_string(matrix.rows) + " x " +
-                         std::to_string(matrix.columns) + " array");
-    }
-    if (bytes.size() - data_start != matrix.rows * matrix.columns * width) {
-        refuse(file, "the file is longer than its " + std::to_string(matrix.rows) + " x " +
-                         std::to_string(matrix.columns) + " array");
-    }
+    matrix.rows = header.rows;
+    matrix.columns = header.columns;
+    matrix.from_float32 = header.float32;
     matrix.values.resize(matrix.rows * matrix.columns);
-    for (std::size_t i = 0; i < matrix.values.size(); ++i) {
-        // Fortran order stores column after column.
-        const std::size_t row = order == "True" ? i % matrix.rows : i / matrix.columns;
-        const std::size_t column = order == "True" ? i / matrix.rows : i % matrix.columns;
-        const char* at = bytes.data() + data_start + i * width;
-        double value = 0.0;
-        if (float32) {
-            float single = 0.0f;
-            std::memcpy(&single, at, 4);
-            value = single;
-        } else {
-            std::memcpy(&value, at, 8);
+    const std::size_t width = header.float32 ? 4 : 8;
+    std::ifstream in(file, std::ios::binary);
+    in.seekg(static_cast<std::streamoff>(header.data_start));
+    std::vector<char> block(std::size_t{1} << 20);
+    for (std::size_t first = 0; first < matrix.values.size();) {
+        const std::size_t count = std::min(block.size() / width, matrix.values.size() - first);
+        if (!in.read(block.data(), static_cast<std::streamsize>(count * width))) {
+            refuse(file, "the file ended while its values were read (did it shrink?)");
         }
-        matrix.values[row * matrix.columns + column] = value;
+        for (std::size_t k = 0; k < count; ++k) {
+            const std::size_t i = first + k;
+            // Fortran order stores column after column.
+            const std::size_t row = header.fortran_order ? i % matrix.rows : i / matrix.columns;
+            const std::size_t column = header.fortran_order ? i / matrix.rows : i % matrix.columns;
+            const char* at = block.data() + k * width;
+            double value = 0.0;
+            if (header.float32) {
+                float single = 0.0f;
+                std::memcpy(&single, at, 4);
+                value = single;
+            } else {
+                std::memcpy(&value, at, 8);
+            }
+            matrix.values[row * matrix.columns + column] = value;
+        }
+        first += count;
     }
     return matrix;
 }

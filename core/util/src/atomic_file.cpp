@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <random>
 #include <fcntl.h>
@@ -104,6 +105,37 @@ void write_file_atomically(const std::filesystem::path& requested, std::string_v
     // Make the rename itself durable.
     const std::filesystem::path folder = target.parent_path().empty() ? "." : target.parent_path();
     Descriptor directory(::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
+    if (directory.get() >= 0) ::fsync(directory.get());
+}
+
+void write_folder_atomically(const std::filesystem::path& target,
+                             const std::function<void(const std::filesystem::path& folder)>& write) {
+    const std::filesystem::path parent = target.parent_path().empty() ? "." : target.parent_path();
+    std::string pattern = (parent / ("." + target.filename().string() + ".new.XXXXXX")).string();
+    if (::mkdtemp(pattern.data()) == nullptr) fail("cannot create a folder beside", target);
+    const std::filesystem::path staged = pattern;
+    std::error_code ignored;
+    try {
+        write(staged);
+        struct stat existing {};
+        const bool replacing = ::lstat(target.c_str(), &existing) == 0;
+        if (replacing && !S_ISDIR(existing.st_mode)) {
+            errno = ENOTDIR;
+            fail("refusing to replace what is not a folder:", target);
+        }
+        // mkdtemp makes the folder 0700; the output gets what the old one had, or what a new folder would.
+        const mode_t umask_now = ::umask(0);
+        ::umask(umask_now);
+        ::chmod(staged.c_str(), replacing ? existing.st_mode & 07777 : 0777 & ~umask_now);
+        const unsigned flags = replacing ? RENAME_EXCHANGE : RENAME_NOREPLACE;
+        if (::renameat2(AT_FDCWD, staged.c_str(), AT_FDCWD, target.c_str(), flags) != 0) fail("cannot replace", target);
+    } catch (...) {
+        std::filesystem::remove_all(staged, ignored);
+        throw;
+    }
+    // After an exchange the old contents are at the staged name.
+    std::filesystem::remove_all(staged, ignored);
+    Descriptor directory(::open(parent.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
     if (directory.get() >= 0) ::fsync(directory.get());
 }
 

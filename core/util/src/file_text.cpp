@@ -43,8 +43,9 @@ std::string copy_of(const std::filesystem::path& file, std::uintmax_t size_hint)
     return text;
 }
 
-// What the file is, refusing what cannot be read as a text; returns its size.
-std::uintmax_t readable_size(const std::filesystem::path& file) {
+}  // namespace
+
+std::uintmax_t regular_file_size(const std::filesystem::path& file) {
     std::error_code error;
     const auto status = std::filesystem::status(file, error);
     if (status.type() == std::filesystem::file_type::not_found) throw refusal(file, "no such file");
@@ -56,12 +57,10 @@ std::uintmax_t readable_size(const std::filesystem::path& file) {
     return size;
 }
 
-}  // namespace
-
-std::string read_whole_file(const std::filesystem::path& file) { return copy_of(file, readable_size(file)); }
+std::string read_whole_file(const std::filesystem::path& file) { return copy_of(file, regular_file_size(file)); }
 
 FileText::FileText(const std::filesystem::path& file, FileAccess access) {
-    const std::uintmax_t size = readable_size(file);
+    const std::uintmax_t size = regular_file_size(file);
     if (access == FileAccess::copy) {
         copy_ = copy_of(file, size);
         text_ = copy_;

@@ -31,9 +31,11 @@ struct FormatInfo {
 const std::vector<FormatInfo>& formats();
 const FormatInfo& info(Format format);
 std::optional<Format> format_named(std::string_view name);
-// From the file's name and, for a YAML file that exists, its first keys (an Isaac grasp file says so; a dataset has
-// candidate_ entries); nullopt when neither tells.
-std::optional<Format> guess_format(const std::filesystem::path& file);
+// An input's format comes from its name and, for a YAML file, its first keys (an Isaac grasp file says so; a dataset
+// has candidate_ entries); an output's from its name alone, since what an old file at that path holds is about to go.
+enum class FileRole { input, output };
+// nullopt when nothing tells.
+std::optional<Format> guess_format(const std::filesystem::path& file, FileRole role = FileRole::input);
 
 // The gripper the grasps are for, as far as conversion needs it.
 struct Gripper {

@@ -18,6 +18,10 @@ enum class FileAccess {
     copy,  // files others may change underneath: a shrinking file gives a shorter text, never a fault
 };
 
+// The size of a regular file; throws InputError naming the file and what it is instead (missing, a folder, a device
+// or a FIFO, unreadable metadata).
+std::uintmax_t regular_file_size(const std::filesystem::path& file);
+
 // The whole file, copied; throws InputError naming the file and why it cannot be read.
 std::string read_whole_file(const std::filesystem::path& file);
 
