@@ -271,6 +271,13 @@ TEST_F(Cell, BadRequestsGetFourHundredsNamingTheField) {
     const HttpReply dead = post(port_, "/tool/configure", {{"debounce_ms", 60000}});
     EXPECT_EQ(dead.status, 400u);
     EXPECT_EQ(dead.body["field"], "debounce_ms") << dead.body.dump();
+    // A misspelt member is refused on every body that names its members, never ignored.
+    for (const char* endpoint : {"/tool/configure", "/tool/test", "/grasps/manual"}) {
+        const HttpReply misspelt = post(port_, endpoint, {{"hold_m", 900}, {"led", 1}, {"relays", 0}});
+        EXPECT_EQ(misspelt.status, 400u) << endpoint;
+        EXPECT_EQ(misspelt.body["field"], "hold_m") << endpoint << " " << misspelt.body.dump();
+        EXPECT_NE(misspelt.body.dump().find("unknown member (known: "), std::string::npos) << misspelt.body.dump();
+    }
     const HttpReply missing = post(port_, "/select", {{"cascade", "default"}, {"dataset_file", "x.yaml"}});
     EXPECT_EQ(missing.status, 400u);
     EXPECT_EQ(missing.body["field"], "object_pose") << missing.body.dump();

@@ -1,5 +1,6 @@
 #include <grasp/config/section.hpp>
 #include <grasp/config/yaml_file.hpp>
+#include <grasp/util/file_text.hpp>
 #include <grasp/util/installation.hpp>
 
 #include <algorithm>
@@ -118,9 +119,8 @@ fs::path Section::path(const std::string& key, bool required) {
 
 fs::path Section::existing(const YAML::Node& at, const std::string& key, const std::string& text) {
     const fs::path found = installation::beside_or_shipped(file_, text);
-    std::error_code e;
-    if (!fs::is_regular_file(found, e)) {
-        error(at, key, "no such file: " + found.string());
+    if (const auto why = not_a_regular_file(found)) {
+        error(at, key, *why + ": " + found.string());
         return {};
     }
     return found;

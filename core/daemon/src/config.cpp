@@ -6,6 +6,7 @@
 #include <grasp/config/plugin_config.hpp>
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/dataset/registry.hpp>
+#include <grasp/util/file_text.hpp>
 #include <grasp/util/installation.hpp>
 
 #include <boost/asio/ip/address.hpp>
@@ -296,7 +297,7 @@ DaemonConfig load_daemon_config(const std::filesystem::path& given, const plugin
                     continue;
                 }
                 const std::filesystem::path path = r.path(entry.second.Scalar());
-                if (!std::filesystem::exists(path)) r.error(entry.second, key, "no such file: " + path.string());
+                if (const auto why = not_a_regular_file(path)) r.error(entry.second, key, *why + ": " + path.string());
                 (std::string(section) == "cascades" ? c.cascades : c.datasets)[name] = path;
             }
         }
@@ -307,8 +308,8 @@ DaemonConfig load_daemon_config(const std::filesystem::path& given, const plugin
         r.only(gui, "gui", {"object_model", "object_scale", "gripper", "robot", "gripper_urdf", "gripper_urdf_tcp"});
         const auto existing = [&](const char* name) {
             const std::filesystem::path path = r.path(r.text(gui, name, std::string("gui/") + name, false));
-            if (!path.empty() && !std::filesystem::is_regular_file(path)) {
-                r.error(gui[name], std::string("gui/") + name, "no such file: " + path.string());
+            if (const auto why = path.empty() ? std::nullopt : not_a_regular_file(path)) {
+                r.error(gui[name], std::string("gui/") + name, *why + ": " + path.string());
             }
             return path;
         };

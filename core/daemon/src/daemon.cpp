@@ -311,6 +311,7 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
     }
 
     void test_tool(const json& body, const Responder& respond) {
+        require_known_members(body, {"led", "relays"});
         const auto led = small_number(body, "led", 7, respond);
         if (!led) return;
         const auto relays = small_number(body, "relays", 3, respond);
@@ -326,15 +327,7 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
     void configure_tool(const json& body, const Responder& respond) {
         handler_protocol::Configuration timings;
         const auto& names = handler_protocol::configuration_field_names;
-        for (const auto& member : body.items()) {
-            const std::string& key = member.key();  // a name, not a structured binding: clang 14 cannot capture one
-            if (std::none_of(std::begin(names), std::end(names), [&](const char* name) { return key == name; })) {
-                return respond(api_error(400,
-                                         "unknown member (known: hold_ms, slow_blink_ms, fast_blink_ms, "
-                                         "heartbeat_timeout_ms, debounce_ms)",
-                                         key));
-            }
-        }
+        require_known_members(body, {std::begin(names), std::end(names)});
         for (std::size_t i = 0; i < std::size(names); ++i) {
             const handler_protocol::ConfigurationField& f = handler_protocol::configuration_fields[i];
             if (!body.contains(names[i])) continue;
@@ -357,11 +350,7 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
     }
 
     void add_manual_grasp(const json& body, const Responder& respond) {
-        for (const auto& [key, value] : body.items()) {
-            if (key != "pose" && key != "dofs") {
-                return respond(api_error(400, "unknown member (known: pose, dofs)", key));
-            }
-        }
+        require_known_members(body, {"pose", "dofs"});
         if (!body.contains("pose"))
             return respond(api_error(400, "missing: the candidate's pose in the object", "pose"));
         geometry::Pose pose;

@@ -2,6 +2,7 @@
 #include <grasp/config/plugin_config.hpp>
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/daemon/localisation_editor.hpp>
+#include <grasp/daemon/request_codec.hpp>
 #include <grasp/util/atomic_file.hpp>
 
 #include <yaml-cpp/yaml.h>
@@ -53,10 +54,12 @@ json LocalisationEditor::describe() const {
 
 ApiResponse LocalisationEditor::save(const std::string& name, const json& body) {
     if (name != "tool" && name != "object") return api_error(404, "the roles are tool and object", "role");
+    try {
+        require_known_members(body, {"plugin_name", "config", "executor_cmd", "terminator_cmd"});
+    } catch (const InputError& e) {
+        return api_error(400, e.diagnostics().front().message, e.diagnostics().front().key);
+    }
     for (const auto& [key, value] : body.items()) {
-        if (key != "plugin_name" && key != "config" && key != "executor_cmd" && key != "terminator_cmd") {
-            return api_error(400, "unknown member (known: plugin_name, config, executor_cmd, terminator_cmd)", key);
-        }
         if (key != "config" && !value.is_string()) return api_error(400, "expected a string", key);
     }
     const std::string plugin_name = body.value("plugin_name", "");

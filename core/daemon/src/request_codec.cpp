@@ -58,6 +58,17 @@ std::vector<selection::NamedFrame> frames_of(const json& frames) {
 
 }  // namespace
 
+void require_known_members(const json& body, const std::vector<std::string_view>& known) {
+    if (!body.is_object()) refuse("", "expected a JSON object");
+    for (const auto& member : body.items()) {
+        const std::string& key = member.key();
+        if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+        std::string names;
+        for (std::string_view name : known) names += (names.empty() ? "" : ", ") + std::string(name);
+        refuse(key, "unknown member (known: " + names + ")");
+    }
+}
+
 SelectRequest decode_select_request(const json& body, const std::vector<std::string>& cascades) {
     if (!body.is_object()) refuse("", "the body must be a JSON object (docs/api.md)");
     SelectRequest decoded;

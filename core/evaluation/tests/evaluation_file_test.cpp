@@ -155,6 +155,10 @@ TEST_F(EvaluationFileTest, MissingFilesAndSectionsAreNamed) {
     EXPECT_NE(text.find("error: gripper: is required"), std::string::npos) << text;
     EXPECT_NE(refusal("datasets: []\n").find("datasets: expected a list of dataset files"), std::string::npos);
     EXPECT_NE(refusal("[1, 2]\n").find("expected a map"), std::string::npos);
+    // A device, a folder and a FIFO are there, and said to be what they are rather than missing.
+    const std::string device = refusal("datasets: [/dev/zero]\nobject: {mesh: /tmp}\n");
+    EXPECT_NE(device.find(":1:12: error: datasets/0: not a regular file: /dev/zero"), std::string::npos) << device;
+    EXPECT_NE(device.find(":2:16: error: object/mesh: a folder, not a file: /tmp"), std::string::npos) << device;
 }
 
 }  // namespace

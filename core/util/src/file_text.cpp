@@ -45,13 +45,19 @@ std::string copy_of(const std::filesystem::path& file, std::uintmax_t size_hint)
 
 }  // namespace
 
-std::uintmax_t regular_file_size(const std::filesystem::path& file) {
+std::optional<std::string> not_a_regular_file(const std::filesystem::path& file) {
     std::error_code error;
     const auto status = std::filesystem::status(file, error);
-    if (status.type() == std::filesystem::file_type::not_found) throw refusal(file, "no such file");
-    if (error) throw refusal(file, "cannot read the file: " + error.message());
-    if (status.type() == std::filesystem::file_type::directory) throw refusal(file, "a folder, not a file");
-    if (status.type() != std::filesystem::file_type::regular) throw refusal(file, "not a regular file");
+    if (status.type() == std::filesystem::file_type::not_found) return "no such file";
+    if (error) return "cannot read the file: " + error.message();
+    if (status.type() == std::filesystem::file_type::directory) return "a folder, not a file";
+    if (status.type() != std::filesystem::file_type::regular) return "not a regular file";
+    return std::nullopt;
+}
+
+std::uintmax_t regular_file_size(const std::filesystem::path& file) {
+    if (const auto why = not_a_regular_file(file)) throw refusal(file, *why);
+    std::error_code error;
     const std::uintmax_t size = std::filesystem::file_size(file, error);
     if (error) throw refusal(file, "cannot read the file: " + error.message());
     return size;

@@ -1,6 +1,7 @@
 #include <grasp/config/plugin_config.hpp>
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/geometry/pose_json.hpp>
+#include <grasp/util/file_text.hpp>
 #include <grasp/util/json_text.hpp>
 #include <grasp/web/gripper_drawing.hpp>
 #include <grasp/web/viewer_endpoints.hpp>
@@ -91,8 +92,8 @@ ViewerEndpoints::ViewerEndpoints(ViewerScene scene, EvaluationByCandidate evalua
     scene_(std::move(scene)), evaluation_(std::move(evaluation)) {
     drawings_ = gripper_drawings(scene_.gripper, scene_.registry);
     for (const auto* model : {&scene_.object_model, &scene_.robot, &scene_.gripper_urdf}) {
-        if (!model->empty() && !std::filesystem::is_regular_file(*model)) {
-            throw InputError({{Severity::error, {*model, 0, 0}, "", "no such file"}});
+        if (const auto why = model->empty() ? std::nullopt : not_a_regular_file(*model)) {
+            throw InputError({{Severity::error, {*model, 0, 0}, "", *why}});
         }
     }
 }

@@ -4,6 +4,6 @@ if(GRASP_BUILD_TESTS)
   grasp_add_plugin_test(grasp_localisation_stereo_tracker_tcp tests/stereo_tracker_tcp_test.cpp)
   target_compile_definitions(grasp_localisation_stereo_tracker_tcp_test PRIVATE
                              GRASP_TRACKER_SIM="$<TARGET_FILE:tracker-sim>")
-  target_link_libraries(grasp_localisation_stereo_tracker_tcp_test PRIVATE grasp_tracker_sim_control)
+  target_link_libraries(grasp_localisation_stereo_tracker_tcp_test PRIVATE grasp_tracker_sim_control grasp_config)
   add_dependencies(grasp_localisation_stereo_tracker_tcp_test tracker-sim)
 endif()

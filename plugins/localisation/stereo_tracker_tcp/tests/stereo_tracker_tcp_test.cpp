@@ -3,6 +3,8 @@
 #include "plugin_harness.hpp"
 #include "sim_control.hpp"
 
+#include <grasp/config/json_schema.hpp>
+
 #include <grasp/geometry/pose.hpp>
 #include <grasp/util/child_process.hpp>
 
@@ -320,6 +322,15 @@ TEST(StereoTrackerTcp, RefusesBadConfigurations) {
                  std::exception);
     EXPECT_THROW(harness::make_instance(GRASP_PLUGIN_FILE, {{"marker_to_tcp", {{"orientation", {0, 0, 0, 0}}}}}),
                  std::exception);
+    // A link never lost, a reconnection never tried: a minute is the longest any of them may be.
+    const auto library = plugins::PluginLibrary::open(GRASP_PLUGIN_FILE);
+    const nlohmann::json schema = nlohmann::json::parse(library->descriptors().at(0)->config_schema);
+    for (const char* key : {"heartbeat_timeout_s", "reconnect_min_s", "reconnect_max_s"}) {
+        const auto violations = config::validate({{key, 1e308}}, schema);
+        ASSERT_EQ(violations.size(), 1u) << key;
+        EXPECT_EQ(violations[0].pointer, std::string("/") + key);
+        EXPECT_TRUE(config::validate({{key, 60}}, schema).empty()) << key;
+    }
 }
 
 }  // namespace

@@ -8,9 +8,15 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace grasp::daemon {
+
+// Every body that names its members refuses the others: a misspelt member ("hold_m") would otherwise be ignored and
+// the request answered as if it had done what was asked. Throws InputError at the first unknown member, listing the
+// known ones, or when the body is not an object.
+void require_known_members(const nlohmann::json& body, const std::vector<std::string_view>& known);
 
 struct SelectRequest {
     std::string cascade;         // one of the daemon's cascades: the one named, or its only one when none is

@@ -8,6 +8,7 @@
 #include <boost/interprocess/mapped_region.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -17,6 +18,10 @@ enum class FileAccess {
     map,   // the reader's own files: fastest
     copy,  // files others may change underneath: a shrinking file gives a shorter text, never a fault
 };
+
+// Why `file` cannot be read as a file ("no such file", "a folder, not a file", "not a regular file" for a device or a
+// FIFO, ...), or nothing when it is a regular file: the one wording of every reader that names a file's problem.
+std::optional<std::string> not_a_regular_file(const std::filesystem::path& file);
 
 // The size of a regular file; throws InputError naming the file and what it is instead (missing, a folder, a device
 // or a FIFO, unreadable metadata).
