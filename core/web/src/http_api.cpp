@@ -112,7 +112,12 @@ public:
     // `subprotocol`: the one the client offered and the server takes (a browser drops a stream that gets none).
     void start(http::request<http::string_body> request, std::string subprotocol) {
         beast::get_lowest_layer(socket_).expires_never();  // the WebSocket's own timeouts take over
-        socket_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
+        // A subscriber may send nothing for hours: the server pings it when idle (every half timeout) and closes a
+        // stream that answers nothing, rather than closing a silent but live one after Beast's default 300 s.
+        websocket::stream_base::timeout timeouts = websocket::stream_base::timeout::suggested(beast::role_type::server);
+        timeouts.idle_timeout = event_stream_idle_timeout;
+        timeouts.keep_alive_pings = true;
+        socket_.set_option(timeouts);
         socket_.set_option(websocket::stream_base::decorator([subprotocol](websocket::response_type& response) {
             response.set(http::field::server, "graspd");
             if (!subprotocol.empty()) response.set(http::field::sec_websocket_protocol, subprotocol);
@@ -215,6 +220,8 @@ private:
 
     // A browser names the page's origin; only pages this server gave may call it.
     std::optional<ApiResponse> refuse_foreign(const http::request<http::string_body>& request) const {
+        // Proxies and servers disagree on which of two Host headers counts (RFC 9112 §3.2 makes it a 400).
+        if (request.count(http::field::host) > 1) return api_error(400, "a request carries one Host header", "Host");
         const auto host = request.find(http::field::host);
         const std::string_view host_name =
             host == request.end() ? std::string_view() : std::string_view(host->value().data(), host->value().size());

@@ -158,6 +158,10 @@ TEST_F(Api, MalformedRequestsAreAnsweredFourHundredAndOversizedHeadersFourThirty
         raw_exchange(port(), "GET /status HTTP/1.1\r\nHost: x\r\nX-Padding: " + std::string(20000, 'a') + "\r\n\r\n");
     EXPECT_EQ(huge_header.first, 431u) << huge_header.second;
     EXPECT_EQ(raw_exchange(port(), "GARBAGE\r\n\r\n").first, 400u);
+    const auto two_hosts =
+        raw_exchange(port(), "GET /status HTTP/1.1\r\nHost: 127.0.0.1\r\nHost: evil.example\r\n\r\n");
+    EXPECT_EQ(two_hosts.first, 400u) << "the first would have won";
+    EXPECT_EQ(two_hosts.second, "a request carries one Host header");
     EXPECT_EQ(handler.calls, 0);
     EXPECT_EQ(http_call(port(), "GET", "/status").status, 200u) << "still serving";
 }
@@ -198,6 +202,31 @@ TEST_F(Api, TheEventStreamSendsTheBacklogThenEachEventAsItHappens) {
     EXPECT_EQ(live["event"], "after");
     EXPECT_EQ(live["seq"], 2);
     ws.close(websocket::close_code::normal);
+}
+
+// A subscriber that only listens (as `websocat` in docs/api.md does) is kept: pinged when idle, never closed while
+// it answers. Beast's default closed such a stream after 300 s of silence.
+TEST_F(Api, ASilentSubscriberIsPingedAndKeptOpen) {
+    start();
+    asio::io_context client_io;
+    websocket::stream<boost::beast::tcp_stream> ws(client_io);
+    boost::beast::get_lowest_layer(ws).connect({asio::ip::make_address("127.0.0.1"), port()});
+    ws.handshake("127.0.0.1", "/events/stream");
+    int pings = 0;
+    ws.control_callback([&](websocket::frame_type kind, boost::beast::string_view) {
+        if (kind == websocket::frame_type::ping) ++pings;
+    });
+    boost::beast::flat_buffer buffer;
+    bool read_an_event = false;
+    ws.async_read(buffer, [&](boost::beast::error_code error, std::size_t) { read_an_event = !error; });
+    // Past one idle timeout and a half: a stream that was not pinged, or not kept, would be closed by now.
+    client_io.run_for(grasp::web::event_stream_idle_timeout * 3 / 2);
+    EXPECT_GE(pings, 2);
+    asio::post(io, [this] { events.publish({{"event", "still here"}}); });
+    client_io.restart();
+    client_io.run_for(std::chrono::seconds(5));
+    ASSERT_TRUE(read_an_event) << "the stream was closed";
+    EXPECT_EQ(json::parse(boost::beast::buffers_to_string(buffer.data()))["event"], "still here");
 }
 
 // Running out of file descriptors (EMFILE) fails one accept; the API must take connections again once they are back.

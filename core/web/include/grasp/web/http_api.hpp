@@ -6,6 +6,7 @@
 #include <boost/asio/io_context.hpp>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -38,6 +39,10 @@ public:
     virtual void handle(const std::string& method, const std::string& path, const nlohmann::json& body,
                         Responder respond) = 0;
 };
+
+// An event-stream subscriber that has sent nothing for half this long is pinged; one that answers nothing for this
+// long is closed (docs/api.md, "Events").
+inline constexpr std::chrono::seconds event_stream_idle_timeout{6};
 
 class EventHub;
 class WebAssets;
