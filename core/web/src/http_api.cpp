@@ -6,9 +6,11 @@
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
+#include <boost/beast/http/span_body.hpp>
 #include <boost/beast/websocket.hpp>
 
 #include <deque>
+#include <map>
 
 #include <spdlog/spdlog.h>
 
@@ -55,6 +57,13 @@ namespace {
 constexpr std::size_t max_body_bytes = 1 << 20;
 // A subscriber this far behind is not reading: it is dropped rather than let the daemon's memory grow.
 constexpr std::size_t max_queued_events = 2000;
+// Connections open at once from one address, event streams among them. Each has at most one answer in flight, so
+// this bounds what one client can make graspd hold; the GUI's windows and a robot need a handful.
+constexpr std::size_t max_connections_per_client = 64;
+
+// What a connection holds while it is open, the count of its address's connections going down when the last holder
+// (the HTTP connection or the event stream it became) lets go.
+using ConnectionTicket = std::shared_ptr<void>;
 
 // The GUI's pages run only scripts and styles of their own origin: no inline script, no eval, nothing from a CDN.
 constexpr const char* content_security_policy =
@@ -107,7 +116,8 @@ bool is_loopback_host(std::string_view host) {
 // One WebSocket subscriber: the backlog, then every event, one text frame of JSON each, written in order.
 class EventStream : public std::enable_shared_from_this<EventStream> {
 public:
-    EventStream(beast::tcp_stream stream, EventHub& hub) : socket_(std::move(stream)), hub_(hub) {}
+    EventStream(beast::tcp_stream stream, EventHub& hub, ConnectionTicket ticket) :
+        socket_(std::move(stream)), hub_(hub), ticket_(std::move(ticket)) {}
 
     // `subprotocol`: the one the client offered and the server takes (a browser drops a stream that gets none).
     void start(http::request<http::string_body> request, std::string subprotocol) {
@@ -176,6 +186,7 @@ private:
 
     websocket::stream<beast::tcp_stream> socket_;
     EventHub& hub_;
+    ConnectionTicket ticket_;
     beast::flat_buffer incoming_;
     std::deque<std::string> queue_;
     std::size_t subscription_ = 0;
@@ -193,10 +204,22 @@ bool is_malformed(const beast::error_code& error) {
 class Connection : public std::enable_shared_from_this<Connection> {
 public:
     Connection(tcp::socket socket, const std::string& token, ApiHandler& handler, EventHub& events,
-               const WebAssets* web) :
-        stream_(std::move(socket)), token_(token), handler_(handler), events_(events), web_(web) {}
+               const WebAssets* web, ConnectionTicket ticket) :
+        stream_(std::move(socket)),
+        token_(token),
+        handler_(handler),
+        events_(events),
+        web_(web),
+        ticket_(std::move(ticket)) {}
 
     void start() { read(); }
+
+    // Answered at once, before its request is read, and closed.
+    void refuse_busy() {
+        reply(api_error(503, "this client has " + std::to_string(max_connections_per_client) +
+                                 " connections open to graspd already; close one or reuse it (keep-alive)"),
+              false);
+    }
 
 private:
     void read() {
@@ -265,7 +288,7 @@ private:
             if (path != "/events/stream") {
                 return reply(api_error(404, "only /events/stream is a WebSocket", "path"), false);
             }
-            return std::make_shared<EventStream>(std::move(stream_), events_)
+            return std::make_shared<EventStream>(std::move(stream_), events_, std::move(ticket_))
                 ->start(std::move(request), std::move(subprotocol));
         }
         nlohmann::json body = nlohmann::json::object();
@@ -287,7 +310,7 @@ private:
 
     void serve_gui(const std::string& path, bool head_only, bool keep_alive) {
         if (path == "/") {
-            ApiResponse moved{303, {}, "", "text/plain; charset=utf-8"};
+            ApiResponse moved{303, {}, {}, "text/plain; charset=utf-8"};
             return reply(std::move(moved), keep_alive, "/gui/");
         }
         if (!web_ || web_->empty()) {
@@ -296,29 +319,32 @@ private:
         }
         const WebAsset* asset = web_->find(path.substr(5));
         if (!asset) return reply(api_error(404, "the web GUI has no " + path, "path"), keep_alive);
-        reply({200, {}, head_only ? std::string() : asset->body, asset->content_type}, keep_alive);
+        reply({200, {}, head_only ? nullptr : asset->body, asset->content_type}, keep_alive);
     }
 
     void reply(ApiResponse response, bool keep_alive, const std::string& location = "") {
-        auto message =
-            std::make_shared<http::response<http::string_body>>(static_cast<http::status>(response.status), 11);
+        // The body is written from where it lies (a shared file, a served asset): the message only points at it,
+        // and the completion handler keeps it alive until the write is done.
+        using Message = http::response<http::span_body<const char>>;
+        auto message = std::make_shared<Message>(static_cast<http::status>(response.status), 11);
         message->set(http::field::server, "graspd");
         message->set("X-Content-Type-Options", "nosniff");
         message->set(http::field::cache_control, "no-store");
         if (!location.empty()) message->set(http::field::location, location);
         message->keep_alive(keep_alive);
+        std::shared_ptr<const std::string> body = std::move(response.raw_body);
         if (response.content_type.empty()) {
             message->set(http::field::content_type, "application/json");
-            message->body() = json_text(response.body, 2) + "\n";
+            body = std::make_shared<const std::string>(json_text(response.body, 2) + "\n");
         } else {
             message->set(http::field::content_type, response.content_type);
             message->set("Content-Security-Policy", content_security_policy);
             message->set("Referrer-Policy", "no-referrer");
-            message->body() = std::move(response.raw_body);
         }
+        if (body) message->body() = {body->data(), body->size()};
         message->prepare_payload();
         http::async_write(stream_, *message,
-                          [self = shared_from_this(), message](beast::error_code error, std::size_t) {
+                          [self = shared_from_this(), message, body](beast::error_code error, std::size_t) {
                               if (error || !message->keep_alive()) {
                                   beast::error_code ignored;
                                   self->stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
@@ -335,6 +361,7 @@ private:
     ApiHandler& handler_;
     EventHub& events_;
     const WebAssets* web_;
+    ConnectionTicket ticket_;
 };
 
 }  // namespace
@@ -374,7 +401,19 @@ struct HttpApi::Impl {
                              failed_accepts, first_accept_error.message());
                 failed_accepts = 0;
             }
-            std::make_shared<Connection>(std::move(socket), token, handler, events, web)->start();
+            beast::error_code no_peer;
+            const asio::ip::address client = socket.remote_endpoint(no_peer).address();
+            std::size_t& open = (*open_per_client)[client];
+            if (open >= max_connections_per_client) {
+                std::make_shared<Connection>(std::move(socket), token, handler, events, web, nullptr)->refuse_busy();
+                return accept();
+            }
+            ++open;
+            // The count outlives this object when a connection does (the loop may still run their handlers).
+            ConnectionTicket ticket(nullptr, [counts = open_per_client, client](void*) {
+                if (--(*counts)[client] == 0) counts->erase(client);
+            });
+            std::make_shared<Connection>(std::move(socket), token, handler, events, web, std::move(ticket))->start();
             accept();
         });
     }
@@ -382,6 +421,8 @@ struct HttpApi::Impl {
     asio::steady_timer retry{acceptor.get_executor()};
     std::size_t failed_accepts = 0;
     beast::error_code first_accept_error;
+    std::shared_ptr<std::map<asio::ip::address, std::size_t>> open_per_client =
+        std::make_shared<std::map<asio::ip::address, std::size_t>>();
     std::string token;
     ApiHandler& handler;
     EventHub& events;

@@ -21,14 +21,6 @@ std::string lower_extension(const std::filesystem::path& file) {
     return extension.empty() ? extension : extension.substr(1);
 }
 
-ApiResponse file_response(const std::filesystem::path& file, const char* content_type) {
-    try {
-        return {200, {}, config::read_text_file(file), content_type};
-    } catch (const std::exception& e) {
-        return api_error(500, "cannot read " + file.string() + ": " + e.what());
-    }
-}
-
 }  // namespace
 
 json candidate_json(const dataset::Candidate& c) {
@@ -86,6 +78,14 @@ ApiResponse ViewerEndpoints::package_file(const std::string& relative) const {
         return api_error(404, "the gripper's package has no " + relative, "path");
     }
     return file_response(wanted, "application/octet-stream");
+}
+
+ApiResponse ViewerEndpoints::file_response(const std::filesystem::path& file, const char* content_type) const {
+    try {
+        return {200, {}, files_->read(file), content_type};
+    } catch (const std::exception& e) {
+        return api_error(500, "cannot read " + file.string() + ": " + e.what());
+    }
 }
 
 ViewerEndpoints::ViewerEndpoints(ViewerScene scene, EvaluationByCandidate evaluation) :

@@ -37,7 +37,8 @@ WebAssets WebAssets::load(const std::filesystem::path& dir) {
             assets.missing_reason_ = "the web GUI was skipped at build time: " + config::read_text_file(entry.path());
             continue;
         }
-        assets.assets_[name] = {content_type_of(entry.path()), config::read_text_file(entry.path())};
+        assets.assets_[name] = {content_type_of(entry.path()),
+                                std::make_shared<const std::string>(config::read_text_file(entry.path()))};
     }
     if (!assets.assets_.count("index.html")) {
         assets.assets_.clear();

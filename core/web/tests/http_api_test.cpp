@@ -204,6 +204,35 @@ TEST_F(Api, TheEventStreamSendsTheBacklogThenEachEventAsItHappens) {
     ws.close(websocket::close_code::normal);
 }
 
+// Connections that ask and never read each held an answer: one client's are bounded, and the others' still served.
+TEST_F(Api, OneClientsOpenConnectionsAreBoundedAndTheNextIsTold) {
+    start();
+    asio::io_context client_io;
+    std::vector<std::unique_ptr<boost::beast::tcp_stream>> idle;
+    for (int i = 0; i < 64; ++i) {
+        idle.push_back(std::make_unique<boost::beast::tcp_stream>(client_io));
+        idle.back()->connect({asio::ip::make_address("127.0.0.1"), port()});
+    }
+    // Accepted in order: the status answered on one of them shows all 64 are in.
+    asio::write(*idle.back(), asio::buffer(std::string("GET /status HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n")));
+    boost::beast::flat_buffer buffer;
+    http::response<http::string_body> answered;
+    http::read(*idle.back(), buffer, answered);
+    EXPECT_EQ(answered.result_int(), 200u);
+    const auto refused = raw_exchange(port(), "GET /status HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
+    EXPECT_EQ(refused.first, 503u);
+    EXPECT_NE(refused.second.find("64 connections open"), std::string::npos) << refused.second;
+    idle.pop_back();
+    idle.pop_back();
+    // The server notices the closes when it reads them; a retry soon after gets in.
+    bool served = false;
+    for (int attempt = 0; attempt < 50 && !served; ++attempt) {
+        served = http_call(port(), "GET", "/status").status == 200u;
+        if (!served) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    EXPECT_TRUE(served);
+}
+
 // A subscriber that only listens (as `websocat` in docs/api.md does) is kept: pinged when idle, never closed while
 // it answers. Beast's default closed such a stream after 300 s of silence.
 TEST_F(Api, ASilentSubscriberIsPingedAndKeptOpen) {

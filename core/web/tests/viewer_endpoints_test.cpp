@@ -64,7 +64,14 @@ TEST_F(Viewer, TheSceneNamesTheConfiguredFilesAndServesOnlyThem) {
     EXPECT_EQ(scene->body["gripper"]["finger"]["length_m"], 0.05);
     EXPECT_TRUE(scene->body["robot"].is_null());
     const auto model = viewer.answer("GET", "/scene/object_model", datasets);
-    EXPECT_EQ(model->raw_body, "solid part\nendsolid part\n");
+    EXPECT_EQ(*model->raw_body, "solid part\nendsolid part\n");
+    EXPECT_EQ(viewer.answer("GET", "/scene/object_model", datasets)->raw_body, model->raw_body)
+        << "every answer of one file shares one copy";
+    write("part.stl", "solid part\n  facet normal 0 0 1\nendsolid part\n");
+    EXPECT_EQ(*viewer.answer("GET", "/scene/object_model", datasets)->raw_body,
+              "solid part\n  facet normal 0 0 1\nendsolid part\n")
+        << "a file changed since is read again";
+    EXPECT_EQ(*model->raw_body, "solid part\nendsolid part\n") << "and an answer in flight keeps what it had";
     EXPECT_EQ(model->content_type, "application/octet-stream");
     EXPECT_EQ(viewer.answer("GET", "/scene/robot", datasets)->status, 404u);
     EXPECT_EQ(viewer.answer("GET", "/scene/../../etc/passwd", datasets)->status, 404u);
@@ -90,8 +97,8 @@ TEST_F(Viewer, TheGrippersUrdfAndItsPackagesFilesAreServedAndNothingOutsideIt) {
     EXPECT_EQ(described["gripper_urdf"]["package_url"], "/scene/gripper_package/");
     EXPECT_EQ(described["gripper_urdf"]["tcp"]["position"], json::parse("[0, 0, 0.2]"));
     EXPECT_EQ(described["dof_joints"], json::parse(R"({"1": ["finger_joint"]})"));
-    EXPECT_EQ(viewer.answer("GET", "/scene/gripper_urdf", datasets)->raw_body, "<robot name='jaws'/>");
-    EXPECT_EQ(viewer.answer("GET", "/scene/gripper_package/meshes/finger.stl", datasets)->raw_body, "solid finger\n");
+    EXPECT_EQ(*viewer.answer("GET", "/scene/gripper_urdf", datasets)->raw_body, "<robot name='jaws'/>");
+    EXPECT_EQ(*viewer.answer("GET", "/scene/gripper_package/meshes/finger.stl", datasets)->raw_body, "solid finger\n");
     for (const char* outside :
          {"/scene/gripper_package/../secret.txt", "/scene/gripper_package/meshes/link.stl",
           "/scene/gripper_package//etc/passwd", "/scene/gripper_package/meshes/none.stl", "/scene/gripper_package/"}) {

@@ -18,8 +18,9 @@ namespace grasp::web {
 struct ApiResponse {
     unsigned status = 200;
     nlohmann::json body = nlohmann::json::object();
-    // A file rather than JSON (a model for the GUI): sent as is when the content type is set.
-    std::string raw_body = {};
+    // A file rather than JSON (a model for the GUI): sent as is when the content type is set. Shared, so that the
+    // answers in flight of one file all point at one copy (web/shared_files.hpp).
+    std::shared_ptr<const std::string> raw_body = {};
     std::string content_type = {};
 };
 

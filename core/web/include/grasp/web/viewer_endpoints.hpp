@@ -4,6 +4,7 @@
 #pragma once
 
 #include <grasp/web/http_api.hpp>
+#include <grasp/web/shared_files.hpp>
 #include <grasp/web/viewer_scene.hpp>
 #include <grasp/dataset/candidate.hpp>
 #include <grasp/selection/selector.hpp>
@@ -42,10 +43,13 @@ public:
 
 private:
     ApiResponse package_file(const std::string& relative) const;
+    ApiResponse file_response(const std::filesystem::path& file, const char* content_type) const;
 
     ViewerScene scene_;
     nlohmann::json drawings_;  // web/gripper_drawing.hpp
     EvaluationByCandidate evaluation_;
+    // Answering is const; the copies it shares are a cache. Held by pointer: SharedFiles's mutex does not move.
+    std::unique_ptr<SharedFiles> files_ = std::make_unique<SharedFiles>();
 };
 
 }  // namespace grasp::web

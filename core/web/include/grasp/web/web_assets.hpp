@@ -5,13 +5,14 @@
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
 
 namespace grasp::web {
 
 struct WebAsset {
     std::string content_type;
-    std::string body;
+    std::shared_ptr<const std::string> body;  // shared with every answer in flight
 };
 
 class WebAssets {
