@@ -62,7 +62,8 @@ function roleEditor(role, current, plugins) {
   let form;
   const build = () => {
     const plugin = plugins.find((p) => p.name === choose.value);
-    form = schemaForm(plugin.schema || {}, choose.value === current.plugin_name ? current.config : undefined);
+    // Each plugin's own saved configuration for this role: switching to another plugin and back loses nothing.
+    form = schemaForm(plugin.schema || {}, (current.configs || {})[choose.value]);
     formHolder.replaceChildren(el('p', { class: 'note', text: plugin.description }), form.node);
   };
   choose.addEventListener('change', build);
@@ -81,6 +82,7 @@ function roleEditor(role, current, plugins) {
       const r = await call('PUT', `/localisation/${role}`, {
         plugin_name: choose.value, config, executor_cmd: executor.value, terminator_cmd: terminator.value,
       });
+      current.configs = { ...(current.configs || {}), [choose.value]: config };
       say(message, `saved ${r.saved.join(', ')}; it applies ${r.applies}`);
     } catch (e) {
       say(message, `${e.field ? `${e.field}: ` : ''}${e.message}`, false);
