@@ -43,8 +43,9 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
     // Saves have a thread of their own: a queue of selections on large files must not delay a save's answer or
     // its acquisition window.
     asio::thread_pool teaching_worker{1};
-    asio::thread_pool workers{2};      // selections and pre-loads, at most max_pending_requests queued or running
-    std::size_t pending_requests = 0;  // on the event loop only
+    asio::thread_pool export_worker{1};  // the teaching session's exports, one at a time
+    asio::thread_pool workers{2};        // selections and pre-loads, at most max_pending_requests queued or running
+    std::size_t pending_requests = 0;    // on the event loop only
     asio::signal_set signals{io, SIGINT, SIGTERM};
     asio::steady_timer link_timer{io}, reopen_timer{io};
     std::unique_ptr<asio::posix::stream_descriptor> tool_readable;
@@ -70,7 +71,7 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
         tool_localiser(config.tool_localiser),
         object_localiser(config.object_localiser),
         data_folders(config.data_dirs),
-        session(config, tool_localiser, object_localiser, io, teaching_worker, *this, events) {
+        session(config, tool_localiser, object_localiser, io, teaching_worker, export_worker, *this, events) {
         // Every log line also goes to the event stream, for the GUI; the previous logger comes back at the end.
         auto sinks = previous_logger->sinks();
         sinks.push_back(make_event_log_sink(io, events));
@@ -271,13 +272,12 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
                 if (only("POST")) add_manual_grasp(body, respond);
             } else if (path == "/export") {
                 if (!only("POST")) return;
-                try {
-                    session.export_dataset();
-                } catch (const std::exception& e) {
-                    return respond(
-                        api_error(500, std::string("the export failed (the journal has every grasp): ") + e.what()));
-                }
-                respond({200, {{"file", config.dataset_file.string()}, {"grasps", session.grasps().size()}}});
+                session.export_now([this, respond](const std::string& problem) {
+                    if (!problem.empty()) {
+                        return respond(api_error(500, "the export failed (the journal has every grasp): " + problem));
+                    }
+                    respond({200, {{"file", config.dataset_file.string()}, {"grasps", session.grasps().size()}}});
+                });
             } else if (path == "/session/stop") {
                 if (!only("POST")) return;
                 respond({200, {{"phase", std::string(to_string(session.stop_teaching()))}}});
@@ -480,6 +480,8 @@ int Daemon::run() {
     }
     impl_->io.run();
     impl_->teaching_worker.join();  // a pose acquisition in flight ends within its timeout
+    impl_->export_worker.join();
+    impl_->session.flush_export();
     impl_->workers.join();
     impl_->tool_localiser.stop();
     impl_->object_localiser.stop();

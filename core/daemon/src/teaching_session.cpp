@@ -34,12 +34,14 @@ json capability_names(uint16_t capabilities) {
 }  // namespace
 
 TeachingSession::TeachingSession(const DaemonConfig& config, Localiser& tool_pose, Localiser& object_pose,
-                                 asio::io_context& io, asio::thread_pool& workers, ToolPort& tool, EventHub& events) :
+                                 asio::io_context& io, asio::thread_pool& workers, asio::thread_pool& exporter,
+                                 ToolPort& tool, EventHub& events) :
     config_(config),
     tool_pose_(tool_pose),
     object_pose_(object_pose),
     io_(io),
     workers_(workers),
+    exporter_(exporter),
     tool_(tool),
     events_(events) {}
 
@@ -56,7 +58,7 @@ void TeachingSession::open() {
     if (!journal_->grasps().empty()) {
         note("resumed", std::to_string(journal_->grasps().size()) + " taught grasps from " + journal_->file().string());
     }
-    export_dataset();
+    write_export();
 }
 
 const std::vector<teaching::TaughtGrasp>& TeachingSession::grasps() const { return journal_->grasps(); }
@@ -165,7 +167,7 @@ void TeachingSession::refuse(uint8_t type, uint8_t reason) { answer(type, handle
 void TeachingSession::resolve_pending_answer(uint8_t state) {
     const bool waits_for_save = state == handler_protocol::state::saving;
     const bool waits_for_cancel = state == handler_protocol::state::cancelling;
-    if (saving_) return;
+    if (saving_ || answer_waits_for_export_) return;  // the answer comes when the export is written
     if (!waits_for_save && !waits_for_cancel) {
         mark_answered();  // nobody waits for an unanswered change any more: a later wait is for something else
         return;
@@ -237,13 +239,19 @@ void TeachingSession::finish_save(Clock::time_point requested, const Localiser::
     g.candidate.pose = teaching::grasp_in_object(g.tool_in_world, g.object_in_world);
     try {
         const teaching::TaughtGrasp& stored = journal_->add(std::move(g));
-        refresh_export("grasp " + std::to_string(stored.sequence));
-        answer(handler_protocol::type::save_result, handler_protocol::result::success, handler_protocol::reason::none);
-        // The acquisition windows are the operator holding still, not the daemon's latency.
-        const double windows =
-            config_.tool_localiser.acquisition_window_s + config_.object_localiser.acquisition_window_s;
-        save_ack_ms_.push_back((std::chrono::duration<double>(Clock::now() - requested).count() - windows) * 1000.0);
-        note("grasp_taught", "grasp " + std::to_string(stored.sequence) + " stored", teaching::to_json(stored));
+        const std::string name = "grasp " + std::to_string(stored.sequence);
+        saving_ = true;  // until the export holds it and the tool is told
+        export_after(name, [this, requested, name, taught = teaching::to_json(stored)] {
+            saving_ = false;
+            answer(handler_protocol::type::save_result, handler_protocol::result::success,
+                   handler_protocol::reason::none);
+            // The acquisition windows are the operator holding still, not the daemon's latency.
+            const double windows =
+                config_.tool_localiser.acquisition_window_s + config_.object_localiser.acquisition_window_s;
+            save_ack_ms_.push_back((std::chrono::duration<double>(Clock::now() - requested).count() - windows) *
+                                   1000.0);
+            note("grasp_taught", name + " stored", taught);
+        });
     } catch (const std::exception& e) {  // the journal refused it, so it is not stored
         refuse(handler_protocol::type::save_result, handler_protocol::reason::storage_failed);
         note("save_refused", std::string("storage failed: ") + e.what(), {{"reason", "storage failed"}});
@@ -253,12 +261,62 @@ void TeachingSession::finish_save(Clock::time_point requested, const Localiser::
 // The journal is what is durable, and the tool's answer follows it: once a change is journaled the export is only a
 // copy, so a failed export is reported (event, /status) and retried with the next change or POST /export, never
 // turned into a refusal the journal would contradict after a restart.
-void TeachingSession::refresh_export(const std::string& after) {
-    try {
-        export_dataset();
-    } catch (const std::exception& e) {
-        export_problem_ = std::string("the export after ") + after + " failed (the journal has it): " + e.what();
+void TeachingSession::export_after(const std::string& change, std::function<void()> exported) {
+    const bool idle = !running_export_;
+    std::optional<ExportBatch>& batch = idle ? running_export_ : next_export_;
+    if (!batch) batch.emplace();
+    batch->change = change;
+    if (exported) batch->exported.push_back(std::move(exported));
+    if (idle) start_export();
+}
+
+void TeachingSession::start_export() {
+    // A snapshot taken on the loop: the journal changes only here, and the worker writes what it was given.
+    auto snapshot = std::make_shared<const dataset::Dataset>(journal_->dataset());
+    // The worker touches nothing of the session's: a session that goes while an export runs is not finished by it.
+    asio::post(exporter_,
+               [this, snapshot, file = config_.dataset_file, alive = std::weak_ptr<void>(lifetime_), &io = io_] {
+                   std::string error;
+                   try {
+                       dataset::write_dataset(file, *snapshot);
+                   } catch (const std::exception& e) {
+                       error = e.what();
+                       if (error.empty()) error = "unknown error";
+                   }
+                   asio::post(io, [this, error, alive] {
+                       if (!alive.expired()) finish_export(error);
+                   });
+               });
+}
+
+void TeachingSession::finish_export(const std::string& error) {
+    ExportBatch done = std::move(*running_export_);
+    running_export_.reset();
+    if (!error.empty()) {
+        export_problem_ = "the export after " + done.change + " failed (the journal has it): " + error;
         note("export_failed", export_problem_);
+    } else if (!export_problem_.empty()) {
+        export_problem_.clear();
+        note("export_recovered", "the export is up to date again");
+    }
+    if (next_export_) {
+        running_export_ = std::move(next_export_);
+        next_export_.reset();
+        start_export();
+    }
+    for (const auto& then : done.exported) then();
+}
+
+void TeachingSession::export_now(std::function<void(const std::string& problem)> done) {
+    export_after("POST /export", [this, done = std::move(done)] { done(export_problem_); });
+}
+
+void TeachingSession::flush_export() {
+    if (!running_export_ && !next_export_) return;
+    try {
+        write_export();
+    } catch (const std::exception& e) {
+        spdlog::error("graspd: the last export failed (the journal has every grasp): {}", e.what());
     }
 }
 
@@ -279,7 +337,7 @@ const teaching::TaughtGrasp& TeachingSession::add_manual_grasp(const geometry::P
     g.tool_in_world = in_object;  // placed in the object's frame: no localiser took part
     const teaching::TaughtGrasp& stored = journal_->add(std::move(g));
     mark_answered();  // the API's caller is answered now; no tool waits for this one
-    refresh_export("grasp " + std::to_string(stored.sequence));
+    export_after("grasp " + std::to_string(stored.sequence));
     note("grasp_taught", "grasp " + std::to_string(stored.sequence) + " placed by hand", teaching::to_json(stored));
     return stored;
 }
@@ -313,7 +371,7 @@ const char* to_string(GraspRemover remover) {
     return "?";
 }
 
-GraspRemoval TeachingSession::remove_last_grasp(GraspRemover by) {
+GraspRemoval TeachingSession::remove_last_grasp(GraspRemover by, std::function<void()> exported) {
     const auto& all = journal_->grasps();
     if (all.empty()) return {std::nullopt, "there is no grasp to remove"};
     const bool by_hand = all.back().candidate.method_type == sdk::registry::method::manual;
@@ -327,32 +385,31 @@ GraspRemoval TeachingSession::remove_last_grasp(GraspRemover by) {
     }
     auto removed = journal_->remove_last();
     if (by != GraspRemover::tool_cancel) mark_answered();  // the API's caller is answered now; no tool waits for it
-    refresh_export("removing grasp " + std::to_string(removed->sequence));
+    export_after("removing grasp " + std::to_string(removed->sequence), std::move(exported));
     note("grasp_removed", "grasp " + std::to_string(removed->sequence) + " removed by " + to_string(by));
     return {std::move(removed), ""};
 }
 
 void TeachingSession::cancel_last() {
     try {
-        const GraspRemoval removal = remove_last_grasp(GraspRemover::tool_cancel);
+        const GraspRemoval removal = remove_last_grasp(GraspRemover::tool_cancel, [this] {
+            answer_waits_for_export_ = false;
+            answer(handler_protocol::type::cancel_result, handler_protocol::result::success,
+                   handler_protocol::reason::none);
+        });
         if (!removal.removed) {
             refuse(handler_protocol::type::cancel_result, handler_protocol::reason::nothing_to_cancel);
             note("cancel_refused", "nothing of the tool's to cancel: " + removal.refusal);
             return;
         }
-        answer(handler_protocol::type::cancel_result, handler_protocol::result::success,
-               handler_protocol::reason::none);
+        answer_waits_for_export_ = true;
     } catch (const std::exception& e) {
         refuse(handler_protocol::type::cancel_result, handler_protocol::reason::storage_failed);
         note("cancel_refused", std::string("storage failed: ") + e.what());
     }
 }
 
-void TeachingSession::export_dataset() {
-    dataset::write_dataset(config_.dataset_file, journal_->dataset());
-    if (!export_problem_.empty()) note("export_recovered", "the export is up to date again");
-    export_problem_.clear();
-}
+void TeachingSession::write_export() { dataset::write_dataset(config_.dataset_file, journal_->dataset()); }
 
 json TeachingSession::status() const {
     json latency = json::object();

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <csignal>
 #include <fstream>
+#include <future>
 
 #include <sys/resource.h>
 
@@ -100,8 +101,8 @@ protected:
     // A session whose localisers have started; `ready` also takes it to teaching.
     std::unique_ptr<TeachingSession> open_session(bool ready = true) {
         start_localisers();
-        auto session =
-            std::make_unique<TeachingSession>(config, *tool_localiser, *object_localiser, io, workers, tool, events);
+        auto session = std::make_unique<TeachingSession>(config, *tool_localiser, *object_localiser, io, workers,
+                                                         exporter, tool, events);
         session->open();
         if (ready) session->localisers_ready();
         return session;
@@ -115,6 +116,16 @@ protected:
             io.run_for(std::chrono::milliseconds(10));
         }
         ASSERT_GE(tool.messages.size(), count);
+    }
+
+    // Runs the loop until `done` (or 20 s pass).
+    void run_until(const std::function<bool()>& done) {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+        while (!done() && std::chrono::steady_clock::now() < deadline) {
+            io.restart();
+            io.run_for(std::chrono::milliseconds(10));
+        }
+        ASSERT_TRUE(done());
     }
 
     const Message& last() const { return tool.messages.back(); }
@@ -136,6 +147,7 @@ protected:
     grasp::daemon::DaemonConfig config;
     asio::io_context io;
     asio::thread_pool workers{2};
+    asio::thread_pool exporter{1};
     grasp::web::EventHub events;
     RecordedTool tool{folder.path() / "session" / "taught.yaml"};
     std::unique_ptr<grasp::daemon::Localiser> tool_localiser, object_localiser;
@@ -195,8 +207,8 @@ TEST_F(Teaching, ASavedGraspIsInTheJournalAndTheExportBeforeTheToolHearsSuccess)
     EXPECT_EQ(events_of_kind("grasp_taught").size(), 1u);
 
     // A second session on the same folder resumes with it.
-    auto resumed =
-        std::make_unique<TeachingSession>(config, *tool_localiser, *object_localiser, io, workers, tool, events);
+    auto resumed = std::make_unique<TeachingSession>(config, *tool_localiser, *object_localiser, io, workers, exporter,
+                                                     tool, events);
     resumed->open();
     EXPECT_EQ(resumed->grasps().size(), 1u);
     EXPECT_EQ(events_of_kind("resumed").size(), 1u);
@@ -240,6 +252,7 @@ TEST_F(Teaching, CancelRemovesTheLastGraspDurablyAndRefusesWhenThereIsNone) {
     session->on_tool_event(ToolEvent(ToolEvent::Kind::save_request));
     run_until_sent(2);
     session->on_tool_event(ToolEvent(ToolEvent::Kind::cancel_request));
+    run_until_sent(3);
     EXPECT_EQ(last().payload, (std::vector<uint8_t>{hp::result::success, hp::reason::none}));
     EXPECT_EQ(last().candidates_on_disk, 0u) << "the export lost the grasp before the tool was told";
     EXPECT_TRUE(session->grasps().empty());
@@ -262,6 +275,8 @@ TEST_F(Teaching, CancelAndUndoEachRemoveOnlyTheirOwnGrasp) {
     EXPECT_EQ(session->grasps().size(), 2u);
 
     session->on_tool_event(ToolEvent(ToolEvent::Kind::cancel_request));  // the operator's own: removed
+    run_until_sent(2);
+    EXPECT_EQ(last().type, hp::type::cancel_result);
     EXPECT_EQ(last().payload, (std::vector<uint8_t>{hp::result::success, hp::reason::none}));
     ASSERT_EQ(session->grasps().size(), 1u);
     session->on_tool_event(ToolEvent(ToolEvent::Kind::cancel_request));  // the manual one is not the tool's
@@ -272,6 +287,29 @@ TEST_F(Teaching, CancelAndUndoEachRemoveOnlyTheirOwnGrasp) {
     EXPECT_TRUE(session->remove_last_grasp(GraspRemover::gui_undo).removed);
     EXPECT_TRUE(session->grasps().empty());
     EXPECT_EQ(events_of_kind("grasp_removed").back(), "grasp 1 removed by the GUI's undo");
+}
+
+// Each change rewrote and fsynced the whole dataset on the event loop: 40 manual grasps of a large dataset slowed
+// /status to 0.9 s and a tool's save to 1 s. The export now runs on its own worker; here that worker is held up (a
+// slow disk), and the loop goes on: grasps are added and journaled, /status answers, and only the tool's answer,
+// which promises that the export holds the grasp, waits for it.
+TEST_F(Teaching, ASlowExportHoldsUpOnlyTheAnswerThatWaitsForIt) {
+    const auto session = open_session();
+    std::promise<void> disk_free;
+    asio::post(exporter, [released = disk_free.get_future().share()] { released.wait(); });
+    for (int i = 0; i < 3; ++i) session->add_manual_grasp(grasp::geometry::Pose{}, {});
+    session->on_tool_event(ToolEvent(ToolEvent::Kind::save_request));
+    run_until([&] { return session->grasps().size() == 4u; });
+    EXPECT_EQ(session->status()["grasps"], 4) << "the loop answers while the export waits";
+    io.restart();
+    io.run_for(std::chrono::milliseconds(200));
+    EXPECT_TRUE(tool.messages.empty()) << "the tool hears success only once the export holds its grasp";
+    EXPECT_TRUE(teaching_journal_holds(4)) << "every change is durable meanwhile";
+
+    disk_free.set_value();
+    run_until_sent(1);
+    EXPECT_EQ(last().payload, (std::vector<uint8_t>{hp::result::success, hp::reason::none}));
+    EXPECT_EQ(last().candidates_on_disk, 4u) << "changes made while an export ran went into the next one";
 }
 
 // 150,000 DOFs for a one-DOF gripper were journaled and exported, and every add rewrote the whole dataset.
@@ -306,6 +344,7 @@ TEST_F(Teaching, AFailingExportNeitherRefusesAStoredSaveNorKeepsACancelledOne) {
     EXPECT_EQ(events_of_kind("export_failed").size(), 1u);
 
     session->on_tool_event(ToolEvent(ToolEvent::Kind::cancel_request));
+    run_until_sent(2);
     EXPECT_EQ(last().type, hp::type::cancel_result);
     EXPECT_EQ(last().payload, (std::vector<uint8_t>{hp::result::success, hp::reason::none}))
         << "the removal is journaled: it is a success";
@@ -313,7 +352,10 @@ TEST_F(Teaching, AFailingExportNeitherRefusesAStoredSaveNorKeepsACancelledOne) {
     EXPECT_TRUE(teaching_journal_holds(0));
 
     fs::remove(config.dataset_file);
-    session->export_dataset();
+    std::optional<std::string> problem_after;
+    session->export_now([&](const std::string& p) { problem_after = p; });
+    run_until([&] { return problem_after.has_value(); });
+    EXPECT_EQ(problem_after, "");
     EXPECT_EQ(session->status()["export_problem"], "");
     EXPECT_EQ(events_of_kind("export_recovered").size(), 1u);
     EXPECT_TRUE(grasp::dataset::load_dataset(config.dataset_file).candidates.empty());
@@ -396,8 +438,8 @@ TEST_F(Teaching, AfterARestartAToolStillSavingHearsWhatTheJournalHolds) {
         << "answered now: a third graspd would not answer it again";
 
     // Answered, then killed while the next save was acquiring: that save was never stored, so it is refused.
-    auto restarted =
-        std::make_unique<TeachingSession>(config, *tool_localiser, *object_localiser, io, workers, tool, events);
+    auto restarted = std::make_unique<TeachingSession>(config, *tool_localiser, *object_localiser, io, workers,
+                                                       exporter, tool, events);
     restarted->open();
     restarted->localisers_ready();
     restarted->on_tool_event(ToolEvent(ToolEvent::Kind::connected));

@@ -1,7 +1,9 @@
 // The teaching half of graspd (docs/domain.md §4, thesis §4.1.3): the handler tool's events drive a mimic-grasping
 // session. A save request acquires the tool's and the object's poses (on a worker: seconds), then the grasp goes into
 // the journal (fsync) and the exported dataset (atomic rename) before the tool hears "success"; a cancel removes the
-// last grasp the same way. Everything else runs on the daemon's event loop, which is the only thread that calls it.
+// last grasp the same way. The export is written on a worker of its own, one at a time, so that a large dataset never
+// holds up the event loop (the API, /status, the tool's link); a change made while one runs goes into the next.
+// Everything else runs on the daemon's event loop, which is the only thread that calls it.
 #pragma once
 
 #include <grasp/daemon/config.hpp>
@@ -16,6 +18,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <memory>
 #include <optional>
@@ -57,9 +60,10 @@ struct GraspRemoval {
 class TeachingSession {
 public:
     // The references must outlive the session; `workers` runs pose acquisitions, `io` the rest.
+    // `exporter`: a pool of one thread, joined by the owner before the session goes (then flush_export()).
     TeachingSession(const DaemonConfig& config, Localiser& tool_pose, Localiser& object_pose,
-                    boost::asio::io_context& io, boost::asio::thread_pool& workers, ToolPort& tool,
-                    web::EventHub& events);
+                    boost::asio::io_context& io, boost::asio::thread_pool& workers, boost::asio::thread_pool& exporter,
+                    ToolPort& tool, web::EventHub& events);
     ~TeachingSession();
 
     // Opens (or resumes) the journal in the output folder and writes the export. Throws when either fails.
@@ -77,10 +81,11 @@ public:
     // The daemon is ending: no save or reconnection starts after this.
     void end();
 
-    // Removes the last grasp when it is `by`'s to remove (see GraspRemover). The journal first, then the export: the
-    // removal is durable before anyone is told. Throws when the journal fails; a failed export is only reported
-    // (status()'s export_problem), as the journal has the change.
-    GraspRemoval remove_last_grasp(GraspRemover by);
+    // Removes the last grasp when it is `by`'s to remove (see GraspRemover). The journal first, then the export:
+    // the removal is durable before anyone is told; `exported` runs on the loop once an export without it is done.
+    // Throws when the journal fails; a failed export is only reported (status()'s export_problem), as the journal
+    // has the change.
+    GraspRemoval remove_last_grasp(GraspRemover by, std::function<void()> exported = {});
     // A candidate placed by hand (the GUI's manual feeder, POST /grasps/manual): method type manual, the tool's
     // gripper type and parameters, journaled and exported like a taught grasp. Throws std::invalid_argument for what
     // the registry refuses (more DOFs than the type has), anything else when the journal refuses it.
@@ -89,8 +94,11 @@ public:
     // ToolNotReady when the tool cannot take them now.
     void test_tool_outputs(uint8_t led, uint8_t relays);
     void configure_tool(const handler_protocol::Configuration& timings);
-    // Rewrites dataset_file from the journal; throws when it cannot.
-    void export_dataset();
+    // POST /export: rewrites dataset_file from the journal; `done` runs on the loop with the problem, empty when the
+    // export was written.
+    void export_now(std::function<void(const std::string& problem)> done);
+    // After the exporter was joined: writes the export that a change queued and shutdown kept from running.
+    void flush_export();
 
     SessionPhase phase() const { return phase_; }
     const std::vector<teaching::TaughtGrasp>& grasps() const;
@@ -103,7 +111,10 @@ private:
     void finish_save(std::chrono::steady_clock::time_point requested, const Localiser::Outcome& tool_pose,
                      const Localiser::Outcome& object_pose);
     void cancel_last();
-    void refresh_export(const std::string& after);
+    void write_export();
+    void export_after(const std::string& change, std::function<void()> exported = {});
+    void start_export();
+    void finish_export(const std::string& error);
     void mark_answered();
     void answer(uint8_t type, uint8_t result, uint8_t reason);
     void refuse(uint8_t type, uint8_t reason);
@@ -115,6 +126,7 @@ private:
     Localiser& object_pose_;
     boost::asio::io_context& io_;
     boost::asio::thread_pool& workers_;
+    boost::asio::thread_pool& exporter_;
     ToolPort& tool_;
     web::EventHub& events_;
     std::unique_ptr<teaching::Journal> journal_;
@@ -126,6 +138,14 @@ private:
     tool_link::FirmwareInfo firmware_;
     std::vector<double> save_ack_ms_;
     std::string export_problem_;  // why dataset_file lags the journal; empty when it does not
+    // The export being written and the one queued behind it: the change each is for, and who waits for it.
+    struct ExportBatch {
+        std::string change;
+        std::vector<std::function<void()>> exported;
+    };
+    std::optional<ExportBatch> running_export_, next_export_;
+    bool answer_waits_for_export_ = false;  // the tool's answer to a cancel is sent once the export is written
+    std::shared_ptr<void> lifetime_ = std::make_shared<int>(0);  // expires with the session, on the loop
     struct Answer {
         uint8_t type, result, reason;
     };
