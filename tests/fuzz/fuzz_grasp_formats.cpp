@@ -1,12 +1,14 @@
-// Other tools' grasp files (grasp convert): moveit_msgs as YAML and as JSON, a GraspIt! world, a graspnetAPI .npy and
-// an Isaac grasp file (the first byte picks which, the rest is the file). ACRONYM's HDF5 is left to libhdf5, which
-// is not this project's to harden. Each reader must end in grasps or an InputError naming the file.
+// Other tools' grasp files (grasp convert): moveit_msgs as YAML and as JSON, a GraspIt! world, a graspnetAPI .npy, an
+// Isaac grasp file and an ACRONYM HDF5 file (the first byte picks which, the rest is the file). Each reader must end
+// in grasps or an InputError naming the file. For HDF5 the target is this project's reader on top of libhdf5 (links,
+// external storage, declared shapes, texts): the corpus holds a file whose text is stored in another file.
 #include <grasp/interop/formats.hpp>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "scratch_folder.hpp"
 
@@ -33,9 +35,9 @@ const grasp::dataset::Registry& registry() {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (size == 0) return 0;
     using grasp::interop::Format;
-    static const Format formats[] = {Format::moveit_yaml, Format::moveit_json, Format::graspit, Format::graspnet,
-                                     Format::isaac_grasp};
-    const Format format = formats[data[0] % 5];
+    static const Format formats[] = {Format::moveit_yaml, Format::moveit_json, Format::graspit,
+                                     Format::graspnet,    Format::isaac_grasp, Format::acronym};
+    const Format format = formats[data[0] % std::size(formats)];
     const std::filesystem::path file = grasp::fuzz::scratch_folder() / "grasps";
     std::ofstream(file, std::ios::binary | std::ios::trunc)
         .write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
