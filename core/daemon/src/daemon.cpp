@@ -1,6 +1,7 @@
 #include <grasp/daemon/daemon.hpp>
 
 #include <grasp/daemon/data_folders.hpp>
+#include <grasp/daemon/hub_session_events.hpp>
 #include <grasp/web/event_hub.hpp>
 #include <grasp/web/http_api.hpp>
 #include <grasp/daemon/localisation_editor.hpp>
@@ -53,6 +54,7 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
     Localiser tool_localiser, object_localiser;
     DataFolders data_folders;
     EventHub events;
+    HubSessionEvents session_events{events};
     TeachingSession session;
     std::unique_ptr<HttpApi> api;
     WebAssets web = WebAssets::load(web_dir());
@@ -71,7 +73,7 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
         tool_localiser(config.tool_localiser),
         object_localiser(config.object_localiser),
         data_folders(config.data_dirs),
-        session(config, tool_localiser, object_localiser, io, teaching_worker, export_worker, *this, events) {
+        session(config, tool_localiser, object_localiser, io, teaching_worker, export_worker, *this, session_events) {
         // Every log line also goes to the event stream, for the GUI; the previous logger comes back at the end.
         auto sinks = previous_logger->sinks();
         sinks.push_back(make_event_log_sink(io, events));

@@ -1,7 +1,6 @@
 #include <grasp/daemon/teaching_session.hpp>
 #include <grasp/sdk/registry.hpp>
 
-#include <grasp/web/event_hub.hpp>
 #include <grasp/dataset/io.hpp>
 #include <grasp/geometry/pose.hpp>
 
@@ -9,8 +8,6 @@
 #include <spdlog/spdlog.h>
 
 namespace grasp::daemon {
-
-using namespace grasp::web;  // the HTTP layer graspd answers through
 
 namespace asio = boost::asio;
 using nlohmann::json;
@@ -35,7 +32,7 @@ json capability_names(uint16_t capabilities) {
 
 TeachingSession::TeachingSession(const DaemonConfig& config, Localiser& tool_pose, Localiser& object_pose,
                                  asio::io_context& io, asio::thread_pool& workers, asio::thread_pool& exporter,
-                                 ToolPort& tool, EventHub& events) :
+                                 ToolPort& tool, SessionEvents& events) :
     config_(config),
     tool_pose_(tool_pose),
     object_pose_(object_pose),
@@ -47,7 +44,7 @@ TeachingSession::TeachingSession(const DaemonConfig& config, Localiser& tool_pos
 
 TeachingSession::~TeachingSession() = default;
 
-void TeachingSession::note(const std::string& kind, const std::string& text, json data) {
+void TeachingSession::note(SessionEvent kind, const std::string& text, json data) {
     events_.announce(kind, text, std::move(data));
 }
 
@@ -56,7 +53,8 @@ void TeachingSession::open() {
     journal_ = std::make_unique<teaching::Journal>(config_.output_dir / "journal.jsonl", &warnings);
     for (const auto& w : warnings) spdlog::warn("{}", w.to_string());
     if (!journal_->grasps().empty()) {
-        note("resumed", std::to_string(journal_->grasps().size()) + " taught grasps from " + journal_->file().string());
+        note(SessionEvent::resumed,
+             std::to_string(journal_->grasps().size()) + " taught grasps from " + journal_->file().string());
     }
     write_export();
 }
@@ -66,7 +64,7 @@ const std::vector<teaching::TaughtGrasp>& TeachingSession::grasps() const { retu
 void TeachingSession::localisers_ready() {
     if (phase_ != SessionPhase::waiting_for_localisers) return;
     phase_ = SessionPhase::teaching;
-    note("ready", "both localisers are ready");
+    note(SessionEvent::ready, "both localisers are ready");
     if (tool_connected_) tool_.send(handler_protocol::type::get_state, {});
 }
 
@@ -97,7 +95,8 @@ void TeachingSession::on_tool_event(const tool_link::ToolEvent& e) {
         tool_state_.reset();  // a new connection: nothing is known until the tool reports
         start_sent_ = false;
         firmware_ = e.firmware;
-        note("tool_connected", "handler tool firmware " + e.firmware.version() + " on " + config_.tool.device);
+        note(SessionEvent::tool_connected,
+             "handler tool firmware " + e.firmware.version() + " on " + config_.tool.device);
         if (config_.tool.hold_ms > 0) {
             handler_protocol::Configuration wanted;  // zeros keep the tool's other values
             wanted.hold_ms = static_cast<uint16_t>(config_.tool.hold_ms);
@@ -115,7 +114,7 @@ void TeachingSession::on_tool_event(const tool_link::ToolEvent& e) {
         if (e.state != handler_protocol::state::saving && e.state != handler_protocol::state::cancelling) {
             last_answer_.reset();
         }
-        note("tool_state", tool_link::state_name(e.state), {{"state", tool_link::state_name(e.state)}});
+        note(SessionEvent::tool_state, tool_link::state_name(e.state), {{"state", tool_link::state_name(e.state)}});
         if (first_on_this_connection) resolve_pending_answer(e.state);
         const bool waiting = e.state == handler_protocol::state::waiting_server;
         if (waiting && phase_ == SessionPhase::teaching && !start_sent_) {
@@ -132,12 +131,12 @@ void TeachingSession::on_tool_event(const tool_link::ToolEvent& e) {
         cancel_last();
         break;
     case Kind::refused:
-        note("tool_refused",
+        note(SessionEvent::tool_refused,
              "the tool refused message " + std::to_string(e.refused_type) + ": " + tool_link::refusal_name(e.refusal));
         break;
     case Kind::link_lost:
         tool_connected_ = false;
-        note("tool_lost", "tool link lost: " + e.detail + "; teaching resumes when it is back");
+        note(SessionEvent::tool_lost, "tool link lost: " + e.detail + "; teaching resumes when it is back");
         break;
     }
 }
@@ -154,7 +153,7 @@ void TeachingSession::mark_answered() {
     try {
         journal_->mark_answered();
     } catch (const std::exception& e) {
-        note("journal_problem", std::string("could not record an answer in the journal: ") + e.what());
+        note(SessionEvent::journal_problem, std::string("could not record an answer in the journal: ") + e.what());
     }
 }
 
@@ -176,34 +175,36 @@ void TeachingSession::resolve_pending_answer(uint8_t state) {
     const std::string request = waits_for_save ? "save" : "cancel";
     if (last_answer_ && last_answer_->type == type) {
         answer(type, last_answer_->result, last_answer_->reason);
-        note("answer_resent", "the tool reconnected waiting for its " + request + "'s answer: sent again");
+        note(SessionEvent::answer_resent, "the tool reconnected waiting for its " + request + "'s answer: sent again");
         return;
     }
     const auto& unanswered = journal_->unanswered();
     const auto change = waits_for_save ? teaching::Unanswered::Change::added : teaching::Unanswered::Change::removed;
     if (!last_answer_ && unanswered && unanswered->change == change) {  // journaled by an earlier graspd
-        note("answer_recovered", "the tool reconnected waiting for the answer to a " + request + " of grasp " +
-                                     std::to_string(unanswered->sequence) + " the journal holds: success");
+        note(SessionEvent::answer_recovered, "the tool reconnected waiting for the answer to a " + request +
+                                                 " of grasp " + std::to_string(unanswered->sequence) +
+                                                 " the journal holds: success");
         answer(type, handler_protocol::result::success, handler_protocol::reason::none);
         return;
     }
     refuse(type, handler_protocol::reason::internal);
     mark_answered();
-    note("answer_lost",
+    note(SessionEvent::answer_lost,
          "the tool reconnected waiting for the answer to a " + request + " this session never saw: refused");
 }
 
 void TeachingSession::begin_save() {
     if (phase_ != SessionPhase::teaching || saving_) {
         refuse(handler_protocol::type::save_result, handler_protocol::reason::internal);
-        note("save_refused", phase_ != SessionPhase::teaching ? "not teaching (" + std::string(to_string(phase_)) + ")"
-                                                              : "a save is in progress");
+        note(SessionEvent::save_refused, phase_ != SessionPhase::teaching
+                                             ? "not teaching (" + std::string(to_string(phase_)) + ")"
+                                             : "a save is in progress");
         return;
     }
     saving_ = true;
     mark_answered();  // a tool asking anew waits for no earlier answer
     const auto requested = Clock::now();
-    note("save_requested", "acquiring the tool and object poses");
+    note(SessionEvent::save_requested, "acquiring the tool and object poses");
     asio::post(workers_, [this, requested] {
         const Localiser::Outcome tool_pose = tool_pose_.acquire();
         Localiser::Outcome object_pose;
@@ -219,12 +220,13 @@ void TeachingSession::finish_save(Clock::time_point requested, const Localiser::
         const uint8_t reason = tool_pose.status == GRASP_ERROR_MOVING ? handler_protocol::reason::tool_moving
                                                                       : handler_protocol::reason::tracker_silent;
         refuse(handler_protocol::type::save_result, reason);
-        note("save_refused", "tool pose: " + tool_pose.message, {{"reason", tool_link::reason_name(reason)}});
+        note(SessionEvent::save_refused, "tool pose: " + tool_pose.message,
+             {{"reason", tool_link::reason_name(reason)}});
         return;
     }
     if (object_pose.status != GRASP_OK) {
         refuse(handler_protocol::type::save_result, handler_protocol::reason::object_not_found);
-        note("save_refused", "object pose: " + object_pose.message, {{"reason", "object not found"}});
+        note(SessionEvent::save_refused, "object pose: " + object_pose.message, {{"reason", "object not found"}});
         return;
     }
     teaching::TaughtGrasp g;
@@ -250,11 +252,11 @@ void TeachingSession::finish_save(Clock::time_point requested, const Localiser::
                 config_.tool_localiser.acquisition_window_s + config_.object_localiser.acquisition_window_s;
             save_ack_ms_.push_back((std::chrono::duration<double>(Clock::now() - requested).count() - windows) *
                                    1000.0);
-            note("grasp_taught", name + " stored", taught);
+            note(SessionEvent::grasp_taught, name + " stored", taught);
         });
     } catch (const std::exception& e) {  // the journal refused it, so it is not stored
         refuse(handler_protocol::type::save_result, handler_protocol::reason::storage_failed);
-        note("save_refused", std::string("storage failed: ") + e.what(), {{"reason", "storage failed"}});
+        note(SessionEvent::save_refused, std::string("storage failed: ") + e.what(), {{"reason", "storage failed"}});
     }
 }
 
@@ -294,10 +296,10 @@ void TeachingSession::finish_export(const std::string& error) {
     running_export_.reset();
     if (!error.empty()) {
         export_problem_ = "the export after " + done.change + " failed (the journal has it): " + error;
-        note("export_failed", export_problem_);
+        note(SessionEvent::export_failed, export_problem_);
     } else if (!export_problem_.empty()) {
         export_problem_.clear();
-        note("export_recovered", "the export is up to date again");
+        note(SessionEvent::export_recovered, "the export is up to date again");
     }
     if (next_export_) {
         running_export_ = std::move(next_export_);
@@ -338,7 +340,8 @@ const teaching::TaughtGrasp& TeachingSession::add_manual_grasp(const geometry::P
     const teaching::TaughtGrasp& stored = journal_->add(std::move(g));
     mark_answered();  // the API's caller is answered now; no tool waits for this one
     export_after("grasp " + std::to_string(stored.sequence));
-    note("grasp_taught", "grasp " + std::to_string(stored.sequence) + " placed by hand", teaching::to_json(stored));
+    note(SessionEvent::grasp_taught, "grasp " + std::to_string(stored.sequence) + " placed by hand",
+         teaching::to_json(stored));
     return stored;
 }
 
@@ -350,7 +353,8 @@ void TeachingSession::test_tool_outputs(uint8_t led, uint8_t relays) {
             std::string(tool_state_ ? tool_link::state_name(*tool_state_) : "in an unknown state"));
     }
     tool_.answer(handler_protocol::type::test_outputs, {led, relays});
-    note("tool_test", "output test: LED colour " + std::to_string(led) + ", relays " + std::to_string(relays));
+    note(SessionEvent::tool_test,
+         "output test: LED colour " + std::to_string(led) + ", relays " + std::to_string(relays));
 }
 
 void TeachingSession::configure_tool(const handler_protocol::Configuration& timings) {
@@ -358,7 +362,7 @@ void TeachingSession::configure_tool(const handler_protocol::Configuration& timi
     std::vector<uint8_t> payload(handler_protocol::configuration_size);
     handler_protocol::encode_configuration(timings, payload.data());
     tool_.answer(handler_protocol::type::configure, payload);
-    note("tool_configured", "timings sent to the tool (until it is powered off; 0 keeps a value)");
+    note(SessionEvent::tool_configured, "timings sent to the tool (until it is powered off; 0 keeps a value)");
 }
 
 const char* to_string(GraspRemover remover) {
@@ -386,7 +390,7 @@ GraspRemoval TeachingSession::remove_last_grasp(GraspRemover by, std::function<v
     auto removed = journal_->remove_last();
     if (by != GraspRemover::tool_cancel) mark_answered();  // the API's caller is answered now; no tool waits for it
     export_after("removing grasp " + std::to_string(removed->sequence), std::move(exported));
-    note("grasp_removed", "grasp " + std::to_string(removed->sequence) + " removed by " + to_string(by));
+    note(SessionEvent::grasp_removed, "grasp " + std::to_string(removed->sequence) + " removed by " + to_string(by));
     return {std::move(removed), ""};
 }
 
@@ -399,13 +403,13 @@ void TeachingSession::cancel_last() {
         });
         if (!removal.removed) {
             refuse(handler_protocol::type::cancel_result, handler_protocol::reason::nothing_to_cancel);
-            note("cancel_refused", "nothing of the tool's to cancel: " + removal.refusal);
+            note(SessionEvent::cancel_refused, "nothing of the tool's to cancel: " + removal.refusal);
             return;
         }
         answer_waits_for_export_ = true;
     } catch (const std::exception& e) {
         refuse(handler_protocol::type::cancel_result, handler_protocol::reason::storage_failed);
-        note("cancel_refused", std::string("storage failed: ") + e.what());
+        note(SessionEvent::cancel_refused, std::string("storage failed: ") + e.what());
     }
 }
 

@@ -1,6 +1,7 @@
 // The teaching session on its own: real localisation plugins (static_pose; stereo_tracker_tcp against a port nobody
 // listens on), a real journal and export in a temporary folder, a real event loop and worker pool. Only the tool's
 // side is a record of what the session sent it.
+#include <grasp/daemon/hub_session_events.hpp>
 #include <grasp/daemon/teaching_session.hpp>
 
 #include <grasp/web/event_hub.hpp>
@@ -102,7 +103,7 @@ protected:
     std::unique_ptr<TeachingSession> open_session(bool ready = true) {
         start_localisers();
         auto session = std::make_unique<TeachingSession>(config, *tool_localiser, *object_localiser, io, workers,
-                                                         exporter, tool, events);
+                                                         exporter, tool, session_events);
         session->open();
         if (ready) session->localisers_ready();
         return session;
@@ -149,6 +150,7 @@ protected:
     asio::thread_pool workers{2};
     asio::thread_pool exporter{1};
     grasp::web::EventHub events;
+    grasp::daemon::HubSessionEvents session_events{events};
     RecordedTool tool{folder.path() / "session" / "taught.yaml"};
     std::unique_ptr<grasp::daemon::Localiser> tool_localiser, object_localiser;
 };
@@ -208,7 +210,7 @@ TEST_F(Teaching, ASavedGraspIsInTheJournalAndTheExportBeforeTheToolHearsSuccess)
 
     // A second session on the same folder resumes with it.
     auto resumed = std::make_unique<TeachingSession>(config, *tool_localiser, *object_localiser, io, workers, exporter,
-                                                     tool, events);
+                                                     tool, session_events);
     resumed->open();
     EXPECT_EQ(resumed->grasps().size(), 1u);
     EXPECT_EQ(events_of_kind("resumed").size(), 1u);
@@ -439,7 +441,7 @@ TEST_F(Teaching, AfterARestartAToolStillSavingHearsWhatTheJournalHolds) {
 
     // Answered, then killed while the next save was acquiring: that save was never stored, so it is refused.
     auto restarted = std::make_unique<TeachingSession>(config, *tool_localiser, *object_localiser, io, workers,
-                                                       exporter, tool, events);
+                                                       exporter, tool, session_events);
     restarted->open();
     restarted->localisers_ready();
     restarted->on_tool_event(ToolEvent(ToolEvent::Kind::connected));

@@ -1,6 +1,7 @@
 // The GUI's shell: the tabs, the shared 3-D view, the event stream and the handler tool's indicator. graspd serves it
 // with every window; `grasp view` (no daemon) only with the dataset viewer.
 import { call, subscribe } from './api.js';
+import { EVENT } from './events.js';
 import { Viewer3D } from './viewer3d.js';
 import { teachView } from './views/teach.js';
 import { datasetView } from './views/dataset.js';
@@ -76,20 +77,20 @@ class App {
   emit(kind, data) { for (const listener of this.listeners) listener(kind, data); }
 
   onEvent(event) {
-    if (event.event === 'log') {
+    if (event.event === EVENT.log) {
       this.log.push({ level: event.level || 'info', message: event.message, time: event.time });
       if (this.log.length > MAX_LOG) this.log.shift();
     }
-    if (event.event === 'grasp_taught') {
+    if (event.event === EVENT.grasp_taught) {
       // The stream's backlog repeats grasps GET /grasps already gave.
       if (this.grasps.some((g) => g.sequence === event.sequence)) return this.emit('event', event);
       this.grasps.push(event);
       this.emit('grasps', this.grasps);
-    } else if (event.event === 'grasp_removed' || event.event === 'resumed') {
+    } else if (event.event === EVENT.grasp_removed || event.event === EVENT.resumed) {
       call('GET', '/grasps').then((r) => { this.grasps = r.grasps; this.emit('grasps', this.grasps); });
-    } else if (event.event === 'tool_state') {
+    } else if (event.event === EVENT.tool_state) {
       this.showTool({ connected: true, state: event.state });
-    } else if (event.event === 'tool_lost') {
+    } else if (event.event === EVENT.tool_lost) {
       this.showTool({ connected: false });
     }
     this.emit('event', event);

@@ -3,6 +3,7 @@
 import { call } from '../api.js';
 import { colour } from '../colours.js';
 import { el, say } from '../dom.js';
+import { EVENT } from '../events.js';
 
 export function taughtCandidates(grasps) {
   return grasps.map((g) => ({ ...g.candidate, id: `grasp ${g.sequence}`, sequence: g.sequence }));
@@ -42,7 +43,7 @@ export const teachView = {
     log.scrollTop = log.scrollHeight;
     app.on((kind, data) => {
       if (kind === 'grasps' || kind === 'status') draw();
-      if (kind === 'event' && data.event === 'log') {
+      if (kind === 'event' && data.event === EVENT.log) {
         log.append(line(app.log[app.log.length - 1]));
         log.scrollTop = log.scrollHeight;
       }

@@ -8,6 +8,7 @@
 
 #include <grasp/daemon/config.hpp>
 #include <grasp/daemon/localiser.hpp>
+#include <grasp/daemon/session_events.hpp>
 #include <grasp/daemon/session_phase.hpp>
 #include <grasp/teaching/journal.hpp>
 #include <grasp/tool_link/host_link.hpp>
@@ -24,10 +25,6 @@
 #include <optional>
 #include <string>
 #include <vector>
-
-namespace grasp::web {
-class EventHub;
-}
 
 namespace grasp::daemon {
 
@@ -63,7 +60,7 @@ public:
     // `exporter`: a pool of one thread, joined by the owner before the session goes (then flush_export()).
     TeachingSession(const DaemonConfig& config, Localiser& tool_pose, Localiser& object_pose,
                     boost::asio::io_context& io, boost::asio::thread_pool& workers, boost::asio::thread_pool& exporter,
-                    ToolPort& tool, web::EventHub& events);
+                    ToolPort& tool, SessionEvents& events);
     ~TeachingSession();
 
     // Opens (or resumes) the journal in the output folder and writes the export. Throws when either fails.
@@ -119,7 +116,7 @@ private:
     void answer(uint8_t type, uint8_t result, uint8_t reason);
     void refuse(uint8_t type, uint8_t reason);
     void resolve_pending_answer(uint8_t state);
-    void note(const std::string& kind, const std::string& text, nlohmann::json data = nlohmann::json::object());
+    void note(SessionEvent kind, const std::string& text, nlohmann::json data = nlohmann::json::object());
 
     const DaemonConfig& config_;
     Localiser& tool_pose_;
@@ -128,7 +125,7 @@ private:
     boost::asio::thread_pool& workers_;
     boost::asio::thread_pool& exporter_;
     ToolPort& tool_;
-    web::EventHub& events_;
+    SessionEvents& events_;
     std::unique_ptr<teaching::Journal> journal_;
     SessionPhase phase_ = SessionPhase::waiting_for_localisers;
     bool saving_ = false;
