@@ -7,7 +7,7 @@ grasp_add_component(daemon
          Boost::headers
   PRIVATE grasp_config grasp_dataset grasp_geometry grasp_util Threads::Threads)
 if(GRASP_BUILD_TESTS)
-  grasp_add_component_test(daemon SOURCES tests/config_test.cpp tests/data_folders_test.cpp
+  grasp_add_component_test(daemon SOURCES tests/api_routes_test.cpp tests/config_test.cpp tests/data_folders_test.cpp
                                           tests/request_codec_test.cpp tests/session_events_test.cpp tests/session_phase_test.cpp
                                           tests/localisation_editor_test.cpp tests/teaching_session_test.cpp
     LINK grasp_test_support grasp_config

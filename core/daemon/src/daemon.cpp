@@ -4,6 +4,7 @@
 #include <grasp/daemon/hub_session_events.hpp>
 #include <grasp/web/event_hub.hpp>
 #include <grasp/web/http_api.hpp>
+#include <grasp/web/routes.hpp>
 #include <grasp/daemon/localisation_editor.hpp>
 #include <grasp/daemon/localiser.hpp>
 #include <grasp/daemon/request_codec.hpp>
@@ -236,67 +237,80 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
         return body;
     }
 
+    // One request as a route's handler gets it: `placeholder` is what the pattern's NAME, ROLE or PATH matched.
+    struct ApiCall {
+        const std::string& method;
+        const std::string& path;
+        const std::string& placeholder;
+        const json& body;
+    };
+    struct Route {
+        const char* method;
+        const char* pattern;  // web/routes.hpp
+        void (Impl::*answer)(const ApiCall&, const Responder&);
+    };
+    // Every endpoint graspd answers, in docs/api.md's order (a test holds the two equal); the event stream is the
+    // HTTP layer's own.
+    static const std::vector<Route>& routes();
+
     void handle(const std::string& method, const std::string& path, const json& body, Responder respond) override {
-        auto only = [&](const char* wanted) {
-            if (method == wanted) return true;
-            respond(api_error(405, path + " takes " + wanted + ", not " + method));
-            return false;
-        };
         try {
-            if (auto answered = viewer.answer(method, path, datasets)) return respond(std::move(*answered));
-            if (path == "/status") {
-                if (only("GET")) respond({200, status()});
-            } else if (path == "/events") {
-                if (only("GET")) respond({200, {{"events", json(events.backlog())}}});
-            } else if (path == "/grasps") {
-                if (!only("GET")) return;
-                json list = json::array();
-                for (const auto& g : session.grasps()) list.push_back(teaching::to_json(g));
-                respond({200, {{"grasps", std::move(list)}}});
-            } else if (path == "/grasps/delete-last") {
-                if (!only("POST")) return;
-                const GraspRemoval removal = session.remove_last_grasp(GraspRemover::gui_undo);
-                if (!removal.removed) return respond(api_error(409, removal.refusal));
-                respond({200, {{"removed", removal.removed->sequence}, {"grasps", session.grasps().size()}}});
-            } else if (path == "/localisation") {
-                if (only("GET")) respond({200, localisation_editor.describe()});
-            } else if (path.rfind("/localisation/", 0) == 0) {
-                if (!only("PUT")) return;
-                ApiResponse saved = localisation_editor.save(path.substr(14), body);
-                if (saved.status == 200)
-                    spdlog::info("localisation: {} saved; it applies when graspd next starts", path.substr(14));
-                respond(std::move(saved));
-            } else if (path == "/tool/test") {
-                if (only("POST")) test_tool(body, respond);
-            } else if (path == "/tool/configure") {
-                if (only("POST")) configure_tool(body, respond);
-            } else if (path == "/grasps/manual") {
-                if (only("POST")) add_manual_grasp(body, respond);
-            } else if (path == "/export") {
-                if (!only("POST")) return;
-                session.export_now([this, respond](const std::string& problem) {
-                    if (!problem.empty()) {
-                        return respond(api_error(500, "the export failed (the journal has every grasp): " + problem));
-                    }
-                    respond({200, {{"file", config.dataset_file.string()}, {"grasps", session.grasps().size()}}});
-                });
-            } else if (path == "/session/stop") {
-                if (!only("POST")) return;
-                respond({200, {{"phase", std::string(to_string(session.stop_teaching()))}}});
-            } else if (path == "/session/start") {
-                if (!only("POST")) return;
-                respond({200, {{"phase", std::string(to_string(session.resume_teaching()))}}});
-            } else if (path == "/datasets") {
-                if (only("POST")) preload(body, respond);
-            } else if (path == "/select") {
-                if (only("POST")) select(body, respond);
-            } else {
-                respond(api_error(404, "no such endpoint: " + path + " (docs/api.md)"));
+            std::string allowed;
+            for (const Route& route : routes()) {
+                const std::optional<std::string> placeholder = match_route(route.pattern, path);
+                if (!placeholder) continue;
+                if (method == route.method) return (this->*route.answer)({method, path, *placeholder, body}, respond);
+                allowed += (allowed.empty() ? "" : " or ") + std::string(route.method);
             }
+            if (!allowed.empty()) return respond(api_error(405, path + " takes " + allowed + ", not " + method));
+            respond(api_error(404, "no such endpoint: " + path + " (docs/api.md)"));
         } catch (const InputError& e) {
             const auto& d = e.diagnostics();
             respond(api_error(400, d.empty() ? e.what() : d.front().message, d.empty() ? "" : d.front().key));
         }
+    }
+
+    void answer_status(const ApiCall&, const Responder& respond) { respond({200, status()}); }
+    void answer_events(const ApiCall&, const Responder& respond) {
+        respond({200, {{"events", json(events.backlog())}}});
+    }
+    void answer_grasps(const ApiCall&, const Responder& respond) {
+        json list = json::array();
+        for (const auto& g : session.grasps()) list.push_back(teaching::to_json(g));
+        respond({200, {{"grasps", std::move(list)}}});
+    }
+    void undo_grasp(const ApiCall&, const Responder& respond) {
+        const GraspRemoval removal = session.remove_last_grasp(GraspRemover::gui_undo);
+        if (!removal.removed) return respond(api_error(409, removal.refusal));
+        respond({200, {{"removed", removal.removed->sequence}, {"grasps", session.grasps().size()}}});
+    }
+    void describe_localisation(const ApiCall&, const Responder& respond) {
+        respond({200, localisation_editor.describe()});
+    }
+    void save_localisation(const ApiCall& call, const Responder& respond) {
+        ApiResponse saved = localisation_editor.save(call.placeholder, call.body);
+        if (saved.status == 200)
+            spdlog::info("localisation: {} saved; it applies when graspd next starts", call.placeholder);
+        respond(std::move(saved));
+    }
+    void export_grasps(const ApiCall&, const Responder& respond) {
+        session.export_now([this, respond](const std::string& problem) {
+            if (!problem.empty()) {
+                return respond(api_error(500, "the export failed (the journal has every grasp): " + problem));
+            }
+            respond({200, {{"file", config.dataset_file.string()}, {"grasps", session.grasps().size()}}});
+        });
+    }
+    void stop_session(const ApiCall&, const Responder& respond) {
+        respond({200, {{"phase", std::string(to_string(session.stop_teaching()))}}});
+    }
+    void start_session(const ApiCall&, const Responder& respond) {
+        respond({200, {{"phase", std::string(to_string(session.resume_teaching()))}}});
+    }
+    // What the GUI draws: web::ViewerEndpoints, which `grasp view` serves too.
+    void answer_viewer(const ApiCall& call, const Responder& respond) {
+        std::optional<ApiResponse> answered = viewer.answer(call.method, call.path, datasets);
+        respond(answered ? std::move(*answered) : api_error(404, "no such endpoint: " + call.path + " (docs/api.md)"));
     }
 
     // An unsigned integer member in [0, maximum], or a 400 naming it.
@@ -312,7 +326,8 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
         return value.get<unsigned>();
     }
 
-    void test_tool(const json& body, const Responder& respond) {
+    void test_tool(const ApiCall& call, const Responder& respond) {
+        const json& body = call.body;
         require_known_members(body, {"led", "relays"});
         const auto led = small_number(body, "led", 7, respond);
         if (!led) return;
@@ -326,7 +341,8 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
         }
     }
 
-    void configure_tool(const json& body, const Responder& respond) {
+    void configure_tool(const ApiCall& call, const Responder& respond) {
+        const json& body = call.body;
         handler_protocol::Configuration timings;
         const auto& names = handler_protocol::configuration_field_names;
         require_known_members(body, {std::begin(names), std::end(names)});
@@ -351,7 +367,8 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
         }
     }
 
-    void add_manual_grasp(const json& body, const Responder& respond) {
+    void add_manual_grasp(const ApiCall& call, const Responder& respond) {
+        const json& body = call.body;
         require_known_members(body, {"pose", "dofs"});
         if (!body.contains("pose"))
             return respond(api_error(400, "missing: the candidate's pose in the object", "pose"));
@@ -419,7 +436,8 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
                          d.empty() || d.front().key.empty() ? field : d.front().key);
     }
 
-    void preload(const json& body, const Responder& respond) {
+    void preload(const ApiCall& call, const Responder& respond) {
+        const json& body = call.body;
         const DatasetRequest request = decode_dataset_request(body);
         const std::filesystem::path file = data_folders.resolve(request.file, "file");
         on_worker(respond, [this, name = request.name, file]() -> ApiResponse {
@@ -436,7 +454,8 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
         });
     }
 
-    void select(const json& body, const Responder& respond) {
+    void select(const ApiCall& call, const Responder& respond) {
+        const json& body = call.body;
         std::vector<std::string> cascades;
         for (const auto& [name, selector] : selectors) cascades.push_back(name);
         SelectRequest decoded = decode_select_request(body, cascades);
@@ -468,6 +487,41 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
         });
     }
 };
+
+const std::vector<Daemon::Impl::Route>& Daemon::Impl::routes() {
+    static const std::vector<Route> table = {
+        {"GET", "/status", &Impl::answer_status},
+        {"GET", "/events", &Impl::answer_events},
+        {"POST", "/session/stop", &Impl::stop_session},
+        {"POST", "/session/start", &Impl::start_session},
+        {"GET", "/grasps", &Impl::answer_grasps},
+        {"POST", "/grasps/delete-last", &Impl::undo_grasp},
+        {"POST", "/export", &Impl::export_grasps},
+        {"POST", "/grasps/manual", &Impl::add_manual_grasp},
+        {"POST", "/tool/test", &Impl::test_tool},
+        {"POST", "/tool/configure", &Impl::configure_tool},
+        {"GET", "/localisation", &Impl::describe_localisation},
+        {"PUT", "/localisation/ROLE", &Impl::save_localisation},
+        {"GET", "/scene", &Impl::answer_viewer},
+        {"GET", "/scene/object_model", &Impl::answer_viewer},
+        {"GET", "/scene/robot", &Impl::answer_viewer},
+        {"GET", "/scene/gripper_urdf", &Impl::answer_viewer},
+        {"GET", "/scene/gripper_package/PATH", &Impl::answer_viewer},
+        {"GET", "/datasets", &Impl::answer_viewer},
+        {"GET", "/datasets/NAME", &Impl::answer_viewer},
+        {"POST", "/datasets", &Impl::preload},
+        {"POST", "/select", &Impl::select},
+    };
+    return table;
+}
+
+std::vector<std::string> Daemon::endpoints() {
+    std::vector<std::string> endpoints;
+    for (const Impl::Route& route : Impl::routes()) {
+        endpoints.push_back(std::string(route.method) + " " + route.pattern);
+    }
+    return endpoints;
+}
 
 Daemon::Daemon(DaemonConfig config, plugins::Catalog catalog) :
     impl_(std::make_unique<Impl>(std::move(config), std::move(catalog))) {}

@@ -2,6 +2,7 @@
 // (authentication, bodies that are not JSON objects, oversized bodies, handler exceptions) and the WebSocket stream.
 #include <grasp/web/event_hub.hpp>
 #include <grasp/web/http_api.hpp>
+#include <grasp/web/routes.hpp>
 #include <grasp/web/http_client.hpp>
 #include <grasp/web/web_assets.hpp>
 
@@ -202,6 +203,19 @@ TEST_F(Api, TheEventStreamSendsTheBacklogThenEachEventAsItHappens) {
     EXPECT_EQ(live["event"], "after");
     EXPECT_EQ(live["seq"], 2);
     ws.close(websocket::close_code::normal);
+}
+
+TEST(Routes, PatternsMatchTheirPathsAndPlaceholdersTheirSegments) {
+    using grasp::web::match_route;
+    EXPECT_EQ(match_route("/status", "/status"), "");
+    EXPECT_FALSE(match_route("/status", "/status/x"));
+    EXPECT_EQ(match_route("/datasets/NAME", "/datasets/my%20grasps"), "my%20grasps");
+    EXPECT_FALSE(match_route("/datasets/NAME", "/datasets/"));
+    EXPECT_FALSE(match_route("/datasets/NAME", "/datasets/a/b")) << "NAME is one segment";
+    EXPECT_FALSE(match_route("/datasets/NAME", "/datasets"));
+    EXPECT_EQ(match_route("/scene/gripper_package/PATH", "/scene/gripper_package/meshes/finger.stl"),
+              "meshes/finger.stl");
+    EXPECT_FALSE(match_route("/localisation/ROLE", "/localisationx/tool"));
 }
 
 // Connections that ask and never read each held an answer: one client's are bounded, and the others' still served.

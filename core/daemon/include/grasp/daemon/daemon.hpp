@@ -7,6 +7,8 @@
 #include <grasp/daemon/config.hpp>
 
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace grasp::daemon {
 
@@ -20,6 +22,10 @@ public:
     // Runs until SIGINT or SIGTERM, or a fatal error; the terminators have run and every child process has ended
     // when it returns. Returns the exit code: 0 after a signal, 1 after a fatal error.
     int run();
+
+    // Every endpoint of the API as "METHOD /pattern" (web/routes.hpp), from the table it routes by; the WebSocket
+    // event stream (GET /events/stream) is the HTTP layer's own.
+    static std::vector<std::string> endpoints();
 
 private:
     struct Impl;

@@ -32,12 +32,12 @@ enum class SessionEvent {
 };
 
 inline constexpr SessionEvent all_session_events[] = {
-    SessionEvent::ready,          SessionEvent::resumed,          SessionEvent::tool_connected,
-    SessionEvent::tool_lost,      SessionEvent::tool_state,       SessionEvent::tool_refused,
-    SessionEvent::tool_test,      SessionEvent::tool_configured,  SessionEvent::save_requested,
-    SessionEvent::grasp_taught,   SessionEvent::save_refused,     SessionEvent::grasp_removed,
-    SessionEvent::cancel_refused, SessionEvent::answer_resent,    SessionEvent::answer_recovered,
-    SessionEvent::answer_lost,    SessionEvent::export_failed,    SessionEvent::export_recovered,
+    SessionEvent::ready,           SessionEvent::resumed,         SessionEvent::tool_connected,
+    SessionEvent::tool_lost,       SessionEvent::tool_state,      SessionEvent::tool_refused,
+    SessionEvent::tool_test,       SessionEvent::tool_configured, SessionEvent::save_requested,
+    SessionEvent::grasp_taught,    SessionEvent::save_refused,    SessionEvent::grasp_removed,
+    SessionEvent::cancel_refused,  SessionEvent::answer_resent,   SessionEvent::answer_recovered,
+    SessionEvent::answer_lost,     SessionEvent::export_failed,   SessionEvent::export_recovered,
     SessionEvent::journal_problem,
 };
 
