@@ -173,7 +173,7 @@ void run_select(const SelectOptions& options, Globals& globals) {
     }
     const selection::Answer answer = selector.select(request);
     if (options.json) {
-        std::cout << json_text(selection::to_json(answer), 2) << "\n";
+        std::cout << json_text(selection::to_json(answer, *request.dataset), 2) << "\n";
     } else {
         print_human(answer);
     }

@@ -80,8 +80,8 @@ TEST(Select, EveryHeuristicWithModelAndCloudAgreesWithTheExhaustiveRun) {
     ASSERT_EQ(all.exit_code, 0) << all.standard_error;
     const json a = json::parse(lazy.standard_output), b = json::parse(all.standard_output);
     EXPECT_EQ(a.at("ranking"), b.at("ranking")) << "lazy evaluation gives the exhaustive ranking";
-    EXPECT_EQ(a.at("best").at("joints").size(), 6u) << "the UR5's solution";
-    EXPECT_EQ(a.at("best").at("approach_joints").size(), 6u);
+    EXPECT_EQ(a.at("best").at("details").at("joints").size(), 6u) << "the UR5's solution";
+    EXPECT_EQ(a.at("best").at("details").at("approach_joints").size(), 6u);
     EXPECT_GT(b.at("discarded").at("9_collision").get<int>(), 0) << "side grasps at the base touch the table";
     EXPECT_EQ(a.at("stages").size(), 10u);
     for (const json& stage : a.at("stages")) EXPECT_GT(stage.at("evaluated").get<int>(), 0) << stage.dump();

@@ -476,7 +476,7 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
         on_worker(respond, [chosen, request, dataset_file, received]() mutable -> ApiResponse {
             try {
                 if (!dataset_file.empty()) request.dataset = read_clients_dataset(dataset_file);
-                ApiResponse response{200, selection::to_json(chosen->select(request))};
+                ApiResponse response{200, selection::to_json(chosen->select(request), *request.dataset)};
                 response.body["server_ms"] = seconds_since(received) * 1000.0;
                 return response;
             } catch (const InputError& e) {

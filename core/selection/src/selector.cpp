@@ -1,5 +1,7 @@
 #include <grasp/selection/selector.hpp>
 
+#include <grasp/dataset/candidate_json.hpp>
+
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/dataset/io.hpp>
 #include <grasp/geometry/frame_tree.hpp>
@@ -415,14 +417,17 @@ Answer Selector::select(const Request& request) {
     return answer;
 }
 
-nlohmann::json to_json(const Answer& answer) {
+nlohmann::json to_json(const Answer& answer, const PreparedDataset& dataset) {
     nlohmann::json ranking = nlohmann::json::array();
     for (const RankedCandidate& r : answer.ranking) {
         nlohmann::json terms = nlohmann::json::object();
         for (std::size_t s = 0; s < r.terms.size(); ++s) {
             if (!std::isnan(r.terms[s])) terms[answer.stages[s].key] = r.terms[s];
         }
-        ranking.push_back({{"id", r.id}, {"cost", r.cost}, {"terms", terms}});
+        ranking.push_back({{"id", r.id},
+                           {"cost", r.cost},
+                           {"terms", terms},
+                           {"candidate", dataset::to_json(dataset.candidates().at(r.index))}});
     }
     nlohmann::json discarded = nlohmann::json::object();
     nlohmann::json stages = nlohmann::json::array();
@@ -452,7 +457,9 @@ nlohmann::json to_json(const Answer& answer) {
             {"method_type", best->method_type},
             {"gripper",
              {{"type", best->gripper_type}, {"parameters", best->gripper_parameters}, {"DOFs", best->dofs}}}};
-        for (const auto& [key, values] : best->details) b[key] = values;
+        nlohmann::json details = nlohmann::json::object();
+        for (const auto& [key, values] : best->details) details[key] = values;
+        b["details"] = std::move(details);
         out["best"] = b;
     } else {
         out["best"] = nullptr;

@@ -1,5 +1,7 @@
 #include <grasp/selection/selector.hpp>
 
+#include <grasp/dataset/candidate_json.hpp>
+
 #include <grasp/util/installation.hpp>
 
 #include "plugin_harness.hpp"
@@ -88,12 +90,37 @@ TEST(Selection, DiscardsAreCountedPerStageWithReasonsAndNoneFeasibleIsAnAnswer) 
     EXPECT_EQ(answer.stages[1].evaluated, 2u) << "a later stage sees only the survivors";
     EXPECT_EQ(answer.stages[1].reasons.at("angle above max_angle_threshold"), 1u);
 
-    answer = selector.select(request(dataset({make_candidate({0, 0, 0}, down)})));
+    const auto none_feasible = dataset({make_candidate({0, 0, 0}, down)});
+    answer = selector.select(request(none_feasible));
     EXPECT_FALSE(answer.feasible);
     EXPECT_EQ(answer.best(), nullptr);
-    const nlohmann::json json = selection::to_json(answer);
+    const nlohmann::json json = selection::to_json(answer, *none_feasible);
     EXPECT_EQ(json.at("feasible"), false);
     EXPECT_EQ(json.at("discarded").at("0_depth"), 1);
+}
+
+// A stage's detail was written beside the best candidate's members, so one named `id` (or `pose`) replaced the
+// real one; and the GUI downloaded the whole dataset after each selection to draw the ranking.
+TEST(Selection, TheAnswerNestsDetailsAndCarriesEachRankedCandidate) {
+    auto candidate = make_candidate({0.3, 0, 0.6});
+    YAML::Node quality("0.8");
+    quality.SetTag("?");  // a plain scalar, as the reader gives it
+    candidate.extras.push_back({"", "quality", quality});
+    const auto data = dataset({make_candidate({0, 0, 0.5}), candidate});
+    selection::Answer answer;
+    answer.feasible = true;
+    selection::RankedCandidate best;
+    best.index = 1;
+    best.id = "candidate_1";
+    best.details = {{"id", {7.0}}, {"joints", {0.1, 0.2}}};
+    answer.ranking = {best};
+    const nlohmann::json json = selection::to_json(answer, *data);
+    EXPECT_EQ(json["best"]["id"], "candidate_1");
+    EXPECT_EQ(json["best"]["details"]["id"], nlohmann::json::array({7.0}));
+    EXPECT_EQ(json["best"]["details"]["joints"], nlohmann::json::array({0.1, 0.2}));
+    EXPECT_EQ(json["ranking"][0]["candidate"], dataset::to_json(data->candidates()[1]))
+        << "the candidate as GET /datasets/NAME lists it";
+    EXPECT_EQ(json["ranking"][0]["candidate"]["extras"]["quality"], 0.8);
 }
 
 TEST(Selection, LazyAndThreadedEvaluationGiveTheExhaustiveAnswerOnRandomCascades) {

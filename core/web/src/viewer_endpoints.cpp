@@ -1,4 +1,5 @@
 #include <grasp/config/plugin_config.hpp>
+#include <grasp/dataset/candidate_json.hpp>
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/geometry/pose_json.hpp>
 #include <grasp/util/file_text.hpp>
@@ -22,24 +23,6 @@ std::string lower_extension(const std::filesystem::path& file) {
 }
 
 }  // namespace
-
-json candidate_json(const dataset::Candidate& c) {
-    json out = geometry::pose_to_json(c.pose);
-    out["id"] = c.id;
-    out["method"] = c.method_type;
-    out["gripper"] = c.gripper_type;
-    out["parameters"] = c.gripper_parameters;
-    out["dofs"] = c.dofs;
-    out["parent_frame_id"] = c.parent_frame_id;
-    json extras = json::object();
-    const std::filesystem::path file = c.source.file ? *c.source.file : std::filesystem::path();
-    for (const dataset::ExtraKey& extra : c.extras) {
-        extras[extra.section.empty() ? extra.key : extra.section + "/" + extra.key] =
-            config::yaml_to_json(extra.value, file).json;
-    }
-    if (!extras.empty()) out["extras"] = std::move(extras);
-    return out;
-}
 
 EvaluationByCandidate load_evaluation_report(const std::filesystem::path& file) {
     std::string why;
@@ -153,7 +136,7 @@ std::optional<ApiResponse> ViewerEndpoints::answer(const std::string& method, co
     if (found == datasets.end()) return api_error(404, "no dataset named '" + name + "'", "name");
     json candidates = json::array();
     for (const dataset::Candidate& c : found->second->candidates()) {
-        json entry = candidate_json(c);
+        json entry = dataset::to_json(c);
         if (const auto judged = evaluation_.find(c.id); judged != evaluation_.end())
             entry["evaluation"] = judged->second;
         candidates.push_back(std::move(entry));

@@ -75,10 +75,9 @@ export const selectView = {
       const answer = await call('POST', '/select', {
         cascade: cascade.value, dataset: dataset.value, object_pose: object, tcp_pose: tcp, top_k: Number(topK.value),
       });
-      const all = (await call('GET', `/datasets/${encodeURIComponent(dataset.value)}`)).candidates;
-      const byId = new Map(all.map((c) => [c.id, c]));
+      // Each ranking entry carries its candidate: nothing else to download after a selection.
       app.costs = new Map(answer.ranking.map((r) => [r.id, r.cost]));
-      const ranked = answer.ranking.map((r) => byId.get(r.id)).filter(Boolean);
+      const ranked = answer.ranking.map((r) => r.candidate);
       app.viewer.setObjectPose(object);
       app.viewer.setCandidates(ranked, colour(ranked, 'cost', app.costs).colours, { scene: app.scene });
       if (ranked.length) app.viewer.highlight(0);
@@ -125,10 +124,10 @@ export const selectView = {
   async placeRobot(app, best) {
     if (this.robotDrawing) app.viewer.extras.remove(this.robotDrawing);
     this.robotDrawing = null;
-    if (!app.scene.robot || !best || !best.joints) return;
+    if (!app.scene.robot || !best || !best.details.joints) return;
     if (!this.robot) this.robot = await loadRobot(app.scene.robot.url);
     const movable = Object.values(this.robot.joints).filter((j) => j.jointType !== 'fixed');
-    best.joints.forEach((value, i) => movable[i] && movable[i].setJointValue(value));
+    best.details.joints.forEach((value, i) => movable[i] && movable[i].setJointValue(value));
     this.robotDrawing = skeleton(this.robot);
     this.robotDrawing.name = 'robot at the IK solution';
     app.viewer.extras.add(this.robotDrawing);

@@ -148,6 +148,9 @@ private:
     std::mutex mutex_;
 };
 
-nlohmann::json to_json(const Answer& answer);
+// POST /select's answer (docs/api.md): each ranking entry with its candidate as the dataset holds it
+// (dataset/candidate_json.hpp), and the best one's world poses, with the stages' details under `details`, where a
+// detail cannot take the place of a member. `dataset` is the one the answer was selected from.
+nlohmann::json to_json(const Answer& answer, const PreparedDataset& dataset);
 
 }  // namespace grasp::selection

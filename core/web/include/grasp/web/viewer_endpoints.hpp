@@ -27,10 +27,6 @@ using EvaluationByCandidate = std::map<std::string, nlohmann::json>;
 // The first dataset of an evaluation report, by candidate id. Throws InputError naming the file.
 EvaluationByCandidate load_evaluation_report(const std::filesystem::path& file);
 
-// A candidate as the GUI and GET /grasps show it: id, method, gripper, parameters, dofs, parent_frame_id, position,
-// orientation, and the keys outside the standard (a synthesis' quality, say) under `extras`.
-nlohmann::json candidate_json(const dataset::Candidate& candidate);
-
 class ViewerEndpoints {
 public:
     // Reads the gripper description now, so that a bad one is an error at start; throws InputError.
