@@ -217,7 +217,7 @@ TEST_P(ToolCell, TeachRefuseCancelExportAndSelect) {
     const HttpReply selected = post(port_, "/select", request);
     ASSERT_EQ(selected.status, 200u) << selected.body.dump(2);
     EXPECT_TRUE(selected.body["feasible"].get<bool>());
-    EXPECT_EQ(selected.body["best"]["id"], "candidate_0") << selected.body.dump(2);
+    EXPECT_EQ(selected.body["best"]["id"], "candidate_1") << "grasp 1, by its sequence: " << selected.body.dump(2);
 
     // The GUI's Undo takes only what the GUI placed: the operator's taught grasp stays.
     const HttpReply refused = post(port_, "/grasps/delete-last");

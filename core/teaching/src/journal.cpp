@@ -1,5 +1,6 @@
 #include <grasp/teaching/journal.hpp>
 
+#include <grasp/dataset/candidate_json.hpp>
 #include <grasp/geometry/pose_json.hpp>
 #include <grasp/util/atomic_file.hpp>
 
@@ -22,6 +23,28 @@ namespace grasp::teaching {
 using nlohmann::json;
 
 namespace {
+
+// The journal's record format: "v" in every record. Records without one were written before it was versioned and
+// are of version 1.
+constexpr int journal_version = 1;
+
+// A grasp as the journal file holds it (version journal_version): apart from the API's shape (to_json), so that an
+// API change never changes what a journal written by an earlier graspd reads as.
+json grasp_record(const TaughtGrasp& g) {
+    json candidate = geometry::pose_to_json(g.candidate.pose);
+    candidate["method"] = g.candidate.method_type;
+    candidate["gripper"] = g.candidate.gripper_type;
+    candidate["parameters"] = g.candidate.gripper_parameters;
+    candidate["dofs"] = g.candidate.dofs;
+    candidate["parent_frame_id"] = g.candidate.parent_frame_id;
+    return {{"sequence", g.sequence},
+            {"candidate", std::move(candidate)},
+            {"tool_in_world", geometry::pose_to_json(g.tool_in_world)},
+            {"object_in_world", geometry::pose_to_json(g.object_in_world)},
+            {"tool_quality", g.tool_quality},
+            {"object_quality", g.object_quality},
+            {"taught_at", g.taught_at}};
+}
 
 TaughtGrasp grasp_from(const json& j) {
     TaughtGrasp g;
@@ -56,22 +79,6 @@ std::string utc_now() {
 }
 
 }  // namespace
-
-json to_json(const TaughtGrasp& g) {
-    json candidate = geometry::pose_to_json(g.candidate.pose);
-    candidate["method"] = g.candidate.method_type;
-    candidate["gripper"] = g.candidate.gripper_type;
-    candidate["parameters"] = g.candidate.gripper_parameters;
-    candidate["dofs"] = g.candidate.dofs;
-    candidate["parent_frame_id"] = g.candidate.parent_frame_id;
-    return {{"sequence", g.sequence},
-            {"candidate", std::move(candidate)},
-            {"tool_in_world", geometry::pose_to_json(g.tool_in_world)},
-            {"object_in_world", geometry::pose_to_json(g.object_in_world)},
-            {"tool_quality", g.tool_quality},
-            {"object_quality", g.object_quality},
-            {"taught_at", g.taught_at}};
-}
 
 geometry::Pose grasp_in_object(const geometry::Pose& tcp_in_world, const geometry::Pose& object_in_world) {
     return object_in_world.inverse() * tcp_in_world;
@@ -140,6 +147,11 @@ void Journal::replay(std::vector<Diagnostic>* warnings) {
 }
 
 void Journal::apply(const json& record) {
+    const int version = record.value("v", 1);
+    if (version != journal_version) {
+        throw std::invalid_argument("a record of journal format " + std::to_string(version) + "; this graspd reads " +
+                                    std::to_string(journal_version));
+    }
     const std::string op = record.at("op").get<std::string>();
     if (op == "add") {
         TaughtGrasp g = grasp_from(record.at("grasp"));
@@ -219,7 +231,7 @@ const TaughtGrasp& Journal::add(TaughtGrasp grasp) {
     }
     grasp.sequence = ++last_sequence_;
     if (grasp.taught_at.empty()) grasp.taught_at = utc_now();
-    append({{"op", "add"}, {"grasp", to_json(grasp)}});
+    append({{"v", journal_version}, {"op", "add"}, {"grasp", grasp_record(grasp)}});
     unanswered_ = Unanswered{Unanswered::Change::added, grasp.sequence};
     grasps_.push_back(std::move(grasp));
     return grasps_.back();
@@ -227,7 +239,7 @@ const TaughtGrasp& Journal::add(TaughtGrasp grasp) {
 
 std::optional<TaughtGrasp> Journal::remove_last() {
     if (grasps_.empty()) return std::nullopt;
-    append({{"op", "remove"}, {"sequence", grasps_.back().sequence}});
+    append({{"v", journal_version}, {"op", "remove"}, {"sequence", grasps_.back().sequence}});
     TaughtGrasp removed = std::move(grasps_.back());
     grasps_.pop_back();
     unanswered_ = Unanswered{Unanswered::Change::removed, removed.sequence};
@@ -236,18 +248,30 @@ std::optional<TaughtGrasp> Journal::remove_last() {
 
 void Journal::mark_answered() {
     if (!unanswered_) return;
-    append({{"op", "answered"}, {"sequence", unanswered_->sequence}});
+    append({{"v", journal_version}, {"op", "answered"}, {"sequence", unanswered_->sequence}});
     unanswered_.reset();
 }
 
 dataset::Dataset Journal::dataset() const {
     dataset::Dataset d;
-    for (std::size_t i = 0; i < grasps_.size(); ++i) {
-        dataset::Candidate c = grasps_[i].candidate;
-        c.id = dataset::candidate_id(i);
-        d.candidates.push_back(std::move(c));
-    }
+    for (const TaughtGrasp& g : grasps_) d.candidates.push_back(exported_candidate(g));
     return d;
+}
+
+dataset::Candidate exported_candidate(const TaughtGrasp& grasp) {
+    dataset::Candidate c = grasp.candidate;
+    c.id = dataset::candidate_id(grasp.sequence);
+    return c;
+}
+
+json to_json(const TaughtGrasp& g) {
+    return {{"sequence", g.sequence},
+            {"candidate", dataset::to_json(exported_candidate(g))},
+            {"tool_in_world", geometry::pose_to_json(g.tool_in_world)},
+            {"object_in_world", geometry::pose_to_json(g.object_in_world)},
+            {"tool_quality", g.tool_quality},
+            {"object_quality", g.object_quality},
+            {"taught_at", g.taught_at}};
 }
 
 }  // namespace grasp::teaching

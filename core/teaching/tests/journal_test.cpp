@@ -2,6 +2,8 @@
 // unreadable is refused with its line, and the grasp arithmetic of docs/domain.md §4.
 #include <grasp/teaching/journal.hpp>
 
+#include <grasp/util/diagnostic.hpp>
+#include <grasp/util/file_text.hpp>
 #include <grasp/util/process.hpp>
 
 #include "plugin_harness.hpp"
@@ -71,8 +73,36 @@ TEST(Journal, GraspsSurviveAReopenAndRemovalsToo) {
     EXPECT_EQ(journal.add(grasp_at(0.4)).sequence, 4u) << "a removed grasp's number is not reused";
     const dataset::Dataset d = journal.dataset();
     ASSERT_EQ(d.candidates.size(), 3u);
-    EXPECT_EQ(d.candidates[2].id, "candidate_2");
+    EXPECT_EQ(d.candidates[1].id, "candidate_2") << "export ids follow the sequence, also after a cancel";
+    EXPECT_EQ(d.candidates[2].id, "candidate_4");
     EXPECT_EQ(d.candidates[2].method_type, 2);
+}
+
+// The journal's records are versioned apart from the API's shape of a grasp, so a change to GET /grasps never turns
+// a journal an earlier graspd wrote into one that does not read.
+TEST(Journal, RecordsCarryTheirFormatVersionAndOlderOnesStillRead) {
+    harness::TemporaryFolder folder;
+    const auto file = folder.path() / "journal.jsonl";
+    { Journal(file).add(grasp_at(0.1)); }
+    const std::string written = grasp::read_whole_file(file);
+    EXPECT_EQ(written.rfind("{\"grasp\":", 0), 0u) << written;
+    EXPECT_NE(written.find("\"v\":1"), std::string::npos) << written;
+    EXPECT_EQ(written.find("\"id\""), std::string::npos) << "the API's export id is not the file's business";
+
+    std::string unversioned = written;
+    unversioned.erase(unversioned.find(",\"v\":1"), 6);
+    std::ofstream(file, std::ios::trunc) << unversioned;
+    EXPECT_EQ(Journal(file).grasps().size(), 1u) << "a record from before versioning is version 1";
+
+    std::ofstream(file, std::ios::app) << "{\"op\":\"remove\",\"sequence\":1,\"v\":2}\n";
+    try {
+        Journal refused(file);
+        ADD_FAILURE() << "read a record of a later format";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(":2:1:"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("a record of journal format 2; this graspd reads 1"), std::string::npos)
+            << e.what();
+    }
 }
 
 TEST(Journal, ATornLastRecordIsMovedAsideWithAWarning) {

@@ -53,7 +53,7 @@ public:
 
     const std::vector<TaughtGrasp>& grasps() const { return grasps_; }
     const std::filesystem::path& file() const { return file_; }
-    // The grasps as a dataset, numbered candidate_0 … in the order taught.
+    // The grasps as a dataset, in the order taught, each with its exported_candidate id (candidate_<sequence>).
     dataset::Dataset dataset() const;
 
 private:
@@ -74,6 +74,13 @@ private:
 // T_world←tcp.
 geometry::Pose grasp_in_object(const geometry::Pose& tcp_in_world, const geometry::Pose& object_in_world);
 
+// The grasp as the dataset export holds it: its id follows the journal's sequence (grasp 4 is candidate_4, in the
+// GUI, the export and GET /grasps alike, also after a cancel).
+dataset::Candidate exported_candidate(const TaughtGrasp& grasp);
+
+// The grasp as the API gives it (GET /grasps, the grasp_taught event): sequence, `candidate` in the dataset's JSON
+// shape (dataset/candidate_json.hpp) with its export id, the localisers' poses and qualities, taught_at. The
+// journal's own file format is kept apart from this one.
 nlohmann::json to_json(const TaughtGrasp& grasp);
 
 }  // namespace grasp::teaching
