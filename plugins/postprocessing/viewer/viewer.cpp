@@ -9,11 +9,10 @@
 #include <grasp/sdk/plugin.hpp>
 #include <grasp/util/atomic_file.hpp>
 #include <grasp/util/installation.hpp>
+#include <grasp/util/process.hpp>
 #include <grasp/web/gripper_drawing.hpp>
 
 #include <dlfcn.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <array>
@@ -22,8 +21,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string_view>
-
-extern char** environ;
 
 namespace {
 
@@ -250,12 +247,17 @@ private:
         return page;
     }
 
+    // Through a shell that starts xdg-open in the background and ends at once: xdg-open may wait for the browser it
+    // starts, and its process is then the init system's to reap, not this step's. Run through run_process (spawn),
+    // so that the shell is waited for and nothing of this process is left as a zombie.
     void open_page() const {
         const std::string file = output_.string();
-        char* argv[] = {const_cast<char*>("xdg-open"), const_cast<char*>(file.c_str()), nullptr};
-        pid_t child = 0;
-        if (posix_spawnp(&child, "xdg-open", nullptr, nullptr, argv, environ) != 0) {
-            host_.warn("could not run xdg-open; open " + file + " in a browser");
+        const grasp::ProcessResult opened = grasp::run_process(
+            {"/bin/sh", "-c",
+             "command -v xdg-open >/dev/null || exit 127; xdg-open \"$1\" </dev/null >/dev/null 2>&1 &", "sh", file},
+            {.timeout = std::chrono::seconds(10), .environment = {}});
+        if (!opened.succeeded()) {
+            host_.warn("could not run xdg-open (" + opened.describe_end() + "); open " + file + " in a browser");
         }
     }
 

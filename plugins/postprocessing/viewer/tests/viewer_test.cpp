@@ -8,6 +8,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <thread>
+
+#include <sys/wait.h>
 
 using namespace grasp;
 namespace fs = std::filesystem;
@@ -114,6 +117,27 @@ TEST_F(ViewerStep, MissingModelsAreRefusedAtConfigurationAndAnUnbuiltGuiWhenItRu
     EXPECT_NE(result.status, GRASP_OK);
     EXPECT_NE(result.message.find("the web GUI is not built"), std::string::npos) << result.message;
     EXPECT_FALSE(fs::exists(folder.path() / "page.html")) << "nothing half-written";
+}
+
+// xdg-open was started with posix_spawnp and never waited for: each opened page left a zombie behind. It now goes
+// through run_process, and a missing xdg-open is a warning, not a failure of the step.
+TEST_F(ViewerStep, OpeningThePageRunsXdgOpenOnItAndLeavesNoChildBehind) {
+    const fs::path bin = folder.path() / "bin";
+    fs::create_directories(bin);
+    std::ofstream(bin / "xdg-open") << "#!/bin/sh\necho \"$1\" > \"" << (folder.path() / "opened").string() << "\"\n";
+    fs::permissions(bin / "xdg-open", fs::perms::owner_all);
+    const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+    setenv("PATH", (bin.string() + ":" + path).c_str(), 1);
+    const auto step =
+        harness::make_instance(GRASP_PLUGIN_FILE, {{"output_file", "page.html"}, {"open", true}}, options);
+    const auto result = harness::process(*step, {harness::make_candidate({0, 0, 0})});
+    setenv("PATH", path.c_str(), 1);
+    ASSERT_EQ(result.status, GRASP_OK) << result.message;
+    for (int i = 0; i < 200 && !fs::exists(folder.path() / "opened"); ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    EXPECT_EQ(read(folder.path() / "opened"), (folder.path() / "page.html").string() + "\n");
+    EXPECT_EQ(waitpid(-1, nullptr, WNOHANG), -1) << "no child of this process is left to reap";
 }
 
 TEST_F(ViewerStep, TheThesisNamesAreTheSameStep) {
