@@ -126,10 +126,17 @@ public:
         }
         return out;
     }
-    std::filesystem::path path(const std::string& text) const {
+    // What graspd writes (its output folder, the export): beside the file when relative.
+    std::filesystem::path output_path(const std::string& text) const {
         if (text.empty()) return {};
         const std::filesystem::path p(text);
         return p.is_absolute() ? p : file_.parent_path() / p;
+    }
+    // What graspd reads: the policy of every configuration file (config::Section::path): beside the file, else among
+    // the shipped configs when only they have it, so `gripper: grippers/robotiq_2f_85.yaml` reads here as in an
+    // evaluation or a synthesis job.
+    std::filesystem::path path(const std::string& text) const {
+        return text.empty() ? std::filesystem::path() : installation::beside_or_shipped(file_, text);
     }
     const std::filesystem::path& file() const { return file_; }
     std::vector<Diagnostic>& diagnostics() { return diagnostics_; }
@@ -272,11 +279,11 @@ DaemonConfig load_daemon_config(const std::filesystem::path& given, const plugin
 
     const YAML::Node teaching = r.map(root, "teaching", "teaching", true);
     r.only(teaching, "teaching", {"output_dir", "dataset_file", "object_model"});
-    c.output_dir = r.path(r.text(teaching, "output_dir", "teaching/output_dir", true));
+    c.output_dir = r.output_path(r.text(teaching, "output_dir", "teaching/output_dir", true));
     if (teaching && teaching["output_dir"] && c.output_dir.empty()) {
         r.error(teaching["output_dir"], "teaching/output_dir", "empty: name the folder that keeps the journal");
     }
-    c.dataset_file = r.path(r.text(teaching, "dataset_file", "teaching/dataset_file", false));
+    c.dataset_file = r.output_path(r.text(teaching, "dataset_file", "teaching/dataset_file", false));
     if (c.dataset_file.empty() && !c.output_dir.empty()) c.dataset_file = c.output_dir / "dataset.yaml";
     c.object_model = r.path(r.text(teaching, "object_model", "teaching/object_model", false));
 

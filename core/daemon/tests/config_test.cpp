@@ -1,4 +1,5 @@
 #include <grasp/daemon/config.hpp>
+#include <grasp/util/installation.hpp>
 
 #include <grasp/util/diagnostic.hpp>
 
@@ -115,6 +116,20 @@ TEST_F(DaemonConfig, TheGuiSectionNamesFilesThatExistAndATcpOfSevenNumbers) {
                   .find(":18:21: error: gui/gripper_urdf_tcp: expected [x, y, z, qx, qy, qz, qw]"),
               std::string::npos);
     EXPECT_NE(refusal(config(valid + "gui:\n  camera: on\n")).find("gui/camera: unknown key"), std::string::npos);
+}
+
+// `gripper: grippers/robotiq_2f_85.yaml` read in an evaluation (among the shipped configs) and was "no such file"
+// in graspd.yaml: one policy for every configuration file now.
+TEST_F(DaemonConfig, AShippedGripperResolvesAsInEveryOtherConfigurationFile) {
+    const auto loaded =
+        load_daemon_config(config(valid + "gui:\n  gripper: grippers/robotiq_2f_85.yaml\n"), localisers());
+    EXPECT_EQ(loaded.gui.gripper, grasp::installation::configs_dir() / "grippers" / "robotiq_2f_85.yaml");
+    write(folder.path() / "mine.yaml", "x: 1\n");
+    EXPECT_EQ(load_daemon_config(config(valid + "gui:\n  gripper: mine.yaml\n"), localisers()).gui.gripper,
+              folder.path() / "mine.yaml")
+        << "beside the file first";
+    EXPECT_EQ(load_daemon_config(config(valid), localisers()).output_dir, folder.path() / "session")
+        << "what graspd writes stays beside the file";
 }
 
 TEST_F(DaemonConfig, AnErrorNamesTheFileTheLineAndTheKey) {
