@@ -19,10 +19,12 @@ public:
             .version("1.2.3")
             .description("throws what it is told")
             .license("MIT")
-            .config_schema(R"schema({"type": "object", "properties": {"throw": {"type": "string"}}})schema");
+            .config_schema(
+                R"schema({"type": "object", "properties": {"throw": {"type": "string", "default": "none"}}})schema");
 
+    // The schema's default is the one the plugin reads: written once.
     Thrower(const grasp::sdk::Host&, const nlohmann::json& json) :
-        what_(grasp::sdk::Config(json).get<std::string>("throw", "")) {
+        what_(grasp::sdk::Config(json).require<std::string>("throw")) {
         if (what_ == "in-constructor") throw std::runtime_error("constructor failed");
     }
 
@@ -155,6 +157,15 @@ TEST(Sdk, UnknownIdsAndBadConfigsAreRefusedWithAMessage) {
 
     Created not_object = create("org.example.test.thrower", "[]");
     EXPECT_EQ(not_object.status, GRASP_ERROR_INVALID_CONFIG);
+}
+
+TEST(Sdk, TheSchemasDefaultsFillInTheKeysAConfigurationLeavesOut) {
+    Created defaulted = create("org.example.test.thrower", "{}");
+    ASSERT_EQ(defaulted.status, GRASP_OK) << defaulted.message;
+    defaulted.plugin->destroy(defaulted.plugin);
+    Created null_config = create("org.example.test.thrower", nullptr);
+    ASSERT_EQ(null_config.status, GRASP_OK) << null_config.message;
+    null_config.plugin->destroy(null_config.plugin);
 }
 
 TEST(Sdk, ExceptionsBecomeStatusesAtTheBoundary) {

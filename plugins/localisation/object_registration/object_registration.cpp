@@ -145,10 +145,10 @@ public:
     ObjectRegistration(const grasp::sdk::Host& host, const nlohmann::json& json) : host_(host) {
         const grasp::sdk::Config config(json);
         settings_ = read_settings(config);
-        min_fitness_ = config.get<double>("min_fitness", 0.6);
+        min_fitness_ = config.require<double>("min_fitness");
         settings_.retry_below_fitness = min_fitness_;
         camera_to_world_ = read_pose(json, "camera_to_world");
-        const std::string source = config.get<std::string>("scene_source", "file");
+        const std::string source = config.require<std::string>("scene_source");
         if (source != "file") throw config_error("scene_source: '" + source + "' is not a source (file)");
         scene_ = std::make_unique<SceneFile>(host.resolve_path(config.require<std::string>("scene_file")));
         model_ = load_model(host, config);
@@ -196,8 +196,8 @@ public:
 private:
     static Settings read_settings(const grasp::sdk::Config& config) {
         Settings s;
-        s.voxel_leaf_m = config.get<double>("voxel_leaf_m", s.voxel_leaf_m);
-        s.fine_leaf_m = config.get<double>("fine_leaf_m", s.fine_leaf_m);
+        s.voxel_leaf_m = config.require<double>("voxel_leaf_m");
+        s.fine_leaf_m = config.require<double>("fine_leaf_m");
         if (config.json().contains("crop_min") != config.json().contains("crop_max")) {
             throw config_error("crop_min: crop_min and crop_max go together");
         }
@@ -207,23 +207,21 @@ private:
                 throw config_error("crop_max: must be above crop_min on every axis");
             }
         }
-        s.remove_support_plane = config.get<bool>("remove_support_plane", s.remove_support_plane);
-        s.plane_distance_m = config.get<double>("plane_distance_m", s.plane_distance_m);
-        s.normal_radius_m = config.get<double>("normal_radius_m", s.normal_radius_m);
-        s.feature_radius_m = config.get<double>("feature_radius_m", s.feature_radius_m);
-        s.ransac_iterations = config.get<int>("ransac_iterations", s.ransac_iterations);
-        s.ransac_retry_iterations = config.get<int>("ransac_retry_iterations", s.ransac_retry_iterations);
-        s.ransac_similarity = config.get<double>("ransac_similarity", s.ransac_similarity);
-        s.ransac_max_correspondence_m =
-            config.get<double>("ransac_max_correspondence_m", s.ransac_max_correspondence_m);
-        s.ransac_inlier_fraction = config.get<double>("ransac_inlier_fraction", s.ransac_inlier_fraction);
-        s.ransac_accept_fraction = config.get<double>("ransac_accept_fraction", s.ransac_accept_fraction);
-        s.icp_iterations = config.get<int>("icp_iterations", s.icp_iterations);
-        s.icp_max_correspondence_m = config.get<double>("icp_max_correspondence_m", s.icp_max_correspondence_m);
-        s.fine_icp_max_correspondence_m =
-            config.get<double>("fine_icp_max_correspondence_m", s.fine_icp_max_correspondence_m);
-        s.inlier_distance_m = config.get<double>("inlier_distance_m", s.inlier_distance_m);
-        s.seed = static_cast<unsigned>(config.get<int64_t>("seed", s.seed));
+        s.remove_support_plane = config.require<bool>("remove_support_plane");
+        s.plane_distance_m = config.require<double>("plane_distance_m");
+        s.normal_radius_m = config.require<double>("normal_radius_m");
+        s.feature_radius_m = config.require<double>("feature_radius_m");
+        s.ransac_iterations = config.require<int>("ransac_iterations");
+        s.ransac_retry_iterations = config.require<int>("ransac_retry_iterations");
+        s.ransac_similarity = config.require<double>("ransac_similarity");
+        s.ransac_max_correspondence_m = config.require<double>("ransac_max_correspondence_m");
+        s.ransac_inlier_fraction = config.require<double>("ransac_inlier_fraction");
+        s.ransac_accept_fraction = config.require<double>("ransac_accept_fraction");
+        s.icp_iterations = config.require<int>("icp_iterations");
+        s.icp_max_correspondence_m = config.require<double>("icp_max_correspondence_m");
+        s.fine_icp_max_correspondence_m = config.require<double>("fine_icp_max_correspondence_m");
+        s.inlier_distance_m = config.require<double>("inlier_distance_m");
+        s.seed = static_cast<unsigned>(config.require<int64_t>("seed"));
         // The voxel grid indexes cells in 32 bits; a leaf far below the features' radii only wastes time.
         if (s.normal_radius_m < 2.0 * s.voxel_leaf_m)
             throw config_error("normal_radius_m: must be at least 2 voxel_leaf_m");
@@ -234,9 +232,9 @@ private:
 
     static object_registration::Model load_model(const grasp::sdk::Host& host, const grasp::sdk::Config& config) {
         const fs::path file = host.resolve_path(config.require<std::string>("model"));
-        const double scale = config.get<double>("model_scale", 1.0);
-        std::string kind = config.get<std::string>("model_kind", "auto");
-        const auto samples = config.get<int>("model_samples", 50000);
+        const double scale = config.require<double>("model_scale");
+        std::string kind = config.require<std::string>("model_kind");
+        const auto samples = config.require<int>("model_samples");
         if (samples < 1000) throw config_error("model_samples: must be at least 1000");
         const Eigen::Vector3f eye =
             config.json().contains("cloud_viewpoint") ? vector3(config, "cloud_viewpoint") : Eigen::Vector3f::Zero();
@@ -250,7 +248,7 @@ private:
             if (kind != "mesh") throw config_error("model_kind: '" + kind + "' is not auto, mesh or cloud");
             const grasp::scene::Mesh mesh = grasp::scene::read_mesh(file, scale);
             return object_registration::sample_mesh(mesh.vertices, mesh.triangles, static_cast<std::size_t>(samples),
-                                                    static_cast<unsigned>(config.get<int64_t>("seed", 1)));
+                                                    static_cast<unsigned>(config.require<int64_t>("seed")));
         } catch (const grasp::sdk::Error&) {
             throw;
         } catch (const std::exception& e) {

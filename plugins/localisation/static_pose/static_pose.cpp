@@ -33,9 +33,9 @@ public:
 
     StaticPose(const grasp::sdk::Host&, const nlohmann::json& json) {
         const grasp::sdk::Config config(json);
-        const auto position = config.get<std::vector<double>>("position", {0, 0, 0});
-        const auto orientation = config.get<std::vector<double>>("orientation", {0, 0, 0, 1});
-        quality_ = config.get<double>("quality", 1.0);
+        const auto position = config.require<std::vector<double>>("position");
+        const auto orientation = config.require<std::vector<double>>("orientation");
+        quality_ = config.require<double>("quality");
         if (position.size() != 3) throw grasp::sdk::Error(GRASP_ERROR_INVALID_CONFIG, "position: expected [x, y, z]");
         if (orientation.size() != 4) {
             throw grasp::sdk::Error(GRASP_ERROR_INVALID_CONFIG, "orientation: expected [x, y, z, w]");

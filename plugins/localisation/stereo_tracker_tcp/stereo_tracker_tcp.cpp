@@ -73,21 +73,21 @@ public:
     StereoTrackerTcp(const grasp::sdk::Host& host, const nlohmann::json& json) : host_(host) {
         const grasp::sdk::Config config(json);
         stereo_tracker::Settings settings;
-        settings.host = config.get<std::string>("host", "127.0.0.1");
-        const int port = config.get<int>("port", 7020);
+        settings.host = config.require<std::string>("host");
+        const int port = config.require<int>("port");
         if (port < 1 || port > 65535) throw config_error("port: must be in 1..65535, not " + std::to_string(port));
         settings.port = static_cast<unsigned short>(port);
-        settings.heartbeat_timeout_s = config.get<double>("heartbeat_timeout_s", 1.0);
-        settings.reconnect_min_s = config.get<double>("reconnect_min_s", 0.1);
-        settings.reconnect_max_s = config.get<double>("reconnect_max_s", 2.0);
+        settings.heartbeat_timeout_s = config.require<double>("heartbeat_timeout_s");
+        settings.reconnect_min_s = config.require<double>("reconnect_min_s");
+        settings.reconnect_max_s = config.require<double>("reconnect_max_s");
         if (settings.reconnect_max_s < settings.reconnect_min_s) {
             throw config_error("reconnect_max_s: must be at least reconnect_min_s");
         }
-        marker_ = config.get<std::string>("marker", "tool");
-        max_translation_ = config.get<double>("max_translation_m", 0.002);
-        max_rotation_deg_ = config.get<double>("max_rotation_deg", 1.0);
-        min_quality_ = config.get<double>("min_quality", 0.5);
-        min_samples_ = static_cast<std::size_t>(config.get<int>("min_samples", 1));
+        marker_ = config.require<std::string>("marker");
+        max_translation_ = config.require<double>("max_translation_m");
+        max_rotation_deg_ = config.require<double>("max_rotation_deg");
+        min_quality_ = config.require<double>("min_quality");
+        min_samples_ = static_cast<std::size_t>(config.require<int>("min_samples"));
         marker_to_tcp_ = read_pose(json, "marker_to_tcp");
         client_ = std::make_unique<stereo_tracker::TrackerClient>(settings);
     }

@@ -135,10 +135,10 @@ public:
 
     DistanceFilter(const grasp::sdk::Host& host, const nlohmann::json& json) : host_(host) {
         const grasp::sdk::Config config(json);
-        thresholds_ = {config.get<double>("abs_euclidean_distance_threshold", 0.01),
-                       config.get<double>("abs_roll_distance_threshold", 20.0),
-                       config.get<double>("abs_pitch_distance_threshold", 20.0),
-                       config.get<double>("abs_yaw_distance_threshold", 20.0)};
+        thresholds_ = {config.require<double>("abs_euclidean_distance_threshold"),
+                       config.require<double>("abs_roll_distance_threshold"),
+                       config.require<double>("abs_pitch_distance_threshold"),
+                       config.require<double>("abs_yaw_distance_threshold")};
         for (double t : {thresholds_.distance, thresholds_.roll, thresholds_.pitch, thresholds_.yaw}) {
             if (!(t >= 0.0) || !std::isfinite(t)) {
                 throw grasp::sdk::Error(GRASP_ERROR_INVALID_CONFIG, "thresholds must be finite and not negative");

@@ -34,10 +34,10 @@ public:
 
     LoadCandidates(const grasp::sdk::Host& host, const nlohmann::json& json) : host_(host) {
         const grasp::sdk::Config config(json);
-        model_ = config.get<std::string>("model_file_name", "");
-        prefix_ = config.get<std::string>("ns_filename_of_candidate", "file_");
-        files_ = config.get<long long>("number_of_files", 1);
-        base_ = config.get<std::string>("dataset_path", "");
+        model_ = config.require<std::string>("model_file_name");
+        prefix_ = config.require<std::string>("ns_filename_of_candidate");
+        files_ = config.require<long long>("number_of_files");
+        base_ = config.require<std::string>("dataset_path");
         if (files_ < 1) throw grasp::sdk::Error(GRASP_ERROR_INVALID_CONFIG, "number_of_files: must be at least 1");
         if (prefix_.find('/') != std::string::npos) {
             throw grasp::sdk::Error(GRASP_ERROR_INVALID_CONFIG,

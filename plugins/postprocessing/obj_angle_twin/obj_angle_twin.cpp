@@ -36,9 +36,9 @@ public:
 
     ObjAngleTwin(const grasp::sdk::Host& host, const nlohmann::json& json) : host_(host) {
         const grasp::sdk::Config config(json);
-        const double azimuth = config.get<double>("azimuth", 30.0);
-        const double polar = config.get<double>("polar", 0.0);
-        replicas_ = config.get<long long>("replicas", 2);
+        const double azimuth = config.require<double>("azimuth");
+        const double polar = config.require<double>("polar");
+        replicas_ = config.require<long long>("replicas");
         if (!std::isfinite(azimuth) || !std::isfinite(polar)) {
             throw grasp::sdk::Error(GRASP_ERROR_INVALID_CONFIG, "azimuth and polar must be finite");
         }

@@ -110,10 +110,10 @@ public:
 
     Collision(const grasp::sdk::Host& host, const nlohmann::json& json) {
         const grasp::sdk::Config config(json);
-        threshold_ = static_cast<std::size_t>(config.get<int64_t>("collision_threshold", 0));
-        cloud_frame_ = config.get<std::string>("cloud_frame", "world");
-        index_cell_ = config.get<double>("index_cell", 0.01);
-        closing_axis_ = config.get<std::string>("closing_axis", "y") == "x" ? 0 : 1;
+        threshold_ = static_cast<std::size_t>(config.require<int64_t>("collision_threshold"));
+        cloud_frame_ = config.require<std::string>("cloud_frame");
+        index_cell_ = config.require<double>("index_cell");
+        closing_axis_ = config.require<std::string>("closing_axis") == "x" ? 0 : 1;
         read_voxel_filter(json.value("voxel_grid_filter", nlohmann::json::object()));
         read_shapes(json.at("collisions"));
         read_widths(json.value("width_parameters", nlohmann::json{{"1", {2, 3}}, {"2", {0, 1}}}));

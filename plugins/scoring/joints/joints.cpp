@@ -80,7 +80,7 @@ public:
         chain_(load(host, grasp::sdk::Config(json))), solver_(chain_, options(grasp::sdk::Config(json))) {
         const grasp::sdk::Config config(json);
         chain_start_ = config.require<std::string>("chain_start");
-        approach_offset_ = config.get<double>("approach_offset", 0.1);
+        approach_offset_ = config.require<double>("approach_offset");
         if (!(approach_offset_ >= 0.0))
             throw Error(GRASP_ERROR_INVALID_CONFIG, "approach_offset: must not be negative");
         if (json.contains("tcp_offset")) tcp_offset_ = pose_from_config(json.at("tcp_offset"));
@@ -151,10 +151,10 @@ private:
 
     static grasp::joints::IkOptions options(const grasp::sdk::Config& config) {
         grasp::joints::IkOptions o;
-        o.timeout = std::chrono::duration<double>(config.get<double>("timeout", 1.0));
-        o.restarts = static_cast<int>(config.get<int64_t>("insist", 10));
-        o.position_tolerance = config.get<double>("position_tolerance", 1e-5);
-        o.orientation_tolerance = config.get<double>("orientation_tolerance", 1e-5);
+        o.timeout = std::chrono::duration<double>(config.require<double>("timeout"));
+        o.restarts = static_cast<int>(config.require<int64_t>("insist"));
+        o.position_tolerance = config.require<double>("position_tolerance");
+        o.orientation_tolerance = config.require<double>("orientation_tolerance");
         if (!(o.timeout.count() > 0.0)) throw Error(GRASP_ERROR_INVALID_CONFIG, "timeout: must be positive");
         if (o.restarts < 0) throw Error(GRASP_ERROR_INVALID_CONFIG, "insist: must not be negative");
         if (!(o.position_tolerance > 0.0) || !(o.orientation_tolerance > 0.0)) {

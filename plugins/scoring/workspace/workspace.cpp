@@ -58,14 +58,13 @@ public:
 
     Workspace(const grasp::sdk::Host& host, const nlohmann::json& json) {
         const grasp::sdk::Config config(json);
-        if (config.get<bool>("plot_ws", false))
-            host.info("plot_ws: there is no 3-D viewer here; the setting is ignored");
+        if (config.require<bool>("plot_ws")) host.info("plot_ws: there is no 3-D viewer here; the setting is ignored");
         frame_ = config.require<std::string>("ws_base_frame");
         azimuth_ = range(config, "azimuth", -180.0, 180.0);
         polar_ = range(config, "polar", -180.0, 180.0);
         radius_ = range(config, "radius", 0.0, 0.0);
         if (radius_.max == 0.0) radius_.max = std::numeric_limits<double>::infinity();
-        approach_offset_ = config.get<double>("approach_offset", 0.1);
+        approach_offset_ = config.require<double>("approach_offset");
     }
 
     void prepare(const grasp_scoring_context& context) override {

@@ -50,15 +50,15 @@ public:
         SamplingSynthesisPlugin(host, json, grasp::sdk::registry::method::antipodal_sampler,
                                 {"sampling contact pairs", 200, "the gripper fits this object in few places"}) {
         const grasp::sdk::Config config(json);
-        settings_.contact.friction = config.get<double>("friction", 0.5);
-        settings_.contact.cone_edges = config.get<int>("cone_edges", 8);
-        settings_.contact.torsion_m = config.get<double>("torsion_m", 0.005);
-        settings_.approach_samples = config.get<int>("approach_samples", 8);
-        settings_.clearance_m = config.get<double>("clearance_m", 0.002);
-        settings_.contact_tolerance_m = config.get<double>("contact_tolerance_m", 0.001);
-        settings_.collision_grid = config.get<int>("collision_grid", 3);
-        settings_.torque_scale_m = config.get<double>("torque_scale_m", 0.0);
-        settings_.robust_samples = config.get<int>("robust_samples", 0);
+        settings_.contact.friction = config.require<double>("friction");
+        settings_.contact.cone_edges = config.require<int>("cone_edges");
+        settings_.contact.torsion_m = config.require<double>("torsion_m");
+        settings_.approach_samples = config.require<int>("approach_samples");
+        settings_.clearance_m = config.require<double>("clearance_m");
+        settings_.contact_tolerance_m = config.require<double>("contact_tolerance_m");
+        settings_.collision_grid = config.require<int>("collision_grid");
+        settings_.torque_scale_m = config.require<double>("torque_scale_m");
+        settings_.robust_samples = config.require<int>("robust_samples");
         if (!(settings_.contact.friction > 0.0)) throw grasp::sdk::config_error("friction: must be above 0");
         if (settings_.contact.cone_edges < 3) throw grasp::sdk::config_error("cone_edges: must be at least 3");
         if (!(settings_.contact.torsion_m > 0.0)) throw grasp::sdk::config_error("torsion_m: must be above 0");

@@ -44,10 +44,10 @@ public:
         SamplingSynthesisPlugin(host, json, grasp::sdk::registry::method::suction_sampler,
                                 {"sampling seals", 200, "the cup seals or holds in few places"}) {
         const grasp::sdk::Config config(json);
-        settings_.object_mass_kg = config.get<double>("object_mass_kg", 0.2);
-        settings_.safety_factor = config.get<double>("safety_factor", 2.0);
-        settings_.lip_points = config.get<int>("lip_points", 24);
-        settings_.turns = config.get<int>("turns", 1);
+        settings_.object_mass_kg = config.require<double>("object_mass_kg");
+        settings_.safety_factor = config.require<double>("safety_factor");
+        settings_.lip_points = config.require<int>("lip_points");
+        settings_.turns = config.require<int>("turns");
         if (json.contains("gravity")) {
             const auto g = config.require<std::vector<double>>("gravity");
             if (g.size() != 3 || !(Eigen::Vector3d(g[0], g[1], g[2]).norm() > 0.0)) {

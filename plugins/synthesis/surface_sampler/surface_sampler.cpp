@@ -41,10 +41,10 @@ public:
         SamplingSynthesisPlugin(host, json, grasp::sdk::registry::method::surface_sampler,
                                 {"sampling the surface", 0, ""}) {
         const grasp::sdk::Config config(json);
-        standoff_ = config.get<double>("standoff", 0.0);
-        turns_ = config.get<int>("turns", 1);
-        gripper_type_ = config.get<int32_t>("gripper_type", grasp::sdk::registry::gripper::suction_cup);
-        gripper_parameters_ = config.get<std::vector<double>>("gripper_parameters", {0.01, 0.05});
+        standoff_ = config.require<double>("standoff");
+        turns_ = config.require<int>("turns");
+        gripper_type_ = config.require<int32_t>("gripper_type");
+        gripper_parameters_ = config.require<std::vector<double>>("gripper_parameters");
         if (!(standoff_ >= 0.0) || !std::isfinite(standoff_)) {
             throw grasp::sdk::config_error("standoff: must be a finite distance ≥ 0");
         }

@@ -75,6 +75,8 @@ public:
         return convert<T>(key, *it);
     }
 
+    // A key the schema gives a default for is always present (detail::create fills the defaults in): read it with
+    // require, so that the default is written once.
     template <class T>
     T require(const std::string& key) const {
         auto it = json_.find(key);
@@ -389,6 +391,16 @@ grasp_status create(const grasp_plugin_descriptor* descriptor, const grasp_host*
             throw Error(GRASP_ERROR_INVALID_CONFIG, std::string("configuration is not valid JSON: ") + e.what());
         }
         if (!config.is_object()) throw Error(GRASP_ERROR_INVALID_CONFIG, "configuration must be a JSON object");
+        // The schema's defaults for the keys the configuration leaves out: a default is written once, in the
+        // schema, and the plugin reads it with Config::require.
+        const nlohmann::json schema = nlohmann::json::parse(descriptor->config_schema, nullptr, false);
+        if (schema.is_object() && schema.contains("properties") && schema["properties"].is_object()) {
+            for (const auto& [key, property] : schema["properties"].items()) {
+                if (property.is_object() && property.contains("default") && !config.contains(key)) {
+                    config[key] = property["default"];
+                }
+            }
+        }
         auto instance = std::make_unique<Instance<T>>(Instance<T>{{}, Host(host), nullptr});
         instance->object = std::make_unique<T>(instance->host, config);
         instance->raw.struct_size = sizeof(grasp_plugin);
