@@ -11,6 +11,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include <sys/resource.h>
@@ -155,17 +156,22 @@ namespace {
 // output's text (measured on 10^6 grasps: docs/formats.md, "Bounds").
 constexpr std::uint64_t bytes_per_grasp = 4400;
 
+// What this process may still allocate: the machine's MemAvailable, and what is left of the address-space limit
+// (RLIMIT_AS less the address space already in use: a sanitizer's shadow alone maps terabytes) when one is set.
 std::uint64_t memory_free_for_this_process() {
     std::uint64_t free = std::numeric_limits<std::uint64_t>::max();
-    std::ifstream meminfo("/proc/meminfo");
-    std::string key, unit;
-    std::uint64_t kib = 0;
-    while (meminfo >> key >> kib >> unit) {
-        if (key == "MemAvailable:") free = kib * 1024;
-    }
+    const auto kib_of = [](const char* file, const std::string& wanted) -> std::optional<std::uint64_t> {
+        std::ifstream in(file);
+        for (std::string line; std::getline(in, line);) {
+            if (line.rfind(wanted, 0) == 0) return std::stoull(line.substr(wanted.size())) * 1024;
+        }
+        return std::nullopt;
+    };
+    if (const auto available = kib_of("/proc/meminfo", "MemAvailable:")) free = *available;
     rlimit limit{};
     if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
-        free = std::min<std::uint64_t>(free, limit.rlim_cur);
+        const std::uint64_t used = kib_of("/proc/self/status", "VmSize:").value_or(0);
+        free = std::min<std::uint64_t>(free, limit.rlim_cur > used ? limit.rlim_cur - used : 0);
     }
     return free;
 }
