@@ -247,13 +247,14 @@ private:
         return page;
     }
 
-    // Through a shell that starts xdg-open in the background and ends at once: xdg-open may wait for the browser it
-    // starts, and its process is then the init system's to reap, not this step's. Run through run_process (spawn),
-    // so that the shell is waited for and nothing of this process is left as a zombie.
+    // xdg-open may wait for the browser it starts, so it runs in the background, in a session of its own: run_process
+    // ends the process group of what it ran, and the browser must outlive this step. `setsid -w` makes the session
+    // before the shell that starts xdg-open runs, and waits for that shell, which ends at once; xdg-open is then the
+    // init system's to reap, and nothing of this process is left as a zombie.
     void open_page() const {
         const std::string file = output_.string();
         const grasp::ProcessResult opened = grasp::run_process(
-            {"/bin/sh", "-c",
+            {"/usr/bin/setsid", "-w", "/bin/sh", "-c",
              "command -v xdg-open >/dev/null || exit 127; xdg-open \"$1\" </dev/null >/dev/null 2>&1 &", "sh", file},
             {.timeout = std::chrono::seconds(10), .environment = {}});
         if (!opened.succeeded()) {
