@@ -2,7 +2,7 @@
 # loop (the HTTP layer itself is grasp_web).
 grasp_add_component(daemon
   SOURCES src/config.cpp src/daemon.cpp src/localiser.cpp src/localisation_editor.cpp src/data_folders.cpp
-          src/request_codec.cpp src/session_events.cpp src/session_phase.cpp src/teaching_session.cpp
+          src/request_codec.cpp src/session_phase.cpp src/teaching_session.cpp
   PUBLIC grasp_plugins grasp_selection grasp_teaching grasp_tool_link grasp_web nlohmann_json::nlohmann_json
          Boost::headers
   PRIVATE grasp_config grasp_dataset grasp_geometry grasp_util Threads::Threads)

@@ -16,7 +16,7 @@ namespace {
 
 std::set<std::string> session_kinds() {
     std::set<std::string> names;
-    for (grasp::daemon::SessionEvent kind : grasp::daemon::all_session_events) names.insert(name_of(kind));
+    for (const auto& [kind, name] : grasp::daemon::session_event_names) names.insert(name);
     return names;
 }
 
@@ -29,9 +29,13 @@ std::set<std::string> captured(const std::string& text, const std::regex& patter
     return names;
 }
 
-TEST(SessionEvents, EveryKindHasItsOwnName) {
-    EXPECT_EQ(session_kinds().size(), std::size(grasp::daemon::all_session_events));
-    EXPECT_EQ(session_kinds().count("?"), 0u);
+TEST(SessionEvents, EveryKindHasItsOwnNameInTheEnumsOrder) {
+    const auto& table = grasp::daemon::session_event_names;
+    EXPECT_EQ(session_kinds().size(), std::size(table)) << "no name twice";
+    for (std::size_t i = 0; i < std::size(table); ++i) {
+        EXPECT_EQ(static_cast<std::size_t>(table[i].kind), i) << table[i].name << ": name_of indexes by the enum";
+        EXPECT_STREQ(grasp::daemon::name_of(table[i].kind), table[i].name);
+    }
 }
 
 TEST(SessionEvents, TheGuiKnowsEveryKindAndNoOther) {

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstddef>
+#include <iterator>
 #include <string>
 
 namespace grasp::daemon {
@@ -31,18 +33,45 @@ enum class SessionEvent {
     journal_problem,
 };
 
-inline constexpr SessionEvent all_session_events[] = {
-    SessionEvent::ready,           SessionEvent::resumed,         SessionEvent::tool_connected,
-    SessionEvent::tool_lost,       SessionEvent::tool_state,      SessionEvent::tool_refused,
-    SessionEvent::tool_test,       SessionEvent::tool_configured, SessionEvent::save_requested,
-    SessionEvent::grasp_taught,    SessionEvent::save_refused,    SessionEvent::grasp_removed,
-    SessionEvent::cancel_refused,  SessionEvent::answer_resent,   SessionEvent::answer_recovered,
-    SessionEvent::answer_lost,     SessionEvent::export_failed,   SessionEvent::export_recovered,
-    SessionEvent::journal_problem,
+// Every kind with its name on the wire, in the enum's order: the one list the session, the GUI's table and
+// docs/api.md are held to.
+struct SessionEventName {
+    SessionEvent kind;
+    const char* name;
+};
+inline constexpr SessionEventName session_event_names[] = {
+    {SessionEvent::ready, "ready"},
+    {SessionEvent::resumed, "resumed"},
+    {SessionEvent::tool_connected, "tool_connected"},
+    {SessionEvent::tool_lost, "tool_lost"},
+    {SessionEvent::tool_state, "tool_state"},
+    {SessionEvent::tool_refused, "tool_refused"},
+    {SessionEvent::tool_test, "tool_test"},
+    {SessionEvent::tool_configured, "tool_configured"},
+    {SessionEvent::save_requested, "save_requested"},
+    {SessionEvent::grasp_taught, "grasp_taught"},
+    {SessionEvent::save_refused, "save_refused"},
+    {SessionEvent::grasp_removed, "grasp_removed"},
+    {SessionEvent::cancel_refused, "cancel_refused"},
+    {SessionEvent::answer_resent, "answer_resent"},
+    {SessionEvent::answer_recovered, "answer_recovered"},
+    {SessionEvent::answer_lost, "answer_lost"},
+    {SessionEvent::export_failed, "export_failed"},
+    {SessionEvent::export_recovered, "export_recovered"},
+    {SessionEvent::journal_problem, "journal_problem"},
 };
 
+static_assert(
+    [] {
+        for (std::size_t i = 0; i < std::size(session_event_names); ++i) {
+            if (static_cast<std::size_t>(session_event_names[i].kind) != i) return false;
+        }
+        return true;
+    }(),
+    "session_event_names lists the kinds in the enum's order");
+
 // The kind's name on the wire ("grasp_taught").
-const char* name_of(SessionEvent kind);
+constexpr const char* name_of(SessionEvent kind) { return session_event_names[static_cast<std::size_t>(kind)].name; }
 
 // Where the session's events go: graspd's event hub (web::EventHub, through daemon/hub_session_events.hpp), or a
 // test's record of them. Called on the daemon's event loop only.
