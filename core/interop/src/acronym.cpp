@@ -101,6 +101,7 @@ public:
         if (H5Tis_variable_str(type.get()) > 0) {
             char* value = nullptr;
             if (H5Dread(data.get(), memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &value) < 0 || !value) {
+                if (value) H5free_memory(value);  // a read that failed part way may have allocated it
                 refuse(file_, path, "the text cannot be read");
             }
             out.assign(value, strnlen(value, max_text_bytes + 1));
