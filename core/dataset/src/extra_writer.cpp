@@ -19,35 +19,26 @@ bool needs_explicit_form(const YAML::Node& key) {
     return key.IsScalar() && key.Scalar().size() > longest_implicit_key_bytes;
 }
 
-class HazardWriter {
+// Writes a node as yaml-cpp's emitter would (anchors named 1, 2, ... in the order written; every tag but the
+// non-specific ones), except where that emitter is wrong: a scalar holding a '\r', a quoted scalar, a key too long
+// once escaped. Every extra goes through here, so that what `format` writes does not depend on what the extra holds.
+class ExtraWriter {
 public:
-    explicit HazardWriter(YAML::Emitter& out) : out_(out) {}
+    explicit ExtraWriter(YAML::Emitter& out) : out_(out) {}
 
-    // Counts the references to each collection, walking a shared one once; true when a scalar holds a '\r' or was
-    // quoted, or a key needs the explicit form: what yaml-cpp's emitter would get wrong.
-    bool survey(const YAML::Node& node) {
-        if (node.IsScalar()) return has_carriage_return(node.Scalar()) || node.Tag() == "!";
+    // Counts the references to each collection, walking a shared one once (a node inside itself stops there too).
+    void count_references(const YAML::Node& node) {
         const auto id = identity(node);
-        if (id) {
-            auto [shared, fresh] = shared_.try_emplace(*id);
-            ++shared->second.references;
-            if (!fresh) return shared->second.holds_hazard;  // a node inside itself stops here too
-        }
-        bool holds = false;  // every child is surveyed, so that every reference is counted
+        if (!id) return;
+        if (++references_[*id].count > 1) return;
         if (node.IsMap()) {
             for (const auto& entry : node) {
-                const bool in_key = survey(entry.first) || needs_explicit_form(entry.first);
-                const bool in_value = survey(entry.second);
-                holds = holds || in_key || in_value;
+                count_references(entry.first);
+                count_references(entry.second);
             }
-        } else if (node.IsSequence()) {
-            for (const auto& item : node) {
-                const bool in_item = survey(item);
-                holds = holds || in_item;
-            }
+        } else {
+            for (const auto& item : node) count_references(item);
         }
-        if (id) shared_[*id].holds_hazard = holds;
-        return holds;
     }
 
     void text(const std::string& text) {
@@ -56,29 +47,18 @@ public:
     }
 
     void write(const YAML::Node& node) {
-        if (node.IsScalar()) {
-            if (has_carriage_return(node.Scalar())) {
-                text(node.Scalar());
-            } else if (node.Tag() == "!") {
-                // Quoted where it was read, so text: written plain, "1.5", "true" or "~" would read back as a
-                // number, a boolean or null. yaml-cpp's emitter drops the quotes unless told.
-                out_ << YAML::DoubleQuoted << node.Scalar();
-            } else {
-                out_ << node;
-            }
-            return;
-        }
         if (!(node.IsMap() || node.IsSequence())) {
-            out_ << node;
+            write_scalar(node);
             return;
         }
-        if (const auto id = identity(node); id && shared_[*id].references > 1) {
-            Shared& shared = shared_[*id];
+        write_tag(node);
+        if (const auto id = identity(node); id && references_[*id].count > 1) {
+            Shared& shared = references_[*id];
             if (!shared.anchor.empty()) {
                 out_ << YAML::Alias(shared.anchor);
                 return;
             }
-            shared.anchor = "shared" + std::to_string(++anchors_);
+            shared.anchor = std::to_string(++anchors_);
             out_ << YAML::Anchor(shared.anchor);
         }
         if (node.Style() == YAML::EmitterStyle::Flow) out_ << YAML::Flow;
@@ -100,38 +80,53 @@ public:
     }
 
 private:
-    // yaml-cpp gives a node no identity, but a parsed node keeps its mark wherever it is referenced.
+    void write_scalar(const YAML::Node& node) {
+        if (node.IsScalar() && has_carriage_return(node.Scalar())) {
+            write_tag(node);
+            text(node.Scalar());
+        } else if (node.IsScalar() && node.Tag() == "!") {
+            // Quoted where it was read, so text: written plain, "1.5", "true" or "~" would read back as a number, a
+            // boolean or null. yaml-cpp's emitter drops the quotes unless told.
+            out_ << YAML::DoubleQuoted << node.Scalar();
+        } else {
+            out_ << node;  // a scalar or null, with its tag
+        }
+    }
+
+    // "?" and "!" are what a parser gives an untagged node, plain or quoted: no tag to write.
+    void write_tag(const YAML::Node& node) {
+        const std::string& tag = node.Tag();
+        if (!tag.empty() && tag != "?" && tag != "!") out_ << YAML::VerbatimTag(tag);
+    }
+
+    // yaml-cpp gives a node no identity, but a parsed collection keeps its mark wherever it is referenced.
     using Identity = std::pair<int, int>;
     static std::optional<Identity> identity(const YAML::Node& node) {
-        if (node.Mark().is_null()) return std::nullopt;
+        if (!(node.IsMap() || node.IsSequence()) || node.Mark().is_null()) return std::nullopt;
         return Identity{node.Mark().pos, static_cast<int>(node.Type())};
     }
 
     struct Shared {
-        int references = 0;
-        bool holds_hazard = false;
+        int count = 0;
         std::string anchor;
     };
 
     YAML::Emitter& out_;
-    std::map<Identity, Shared> shared_;
+    std::map<Identity, Shared> references_;
     int anchors_ = 0;
 };
 
 }  // namespace
 
 void emit_extra(YAML::Emitter& out, const std::string& key, const YAML::Node& value) {
-    HazardWriter writer(out);
+    ExtraWriter writer(out);
     out << YAML::BeginMap;
     if (key.size() > longest_implicit_key_bytes) out << YAML::LongKey;
     out << YAML::Key;
     writer.text(key);
     out << YAML::Value;
-    if (writer.survey(value)) {
-        writer.write(value);
-    } else {
-        out << value;
-    }
+    writer.count_references(value);
+    writer.write(value);
     out << YAML::EndMap;
 }
 

@@ -433,6 +433,24 @@ TEST(DatasetFormat, AKeyLongOnceEscapedIsWrittenSoItReadsBack) {
     EXPECT_EQ(format_dataset(again.dataset), written);
 }
 
+// Found by fuzz_dataset: an extra was written by yaml-cpp's emitter unless it held something that emitter gets wrong,
+// and then by this project's writer, which named anchors otherwise and dropped the tags of maps and lists. A key
+// written quoted the first time made the second `format` take the other writer, so `format` was not stable. One writer
+// writes every extra, with yaml-cpp's anchor names and every tag.
+TEST(DatasetFormat, AnExtraIsWrittenTheSameWayWhateverItHolds) {
+    for (const std::string& text : {std::string("&a\n\x1a: *a\n"), std::string("x: !foo {a: 1}\ny: !foo {a: \"1\"}\n"),
+                                    std::string("k: &s [1, \"2\"]\nl: *s\nm: !bar [\"\\r\"]\n")}) {
+        const ReadResult read = read_dataset_text(text, "f.yaml");
+        ASSERT_FALSE(has_errors(read.diagnostics)) << describe(read);
+        const std::string written = format_dataset(read.dataset);
+        const ReadResult again = read_dataset_text(written, "written.yaml");
+        ASSERT_FALSE(has_errors(again.diagnostics)) << describe(again);
+        EXPECT_EQ(format_dataset(again.dataset), written) << "from: " << text;
+    }
+    const std::string tagged = format_dataset(read_dataset_text("y: !foo {a: \"1\"}\n", "f.yaml").dataset);
+    EXPECT_NE(tagged.find("!foo"), std::string::npos) << tagged;
+}
+
 // What the fast parser does not take, yaml-cpp reads, with its meaning.
 TEST(DatasetFastPath, HandsTheRestOfYamlToYamlCpp) {
     const ReadResult anchors = read_dataset_text(
