@@ -66,7 +66,8 @@ run() {
 
 status=0
 run build-fuzz/fuzz_handler_protocol firmware/protocol/corpus 256 || status=1
-for fuzzer in fuzz_dataset fuzz_plugin_config fuzz_configs fuzz_tracker_protocol fuzz_api_requests fuzz_grasp_formats; do
+for fuzzer in fuzz_dataset fuzz_plugin_config fuzz_configs fuzz_tracker_protocol fuzz_api_requests fuzz_grasp_formats \
+  fuzz_acronym_structure; do
   run "build-fuzz/bin/$fuzzer" "tests/fuzz/corpus/$fuzzer" 8192 || status=1
 done
 exit $status

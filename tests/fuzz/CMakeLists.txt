@@ -27,3 +27,4 @@ grasp_add_fuzzer(fuzz_configs LINK grasp_postprocess grasp_selection grasp_synth
 grasp_add_fuzzer(fuzz_tracker_protocol LINK grasp_tracker)
 grasp_add_fuzzer(fuzz_api_requests LINK grasp_daemon grasp_util)
 grasp_add_fuzzer(fuzz_grasp_formats LINK grasp_interop grasp_util)
+grasp_add_fuzzer(fuzz_acronym_structure LINK grasp_interop grasp_util HDF5::HDF5)
