@@ -1,7 +1,7 @@
 # Other tools' grasp files to and from the dataset standard (docs/formats.md): moveit_msgs, GraspIt! worlds, ACRONYM
 # HDF5, graspnetAPI arrays and Isaac grasp YAML, through the registry's conventions.
 grasp_add_component(interop
-  SOURCES src/formats.cpp src/frames.cpp src/npy.cpp src/graspnet.cpp src/isaac_grasp.cpp src/moveit_msgs.cpp
+  SOURCES src/formats.cpp src/frames.cpp src/npy.cpp src/graspnet.cpp src/isaac_grasp.cpp src/moveit_msgs.cpp src/postures.cpp
           src/graspit.cpp src/acronym.cpp src/convert.cpp
   PUBLIC grasp_dataset grasp_geometry grasp_util grasp_sdk
   PRIVATE grasp_config PkgConfig::TINYXML2 HDF5::HDF5)

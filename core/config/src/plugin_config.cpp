@@ -144,7 +144,8 @@ nlohmann::json checked_plugin_config(const YAML::Node& node, const std::filesyst
 
 namespace {
 
-void emit(YAML::Emitter& out, const nlohmann::json& value) {
+template <class Json>
+void emit(YAML::Emitter& out, const Json& value) {
     if (value.is_object()) {
         out << YAML::BeginMap;
         for (const auto& [key, member] : value.items()) {
@@ -154,27 +155,31 @@ void emit(YAML::Emitter& out, const nlohmann::json& value) {
         out << YAML::EndMap;
     } else if (value.is_array()) {
         // Lists of numbers and words in flow style, lists of maps (moveit_msgs' grasps) as blocks a reader can follow.
-        if (std::none_of(value.begin(), value.end(), [](const nlohmann::json& m) { return m.is_structured(); })) {
+        if (std::none_of(value.begin(), value.end(), [](const Json& m) { return m.is_structured(); })) {
             out << YAML::Flow;
         }
         out << YAML::BeginSeq;
         for (const auto& member : value) emit(out, member);
         out << YAML::EndSeq;
     } else if (value.is_string()) {
-        out << YAML::DoubleQuoted << value.get<std::string>();
+        out << YAML::DoubleQuoted << value.template get<std::string>();
     } else if (value.is_number_float()) {
-        out << yaml_number(value.get<double>());  // JSON's 1e-17 would be text to a YAML 1.1 reader
+        out << yaml_number(value.template get<double>());  // JSON's 1e-17 would be text to a YAML 1.1 reader
     } else {
         out << value.dump();  // null, true, false and whole numbers in JSON's spelling are YAML's too
     }
 }
 
-}  // namespace
-
-std::string json_to_yaml(const nlohmann::json& value) {
+template <class Json>
+std::string yaml_document(const Json& value) {
     YAML::Emitter out;
     emit(out, value);
     return std::string(out.c_str()) + "\n";
 }
+
+}  // namespace
+
+std::string json_to_yaml(const nlohmann::json& value) { return yaml_document(value); }
+std::string json_to_yaml(const nlohmann::ordered_json& value) { return yaml_document(value); }
 
 }  // namespace grasp::config

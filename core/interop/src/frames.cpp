@@ -2,6 +2,7 @@
 
 #include <grasp/config/plugin_config.hpp>
 #include <grasp/config/yaml_file.hpp>
+#include <grasp/util/yaml_number.hpp>
 
 #include <cmath>
 
@@ -141,6 +142,12 @@ void warn_default(Conversion& conversion, const std::filesystem::path& file, con
                                    {file, 0, 0},
                                    "",
                                    what + " (for every grasp that has none, the first " + candidate_id + ")"});
+}
+
+double value_or_default(Conversion& conversion, const std::filesystem::path& file, const std::string& candidate_id,
+                        std::optional<double> value, double fallback, const std::string& what) {
+    if (!value) warn_default(conversion, file, candidate_id, "no " + what + ": written as " + yaml_number(fallback));
+    return value.value_or(fallback);
 }
 
 std::string yaml_text(const std::string& text) {

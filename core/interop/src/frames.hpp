@@ -58,6 +58,11 @@ void warn_not_kept(Conversion& conversion, const std::filesystem::path& file, co
 void warn_default(Conversion& conversion, const std::filesystem::path& file, const std::string& candidate_id,
                   const std::string& what);
 
+// A value the format must hold: `value`, or `fallback` with a warning once ("no quality (Isaac's confidence):
+// written as 1").
+double value_or_default(Conversion& conversion, const std::filesystem::path& file, const std::string& candidate_id,
+                        std::optional<double> value, double fallback, const std::string& what);
+
 // Text as a YAML scalar that stays text (quoted when it needs it).
 std::string yaml_text(const std::string& text);
 

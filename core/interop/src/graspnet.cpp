@@ -68,14 +68,11 @@ void write_graspnet(const std::filesystem::path& file, const dataset::Dataset& d
     grasps.values.reserve(grasps.rows * columns);
     for (const dataset::Candidate& c : dataset.candidates) {
         const auto given = [&](std::optional<double> value, double fallback, const std::string& what) {
-            if (!value) {
-                warn_default(conversion, file, c.id, "no " + what + ": written as " + yaml_number(fallback));
-            }
-            return value.value_or(fallback);
+            return value_or_default(conversion, file, c.id, value, fallback, what);
         };
         const geometry::Pose posed = frame.from_tcp(c.pose);
         const Eigen::Matrix3d r = posed.orientation.toRotationMatrix();
-        grasps.values.push_back(given(quality_of(c), 1.0, "quality for graspnet's score"));
+        grasps.values.push_back(given(quality_of(c), 1.0, "quality (graspnet's score)"));
         grasps.values.push_back(given(parameter(c, conversion.registry, "grasp_width"), 0.0, "grasp_width"));
         grasps.values.push_back(extra_number(c, "graspnet_height").value_or(default_height_m));
         grasps.values.push_back(extra_number(c, "graspnet_depth").value_or(default_depth_m));

@@ -4,20 +4,13 @@
 #include "format_io.hpp"
 #include "frames.hpp"
 #include "json_fields.hpp"
+#include "postures.hpp"
 
+#include <grasp/config/plugin_config.hpp>
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/util/atomic_file.hpp>
-#include <grasp/util/yaml_number.hpp>
 
 namespace grasp::interop {
-
-namespace {
-
-std::string joint_name(const Gripper& gripper, std::size_t index) {
-    return index < gripper.dof_joints.size() ? gripper.dof_joints[index] : "dof_" + std::to_string(index);
-}
-
-}  // namespace
 
 dataset::Dataset read_isaac_grasp(const std::filesystem::path& file, Conversion& conversion) {
     const YAML::Node yaml = config::load_yaml_file(file);
@@ -63,28 +56,17 @@ dataset::Dataset read_isaac_grasp(const std::filesystem::path& file, Conversion&
         imported.tcp = frame.to_tcp(posed);
         if (grasp.contains("confidence")) imported.quality = fields.number(grasp["confidence"], at + "/confidence");
         const auto joints = [&](const char* key) {
-            std::vector<double> values;
-            if (!grasp.contains(key)) return values;
+            if (!grasp.contains(key)) return std::vector<double>();
+            const std::string here = at + "/" + key;
             const nlohmann::json& cspace = grasp[key];
-            if (!cspace.is_object()) fields.refuse(at + "/" + key, "expected a map from joint name to position");
-            const std::vector<std::string>& names = conversion.gripper.dof_joints;
-            if (names.empty()) {
-                for (const auto& [joint, position] : cspace.items())
-                    values.push_back(fields.number(position, at + "/" + key + "/" + joint));
-                return values;
-            }
-            for (const std::string& joint : names) {
-                if (!cspace.contains(joint)) {
-                    fields.refuse(at + "/" + key, "no position for " + joint + ", the joint of the gripper's DOF");
-                }
-                values.push_back(fields.number(cspace[joint], at + "/" + key + "/" + joint));
-            }
-            return values;
+            if (!cspace.is_object()) fields.refuse(here, "expected a map from joint name to position");
+            NamedPositions posture;
+            for (const auto& [joint, position] : cspace.items())
+                posture.emplace_back(joint, fields.number(position, here + "/" + joint));
+            return dofs_of(posture, conversion.gripper, fields, here);
         };
         imported.dofs = joints("cspace_position");
-        const std::vector<double> pre_grasp = joints("pregrasp_cspace_position");
-        if (!pre_grasp.empty() && conversion.gripper.jaw)
-            imported.pre_grasp_width = conversion.gripper.jaw->width_for_dof(pre_grasp[0]);
+        imported.pre_grasp_width = pre_grasp_width_of(joints("pregrasp_cspace_position"), conversion.gripper);
         for (const auto& [key, value] : grasp.items()) {
             if (key == "bite_point" || key == "pregrasp_bite_point")
                 warn_not_kept(conversion, file, "isaac_grasp's " + key);
@@ -95,45 +77,35 @@ dataset::Dataset read_isaac_grasp(const std::filesystem::path& file, Conversion&
 }
 
 void write_isaac_grasp(const std::filesystem::path& file, const dataset::Dataset& dataset, Conversion& conversion) {
+    using Json = nlohmann::ordered_json;  // the grasps in the dataset's order
     const FormatFrame frame(convention_of(Format::isaac_grasp, conversion.registry), conversion);
-    std::string out = "format: isaac_grasp\nformat_version: 1.0\n";
+    Json root = {{"format", "isaac_grasp"}, {"format_version", 1.0}};
     if (conversion.object) {
-        out += "object_file: " + yaml_text(conversion.object->file) +
-               "\nobject_scale: " + yaml_number(conversion.object->scale) + "\n";
+        root["object_file"] = conversion.object->file;
+        root["object_scale"] = conversion.object->scale;
     }
-    out += "grasps:\n";
-    const auto number = [&](double value) { return yaml_number(value); };
+    Json grasps = Json::object();
     for (const dataset::Candidate& c : dataset.candidates) {
         const geometry::Pose posed = frame.from_tcp(c.pose);
         const Eigen::Quaterniond& q = posed.orientation;
-        out += "  " + c.id + ":\n";
-        const std::optional<double> quality = quality_of(c);
-        if (!quality) warn_default(conversion, file, c.id, "no quality: confidence written as 1.0");
-        out += "    confidence: " + number(quality.value_or(1.0)) + "\n";
-        out += "    position: [" + number(posed.position.x()) + ", " + number(posed.position.y()) + ", " +
-               number(posed.position.z()) + "]\n";
-        out += "    orientation: {w: " + number(q.w()) + ", xyz: [" + number(q.x()) + ", " + number(q.y()) + ", " +
-               number(q.z()) + "]}\n";
-        const auto cspace = [&](const char* key, const std::vector<double>& values) {
-            if (values.empty()) return;
-            out += std::string("    ") + key + ": {";
+        const auto cspace = [&](const std::vector<double>& values) {
+            Json positions = Json::object();
             for (std::size_t i = 0; i < values.size(); ++i)
-                out += (i ? ", " : "") + yaml_text(joint_name(conversion.gripper, i)) + ": " + number(values[i]);
-            out += "}\n";
+                positions[dof_joint_name(conversion.gripper, i)] = values[i];
+            return positions;
         };
-        cspace("cspace_position", c.dofs);
-        const auto pre_grasp_width = parameter(c, conversion.registry, "pre_grasp_width");
-        const auto& jaw = conversion.gripper.jaw;
-        if (pre_grasp_width && jaw && jaw->dof_for_width(*pre_grasp_width) && !c.dofs.empty()) {
-            cspace("pregrasp_cspace_position", {*jaw->dof_for_width(*pre_grasp_width)});
-        } else if (!c.dofs.empty()) {
-            warn_default(conversion, file, c.id,
-                         "no parallel-jaw description (--gripper) maps the pre-grasp opening to a finger joint: "
-                         "no pregrasp_cspace_position");
-        }
+        Json grasp = {{"confidence",
+                       value_or_default(conversion, file, c.id, quality_of(c), 1.0, "quality (Isaac's confidence)")},
+                      {"position", {posed.position.x(), posed.position.y(), posed.position.z()}},
+                      {"orientation", {{"w", q.w()}, {"xyz", {q.x(), q.y(), q.z()}}}}};
+        if (!c.dofs.empty()) grasp["cspace_position"] = cspace(c.dofs);
+        if (const auto opened = pre_grasp_dof(c, conversion, file, "no pregrasp_cspace_position"))
+            grasp["pregrasp_cspace_position"] = cspace({*opened});
+        grasps[c.id] = std::move(grasp);
         if (!c.parent_frame_id.empty())
             warn_dropped(conversion, file, Format::isaac_grasp, "parent frames (poses are written relative to them)");
     }
+    root["grasps"] = std::move(grasps);
     if (dataset.candidates.size() > 0 && conversion.gripper.dof_joints.size() < dataset.candidates[0].dofs.size()) {
         conversion.warnings.push_back(
             {Severity::warning,
@@ -142,7 +114,7 @@ void write_isaac_grasp(const std::filesystem::path& file, const dataset::Dataset
              "the registry names fewer DOF joints than the candidates have DOFs: the rest are called dof_<n>"});
     }
     warn_dropped(conversion, file, Format::isaac_grasp, "method types or gripper parameters");
-    write_file_atomically(file, out);
+    write_file_atomically(file, config::json_to_yaml(root));
 }
 
 }  // namespace grasp::interop

@@ -6,6 +6,7 @@
 #include "format_io.hpp"
 #include "frames.hpp"
 #include "json_fields.hpp"
+#include "postures.hpp"
 
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/util/json_text.hpp>
@@ -29,9 +30,7 @@ json header(const std::string& frame) { return {{"stamp", {{"sec", 0}, {"nanosec
 
 json posture(const Gripper& gripper, const std::vector<double>& positions, double seconds) {
     json names = json::array();
-    for (std::size_t i = 0; i < positions.size(); ++i) {
-        names.push_back(i < gripper.dof_joints.size() ? gripper.dof_joints[i] : "dof_" + std::to_string(i));
-    }
+    for (std::size_t i = 0; i < positions.size(); ++i) names.push_back(dof_joint_name(gripper, i));
     json points = json::array();
     if (!positions.empty()) {
         points.push_back({{"positions", positions},
@@ -68,20 +67,12 @@ std::vector<double> positions_of(const JsonFields& fields, const json& grasp, co
         fields.refuse(last + "/positions",
                       "expected a position for each of the " + std::to_string(names.size()) + " joints");
     }
-    std::vector<double> values;
-    if (gripper.dof_joints.empty()) {
-        for (std::size_t i = 0; i < positions.size(); ++i)
-            values.push_back(fields.number(positions[i], last + "/positions/" + std::to_string(i)));
-        return values;
+    NamedPositions posture;
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+        posture.emplace_back(fields.text(names[i], here + "/joint_names/" + std::to_string(i)),
+                             fields.number(positions[i], last + "/positions/" + std::to_string(i)));
     }
-    for (const std::string& joint : gripper.dof_joints) {
-        const auto found = std::find(names.begin(), names.end(), joint);
-        if (found == names.end())
-            fields.refuse(here + "/joint_names", "no " + joint + ", the joint of the gripper's DOF");
-        const auto index = static_cast<std::size_t>(found - names.begin());
-        values.push_back(fields.number(positions[index], last + "/positions/" + std::to_string(index)));
-    }
-    return values;
+    return dofs_of(posture, gripper, fields, here + "/joint_names");
 }
 
 dataset::Candidate read_grasp(const JsonFields& fields, const json& grasp, const std::string& at,
@@ -106,9 +97,8 @@ dataset::Candidate read_grasp(const JsonFields& fields, const json& grasp, const
     if (grasp.contains("grasp_quality"))
         imported.quality = fields.number(grasp["grasp_quality"], at + "/grasp_quality");
     imported.dofs = positions_of(fields, grasp, at, "grasp_posture", conversion.gripper);
-    const std::vector<double> pre_grasp = positions_of(fields, grasp, at, "pre_grasp_posture", conversion.gripper);
-    if (!pre_grasp.empty() && conversion.gripper.jaw)
-        imported.pre_grasp_width = conversion.gripper.jaw->width_for_dof(pre_grasp[0]);
+    imported.pre_grasp_width = pre_grasp_width_of(
+        positions_of(fields, grasp, at, "pre_grasp_posture", conversion.gripper), conversion.gripper);
     dataset::Candidate c = imported_candidate(index, imported, conversion);
     const json& frame_id =
         stamped.contains("header") && stamped["header"].contains("frame_id") ? stamped["header"]["frame_id"] : json("");
@@ -166,32 +156,18 @@ void write_moveit_msgs(const std::filesystem::path& file, Format format, const d
                        Conversion& conversion) {
     const FormatFrame frame(convention_of(format, conversion.registry), conversion);
     json grasps = json::array();
-    const auto& jaw = conversion.gripper.jaw;
     for (const dataset::Candidate& c : dataset.candidates) {
         const geometry::Pose posed = frame.from_tcp(c.pose);
         const Eigen::Quaterniond& q = posed.orientation;
-        std::optional<double> distance = parameter(c, conversion.registry, "approach_distance");
-        if (!distance) distance = extra_number(c, "approach_distance");
-        if (!distance) {
-            warn_default(conversion, file, c.id, "no approach distance: written as 0.1 m");
-        }
-        const std::optional<double> pre_grasp_width = parameter(c, conversion.registry, "pre_grasp_width");
+        std::optional<double> given_distance = parameter(c, conversion.registry, "approach_distance");
+        if (!given_distance) given_distance = extra_number(c, "approach_distance");
+        const double distance =
+            value_or_default(conversion, file, c.id, given_distance, default_approach_m, "approach distance (m)");
         std::vector<double> pre_grasp = c.dofs;
-        if (!pre_grasp.empty()) {
-            const std::optional<double> opened =
-                jaw && pre_grasp_width ? jaw->dof_for_width(*pre_grasp_width) : std::nullopt;
-            if (opened) {
-                pre_grasp[0] = *opened;
-            } else {
-                warn_default(conversion, file, c.id,
-                             "no parallel-jaw description (--gripper) maps the pre-grasp opening to a finger joint: "
-                             "pre_grasp_posture is the grasp's");
-            }
-        }
-        const std::optional<double> quality = quality_of(c);
-        if (!quality) {
-            warn_default(conversion, file, c.id, "no quality: grasp_quality written as 0");
-        }
+        if (const auto opened = pre_grasp_dof(c, conversion, file, "pre_grasp_posture is the grasp's"))
+            pre_grasp[0] = *opened;
+        const double quality =
+            value_or_default(conversion, file, c.id, quality_of(c), 0.0, "quality (moveit's grasp_quality)");
         const Eigen::Vector3d approach = frame.approach_of(c.pose);
         json grasp = {
             {"id", c.id},
@@ -202,10 +178,10 @@ void write_moveit_msgs(const std::filesystem::path& file, Format format, const d
               {"pose",
                {{"position", {{"x", posed.position.x()}, {"y", posed.position.y()}, {"z", posed.position.z()}}},
                 {"orientation", {{"x", q.x()}, {"y", q.y()}, {"z", q.z()}, {"w", q.w()}}}}}}},
-            {"grasp_quality", quality.value_or(0.0)},
-            {"pre_grasp_approach", translation(c.parent_frame_id, approach, distance.value_or(default_approach_m))},
-            {"post_grasp_retreat", translation(c.parent_frame_id, -approach, distance.value_or(default_approach_m))},
-            {"post_place_retreat", translation(c.parent_frame_id, -approach, distance.value_or(default_approach_m))},
+            {"grasp_quality", quality},
+            {"pre_grasp_approach", translation(c.parent_frame_id, approach, distance)},
+            {"post_grasp_retreat", translation(c.parent_frame_id, -approach, distance)},
+            {"post_place_retreat", translation(c.parent_frame_id, -approach, distance)},
             {"max_contact_force", parameter(c, conversion.registry, "force").value_or(0.0)},
             {"allowed_touch_objects", json::array()}};
         grasps.push_back(std::move(grasp));

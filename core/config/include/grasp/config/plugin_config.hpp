@@ -29,5 +29,7 @@ nlohmann::json checked_plugin_config(const YAML::Node& node, const std::filesyst
 // A plugin configuration written back as YAML (block maps, flow lists, strings quoted so that they stay strings),
 // for the GUI's localisation window and grasp convert; yaml_to_json of the result gives `value` again.
 std::string json_to_yaml(const nlohmann::json& value);
+// The same in the order the members were added: a file whose order means something (Isaac's grasps).
+std::string json_to_yaml(const nlohmann::ordered_json& value);
 
 }  // namespace grasp::config
