@@ -23,7 +23,7 @@ endfunction()
 grasp_add_fuzzer(fuzz_dataset LINK grasp_dataset grasp_util)
 grasp_add_fuzzer(fuzz_plugin_config LINK grasp_config grasp_util)
 grasp_add_fuzzer(fuzz_configs LINK grasp_postprocess grasp_selection grasp_synthesis grasp_daemon grasp_evaluation
-                 grasp_util)
+                 grasp_dataset grasp_config grasp_util)
 grasp_add_fuzzer(fuzz_tracker_protocol LINK grasp_tracker)
 grasp_add_fuzzer(fuzz_api_requests LINK grasp_daemon grasp_util)
 grasp_add_fuzzer(fuzz_grasp_formats LINK grasp_interop grasp_util)

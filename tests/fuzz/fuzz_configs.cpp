@@ -1,8 +1,11 @@
 // The configuration files users write: a post-processing pipeline, a selection cascade, a synthesis job,
-// graspd.yaml, an evaluation file and a robot's trial log (the first byte picks which, the rest is the file). Each
+// graspd.yaml, an evaluation file, a robot's trial log, a registry and a gripper description (the first byte picks
+// which, the rest is the file). Each
 // reader must end in a value or an InputError naming the file; any other exception is a finding (a raw yaml-cpp or json
 // error reaching the user).
+#include <grasp/config/gripper_description.hpp>
 #include <grasp/daemon/config.hpp>
+#include <grasp/dataset/registry.hpp>
 #include <grasp/evaluation/evaluation_file.hpp>
 #include <grasp/postprocess/pipeline.hpp>
 #include <grasp/selection/selector.hpp>
@@ -22,8 +25,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         .write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
     static const grasp::plugins::Catalog no_plugins;
     try {
-        // Grown from 4 to 5 to 6 as readers came, so that the corpus' first bytes (0 to 4) keep their reader.
-        switch (data[0] % 6) {
+        // Grown from 4 to 8 as readers came, so that the corpus' first bytes keep their reader.
+        switch (data[0] % 8) {
         case 0:
             grasp::postprocess::load_pipeline(file, no_plugins);
             break;
@@ -38,6 +41,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
             break;
         case 5:
             grasp::evaluation::read_trial_log(file);
+            break;
+        case 6:
+            grasp::dataset::Registry::load(file);
+            break;
+        case 7:
+            grasp::config::read_gripper_description(file);
             break;
         default:
             grasp::daemon::load_daemon_config(file, no_plugins);

@@ -544,7 +544,9 @@ TEST_F(Cell, ABadConfigurationNamesFileLineAndKey) {
     const ProcessResult r =
         run_process({(harness::build_dir() / "bin" / "graspd").string(), "--config", (dir() / "graspd.yaml").string()});
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.standard_error.find("graspd.yaml:3:17: error: tool/gripper_type: must be in 1..3"), std::string::npos)
+    EXPECT_NE(
+        r.standard_error.find("graspd.yaml:3:17: error: tool/gripper_type: 7 is not a gripper type of the registry"),
+        std::string::npos)
         << r.standard_error;
     EXPECT_NE(r.standard_error.find("localisation/tool"), std::string::npos) << r.standard_error;
     std::string open_to_all = config_;

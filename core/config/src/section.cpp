@@ -11,21 +11,21 @@ namespace grasp::config {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string with_article(const std::string& word) {
-    return (std::string("aeiou").find(word.front()) != std::string::npos ? "an " : "a ") + word;
-}
-
-}  // namespace
-
-Section::Section(const YAML::Node& node, std::string prefix, const fs::path& file, std::vector<Diagnostic>& diagnostics,
-                 std::string kind) :
-    node_(node), prefix_(std::move(prefix)), file_(file), diagnostics_(diagnostics), kind_(std::move(kind)) {}
+Section::Section(const YAML::Node& node, std::string prefix, const fs::path& file,
+                 std::vector<Diagnostic>& diagnostics) :
+    node_(node), prefix_(std::move(prefix)), file_(file), diagnostics_(diagnostics) {}
 
 YAML::Node Section::take(const std::string& key) {
     taken_.push_back(key);
     return valid() ? node_[key] : YAML::Node();
+}
+
+bool Section::require(const std::string& key) {
+    if (!valid()) return false;
+    const YAML::Node value = node_[key];
+    if (value && !value.IsNull()) return true;
+    error(node_, key, "required key is missing");
+    return false;
 }
 
 void Section::finish(const std::string& known) {
@@ -37,9 +37,20 @@ void Section::finish(const std::string& known) {
         }
         const std::string key = entry.first.Scalar();
         if (std::find(taken_.begin(), taken_.end(), key) == taken_.end()) {
-            error(entry.first, key, "is not " + with_article(kind_) + " key here (" + known + ")");
+            error(entry.first, key, "unknown key (known keys: " + known + ")");
         }
     }
+}
+
+std::vector<std::pair<std::string, YAML::Node>> Section::entries() {
+    std::vector<std::pair<std::string, YAML::Node>> out;
+    if (!valid()) return out;
+    for (const auto& entry : node_) {
+        if (!entry.first.IsScalar()) continue;  // finish() refuses it
+        taken_.push_back(entry.first.Scalar());
+        out.emplace_back(entry.first.Scalar(), entry.second);
+    }
+    return out;
 }
 
 double Section::number(const std::string& key, double fallback, double low, double high, const std::string& range,
@@ -94,6 +105,16 @@ std::pair<double, double> Section::range(const std::string& key, std::pair<doubl
     return fallback;
 }
 
+bool Section::flag(const std::string& key, bool fallback) {
+    const YAML::Node value = take(key);
+    if (!value || value.IsNull()) return fallback;
+    const std::string text = value.IsScalar() ? value.Scalar() : "";
+    if (text == "true" || text == "True") return true;
+    if (text == "false" || text == "False") return false;
+    error(value, key, "expected true or false");
+    return fallback;
+}
+
 std::string Section::text(const std::string& key, const std::string& fallback) {
     const YAML::Node value = take(key);
     if (!value || value.IsNull()) return fallback;
@@ -107,7 +128,7 @@ std::string Section::text(const std::string& key, const std::string& fallback) {
 fs::path Section::path(const std::string& key, bool required) {
     const YAML::Node value = take(key);
     if (!value || value.IsNull()) {
-        if (required) error(node_, key, "is required");
+        if (required) error(node_, key, "required key is missing");
         return {};
     }
     if (!value.IsScalar()) {
@@ -129,11 +150,17 @@ fs::path Section::existing(const YAML::Node& at, const std::string& key, const s
 Section Section::section(const std::string& key) {
     const YAML::Node value = take(key);
     if (value && !value.IsNull() && !value.IsMap()) error(value, key, "expected a mapping");
-    return Section(value && value.IsMap() ? value : YAML::Node(), prefix_ + key + "/", file_, diagnostics_, kind_);
+    return nested(value && value.IsMap() ? value : YAML::Node(), key);
+}
+
+Section Section::nested(const YAML::Node& node, const std::string& key) const {
+    return Section(node, prefix_ + key + "/", file_, diagnostics_);
 }
 
 void Section::error(const YAML::Node& at, const std::string& key, const std::string& message) {
-    diagnostics_.push_back({Severity::error, location_of(at ? at : node_, file_), prefix_ + key, message});
+    // The mapping itself when no key of it is meant ("formats", not "formats/").
+    const std::string path = key.empty() && !prefix_.empty() ? prefix_.substr(0, prefix_.size() - 1) : prefix_ + key;
+    diagnostics_.push_back({Severity::error, location_of(at ? at : node_, file_), path, message});
 }
 
 void throw_in_file_order(std::vector<Diagnostic>& diagnostics) {

@@ -135,7 +135,8 @@ TEST_F(DaemonConfig, AShippedGripperResolvesAsInEveryOtherConfigurationFile) {
 TEST_F(DaemonConfig, AnErrorNamesTheFileTheLineAndTheKey) {
     std::string wrong_gripper = valid;
     wrong_gripper.replace(wrong_gripper.find("gripper_type: 1"), 15, "gripper_type: 7");
-    EXPECT_NE(refusal(config(wrong_gripper)).find("graspd.yaml:3:17: error: tool/gripper_type: must be in 1..3"),
+    EXPECT_NE(refusal(config(wrong_gripper))
+                  .find("graspd.yaml:3:17: error: tool/gripper_type: 7 is not a gripper type of the registry"),
               std::string::npos)
         << refusal(config(wrong_gripper));
     std::string unknown_plugin = valid;
@@ -161,8 +162,9 @@ TEST_F(DaemonConfig, NotANumberAndInfinityAreRefusedWhereANumberIsRead) {
         << refusal(config(infinite_dof));
     std::string nan_window = valid;
     nan_window.replace(nan_window.find("acquisition_window_s: 0.5"), 25, "acquisition_window_s: .nan");
-    EXPECT_NE(refusal(config(nan_window)).find("localisation/tool/acquisition_window_s: must be in [0, 60]"),
-              std::string::npos)
+    EXPECT_NE(
+        refusal(config(nan_window)).find("localisation/tool/acquisition_window_s: expected a finite number, not .nan"),
+        std::string::npos)
         << refusal(config(nan_window));
 }
 
@@ -171,7 +173,8 @@ TEST_F(DaemonConfig, UnknownAndRepeatedKeysAreRefusedWithTheirLine) {
     std::string misspelt = valid;
     misspelt.replace(misspelt.find("acquisition_window_s"), 20, "acquisition_windw_s");
     EXPECT_NE(refusal(config(misspelt))
-                  .find("graspd.yaml:9:5: error: localisation/tool/acquisition_windw_s: unknown key (known keys: "),
+                  .find("graspd.yaml:9:5: error: localisation/tool/acquisition_windw_s: unknown key (known keys: "
+                        "plugin_name, "),
               std::string::npos)
         << refusal(config(misspelt));
     EXPECT_NE(refusal(config(valid + "  porrt: 9\n")).find("api/porrt: unknown key"), std::string::npos);
@@ -182,6 +185,28 @@ TEST_F(DaemonConfig, UnknownAndRepeatedKeysAreRefusedWithTheirLine) {
         std::string::npos)
         << refusal(config(twice));
     EXPECT_NE(refusal(config(valid + "---\ntool: {}\n")).find("a second YAML document"), std::string::npos);
+}
+
+// graspd.yaml is read by the reader every configuration file kind shares (config::Section): the same refusal of a
+// list used as a key, and one wording for a number out of its range.
+TEST_F(DaemonConfig, RefusalsAreWordedAsInEveryOtherConfigurationFile) {
+    EXPECT_NE(refusal(config(valid + "? [a]\n: b\n")).find("expected a key's name, not a list or mapping as a key"),
+              std::string::npos)
+        << refusal(config(valid + "? [a]\n: b\n"));
+    std::string long_window = valid;
+    long_window.replace(long_window.find("acquisition_window_s: 0.5"), 25, "acquisition_window_s: 61");
+    EXPECT_NE(refusal(config(long_window))
+                  .find("graspd.yaml:9:27: error: localisation/tool/acquisition_window_s: must be from 0 to 60 s"),
+              std::string::npos)
+        << refusal(config(long_window));
+    std::string far_port = valid;
+    far_port.replace(far_port.find("port: 0"), 7, "port: 70000");
+    EXPECT_NE(refusal(config(far_port)).find("api/port: must be from 0 to 65535"), std::string::npos)
+        << refusal(config(far_port));
+    std::string no_device = valid;
+    no_device.replace(no_device.find("  device: /dev/ttyUSB0\n"), 23, "");
+    EXPECT_NE(refusal(config(no_device)).find("tool/device: required key is missing"), std::string::npos)
+        << refusal(config(no_device));
 }
 
 TEST_F(DaemonConfig, GripperParametersMustFitTheRegistrysLayout) {

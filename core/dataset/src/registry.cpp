@@ -1,189 +1,182 @@
 #include <grasp/dataset/registry.hpp>
 
 #include <grasp/config/plugin_config.hpp>
+#include <grasp/config/section.hpp>
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/geometry/pose_json.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 
 namespace grasp::dataset {
 
 namespace {
 
-class RegistryReader {
-public:
-    explicit RegistryReader(const std::filesystem::path& file) : file_(file) {}
+using config::Section;
 
-    // Fills `methods` and `grippers` from the file.
-    void read(std::map<int, MethodType>& methods, std::map<int, GripperType>& grippers,
-              std::map<std::string, FormatConvention>& formats) {
-        const YAML::Node root = config::load_yaml_file(file_);
-        if (!root.IsMap()) fail(root, "", "a registry is a map with method_types, gripper_types and formats");
-        for (const auto& entry : root) {
-            const std::string section = entry.first.Scalar();
-            if (section == "method_types") {
-                for_each_type(entry.second, section, [&](int id, const YAML::Node& node, const std::string& key) {
-                    methods[id] = MethodType{id, text(node, "name", key, true), text(node, "description", key, false)};
-                });
-            } else if (section == "gripper_types") {
-                for_each_type(entry.second, section, [&](int id, const YAML::Node& node, const std::string& key) {
-                    grippers[id] = read_gripper(id, node, key);
-                });
-            } else if (section == "formats") {
-                if (!entry.second.IsMap())
-                    fail(entry.second, section, "expected a map from format name to its convention");
-                for (const auto& format : entry.second) {
-                    const std::string name = format.first.Scalar();
-                    formats[name] = read_format(name, format.second, section + "/" + name);
-                }
-            } else {
-                fail(entry.first, section, "unknown section (expected method_types, gripper_types or formats)");
+// "+x", "-y", "z": a unit axis of a frame; nothing (and an error) for anything else.
+std::optional<Eigen::Vector3d> axis(Section& s, const std::string& key) {
+    const YAML::Node node = s.take(key);
+    if (!node || node.IsNull()) return std::nullopt;
+    const std::string spelt = node.IsScalar() ? node.Scalar() : "";
+    const bool negative = !spelt.empty() && spelt[0] == '-';
+    const std::string letter = !spelt.empty() && (spelt[0] == '-' || spelt[0] == '+') ? spelt.substr(1) : spelt;
+    if (letter != "x" && letter != "y" && letter != "z") {
+        s.error(node, key, "expected an axis: +x, -x, +y, -y, +z or -z");
+        return std::nullopt;
+    }
+    Eigen::Vector3d unit = Eigen::Vector3d::Zero();
+    unit[letter[0] - 'x'] = negative ? -1.0 : 1.0;
+    return unit;
+}
+
+// A type's number: a whole number from 0, the key of its entry.
+std::optional<int> type_number(Section& types, const std::string& name, const YAML::Node& value) {
+    long long id = 0;
+    if (!config::parse_integer(name, true, id) || id < 0 || id > std::numeric_limits<int>::max()) {
+        types.error(value, name, "expected a type number");
+        return std::nullopt;
+    }
+    return static_cast<int>(id);
+}
+
+MethodType read_method(int id, Section s) {
+    s.require("name");
+    MethodType type{id, s.text("name"), s.text("description")};
+    s.finish("name, description");
+    return type;
+}
+
+TcpFrame read_tcp(Section s) {
+    TcpFrame tcp;
+    if (const auto approach = axis(s, "approach")) tcp.approach = *approach;
+    const YAML::Node closing_node = s.node()["closing"];
+    tcp.closing = axis(s, "closing");
+    if (tcp.closing && std::abs(tcp.closing->dot(tcp.approach)) > 0.0) {
+        s.error(closing_node, "closing", "must be perpendicular to approach");
+    }
+    if (const YAML::Node in_base = s.take("in_base"); in_base && !in_base.IsNull()) {
+        try {
+            tcp.in_base = geometry::pose_from_json(config::yaml_to_json(in_base, {}).json, "in_base");
+        } catch (const geometry::PoseError& e) {
+            s.error(in_base, e.key(), e.problem() + " (expected [x, y, z, qx, qy, qz, qw], metres)");
+        }
+    }
+    s.finish("approach, closing, in_base");
+    return tcp;
+}
+
+GripperType read_gripper(int id, Section s) {
+    s.require("name");
+    GripperType type{id, s.text("name"), s.text("description"), {}, false, {}, {}};
+    if (const YAML::Node parameters = s.take("parameters"); parameters && !parameters.IsNull()) {
+        if (!parameters.IsSequence()) s.error(parameters, "parameters", "expected a list");
+        for (std::size_t i = 0; parameters.IsSequence() && i < parameters.size(); ++i) {
+            const std::string at = "parameters/" + std::to_string(i);
+            if (!parameters[i].IsMap()) {
+                s.error(parameters[i], at, "expected {name, unit}");
+                continue;
+            }
+            Section parameter = s.nested(parameters[i], at);
+            parameter.require("name");
+            type.parameters.push_back({parameter.text("name"), parameter.text("unit")});
+            parameter.finish("name, unit");
+        }
+    }
+    type.extra_parameters = s.flag("extra_parameters", false);
+    if (const YAML::Node joints = s.take("dof_joints"); joints && !joints.IsNull()) {
+        if (!joints.IsSequence()) s.error(joints, "dof_joints", "expected a list of URDF joint names");
+        for (std::size_t i = 0; joints.IsSequence() && i < joints.size(); ++i) {
+            if (!joints[i].IsScalar() || joints[i].Scalar().empty()) {
+                s.error(joints[i], "dof_joints/" + std::to_string(i), "expected a joint name");
+                continue;
+            }
+            type.dof_joints.push_back(joints[i].Scalar());
+        }
+    }
+    if (s.node()["tcp"]) type.tcp = read_tcp(s.section("tcp"));
+    s.finish("name, description, parameters, extra_parameters, dof_joints, tcp");
+    return type;
+}
+
+FormatConvention read_format(const std::string& name, Section s) {
+    FormatConvention format;
+    format.name = name;
+    format.description = s.text("description");
+    s.require("posed_by");
+    const YAML::Node posed_node = s.node()["posed_by"];
+    const std::string posed = s.text("posed_by");
+    if (posed == "gripper_base") {
+        format.posed = FormatConvention::Posed::by_gripper_base;
+    } else if (posed == "grasp_frame") {
+        format.posed = FormatConvention::Posed::by_grasp_frame;
+        s.require("approach");
+        s.require("closing");
+        const YAML::Node closing_node = s.node()["closing"];
+        const auto approach = axis(s, "approach");
+        const auto closing = axis(s, "closing");
+        if (approach) format.approach = *approach;
+        if (closing) format.closing = *closing;
+        if (approach && closing && closing->dot(*approach) != 0.0) {
+            s.error(closing_node, "closing", "must be perpendicular to approach");
+        }
+    } else if (posed_node && posed_node.IsScalar()) {
+        s.error(posed_node, "posed_by", "expected gripper_base or grasp_frame, not '" + posed + "'");
+    }
+    if (const YAML::Node unit = s.take("length_unit_m"); unit && !unit.IsNull()) {
+        if (!config::parse_double(unit, format.metres_per_unit) || !(format.metres_per_unit > 0.0) ||
+            !std::isfinite(format.metres_per_unit)) {
+            s.error(unit, "length_unit_m", "expected a positive number of metres (0.001 for millimetres)");
+        }
+    }
+    s.finish("description, posed_by, approach, closing, length_unit_m");
+    return format;
+}
+
+// Fills `methods`, `grippers` and `formats` from the file; every error of it at once.
+void read_registry(const std::filesystem::path& file, std::map<int, MethodType>& methods,
+                   std::map<int, GripperType>& grippers, std::map<std::string, FormatConvention>& formats) {
+    const YAML::Node root = config::load_yaml_file(file);
+    std::vector<Diagnostic> diagnostics;
+    Section top(root, "", file, diagnostics);
+    if (!top.valid()) {
+        top.error(root, "", "a registry is a map with method_types, gripper_types and formats");
+        config::throw_in_file_order(diagnostics);
+    }
+    const auto types = [&](const char* key, const auto& read) {
+        Section section = top.section(key);
+        for (const auto& [name, value] : section.entries()) {
+            const std::optional<int> id = type_number(section, name, value);
+            if (!value.IsMap()) {
+                section.error(value, name, "expected a map with at least a name");
+            } else if (id) {
+                read(*id, section.section(name));
             }
         }
-    }
-
-private:
-    template <class Handler>
-    void for_each_type(const YAML::Node& map, const std::string& section, Handler handle) {
-        if (!map.IsMap()) fail(map, section, "expected a map from type number to its description");
-        for (const auto& entry : map) {
-            long long id = 0;
-            const std::string key = section + "/" + entry.first.Scalar();
-            if (!config::parse_integer(entry.first, id) || id < 0) fail(entry.first, key, "expected a type number");
-            if (!entry.second.IsMap()) fail(entry.second, key, "expected a map with at least a name");
-            handle(static_cast<int>(id), entry.second, key);
+        section.finish("a type number for each type");
+    };
+    types("method_types", [&](int id, Section s) { methods[id] = read_method(id, std::move(s)); });
+    types("gripper_types", [&](int id, Section s) { grippers[id] = read_gripper(id, std::move(s)); });
+    Section conventions = top.section("formats");
+    for (const auto& [name, value] : conventions.entries()) {
+        if (!value.IsMap()) {
+            conventions.error(value, name, "expected {posed_by, approach, closing, length_unit_m, description}");
+            continue;
         }
+        formats[name] = read_format(name, conventions.section(name));
     }
-
-    GripperType read_gripper(int id, const YAML::Node& node, const std::string& key) {
-        GripperType type{id, text(node, "name", key, true), text(node, "description", key, false), {}, false, {}, {}};
-        if (const YAML::Node parameters = node["parameters"]) {
-            if (!parameters.IsSequence()) fail(parameters, key + "/parameters", "expected a list");
-            for (std::size_t i = 0; i < parameters.size(); ++i) {
-                const std::string item_key = key + "/parameters/" + std::to_string(i);
-                if (!parameters[i].IsMap()) fail(parameters[i], item_key, "expected {name, unit}");
-                type.parameters.push_back(
-                    {text(parameters[i], "name", item_key, true), text(parameters[i], "unit", item_key, false)});
-            }
-        }
-        if (const YAML::Node joints = node["dof_joints"]) {
-            if (!joints.IsSequence()) fail(joints, key + "/dof_joints", "expected a list of URDF joint names");
-            for (std::size_t i = 0; i < joints.size(); ++i) {
-                if (!joints[i].IsScalar() || joints[i].Scalar().empty()) {
-                    fail(joints[i], key + "/dof_joints/" + std::to_string(i), "expected a joint name");
-                }
-                type.dof_joints.push_back(joints[i].Scalar());
-            }
-        }
-        if (const YAML::Node tcp = node["tcp"]) type.tcp = read_tcp(tcp, key + "/tcp");
-        if (const YAML::Node extra = node["extra_parameters"]) {
-            if (!extra.IsScalar() || (extra.Scalar() != "true" && extra.Scalar() != "false")) {
-                fail(extra, key + "/extra_parameters", "expected true or false");
-            }
-            type.extra_parameters = extra.Scalar() == "true";
-        }
-        return type;
-    }
-
-    TcpFrame read_tcp(const YAML::Node& node, const std::string& key) {
-        only_keys(node, key, {"approach", "closing", "in_base"});
-        TcpFrame tcp;
-        if (const YAML::Node approach = node["approach"]) tcp.approach = axis(approach, key + "/approach");
-        if (const YAML::Node closing = node["closing"]) tcp.closing = axis(closing, key + "/closing");
-        if (tcp.closing && std::abs(tcp.closing->dot(tcp.approach)) > 0.0) {
-            fail(node["closing"], key + "/closing", "must be perpendicular to approach");
-        }
-        if (const YAML::Node in_base = node["in_base"]) {
-            try {
-                tcp.in_base = geometry::pose_from_json(config::yaml_to_json(in_base, {}).json, key + "/in_base");
-            } catch (const geometry::PoseError& e) {
-                fail(in_base, e.key(), e.problem() + " (expected [x, y, z, qx, qy, qz, qw], metres)");
-            }
-        }
-        return tcp;
-    }
-
-    FormatConvention read_format(const std::string& name, const YAML::Node& node, const std::string& key) {
-        if (!node.IsMap()) fail(node, key, "expected {posed_by, approach, closing, length_unit_m, description}");
-        only_keys(node, key, {"posed_by", "approach", "closing", "length_unit_m", "description"});
-        FormatConvention format;
-        format.name = name;
-        format.description = text(node, "description", key, false);
-        const std::string posed = text(node, "posed_by", key, true);
-        if (posed == "gripper_base") {
-            format.posed = FormatConvention::Posed::by_gripper_base;
-        } else if (posed == "grasp_frame") {
-            format.posed = FormatConvention::Posed::by_grasp_frame;
-            format.approach = axis(required(node, "approach", key), key + "/approach");
-            format.closing = axis(required(node, "closing", key), key + "/closing");
-            if (format.closing.dot(format.approach) != 0.0) {
-                fail(node["closing"], key + "/closing", "must be perpendicular to approach");
-            }
-        } else {
-            fail(node["posed_by"], key + "/posed_by", "expected gripper_base or grasp_frame, not '" + posed + "'");
-        }
-        if (const YAML::Node unit = node["length_unit_m"]) {
-            if (!config::parse_double(unit, format.metres_per_unit) || !(format.metres_per_unit > 0.0) ||
-                !std::isfinite(format.metres_per_unit)) {
-                fail(unit, key + "/length_unit_m", "expected a positive number of metres (0.001 for millimetres)");
-            }
-        }
-        return format;
-    }
-
-    // "+x", "-y", "z": a unit axis of a frame.
-    Eigen::Vector3d axis(const YAML::Node& node, const std::string& key) {
-        const std::string spelt = node.IsScalar() ? node.Scalar() : "";
-        const bool negative = !spelt.empty() && spelt[0] == '-';
-        const std::string letter = !spelt.empty() && (spelt[0] == '-' || spelt[0] == '+') ? spelt.substr(1) : spelt;
-        if (letter != "x" && letter != "y" && letter != "z")
-            fail(node, key, "expected an axis: +x, -x, +y, -y, +z or -z");
-        Eigen::Vector3d unit = Eigen::Vector3d::Zero();
-        unit[letter[0] - 'x'] = negative ? -1.0 : 1.0;
-        return unit;
-    }
-
-    YAML::Node required(const YAML::Node& node, const std::string& name, const std::string& key) {
-        const YAML::Node value = node[name];
-        if (!value) fail(node, key + "/" + name, "required key is missing");
-        return value;
-    }
-
-    void only_keys(const YAML::Node& node, const std::string& key, std::initializer_list<const char*> known) {
-        if (!node.IsMap()) fail(node, key, "expected a map");
-        for (const auto& entry : node) {
-            const std::string name = entry.first.Scalar();
-            if (std::none_of(known.begin(), known.end(), [&](const char* k) { return name == k; })) {
-                std::string list;
-                for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-                fail(entry.first, key + "/" + name, "unknown key (expected " + list + ")");
-            }
-        }
-    }
-
-    std::string text(const YAML::Node& node, const std::string& name, const std::string& key, bool required) {
-        const YAML::Node value = node[name];
-        if (!value) {
-            if (required) fail(node, key + "/" + name, "required key is missing");
-            return "";
-        }
-        if (!value.IsScalar()) fail(value, key + "/" + name, "expected text");
-        return value.Scalar();
-    }
-
-    [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& message) {
-        throw InputError({{Severity::error, config::location_of(node, file_), key, message}});
-    }
-
-    const std::filesystem::path& file_;
-};
+    conventions.finish("a name for each format");
+    top.finish("method_types, gripper_types, formats");
+    config::throw_in_file_order(diagnostics);
+}
 
 }  // namespace
 
 Registry Registry::load(const std::filesystem::path& file) {
     Registry registry;
-    RegistryReader(file).read(registry.methods_, registry.grippers_, registry.formats_);
+    read_registry(file, registry.methods_, registry.grippers_, registry.formats_);
     return registry;
 }
 

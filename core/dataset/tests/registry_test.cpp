@@ -129,6 +129,36 @@ TEST(Registry, ErrorsNameFileLineAndKey) {
     }
 }
 
+// The registry is read by the reader every configuration file kind shares (config::Section): a misspelt key is
+// refused, not ignored (a `dof_joint:` left a gripper type without joints), a list used as a key is refused in the
+// same words, and every error of the file is said at once.
+TEST(Registry, IsReadAsStrictlyAsEveryOtherConfigurationFile) {
+    harness::TemporaryFolder folder;
+    const auto file = folder.path() / "mine.yaml";
+    const auto refusals = [&](const std::string& text) {
+        std::ofstream(file) << text;
+        std::vector<std::string> said;
+        try {
+            Registry::load(file);
+        } catch (const InputError& e) {
+            for (const Diagnostic& d : e.diagnostics())
+                said.push_back(d.key + " @" + std::to_string(d.location.line) + ": " + d.message);
+        }
+        return said;
+    };
+    EXPECT_EQ(refusals("gripper_types:\n  7:\n    name: jaws\n    dof_joint: [finger_joint]\n"),
+              std::vector<std::string>{"gripper_types/7/dof_joint @4: unknown key (known keys: name, description, "
+                                       "parameters, extra_parameters, dof_joints, tcp)"});
+    EXPECT_EQ(refusals("method_types:\n  0: {name: manual, descripton: by hand}\n"),
+              std::vector<std::string>{"method_types/0/descripton @2: unknown key (known keys: name, description)"});
+    EXPECT_EQ(refusals("formats:\n  ? [a]\n  : {posed_by: gripper_base}\n").at(0),
+              "formats @2: expected a key's name, not a list or mapping as a key");
+    EXPECT_EQ(
+        refusals("gripper_types:\n  7: {description: no name}\n  8: {name: jaws, tcp: {approach: +w}}\n"),
+        (std::vector<std::string>{"gripper_types/7/name @2: required key is missing",
+                                  "gripper_types/8/tcp/approach @3: expected an axis: +x, -x, +y, -y, +z or -z"}));
+}
+
 TEST(Registry, SaysWhereEachGripperTypesTcpLiesAndHowEachFormatPosesAGripper) {
     const Registry registry = shipped();
     const TcpFrame& jaw = registry.gripper(1)->tcp;
@@ -178,8 +208,9 @@ TEST(Registry, ABadAxisTcpOrConventionIsRefusedAtItsKey) {
               "formats/mine/closing @2: required key is missing");
     EXPECT_EQ(refusal("formats:\n  mine: {posed_by: gripper_base, length_unit_m: 0}\n"),
               "formats/mine/length_unit_m @2: expected a positive number of metres (0.001 for millimetres)");
-    EXPECT_EQ(refusal("formats:\n  mine: {posed_by: gripper_base, units: mm}\n"),
-              "formats/mine/units @2: unknown key (expected posed_by, approach, closing, length_unit_m, description)");
+    EXPECT_EQ(
+        refusal("formats:\n  mine: {posed_by: gripper_base, units: mm}\n"),
+        "formats/mine/units @2: unknown key (known keys: description, posed_by, approach, closing, length_unit_m)");
 }
 
 }  // namespace

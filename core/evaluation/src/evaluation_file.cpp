@@ -40,7 +40,7 @@ EvaluationFile read_evaluation_file(const fs::path& file, const std::vector<fs::
         throw InputError(
             {{Severity::error, config::location_of(root, file), "", "expected a map (datasets, object, ...)"}});
     }
-    Section top(root, "", file, diagnostics, "evaluation");
+    Section top(root, "", file, diagnostics);
 
     const YAML::Node datasets = top.take("datasets");
     const YAML::Node job = top.take("synthesis");

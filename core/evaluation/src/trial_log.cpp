@@ -76,7 +76,7 @@ TrialLog read_trial_log(const fs::path& file) {
     std::vector<Diagnostic> diagnostics;
     TrialLog log;
     log.file = file;
-    Section top(root, "", file, diagnostics, "trial-log");
+    Section top(root, "", file, diagnostics);
     const YAML::Node format = top.take("format");
     if (!format || !format.IsScalar() || format.Scalar() != trial_log_format) {
         top.error(format, "format", std::string("expected ") + trial_log_format);
@@ -96,7 +96,7 @@ TrialLog read_trial_log(const fs::path& file) {
                 top.error(trials[i], key, "expected a trial {candidate, outcome, reached, ...}");
                 continue;
             }
-            Section entry(trials[i], key + "/", file, diagnostics, "trial-log");
+            Section entry(trials[i], key + "/", file, diagnostics);
             log.trials.push_back(read_trial(entry, trials[i]));
         }
     }

@@ -112,9 +112,8 @@ TEST_F(EvaluationFileTest, MistakesAreNamedWithTheirLineAndKey) {
           file + ":5:11: error: friction: expected a friction coefficient from 0.001 to 10, or [low, high]",
           file + ":6:9: error: stages: expected the first stages of [prediction, reaching, holding, handling]",
           file + ":7:19: error: holding/hold_s: expected a finite number, not .nan",
-          file + ":7:25: error: holding/slip: is not an evaluation key here (lift_m, hold_s, max_slip_mm)",
-          file + ":8:10: error: support: expected table or none",
-          file + ":9:1: error: seeds: is not an evaluation key here"}) {
+          file + ":7:25: error: holding/slip: unknown key (known keys: lift_m, hold_s, max_slip_mm)",
+          file + ":8:10: error: support: expected table or none", file + ":9:1: error: seeds: unknown key"}) {
         EXPECT_NE(text.find(expected), std::string::npos) << "expected: " << expected << "\nin:\n" << text;
     }
     EXPECT_LT(text.find(":4:9:"), text.find(":9:1:")) << "in the file's order";
@@ -152,7 +151,7 @@ TEST_F(EvaluationFileTest, MissingFilesAndSectionsAreNamed) {
     const std::string text = refusal("datasets: [nowhere.yaml]\nobject: {mesh: none.stl}\n");
     EXPECT_NE(text.find(":1:12: error: datasets/0: no such file: "), std::string::npos) << text;
     EXPECT_NE(text.find(":2:16: error: object/mesh: no such file: "), std::string::npos) << text;
-    EXPECT_NE(text.find("error: gripper: is required"), std::string::npos) << text;
+    EXPECT_NE(text.find("error: gripper: required key is missing"), std::string::npos) << text;
     EXPECT_NE(refusal("datasets: []\n").find("datasets: expected a list of dataset files"), std::string::npos);
     EXPECT_NE(refusal("[1, 2]\n").find("expected a map"), std::string::npos);
     // A device, a folder and a FIFO are there, and said to be what they are rather than missing.

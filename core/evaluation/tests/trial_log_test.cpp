@@ -72,8 +72,8 @@ TEST_F(TrialLogTest, MistakesAreNamedWithTheirLineAndKey) {
           file + ":4:65: error: trials/1/reached: DROPPED_ON_HOLD fails in holding, after the phase reached",
           file + ":5:17: error: trials/2/candidate: expected a candidate's key (candidate_<id>)",
           file + ":6:76: error: trials/3/slip_mm: must be at least 0 mm",
-          file + ":6:80: error: trials/3/speed: is not a trial-log key here",
-          file + ":7:1: error: robot: is not a trial-log key here (format, dataset, trials)"}) {
+          file + ":6:80: error: trials/3/speed: unknown key",
+          file + ":7:1: error: robot: unknown key (known keys: format, dataset, trials)"}) {
         EXPECT_NE(text.find(expected), std::string::npos) << "expected: " << expected << "\nin:\n" << text;
     }
     EXPECT_LT(text.find(":1:9:"), text.find(":7:1:")) << "in the file's order";

@@ -3,6 +3,7 @@
 #include <grasp/util/atomic_file.hpp>
 
 #include <grasp/config/plugin_config.hpp>
+#include <grasp/config/section.hpp>
 #include <grasp/config/yaml_file.hpp>
 #include <grasp/dataset/io.hpp>
 #include <grasp/plugins/candidate_views.hpp>
@@ -28,80 +29,50 @@ public:
         const YAML::Node root = config::load_yaml_file(file_);
         Pipeline pipeline;
         pipeline.file = file_;
-        if (!root.IsMap()) {
-            error(root, "", "a pipeline file is a map with a 'pipeline' entry");
+        config::Section top(root, "", file_, diagnostics_);
+        if (!top.valid()) {
+            top.error(root, "", "a pipeline file is a map with a 'pipeline' entry");
             throw InputError(diagnostics_);
         }
-        const std::set<std::string> known{"output_file_path",    "output_log_path", "apm_mode",
-                                          "ros_verbosity_level", "log_level",       "pipeline"};
-        for (const auto& entry : root) {
-            if (!known.count(entry.first.Scalar())) {
-                error(entry.first, entry.first.Scalar(),
-                      "unknown key (known keys: apm_mode, output_file_path, "
-                      "output_log_path, pipeline, ros_verbosity_level)");
-            }
-        }
         const fs::path folder = file_.parent_path();
-        const std::string output = text(root, "output_file_path");
+        const YAML::Node output_node = top.node()["output_file_path"];
+        const YAML::Node log_node = top.node()["output_log_path"];
+        const std::string output = top.text("output_file_path");
         pipeline.output_file =
             output.empty() ? folder / (file_.stem().string() + ".output.yaml") : resolve(folder, output);
-        if (const std::string log = text(root, "output_log_path"); !log.empty())
-            pipeline.log_file = resolve(folder, log);
+        if (const std::string log = top.text("output_log_path"); !log.empty()) pipeline.log_file = resolve(folder, log);
         // Outputs must not overwrite the configuration they come from, or each other.
         const char* overwrites = "is the pipeline file itself: writing it would overwrite this configuration";
-        if (is_same_file(pipeline.output_file, file_)) error(root["output_file_path"], "output_file_path", overwrites);
+        if (is_same_file(pipeline.output_file, file_)) top.error(output_node, "output_file_path", overwrites);
         if (pipeline.log_file && is_same_file(*pipeline.log_file, file_)) {
-            error(root["output_log_path"], "output_log_path", overwrites);
+            top.error(log_node, "output_log_path", overwrites);
         } else if (pipeline.log_file && is_same_file(*pipeline.log_file, pipeline.output_file)) {
-            error(root["output_log_path"], "output_log_path", "is the output dataset (output_file_path) too");
+            top.error(log_node, "output_log_path", "is the output dataset (output_file_path) too");
         }
-        pipeline.append = flag(root, "apm_mode");
-        read_level(root, pipeline);
-        read_steps(root, pipeline);
-        if (has_errors(diagnostics_)) throw InputError(diagnostics_);
+        pipeline.append = top.flag("apm_mode", false);
+        for (const char* key : {"ros_verbosity_level", "log_level"}) {
+            const std::string level = top.text(key);
+            if (level.empty()) continue;
+            try {
+                pipeline.log_level = parse_log_level(level);
+            } catch (const std::invalid_argument& e) {
+                top.error(top.node()[key], key, e.what());
+            }
+        }
+        read_steps(top.take("pipeline"), root, pipeline);
+        top.finish("apm_mode, output_file_path, output_log_path, pipeline, ros_verbosity_level, log_level");
+        config::throw_in_file_order(diagnostics_);
         return pipeline;
     }
 
 private:
+    // What a pipeline writes: beside the file when relative.
     static fs::path resolve(const fs::path& folder, const std::string& path) {
         const fs::path given(path);
         return given.is_absolute() ? given : (folder / given).lexically_normal();
     }
 
-    std::string text(const YAML::Node& root, const std::string& key) {
-        const YAML::Node node = root[key];
-        if (!node || node.IsNull()) return "";
-        if (!node.IsScalar()) {
-            error(node, key, "expected a path");
-            return "";
-        }
-        return node.Scalar();
-    }
-
-    bool flag(const YAML::Node& root, const std::string& key) {
-        const YAML::Node node = root[key];
-        if (!node || node.IsNull()) return false;
-        const std::string value = node.IsScalar() ? node.Scalar() : "";
-        if (value == "true" || value == "True") return true;
-        if (value == "false" || value == "False") return false;
-        error(node, key, "expected true or false");
-        return false;
-    }
-
-    void read_level(const YAML::Node& root, Pipeline& pipeline) {
-        for (const char* key : {"ros_verbosity_level", "log_level"}) {
-            const YAML::Node node = root[key];
-            if (!node || node.IsNull()) continue;
-            try {
-                pipeline.log_level = parse_log_level(node.IsScalar() ? node.Scalar() : "");
-            } catch (const std::invalid_argument& e) {
-                error(node, key, e.what());
-            }
-        }
-    }
-
-    void read_steps(const YAML::Node& root, Pipeline& pipeline) {
-        const YAML::Node steps = root["pipeline"];
+    void read_steps(const YAML::Node& steps, const YAML::Node& root, Pipeline& pipeline) {
         if (!steps || !steps.IsMap() || steps.size() == 0) {
             error(steps ? steps : root, "pipeline", "expected a map of <order>_<METHOD> steps");
             return;

@@ -45,7 +45,7 @@ public:
             throw InputError(
                 {{Severity::error, config::location_of(root, file_), "", "expected a map (plugin, mesh, ...)"}});
         }
-        config::Section top(root, "", file_, diagnostics_, "synthesis");
+        config::Section top(root, "", file_, diagnostics_);
         read_plugin(top, job);
         job.mesh = top.path("mesh", true);
         job.mesh_scale = top.number("mesh_scale", 1.0, min_mesh_scale, max_mesh_scale,

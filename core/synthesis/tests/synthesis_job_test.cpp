@@ -27,14 +27,14 @@ TEST_F(SynthesisJobTest, EveryErrorNamesItsLineAndKeyInTheFilesOrder) {
     const std::string said =
         refusal("colour: red\nplugin: [antipodal]\nmax_candidates: 0\nmesh_scale: 0\noutput: {}\n");
     const auto at = [&](const std::string& text) { return said.find(text); };
-    ASSERT_NE(at(":1:1: error: colour: is not a synthesis key here (plugin, config,"), std::string::npos) << said;
+    ASSERT_NE(at(":1:1: error: colour: unknown key (known keys: plugin, config,"), std::string::npos) << said;
     ASSERT_NE(at(":2:9: error: plugin: expected the name of a synthesis plugin"), std::string::npos) << said;
     ASSERT_NE(at(":3:17: error: max_candidates: must be from 1 to 10000000"), std::string::npos) << said;
     ASSERT_NE(at(":4:13: error: mesh_scale: must be from 0.000001 to 1000"), std::string::npos) << said;
     ASSERT_NE(at(":5:9: error: output: expected text, not a list or mapping"), std::string::npos) << said;
     EXPECT_LT(at(":1:1: error"), at(":2:9: error"));
     EXPECT_LT(at(":3:17: error"), at(":4:13: error"));
-    EXPECT_NE(at("error: mesh: is required"), std::string::npos) << said;
+    EXPECT_NE(at("error: mesh: required key is missing"), std::string::npos) << said;
 }
 
 // One policy for relative paths in every configuration file: beside the file, then among the shipped configs.
