@@ -31,9 +31,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-// Far beyond any cell: a pose of 1e308 m was accepted and journaled.
-constexpr double max_manual_reach_m = 10.0;
-
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 }  // namespace
@@ -313,91 +310,31 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
         respond(answered ? std::move(*answered) : api_error(404, "no such endpoint: " + call.path + " (docs/api.md)"));
     }
 
-    // An unsigned integer member in [0, maximum], or a 400 naming it.
-    static std::optional<unsigned> small_number(const json& body, const char* key, unsigned maximum,
-                                                const Responder& respond) {
-        static const json absent;
-        const auto found = body.find(key);  // a reference, never a copy (a deep member cost the stack)
-        const json& value = found != body.end() ? *found : absent;
-        if (!value.is_number_integer() || value.get<long long>() < 0 || value.get<long long>() > maximum) {
-            respond(api_error(400, "expected an integer in 0.." + std::to_string(maximum), key));
-            return std::nullopt;
-        }
-        return value.get<unsigned>();
-    }
-
     void test_tool(const ApiCall& call, const Responder& respond) {
-        const json& body = call.body;
-        require_known_members(body, {"led", "relays"});
-        const auto led = small_number(body, "led", 7, respond);
-        if (!led) return;
-        const auto relays = small_number(body, "relays", 3, respond);
-        if (!relays) return;
+        const ToolTestRequest request = decode_tool_test_request(call.body);
         try {
-            session.test_tool_outputs(static_cast<uint8_t>(*led), static_cast<uint8_t>(*relays));
-            respond({200, {{"led", *led}, {"relays", *relays}}});
+            session.test_tool_outputs(request.led, request.relays);
+            respond({200, {{"led", request.led}, {"relays", request.relays}}});
         } catch (const ToolNotReady& e) {
             respond(api_error(409, e.what()));
         }
     }
 
     void configure_tool(const ApiCall& call, const Responder& respond) {
-        const json& body = call.body;
-        handler_protocol::Configuration timings;
-        const auto& names = handler_protocol::configuration_field_names;
-        require_known_members(body, {std::begin(names), std::end(names)});
-        for (std::size_t i = 0; i < std::size(names); ++i) {
-            const handler_protocol::ConfigurationField& f = handler_protocol::configuration_fields[i];
-            if (!body.contains(names[i])) continue;
-            const auto value = small_number(body, names[i], f.max_ms, respond);
-            if (!value) return;
-            if (*value != 0 && *value < f.min_ms) {
-                return respond(api_error(400,
-                                         "expected 0 (keep) or " + std::to_string(f.min_ms) + ".." +
-                                             std::to_string(f.max_ms) + " (docs/protocol/handler-tool.md §6)",
-                                         names[i]));
-            }
-            timings.*(f.field) = static_cast<uint16_t>(*value);
-        }
+        const handler_protocol::Configuration timings = decode_tool_configuration(call.body);
         try {
             session.configure_tool(timings);
-            respond({200, {{"sent", body}}});
+            respond({200, {{"sent", call.body}}});
         } catch (const ToolNotReady& e) {
             respond(api_error(409, e.what()));
         }
     }
 
     void add_manual_grasp(const ApiCall& call, const Responder& respond) {
-        const json& body = call.body;
-        require_known_members(body, {"pose", "dofs"});
-        if (!body.contains("pose"))
-            return respond(api_error(400, "missing: the candidate's pose in the object", "pose"));
-        geometry::Pose pose;
+        ManualGraspRequest request = decode_manual_grasp_request(call.body);
         try {
-            pose = geometry::pose_from_json(body["pose"], "pose");
-        } catch (const geometry::PoseError& e) {
-            return respond(api_error(400, e.what(), e.key()));
-        }
-        if (!(pose.position.norm() <= max_manual_reach_m)) {
-            return respond(api_error(400,
-                                     "a grasp placed by hand lies within " + std::to_string(int(max_manual_reach_m)) +
-                                         " m of the object's frame",
-                                     "pose/position"));
-        }
-        std::vector<double> dofs = config.tool.dofs;
-        if (body.contains("dofs")) {
-            const json& given = body["dofs"];
-            if (!given.is_array()) return respond(api_error(400, "expected a list of numbers", "dofs"));
-            dofs.clear();
-            for (const json& value : given) {
-                if (!value.is_number() || !std::isfinite(value.get<double>())) {
-                    return respond(api_error(400, "expected finite numbers", "dofs"));
-                }
-                dofs.push_back(value.get<double>());
-            }
-        }
-        try {
-            const teaching::TaughtGrasp& stored = session.add_manual_grasp(pose, std::move(dofs));
+            const teaching::TaughtGrasp& stored =
+                session.add_manual_grasp(request.pose, request.dofs ? std::move(*request.dofs) : config.tool.dofs);
             respond({200, {{"added", stored.sequence}, {"grasps", session.grasps().size()}}});
         } catch (const std::invalid_argument& e) {
             respond(api_error(400, e.what(), "dofs"));

@@ -4,6 +4,8 @@
 #include <grasp/util/diagnostic.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <iterator>
 
 namespace grasp::daemon {
 
@@ -13,6 +15,17 @@ namespace {
 
 [[noreturn]] void refuse(const std::string& field, const std::string& problem) {
     throw InputError({{Severity::error, {}, field, problem}});
+}
+
+// An unsigned integer member in [0, maximum].
+unsigned small_number(const json& body, const char* key, unsigned maximum) {
+    static const json absent;
+    const auto found = body.find(key);  // a reference, never a copy (a deep member cost the stack)
+    const json& value = found != body.end() ? *found : absent;
+    if (!value.is_number_integer() || value.get<long long>() < 0 || value.get<long long>() > maximum) {
+        refuse(key, "expected an integer in 0.." + std::to_string(maximum));
+    }
+    return value.get<unsigned>();
 }
 
 std::string required_string(const json& body, const std::string& object_key, const char* field) {
@@ -106,6 +119,52 @@ SelectRequest decode_select_request(const json& body, const std::vector<std::str
 DatasetRequest decode_dataset_request(const json& body) {
     if (!body.is_object()) refuse("", "the body must be a JSON object (docs/api.md)");
     return {required_string(body, "", "name"), required_string(body, "", "file")};
+}
+
+ToolTestRequest decode_tool_test_request(const json& body) {
+    require_known_members(body, {"led", "relays"});
+    ToolTestRequest decoded;
+    decoded.led = static_cast<uint8_t>(small_number(body, "led", 7));
+    decoded.relays = static_cast<uint8_t>(small_number(body, "relays", 3));
+    return decoded;
+}
+
+handler_protocol::Configuration decode_tool_configuration(const json& body) {
+    const auto& names = handler_protocol::configuration_field_names;
+    require_known_members(body, {std::begin(names), std::end(names)});
+    handler_protocol::Configuration timings;
+    for (std::size_t i = 0; i < std::size(names); ++i) {
+        const handler_protocol::ConfigurationField& f = handler_protocol::configuration_fields[i];
+        if (!body.contains(names[i])) continue;
+        const unsigned value = small_number(body, names[i], f.max_ms);
+        if (value != 0 && value < f.min_ms) {
+            refuse(names[i], "expected 0 (keep) or " + std::to_string(f.min_ms) + ".." + std::to_string(f.max_ms) +
+                                 " (docs/protocol/handler-tool.md §6)");
+        }
+        timings.*(f.field) = static_cast<uint16_t>(value);
+    }
+    return timings;
+}
+
+ManualGraspRequest decode_manual_grasp_request(const json& body) {
+    require_known_members(body, {"pose", "dofs"});
+    if (!body.contains("pose")) refuse("pose", "missing: the candidate's pose in the object");
+    ManualGraspRequest decoded;
+    decoded.pose = required_pose(body, "pose", "pose");
+    if (!(decoded.pose.position.norm() <= max_manual_reach_m)) {
+        refuse("pose/position", "a grasp placed by hand lies within " + std::to_string(int(max_manual_reach_m)) +
+                                    " m of the object's frame");
+    }
+    if (body.contains("dofs")) {
+        const json& given = body["dofs"];
+        if (!given.is_array()) refuse("dofs", "expected a list of numbers");
+        decoded.dofs.emplace();
+        for (const json& value : given) {
+            if (!value.is_number() || !std::isfinite(value.get<double>())) refuse("dofs", "expected finite numbers");
+            decoded.dofs->push_back(value.get<double>());
+        }
+    }
+    return decoded;
 }
 
 }  // namespace grasp::daemon

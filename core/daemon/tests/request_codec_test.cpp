@@ -118,4 +118,68 @@ TEST(DatasetRequest, NeedsANameAndAFile) {
     EXPECT_EQ(field_refused(json::array()), ": the body must be a JSON object (docs/api.md)");
 }
 
+// The field a decoder refuses and its message, or "accepted".
+template <class Decode>
+std::string field_refused_by(Decode decode, const json& body) {
+    try {
+        decode(body);
+    } catch (const InputError& e) {
+        return e.diagnostics().front().key + ": " + e.diagnostics().front().message;
+    }
+    return "accepted";
+}
+
+TEST(ToolTestRequest, TakesTheLedAndRelayBitsInTheirRanges) {
+    const auto decoded = grasp::daemon::decode_tool_test_request(json{{"led", 5}, {"relays", 2}});
+    EXPECT_EQ(decoded.led, 5);
+    EXPECT_EQ(decoded.relays, 2);
+    const auto refused = [](const json& body) {
+        return field_refused_by(grasp::daemon::decode_tool_test_request, body);
+    };
+    EXPECT_EQ(refused(json{{"led", 8}, {"relays", 0}}), "led: expected an integer in 0..7");
+    EXPECT_EQ(refused(json{{"led", 1}}), "relays: expected an integer in 0..3");
+    EXPECT_EQ(refused(json{{"led", 1.5}, {"relays", 0}}), "led: expected an integer in 0..7");
+    EXPECT_EQ(refused(json{{"led", 1}, {"relays", 0}, {"buzzer", 1}}), "buzzer: unknown member (known: led, relays)");
+}
+
+TEST(ToolConfiguration, KeepsWhatIsLeftOutAndRefusesTimingsBelowTheirMinimum) {
+    const auto& names = handler_protocol::configuration_field_names;
+    const auto& fields = handler_protocol::configuration_fields;
+    const handler_protocol::Configuration decoded =
+        grasp::daemon::decode_tool_configuration(json{{names[0], fields[0].min_ms}});
+    EXPECT_EQ(decoded.*(fields[0].field), fields[0].min_ms);
+    for (std::size_t i = 1; i < std::size(names); ++i) EXPECT_EQ(decoded.*(fields[i].field), 0) << names[i];
+    const auto refused = [](const json& body) {
+        return field_refused_by(grasp::daemon::decode_tool_configuration, body);
+    };
+    if (fields[0].min_ms > 1) {
+        EXPECT_EQ(refused(json{{names[0], 1}}).substr(0, std::string(names[0]).size() + 20),
+                  std::string(names[0]) + ": expected 0 (keep) ");
+    }
+    EXPECT_EQ(refused(json{{names[0], fields[0].max_ms + 1}}),
+              std::string(names[0]) + ": expected an integer in 0.." + std::to_string(fields[0].max_ms));
+    EXPECT_EQ(refused(json{{"hold", 10}}).substr(0, 21), "hold: unknown member ");
+}
+
+TEST(ManualGraspRequest, NeedsAPoseWithinReachAndFiniteDofs) {
+    const auto decoded = grasp::daemon::decode_manual_grasp_request(
+        json{{"pose", json::array({0.1, 0, 0.2, 0, 0, 0, 1})}, {"dofs", json::array({0.4})}});
+    EXPECT_DOUBLE_EQ(decoded.pose.position.z(), 0.2);
+    ASSERT_TRUE(decoded.dofs);
+    EXPECT_EQ(*decoded.dofs, std::vector<double>{0.4});
+    EXPECT_FALSE(grasp::daemon::decode_manual_grasp_request(json{{"pose", json::array({0, 0, 0, 0, 0, 0, 1})}}).dofs)
+        << "no dofs: the tool's";
+    const auto refused = [](const json& body) {
+        return field_refused_by(grasp::daemon::decode_manual_grasp_request, body);
+    };
+    EXPECT_EQ(refused(json::object()), "pose: missing: the candidate's pose in the object");
+    EXPECT_EQ(refused(json{{"pose", json::array({11, 0, 0, 0, 0, 0, 1})}}),
+              "pose/position: a grasp placed by hand lies within 10 m of the object's frame");
+    EXPECT_EQ(refused(json{{"pose", json::array({0, 0, 0, 0, 0, 0, 1})}, {"dofs", 3}}),
+              "dofs: expected a list of numbers");
+    EXPECT_EQ(refused(json{{"pose", json::array({0, 0, 0, 0, 0, 0, 1})}, {"dofs", json::array({"a"})}}),
+              "dofs: expected finite numbers");
+    EXPECT_EQ(refused(json{{"pose", json::array({0, 0, 0, 0, 0, 1})}}).substr(0, 5), "pose:");
+}
+
 }  // namespace

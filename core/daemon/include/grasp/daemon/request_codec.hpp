@@ -1,12 +1,17 @@
 // The API's request bodies (docs/api.md) decoded apart from the daemon, so that every field's handling is
-// unit-tested: POST /select into a selection request, POST /datasets into a dataset to pre-load. Poses are read by
-// geometry::pose_from_json, the one pose reader. Every refusal is an InputError naming the request's field.
+// unit-tested: POST /select, POST /datasets, POST /tool/test, POST /tool/configure and POST /grasps/manual. Poses are
+// read by geometry::pose_from_json, the one pose reader. Every refusal is an InputError naming the request's field.
 #pragma once
 
+#include <grasp/geometry/pose.hpp>
 #include <grasp/selection/selector.hpp>
+
+#include "handler_protocol.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,5 +41,29 @@ struct DatasetRequest {
 
 // POST /datasets: {"name": ..., "file": ...}, both non-empty strings.
 DatasetRequest decode_dataset_request(const nlohmann::json& body);
+
+struct ToolTestRequest {
+    uint8_t led = 0;     // bits: red, green, blue
+    uint8_t relays = 0;  // bits: two-finger, suction
+};
+
+// POST /tool/test: {"led": 0..7, "relays": 0..3}, both required.
+ToolTestRequest decode_tool_test_request(const nlohmann::json& body);
+
+// POST /tool/configure: the handler tool's timings by name (handler_protocol::configuration_field_names), each 0
+// (keep the tool's) or within the field's range; a field left out is 0.
+handler_protocol::Configuration decode_tool_configuration(const nlohmann::json& body);
+
+// How far from the object's frame a grasp placed by hand may lie: far beyond any cell (a pose of 1e308 m was once
+// accepted and journaled).
+constexpr double max_manual_reach_m = 10.0;
+
+struct ManualGraspRequest {
+    geometry::Pose pose;                      // the TCP in the object's frame
+    std::optional<std::vector<double>> dofs;  // the tool's configured DOFs when none are given
+};
+
+// POST /grasps/manual: {"pose": ..., "dofs": [...]}, the pose within max_manual_reach_m, the DOFs finite.
+ManualGraspRequest decode_manual_grasp_request(const nlohmann::json& body);
 
 }  // namespace grasp::daemon
