@@ -34,12 +34,20 @@ public:
 
     void handle(const std::string& method, const std::string& path, const nlohmann::json&,
                 web::Responder respond) override {
-        if (auto answered = endpoints_.answer(method, path, datasets_)) return respond(std::move(*answered));
-        if (path == "/status" && method == "GET") {
+        static const std::vector<web::Endpoint> routes = [] {
+            std::vector<web::Endpoint> table = {{"GET", "/status"}};
+            for (const web::Endpoint& viewer : web::ViewerEndpoints::endpoints()) table.push_back(viewer);
+            return table;
+        }();
+        const web::RouteMatch match = web::match_endpoint(routes, method, path);
+        if (match.index == std::size_t{0}) {
             nlohmann::json names = nlohmann::json::array();
             for (const auto& [name, dataset] : datasets_) names.push_back(name);
             return respond({200, {{"mode", "view"}, {"datasets", names}}});
         }
+        if (match.index) return respond(*endpoints_.answer(method, path, datasets_));
+        if (!match.allowed.empty())
+            return respond(web::api_error(405, path + " takes " + match.allowed + ", not " + method));
         respond(web::api_error(404, "grasp view answers only GET /status, /scene and /datasets", "path"));
     }
 

@@ -1,7 +1,7 @@
 # Tests that run the real binaries (grasp, the probe helper) on real plugin libraries and files.
 add_executable(integration_tests cli_test.cpp conformance_test.cpp convert_test.cpp install_test.cpp postprocess_test.cpp select_test.cpp
                synth_test.cpp evaluate_test.cpp)
-target_link_libraries(integration_tests PRIVATE grasp_test_support GTest::gtest_main)
+target_link_libraries(integration_tests PRIVATE grasp_test_support grasp_web GTest::gtest_main)
 target_compile_definitions(integration_tests PRIVATE GRASP_CMAKE_COMMAND="${CMAKE_COMMAND}")
 add_dependencies(integration_tests grasp grasp-plugin-probe broken_plugins grasp_scoring_euclidean grasp_postprocessing_tcp_angle_twin grasp_localisation_static_pose
   grasp_synthesis_surface_sampler grasp_postprocessing_load_candidates

@@ -1,5 +1,7 @@
 // The `grasp` command line: plugin listing and info, dataset validate / format / info, exit codes.
 #include <grasp/dataset/io.hpp>
+#include <grasp/util/child_process.hpp>
+#include <grasp/web/http_client.hpp>
 
 #include "plugin_harness.hpp"
 
@@ -277,6 +279,29 @@ TEST(Cli, UsageErrorsExitWithTwoAndHelpWithZero) {
         EXPECT_EQ(result.exit_code, 0);
         EXPECT_NE(result.standard_output.find("Usage"), std::string::npos);
     }
+}
+
+// grasp view routes by the viewer's own table (web::ViewerEndpoints::endpoints()) and GET /status, as graspd does:
+// a path it serves with another method is a 405 naming GET, anything else a 404.
+TEST(View, ServesTheViewerEndpointsAndRoutesTheRestLikeGraspd) {
+    ChildProcess view(
+        {(harness::build_dir() / "bin" / "grasp").string(), "view",
+         (harness::source_dir() / "examples" / "postprocess" / "support_bracket" / "file_1.yaml").string()});
+    const std::optional<std::string> line = view.wait_for_line("grasp view: ", std::chrono::seconds(20));
+    ASSERT_TRUE(line) << "no URL printed";
+    const std::size_t colon = line->find("127.0.0.1:");
+    ASSERT_NE(colon, std::string::npos) << *line;
+    const auto port = static_cast<unsigned short>(std::stoi(line->substr(colon + 10)));
+    const web::HttpReply status = web::http_call(port, "GET", "/status");
+    EXPECT_EQ(status.status, 200u);
+    EXPECT_EQ(status.body["datasets"], json::array({"file_1"}));
+    EXPECT_EQ(web::http_call(port, "GET", "/datasets/file_1").body["candidates"].size(), 14u);
+    const web::HttpReply posted = web::http_call(port, "POST", "/scene", "{}");
+    EXPECT_EQ(posted.status, 405u);
+    EXPECT_EQ(posted.body["error"], "/scene takes GET, not POST") << posted.body.dump();
+    EXPECT_EQ(web::http_call(port, "GET", "/select").status, 404u);
+    EXPECT_EQ(web::http_call(port, "GET", "/datasets/file_1/more").status, 404u);
+    view.stop();
 }
 
 }  // namespace

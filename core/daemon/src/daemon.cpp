@@ -242,8 +242,7 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
         const json& body;
     };
     struct Route {
-        const char* method;
-        const char* pattern;  // web/routes.hpp
+        web::Endpoint endpoint;  // web/routes.hpp
         void (Impl::*answer)(const ApiCall&, const Responder&);
     };
     // Every endpoint graspd answers, in docs/api.md's order (a test holds the two equal); the event stream is the
@@ -252,14 +251,11 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
 
     void handle(const std::string& method, const std::string& path, const json& body, Responder respond) override {
         try {
-            std::string allowed;
-            for (const Route& route : routes()) {
-                const std::optional<std::string> placeholder = match_route(route.pattern, path);
-                if (!placeholder) continue;
-                if (method == route.method) return (this->*route.answer)({method, path, *placeholder, body}, respond);
-                allowed += (allowed.empty() ? "" : " or ") + std::string(route.method);
-            }
-            if (!allowed.empty()) return respond(api_error(405, path + " takes " + allowed + ", not " + method));
+            const web::RouteMatch match = web::match_endpoint(routes(), method, path);
+            if (match.index)
+                return (this->*routes()[*match.index].answer)({method, path, match.placeholder, body}, respond);
+            if (!match.allowed.empty())
+                return respond(api_error(405, path + " takes " + match.allowed + ", not " + method));
             respond(api_error(404, "no such endpoint: " + path + " (docs/api.md)"));
         } catch (const InputError& e) {
             const auto& d = e.diagnostics();
@@ -426,36 +422,34 @@ struct Daemon::Impl final : ApiHandler, ToolPort {
 };
 
 const std::vector<Daemon::Impl::Route>& Daemon::Impl::routes() {
-    static const std::vector<Route> table = {
-        {"GET", "/status", &Impl::answer_status},
-        {"GET", "/events", &Impl::answer_events},
-        {"POST", "/session/stop", &Impl::stop_session},
-        {"POST", "/session/start", &Impl::start_session},
-        {"GET", "/grasps", &Impl::answer_grasps},
-        {"POST", "/grasps/delete-last", &Impl::undo_grasp},
-        {"POST", "/export", &Impl::export_grasps},
-        {"POST", "/grasps/manual", &Impl::add_manual_grasp},
-        {"POST", "/tool/test", &Impl::test_tool},
-        {"POST", "/tool/configure", &Impl::configure_tool},
-        {"GET", "/localisation", &Impl::describe_localisation},
-        {"PUT", "/localisation/ROLE", &Impl::save_localisation},
-        {"GET", "/scene", &Impl::answer_viewer},
-        {"GET", "/scene/object_model", &Impl::answer_viewer},
-        {"GET", "/scene/robot", &Impl::answer_viewer},
-        {"GET", "/scene/gripper_urdf", &Impl::answer_viewer},
-        {"GET", "/scene/gripper_package/PATH", &Impl::answer_viewer},
-        {"GET", "/datasets", &Impl::answer_viewer},
-        {"GET", "/datasets/NAME", &Impl::answer_viewer},
-        {"POST", "/datasets", &Impl::preload},
-        {"POST", "/select", &Impl::select},
-    };
+    static const std::vector<Route> table = [] {
+        std::vector<Route> routes = {
+            {{"GET", "/status"}, &Impl::answer_status},
+            {{"GET", "/events"}, &Impl::answer_events},
+            {{"POST", "/session/stop"}, &Impl::stop_session},
+            {{"POST", "/session/start"}, &Impl::start_session},
+            {{"GET", "/grasps"}, &Impl::answer_grasps},
+            {{"POST", "/grasps/delete-last"}, &Impl::undo_grasp},
+            {{"POST", "/export"}, &Impl::export_grasps},
+            {{"POST", "/grasps/manual"}, &Impl::add_manual_grasp},
+            {{"POST", "/tool/test"}, &Impl::test_tool},
+            {{"POST", "/tool/configure"}, &Impl::configure_tool},
+            {{"GET", "/localisation"}, &Impl::describe_localisation},
+            {{"PUT", "/localisation/ROLE"}, &Impl::save_localisation},
+        };
+        for (const web::Endpoint& viewer : web::ViewerEndpoints::endpoints())
+            routes.push_back({viewer, &Impl::answer_viewer});
+        routes.push_back({{"POST", "/datasets"}, &Impl::preload});
+        routes.push_back({{"POST", "/select"}, &Impl::select});
+        return routes;
+    }();
     return table;
 }
 
 std::vector<std::string> Daemon::endpoints() {
     std::vector<std::string> endpoints;
     for (const Impl::Route& route : Impl::routes()) {
-        endpoints.push_back(std::string(route.method) + " " + route.pattern);
+        endpoints.push_back(std::string(route.endpoint.method) + " " + route.endpoint.pattern);
     }
     return endpoints;
 }

@@ -50,7 +50,14 @@ EvaluationByCandidate load_evaluation_report(const std::filesystem::path& file) 
 
 // A file of the gripper's URDF package, by its path inside it; anything that resolves outside the package (through
 // "..", an absolute path or a link) is a 404, as a file that is not there.
-ApiResponse ViewerEndpoints::package_file(const std::string& relative) const {
+namespace {
+
+ApiResponse no_such(const std::string& what) { return api_error(404, "this scene has no " + what, "path"); }
+
+}  // namespace
+
+ApiResponse ViewerEndpoints::gripper_package(const std::string& relative, const NamedDatasets&) const {
+    if (scene_.gripper_urdf.empty()) return no_such("gripper_package/" + relative);
     std::error_code error;
     const std::filesystem::path root =
         std::filesystem::canonical(scene_.gripper_urdf.parent_path().parent_path(), error);
@@ -81,55 +88,79 @@ ViewerEndpoints::ViewerEndpoints(ViewerScene scene, EvaluationByCandidate evalua
     }
 }
 
+const std::vector<ViewerEndpoints::Route>& ViewerEndpoints::routes() {
+    static const std::vector<Route> table = {
+        {{"GET", "/scene"}, &ViewerEndpoints::scene},
+        {{"GET", "/scene/object_model"}, &ViewerEndpoints::object_model},
+        {{"GET", "/scene/robot"}, &ViewerEndpoints::robot},
+        {{"GET", "/scene/gripper_urdf"}, &ViewerEndpoints::gripper_urdf},
+        {{"GET", "/scene/gripper_package/PATH"}, &ViewerEndpoints::gripper_package},
+        {{"GET", "/datasets"}, &ViewerEndpoints::dataset_list},
+        {{"GET", "/datasets/NAME"}, &ViewerEndpoints::dataset},
+    };
+    return table;
+}
+
+std::vector<Endpoint> ViewerEndpoints::endpoints() {
+    std::vector<Endpoint> out;
+    for (const Route& route : routes()) out.push_back(route.endpoint);
+    return out;
+}
+
 std::optional<ApiResponse> ViewerEndpoints::answer(const std::string& method, const std::string& path,
                                                    const NamedDatasets& datasets) const {
-    const bool scene_path = path == "/scene" || path.rfind("/scene/", 0) == 0;
-    const bool dataset_path = path.rfind("/datasets/", 0) == 0 || (path == "/datasets" && method == "GET");
-    if (!scene_path && !dataset_path) return std::nullopt;
-    if (method != "GET") return api_error(405, path + " takes GET, not " + method);
-    if (path == "/scene") {
-        json body = drawings_;
-        body["object_model"] = nullptr;
-        body["robot"] = nullptr;
-        if (!scene_.object_model.empty()) {
-            body["object_model"] = {{"url", "/scene/object_model"},
-                                    {"format", lower_extension(scene_.object_model)},
-                                    {"scale", scene_.object_scale},
-                                    {"file", scene_.object_model.filename().string()}};
-        }
-        if (!scene_.robot.empty()) {
-            body["robot"] = {{"url", "/scene/robot"}, {"file", scene_.robot.filename().string()}};
-        }
-        body["gripper_urdf"] = nullptr;
-        if (!scene_.gripper_urdf.empty()) {
-            const auto& t = scene_.gripper_urdf_tcp;
-            body["gripper_urdf"] = {
-                {"url", "/scene/gripper_urdf"},
-                {"package_url", "/scene/gripper_package/"},
-                {"file", scene_.gripper_urdf.filename().string()},
-                {"tcp", {{"position", {t[0], t[1], t[2]}}, {"orientation", {t[3], t[4], t[5], t[6]}}}}};
-        }
-        return ApiResponse{200, std::move(body)};
+    const RouteMatch match = match_endpoint(routes(), method, path);
+    if (!match.index) return std::nullopt;
+    return (this->*routes()[*match.index].answer)(match.placeholder, datasets);
+}
+
+ApiResponse ViewerEndpoints::scene(const std::string&, const NamedDatasets&) const {
+    json body = drawings_;
+    body["object_model"] = nullptr;
+    body["robot"] = nullptr;
+    if (!scene_.object_model.empty()) {
+        body["object_model"] = {{"url", "/scene/object_model"},
+                                {"format", lower_extension(scene_.object_model)},
+                                {"scale", scene_.object_scale},
+                                {"file", scene_.object_model.filename().string()}};
     }
-    if (path == "/scene/gripper_urdf" && !scene_.gripper_urdf.empty()) {
-        return file_response(scene_.gripper_urdf, "application/xml");
+    if (!scene_.robot.empty()) body["robot"] = {{"url", "/scene/robot"}, {"file", scene_.robot.filename().string()}};
+    body["gripper_urdf"] = nullptr;
+    if (!scene_.gripper_urdf.empty()) {
+        const auto& t = scene_.gripper_urdf_tcp;
+        body["gripper_urdf"] = {{"url", "/scene/gripper_urdf"},
+                                {"package_url", "/scene/gripper_package/"},
+                                {"file", scene_.gripper_urdf.filename().string()},
+                                {"tcp", {{"position", {t[0], t[1], t[2]}}, {"orientation", {t[3], t[4], t[5], t[6]}}}}};
     }
-    if (path.rfind("/scene/gripper_package/", 0) == 0 && !scene_.gripper_urdf.empty()) {
-        return package_file(path.substr(23));
+    return {200, std::move(body)};
+}
+
+ApiResponse ViewerEndpoints::object_model(const std::string&, const NamedDatasets&) const {
+    if (scene_.object_model.empty()) return no_such("object_model");
+    return file_response(scene_.object_model, "application/octet-stream");
+}
+
+ApiResponse ViewerEndpoints::robot(const std::string&, const NamedDatasets&) const {
+    if (scene_.robot.empty()) return no_such("robot");
+    return file_response(scene_.robot, "application/xml");
+}
+
+ApiResponse ViewerEndpoints::gripper_urdf(const std::string&, const NamedDatasets&) const {
+    if (scene_.gripper_urdf.empty()) return no_such("gripper_urdf");
+    return file_response(scene_.gripper_urdf, "application/xml");
+}
+
+ApiResponse ViewerEndpoints::dataset_list(const std::string&, const NamedDatasets& datasets) const {
+    json list = json::array();
+    for (const auto& [name, dataset] : datasets) {
+        list.push_back({{"name", name}, {"candidates", dataset->candidates().size()}});
     }
-    if (path == "/scene/object_model" && !scene_.object_model.empty()) {
-        return file_response(scene_.object_model, "application/octet-stream");
-    }
-    if (path == "/scene/robot" && !scene_.robot.empty()) return file_response(scene_.robot, "application/xml");
-    if (scene_path) return api_error(404, "this scene has no " + path.substr(7), "path");
-    if (path == "/datasets") {
-        json list = json::array();
-        for (const auto& [name, dataset] : datasets) {
-            list.push_back({{"name", name}, {"candidates", dataset->candidates().size()}});
-        }
-        return ApiResponse{200, {{"datasets", std::move(list)}}};
-    }
-    const std::optional<std::string> decoded = percent_decoded(std::string_view(path).substr(10));
+    return {200, {{"datasets", std::move(list)}}};
+}
+
+ApiResponse ViewerEndpoints::dataset(const std::string& escaped_name, const NamedDatasets& datasets) const {
+    const std::optional<std::string> decoded = percent_decoded(escaped_name);
     if (!decoded) return api_error(400, "a dataset's name has no NUL and no malformed %-escape", "name");
     const std::string& name = *decoded;
     const auto found = datasets.find(name);
@@ -141,7 +172,7 @@ std::optional<ApiResponse> ViewerEndpoints::answer(const std::string& method, co
             entry["evaluation"] = judged->second;
         candidates.push_back(std::move(entry));
     }
-    return ApiResponse{
+    return {
         200,
         {{"name", name}, {"file", found->second->source().filename().string()}, {"candidates", std::move(candidates)}}};
 }

@@ -74,8 +74,8 @@ TEST_F(Viewer, TheSceneNamesTheConfiguredFilesAndServesOnlyThem) {
     EXPECT_EQ(*model->raw_body, "solid part\nendsolid part\n") << "and an answer in flight keeps what it had";
     EXPECT_EQ(model->content_type, "application/octet-stream");
     EXPECT_EQ(viewer.answer("GET", "/scene/robot", datasets)->status, 404u);
-    EXPECT_EQ(viewer.answer("GET", "/scene/../../etc/passwd", datasets)->status, 404u);
-    EXPECT_EQ(viewer.answer("POST", "/scene", datasets)->status, 405u);
+    EXPECT_FALSE(viewer.answer("GET", "/scene/../../etc/passwd", datasets)) << "no endpoint: the host's 404";
+    EXPECT_FALSE(viewer.answer("POST", "/scene", datasets)) << "the host's route table answers 405";
     EXPECT_FALSE(viewer.answer("GET", "/status", datasets)) << "not the viewer's to answer";
     EXPECT_FALSE(viewer.answer("POST", "/datasets", datasets)) << "graspd's pre-load";
 }

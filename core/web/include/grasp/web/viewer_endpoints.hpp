@@ -4,6 +4,7 @@
 #pragma once
 
 #include <grasp/web/http_api.hpp>
+#include <grasp/web/routes.hpp>
 #include <grasp/web/shared_files.hpp>
 #include <grasp/web/viewer_scene.hpp>
 #include <grasp/dataset/candidate.hpp>
@@ -16,6 +17,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace grasp::web {
 
@@ -32,13 +34,29 @@ public:
     // Reads the gripper description now, so that a bad one is an error at start; throws InputError.
     explicit ViewerEndpoints(ViewerScene scene, EvaluationByCandidate evaluation = {});
 
-    // GET /scene, /scene/object_model, /scene/robot, /scene/gripper_urdf, /scene/gripper_package/<path>, /datasets
-    // and /datasets/<name>; nothing for other paths.
+    // What answer() serves, in docs/api.md's order: GET /scene, /scene/object_model, /scene/robot,
+    // /scene/gripper_urdf, /scene/gripper_package/PATH, /datasets and /datasets/NAME.
+    static std::vector<Endpoint> endpoints();
+
+    // The answer to one of endpoints(); nothing for any other method and path (a host routes by its own table, which
+    // holds these, and answers 404 or 405 itself).
     std::optional<ApiResponse> answer(const std::string& method, const std::string& path,
                                       const NamedDatasets& datasets) const;
 
 private:
-    ApiResponse package_file(const std::string& relative) const;
+    struct Route {
+        Endpoint endpoint;
+        ApiResponse (ViewerEndpoints::*answer)(const std::string& placeholder, const NamedDatasets& datasets) const;
+    };
+    static const std::vector<Route>& routes();
+
+    ApiResponse scene(const std::string&, const NamedDatasets&) const;
+    ApiResponse object_model(const std::string&, const NamedDatasets&) const;
+    ApiResponse robot(const std::string&, const NamedDatasets&) const;
+    ApiResponse gripper_urdf(const std::string&, const NamedDatasets&) const;
+    ApiResponse gripper_package(const std::string& relative, const NamedDatasets&) const;
+    ApiResponse dataset_list(const std::string&, const NamedDatasets& datasets) const;
+    ApiResponse dataset(const std::string& escaped_name, const NamedDatasets& datasets) const;
     ApiResponse file_response(const std::filesystem::path& file, const char* content_type) const;
 
     ViewerScene scene_;
