@@ -64,7 +64,7 @@ TEST(Synth, BadJobsNameFileLineAndKey) {
     EXPECT_NE(r.standard_error.find("config/turns"), std::string::npos) << r.standard_error;
     EXPECT_NE(r.standard_error.find(":3:7: error: mesh: no such file"), std::string::npos) << r.standard_error;
     EXPECT_NE(r.standard_error.find(":4:17: error: max_candidates"), std::string::npos) << r.standard_error;
-    EXPECT_NE(r.standard_error.find(":5:1: error: colour: is not a synthesis key"), std::string::npos)
+    EXPECT_NE(r.standard_error.find(":5:1: error: colour: unknown key (known keys: plugin, "), std::string::npos)
         << r.standard_error;
     EXPECT_FALSE(fs::exists(folder.path() / "job.dataset.yaml")) << "nothing is written for a bad job";
 }
