@@ -8,6 +8,6 @@ grasp_add_component(evaluation
 if(GRASP_BUILD_TESTS)
   grasp_add_component_test(evaluation SOURCES tests/trial_test.cpp tests/statistics_test.cpp
                                                tests/evaluation_file_test.cpp tests/trial_log_test.cpp
-                                               tests/evaluation_test.cpp
+                                               tests/evaluation_test.cpp tests/evaluation_steps_test.cpp
                            LINK grasp_test_support)
 endif()

@@ -1,4 +1,5 @@
 #include <grasp/evaluation/evaluation.hpp>
+#include <grasp/evaluation/evaluation_steps.hpp>
 
 #include <grasp/config/gripper_description.hpp>
 #include <grasp/config/yaml_file.hpp>
@@ -179,100 +180,133 @@ std::vector<std::size_t> chosen(const dataset::Dataset& dataset, const Evaluatio
 
 }  // namespace
 
-Report evaluate(const EvaluationFile& e, const physics::Engine& engine, const dataset::Registry& registry,
-                const std::function<bool(std::size_t, std::size_t)>& progress, const std::vector<Selected>* selected) {
+EvaluationPlan plan_evaluation(const EvaluationFile& e, const std::vector<Selected>* selected) {
     if (selected && selected->size() != e.datasets.size()) {
         throw std::logic_error("a selection for each dataset, or none");
     }
     if (e.datasets.empty()) throw std::logic_error("the evaluation's synthesis job has not made its dataset");
+    EvaluationPlan plan;
     const scene::Mesh mesh = scene::read_mesh(e.mesh, e.mesh_scale);
-    Randomisation randomisation = e.randomisation;
+    plan.randomisation = e.randomisation;
     if (!e.mass_given) {
         const double volume = geometry::MeshSurface(mesh.vertices, mesh.triangles).volume();
         if (!(volume > 0.0)) {
             refuse(e.file, "object/mass_kg", "is needed: the mesh is not closed, so it has no volume to weigh");
         }
-        randomisation.mass_low_kg = randomisation.mass_high_kg = 1000.0 * volume;  // water's density
+        plan.randomisation.mass_low_kg = plan.randomisation.mass_high_kg = 1000.0 * volume;  // water's density
     }
-    TrialSetup setup;
     try {
-        setup.object.parts = physics::convex_parts(mesh.vertices, mesh.triangles, e.decomposition);
+        plan.setup.object.parts = physics::convex_parts(mesh.vertices, mesh.triangles, e.decomposition);
     } catch (const std::invalid_argument& error) {
         refuse(e.mesh, "", error.what());
     }
-    setup.gripper = gripper_of(e.gripper);
-    setup.support = e.support;
-    setup.protocol = e.protocol;
-
-    std::vector<dataset::Dataset> datasets;
-    std::vector<std::vector<std::size_t>> orders;
-    std::size_t total = 0;
+    plan.setup.gripper = gripper_of(e.gripper);
+    plan.setup.support = e.support;
+    plan.setup.protocol = e.protocol;
     for (std::size_t d = 0; d < e.datasets.size(); ++d) {
-        datasets.push_back(dataset::load_dataset(e.datasets[d]));
-        if (datasets.back().candidates.empty()) {
+        PlannedDataset planned{e.datasets[d], dataset::load_dataset(e.datasets[d]), {}, std::nullopt};
+        if (planned.dataset.candidates.empty()) {
             refuse(e.datasets[d], "", "holds no candidate (candidate_<id>): there is nothing to judge");
         }
-        orders.push_back(chosen(datasets.back(), e, selected ? &(*selected)[d] : nullptr));
-        total += orders.back().size() * static_cast<std::size_t>(e.trials);
+        if (selected) planned.selection = (*selected)[d];
+        planned.order = chosen(planned.dataset, e, selected ? &(*selected)[d] : nullptr);
+        plan.total_trials += planned.order.size() * static_cast<std::size_t>(e.trials);
+        plan.datasets.push_back(std::move(planned));
     }
+    return plan;
+}
+
+Tally::Tally(Phase last_stage) : stages_(static_cast<std::size_t>(last_stage) + 1) {}
+
+void Tally::add(Outcome outcome, const TrialResult* simulated) {
+    ++by_outcome_[static_cast<std::size_t>(outcome)];
+    ++trials_;
+    if (!simulated) return;
+    if (simulated->hold_slip_mm) hold_slip_mm_.push_back(*simulated->hold_slip_mm);
+    if (simulated->reached == Phase::handling) largest_tug_g_.push_back(simulated->largest_tug_g);
+    if (simulated->time_to_drop_s) time_to_drop_s_.push_back(*simulated->time_to_drop_s);
+}
+
+void Tally::add_candidate(const CandidateReport& candidate) {
+    if (!candidate.epsilon || candidate.trials == 0) return;
+    epsilons_.push_back(*candidate.epsilon);
+    success_rates_.push_back(static_cast<double>(candidate.successes) / candidate.trials);
+}
+
+void Tally::finish(DatasetReport& out) const {
+    for (std::size_t s = 0; s < stages_; ++s) {
+        std::uint64_t passes = 0;
+        for (std::size_t o = 0; o < by_outcome_.size(); ++o) {
+            if (passed(static_cast<Outcome>(o), static_cast<Phase>(s))) passes += by_outcome_[o];
+        }
+        out.rates.push_back({rate_names[s], passes, trials_, wilson_interval(passes, trials_)});
+    }
+    for (std::size_t o = 0; o < by_outcome_.size(); ++o) {
+        if (by_outcome_[o] > 0) out.outcomes[name_of(static_cast<Outcome>(o))] = static_cast<int>(by_outcome_[o]);
+    }
+    out.hold_slip_mm = hold_slip_mm_;
+    out.largest_tug_g = largest_tug_g_;
+    out.time_to_drop_s = time_to_drop_s_;
+    out.epsilon_rank_correlation = spearman(epsilons_, success_rates_);
+}
+
+CandidateReport run_candidate(const EvaluationPlan& plan, const dataset::Candidate& candidate, std::size_t index,
+                              const EvaluationFile& e, const dataset::Registry& registry, const TrialRunner& run,
+                              Tally& tally, const std::function<bool()>& after_trial) {
+    if (!candidate.parent_frame_id.empty()) {
+        throw InputError({{Severity::error, candidate.source.location(), candidate.id + "/parent_frame_id",
+                           "an evaluation takes grasps in the object's frame (parent_frame_id: \"\")"}});
+    }
+    CandidateReport c;
+    c.id = candidate.id;
+    c.epsilon = dataset::extra_number(candidate, "epsilon");
+    c.trials = e.trials;
+    const std::optional<Outcome> refused =
+        predicted_failure(candidate, registry, c.epsilon, plan.setup.gripper, e, plan.randomisation.mass_high_kg);
+    c.predicted = !refused;
+    TrialSetup setup = plan.setup;
+    setup.candidate_in_object = candidate.pose;
+    setup.pre_grasp_opening_m = pre_grasp_opening(candidate, registry, setup.gripper);
+    for (int t = 0; t < e.trials; ++t) {
+        Outcome outcome = refused.value_or(Outcome::success);
+        std::optional<TrialResult> result;
+        if (!refused && e.last_stage > Phase::prediction) {
+            result = run(setup, draw_conditions(plan.randomisation, e.seed, index, static_cast<std::uint64_t>(t)));
+            outcome = result->outcome;
+        }
+        tally.add(outcome, result ? &*result : nullptr);
+        ++c.outcomes[name_of(outcome)];
+        c.successes += outcome == Outcome::success;
+        if (after_trial && !after_trial()) throw Cancelled();
+    }
+    tally.add_candidate(c);
+    return c;
+}
+
+Report evaluate(const EvaluationFile& e, const physics::Engine& engine, const dataset::Registry& registry,
+                const std::function<bool(std::size_t, std::size_t)>& progress, const std::vector<Selected>* selected) {
+    const EvaluationPlan plan = plan_evaluation(e, selected);
+    const TrialRunner simulate = [&engine](const TrialSetup& setup, const Conditions& conditions) {
+        return run_trial(engine, setup, conditions);
+    };
     Report report;
     report.engine = engine.name();
     std::size_t done = 0;
-    if (progress && !progress(0, total)) throw Cancelled();
-    for (std::size_t d = 0; d < datasets.size(); ++d) {
+    if (progress && !progress(0, plan.total_trials)) throw Cancelled();
+    const auto after_trial = [&] { return !progress || progress(++done, plan.total_trials); };
+    for (const PlannedDataset& planned : plan.datasets) {
         DatasetReport out;
-        out.dataset = e.datasets[d];
-        const auto stages = static_cast<std::size_t>(e.last_stage) + 1;
-        std::vector<std::uint64_t> passes(stages, 0);
-        std::uint64_t trials = 0;
-        std::vector<double> epsilons, success_rates;
+        out.dataset = planned.file;
+        out.selection = planned.selection;
+        Tally tally(e.last_stage);
         const auto start = std::chrono::steady_clock::now();
-        if (selected) out.selection = (*selected)[d];
-        const std::vector<dataset::Candidate>& candidates = datasets[d].candidates;
-        for (const std::size_t i : orders[d]) {
-            const dataset::Candidate& candidate = candidates[i];
-            if (!candidate.parent_frame_id.empty()) {
-                throw InputError({{Severity::error, candidate.source.location(), candidate.id + "/parent_frame_id",
-                                   "an evaluation takes grasps in the object's frame (parent_frame_id: \"\")"}});
-            }
-            CandidateReport c;
-            c.id = candidate.id;
-            c.epsilon = dataset::extra_number(candidate, "epsilon");
-            c.trials = e.trials;
-            const std::optional<Outcome> refused =
-                predicted_failure(candidate, registry, c.epsilon, setup.gripper, e, randomisation.mass_high_kg);
-            c.predicted = !refused;
-            setup.candidate_in_object = candidate.pose;
-            setup.pre_grasp_opening_m = pre_grasp_opening(candidate, registry, setup.gripper);
-            for (int t = 0; t < e.trials; ++t) {
-                Outcome outcome = refused.value_or(Outcome::success);
-                if (!refused && e.last_stage > Phase::prediction) {
-                    const TrialResult result = run_trial(
-                        engine, setup, draw_conditions(randomisation, e.seed, i, static_cast<std::uint64_t>(t)));
-                    outcome = result.outcome;
-                    if (result.hold_slip_mm) out.hold_slip_mm.push_back(*result.hold_slip_mm);
-                    if (result.reached == Phase::handling) out.largest_tug_g.push_back(result.largest_tug_g);
-                    if (result.time_to_drop_s) out.time_to_drop_s.push_back(*result.time_to_drop_s);
-                }
-                ++trials;
-                if (progress && !progress(++done, total)) throw Cancelled();
-                ++c.outcomes[name_of(outcome)];
-                ++out.outcomes[name_of(outcome)];
-                c.successes += outcome == Outcome::success;
-                for (std::size_t s = 0; s < stages; ++s) passes[s] += passed(outcome, static_cast<Phase>(s));
-            }
-            if (c.epsilon) {
-                epsilons.push_back(*c.epsilon);
-                success_rates.push_back(static_cast<double>(c.successes) / c.trials);
-            }
-            out.candidates.push_back(std::move(c));
+        for (const std::size_t i : planned.order) {
+            out.candidates.push_back(
+                run_candidate(plan, planned.dataset.candidates[i], i, e, registry, simulate, tally, after_trial));
         }
         out.run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        out.seconds_per_trial = trials ? out.run_seconds / static_cast<double>(trials) : 0.0;
-        for (std::size_t s = 0; s < stages; ++s) {
-            out.rates.push_back({rate_names[s], passes[s], trials, wilson_interval(passes[s], trials)});
-        }
-        out.epsilon_rank_correlation = spearman(epsilons, success_rates);
+        out.seconds_per_trial = tally.trials() ? out.run_seconds / static_cast<double>(tally.trials()) : 0.0;
+        tally.finish(out);
         out.real = real_trials(e.trial_logs, out, e.last_stage);
         report.datasets.push_back(std::move(out));
     }
