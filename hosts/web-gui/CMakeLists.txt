@@ -30,6 +30,9 @@ if(GRASP_BUILD_TESTS)
       set_tests_properties(web_gui.${test} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE
                                                       ENVIRONMENT "${browser_environment}")
     endforeach()
+    # No browser: the GUI's readers against what the C++ writes (grasp view's answers).
+    add_test(NAME web_gui.candidate_reader COMMAND ${GRASP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/candidate_reader_test.mjs)
+    set_tests_properties(web_gui.candidate_reader PROPERTIES TIMEOUT 120 ENVIRONMENT "${browser_environment}")
   else()
     message(STATUS "web GUI: node not found, the browser tests are not registered")
   endif()

@@ -5,19 +5,7 @@
 // part is one instanced draw for every candidate.
 import * as THREE from 'three';
 
-// A candidate's gripper parameter by its name in the registry's layout for its type, or undefined.
-export function parameterOf(candidate, name, scene) {
-  const layout = scene.layouts && scene.layouts[String(candidate.gripper)];
-  const index = layout ? layout.indexOf(name) : -1;
-  const value = index >= 0 && candidate.parameters ? candidate.parameters[index] : undefined;
-  return Number.isFinite(value) ? value : undefined;
-}
-
-// Parameters in the registry's layout for `type` with the named ones set (the rest 0): what the manual feeder saves.
-export function parametersFor(type, values, scene) {
-  const layout = (scene.layouts && scene.layouts[String(type)]) || [];
-  return layout.map((name) => (name in values ? values[name] : 0));
-}
+import { parameterOf, poseOf } from './candidates.js';
 
 // The scene's drawing of gripper type `type`, or null when it has no shape.
 export function drawingOf(type, scene) {
@@ -70,8 +58,7 @@ export function partsFor(gripperType, scene) {
 }
 
 export function poseMatrix(pose) {
-  const p = pose.position;
-  const q = pose.orientation;
+  const { position: p, orientation: q } = poseOf(pose);
   return new THREE.Matrix4().compose(
     new THREE.Vector3(p[0], p[1], p[2]),
     new THREE.Quaternion(q[0], q[1], q[2], q[3]),

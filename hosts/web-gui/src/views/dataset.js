@@ -1,9 +1,9 @@
 // The dataset viewer: any dataset with the object's model and the gripper at each candidate, coloured by method,
 // quality, cost in the last selection or evaluation outcome, filtered, and every field of a clicked candidate.
 import { call } from '../api.js';
+import { taughtCandidates } from '../candidates.js';
 import { colour, valueOf } from '../colours.js';
 import { el, fieldsTable } from '../dom.js';
-import { taughtCandidates } from './teach.js';
 import { UrdfGripper } from '../urdf_gripper.js';
 
 const TAUGHT = '(taught in this session)';

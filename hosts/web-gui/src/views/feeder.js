@@ -5,8 +5,8 @@ import * as THREE from 'three';
 import { call } from '../api.js';
 import { colour } from '../colours.js';
 import { el, say, poseText } from '../dom.js';
-import { drawingOf, parametersFor, partsFor } from '../grippers.js';
-import { taughtCandidates } from './teach.js';
+import { parametersFor, taughtCandidates } from '../candidates.js';
+import { drawingOf, partsFor } from '../grippers.js';
 
 // The scene's gripper, else the registry's parallel_two_finger: the one the feeder places.
 function gripperType(app) {

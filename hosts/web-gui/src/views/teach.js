@@ -1,13 +1,10 @@
 // The main window (thesis Figure 4.9): the object, a frame per grasp as the operator teaches it, the log, and the
 // session's buttons. Everything it shows comes from GET /grasps, /status and the event stream.
 import { call } from '../api.js';
+import { taughtCandidates } from '../candidates.js';
 import { colour } from '../colours.js';
 import { el, say } from '../dom.js';
 import { EVENT } from '../events.js';
-
-export function taughtCandidates(grasps) {
-  return grasps.map((g) => ({ ...g.candidate, id: `grasp ${g.sequence}`, sequence: g.sequence }));
-}
 
 export const teachView = {
   async enter(app) {
