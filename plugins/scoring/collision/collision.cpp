@@ -19,8 +19,8 @@
 
 namespace {
 
-using grasp::collision::OrientedBox;
-using grasp::collision::SceneIndex;
+using collision::OrientedBox;
+using collision::SceneIndex;
 using grasp::sdk::Error;
 
 constexpr int32_t in_collision = 16;
@@ -131,7 +131,7 @@ public:
     }
 
     void prepare(const grasp_scoring_context& context) override {
-        grasp::collision::PointSource source{};
+        collision::PointSource source{};
         if (context.scene_cloud != nullptr && context.scene_cloud->count > 0) {
             const grasp_point_cloud_view& cloud = *context.scene_cloud;
             if (cloud.xyz == nullptr || cloud.stride < 3 * sizeof(float))

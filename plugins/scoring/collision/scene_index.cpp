@@ -6,7 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 
-namespace grasp::collision {
+namespace collision {
 
 namespace {
 
@@ -205,4 +205,4 @@ std::size_t SceneIndex::count_inside(const std::vector<OrientedBox>& boxes, std:
     return count;
 }
 
-}  // namespace grasp::collision
+}  // namespace collision

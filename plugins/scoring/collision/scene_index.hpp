@@ -11,7 +11,7 @@
 #include <unordered_map>
 #include <vector>
 
-namespace grasp::collision {
+namespace collision {
 
 struct OrientedBox {
     Eigen::Isometry3d pose;  // the box centre and axes, in the scene's frame
@@ -57,4 +57,4 @@ private:
     std::vector<float> x_, y_, z_;  // sorted by cell
 };
 
-}  // namespace grasp::collision
+}  // namespace collision
