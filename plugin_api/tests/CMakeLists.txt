@@ -14,5 +14,6 @@ add_test(NAME plugin_api.headers_compile_as_cxx17 COMMAND plugin_api_cxx17)
 # The SDK is C++17: its tests build as C++17 so nothing newer slips in.
 add_executable(sdk_test sdk_test.cpp)
 target_link_libraries(sdk_test PRIVATE grasp_sdk GTest::gtest_main)
+target_compile_definitions(sdk_test PRIVATE GRASP_ABI_HEADERS="${CMAKE_CURRENT_SOURCE_DIR}/../include/grasp/plugin_api")
 set_target_properties(sdk_test PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 gtest_discover_tests(sdk_test DISCOVERY_MODE PRE_TEST)

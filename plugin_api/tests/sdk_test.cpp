@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
 #include <array>
 #include <stdexcept>
 
@@ -215,6 +219,29 @@ TEST(Sdk, MessagesAreTruncatedWithoutSplittingUtf8) {
     grasp::sdk::write_message(nullptr, "ignored");
     grasp_message empty{nullptr, 0, 0};
     grasp::sdk::write_message(&empty, "ignored");
+}
+
+// Every function of the C ABI, a struct's function pointer or an exported function, opens its comment with the tag of
+// the threads that may call it (plugin.h lists them): a plugin author greps for them as for CLAP's [thread-safe].
+TEST(Abi, EveryFunctionSaysWhichThreadsMayCallIt) {
+    const std::regex function(R"(\(\*\w+\)\(|^GRASP_PLUGIN_EXPORT )");
+    const std::regex tag(R"(/\* \[(thread-safe|instance-thread|caller-thread|creating-thread)\])");
+    std::size_t functions = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(GRASP_ABI_HEADERS)) {
+        std::ifstream in(entry.path());
+        std::vector<std::string> lines;
+        for (std::string line; std::getline(in, line);) lines.push_back(line);
+        for (std::size_t i = 0; i < lines.size(); ++i) {
+            if (!std::regex_search(lines[i], function) || lines[i].rfind("typedef", 0) == 0) continue;
+            ++functions;
+            std::size_t start = i;  // the first line of the comment above, past the declaration's own lines
+            while (start > 0 && lines[start - 1].find("*/") == std::string::npos) --start;
+            while (start > 0 && lines[start - 1].find("/*") == std::string::npos) --start;
+            const bool tagged = start > 0 && std::regex_search(lines[start - 1], tag);
+            EXPECT_TRUE(tagged) << entry.path().filename().string() << ":" << i + 1 << ": " << lines[i];
+        }
+    }
+    EXPECT_GE(functions, 22u) << "the ABI's functions were found";
 }
 
 }  // namespace

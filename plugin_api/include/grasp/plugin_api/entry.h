@@ -15,12 +15,14 @@ typedef struct grasp_plugin_entry_t {
     grasp_abi_version abi_version; /* the ABI the library was built against */
     uint32_t struct_size;
 
-    /* Reference-counted: every successful init is paired with one deinit. Returns nonzero on success.
-     * Thread-safe; the host calls it before anything else. */
+    /* [thread-safe] Reference-counted: every successful init is paired with one deinit. Returns nonzero on success.
+     * The host calls it before anything else. */
     int32_t (*init)(void);
+    /* [thread-safe] Undoes one init; the last one frees what init made. */
     void (*deinit)(void);
 
-    /* The factory `factory_id` (GRASP_PLUGIN_FACTORY_ID) or NULL for an unknown id. Between init and deinit. */
+    /* [thread-safe] The factory `factory_id` (GRASP_PLUGIN_FACTORY_ID) or NULL for an unknown id. Between init and
+     * deinit. */
     const void* (*get_factory)(const char* factory_id);
 } grasp_plugin_entry_t;
 
@@ -37,7 +39,7 @@ typedef const grasp_plugin_entry_t* (*grasp_plugin_entry_fn)(void);
 #define GRASP_PLUGIN_EXPORT __attribute__((visibility("default")))
 #endif
 
-/* Returns the library's entry; never NULL for a working library. */
+/* [thread-safe] Returns the library's entry; never NULL for a working library. */
 GRASP_PLUGIN_EXPORT const grasp_plugin_entry_t* grasp_plugin_entry(void);
 
 #ifdef __cplusplus

@@ -36,11 +36,12 @@ GRASP_ABI_FROZEN_OFFSET(grasp_pose_result, quality, 64);
 
 /* Calls on one instance are serialised unless GRASP_FLAG_THREAD_SAFE is set; both may block up to a timeout. */
 typedef struct grasp_localisation_interface {
-    /* GRASP_OK when a pose can be had now, GRASP_ERROR_NOT_READY (with the reason) when not. Returns promptly. */
+    /* [instance-thread] GRASP_OK when a pose can be had now, GRASP_ERROR_NOT_READY (with the reason) when not. Returns
+     * promptly. */
     grasp_status (*check_ready)(grasp_plugin* plugin, grasp_message* error);
 
-    /* Acquires the pose; GRASP_ERROR_NOT_READY when the target is not visible, GRASP_ERROR_TIMEOUT past the
-     * request's timeout, GRASP_ERROR_CANCELLED when the host cancelled. */
+    /* [instance-thread] Acquires the pose; GRASP_ERROR_NOT_READY when the target is not visible, GRASP_ERROR_TIMEOUT
+     * past the request's timeout, GRASP_ERROR_CANCELLED when the host cancelled. */
     grasp_status (*get_pose)(grasp_plugin* plugin, const grasp_pose_request* request, grasp_pose_result* result,
                              grasp_message* error);
 } grasp_localisation_interface;

@@ -22,8 +22,8 @@ GRASP_ABI_FROZEN_SIZE(grasp_dataset_view, 40);
 GRASP_ABI_FROZEN_OFFSET(grasp_dataset_view, candidates, 16);
 
 typedef struct grasp_postprocessing_interface {
-    /* Emits the step's output dataset to `output`, in order; a candidate kept or derived from input i is emitted
-     * with source_index i. A loader receives an empty input and reads through the host's read_dataset. */
+    /* [instance-thread] Emits the step's output dataset to `output`, in order; a candidate kept or derived from input i
+     * is emitted with source_index i. A loader receives an empty input and reads through the host's read_dataset. */
     grasp_status (*process)(grasp_plugin* plugin, const grasp_dataset_view* input, const grasp_candidate_sink* output,
                             grasp_message* error);
 } grasp_postprocessing_interface;

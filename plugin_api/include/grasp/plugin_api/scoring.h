@@ -39,7 +39,8 @@ typedef struct grasp_scoring_output {
     int32_t* verdicts; /* GRASP_VERDICT_KEEP, or a positive discard reason explained by describe_verdict */
     uint64_t count;
     void* detail_data;
-    /* Optional per-candidate detail for the answer (e.g. "joints" with the IK solution); copied by the host. */
+    /* [caller-thread] Optional per-candidate detail for the answer (e.g. "joints" with the IK solution); copied by the
+     * host. */
     grasp_status (*emit_detail)(void* detail_data, uint64_t candidate_index, const char* key, const double* values,
                                 uint64_t value_count);
 } grasp_scoring_output;
@@ -49,15 +50,16 @@ GRASP_ABI_FROZEN_OFFSET(grasp_scoring_output, emit_detail, 32);
 
 /* One instance serves one cascade; calls on it are serialised unless GRASP_FLAG_THREAD_SAFE is set. */
 typedef struct grasp_scoring_interface {
-    /* Called once per request before any `score` for it: build per-scene structures here. */
+    /* [instance-thread] Called once per request before any `score` for it: build per-scene structures here. */
     grasp_status (*prepare)(grasp_plugin* plugin, const grasp_scoring_context* context, grasp_message* error);
 
-    /* Scores `candidates` (any subset of the request's, in any order; the result of each candidate depends on it
-     * and the context only), filling every entry of `output`. */
+    /* [instance-thread] Scores `candidates` (any subset of the request's, in any order; the result of each candidate
+     * depends on it and the context only), filling every entry of `output`. */
     grasp_status (*score)(grasp_plugin* plugin, const grasp_scoring_context* context,
                           const grasp_candidate_array* candidates, grasp_scoring_output* output, grasp_message* error);
 
-    /* A static description of discard reason `verdict` ("outside the distance threshold"), or NULL if unknown. */
+    /* [thread-safe] A static description of discard reason `verdict` ("outside the distance threshold"), or NULL if
+     * unknown. */
     const char* (*describe_verdict)(const grasp_plugin* plugin, int32_t verdict);
 } grasp_scoring_interface;
 

@@ -11,10 +11,10 @@ extern "C" {
 
 typedef struct grasp_candidate_sink {
     void* host_data;
-    /* Copies `candidate` into the host's output. `source_index` is the index, in the input the plugin was given,
-     * of the candidate this one derives from (its unknown keys are carried over), or -1 for a new candidate.
-     * `origin` is an optional provenance note for the log (may be NULL). Called on the thread that called the
-     * plugin. Returns GRASP_OK, or an error after which the plugin stops and returns that status. */
+    /* [caller-thread] Copies `candidate` into the host's output. `source_index` is the index, in the input the
+     * plugin was given, of the candidate this one derives from (its unknown keys are carried over), or -1 for a new
+     * candidate. `origin` is an optional provenance note for the log (may be NULL). Returns GRASP_OK, or an error
+     * after which the plugin stops and returns that status. */
     grasp_status (*emit)(void* host_data, const grasp_candidate* candidate, int64_t source_index, const char* origin);
 } grasp_candidate_sink;
 

@@ -26,8 +26,8 @@ GRASP_ABI_FROZEN_OFFSET(grasp_synthesis_request, gripper_json, 16);
 GRASP_ABI_FROZEN_OFFSET(grasp_synthesis_request, min_quality, 40);
 
 typedef struct grasp_synthesis_interface {
-    /* Emits candidates (object frame) to `output` as they are found, reports progress through the host, checks
-     * the host's is_cancelled at least every 100 ms and then returns GRASP_ERROR_CANCELLED. */
+    /* [instance-thread] Emits candidates (object frame) to `output` as they are found, reports progress through the
+     * host, checks the host's is_cancelled at least every 100 ms and then returns GRASP_ERROR_CANCELLED. */
     grasp_status (*synthesize)(grasp_plugin* plugin, const grasp_synthesis_request* request,
                                const grasp_candidate_sink* output, grasp_message* error);
 } grasp_synthesis_interface;
