@@ -11,7 +11,6 @@
 #include <grasp/selection/selector.hpp>
 #include <grasp/synthesis/synthesis_job.hpp>
 #include <grasp/util/atomic_file.hpp>
-#include <grasp/util/installation.hpp>
 #include <grasp/util/json_text.hpp>
 
 #include <cmath>
@@ -187,9 +186,7 @@ void add_evaluate_command(CLI::App& app, Globals& globals) {
         const ProgressBar bar(!options->json);
         std::optional<plugins::Catalog> catalog;
         if (file.synthesis || file.selection) {
-            catalog =
-                plugins::Catalog::scan(plugins::find_plugin_files(plugins::plugin_search_dirs(globals.plugin_dirs)),
-                                       std::chrono::seconds(5), installation::probe_helper());
+            catalog = plugins::Catalog::discover(globals.plugin_dirs);
         }
         std::optional<MadeDataset> made;
         std::optional<ScratchFolder> scratch;

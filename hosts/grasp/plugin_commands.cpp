@@ -17,8 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 
 plugins::Catalog scan(const Globals& globals, double timeout_s) {
-    const auto files = plugins::find_plugin_files(plugins::plugin_search_dirs(globals.plugin_dirs));
-    return plugins::Catalog::scan(files, std::chrono::duration<double>(timeout_s), installation::probe_helper());
+    return plugins::Catalog::discover(globals.plugin_dirs, std::chrono::duration<double>(timeout_s));
 }
 
 std::string flag_names(uint64_t flags) {

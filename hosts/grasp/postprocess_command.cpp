@@ -2,7 +2,6 @@
 #include "commands.hpp"
 
 #include <grasp/postprocess/pipeline.hpp>
-#include <grasp/util/installation.hpp>
 #include <grasp/util/logging.hpp>
 #include <grasp/util/json_text.hpp>
 
@@ -27,8 +26,7 @@ void add_postprocess_command(CLI::App& app, Globals& globals) {
     command->add_flag("--dry-run", options->dry_run, "check everything and print the plan; run and write nothing");
     command->add_flag("--json", options->json, "print the per-step summary as JSON");
     command->callback([options, &globals] {
-        const auto files = plugins::find_plugin_files(plugins::plugin_search_dirs(globals.plugin_dirs));
-        const auto catalog = plugins::Catalog::scan(files, std::chrono::seconds(5), installation::probe_helper());
+        const auto catalog = plugins::Catalog::discover(globals.plugin_dirs);
         postprocess::Pipeline pipeline = postprocess::load_pipeline(options->pipeline, catalog);
         if (!options->output.empty()) pipeline.output_file = options->output;
         if (!options->log.empty()) pipeline.log_file = options->log;

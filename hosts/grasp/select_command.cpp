@@ -4,7 +4,6 @@
 #include <grasp/geometry/pose_json.hpp>
 #include <grasp/scene/scene_files.hpp>
 #include <grasp/selection/selector.hpp>
-#include <grasp/util/installation.hpp>
 #include <grasp/util/json_text.hpp>
 
 #include <cstdio>
@@ -153,8 +152,7 @@ void run_select(const SelectOptions& options, Globals& globals) {
     request.evaluate_all = options.all;
     request.approach_distance = options.approach;
 
-    const auto files = plugins::find_plugin_files(plugins::plugin_search_dirs(globals.plugin_dirs));
-    const auto catalog = plugins::Catalog::scan(files, std::chrono::seconds(5), installation::probe_helper());
+    const auto catalog = plugins::Catalog::discover(globals.plugin_dirs);
     selection::Selector selector(selection::load_cascade(options.cascade, catalog));
     request.dataset = selection::PreparedDataset::load(options.dataset);
     std::optional<scene::PointCloud> cloud;

@@ -5,7 +5,6 @@
 
 #include <grasp/dataset/io.hpp>
 #include <grasp/synthesis/synthesis_job.hpp>
-#include <grasp/util/installation.hpp>
 #include <grasp/util/json_text.hpp>
 
 #include <algorithm>
@@ -42,8 +41,7 @@ void add_synth_command(CLI::App& app, Globals& globals) {
         ->check(whole_number<std::uint64_t>(0, std::numeric_limits<std::int64_t>::max()));
     command->add_flag("--json", options->json, "print the summary as JSON");
     command->callback([options, &globals] {
-        const auto files = plugins::find_plugin_files(plugins::plugin_search_dirs(globals.plugin_dirs));
-        const auto catalog = plugins::Catalog::scan(files, std::chrono::seconds(5), installation::probe_helper());
+        const auto catalog = plugins::Catalog::discover(globals.plugin_dirs);
         synthesis::Job job = synthesis::load_job(options->config, catalog);
         if (!options->output.empty()) {
             if (const auto input = synthesis::input_named_by(job, options->output)) {

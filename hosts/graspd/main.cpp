@@ -2,7 +2,6 @@
 #include <grasp/daemon/daemon.hpp>
 #include <grasp/plugins/catalog.hpp>
 #include <grasp/util/diagnostic.hpp>
-#include <grasp/util/installation.hpp>
 #include <grasp/util/logging.hpp>
 
 #include <grasp/cli/checks.hpp>
@@ -19,9 +18,7 @@ int main(int argc, char** argv) {
     try {
         grasp::configure_logging(grasp::parse_log_level(log_level));
         std::vector<std::filesystem::path> dirs(plugin_dirs.begin(), plugin_dirs.end());
-        const auto files = grasp::plugins::find_plugin_files(grasp::plugins::plugin_search_dirs(dirs));
-        auto catalog =
-            grasp::plugins::Catalog::scan(files, std::chrono::seconds(5), grasp::installation::probe_helper());
+        auto catalog = grasp::plugins::Catalog::discover(dirs);
         for (const auto& e : catalog.errors()) spdlog::warn("plugin {} skipped: {}", e.path.string(), e.error);
         for (const auto& note : catalog.notes()) spdlog::info("plugins: {}", note);
         auto config = grasp::daemon::load_daemon_config(config_file, catalog);

@@ -198,6 +198,10 @@ Catalog Catalog::scan(const PluginFiles& found, std::chrono::duration<double> ti
     return catalog;
 }
 
+Catalog Catalog::discover(const std::vector<fs::path>& config_dirs, std::chrono::duration<double> timeout) {
+    return scan(find_plugin_files(plugin_search_dirs(config_dirs)), timeout, installation::probe_helper());
+}
+
 const PluginDescription* Catalog::find(const std::string& id_or_name, const std::string& kind) const {
     for (const bool by_id : {true, false}) {
         for (const PluginDescription& plugin : plugins_) {

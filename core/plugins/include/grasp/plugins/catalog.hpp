@@ -69,6 +69,10 @@ public:
     // The same for a search's files; what it skipped becomes errors() and its notes notes().
     static Catalog scan(const PluginFiles& found, std::chrono::duration<double> timeout,
                         const std::filesystem::path& helper);
+    // What every host does first: the plugins of plugin_search_dirs(`config_dirs`), each probed by the installed
+    // helper within `timeout`.
+    static Catalog discover(const std::vector<std::filesystem::path>& config_dirs = {},
+                            std::chrono::duration<double> timeout = std::chrono::seconds(5));
 
     const std::vector<PluginDescription>& plugins() const { return plugins_; }
     const std::vector<CatalogError>& errors() const { return errors_; }
