@@ -36,7 +36,9 @@ scripts/install-deps.sh
 
 export CTEST_OUTPUT_ON_FAILURE=1
 # Leaks fail the sanitizer run; a plugin's misbehaviour under test is contained in child processes.
-export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}"
+# GCC 12's __tls_get_addr interceptor can take a dlopen'd plugin's TLS block for a glibc 2.19 one and
+# hand LeakSanitizer a bogus range, which kills its tracer at exit (docs/decisions/0029).
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:intercept_tls_get_addr=0}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}"
 
 begin_phase "check the sources' layout (.clang-format)"
