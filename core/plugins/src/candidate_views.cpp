@@ -1,4 +1,6 @@
 #include <grasp/plugins/candidate_views.hpp>
+
+#include <grasp/dataset/candidate_json.hpp>
 #include <grasp/util/json_text.hpp>
 
 #include <grasp/config/plugin_config.hpp>
@@ -60,17 +62,7 @@ std::vector<double> copy_array(const double* values, uint64_t count) {
 }  // namespace
 
 std::string extras_to_json(const std::vector<dataset::ExtraKey>& extras) {
-    if (extras.empty()) return "{}";
-    nlohmann::json object = nlohmann::json::object();
-    for (const dataset::ExtraKey& extra : extras) {
-        nlohmann::json value = config::yaml_to_json(extra.value, {}).json;
-        if (extra.section.empty()) {
-            object[extra.key] = std::move(value);
-        } else {
-            object[extra.section][extra.key] = std::move(value);
-        }
-    }
-    return object.dump();
+    return extras.empty() ? "{}" : dataset::extras_json(extras).dump();
 }
 
 CandidateViews::CandidateViews(const std::vector<dataset::Candidate>& candidates) {

@@ -1,7 +1,9 @@
 // What the GUI reads to draw: the scene's files (only those configured), datasets as JSON with their extras and an
 // evaluation's verdicts, and refusals that name what is missing.
 #include <grasp/config/gripper_description.hpp>
+#include <grasp/dataset/candidate_json.hpp>
 #include <grasp/web/viewer_endpoints.hpp>
+#include <grasp/web/viewer_page.hpp>
 
 #include "plugin_harness.hpp"
 
@@ -194,6 +196,63 @@ TEST_F(Viewer, BadInputIsRefusedNamingTheFile) {
     EXPECT_THROW(ViewerEndpoints(scene(dir / "missing.stl", 1.0, {})), grasp::InputError);
     write("list.yaml", "[1, 2]\n");
     EXPECT_THROW(ViewerEndpoints(scene({}, 1.0, dir / "list.yaml")), grasp::InputError);
+}
+
+// The page a VIEWER step writes holds what the endpoints answer: GET /scene (its model embedded instead of fetched)
+// and GET /datasets/NAME's candidates, so a page and a served GUI draw the same thing.
+TEST_F(Viewer, TheViewerPageHoldsWhatTheEndpointsAnswer) {
+    const fs::path web = dir / "web";
+    fs::create_directories(web);
+    std::ofstream(web / "index.html") << "<html><head><link rel=\"stylesheet\" href=\"app.css\">\n"
+                                         "<script type=\"module\" src=\"app.js\"></script></head><body></body></html>";
+    std::ofstream(web / "app.css") << "body { margin: 0 }";
+    std::ofstream(web / "app.js") << "console.log('</script>');";
+    const grasp::web::ViewerScene s = scene(dir / "part.stl", 0.001, dir / "gripper.yaml");
+    const auto& candidates = datasets["set"]->candidates();
+    grasp::web::write_viewer_page(dir / "page.html", web, s, "set", candidates.size(),
+                                  [&](std::size_t i) { return grasp::dataset::to_json(candidates[i]); });
+    std::ifstream in(dir / "page.html");
+    std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string open = "<script type=\"application/json\" id=\"grasp-embedded\">";
+    const auto begin = page.find(open) + open.size();
+    std::string text = page.substr(begin, page.find("</script>", begin) - begin);
+    for (std::size_t at = 0; (at = text.find("<\\/", at)) != std::string::npos;) text.replace(at, 3, "</");
+    const json embedded = json::parse(text);
+
+    const ViewerEndpoints viewer(s);
+    json served_scene = viewer.answer("GET", "/scene", datasets)->body;
+    served_scene["object_model"]["url"] = "embedded:object_model";
+    EXPECT_EQ(embedded["scene"], served_scene);
+    EXPECT_EQ(embedded["object_model_base64"], "c29saWQgcGFydAplbmRzb2xpZCBwYXJ0Cg==");  // part.stl's text
+    EXPECT_EQ(embedded["datasets"]["set"], viewer.answer("GET", "/datasets/set", datasets)->body["candidates"]);
+    EXPECT_EQ(page.find("src=\"app.js\""), std::string::npos) << "nothing is fetched";
+    EXPECT_NE(page.find("<style>body { margin: 0 }</style>"), std::string::npos);
+    EXPECT_NE(page.find("console.log('<\\/script>')"), std::string::npos) << "the script cannot close itself";
+}
+
+// A plugin sees candidates through the C ABI; their JSON is the dataset's, field for field.
+TEST_F(Viewer, ACandidateSeenThroughTheAbiHasTheSameJson) {
+    const grasp::dataset::Candidate& c = datasets["set"]->candidates().front();
+    grasp_candidate view{};
+    view.struct_size = sizeof(grasp_candidate);
+    view.id = c.id.c_str();
+    view.method_type = c.method_type;
+    view.gripper_type = c.gripper_type;
+    view.parent_frame_id = c.parent_frame_id.c_str();
+    view.pose = grasp::geometry::to_abi(c.pose);
+    view.gripper_parameters = c.gripper_parameters.data();
+    view.gripper_parameter_count = c.gripper_parameters.size();
+    view.dofs = c.dofs.data();
+    view.dof_count = c.dofs.size();
+    const std::string extras = grasp::dataset::extras_json(c.extras).dump();
+    view.extra_json = extras.c_str();
+    EXPECT_EQ(grasp::dataset::to_json(view, 0), grasp::dataset::to_json(c));
+    grasp::dataset::Candidate rated = c;
+    rated.extras.push_back({"", "quality", YAML::Load("0.25")});
+    const std::string rated_extras = grasp::dataset::extras_json(rated.extras).dump();
+    view.extra_json = rated_extras.c_str();
+    EXPECT_EQ(grasp::dataset::to_json(view, 0), grasp::dataset::to_json(rated));
+    EXPECT_EQ(grasp::dataset::to_json(rated)["quality"], 0.25) << "quality_of, in the JSON";
 }
 
 }  // namespace

@@ -18,6 +18,11 @@ export function parametersFor(type, values, scene) {
   return layout.map((name) => (name in values ? values[name] : 0));
 }
 
+// The quality the C++ reads (dataset::quality_of, written into every candidate's JSON), or undefined.
+export function qualityOf(candidate) {
+  return Number.isFinite(candidate.quality) ? candidate.quality : undefined;
+}
+
 // A pose's position and orientation as numbers ({position: [x, y, z], orientation: [x, y, z, w]}); throws on any
 // other shape, so that a change of the wire form is an error, not a gripper drawn at the origin.
 export function poseOf(pose) {

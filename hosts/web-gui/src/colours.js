@@ -2,6 +2,8 @@
 // how it fared in an evaluation (successes over trials).
 import * as THREE from 'three';
 
+import { qualityOf } from './candidates.js';
+
 const CATEGORIES = [0x4c78a8, 0xf58518, 0x54a24b, 0xe45756, 0x72b7b2, 0xb279a2, 0xff9da6, 0x9d755d];
 const MISSING = new THREE.Color(0x9aa4ae);
 
@@ -11,20 +13,6 @@ export function ramp(t) {
   return new THREE.Color().setHSL(0.7 - 0.55 * x, 0.75, 0.25 + 0.4 * x);
 }
 
-// The first number among a candidate's extras (or one map down: a synthesis' own section) named as a quality.
-export function qualityOf(candidate) {
-  const search = (extras, depth) => {
-    for (const [key, value] of Object.entries(extras || {})) {
-      if (/quality|epsilon|score/i.test(key) && Number.isFinite(value)) return value;
-      if (depth === 0 && value && typeof value === 'object') {
-        const inner = search(value, 1);
-        if (inner !== undefined) return inner;
-      }
-    }
-    return undefined;
-  };
-  return search(candidate.extras, 0);
-}
 
 export function successRateOf(candidate) {
   const e = candidate.evaluation;

@@ -7,7 +7,7 @@ import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 
-import { parameterOf, poseOf, taughtCandidates } from '../src/candidates.js';
+import { parameterOf, poseOf, qualityOf, taughtCandidates } from '../src/candidates.js';
 import { config, run, start } from './harness.mjs';
 
 const folder = mkdtempSync(path.join(tmpdir(), 'grasp-reader-'));
@@ -15,7 +15,8 @@ const dataset = path.join(folder, 'known.yaml');
 // Two layouts (parallel_two_finger's six parameters, suction_cup's two) and a rotation whose w is not first.
 const written = [
   { id: 'candidate_0', gripper: 1, parameters: [125, 0.1, 0.081, 0.042, 0.08, 1], dofs: [0.37],
-    position: [0.011, -0.022, 0.233], orientation: [0.5, -0.5, 0.5, 0.5], grasp_width: 0.042, pre_grasp_width: 0.081 },
+    position: [0.011, -0.022, 0.233], orientation: [0.5, -0.5, 0.5, 0.5], grasp_width: 0.042, pre_grasp_width: 0.081,
+    extra: 'quality: 0.625' },
   { id: 'candidate_7', gripper: 3, parameters: [0.012, 0.05], dofs: [],
     position: [-0.1, 0.2, 0.3], orientation: [0, 0, 0.6, 0.8], cup_radius: 0.012 },
 ];
@@ -24,7 +25,7 @@ writeFileSync(dataset, written.map((c) => `${c.id}:
   gripper: {type: ${c.gripper}, parameters: [${c.parameters.join(', ')}], DOFs: [${c.dofs.join(', ')}]}
   position: {x: ${c.position[0]}, y: ${c.position[1]}, z: ${c.position[2]}}
   orientation: {x: ${c.orientation[0]}, y: ${c.orientation[1]}, z: ${c.orientation[2]}, w: ${c.orientation[3]}}
-  note: kept
+  ${c.extra || 'note: kept'}
 `).join(''));
 
 const view = start(path.join(config.bin, 'grasp'), ['view', dataset]);
@@ -52,6 +53,7 @@ await run([
       const pose = poseOf(c);
       assert.deepEqual(pose.position, w.position, `${w.id}'s position`);
       assert.deepEqual(pose.orientation, w.orientation, `${w.id}'s orientation, [x, y, z, w]`);
+      assert.equal(qualityOf(c), w.extra ? 0.625 : undefined, `${w.id}'s quality, as quality_of reads it`);
       for (const name of ['grasp_width', 'pre_grasp_width', 'cup_radius']) {
         assert.equal(parameterOf(c, name, scene), w[name], `${w.id}'s ${name}, by the registry's layout`);
       }

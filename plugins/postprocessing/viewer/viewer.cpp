@@ -2,24 +2,18 @@
 // with the dataset at this point of the pipeline, the object's model and the gripper's description inlined) and opens
 // it when asked. Candidates pass through unchanged. GRASPIT_VIEWER and RVIZ_VIEWER take the thesis' keys and do the
 // same, so pipelines written for GraspIt! or RViz run here without either.
-#include <grasp/config/plugin_config.hpp>
-#include <grasp/config/yaml_file.hpp>
+#include <grasp/dataset/candidate_json.hpp>
 #include <grasp/geometry/pose.hpp>
 #include <grasp/interop/formats.hpp>
 #include <grasp/sdk/plugin.hpp>
-#include <grasp/util/atomic_file.hpp>
 #include <grasp/util/installation.hpp>
 #include <grasp/util/process.hpp>
-#include <grasp/web/gripper_drawing.hpp>
+#include <grasp/web/viewer_page.hpp>
+#include <grasp/web/web_assets.hpp>
 
-#include <dlfcn.h>
-
-#include <algorithm>
 #include <array>
-#include <charconv>
-#include <cmath>
-#include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 #include <string_view>
 
 namespace {
@@ -67,84 +61,6 @@ constexpr auto graspit_viewer_schema = joined(schema_head, viewer_keys, graspit_
 constexpr const char* schema = viewer_schema.data();
 constexpr const char* graspit_schema = graspit_viewer_schema.data();
 
-std::string base64(const std::string& bytes) {
-    static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    out.reserve((bytes.size() + 2) / 3 * 4);
-    for (std::size_t i = 0; i < bytes.size(); i += 3) {
-        const std::size_t left = std::min<std::size_t>(3, bytes.size() - i);
-        uint32_t chunk = 0;
-        for (std::size_t k = 0; k < 3; ++k)
-            chunk = (chunk << 8) | (k < left ? static_cast<unsigned char>(bytes[i + k]) : 0u);
-        for (std::size_t k = 0; k < 4; ++k) out += k <= left ? digits[(chunk >> (18 - 6 * k)) & 63] : '=';
-    }
-    return out;
-}
-
-// Text placed inside <script> must not close it: "</" becomes "<\/", the same in JavaScript and in JSON strings.
-void append_inside_script(std::string& out, const std::string& text) {
-    std::size_t from = 0;
-    for (std::size_t at; (at = text.find("</", from)) != std::string::npos; from = at + 1) {
-        out.append(text, from, at + 1 - from);
-        out += '\\';
-    }
-    out.append(text, from);
-}
-
-// The built GUI beside this plugin (<prefix>/lib/grasp/plugins → <prefix>/share/grasp/web), or GRASP_WEB_DIR.
-fs::path web_dir() {
-    if (const char* dir = std::getenv("GRASP_WEB_DIR"); dir && *dir) return dir;
-    Dl_info info{};
-    if (dladdr(reinterpret_cast<void*>(&web_dir), &info) == 0 || !info.dli_fname) return {};
-    return fs::path(info.dli_fname).parent_path().parent_path().parent_path().parent_path() / "share" / "grasp" / "web";
-}
-
-// The candidates are written as JSON text directly, numbers in their shortest round-trip form: an object per
-// candidate would cost more than the rest of the page at 10^5 candidates.
-void append_number(std::string& out, double value) {
-    if (!std::isfinite(value)) {
-        out += "null";
-        return;
-    }
-    char digits[32];
-    const auto written = std::to_chars(digits, digits + sizeof digits, value);
-    out.append(digits, written.ptr);
-}
-
-void append_numbers(std::string& out, const double* values, std::size_t count) {
-    out += '[';
-    for (std::size_t i = 0; i < count; ++i) {
-        if (i > 0) out += ',';
-        append_number(out, values[i]);
-    }
-    out += ']';
-}
-
-// [{id, method, gripper, parameters, dofs, parent_frame_id, position, orientation, extras}, ...], the shape the
-// GUI's /datasets/NAME has.
-std::string candidates_json(const grasp::sdk::Candidates& candidates) {
-    std::string out = "[";
-    out.reserve(candidates.size() * 320);
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-        const grasp_candidate& c = candidates[i];
-        if (i > 0) out += ',';
-        out += "{\"id\":" + json(c.id ? std::string(c.id) : "candidate_" + std::to_string(i)).dump();
-        out += ",\"method\":" + std::to_string(c.method_type) + ",\"gripper\":" + std::to_string(c.gripper_type);
-        out += ",\"parameters\":";
-        append_numbers(out, c.gripper_parameters, c.gripper_parameter_count);
-        out += ",\"dofs\":";
-        append_numbers(out, c.dofs, c.dof_count);
-        out += ",\"parent_frame_id\":" + json(c.parent_frame_id ? c.parent_frame_id : "").dump();
-        out += ",\"position\":";
-        append_numbers(out, c.pose.position, 3);
-        out += ",\"orientation\":";
-        append_numbers(out, c.pose.orientation, 4);
-        if (c.extra_json && *c.extra_json) out += std::string(",\"extras\":") + c.extra_json;  // the host's JSON
-        out += '}';
-    }
-    return out + "]";
-}
-
 class Viewer : public grasp::sdk::PostprocessingPlugin {
 public:
     static constexpr auto metadata = grasp::sdk::Metadata()
@@ -186,67 +102,25 @@ public:
     void process(const grasp_dataset_view& input, const grasp::sdk::CandidateSink& output) override {
         const grasp::sdk::Candidates candidates(input.candidates);
         for (std::size_t i = 0; i < candidates.size(); ++i) output.emit(candidates[i], static_cast<int64_t>(i));
-        grasp::write_file_atomically(output_, page(candidates_json(candidates)));
+        grasp::web::ViewerScene scene;
+        scene.object_model = object_file_;
+        scene.object_scale = object_scale_;
+        const std::string extension = gripper_file_.extension().string();
+        if (extension == ".yaml" || extension == ".yml") scene.gripper = gripper_file_;
+        // The shipped registry: a plugin does not see the host's --registry files.
+        scene.registry = grasp::dataset::Registry::load(grasp::installation::configs_dir() / "registry.yaml");
+        try {
+            grasp::web::write_viewer_page(output_, grasp::web::web_dir(), scene, output_.stem().string(),
+                                          candidates.size(),
+                                          [&](std::size_t i) { return grasp::dataset::to_json(candidates[i], i); });
+        } catch (const std::runtime_error& e) {
+            throw grasp::sdk::Error(GRASP_ERROR_INTERNAL, e.what());
+        }
         host_.info("viewer page of " + std::to_string(candidates.size()) + " candidates: " + output_.string());
         if (open_) open_page();
     }
 
 private:
-    std::string page(const std::string& candidates) const {
-        const fs::path web = web_dir();
-        const fs::path index = web / "index.html";
-        if (!fs::is_regular_file(index)) {
-            throw grasp::sdk::Error(GRASP_ERROR_INTERNAL, "the web GUI is not built (" + index.string() +
-                                                              " missing): the viewer page needs it");
-        }
-        // The shipped registry: a plugin does not see the host's --registry files.
-        const std::string extension = gripper_file_.extension().string();
-        json scene = grasp::web::gripper_drawings(
-            extension == ".yaml" || extension == ".yml" ? gripper_file_ : fs::path(),
-            grasp::dataset::Registry::load(grasp::installation::configs_dir() / "registry.yaml"));
-        scene["object_model"] = nullptr;
-        scene["robot"] = nullptr;
-        json embedded{{"scene", nullptr}};
-        if (!object_file_.empty()) {
-            std::string format = object_file_.extension().string().substr(1);
-            std::transform(format.begin(), format.end(), format.begin(),
-                           [](unsigned char c) { return std::tolower(c); });
-            scene["object_model"] = {{"url", "embedded:object_model"},
-                                     {"format", format},
-                                     {"scale", object_scale_},
-                                     {"file", object_file_.filename().string()}};
-            embedded["object_model_base64"] = base64(grasp::config::read_text_file(object_file_));
-        }
-        embedded["scene"] = std::move(scene);
-        std::string data = embedded.dump();
-        data.pop_back();  // the closing brace: the datasets follow
-        data += ",\"datasets\":{" + json(output_.stem().string()).dump() + ":";
-        // One page string, each piece appended once: a page of 10^5 candidates is tens of megabytes.
-        const std::string html = grasp::config::read_text_file(index);
-        const std::string style = "<link rel=\"stylesheet\" href=\"app.css\">";
-        const std::string script = "<script type=\"module\" src=\"app.js\"></script>";
-        const auto style_at = html.find(style);
-        const auto script_at = html.find(script);
-        if (style_at == std::string::npos || script_at == std::string::npos || script_at < style_at) {
-            throw grasp::sdk::Error(GRASP_ERROR_INTERNAL,
-                                    index.string() + " lacks the GUI's style and script: rebuild it");
-        }
-        const std::string app = grasp::config::read_text_file(web / "app.js");
-        std::string page;
-        page.reserve(html.size() + data.size() + candidates.size() + app.size() + 4096);
-        page.append(html, 0, style_at);
-        page += "<style>" + grasp::config::read_text_file(web / "app.css") + "</style>";
-        page.append(html, style_at + style.size(), script_at - style_at - style.size());
-        page += "<script type=\"application/json\" id=\"grasp-embedded\">";
-        append_inside_script(page, data);
-        append_inside_script(page, candidates);
-        page += "}}</script>\n  <script type=\"module\">";
-        append_inside_script(page, app);
-        page += "</script>";
-        page.append(html, script_at + script.size());
-        return page;
-    }
-
     // xdg-open may wait for the browser it starts, so it runs in the background, in a session of its own: run_process
     // ends the process group of what it ran, and the browser must outlive this step. `setsid -w` makes the session
     // before the shell that starts xdg-open runs, and waits for that shell, which ends at once; xdg-open is then the
