@@ -53,23 +53,11 @@ endif()
 
 # Stand-ins for a real tool on a pty, with one console (sim/README.md): the firmware ELF in simavr, and the same
 # logic compiled for the host (the software twin).
-add_library(grasp_handler_tool_stand_in STATIC sim/stand_in_console.cpp sim/stand_in.cpp)
+add_library(grasp_handler_tool_stand_in STATIC sim/stand_in_console.cpp)
 target_include_directories(grasp_handler_tool_stand_in PUBLIC sim handler_tool)
-target_link_libraries(grasp_handler_tool_stand_in PUBLIC Threads::Threads PRIVATE grasp_util)
+target_link_libraries(grasp_handler_tool_stand_in PUBLIC Threads::Threads)
 add_executable(handler-tool-twin twin/twin_main.cpp)
 target_link_libraries(handler-tool-twin PRIVATE grasp_handler_tool_stand_in grasp_handler_tool_logic)
 add_executable(handler-tool-sim sim/simavr_harness.cpp)
 target_link_libraries(handler-tool-sim PRIVATE grasp_handler_tool_stand_in PkgConfig::simavr ${LIBELF_LIBRARY})
 install(TARGETS handler-tool-twin handler-tool-sim RUNTIME DESTINATION ${GRASP_LIBEXEC_INSTALL_DIR})
-
-if(GRASP_BUILD_TESTS)
-  add_executable(handler_tool_scenario_tests sim/tests/scenarios_test.cpp)
-  # The programs' and the ELF's paths come from the test harness, so the test compiles the same in every clone.
-  target_link_libraries(handler_tool_scenario_tests PRIVATE grasp_tool_link grasp_handler_tool_stand_in
-                        grasp_handler_tool_logic grasp_test_support GTest::gtest_main)
-  add_dependencies(handler_tool_scenario_tests handler-tool-sim handler-tool-twin)
-  if(GRASP_BUILD_FIRMWARE)
-    add_dependencies(handler_tool_scenario_tests handler_tool_firmware)
-  endif()
-  gtest_discover_tests(handler_tool_scenario_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 60)
-endif()

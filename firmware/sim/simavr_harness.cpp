@@ -136,6 +136,26 @@ avr_cycle_count_t end_pulse(avr_t* avr, avr_cycle_count_t, void* param) {
     return 0;
 }
 
+// The console's commands on the simulated chip: buttons drive pins, a pulse ends on a cycle timer.
+class SimConsoleBoard final : public stand_in::Board {
+public:
+    SimConsoleBoard(avr_t* avr, bool running) : avr_(avr), running_(running) {}
+    bool running() const { return running_; }
+
+    void go() override { running_ = true; }
+    void drive(pins::Pin pin, bool level) override { drive_input(avr_, pin, level); }
+    void pulse(pins::Pin pin, bool level, uint32_t ms) override {
+        drive(pin, level);
+        pulses.push_back({avr_, pin, !level});
+        avr_cycle_timer_register_usec(avr_, ms * 1000, end_pulse, &pulses.back());
+    }
+    uint64_t now_us() const override { return sim_us(avr_); }
+
+private:
+    avr_t* avr_;
+    bool running_;
+};
+
 // simavr 1.6 has no function to free what elf_read_firmware allocated; the simulator may refer to it until the end.
 void free_firmware(elf_firmware_t& firmware) {
     std::free(firmware.flash);
@@ -175,7 +195,6 @@ int main(int argc, char** argv) {
     avr_load_firmware(avr, &firmware);
     watched_avr = avr;
 
-    stand_in::PtyPort pty;
     Bridge bridge;
     uint32_t flags = 0;
     avr_ioctl(avr, AVR_IOCTL_UART_GET_FLAGS('0'), &flags);
@@ -193,39 +212,12 @@ int main(int argc, char** argv) {
         avr_irq_register_notify(pin_irq(avr, pin), on_pin, &watched.back());
     }
 
-    stand_in::CommandReader commands;
-    stand_in::report_ready(pty.path());
-    bool running = !options.wait_go, quit = false;
+    stand_in::Console console;
+    SimConsoleBoard board(avr, !options.wait_go);
     const auto wall_start = Clock::now();
-    auto run_commands = [&] {
-        for (const stand_in::Command& c : commands.take()) {
-            switch (c.kind) {
-            case stand_in::Command::Kind::go:
-                running = true;
-                break;
-            case stand_in::Command::Kind::set_input:
-                drive_input(avr, c.pin, c.level);
-                break;
-            case stand_in::Command::Kind::pulse:
-                drive_input(avr, c.pin, c.level);
-                pulses.push_back({avr, c.pin, !c.level});
-                avr_cycle_timer_register_usec(avr, c.ms * 1000, end_pulse, &pulses.back());
-                break;
-            case stand_in::Command::Kind::time:
-                stand_in::report_time(sim_us(avr));
-                break;
-            case stand_in::Command::Kind::cable:
-                pty.replug();
-                stand_in::report_ready(pty.path());
-                break;
-            case stand_in::Command::Kind::quit:
-                quit = true;
-                break;
-            }
-        }
-    };
-    while (!running && !quit) {
-        run_commands();
+    bool quit = false;
+    while (!board.running() && !quit) {
+        quit = !console.serve(board);
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     const auto wall_go = Clock::now();
@@ -241,13 +233,13 @@ int main(int argc, char** argv) {
             break;
         }
         if (iteration % 1024 != 0) continue;
-        pty.read_from_host(bridge.to_avr);
+        console.pty().read_from_host(bridge.to_avr);
         while (bridge.avr_can_take && !bridge.to_avr.empty()) {
             avr_raise_irq(uart_in, bridge.to_avr.front());
             bridge.to_avr.pop_front();
         }
-        pty.write_to_host(bridge.to_host);
-        run_commands();
+        console.pty().write_to_host(bridge.to_host);
+        quit = !console.serve(board);
         if (quit) reason = "quit";
         const uint64_t now_us = sim_us(avr);
         if (options.max_sim_s > 0 && now_us >= options.max_sim_s * 1e6) {
@@ -259,7 +251,7 @@ int main(int argc, char** argv) {
             if (ahead > std::chrono::microseconds(500)) std::this_thread::sleep_for(ahead);
         }
     }
-    pty.write_to_host(bridge.to_host);
+    console.pty().write_to_host(bridge.to_host);
     const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
     stand_in::report_exit(reason, static_cast<double>(sim_us(avr)) / 1e6, wall_s);
     avr_terminate(avr);

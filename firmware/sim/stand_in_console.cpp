@@ -94,6 +94,36 @@ std::vector<Command> CommandReader::take() {
     return out;
 }
 
+Console::Console() { report_ready(pty_.path()); }
+
+bool Console::serve(Board& board) {
+    for (const Command& c : commands_.take()) {
+        if (quit_) break;
+        switch (c.kind) {
+        case Command::Kind::go:
+            board.go();
+            break;
+        case Command::Kind::set_input:
+            board.drive(c.pin, c.level);
+            break;
+        case Command::Kind::pulse:
+            board.pulse(c.pin, c.level, c.ms);
+            break;
+        case Command::Kind::time:
+            report_time(board.now_us());
+            break;
+        case Command::Kind::cable:
+            pty_.replug();
+            report_ready(pty_.path());
+            break;
+        case Command::Kind::quit:
+            quit_ = true;
+            break;
+        }
+    }
+    return !quit_;
+}
+
 PtyPort::PtyPort() { open(); }
 
 PtyPort::~PtyPort() { close(); }

@@ -75,6 +75,32 @@ private:
     std::string path_;
 };
 
+// What a stand-in does for the commands whose effect depends on what runs the tool's logic (the firmware in simavr,
+// the twin's MainLoop): the console serves TIME, CABLE and QUIT itself.
+class Board {
+public:
+    virtual ~Board() = default;
+    virtual void go() = 0;                                           // GO
+    virtual void drive(pins::Pin pin, bool level) = 0;               // IN
+    virtual void pulse(pins::Pin pin, bool level, uint32_t ms) = 0;  // PULSE: drive, then back after ms of tool time
+    virtual uint64_t now_us() const = 0;                             // the tool's time, for TIME
+};
+
+// The console of one stand-in: the pty offered as the tool's serial port (reported with a PTY line when made) and
+// the commands read from stdin, dispatched to a Board.
+class Console {
+public:
+    Console();
+    PtyPort& pty() { return pty_; }
+    // Runs the commands that came since the last call; false once QUIT (or the end of stdin) has come.
+    bool serve(Board& board);
+
+private:
+    PtyPort pty_;
+    CommandReader commands_;
+    bool quit_ = false;
+};
+
 // Reports lines on stdout, line-buffered so a test sees them at once.
 void report_ready(const std::string& pty_path);  // PTY <path>
 struct PinLevel {

@@ -53,10 +53,43 @@ struct TwinBoard {
     }
 };
 
-struct PendingPulse {
-    pins::Pin pin;
-    bool restore;
-    uint64_t until_us;
+// The console's commands on the twin: buttons are levels, a pulse ends on the wall clock.
+class TwinConsoleBoard final : public stand_in::Board {
+public:
+    explicit TwinConsoleBoard(bool running) : running_(running) {}
+    bool running() const { return running_; }
+
+    void go() override {
+        if (!running_) TwinBoard::started = Clock::now();  // the tool's clock starts at power-up, as the sim's
+        running_ = true;
+    }
+    void drive(pins::Pin pin, bool level) override { TwinBoard::level_of(pin) = level; }
+    void pulse(pins::Pin pin, bool level, uint32_t ms) override {
+        drive(pin, level);
+        pulses_.push_back({pin, !level, now_us() + ms * 1000ull});
+    }
+    uint64_t now_us() const override { return TwinBoard::now_us(); }
+
+    void end_due_pulses() {
+        for (auto it = pulses_.begin(); it != pulses_.end();) {
+            if (now_us() >= it->until_us) {
+                drive(it->pin, it->restore);
+                stand_in::report_pulse_end(it->pin, now_us());
+                it = pulses_.erase(it);
+            } else {
+                ++it;
+            }
+        }
+    }
+
+private:
+    struct PendingPulse {
+        pins::Pin pin;
+        bool restore;
+        uint64_t until_us;
+    };
+    bool running_;
+    std::vector<PendingPulse> pulses_;
 };
 
 }  // namespace
@@ -73,61 +106,25 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    stand_in::PtyPort pty;
-    stand_in::CommandReader commands;
-    stand_in::report_ready(pty.path());
+    stand_in::Console console;
     stand_in::report_uart(115200, 8);  // nominal: the twin has no baud-rate register to get wrong
     static MainLoop<TwinBoard> loop;
-    std::vector<PendingPulse> pulses;
-    bool running = !wait_go, quit = false;
+    TwinConsoleBoard board(!wait_go);
     const auto wall_start = Clock::now();
-    while (!quit) {
-        for (const stand_in::Command& c : commands.take()) {
-            switch (c.kind) {
-            case stand_in::Command::Kind::go:
-                if (!running) TwinBoard::started = Clock::now();  // the tool's clock starts at power-up, as the sim's
-                running = true;
-                break;
-            case stand_in::Command::Kind::set_input:
-                TwinBoard::level_of(c.pin) = c.level;
-                break;
-            case stand_in::Command::Kind::pulse:
-                TwinBoard::level_of(c.pin) = c.level;
-                pulses.push_back({c.pin, !c.level, TwinBoard::now_us() + c.ms * 1000ull});
-                break;
-            case stand_in::Command::Kind::time:
-                stand_in::report_time(TwinBoard::now_us());
-                break;
-            case stand_in::Command::Kind::cable:
-                pty.replug();
-                stand_in::report_ready(pty.path());
-                break;
-            case stand_in::Command::Kind::quit:
-                quit = true;
-                break;
-            }
-        }
-        if (!running) {
+    while (console.serve(board)) {
+        if (!board.running()) {
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
             continue;
         }
-        for (auto it = pulses.begin(); it != pulses.end();) {
-            if (TwinBoard::now_us() >= it->until_us) {
-                TwinBoard::level_of(it->pin) = it->restore;
-                stand_in::report_pulse_end(it->pin, TwinBoard::now_us());
-                it = pulses.erase(it);
-            } else {
-                ++it;
-            }
-        }
-        pty.read_from_host(TwinBoard::from_host);
+        board.end_due_pulses();
+        console.pty().read_from_host(TwinBoard::from_host);
         loop.step();
-        pty.write_to_host(TwinBoard::to_host);
+        console.pty().write_to_host(TwinBoard::to_host);
         // The firmware samples its buttons every millisecond; the twin wakes as often, or when the host writes.
-        pollfd fd{pty.master(), POLLIN, 0};
+        pollfd fd{console.pty().master(), POLLIN, 0};
         ::poll(&fd, 1, 1);
     }
-    pty.write_to_host(TwinBoard::to_host);
+    console.pty().write_to_host(TwinBoard::to_host);
     const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
     stand_in::report_exit("quit", static_cast<double>(TwinBoard::now_us()) / 1e6, wall_s);
     return 0;

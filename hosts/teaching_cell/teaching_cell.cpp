@@ -55,13 +55,12 @@ TeachingCell::~TeachingCell() {
 std::string TeachingCell::plug_tool(bool firmware_in_simavr) {
     std::string what;
     if (firmware_in_simavr && fs::exists(programs_.firmware_elf) && fs::exists(programs_.tool_simulator)) {
-        tool_ = std::make_unique<handler_tool::stand_in::StandIn>(std::vector<std::string>{
-            programs_.tool_simulator.string(), "--wait-go", "--realtime", programs_.firmware_elf.string()});
+        tool_ = std::make_unique<ToolStandIn>(std::vector<std::string>{programs_.tool_simulator.string(), "--wait-go",
+                                                                       "--realtime", programs_.firmware_elf.string()});
         tool_->go();
         what = "the real firmware (" + programs_.firmware_elf.string() + ") in simavr";
     } else {
-        tool_ =
-            std::make_unique<handler_tool::stand_in::StandIn>(std::vector<std::string>{programs_.tool_twin.string()});
+        tool_ = std::make_unique<ToolStandIn>(std::vector<std::string>{programs_.tool_twin.string()});
         what = "its software twin (the firmware's logic built for this machine)";
     }
     fs::remove(tool_device());
@@ -80,7 +79,7 @@ void TeachingCell::unplug_tool() {
     fs::remove(tool_device());
 }
 
-handler_tool::stand_in::StandIn& TeachingCell::tool() {
+ToolStandIn& TeachingCell::tool() {
     if (!tool_) throw CellError("no tool is plugged in");
     return *tool_;
 }
@@ -133,7 +132,7 @@ void TeachingCell::press(handler_tool::pins::Pin button, uint32_t ms) {
 }
 
 bool TeachingCell::led_shows(uint8_t colour, std::chrono::milliseconds timeout) {
-    return tool().wait_for([&](const handler_tool::stand_in::OutputLevels& l) { return l.led == colour; }, timeout);
+    return tool().wait_for([&](const OutputLevels& l) { return l.led == colour; }, timeout);
 }
 
 }  // namespace grasp::cell

@@ -8,7 +8,7 @@
 #include <grasp/web/http_client.hpp>
 #include <grasp/util/child_process.hpp>
 
-#include "stand_in.hpp"
+#include "tool_stand_in.hpp"
 #include "tool.hpp"
 
 #include <nlohmann/json.hpp>
@@ -67,7 +67,7 @@ public:
     void unplug_tool();
     // The cable pulled and plugged back: the link drops (graspd sees it hang up) and the tool keeps its state.
     void pull_cable();
-    handler_tool::stand_in::StandIn& tool();
+    ToolStandIn& tool();
     std::filesystem::path tool_device() const { return folder_ / "tool-tty"; }
 
     // The tracker ----------------------------------------------------------------------------------------------------
@@ -97,7 +97,7 @@ private:
     std::filesystem::path folder_;
     Programs programs_;
     unsigned short tracker_port_ = 0, api_port_ = 0;
-    std::unique_ptr<handler_tool::stand_in::StandIn> tool_;
+    std::unique_ptr<ToolStandIn> tool_;
     std::unique_ptr<ChildProcess> graspd_;
 };
 

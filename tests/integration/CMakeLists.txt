@@ -14,3 +14,15 @@ target_link_libraries(graspd_tests PRIVATE grasp_test_support grasp_teaching_cel
 add_dependencies(graspd_tests graspd grasp-demo handler-tool-twin tracker-sim grasp_localisation_stereo_tracker_tcp
                  grasp_localisation_static_pose grasp_scoring_euclidean grasp-plugin-probe)
 gtest_discover_tests(graspd_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
+
+# The handler tool end to end: the firmware ELF in simavr and the software twin, each driven by the host's serial
+# code while the buttons are pressed through the stand-in's console. The programs' and the ELF's paths come from the
+# test harness, so the test compiles the same in every clone.
+add_executable(handler_tool_scenario_tests tool_scenarios_test.cpp)
+target_link_libraries(handler_tool_scenario_tests PRIVATE grasp_tool_link grasp_teaching_cell grasp_handler_tool_logic
+                      grasp_test_support GTest::gtest_main)
+add_dependencies(handler_tool_scenario_tests handler-tool-sim handler-tool-twin)
+if(GRASP_BUILD_FIRMWARE)
+  add_dependencies(handler_tool_scenario_tests handler_tool_firmware)
+endif()
+gtest_discover_tests(handler_tool_scenario_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 60)

@@ -127,7 +127,7 @@ protected:
         port_ = cell_.api_port();
     }
     ChildProcess& daemon() { return cell_.graspd(); }
-    handler_tool::stand_in::StandIn& tool() { return cell_.tool(); }
+    grasp::cell::ToolStandIn& tool() { return cell_.tool(); }
     json status() { return cell_.status(); }
     void wait_teaching() { ASSERT_TRUE(cell_.wait_teaching(15s)) << status().dump(2); }
     std::size_t grasps() { return status()["grasps"].get<std::size_t>(); }
@@ -455,7 +455,7 @@ TEST_P(ToolCell, TheTrackerDropsAndComesBack) {
         ASSERT_TRUE(led(handler_tool::colour::cyan));
         press(pins::save_button);
         stored = cell_.tool().wait_for(
-                     [](const handler_tool::stand_in::OutputLevels& l) {
+                     [](const grasp::cell::OutputLevels& l) {
                          return l.led == handler_tool::colour::green || l.led == handler_tool::colour::red;
                      },
                      5s) &&

@@ -2,7 +2,7 @@
 // pty, driven by the host's own serial code (SerialTool: LibSerial, the shared codec, HostLink) while the buttons
 // are pressed through the stand-in's console and the LED and relay pins are watched. A fresh stand-in per scenario.
 #include "grasp/tool_link/serial_tool.hpp"
-#include "stand_in.hpp"
+#include "tool_stand_in.hpp"
 #include "tool.hpp"
 
 #include "plugin_harness.hpp"
@@ -20,8 +20,8 @@
 namespace {
 
 using namespace grasp::tool_link;
-using handler_tool::stand_in::OutputLevels;
-using handler_tool::stand_in::StandIn;
+using grasp::cell::OutputLevels;
+using grasp::cell::ToolStandIn;
 namespace pins = handler_tool::pins;
 namespace colour = handler_tool::colour;
 namespace type = handler_protocol::type;
@@ -61,14 +61,14 @@ public:
 
     ~Session() {
         tool_.reset();
-        const StandIn::End end = stand_in_.stop();
+        const ToolStandIn::End end = stand_in_.stop();
         EXPECT_EQ(end.exit_code, 0) << "the stand-in did not end cleanly (under the sanitizers: see its report above)";
         EXPECT_EQ(end.exit_line.rfind("EXIT quit", 0), 0u) << end.exit_line;
     }
     Session(const Session&) = delete;
     Session& operator=(const Session&) = delete;
 
-    StandIn& stand_in() { return stand_in_; }
+    ToolStandIn& stand_in() { return stand_in_; }
     // Presses a button for `ms` of the tool's time and keeps the link alive until it is let go, as an operator does
     // before the next press.
     void press(pins::Pin button, uint32_t ms = 60) {
@@ -164,7 +164,7 @@ public:
     }
 
 private:
-    StandIn stand_in_;
+    ToolStandIn stand_in_;
     std::unique_ptr<SerialTool> tool_;
     std::vector<ToolEvent> events_;
     std::size_t checked_ = 0;

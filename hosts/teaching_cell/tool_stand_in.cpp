@@ -1,4 +1,4 @@
-#include "stand_in.hpp"
+#include "tool_stand_in.hpp"
 
 #include "stand_in_console.hpp"
 
@@ -15,9 +15,14 @@
 #include <thread>
 #include <unistd.h>
 
-namespace handler_tool::stand_in {
+namespace grasp::cell {
+
+namespace pins = handler_tool::pins;
 
 namespace {
+using handler_tool::stand_in::parse_pin;
+using handler_tool::stand_in::pin_name;
+
 bool same(pins::Pin a, pins::Pin b) { return a.port == b.port && a.bit == b.bit; }
 
 void apply_change(OutputLevels& levels, pins::Pin pin, bool level) {
@@ -32,7 +37,7 @@ void apply_change(OutputLevels& levels, pins::Pin pin, bool level) {
 }
 }  // namespace
 
-StandIn::StandIn(std::vector<std::string> argv, std::chrono::milliseconds start_timeout) {
+ToolStandIn::ToolStandIn(std::vector<std::string> argv, std::chrono::milliseconds start_timeout) {
     int in_pipe[2], out_pipe[2];
     if (::pipe2(in_pipe, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
     if (::pipe2(out_pipe, O_CLOEXEC) != 0) {
@@ -42,7 +47,7 @@ StandIn::StandIn(std::vector<std::string> argv, std::chrono::milliseconds start_
         throw std::runtime_error(std::string("pipe: ") + std::strerror(error));
     }
     try {
-        pid_ = grasp::spawn(argv, {.standard_input = in_pipe[0], .standard_output = out_pipe[1]});
+        pid_ = spawn(argv, {.standard_input = in_pipe[0], .standard_output = out_pipe[1]});
     } catch (...) {
         for (const int fd : {in_pipe[0], in_pipe[1], out_pipe[0], out_pipe[1]}) ::close(fd);
         throw;
@@ -62,9 +67,9 @@ StandIn::StandIn(std::vector<std::string> argv, std::chrono::milliseconds start_
     }
 }
 
-StandIn::~StandIn() { stop(); }
+ToolStandIn::~ToolStandIn() { stop(); }
 
-void StandIn::read_lines() {
+void ToolStandIn::read_lines() {
     std::string pending;
     char buffer[4096];
     for (;;) {
@@ -115,12 +120,12 @@ void StandIn::read_lines() {
     changed_.notify_all();
 }
 
-std::string StandIn::pty() const {
+std::string ToolStandIn::pty() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return pty_;
 }
 
-std::string StandIn::replug(std::chrono::milliseconds timeout) {
+std::string ToolStandIn::replug(std::chrono::milliseconds timeout) {
     std::unique_lock<std::mutex> lock(mutex_);
     const std::size_t offers = pty_offers_;
     lock.unlock();
@@ -132,7 +137,7 @@ std::string StandIn::replug(std::chrono::milliseconds timeout) {
     return pty_;
 }
 
-uint64_t StandIn::tool_time_us(std::chrono::milliseconds timeout) {
+uint64_t ToolStandIn::tool_time_us(std::chrono::milliseconds timeout) {
     std::unique_lock<std::mutex> lock(mutex_);
     const std::size_t before = time_reports_;
     lock.unlock();
@@ -145,7 +150,7 @@ uint64_t StandIn::tool_time_us(std::chrono::milliseconds timeout) {
     return tool_time_us_;
 }
 
-void StandIn::pause(uint32_t ms, std::chrono::milliseconds timeout) {
+void ToolStandIn::pause(uint32_t ms, std::chrono::milliseconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     const uint64_t until = tool_time_us() + 1000ull * ms;
     while (tool_time_us() < until) {
@@ -154,65 +159,68 @@ void StandIn::pause(uint32_t ms, std::chrono::milliseconds timeout) {
     }
 }
 
-void StandIn::send(const std::string& command) {
+void ToolStandIn::send(const std::string& command) {
     const std::string line = command + "\n";
     if (to_child_ < 0 || ::write(to_child_, line.data(), line.size()) != static_cast<ssize_t>(line.size())) {
         throw std::runtime_error("the tool stand-in is gone (sending " + command + ")");
     }
 }
 
-void StandIn::press(pins::Pin button, uint32_t ms) { send("PULSE " + pin_name(button) + " 0 " + std::to_string(ms)); }
-void StandIn::hold(pins::Pin button) { send("IN " + pin_name(button) + " 0"); }
-void StandIn::release(pins::Pin button) { send("IN " + pin_name(button) + " 1"); }
+void ToolStandIn::press(pins::Pin button, uint32_t ms) {
+    send("PULSE " + pin_name(button) + " 0 " + std::to_string(ms));
+}
+void ToolStandIn::hold(pins::Pin button) { send("IN " + pin_name(button) + " 0"); }
+void ToolStandIn::release(pins::Pin button) { send("IN " + pin_name(button) + " 1"); }
 
-OutputLevels StandIn::levels() const {
+OutputLevels ToolStandIn::levels() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return levels_;
 }
 
-std::vector<OutputChange> StandIn::changes() const {
+std::vector<OutputChange> ToolStandIn::changes() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return changes_;
 }
 
-std::vector<OutputLevels> StandIn::levels_seen() const {
+std::vector<OutputLevels> ToolStandIn::levels_seen() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return levels_seen_;
 }
 
-unsigned StandIn::uart_baud() const {
+unsigned ToolStandIn::uart_baud() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return uart_baud_;
 }
 
-unsigned StandIn::uart_data_bits() const {
+unsigned ToolStandIn::uart_data_bits() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return uart_data_bits_;
 }
 
-std::size_t StandIn::pulses_ended() const {
+std::size_t ToolStandIn::pulses_ended() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return pulses_ended_;
 }
 
-bool StandIn::running() const {
+bool ToolStandIn::running() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return !ended_;
 }
 
-bool StandIn::wait_for(const std::function<bool(const OutputLevels&)>& condition, std::chrono::milliseconds timeout) {
+bool ToolStandIn::wait_for(const std::function<bool(const OutputLevels&)>& condition,
+                           std::chrono::milliseconds timeout) {
     std::unique_lock<std::mutex> lock(mutex_);
     return changed_.wait_for(lock, timeout, [&] { return condition(levels_); });
 }
 
-bool StandIn::wait_for_changes(std::size_t count, std::chrono::milliseconds timeout) {
+bool ToolStandIn::wait_for_changes(std::size_t count, std::chrono::milliseconds timeout) {
     std::unique_lock<std::mutex> lock(mutex_);
     const std::size_t target = changes_.size() + count;
     return changed_.wait_for(lock, timeout, [&] { return changes_.size() >= target || ended_; }) &&
            changes_.size() >= target;
 }
 
-StandIn::End StandIn::stop() {
+ToolStandIn::End ToolStandIn::stop() {
     if (pid_ > 0) {
         if (to_child_ >= 0) {
             const char quit[] = "QUIT\n";
@@ -240,4 +248,4 @@ StandIn::End StandIn::stop() {
     return end_;
 }
 
-}  // namespace handler_tool::stand_in
+}  // namespace grasp::cell

@@ -1,6 +1,6 @@
-// The host's side of the stand-ins' console: starts handler-tool-sim or handler-tool-twin in a process group of its
-// own, learns the pty, presses buttons and watches the outputs. The end-to-end tests use it, and so does the demo's
-// scripted operator.
+// The host's side of the tool stand-ins' console (firmware/sim/README.md): starts handler-tool-sim or
+// handler-tool-twin in a process group of its own, learns the pty, presses buttons and watches the outputs. The
+// end-to-end tests use it, and so does the demo's scripted operator.
 #pragma once
 
 #include "pins.hpp"
@@ -14,10 +14,10 @@
 #include <thread>
 #include <vector>
 
-namespace handler_tool::stand_in {
+namespace grasp::cell {
 
 struct OutputChange {
-    pins::Pin pin;
+    handler_tool::pins::Pin pin;
     bool level;
     uint64_t time_us;  // the tool's time (simulated for the ELF)
 };
@@ -28,14 +28,15 @@ struct OutputLevels {
     uint8_t led = 0;  // bit 0 red, 1 green, 2 blue
 };
 
-class StandIn {
+class ToolStandIn {
 public:
     // Runs `argv` (argv[0] a path) and waits up to `start_timeout` for its PTY line; throws std::runtime_error with
     // what the program printed when it does not come.
-    explicit StandIn(std::vector<std::string> argv, std::chrono::milliseconds start_timeout = std::chrono::seconds(10));
-    ~StandIn();
-    StandIn(const StandIn&) = delete;
-    StandIn& operator=(const StandIn&) = delete;
+    explicit ToolStandIn(std::vector<std::string> argv,
+                         std::chrono::milliseconds start_timeout = std::chrono::seconds(10));
+    ~ToolStandIn();
+    ToolStandIn(const ToolStandIn&) = delete;
+    ToolStandIn& operator=(const ToolStandIn&) = delete;
 
     std::string pty() const;
     // Pulls the cable and plugs it back (CABLE): returns the new pty once the stand-in offers it, which may have the
@@ -45,9 +46,9 @@ public:
     void send(const std::string& command);
     void go() { send("GO"); }
     // Holds a button down for `ms` of the tool's time, then lets go.
-    void press(pins::Pin button, uint32_t ms = 60);
-    void hold(pins::Pin button);
-    void release(pins::Pin button);
+    void press(handler_tool::pins::Pin button, uint32_t ms = 60);
+    void hold(handler_tool::pins::Pin button);
+    void release(handler_tool::pins::Pin button);
 
     OutputLevels levels() const;
     std::vector<OutputChange> changes() const;
@@ -95,4 +96,4 @@ private:
     std::thread reader_;
 };
 
-}  // namespace handler_tool::stand_in
+}  // namespace grasp::cell
