@@ -34,7 +34,7 @@ export class Viewer3D {
     this.camera = new THREE.PerspectiveCamera(45, 1, 0.001, 50);
     this.camera.position.set(0.35, -0.45, 0.35);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
-    this.controls.addEventListener('start', () => { this.moving = true; });
+    this.controls.addEventListener('start', () => { this.moving = true; this.cameraTaken = true; });
     this.controls.addEventListener('end', () => { this.moving = false; this.wake(); });
     this.controls.addEventListener('change', () => this.wake());
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8893a0, 2.2));
@@ -56,6 +56,11 @@ export class Viewer3D {
     this.frames = 0;
     this.frameWaiters = []; // resolved once a frame is drawn after nextFrame() was called
     this.autoRotate = false;
+    this.cameraTaken = false; // the user has moved the camera since it was last framed
+    const fit = document.createElement('button');
+    Object.assign(fit, { id: 'view-fit', className: 'view-fit', textContent: 'Fit', title: 'frame the part and its grasps' });
+    fit.addEventListener('click', () => this.frameAll());
+    container.appendChild(fit);
     this.pickOnClick();
     new ResizeObserver(() => this.resize()).observe(container);
     this.resize();
@@ -251,15 +256,45 @@ export class Viewer3D {
     return { x: rect.left + ((point.x + 1) / 2) * rect.width, y: rect.top + ((1 - point.y) / 2) * rect.height };
   }
 
-  // Points the camera at the object, the candidates and what a view added (a robot, a TCP) from where all show.
+  // Points the camera at the object, the candidates and what a view added (a robot, a TCP), from the direction it
+  // looks now, near enough that their bounding sphere just fits the narrower of the two fields of view.
   frameAll() {
-    const bounds = new THREE.Box3().setFromObject(this.objectFrame).union(new THREE.Box3().setFromObject(this.extras));
+    const bounds = this.framedBounds();
     if (bounds.isEmpty()) return;
-    const centre = bounds.getCenter(new THREE.Vector3());
-    const size = Math.max(bounds.getSize(new THREE.Vector3()).length(), 0.05);
-    this.controls.target.copy(centre);
-    this.camera.position.copy(centre).add(new THREE.Vector3(0.8, -1.1, 0.8).multiplyScalar(size));
-    this.camera.lookAt(centre);
+    const sphere = bounds.getBoundingSphere(new THREE.Sphere());
+    const radius = Math.max(sphere.radius, 0.025);
+    const vertical = THREE.MathUtils.degToRad(this.camera.fov);
+    const horizontal = 2 * Math.atan(Math.tan(vertical / 2) * this.camera.aspect);
+    const distance = (1.1 * radius) / Math.sin(Math.min(vertical, horizontal) / 2);
+    const direction = this.camera.position.clone().sub(this.controls.target);
+    if (direction.lengthSq() < 1e-12) direction.set(0.8, -1.1, 0.8);
+    this.controls.target.copy(sphere.center);
+    this.camera.position.copy(sphere.center).add(direction.normalize().multiplyScalar(distance));
+    this.camera.lookAt(sphere.center);
+    this.controls.update();
+    this.cameraTaken = false;
+    this.wake();
+  }
+
+  // How many corners of the box frameAll frames lie outside the camera's view (for tests of the framing).
+  cornersOutOfView() {
+    const box = this.framedBounds();
+    let outside = 0;
+    for (let i = 0; i < 8; ++i) {
+      const corner = new THREE.Vector3(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z);
+      const seen = corner.project(this.camera);
+      if (Math.abs(seen.x) > 1 || Math.abs(seen.y) > 1 || Math.abs(seen.z) > 1) outside += 1;
+    }
+    return outside;
+  }
+
+  framedBounds() {
+    return new THREE.Box3().setFromObject(this.objectFrame).union(new THREE.Box3().setFromObject(this.extras));
+  }
+
+  // Frames again as what is drawn grows (grasps taught one by one), until the user takes the camera.
+  keepFramed() {
+    if (!this.cameraTaken) this.frameAll();
   }
 
   // A TransformControls gizmo on `object` (in the object frame); returns the controls.

@@ -62,6 +62,18 @@ await run([
     assert.deepEqual(page.failures, []);
     await screenshot(page, 'teach');
   }],
+  ['the teach view keeps the part and its grasps in sight, and Fit frames them again', async () => {
+    const outOfView = () => page.evaluate(() => window.grasp.viewer.cornersOutOfView());
+    assert.equal(await outOfView(), 0, 'grasps taught after the view opened are framed as they come');
+    await page.evaluate(() => {
+      const { camera, controls } = window.grasp.viewer;
+      camera.position.copy(controls.target).add({ x: 0.002, y: -0.003, z: 0.002 });
+      controls.update();
+    });
+    assert.ok(await outOfView() > 0, 'the camera is inside the grippers');
+    await page.click('#view-fit');
+    assert.equal(await outOfView(), 0, 'Fit shows the part and every grasp');
+  }],
   ['a bad localiser configuration is refused with the field named', async () => {
     await tab('localisation');
     const before = readFileSync(path.join(folder, 'tracker.yaml'), 'utf8');

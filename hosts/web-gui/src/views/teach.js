@@ -34,6 +34,7 @@ export const teachView = {
         { scene: app.scene, axisLength: 0.03 });
       summary.textContent = `${app.status.phase}: ${app.grasps.length} grasps taught; dataset ${app.status.dataset_file}`;
       summary.dataset.grasps = String(app.grasps.length);
+      app.viewer.keepFramed();
     };
     const line = (entry) => el('div', { class: entry.level, text: `${new Date(entry.time * 1000).toLocaleTimeString()} ${entry.message}` });
     log.append(...app.log.map(line));
