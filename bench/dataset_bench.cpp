@@ -5,6 +5,7 @@
 // each pair must read the same dataset. The figures are in docs/performance.md.
 //   build/bin/dataset_bench [--quick]      (10^4 candidates with --quick, else 10^5)
 #include <grasp/dataset/io.hpp>
+#include <grasp/dataset/sample_candidates.hpp>
 #include <grasp/util/installation.hpp>
 #include <grasp/util/process.hpp>
 
@@ -16,7 +17,6 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -27,24 +27,15 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 dataset::Dataset random_dataset(std::size_t count) {
-    std::mt19937_64 random(7);
-    std::uniform_real_distribution<double> coordinate(-0.15, 0.15);
-    std::normal_distribution<double> gaussian(0.0, 1.0);
-    dataset::Dataset data;
-    data.candidates.resize(count);
-    for (std::size_t i = 0; i < count; ++i) {
-        dataset::Candidate& c = data.candidates[i];
-        c.id = dataset::candidate_id(i);
-        c.method_type = 2;
-        c.gripper_type = 1;
-        c.gripper_parameters = {100, 0.05, 0.024, 0.012, 0.024, 3};
-        c.dofs = {0.012};
-        c.parent_frame_id = "object";
-        c.pose = {
-            {coordinate(random), coordinate(random), coordinate(random)},
-            Eigen::Quaterniond(gaussian(random), gaussian(random), gaussian(random), gaussian(random)).normalized()};
-    }
-    return data;
+    dataset::CandidateSampling sampling;
+    sampling.prototype.method_type = 2;
+    sampling.prototype.gripper_type = 1;
+    sampling.prototype.gripper_parameters = {100, 0.05, 0.024, 0.012, 0.024, 3};
+    sampling.prototype.dofs = {0.012};
+    sampling.prototype.parent_frame_id = "object";
+    sampling.low = Eigen::Vector3d::Constant(-0.15);
+    sampling.high = Eigen::Vector3d::Constant(0.15);
+    return {dataset::sample_candidates(count, 7, sampling), {}};
 }
 
 double median(std::vector<double> values) {

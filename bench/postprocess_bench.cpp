@@ -4,6 +4,7 @@
 // Data: "demonstrations" are clusters of 20 noisy copies (1.5 mm, 2 degrees) of random grasps, like taught
 // datasets; "distinct" are uniform random poses, the worst case for the filter's output size.
 #include <grasp/dataset/io.hpp>
+#include <grasp/dataset/sample_candidates.hpp>
 #include <grasp/geometry/pose.hpp>
 #include <grasp/plugins/candidate_views.hpp>
 #include <grasp/plugins/instance.hpp>
@@ -17,7 +18,6 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <random>
 
 using namespace grasp;
 namespace fs = std::filesystem;
@@ -33,34 +33,15 @@ double peak_mib() {
 }
 
 std::vector<dataset::Candidate> make_candidates(std::size_t count, bool demonstrations, uint32_t seed) {
-    std::mt19937_64 random(seed);
-    std::uniform_real_distribution<double> coordinate(-0.15, 0.15);
-    std::normal_distribution<double> gaussian(0.0, 1.0);
-    std::vector<dataset::Candidate> candidates(count);
-    geometry::Pose grasp;
-    for (std::size_t i = 0; i < count; ++i) {
-        if (!demonstrations || i % 20 == 0) {
-            grasp = {{coordinate(random), coordinate(random), coordinate(random)},
-                     Eigen::Quaterniond(gaussian(random), gaussian(random), gaussian(random), gaussian(random))
-                         .normalized()};
-        }
-        dataset::Candidate& c = candidates[i];
-        c.id = dataset::candidate_id(i);
-        c.method_type = 2;
-        c.gripper_type = 1;
-        c.gripper_parameters = {100, 0.05, 0.024, 0.012, 0.024, 3};
-        c.dofs = {0.012};
-        c.pose = grasp;
-        if (demonstrations) {
-            c.pose.position += 0.0015 * Eigen::Vector3d(gaussian(random), gaussian(random), gaussian(random));
-            c.pose.orientation =
-                (grasp.orientation * geometry::from_zyx({geometry::degrees_to_radians(2 * gaussian(random)),
-                                                         geometry::degrees_to_radians(2 * gaussian(random)),
-                                                         geometry::degrees_to_radians(2 * gaussian(random))}))
-                    .normalized();
-        }
-    }
-    return candidates;
+    dataset::CandidateSampling sampling;
+    sampling.prototype.method_type = 2;
+    sampling.prototype.gripper_type = 1;
+    sampling.prototype.gripper_parameters = {100, 0.05, 0.024, 0.012, 0.024, 3};
+    sampling.prototype.dofs = {0.012};
+    sampling.low = Eigen::Vector3d::Constant(-0.15);
+    sampling.high = Eigen::Vector3d::Constant(0.15);
+    sampling.copies_per_grasp = demonstrations ? 20 : 1;
+    return dataset::sample_candidates(count, seed, sampling);
 }
 
 const nlohmann::json filter_config{{"abs_euclidean_distance_threshold", 0.01},

@@ -6,6 +6,7 @@
 #include "ik_solver.hpp"
 #include "scene_index.hpp"
 
+#include <grasp/dataset/sample_candidates.hpp>
 #include <grasp/geometry/pose.hpp>
 #include <grasp/selection/selector.hpp>
 #include <grasp/util/installation.hpp>
@@ -37,24 +38,15 @@ const double leaf = 0.005;
 
 // Grasps from above on a 20 cm object, tilted up to 40°, yawed anywhere; a two-finger gripper 4 -> 2 cm.
 std::vector<dataset::Candidate> make_candidates(std::size_t count, uint32_t seed) {
-    std::mt19937 random(seed);
-    std::uniform_real_distribution<double> across(-0.1, 0.1), height(0.0, 0.12), tilt(-40, 40), yaw(-180, 180);
-    std::vector<dataset::Candidate> candidates(count);
-    for (std::size_t i = 0; i < count; ++i) {
-        dataset::Candidate& c = candidates[i];
-        c.id = dataset::candidate_id(i);
-        c.method_type = 3;
-        c.gripper_type = 1;
-        c.gripper_parameters = {100, 0.05, 0.04, 0.02, 0.04, 3};
-        c.dofs = {0.02};
-        c.pose.position = {across(random), across(random), height(random)};
-        const Eigen::Quaterniond down(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
-        c.pose.orientation =
-            geometry::from_zyx({geometry::degrees_to_radians(tilt(random)), geometry::degrees_to_radians(tilt(random)),
-                                geometry::degrees_to_radians(yaw(random))}) *
-            down;
-    }
-    return candidates;
+    dataset::CandidateSampling sampling;
+    sampling.prototype.method_type = 3;
+    sampling.prototype.gripper_type = 1;
+    sampling.prototype.gripper_parameters = {100, 0.05, 0.04, 0.02, 0.04, 3};
+    sampling.prototype.dofs = {0.02};
+    sampling.low = {-0.1, -0.1, 0.0};
+    sampling.high = {0.1, 0.1, 0.12};
+    sampling.from_above_max_tilt_deg = 40;
+    return dataset::sample_candidates(count, seed, sampling);
 }
 
 // 10^6 points: a table top at z = 0 and boxes of clutter around the object (which is left out, as if segmented).

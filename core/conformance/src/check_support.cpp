@@ -1,6 +1,7 @@
 #include "check_support.hpp"
 
 #include <grasp/config/json_schema.hpp>
+#include <grasp/dataset/sample_candidates.hpp>
 
 #include <array>
 #include <random>
@@ -10,22 +11,12 @@
 namespace grasp::conformance::detail {
 
 std::vector<dataset::Candidate> random_candidates(std::size_t count, uint32_t seed) {
-    std::mt19937 random(seed);
-    std::uniform_real_distribution<double> position(-0.1, 0.1);
-    std::normal_distribution<double> gaussian(0.0, 1.0);
-    std::vector<dataset::Candidate> candidates(count);
-    for (std::size_t i = 0; i < count; ++i) {
-        dataset::Candidate& c = candidates[i];
-        c.id = dataset::candidate_id(i);
-        c.method_type = 5;
-        c.gripper_type = 1;
-        c.gripper_parameters = {125, 0.085, 0.14, 0.11, 0.14, 3};
-        c.dofs = {0.05};
-        c.pose.position = {position(random), position(random), position(random)};
-        c.pose.orientation =
-            Eigen::Quaterniond(gaussian(random), gaussian(random), gaussian(random), gaussian(random)).normalized();
-    }
-    return candidates;
+    dataset::CandidateSampling sampling;
+    sampling.prototype.method_type = 5;
+    sampling.prototype.gripper_type = 1;
+    sampling.prototype.gripper_parameters = {125, 0.085, 0.14, 0.11, 0.14, 3};
+    sampling.prototype.dofs = {0.05};
+    return dataset::sample_candidates(count, seed, sampling);
 }
 
 Cube cube_mesh() {
