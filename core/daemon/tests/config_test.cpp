@@ -3,6 +3,7 @@
 
 #include <grasp/util/diagnostic.hpp>
 
+#include "builtin_localisers.hpp"
 #include "plugin_harness.hpp"
 
 #include <gtest/gtest.h>
@@ -14,15 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 using grasp::InputError;
 using grasp::daemon::load_daemon_config;
+using grasp::daemon::testing::builtin_localisers;
 using grasp::harness::TemporaryFolder;
-
-const grasp::plugins::Catalog& localisers() {
-    static const auto catalog =
-        grasp::plugins::Catalog::scan({grasp::harness::builtin_plugin("grasp_localisation_static_pose"),
-                                       grasp::harness::builtin_plugin("grasp_localisation_stereo_tracker_tcp")},
-                                      std::chrono::seconds(10), grasp::harness::probe_helper());
-    return catalog;
-}
 
 void write(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
 
@@ -38,7 +32,7 @@ const std::string valid =
 // The first diagnostic's text ("file:line:column: error: key: message"), or "accepted".
 std::string refusal(const fs::path& file) {
     try {
-        load_daemon_config(file, localisers());
+        load_daemon_config(file, builtin_localisers());
     } catch (const InputError& e) {
         return e.diagnostics().empty() ? e.what() : e.diagnostics().front().to_string();
     }
@@ -60,7 +54,7 @@ protected:
 };
 
 TEST_F(DaemonConfig, ReadsTheToolTheLocalisersAndResolvesPathsBesideTheFile) {
-    const auto loaded = load_daemon_config(config(valid), localisers());
+    const auto loaded = load_daemon_config(config(valid), builtin_localisers());
     EXPECT_EQ(loaded.tool.device, "/dev/ttyUSB0");
     EXPECT_EQ(loaded.tool.baud, 115200);
     EXPECT_EQ(loaded.tool_localiser.plugin.name, "stereo_tracker_tcp");
@@ -103,7 +97,7 @@ TEST_F(DaemonConfig, TheGuiSectionNamesFilesThatExistAndATcpOfSevenNumbers) {
     const auto loaded = load_daemon_config(
         config(valid + "gui:\n  object_model: part.stl\n  object_scale: 0.001\n  gripper_urdf: part.stl\n"
                        "  gripper_urdf_tcp: [0, 0, 0.19, 0, 0, 0.70710678, 0.70710678]\n"),
-        localisers());
+        builtin_localisers());
     EXPECT_EQ(loaded.gui.object_model, folder.path() / "part.stl");
     EXPECT_EQ(loaded.gui.object_scale, 0.001);
     EXPECT_EQ(loaded.gui.gripper_urdf_tcp[2], 0.19);
@@ -122,13 +116,13 @@ TEST_F(DaemonConfig, TheGuiSectionNamesFilesThatExistAndATcpOfSevenNumbers) {
 // in graspd.yaml: one policy for every configuration file now.
 TEST_F(DaemonConfig, AShippedGripperResolvesAsInEveryOtherConfigurationFile) {
     const auto loaded =
-        load_daemon_config(config(valid + "gui:\n  gripper: grippers/robotiq_2f_85.yaml\n"), localisers());
+        load_daemon_config(config(valid + "gui:\n  gripper: grippers/robotiq_2f_85.yaml\n"), builtin_localisers());
     EXPECT_EQ(loaded.gui.gripper, grasp::installation::configs_dir() / "grippers" / "robotiq_2f_85.yaml");
     write(folder.path() / "mine.yaml", "x: 1\n");
-    EXPECT_EQ(load_daemon_config(config(valid + "gui:\n  gripper: mine.yaml\n"), localisers()).gui.gripper,
+    EXPECT_EQ(load_daemon_config(config(valid + "gui:\n  gripper: mine.yaml\n"), builtin_localisers()).gui.gripper,
               folder.path() / "mine.yaml")
         << "beside the file first";
-    EXPECT_EQ(load_daemon_config(config(valid), localisers()).output_dir, folder.path() / "session")
+    EXPECT_EQ(load_daemon_config(config(valid), builtin_localisers()).output_dir, folder.path() / "session")
         << "what graspd writes stays beside the file";
 }
 
@@ -233,9 +227,10 @@ TEST_F(DaemonConfig, AnEmptyOutputFolderIsRefused) {
 }
 
 TEST_F(DaemonConfig, DataFoldersDefaultToTheFilesFolderAndResolveBesideIt) {
-    EXPECT_EQ(load_daemon_config(config(valid), localisers()).data_dirs, std::vector<fs::path>{folder.path()});
-    const auto named = load_daemon_config(
-        config(valid + "selection:\n  data_dirs: [data, /srv/parts]\n  max_pending_requests: 4\n"), localisers());
+    EXPECT_EQ(load_daemon_config(config(valid), builtin_localisers()).data_dirs, std::vector<fs::path>{folder.path()});
+    const auto named =
+        load_daemon_config(config(valid + "selection:\n  data_dirs: [data, /srv/parts]\n  max_pending_requests: 4\n"),
+                           builtin_localisers());
     EXPECT_EQ(named.data_dirs, (std::vector<fs::path>{folder.path() / "data", "/srv/parts"}));
     EXPECT_EQ(named.max_pending_requests, 4u);
     EXPECT_NE(refusal(config(valid + "selection:\n  data_dirs: data\n")).find("selection/data_dirs: expected a list"),
@@ -245,7 +240,7 @@ TEST_F(DaemonConfig, DataFoldersDefaultToTheFilesFolderAndResolveBesideIt) {
 TEST_F(DaemonConfig, ListeningBeyondLoopbackNeedsAToken) {
     const std::string open_to_all = valid + "  address: 0.0.0.0\n";
     EXPECT_NE(refusal(config(open_to_all)).find("needs api/token"), std::string::npos) << refusal(config(open_to_all));
-    const auto with_token = load_daemon_config(config(open_to_all + "  token: s3cret\n"), localisers());
+    const auto with_token = load_daemon_config(config(open_to_all + "  token: s3cret\n"), builtin_localisers());
     EXPECT_EQ(with_token.token, "s3cret");
 }
 

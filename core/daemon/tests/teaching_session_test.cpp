@@ -8,6 +8,7 @@
 #include <grasp/dataset/io.hpp>
 #include <grasp/teaching/journal.hpp>
 
+#include "builtin_localisers.hpp"
 #include "plugin_harness.hpp"
 
 #include <boost/asio/ip/tcp.hpp>
@@ -23,25 +24,18 @@
 namespace {
 
 namespace fs = std::filesystem;
+using grasp::daemon::testing::builtin_localisers;
 namespace asio = boost::asio;
 namespace hp = handler_protocol;
 using grasp::daemon::SessionPhase;
 using grasp::daemon::TeachingSession;
 using grasp::tool_link::ToolEvent;
 
-const grasp::plugins::Catalog& localisers() {
-    static const auto catalog =
-        grasp::plugins::Catalog::scan({grasp::harness::builtin_plugin("grasp_localisation_static_pose"),
-                                       grasp::harness::builtin_plugin("grasp_localisation_stereo_tracker_tcp")},
-                                      std::chrono::seconds(10), grasp::harness::probe_helper());
-    return catalog;
-}
-
 grasp::daemon::LocaliserConfig static_pose(const std::string& role, std::vector<double> position,
                                            std::vector<double> orientation) {
     grasp::daemon::LocaliserConfig config;
     config.role = role;
-    config.plugin = *localisers().find("static_pose");
+    config.plugin = *builtin_localisers().find("static_pose");
     config.plugin_config = {{"position", position}, {"orientation", orientation}};
     return config;
 }
@@ -91,7 +85,7 @@ protected:
     }
 
     // Relative paths in a localiser's configuration resolve in the test's folder.
-    void start_localisers() {
+    void start_builtin_localisers() {
         config.tool_localiser.config_dir = config.object_localiser.config_dir = folder.path();
         tool_localiser = std::make_unique<grasp::daemon::Localiser>(config.tool_localiser);
         object_localiser = std::make_unique<grasp::daemon::Localiser>(config.object_localiser);
@@ -101,7 +95,7 @@ protected:
 
     // A session whose localisers have started; `ready` also takes it to teaching.
     std::unique_ptr<TeachingSession> open_session(bool ready = true) {
-        start_localisers();
+        start_builtin_localisers();
         auto session = std::make_unique<TeachingSession>(config, *tool_localiser, *object_localiser, io, workers,
                                                          exporter, tool, session_events);
         session->open();
@@ -234,7 +228,7 @@ TEST_F(Teaching, SavesAreRefusedUntilBothLocalisersAreReadyAndWhileOneIsInProgre
 }
 
 TEST_F(Teaching, AToolPoseThatCannotBeHadIsAnsweredTrackerSilentAndStoresNothing) {
-    config.tool_localiser.plugin = *localisers().find("stereo_tracker_tcp");
+    config.tool_localiser.plugin = *builtin_localisers().find("stereo_tracker_tcp");
     config.tool_localiser.plugin_config = {{"port", closed_port()}};
     config.tool_localiser.timeout_s = 0.3;
     const auto session = open_session();
