@@ -116,7 +116,9 @@ TEST(Conformance, EveryBuiltinPluginPasses) {
     std::size_t checked = 0;
     for (const auto& entry : std::filesystem::directory_iterator(harness::build_dir() / "lib" / "grasp" / "plugins")) {
         if (entry.path().extension() != ".so") continue;
-        const json report = run_conformance(entry.path());
+        // The checks' timeout is there to catch hangs; under the sanitizers a viewer's page of 50 000 candidates
+        // takes 6 s where it takes 0.3 s.
+        const json report = run_conformance(entry.path(), {"--timeout", sanitized ? "60" : "10"});
         EXPECT_TRUE(report.at("passed")) << report.dump(2);
         ++checked;
     }
