@@ -12,6 +12,7 @@
 #include <grasp/synthesis/synthesis_job.hpp>
 #include <grasp/util/atomic_file.hpp>
 #include <grasp/util/json_text.hpp>
+#include <grasp/util/temporary_folder.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -62,27 +63,6 @@ void print_text(const evaluation::Report& report) {
         }
     }
 }
-
-// A folder of its own for the dataset a synthesis job makes while it is evaluated, removed however the command ends:
-// what the command keeps is written only once the evaluation is done.
-class ScratchFolder {
-public:
-    ScratchFolder() {
-        std::string pattern = (std::filesystem::temp_directory_path() / "grasp-evaluate-XXXXXX").string();
-        if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("cannot make a folder in " + pattern);
-        path_ = pattern;
-    }
-    ~ScratchFolder() {
-        std::error_code ignored;
-        std::filesystem::remove_all(path_, ignored);
-    }
-    ScratchFolder(const ScratchFolder&) = delete;
-    ScratchFolder& operator=(const ScratchFolder&) = delete;
-    const std::filesystem::path& path() const { return path_; }
-
-private:
-    std::filesystem::path path_;
-};
 
 struct MadeDataset {
     dataset::Dataset dataset;
@@ -189,7 +169,9 @@ void add_evaluate_command(CLI::App& app, Globals& globals) {
             catalog = plugins::Catalog::discover(globals.plugin_dirs);
         }
         std::optional<MadeDataset> made;
-        std::optional<ScratchFolder> scratch;
+        // The dataset a synthesis job makes while it is evaluated lives in a folder of its own, removed however the
+        // command ends: what the command keeps is written only once the evaluation is done.
+        std::optional<TemporaryFolder> scratch;
         if (file.synthesis) {
             made = synthesise(file, *catalog, bar, options->report);
             bar.clear();
@@ -198,7 +180,7 @@ void add_evaluate_command(CLI::App& app, Globals& globals) {
                 globals.exit_code = 130;
                 return;
             }
-            scratch.emplace();
+            scratch.emplace("grasp-evaluate-");
             file.datasets = {scratch->path() / made->file_name};
             dataset::write_dataset(file.datasets.front(), made->dataset);
         }

@@ -112,6 +112,22 @@ TEST(Conformance, AHangCostsOneTimeoutNotOnePerCheck) {
     EXPECT_EQ(outcome(report, "lifecycle.no_leak"), "skip");
 }
 
+// Each check in a child gets a scratch folder its runner removes: one that crashed or hung left its folder in /tmp
+// (117 of them on this machine after a day of test runs).
+TEST(Conformance, ACheckThatCrashesOrHangsLeavesNoScratchFolderBehind) {
+    const harness::TemporaryFolder temporary;
+    for (const char* plugin : {"crash_in_entry", "hang_in_create"}) {
+        const ProcessResult result =
+            harness::run_grasp({"conformance", "--timeout", "2", harness::broken_plugin(plugin).string()},
+                               {{"TMPDIR", temporary.path().string()}});
+        EXPECT_EQ(result.exit_code, 1) << plugin << ": " << result.standard_output << result.standard_error;
+    }
+    std::vector<std::string> left;
+    for (const auto& entry : std::filesystem::directory_iterator(temporary.path()))
+        left.push_back(entry.path().filename().string());
+    EXPECT_TRUE(left.empty()) << "left behind: " << testing::PrintToString(left);
+}
+
 TEST(Conformance, EveryBuiltinPluginPasses) {
     std::size_t checked = 0;
     for (const auto& entry : std::filesystem::directory_iterator(harness::build_dir() / "lib" / "grasp" / "plugins")) {

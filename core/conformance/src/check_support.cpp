@@ -4,9 +4,8 @@
 #include <grasp/dataset/sample_candidates.hpp>
 
 #include <array>
+#include <cstdlib>
 #include <random>
-
-#include <unistd.h>
 
 namespace grasp::conformance::detail {
 
@@ -84,17 +83,17 @@ namespace {
 fs::path running_scratch;
 }
 
-ScratchFolder::ScratchFolder() :
-    path_(fs::temp_directory_path() / ("grasp-conformance-scratch-" + std::to_string(::getpid()))) {
-    fs::create_directories(path_);
-    running_scratch = path_;
+ScratchFolder::ScratchFolder() {
+    const char* given = std::getenv(scratch_variable);
+    if (given != nullptr && *given != '\0' && fs::is_directory(given)) {
+        running_scratch = given;
+    } else {
+        own_.emplace("grasp-conformance-scratch-");
+        running_scratch = own_->path();
+    }
 }
 
-ScratchFolder::~ScratchFolder() {
-    running_scratch.clear();
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-}
+ScratchFolder::~ScratchFolder() { running_scratch.clear(); }
 
 fs::path ScratchFolder::current() { return running_scratch.empty() ? fs::temp_directory_path() : running_scratch; }
 

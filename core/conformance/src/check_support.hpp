@@ -6,10 +6,13 @@
 #include <grasp/dataset/candidate.hpp>
 #include <grasp/plugins/instance.hpp>
 
+#include <grasp/util/temporary_folder.hpp>
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -71,8 +74,11 @@ struct Loaded {
 // Opens the library; a Failure when its factory lists no plugin.
 Loaded load(const fs::path& path);
 json default_config(const grasp_plugin_descriptor& d);
-// Where the plugins of the running check resolve relative paths: a folder of its own, removed after the check, so
-// that a step that writes a file (VIEWER's page) writes nothing into the caller's folder.
+// Where the plugins of the running check resolve relative paths: a folder of its own, so that a step that writes a
+// file (VIEWER's page) writes nothing into the caller's folder. A check in a child process uses the folder its
+// runner made and names in `scratch_variable`, which the runner removes even when the child crashed or hung; a check
+// run in process makes one, removed after it.
+constexpr const char* scratch_variable = "GRASP_CONFORMANCE_SCRATCH";
 class ScratchFolder {
 public:
     ScratchFolder();
@@ -83,7 +89,7 @@ public:
     static fs::path current();
 
 private:
-    fs::path path_;
+    std::optional<TemporaryFolder> own_;
 };
 
 plugins::HostOptions scratch_options();

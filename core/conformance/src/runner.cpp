@@ -1,6 +1,9 @@
 #include <grasp/conformance/runner.hpp>
 
+#include "check_support.hpp"
+
 #include <grasp/util/process.hpp>
+#include <grasp/util/temporary_folder.hpp>
 #include <grasp/util/xml_text.hpp>
 
 #include <map>
@@ -28,8 +31,9 @@ std::string stderr_excerpt(const std::string& text) {
 
 CheckResult run_in_child(const CheckSpec& check, const std::filesystem::path& plugin, const RunOptions& options) {
     CheckResult result{check.name, Outcome::fail, "", 0.0};
-    const ProcessResult process =
-        run_process({options.helper.string(), "check", check.name, plugin.string()}, {options.timeout, {}});
+    const TemporaryFolder scratch("grasp-conformance-scratch-");
+    const ProcessResult process = run_process({options.helper.string(), "check", check.name, plugin.string()},
+                                              {options.timeout, {{detail::scratch_variable, scratch.path().string()}}});
     result.seconds = process.elapsed.count();
     nlohmann::json answer = nlohmann::json::parse(process.standard_output, nullptr, false);
     if (process.succeeded() && answer.is_object() && answer.contains("outcome")) {
