@@ -147,6 +147,44 @@ fs::path Section::existing(const YAML::Node& at, const std::string& key, const s
     return found;
 }
 
+std::vector<std::pair<std::string, YAML::Node>> Section::items(const std::string& key, const std::string& what) {
+    std::vector<std::pair<std::string, YAML::Node>> out;
+    const YAML::Node value = take(key);
+    if (!value || value.IsNull()) return out;
+    if (!value.IsSequence()) {
+        error(value, key, "expected a list of " + what);
+        return out;
+    }
+    for (std::size_t i = 0; i < value.size(); ++i) out.emplace_back(key + "/" + std::to_string(i), value[i]);
+    return out;
+}
+
+std::vector<double> Section::numbers(const std::string& key) {
+    std::vector<double> out;
+    for (const auto& [at, item] : items(key, "numbers")) {
+        double number = 0.0;
+        if (!parse_double(item, number)) {
+            error(item, at, "expected a number");
+        } else if (!std::isfinite(number)) {
+            error(item, at, "expected a finite number, not " + item.Scalar());
+        }
+        out.push_back(number);
+    }
+    return out;
+}
+
+std::vector<fs::path> Section::files(const std::string& key, const std::string& what) {
+    std::vector<fs::path> out;
+    for (const auto& [at, item] : items(key, what)) {
+        if (!item.IsScalar()) {
+            error(item, at, "expected a path");
+        } else if (fs::path found = existing(item, at, item.Scalar()); !found.empty()) {
+            out.push_back(found);
+        }
+    }
+    return out;
+}
+
 Section Section::section(const std::string& key) {
     const YAML::Node value = take(key);
     if (value && !value.IsNull() && !value.IsMap()) error(value, key, "expected a mapping");

@@ -1,7 +1,6 @@
 #include <grasp/daemon/config.hpp>
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 
 #include <grasp/config/plugin_config.hpp>
@@ -19,28 +18,6 @@ namespace {
 
 using config::Section;
 
-// A list of finite numbers.
-std::vector<double> numbers(Section& s, const std::string& key) {
-    std::vector<double> out;
-    const YAML::Node node = s.take(key);
-    if (!node || node.IsNull()) return out;
-    if (!node.IsSequence()) {
-        s.error(node, key, "expected a list of numbers");
-        return out;
-    }
-    for (std::size_t i = 0; i < node.size(); ++i) {
-        const std::string at = key + "/" + std::to_string(i);
-        double value = 0;
-        if (!config::parse_double(node[i], value)) {
-            s.error(node[i], at, "expected a number");
-        } else if (!std::isfinite(value)) {
-            s.error(node[i], at, "expected a finite number, not " + node[i].Scalar());
-        }
-        out.push_back(value);
-    }
-    return out;
-}
-
 // What graspd writes (its output folder, the export): beside the file when relative.
 std::filesystem::path output_path(const Section& s, const std::string& text) {
     if (text.empty()) return {};
@@ -56,18 +33,12 @@ std::filesystem::path input_path(const Section& s, const std::string& text) {
 // The folders selections read datasets from.
 std::vector<std::filesystem::path> folders(Section& s, const std::string& key) {
     std::vector<std::filesystem::path> out;
-    const YAML::Node node = s.take(key);
-    if (!node || node.IsNull()) return out;
-    if (!node.IsSequence()) {
-        s.error(node, key, "expected a list of folders");
-        return out;
-    }
-    for (std::size_t i = 0; i < node.size(); ++i) {
-        if (!node[i].IsScalar() || node[i].Scalar().empty()) {
-            s.error(node[i], key + "/" + std::to_string(i), "expected a folder's path");
+    for (const auto& [at, item] : s.items(key, "folders")) {
+        if (!item.IsScalar() || item.Scalar().empty()) {
+            s.error(item, at, "expected a folder's path");
             continue;
         }
-        out.push_back(input_path(s, node[i].Scalar()));
+        out.push_back(input_path(s, item.Scalar()));
     }
     return out;
 }
@@ -189,8 +160,8 @@ DaemonConfig load_daemon_config(const std::filesystem::path& given, const plugin
     if (c.tool.baud != 115200) tool.error(baud, "baud", "the handler tool speaks 115200 baud only");
     // Which gripper types there are is the registry's to say (check_against_registry), not this reader's.
     c.tool.gripper_type = static_cast<int>(tool.integer("gripper_type", 1, 0, std::numeric_limits<int>::max()));
-    c.tool.gripper_parameters = numbers(tool, "gripper_parameters");
-    c.tool.dofs = numbers(tool, "dofs");
+    c.tool.gripper_parameters = tool.numbers("gripper_parameters");
+    c.tool.dofs = tool.numbers("dofs");
     c.tool.hold_ms = static_cast<int>(tool.integer("hold_ms", 0, 0, 60000, " ms"));
     tool.finish("device, baud, gripper_type, gripper_parameters, dofs, hold_ms");
     if (!has_errors(diagnostics)) check_against_registry(tool, c.tool);  // a layout for a type that is valid
@@ -243,7 +214,7 @@ DaemonConfig load_daemon_config(const std::filesystem::path& given, const plugin
         c.gui.gripper_urdf = gui.path("gripper_urdf", false);
         const YAML::Node tcp_node = gui.node()["gripper_urdf_tcp"];
         if (tcp_node) {
-            const std::vector<double> tcp = numbers(gui, "gripper_urdf_tcp");
+            const std::vector<double> tcp = gui.numbers("gripper_urdf_tcp");
             if (tcp.size() != 7) {
                 gui.error(tcp_node, "gripper_urdf_tcp", "expected [x, y, z, qx, qy, qz, qw]");
             } else {

@@ -71,30 +71,23 @@ TcpFrame read_tcp(Section s) {
 GripperType read_gripper(int id, Section s) {
     s.require("name");
     GripperType type{id, s.text("name"), s.text("description"), {}, false, {}, {}};
-    if (const YAML::Node parameters = s.take("parameters"); parameters && !parameters.IsNull()) {
-        if (!parameters.IsSequence()) s.error(parameters, "parameters", "expected a list");
-        for (std::size_t i = 0; parameters.IsSequence() && i < parameters.size(); ++i) {
-            const std::string at = "parameters/" + std::to_string(i);
-            if (!parameters[i].IsMap()) {
-                s.error(parameters[i], at, "expected {name, unit}");
-                continue;
-            }
-            Section parameter = s.nested(parameters[i], at);
-            parameter.require("name");
-            type.parameters.push_back({parameter.text("name"), parameter.text("unit")});
-            parameter.finish("name, unit");
+    for (const auto& [at, item] : s.items("parameters", "parameters ({name, unit} each)")) {
+        if (!item.IsMap()) {
+            s.error(item, at, "expected {name, unit}");
+            continue;
         }
+        Section parameter = s.nested(item, at);
+        parameter.require("name");
+        type.parameters.push_back({parameter.text("name"), parameter.text("unit")});
+        parameter.finish("name, unit");
     }
     type.extra_parameters = s.flag("extra_parameters", false);
-    if (const YAML::Node joints = s.take("dof_joints"); joints && !joints.IsNull()) {
-        if (!joints.IsSequence()) s.error(joints, "dof_joints", "expected a list of URDF joint names");
-        for (std::size_t i = 0; joints.IsSequence() && i < joints.size(); ++i) {
-            if (!joints[i].IsScalar() || joints[i].Scalar().empty()) {
-                s.error(joints[i], "dof_joints/" + std::to_string(i), "expected a joint name");
-                continue;
-            }
-            type.dof_joints.push_back(joints[i].Scalar());
+    for (const auto& [at, item] : s.items("dof_joints", "URDF joint names")) {
+        if (!item.IsScalar() || item.Scalar().empty()) {
+            s.error(item, at, "expected a joint name");
+            continue;
         }
+        type.dof_joints.push_back(item.Scalar());
     }
     if (s.node()["tcp"]) type.tcp = read_tcp(s.section("tcp"));
     s.finish("name, description, parameters, extra_parameters, dof_joints, tcp");

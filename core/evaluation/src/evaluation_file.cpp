@@ -146,18 +146,7 @@ EvaluationFile read_evaluation_file(const fs::path& file, const std::vector<fs::
         e.selection = request;
     }
 
-    std::vector<fs::path> logs;
-    if (const YAML::Node given = top.take("trial_logs"); given && !given.IsNull()) {
-        if (!given.IsSequence()) top.error(given, "trial_logs", "expected a list of trial log files");
-        for (std::size_t i = 0; given.IsSequence() && i < given.size(); ++i) {
-            const std::string key = "trial_logs/" + std::to_string(i);
-            if (!given[i].IsScalar()) {
-                top.error(given[i], key, "expected a path");
-            } else if (fs::path found = top.existing(given[i], key, given[i].Scalar()); !found.empty()) {
-                logs.push_back(found);
-            }
-        }
-    }
+    const std::vector<fs::path> logs = top.files("trial_logs", "trial log files");
 
     top.finish(
         "datasets, synthesis, object, gripper, support, stages, trials, seed, epsilon_floor, max_candidates, friction, "

@@ -50,6 +50,13 @@ public:
     // An existing file, beside this file or among the shipped configs; empty (and an error) when it is not there.
     std::filesystem::path path(const std::string& key, bool required);
     std::filesystem::path existing(const YAML::Node& at, const std::string& key, const std::string& text);
+    // The items of the list at `key`, each with its key path ("key/3"); none when the key is absent or null. Anything
+    // but a list is refused: "expected a list of <what>".
+    std::vector<std::pair<std::string, YAML::Node>> items(const std::string& key, const std::string& what);
+    // A list of finite numbers (none when absent).
+    std::vector<double> numbers(const std::string& key);
+    // A list of existing files, each as path() finds one (none when absent).
+    std::vector<std::filesystem::path> files(const std::string& key, const std::string& what);
     // The entries of a mapping whose keys the user names (type numbers, format names, cascades): each key's name and
     // value, every one taken; a key that is no name is refused as finish() refuses it.
     std::vector<std::pair<std::string, YAML::Node>> entries();
