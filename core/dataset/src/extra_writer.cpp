@@ -10,6 +10,12 @@ namespace {
 
 bool has_carriage_return(const std::string& text) { return text.find('\r') != std::string::npos; }
 
+// The nesting guard in front of yaml-cpp (config/yaml_file.cpp) counts '[' and '{' outside quotes, even inside plain
+// text, so text holding them is written quoted: found by fuzz_dataset, a key of 388 '[' read back as too deep.
+bool quoted_when_written(const std::string& text) {
+    return has_carriage_return(text) || text.find_first_of("[{") != std::string::npos;
+}
+
 // YAML allows an implicit key of at most 1024 characters, and yaml-cpp's emitter judges a key by its bytes before
 // escaping, which can make four characters of one ("\x1c"): found by fuzz_dataset, a key of 350 control bytes was
 // written as an implicit key of 1400 characters that no reader takes back. Keys that could grow past the limit are
@@ -20,8 +26,9 @@ bool needs_explicit_form(const YAML::Node& key) {
 }
 
 // Writes a node as yaml-cpp's emitter would (anchors named 1, 2, ... in the order written; every tag but the
-// non-specific ones), except where that emitter is wrong: a scalar holding a '\r', a quoted scalar, a key too long
-// once escaped. Every extra goes through here, so that what `format` writes does not depend on what the extra holds.
+// non-specific ones), except where that emitter is wrong: a scalar holding a '\r' (or brackets, for our own reader), a
+// quoted scalar, a key too long once escaped. Every extra goes through here, so that what `format` writes does not
+// depend on what the extra holds.
 class ExtraWriter {
 public:
     explicit ExtraWriter(YAML::Emitter& out) : out_(out) {}
@@ -42,7 +49,7 @@ public:
     }
 
     void text(const std::string& text) {
-        if (has_carriage_return(text)) out_ << YAML::DoubleQuoted;
+        if (quoted_when_written(text)) out_ << YAML::DoubleQuoted;
         out_ << text;
     }
 
@@ -81,7 +88,7 @@ public:
 
 private:
     void write_scalar(const YAML::Node& node) {
-        if (node.IsScalar() && has_carriage_return(node.Scalar())) {
+        if (node.IsScalar() && quoted_when_written(node.Scalar())) {
             write_tag(node);
             text(node.Scalar());
         } else if (node.IsScalar() && node.Tag() == "!") {

@@ -451,6 +451,19 @@ TEST(DatasetFormat, AnExtraIsWrittenTheSameWayWhateverItHolds) {
     EXPECT_NE(tagged.find("!foo"), std::string::npos) << tagged;
 }
 
+// Found by fuzz_dataset: a long plain key holding 388 '[' was read, then written in the explicit form, which goes to
+// yaml-cpp, whose nesting guard counts brackets even inside plain text: `format` wrote a file it could not read.
+TEST(DatasetFormat, TextWithManyBracketsIsWrittenSoThatItReadsBack) {
+    const std::string found = "candidat_:0e " + std::string(388, '[') + std::string(25, ']') + ", z: 0.0141885" +
+                              std::string(268, ']') + "\n";
+    const ReadResult read = read_dataset_text(found, "f.yaml");
+    ASSERT_FALSE(has_errors(read.diagnostics)) << describe(read);
+    const std::string written = format_dataset(read.dataset);
+    const ReadResult again = read_dataset_text(written, "written.yaml");
+    ASSERT_FALSE(has_errors(again.diagnostics)) << describe(again);
+    EXPECT_EQ(format_dataset(again.dataset), written);
+}
+
 // What the fast parser does not take, yaml-cpp reads, with its meaning.
 TEST(DatasetFastPath, HandsTheRestOfYamlToYamlCpp) {
     const ReadResult anchors = read_dataset_text(
